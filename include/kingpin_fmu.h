@@ -10,7 +10,7 @@
 
 /* The modelIdentifier (binary name) and the GUID that fmi2Instantiate expects. */
 #define KINGPIN_MODEL_IDENTIFIER "TractorSemitrailer"
-#define KINGPIN_GUID "{f2077041-c8d7-defe-1053-bd2d74b4c903}"
+#define KINGPIN_GUID "{57b06b3b-8f5e-0b05-06db-85eb89a1e174}"
 
 
 /**
@@ -594,7 +594,7 @@
 #define KINGPIN_VR_f_max 1100
 
 /**
- * df (parameter, Real) [Hz]: Frequency step of the spectral road realization (road_source 3, mode 2)
+ * df (parameter, Real) [Hz]: Line spacing of the periodic road realization (road_source 3 with mode 2 or road_generator 2); it repeats after 1/df, refined to 1/(stopTime - startTime) when that is longer
  */
 #define KINGPIN_VR_df 1101
 
@@ -617,5 +617,10 @@
  * mode (parameter, Integer): 1 = time-domain integration; 2 = spectral IDFT playback
  */
 #define KINGPIN_VR_mode 2003
+
+/**
+ * road_generator (parameter, Integer): Generated road of mode 1 (road_source 3): 1 = streaming overlap-add of independent seeded blocks, never repeats; 2 = the periodic line spectrum of mode 2 (period 1/df)
+ */
+#define KINGPIN_VR_road_generator 2004
 
 #endif  /* KINGPIN_FMU_H */

@@ -58,6 +58,7 @@ fn binding_expr(b: Binding) -> String {
         Binding::RoadClass => "Binding::RoadClass".into(),
         Binding::Seed => "Binding::Seed".into(),
         Binding::Mode => "Binding::Mode".into(),
+        Binding::RoadGenerator => "Binding::RoadGenerator".into(),
         Binding::Input(i) => format!("Binding::Input({i})"),
         Binding::Output(i) => format!("Binding::Output({i})"),
         Binding::F_total => "Binding::F_total".into(),

@@ -9,7 +9,7 @@ use crate::sim::{SimError, Simulator};
 // The instance boxes its engine once (`Prepared::engine`), so the size difference of the
 // variants costs nothing per step.
 #[allow(clippy::large_enum_variant)]
-pub enum Engine {
+pub enum Kind {
     /// mode 1: exact discretization of (37), any road source.
     TimeDomain(Simulator),
     /// mode 2: every output is the IDFT realization of its transmittance times the generated
@@ -17,27 +17,82 @@ pub enum Engine {
     Spectral { playback: Playback, t: f64 },
 }
 
+pub struct Engine {
+    kind: Kind,
+    /// The period of a periodic road (mode 2, or mode 1 with road_generator 2) and the start
+    /// time it counts from: past t_start + period the road repeats.
+    period: Option<f64>,
+    t_start: f64,
+    /// The repetition was reported (once per run).
+    wrap_reported: bool,
+}
+
 impl Engine {
+    pub fn time_domain(sim: Simulator, period: Option<f64>) -> Engine {
+        let t_start = sim.time();
+        Engine {
+            kind: Kind::TimeDomain(sim),
+            period,
+            t_start,
+            wrap_reported: false,
+        }
+    }
+
+    pub fn spectral(playback: Playback, t_start: f64) -> Engine {
+        Engine {
+            period: Some(playback.period()),
+            kind: Kind::Spectral { playback, t: t_start },
+            t_start,
+            wrap_reported: false,
+        }
+    }
+
+    /// The repeat period of the road, if it repeats.
+    pub fn period(&self) -> Option<f64> {
+        self.period
+    }
+
+    fn time(&self) -> f64 {
+        match &self.kind {
+            Kind::TimeDomain(sim) => sim.time(),
+            Kind::Spectral { t, .. } => *t,
+        }
+    }
+
+    fn past_period(&self) -> bool {
+        self.period
+            .is_some_and(|p| self.time() - self.t_start > p * (1.0 + 1e-12))
+    }
+
+    /// True exactly once: on the first call after the time passed t_start + period.
+    pub fn take_wrap(&mut self) -> bool {
+        if self.wrap_reported || !self.past_period() {
+            return false;
+        }
+        self.wrap_reported = true;
+        true
+    }
+
     /// Inputs are checked by the instance; mode 2 has no external road and ignores them.
     pub fn set_inputs(&mut self, zeta: &[f64; NZETA]) -> Result<(), SimError> {
-        match self {
-            Engine::TimeDomain(sim) => sim.set_inputs(zeta),
-            Engine::Spectral { .. } => Ok(()),
+        match &mut self.kind {
+            Kind::TimeDomain(sim) => sim.set_inputs(zeta),
+            Kind::Spectral { .. } => Ok(()),
         }
     }
 
     pub fn set_input_derivatives(&mut self, zeta_dot: &[f64; NZETA]) -> Result<(), SimError> {
-        match self {
-            Engine::TimeDomain(sim) => sim.set_input_derivatives(zeta_dot),
-            Engine::Spectral { .. } => Ok(()),
+        match &mut self.kind {
+            Kind::TimeDomain(sim) => sim.set_input_derivatives(zeta_dot),
+            Kind::Spectral { .. } => Ok(()),
         }
     }
 
     /// Allocation-free in both modes.
     pub fn do_step(&mut self, h: f64) -> Result<(), SimError> {
-        match self {
-            Engine::TimeDomain(sim) => sim.do_step(h),
-            Engine::Spectral { t, .. } => {
+        match &mut self.kind {
+            Kind::TimeDomain(sim) => sim.do_step(h),
+            Kind::Spectral { t, .. } => {
                 *t += h;
                 Ok(())
             }
@@ -46,39 +101,41 @@ impl Engine {
 
     /// Output `index` of `Model::outputs` at the current time.
     pub fn output(&self, index: usize) -> f64 {
-        match self {
-            Engine::TimeDomain(sim) => sim.output(index),
-            Engine::Spectral { playback, t } => playback.output(index, *t),
+        match &self.kind {
+            Kind::TimeDomain(sim) => sim.output(index),
+            Kind::Spectral { playback, t } => playback.output(index, *t),
         }
     }
 
     pub fn state_len(&self) -> usize {
-        match self {
-            Engine::TimeDomain(sim) => sim.state_len(),
-            Engine::Spectral { .. } => 1,
+        match &self.kind {
+            Kind::TimeDomain(sim) => sim.state_len(),
+            Kind::Spectral { .. } => 1,
         }
     }
 
     pub fn write_state(&self, out: &mut [f64]) {
-        match self {
-            Engine::TimeDomain(sim) => sim.write_state(out),
-            Engine::Spectral { t, .. } => out[0] = *t,
+        match &self.kind {
+            Kind::TimeDomain(sim) => sim.write_state(out),
+            Kind::Spectral { t, .. } => out[0] = *t,
         }
     }
 
+    /// Restores the time and state; a restored time past the period counts as reported.
     pub fn read_state(&mut self, state: &[f64]) -> Result<(), SimError> {
-        match self {
-            Engine::TimeDomain(sim) => sim.read_state(state),
-            Engine::Spectral { t, .. } => match state {
-                [x] if x.is_finite() => {
-                    *t = *x;
-                    Ok(())
+        match &mut self.kind {
+            Kind::TimeDomain(sim) => sim.read_state(state)?,
+            Kind::Spectral { t, .. } => match state {
+                [x] if x.is_finite() => *t = *x,
+                _ => {
+                    return Err(SimError::BadArgument(format!(
+                        "spectral playback state has {} values, expected 1 finite time",
+                        state.len()
+                    )))
                 }
-                _ => Err(SimError::BadArgument(format!(
-                    "spectral playback state has {} values, expected 1 finite time",
-                    state.len()
-                ))),
             },
         }
+        self.wrap_reported = self.past_period();
+        Ok(())
     }
 }

@@ -11,7 +11,7 @@
 )]
 
 use super::fmu_state;
-use super::instance::{Instance, LogSink, Snapshot, Status};
+use super::instance::{Instance, LogSink, PreparedMessage, Snapshot, Status};
 use super::model_description::guid;
 use super::state_machine::{mask, State};
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
@@ -80,6 +80,20 @@ impl LogSink for CLogger {
                 status as c_int,
                 category.as_ptr(),
                 message.as_ptr(),
+            )
+        }
+    }
+
+    fn emit_prepared(&self, status: Status, message: &PreparedMessage) {
+        let Some(logger) = self.logger else { return };
+        // SAFETY: as in `emit`; the prepared strings are NUL-terminated, '%' escaped.
+        unsafe {
+            logger(
+                self.env,
+                self.name.as_ptr(),
+                status as c_int,
+                message.c_category.as_ptr(),
+                message.c_text.as_ptr(),
             )
         }
     }

@@ -8,6 +8,7 @@
 //! | state-machine state, last fmi2DoStep status | u32, i32 |
 //! | parameters: count, then each value in variable-table order | u32, f64 × n |
 //! | zeta, dzeta/dt, startTime, time | f64 × 6, f64 × 6, f64, f64 |
+//! | stopTime: defined flag, value (0 when undefined) | u8, f64 |
 //! | integrator state: present flag, length, `Simulator::write_state` | u8, u32, f64 × n |
 //! | checksum of everything before | u64 (FNV-1a) |
 //!
@@ -21,7 +22,7 @@ use super::variables::{self, Causality, VarType};
 use crate::model::NZETA;
 
 pub const MAGIC: &[u8; 8] = b"KPFMUST\0";
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 const FNV_BASIS: u64 = 0xcbf2_9ce4_8422_2325;
 
 fn param_vars() -> impl Iterator<Item = &'static variables::Variable> {
@@ -52,6 +53,8 @@ pub fn serialize(s: &Snapshot) -> Vec<u8> {
     {
         b.extend_from_slice(&x.to_le_bytes());
     }
+    b.push(s.t_stop.is_some() as u8);
+    b.extend_from_slice(&s.t_stop.unwrap_or(0.0).to_le_bytes());
     match &s.sim {
         Some(x) => {
             b.push(1);
@@ -172,6 +175,17 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
     }
     let t_start = finite("startTime", r.f64("startTime")?)?;
     let time = finite("time", r.f64("time")?)?;
+    let stop_flag = r.take(1, "stopTime flag")?[0];
+    let stop = finite("stopTime", r.f64("stopTime")?)?;
+    let t_stop = match stop_flag {
+        0 if stop == 0.0 => None,
+        1 if stop >= t_start => Some(stop),
+        _ => {
+            return Err(format!(
+                "serialized FMU state has an invalid stopTime {stop} (flag {stop_flag}, startTime {t_start})"
+            ))
+        }
+    };
     let flag = r.take(1, "integrator flag")?[0];
     let len = r.u32("integrator state length")? as usize;
     let sim = match flag {
@@ -201,6 +215,7 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
         zeta,
         zeta_dot,
         t_start,
+        t_stop,
         time,
         last_step,
         sim,
@@ -223,6 +238,7 @@ mod tests {
             zeta: [0.01, 0.0, 0.0, 0.0, 0.0, -0.02],
             zeta_dot: [0.1; NZETA],
             t_start: 0.0,
+            t_stop: Some(60.0),
             time: 1.25,
             last_step: Status::Ok,
             sim: Some((0..40).map(|i| i as f64 * 0.5).collect()),
@@ -250,7 +266,7 @@ mod tests {
             assert!(deserialize(&c).is_err(), "flipped byte {i} was accepted");
         }
         let mut v2 = b.clone();
-        v2[8] = 2;
+        v2[8] = FORMAT_VERSION as u8 + 1;
         assert!(deserialize(&v2).unwrap_err().contains("version"));
         let mut long = b.clone();
         long.push(0);

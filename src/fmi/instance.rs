@@ -9,10 +9,12 @@ use super::state_machine::{describe, State};
 use super::variables::{self, defaults, Binding, Calculated, Causality, VarType, Variable};
 use crate::model::params::Kind;
 use crate::model::{Model, Params, F_INDEX, NQ, NZETA};
-use crate::realize::{Amplitudes, GeneratedRoad, Playback, RealizeOptions};
+use crate::realize::{
+    Amplitudes, GeneratedRoad, Playback, RealizeError, RealizeOptions, StreamingRoad, SAMPLES_PER_CYCLE,
+};
 use crate::road::IsoClass;
 use crate::sim::{RoadProfile, RoadSource, Simulator};
-use crate::spectral::{Spectral, SpectralOptions};
+use crate::spectral::{Spectral, SpectralOptions, C64};
 
 /// fmi2Status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -45,6 +47,33 @@ impl Status {
 /// Where log messages go (the importer's callback, or a recorder in tests).
 pub trait LogSink {
     fn emit(&self, status: Status, category: &str, message: &str);
+
+    /// A message made ahead, for calls that must not allocate (fmi2DoStep).
+    fn emit_prepared(&self, status: Status, message: &PreparedMessage) {
+        self.emit(status, &message.category, &message.text);
+    }
+}
+
+/// A log message with its C strings made ahead ('%' escaped for the importer's printf), so that
+/// emitting it allocates nothing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PreparedMessage {
+    pub category: String,
+    pub text: String,
+    pub c_category: std::ffi::CString,
+    pub c_text: std::ffi::CString,
+}
+
+impl PreparedMessage {
+    pub fn new(category: &str, text: String) -> PreparedMessage {
+        let c = |s: &str| std::ffi::CString::new(s.replace('\0', "\\0")).expect("NULs removed");
+        PreparedMessage {
+            category: category.to_string(),
+            c_category: c(category),
+            c_text: c(&text.replace('%', "%%")),
+            text,
+        }
+    }
 }
 
 /// An error message; the export layer prefixes the function name and logs it.
@@ -74,6 +103,7 @@ pub struct Config {
     pub road_class: i32,
     pub seed: i32,
     pub mode: i32,
+    pub road_generator: i32,
 }
 
 impl Default for Config {
@@ -88,6 +118,7 @@ impl Default for Config {
             road_class: defaults::ROAD_CLASS,
             seed: defaults::SEED,
             mode: defaults::MODE,
+            road_generator: defaults::ROAD_GENERATOR,
         }
     }
 }
@@ -125,6 +156,7 @@ impl Config {
             Binding::RoadClass => self.road_class,
             Binding::Seed => self.seed,
             Binding::Mode => self.mode,
+            Binding::RoadGenerator => self.road_generator,
             _ => return None,
         })
     }
@@ -173,33 +205,89 @@ impl Config {
             Binding::RoadClass => self.road_class = x as i32,
             Binding::Seed => self.seed = x as i32,
             Binding::Mode => self.mode = x as i32,
+            Binding::RoadGenerator => self.road_generator = x as i32,
             _ => return err(format!("{name} is not a parameter")),
         }
         Ok(())
     }
 }
 
-/// The realization options of the generator (road_source 3, mode 2): one seeded set of lines
-/// serves the road under every axle and every played-back output.
-fn realize_options(cfg: &Config) -> RealizeOptions {
+/// Largest memory a periodic realization may take (mode 2, road_generator 2): beyond it a run
+/// that must not repeat belongs to the streaming road of mode 1.
+pub const MAX_PERIODIC_BYTES: f64 = 1024.0 * 1024.0 * 1024.0;
+
+/// fmi2SetupExperiment's times.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Experiment {
+    pub t_start: f64,
+    pub t_stop: Option<f64>,
+}
+
+/// The realization options of the generator (road_source 3): one seeded set of lines serves
+/// the road under every axle and every played-back output. A periodic realization takes the
+/// line spacing df = 1/(stopTime − startTime) when the run is longer than 1/df, so that it
+/// does not repeat within the run.
+fn realize_options(cfg: &Config, exp: &Experiment) -> RealizeOptions {
+    let df = match exp.t_stop {
+        Some(stop) if (stop - exp.t_start) * cfg.df > 1.0 => 1.0 / (stop - exp.t_start),
+        _ => cfg.df,
+    };
     RealizeOptions {
         f_max: cfg.f_max,
-        df: cfg.df,
+        df,
         // `seed` is declared with min 0, so the cast keeps its value.
         seed: cfg.seed.max(0) as u64,
         amplitudes: Amplitudes::Deterministic,
     }
 }
 
-/// The internal ISO 8608 road of road_source 3.
-pub fn road_profile(cfg: &Config, model: &Model) -> Result<Box<dyn RoadProfile>> {
-    let road = GeneratedRoad::new(&model.params, &realize_options(cfg))
+/// Refuses a periodic realization of `signals` grids that would not fit in memory, naming
+/// what sets its size.
+fn check_periodic_memory(what: &str, signals: usize, opts: &RealizeOptions, exp: &Experiment) -> Result<()> {
+    let lines = opts
+        .line_count()
         .map_err(|e| FmiError(format!("road generator: {e}")))?;
-    Ok(Box::new(road))
+    let n = (SAMPLES_PER_CYCLE * lines).max(64).next_power_of_two();
+    let bytes = (signals * n * std::mem::size_of::<C64>()) as f64;
+    if bytes > MAX_PERIODIC_BYTES {
+        let span = exp.t_stop.map_or(String::new(), |stop| {
+            format!(" over stopTime - startTime = {} s", stop - exp.t_start)
+        });
+        return err(format!(
+            "{what}: a periodic realization{span} with df = {} Hz needs {:.0} MB ({signals} signals x {n} samples), more than the {:.0} MB allowed; use mode = 1 with road_generator = 1 (streaming road, never repeats, bounded memory)",
+            opts.df,
+            bytes / 1e6,
+            MAX_PERIODIC_BYTES / 1e6
+        ));
+    }
+    Ok(())
+}
+
+/// The internal ISO 8608 road of road_source 3 in mode 1, and its period if it repeats.
+pub fn road_profile(
+    cfg: &Config,
+    model: &Model,
+    exp: &Experiment,
+) -> Result<(Box<dyn RoadProfile>, Option<f64>)> {
+    let opts = realize_options(cfg, exp);
+    let gen = |e: RealizeError| FmiError(format!("road generator: {e}"));
+    match cfg.road_generator {
+        1 => Ok((
+            Box::new(StreamingRoad::new(&model.params, &opts).map_err(gen)?),
+            None,
+        )),
+        2 => {
+            check_periodic_memory("road_generator = 2", NZETA, &opts, exp)?;
+            let road = GeneratedRoad::new(&model.params, &opts).map_err(gen)?;
+            let period = road.period();
+            Ok((Box::new(road), Some(period)))
+        }
+        other => err(format!("parameter road_generator = {other} must be 1 or 2")),
+    }
 }
 
 /// Builds the engine for the configured mode and road source.
-pub fn build_engine(cfg: &Config, model: &Model, t_start: f64) -> Result<Engine> {
+pub fn build_engine(cfg: &Config, model: &Model, exp: &Experiment) -> Result<Engine> {
     match cfg.mode {
         1 => {}
         2 => {
@@ -211,21 +299,42 @@ pub fn build_engine(cfg: &Config, model: &Model, t_start: f64) -> Result<Engine>
                     cfg.road_source
                 ));
             }
-            let playback = Playback::new(&model.params, &realize_options(cfg))
-                .map_err(|e| FmiError(format!("road generator: {e}")))?;
-            return Ok(Engine::Spectral { playback, t: t_start });
+            let opts = realize_options(cfg, exp);
+            check_periodic_memory("mode = 2", model.outputs.len(), &opts, exp)?;
+            let playback =
+                Playback::new(&model.params, &opts).map_err(|e| FmiError(format!("road generator: {e}")))?;
+            return Ok(Engine::spectral(playback, exp.t_start));
         }
         other => return err(format!("parameter mode = {other} must be 1 or 2")),
     }
-    let (source, profile) = match cfg.road_source {
-        1 => (RoadSource::SixInputs, None),
-        2 => (RoadSource::FrontAxleDelayed, None),
-        3 => (RoadSource::Generated, Some(road_profile(cfg, model)?)),
+    let (source, profile, period) = match cfg.road_source {
+        1 => (RoadSource::SixInputs, None, None),
+        2 => (RoadSource::FrontAxleDelayed, None, None),
+        3 => {
+            let (profile, period) = road_profile(cfg, model, exp)?;
+            (RoadSource::Generated, Some(profile), period)
+        }
         other => return err(format!("parameter road_source = {other} must be 1, 2 or 3")),
     };
-    Simulator::new(model, source, profile, t_start)
-        .map(Engine::TimeDomain)
+    Simulator::new(model, source, profile, exp.t_start)
+        .map(|sim| Engine::time_domain(sim, period))
         .map_err(|e| FmiError(e.to_string()))
+}
+
+/// The warning logged once when a periodic road starts to repeat.
+fn wrap_warning(engine: &Engine, cfg: &Config) -> Option<PreparedMessage> {
+    let period = engine.period()?;
+    let what = if cfg.mode == 2 {
+        "mode 2 (spectral playback)"
+    } else {
+        "road_generator 2 (periodic road)"
+    };
+    Some(PreparedMessage::new(
+        "logStatusWarning",
+        format!(
+            "{what}: the time passed startTime + 1/df = startTime + {period} s; from here the road and every output repeat. Define stopTime (df is then refined to 1/(stopTime - startTime)) or use mode = 1 with road_generator = 1 (never repeats)"
+        ),
+    ))
 }
 
 /// Calculated parameters from the core.
@@ -270,6 +379,8 @@ struct Prepared {
     model: Box<Model>,
     calc: Option<CalcValues>,
     engine: Option<Box<Engine>>,
+    /// Logged by fmi2DoStep when a periodic road starts to repeat.
+    wrap_warning: Option<PreparedMessage>,
 }
 
 /// A copy of the complete instance state (fmi2GetFMUstate).
@@ -280,6 +391,8 @@ pub struct Snapshot {
     pub zeta: [f64; NZETA],
     pub zeta_dot: [f64; NZETA],
     pub t_start: f64,
+    /// fmi2SetupExperiment's stopTime, if defined (it sets a periodic road's df).
+    pub t_stop: Option<f64>,
     pub time: f64,
     pub last_step: Status,
     /// `Simulator::write_state`, when the integrator exists.
@@ -303,6 +416,7 @@ pub struct Instance {
     zeta: [f64; NZETA],
     zeta_dot: [f64; NZETA],
     t_start: f64,
+    t_stop: Option<f64>,
     time: f64,
     last_step: Status,
     prepared: Option<Prepared>,
@@ -341,6 +455,7 @@ impl Instance {
             zeta: [0.0; NZETA],
             zeta_dot: [0.0; NZETA],
             t_start: 0.0,
+            t_stop: None,
             time: 0.0,
             last_step: Status::Ok,
             prepared: None,
@@ -435,6 +550,7 @@ impl Instance {
             }
         }
         self.t_start = start_time;
+        self.t_stop = stop_time;
         self.time = start_time;
         Ok(())
     }
@@ -465,6 +581,7 @@ impl Instance {
         self.zeta = [0.0; NZETA];
         self.zeta_dot = [0.0; NZETA];
         self.t_start = 0.0;
+        self.t_stop = None;
         self.time = 0.0;
         self.last_step = Status::Ok;
         self.prepared = None;
@@ -489,6 +606,7 @@ impl Instance {
             model: Box::new(model),
             calc: None,
             engine: None,
+            wrap_warning: None,
         });
         Ok(())
     }
@@ -526,13 +644,22 @@ impl Instance {
     #[inline(never)]
     fn build_engine(&mut self) -> Result<()> {
         self.prepared()?;
+        let exp = self.experiment();
         let p = self.prepared.as_mut().expect("prepared above");
-        let mut sim = build_engine(&self.cfg, &p.model, self.t_start)?;
+        let mut sim = build_engine(&self.cfg, &p.model, &exp)?;
         sim.set_inputs(&self.zeta).map_err(|e| FmiError(e.to_string()))?;
         sim.set_input_derivatives(&self.zeta_dot)
             .map_err(|e| FmiError(e.to_string()))?;
+        p.wrap_warning = wrap_warning(&sim, &self.cfg);
         p.engine = Some(Box::new(sim));
         Ok(())
+    }
+
+    fn experiment(&self) -> Experiment {
+        Experiment {
+            t_start: self.t_start,
+            t_stop: self.t_stop,
+        }
     }
 
     fn lookup(&self, ty: VarType, vr: u32, func: &str) -> Result<&'static Variable> {
@@ -755,6 +882,13 @@ impl Instance {
                 return err(format!("fmi2DoStep: {e}"));
             }
         }
+        if sim.take_wrap() {
+            if let Some(m) = self.prepared.as_ref().and_then(|p| p.wrap_warning.as_ref()) {
+                if self.log.warnings {
+                    self.sink.emit_prepared(Status::Warning, m);
+                }
+            }
+        }
         self.time = t_c + h;
         self.last_step = Status::Ok;
         Ok(())
@@ -778,6 +912,7 @@ impl Instance {
                 s.zeta = self.zeta;
                 s.zeta_dot = self.zeta_dot;
                 s.t_start = self.t_start;
+                s.t_stop = self.t_stop;
                 s.time = self.time;
                 s.last_step = self.last_step;
                 match (sim, &mut s.sim) {
@@ -800,6 +935,7 @@ impl Instance {
                 zeta: self.zeta,
                 zeta_dot: self.zeta_dot,
                 t_start: self.t_start,
+                t_stop: self.t_stop,
                 time: self.time,
                 last_step: self.last_step,
                 sim: sim.map(|sim| {
@@ -827,7 +963,7 @@ impl Instance {
                 )))
             }
         };
-        let same_cfg = s.cfg == self.cfg;
+        let same_cfg = s.cfg == self.cfg && s.t_start == self.t_start && s.t_stop == self.t_stop;
         match &s.sim {
             Some(x) => {
                 let reuse = same_cfg && self.prepared.as_ref().is_some_and(|p| p.engine.is_some());
@@ -861,7 +997,11 @@ impl Instance {
                             )
                         }
                     };
-                    let built = build_engine(&s.cfg, &model, s.t_start).and_then(|mut sim| {
+                    let exp = Experiment {
+                        t_start: s.t_start,
+                        t_stop: s.t_stop,
+                    };
+                    let built = build_engine(&s.cfg, &model, &exp).and_then(|mut sim| {
                         fits(&sim, x)?;
                         sim.read_state(x)
                             .and_then(|_| sim.set_inputs(&s.zeta))
@@ -874,6 +1014,7 @@ impl Instance {
                             self.prepared = Some(Prepared {
                                 model,
                                 calc,
+                                wrap_warning: wrap_warning(&sim, &s.cfg),
                                 engine: Some(Box::new(sim)),
                             })
                         }
@@ -884,6 +1025,7 @@ impl Instance {
                                     model,
                                     calc,
                                     engine: None,
+                                    wrap_warning: None,
                                 });
                             }
                             return Err(e);
@@ -900,6 +1042,7 @@ impl Instance {
         }
         self.cfg = s.cfg.clone();
         self.t_start = s.t_start;
+        self.t_stop = s.t_stop;
         self.zeta = s.zeta;
         self.zeta_dot = s.zeta_dot;
         self.time = s.time;

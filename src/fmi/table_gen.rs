@@ -6,9 +6,9 @@
 use super::variables::{Binding, Calculated, Causality, Initial, VarType, Variability, Variable};
 use std::borrow::Cow;
 
-pub const GUID: &str = "{f2077041-c8d7-defe-1053-bd2d74b4c903}";
+pub const GUID: &str = "{57b06b3b-8f5e-0b05-06db-85eb89a1e174}";
 
-pub static TABLE: [Variable; 121] = [
+pub static TABLE: [Variable; 122] = [
     Variable { name: Cow::Borrowed("zeta_1"), vr: 1, ty: VarType::Real, causality: Causality::Input, variability: Variability::Continuous, initial: None, unit: Some("m"), display_unit: None, start: Some(0.0), min: None, max: None, description: Cow::Borrowed("Road height under axle 1, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only)"), binding: Binding::Input(0) },
     Variable { name: Cow::Borrowed("zeta_2"), vr: 2, ty: VarType::Real, causality: Causality::Input, variability: Variability::Continuous, initial: None, unit: Some("m"), display_unit: None, start: Some(0.0), min: None, max: None, description: Cow::Borrowed("Road height under axle 2, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only)"), binding: Binding::Input(1) },
     Variable { name: Cow::Borrowed("zeta_3"), vr: 3, ty: VarType::Real, causality: Causality::Input, variability: Variability::Continuous, initial: None, unit: Some("m"), display_unit: None, start: Some(0.0), min: None, max: None, description: Cow::Borrowed("Road height under axle 3, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only)"), binding: Binding::Input(2) },
@@ -125,14 +125,15 @@ pub static TABLE: [Variable; 121] = [
     Variable { name: Cow::Borrowed("L_min"), vr: 1048, ty: VarType::Real, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: Some("m"), display_unit: None, start: Some(0.1), min: Some(0.0), max: None, description: Cow::Borrowed("Shortest road wavelength"), binding: Binding::Param(48) },
     Variable { name: Cow::Borrowed("L_max"), vr: 1049, ty: VarType::Real, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: Some("m"), display_unit: None, start: Some(100.0), min: Some(0.0), max: None, description: Cow::Borrowed("Longest road wavelength"), binding: Binding::Param(49) },
     Variable { name: Cow::Borrowed("f_max"), vr: 1100, ty: VarType::Real, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: Some("Hz"), display_unit: None, start: Some(20.0), min: Some(0.0), max: None, description: Cow::Borrowed("Upper frequency of the spectral band for sigma_F and the road generator"), binding: Binding::f_max },
-    Variable { name: Cow::Borrowed("df"), vr: 1101, ty: VarType::Real, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: Some("Hz"), display_unit: None, start: Some(0.01951219512195122), min: Some(0.0), max: None, description: Cow::Borrowed("Frequency step of the spectral road realization (road_source 3, mode 2)"), binding: Binding::df },
+    Variable { name: Cow::Borrowed("df"), vr: 1101, ty: VarType::Real, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: Some("Hz"), display_unit: None, start: Some(0.01951219512195122), min: Some(0.0), max: None, description: Cow::Borrowed("Line spacing of the periodic road realization (road_source 3 with mode 2 or road_generator 2); it repeats after 1/df, refined to 1/(stopTime - startTime) when that is longer"), binding: Binding::df },
     Variable { name: Cow::Borrowed("road_source"), vr: 2000, ty: VarType::Integer, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: None, display_unit: None, start: Some(1.0), min: Some(1.0), max: Some(3.0), description: Cow::Borrowed("1 = six inputs zeta_1..zeta_6; 2 = zeta_1 only, delayed to axles 2-6 by eqs. (26)-(30); 3 = internal seeded ISO 8608 generator"), binding: Binding::RoadSource },
     Variable { name: Cow::Borrowed("road_class"), vr: 2001, ty: VarType::Integer, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: None, display_unit: None, start: Some(3.0), min: Some(1.0), max: Some(8.0), description: Cow::Borrowed("ISO 8608 road class 1..8 = A..H (used when S_d0 = 0)"), binding: Binding::RoadClass },
     Variable { name: Cow::Borrowed("seed"), vr: 2002, ty: VarType::Integer, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: None, display_unit: None, start: Some(1.0), min: Some(0.0), max: None, description: Cow::Borrowed("Seed of the road generator (road_source 3, mode 2)"), binding: Binding::Seed },
     Variable { name: Cow::Borrowed("mode"), vr: 2003, ty: VarType::Integer, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: None, display_unit: None, start: Some(1.0), min: Some(1.0), max: Some(2.0), description: Cow::Borrowed("1 = time-domain integration; 2 = spectral IDFT playback"), binding: Binding::Mode },
+    Variable { name: Cow::Borrowed("road_generator"), vr: 2004, ty: VarType::Integer, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: None, display_unit: None, start: Some(1.0), min: Some(1.0), max: Some(2.0), description: Cow::Borrowed("Generated road of mode 1 (road_source 3): 1 = streaming overlap-add of independent seeded blocks, never repeats; 2 = the periodic line spectrum of mode 2 (period 1/df)"), binding: Binding::RoadGenerator },
 ];
 
-pub static INDEX: [u16; 2004] = [
+pub static INDEX: [u16; 2005] = [
     65535, 0, 1, 2, 3, 4, 5, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
@@ -258,5 +259,5 @@ pub static INDEX: [u16; 2004] = [
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
-    117, 118, 119, 120,
+    117, 118, 119, 120, 121,
 ];

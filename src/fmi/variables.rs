@@ -94,6 +94,8 @@ pub enum Binding {
     RoadClass,
     Seed,
     Mode,
+    /// Mode 1's generated road: 1 streaming (never repeats), 2 periodic (period 1/df).
+    RoadGenerator,
     /// Road input zeta_{k+1}.
     Input(usize),
     /// `Model::outputs[i]`.
@@ -137,7 +139,7 @@ pub mod vr_base {
     pub const PARAM: u32 = 1000;
     /// Real parameters the FMU adds: f_max = 1100, df = 1101.
     pub const FMU_PARAM: u32 = 1100;
-    /// Integer parameters: road_source = 2000, road_class, seed, mode.
+    /// Integer parameters: road_source = 2000, road_class, seed, mode, road_generator.
     pub const INTEGER: u32 = 2000;
 }
 
@@ -148,6 +150,8 @@ pub mod defaults {
     pub const ROAD_CLASS: i32 = 3;
     pub const SEED: i32 = 1;
     pub const MODE: i32 = 1;
+    /// The streaming road that never repeats.
+    pub const ROAD_GENERATOR: i32 = 1;
     /// The paper's analysis band: 0..20 Hz.
     pub const F_MAX: f64 = 20.0;
     /// 1025 spectral lines over 0..20 Hz.
@@ -368,7 +372,7 @@ pub fn build(model: &Model) -> Vec<Variable> {
         "Hz",
         defaults::DF,
         Some(0.0),
-        "Frequency step of the spectral road realization (road_source 3, mode 2)".into(),
+        "Line spacing of the periodic road realization (road_source 3 with mode 2 or road_generator 2); it repeats after 1/df, refined to 1/(stopTime - startTime) when that is longer".into(),
         Binding::df,
     ));
     v.push(int_param(
@@ -406,6 +410,15 @@ pub fn build(model: &Model) -> Vec<Variable> {
         Some(2),
         "1 = time-domain integration; 2 = spectral IDFT playback",
         Binding::Mode,
+    ));
+    v.push(int_param(
+        "road_generator",
+        vr_base::INTEGER + 4,
+        defaults::ROAD_GENERATOR,
+        1,
+        Some(2),
+        "Generated road of mode 1 (road_source 3): 1 = streaming overlap-add of independent seeded blocks, never repeats; 2 = the periodic line spectrum of mode 2 (period 1/df)",
+        Binding::RoadGenerator,
     ));
     v
 }

@@ -353,7 +353,7 @@ pub const KINGPIN_VR_L_max: u32 = 1049;
 /// f_max (parameter, Real) [Hz]: Upper frequency of the spectral band for sigma_F and the road generator
 pub const KINGPIN_VR_f_max: u32 = 1100;
 
-/// df (parameter, Real) [Hz]: Frequency step of the spectral road realization (road_source 3, mode 2)
+/// df (parameter, Real) [Hz]: Line spacing of the periodic road realization (road_source 3 with mode 2 or road_generator 2); it repeats after 1/df, refined to 1/(stopTime - startTime) when that is longer
 pub const KINGPIN_VR_df: u32 = 1101;
 
 /// road_source (parameter, Integer): 1 = six inputs zeta_1..zeta_6; 2 = zeta_1 only, delayed to axles 2-6 by eqs. (26)-(30); 3 = internal seeded ISO 8608 generator
@@ -367,3 +367,6 @@ pub const KINGPIN_VR_seed: u32 = 2002;
 
 /// mode (parameter, Integer): 1 = time-domain integration; 2 = spectral IDFT playback
 pub const KINGPIN_VR_mode: u32 = 2003;
+
+/// road_generator (parameter, Integer): Generated road of mode 1 (road_source 3): 1 = streaming overlap-add of independent seeded blocks, never repeats; 2 = the periodic line spectrum of mode 2 (period 1/df)
+pub const KINGPIN_VR_road_generator: u32 = 2004;

@@ -134,11 +134,28 @@ impl Synthesizer {
     /// (y_j, h·y′_j) packed as re and im, h = T/n the grid step: y′ is the slope
     /// Re Σ iω_k c_k·e^{iω_k t}, so h·y′ has the coefficients i·(2πk/n)·c_k whatever the period.
     pub fn values_and_slopes(&mut self, coeffs: &[C64]) -> Vec<C64> {
+        let mut z = vec![C64::new(0.0, 0.0); self.n];
+        self.values_and_slopes_into(coeffs, &mut z);
+        z
+    }
+
+    /// Plans the transform of `values_and_slopes_into` and sizes its scratch, so that the calls
+    /// after this one allocate nothing.
+    pub fn prepare_values_and_slopes(&mut self) {
+        let (n, planner) = (self.n, &mut self.planner);
+        let fft = self.full.get_or_insert_with(|| planner.plan_fft_inverse(n));
+        let len = fft.get_inplace_scratch_len();
+        self.scratch.resize(len, C64::new(0.0, 0.0));
+    }
+
+    /// [`Self::values_and_slopes`] into `z` (length n); allocation-free once prepared.
+    pub fn values_and_slopes_into(&mut self, coeffs: &[C64], z: &mut [C64]) {
         self.check(coeffs);
         let n = self.n;
+        assert_eq!(z.len(), n, "output buffer of {} for a grid of {n}", z.len());
         // z = y + i·h·y′: Z_k = (a_k + i·b_k)/2, Z_{n−k} = (ā_k + i·b̄_k)/2 with b_k = iσ_k·a_k,
         // σ_k = 2πk/n, so Z_k = a_k·(1 − σ_k)/2 and Z_{n−k} = ā_k·(1 + σ_k)/2.
-        let mut z = vec![C64::new(0.0, 0.0); n];
+        z.fill(C64::new(0.0, 0.0));
         if let Some(c0) = coeffs.first() {
             z[0] = C64::new(c0.re, 0.0);
         }
@@ -147,10 +164,9 @@ impl Synthesizer {
             z[k] = c * (0.5 * (1.0 - sigma));
             z[n - k] = c.conj() * (0.5 * (1.0 + sigma));
         }
-        let planner = &mut self.planner;
-        let fft = self.full.get_or_insert_with(|| planner.plan_fft_inverse(n));
-        Self::run(fft.as_ref(), &mut z, &mut self.scratch);
-        z
+        self.prepare_values_and_slopes();
+        let fft = self.full.as_ref().expect("planned by prepare_values_and_slopes");
+        Self::run(fft.as_ref(), z, &mut self.scratch);
     }
 }
 

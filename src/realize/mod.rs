@@ -50,12 +50,14 @@ pub mod playback;
 pub mod prng;
 pub mod realization;
 pub mod road_profile;
+pub mod stream;
 
 pub use lines::{Amplitudes, RealizeOptions, RoadLines, DEFAULT_DF};
 pub use periodic::PeriodicSignal;
 pub use playback::Playback;
 pub use realization::Realization;
 pub use road_profile::GeneratedRoad;
+pub use stream::StreamingRoad;
 
 use crate::model::ModelError;
 

@@ -4,6 +4,21 @@
 use super::irfft::Synthesizer;
 use crate::spectral::C64;
 
+/// The cubic Hermite interpolant on s ∈ [0, 1) between grid points a and b, each packed as
+/// re = y, im = h·y′ (h the grid step): (y(s), h·y′(s)).
+#[inline]
+pub fn hermite(a: C64, b: C64, s: f64) -> (f64, f64) {
+    let (p0, m0, p1, m1) = (a.re, a.im, b.re, b.im);
+    let s2 = s * s;
+    let s3 = s2 * s;
+    let value = (2.0 * s3 - 3.0 * s2 + 1.0) * p0
+        + (s3 - 2.0 * s2 + s) * m0
+        + (3.0 * s2 - 2.0 * s3) * p1
+        + (s3 - s2) * m1;
+    let d = (6.0 * s2 - 6.0 * s) * (p0 - p1) + (3.0 * s2 - 4.0 * s + 1.0) * m0 + (3.0 * s2 - 2.0 * s) * m1;
+    (value, d)
+}
+
 #[derive(Debug, Clone)]
 pub struct PeriodicSignal {
     period: f64,
@@ -62,17 +77,7 @@ impl PeriodicSignal {
         let s = u - j0;
         let j = (j0 as usize) % n;
         let j1 = if j + 1 == n { 0 } else { j + 1 };
-        let (p0, m0) = (self.grid[j].re, self.grid[j].im);
-        let (p1, m1) = (self.grid[j1].re, self.grid[j1].im);
-        // Cubic Hermite basis on s ∈ [0, 1); slopes are already scaled by h.
-        let s2 = s * s;
-        let s3 = s2 * s;
-        let value = (2.0 * s3 - 3.0 * s2 + 1.0) * p0
-            + (s3 - 2.0 * s2 + s) * m0
-            + (3.0 * s2 - 2.0 * s3) * p1
-            + (s3 - s2) * m1;
-        let d =
-            (6.0 * s2 - 6.0 * s) * (p0 - p1) + (3.0 * s2 - 4.0 * s + 1.0) * m0 + (3.0 * s2 - 2.0 * s) * m1;
+        let (value, d) = hermite(self.grid[j], self.grid[j1], s);
         (value, d / self.h)
     }
 

@@ -12,6 +12,8 @@ use crate::sim::RoadProfile;
 #[derive(Debug, Clone)]
 pub struct GeneratedRoad {
     axles: Vec<PeriodicSignal>,
+    /// The highest line K·df [Hz].
+    f_top: f64,
 }
 
 impl GeneratedRoad {
@@ -24,7 +26,8 @@ impl GeneratedRoad {
     pub fn from_realization(r: &Realization) -> Result<GeneratedRoad, RealizeError> {
         let n = r.grid_size();
         let axles = r.road_signals(n)?;
-        Ok(GeneratedRoad { axles })
+        let f_top = r.lines().k_max() as f64 * r.lines().opts.df;
+        Ok(GeneratedRoad { axles, f_top })
     }
 
     /// The realization's period 1/df [s].
@@ -44,5 +47,9 @@ impl RoadProfile for GeneratedRoad {
             Some(s) => s.eval(t),
             None => (f64::NAN, f64::NAN),
         }
+    }
+
+    fn top_frequency(&self) -> Option<f64> {
+        Some(self.f_top)
     }
 }

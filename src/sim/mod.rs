@@ -20,8 +20,12 @@
 //!   heights: q = K⁻¹·Kζ·ζ, q̇ = 0 (x = 0 on a flat road at ζ = 0).
 //! - Road source 2 ([`delay`]): axles 2..6 receive axle 1's value and slope from t − θ_k,
 //!   interpolated in the preallocated history; the road is flat at ζ_1(t_start) before the start.
-//! - Road source 3: the profile is sampled at both ends of every step; the hold uses the chord
-//!   slope (ζ(t_n + h) − ζ(t_n))/h, the outputs the profile's own value and slope at t.
+//! - Road source 3: the integrator knows the road at every instant, so it does not let the
+//!   master's step size decide how finely the road is followed: a communication step h is
+//!   split into ⌈h/δ_max⌉ equal substeps, δ_max = 1/([`SUBSTEPS_PER_CYCLE`]·f_top) with f_top
+//!   the profile's highest frequency (1 ms at 20 Hz). The profile is sampled at both ends of
+//!   every substep; the hold uses the chord slope (ζ(t + δ) − ζ(t))/δ, the outputs the profile's
+//!   own value and slope at t. Equal substeps keep one step-matrix entry per h in the cache.
 #![allow(non_snake_case)]
 
 pub mod basis;
@@ -60,7 +64,26 @@ impl RoadSource {
 pub trait RoadProfile: Send {
     /// ζ_i(t) and dζ_i/dt(t) for axle i = 0..5. Must not allocate.
     fn sample(&self, axle: usize, t: f64) -> (f64, f64);
+
+    /// Called before `sample` at times up to t, in increasing order: a streaming profile
+    /// synthesizes ahead here. Must not allocate.
+    fn advance(&mut self, _t: f64) {}
+
+    /// Repositions at t (start, FMU-state restore): `sample` must then give at t what a
+    /// profile that advanced there gives. Must not allocate.
+    fn seek(&mut self, _t: f64) {}
+
+    /// The highest frequency in the profile [Hz]: it sets the integrator's substeps. None:
+    /// no substeps (a communication step is one step).
+    fn top_frequency(&self) -> Option<f64> {
+        None
+    }
 }
+
+/// Substeps per period of the profile's highest frequency, at least (road source 3). The
+/// chord of a sine over 1/50 of its period deviates from it by (2π/50)²/8 ≈ 0.2 % of its
+/// amplitude, and F is far less sensitive than that (docs/sim.md).
+pub const SUBSTEPS_PER_CYCLE: f64 = 50.0;
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum SimError {
@@ -121,13 +144,39 @@ pub struct Simulator {
     /// K⁻¹·Kζ: static deflection per unit road height.
     rest_q: SMatrix<f64, NQ, NZETA>,
     delay: Option<DelayLine>,
+    /// Largest substep of road source 3 (∞: none).
+    substep_max: f64,
     fingerprint: [f64; 2],
     /// ‖A‖₁, for the step-size bound.
     a_norm: f64,
 }
 
+fn overflow(h: f64) -> SimError {
+    SimError::BadArgument(format!(
+        "communicationStepSize h = {h} is too large: exp(A·h) overflows"
+    ))
+}
+
 fn not_finite(name: &str, value: f64) -> SimError {
     SimError::BadArgument(format!("{name} = {value} is not a finite number"))
+}
+
+/// ζ and ζ̇ of every axle at t from the profile; Err naming the first non-finite one.
+fn sample_profile(p: &dyn RoadProfile, t: f64) -> Result<([f64; NZETA], [f64; NZETA]), SimError> {
+    let (mut z, mut zd) = ([0.0; NZETA], [0.0; NZETA]);
+    for k in 0..NZETA {
+        (z[k], zd[k]) = p.sample(k, t);
+        if !z[k].is_finite() {
+            return Err(not_finite(&format!("road profile zeta_{}({t})", k + 1), z[k]));
+        }
+        if !zd[k].is_finite() {
+            return Err(not_finite(
+                &format!("road profile slope of zeta_{}({t})", k + 1),
+                zd[k],
+            ));
+        }
+    }
+    Ok((z, zd))
 }
 
 /// Err naming `{what}_{k}` for the first non-finite value.
@@ -221,6 +270,7 @@ impl Simulator {
             out_rows,
             rest_q,
             delay,
+            substep_max: f64::INFINITY,
             fingerprint: [0.0; 2],
             a_norm: model
                 .ss
@@ -230,8 +280,17 @@ impl Simulator {
                 .fold(0.0, f64::max),
         };
         sim.fingerprint = sim.compute_fingerprint();
-        if source == RoadSource::Generated {
-            let (z, zd) = sim.sample_profile(t_start)?;
+        if let Some(p) = &mut sim.profile {
+            if let Some(f) = p.top_frequency() {
+                if !(f.is_finite() && f > 0.0) {
+                    return Err(SimError::BadArgument(format!(
+                        "road profile: highest frequency {f} Hz must be a finite number > 0"
+                    )));
+                }
+                sim.substep_max = 1.0 / (SUBSTEPS_PER_CYCLE * f);
+            }
+            p.seek(t_start);
+            let (z, zd) = sample_profile(p.as_ref(), t_start)?;
             sim.zeta = z;
             sim.zeta_dot = zd;
         }
@@ -325,25 +384,6 @@ impl Simulator {
         };
     }
 
-    fn sample_profile(&self, t: f64) -> Result<([f64; NZETA], [f64; NZETA]), SimError> {
-        let (mut z, mut zd) = ([0.0; NZETA], [0.0; NZETA]);
-        if let Some(p) = &self.profile {
-            for k in 0..NZETA {
-                (z[k], zd[k]) = p.sample(k, t);
-                if !z[k].is_finite() {
-                    return Err(not_finite(&format!("road profile zeta_{}({t})", k + 1), z[k]));
-                }
-                if !zd[k].is_finite() {
-                    return Err(not_finite(
-                        &format!("road profile slope of zeta_{}({t})", k + 1),
-                        zd[k],
-                    ));
-                }
-            }
-        }
-        Ok((z, zd))
-    }
-
     /// Advances by h > 0 (any h, may change every step). Never allocates. On error nothing
     /// changes.
     pub fn do_step(&mut self, h: f64) -> Result<(), SimError> {
@@ -368,45 +408,74 @@ impl Simulator {
         if let Some(d) = &self.delay {
             d.check()?;
         }
-        // The hold over [t, t + h]: value and slope per axle.
-        let mut slope = self.zeta_dot;
-        let mut end = None;
-        match self.source {
-            RoadSource::SixInputs => {}
-            RoadSource::FrontAxleDelayed => {}
-            RoadSource::Generated => {
-                let (z1, zd1) = self.sample_profile(t_next)?;
-                for k in 0..NZETA {
-                    slope[k] = (z1[k] - self.zeta[k]) / h;
-                }
-                end = Some((z1, zd1));
-            }
+        if self.source == RoadSource::Generated {
+            return self.step_generated(h, t_next);
         }
+        // The hold over [t, t + h]: value and slope per axle (the inputs' own hold).
+        let slope = self.zeta_dot;
         let Some(g) = self.cache.get(&self.model.ss, self.basis.as_ref(), h) else {
-            return Err(SimError::BadArgument(format!(
-                "communicationStepSize h = {h} is too large: exp(A·h) overflows"
-            )));
+            return Err(overflow(h));
         };
         let foh = slope.iter().any(|&s| s != 0.0);
         discretize::advance(g, &mut self.z, &self.zeta, &slope, foh, self.basis.is_some());
         self.t = t_next;
         self.started = true;
-        match end {
-            Some((z1, zd1)) => {
-                self.zeta = z1;
-                self.zeta_dot = zd1;
-            }
-            None => {
-                for (z, s) in self.zeta.iter_mut().zip(slope) {
-                    *z += s * h;
-                }
-            }
+        for (z, s) in self.zeta.iter_mut().zip(slope) {
+            *z += s * h;
         }
         if let Some(d) = &mut self.delay {
             // Axle 1 continues its held polynomial; axles 2..6 get the road at t_next − θ_k.
             d.advance(h, t_next, self.zeta[0], self.zeta_dot[0]);
             d.fill(&mut self.zeta, &mut self.zeta_dot, false);
         }
+        Ok(())
+    }
+
+    /// Road source 3: ⌈h/δ_max⌉ equal substeps, each a chord of the profile. Works on copies
+    /// and commits at the end, so that on error nothing changes.
+    fn step_generated(&mut self, h: f64, t_next: f64) -> Result<(), SimError> {
+        // A tolerance so that h = δ_max (up to rounding) stays one substep.
+        let count = (h / self.substep_max * (1.0 - 1e-9)).ceil().max(1.0);
+        if count > u32::MAX as f64 {
+            return Err(SimError::BadArgument(format!(
+                "communicationStepSize h = {h} needs {count:e} internal road substeps of at most {} s",
+                self.substep_max
+            )));
+        }
+        let count = count as u64;
+        let dt = h / count as f64;
+        let Some(g) = self.cache.get(&self.model.ss, self.basis.as_ref(), dt) else {
+            return Err(overflow(dt));
+        };
+        let Some(profile) = self.profile.as_mut() else {
+            return Err(SimError::BadArgument(
+                "road_source 3 (generated road) needs a road profile".into(),
+            ));
+        };
+        let (mut z, mut zeta, mut zeta_dot) = (self.z, self.zeta, self.zeta_dot);
+        let modal = self.basis.is_some();
+        for i in 1..=count {
+            let t_i = if i == count {
+                t_next
+            } else {
+                self.t + i as f64 * dt
+            };
+            profile.advance(t_i);
+            let (z1, zd1) = sample_profile(profile.as_ref(), t_i)?;
+            let mut slope = [0.0; NZETA];
+            for k in 0..NZETA {
+                slope[k] = (z1[k] - zeta[k]) / dt;
+            }
+            let foh = slope.iter().any(|&s| s != 0.0);
+            discretize::advance(g, &mut z, &zeta, &slope, foh, modal);
+            zeta = z1;
+            zeta_dot = zd1;
+        }
+        self.z = z;
+        self.zeta = zeta;
+        self.zeta_dot = zeta_dot;
+        self.t = t_next;
+        self.started = true;
         Ok(())
     }
 
@@ -530,6 +599,9 @@ impl Simulator {
         }
         if let Some(d) = &mut self.delay {
             d.read(&state[HEADER..], t, t_start)?;
+        }
+        if let Some(p) = &mut self.profile {
+            p.seek(t);
         }
         self.t = t;
         self.t_start = t_start;
