@@ -36,6 +36,7 @@ struct Layout {
     zeta: usize,
     t_start: usize,
     time: usize,
+    stop_flag: usize,
     flag: usize,
     sim_len: usize,
     sim: usize,
@@ -47,7 +48,8 @@ fn layout(b: &[u8]) -> Layout {
     let zeta = params + 8 * n_params;
     let t_start = zeta + 8 * 12;
     let time = t_start + 8;
-    let flag = time + 8;
+    let stop_flag = time + 8;
+    let flag = stop_flag + 1 + 8;
     let sim_len = flag + 1;
     let sim = sim_len + 4;
     Layout {
@@ -56,6 +58,7 @@ fn layout(b: &[u8]) -> Layout {
         zeta,
         t_start,
         time,
+        stop_flag,
         flag,
         sim_len,
         sim,
@@ -265,8 +268,8 @@ fn foreign_and_inconsistent_blobs_are_refused_by_field() {
     let mut cases: Vec<(&str, Vec<u8>, &[&str])> = vec![
         (
             "other format version",
-            edit(&|b| b[8..12].copy_from_slice(&2u32.to_le_bytes())),
-            &["version 2"],
+            edit(&|b| b[8..12].copy_from_slice(&99u32.to_le_bytes())),
+            &["version 99"],
         ),
         (
             "other model description",
@@ -334,6 +337,15 @@ fn foreign_and_inconsistent_blobs_are_refused_by_field() {
             "infinite start time",
             edit(&|b| put_f64(b, l.t_start, f64::NEG_INFINITY)),
             &["startTime"],
+        ),
+        ("stopTime flag 2", edit(&|b| b[l.stop_flag] = 2), &["stopTime"]),
+        (
+            "stopTime before startTime",
+            edit(&|b| {
+                b[l.stop_flag] = 1;
+                put_f64(b, l.stop_flag + 1, -5.0)
+            }),
+            &["stopTime"],
         ),
         ("integrator flag 2", edit(&|b| b[l.flag] = 2), &["integrator"]),
         (
