@@ -33,6 +33,102 @@ fn allocations() -> u64 {
     ALLOCATIONS.with(|c| c.get())
 }
 
+/// Warnings seen by `count_warnings` (it allocates nothing itself).
+static WARNINGS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// A logger that only counts warnings. Declared without the trailing `...` (see
+/// tests/fmi_robust/support.rs): the FMU passes pre-formatted text.
+unsafe extern "C" fn count_warnings(
+    _env: *mut std::ffi::c_void,
+    _name: *const std::ffi::c_char,
+    status: std::ffi::c_int,
+    _category: *const std::ffi::c_char,
+    _message: *const std::ffi::c_char,
+) {
+    if status == fmi2Warning {
+        WARNINGS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    }
+}
+
+fn counting_logger() -> fmi2CallbackLogger {
+    type Fixed = unsafe extern "C" fn(
+        *mut std::ffi::c_void,
+        *const std::ffi::c_char,
+        std::ffi::c_int,
+        *const std::ffi::c_char,
+        *const std::ffi::c_char,
+    );
+    // SAFETY: see `count_warnings`.
+    unsafe { std::mem::transmute::<Fixed, fmi2CallbackLogger>(count_warnings as Fixed) }
+}
+
+/// An initialized instance with the internal road (road_source 3), no stopTime.
+fn generated(mode: i32, road_generator: i32) -> fmi2Component {
+    let name = CString::new("noalloc-generated").unwrap();
+    let guid = CString::new(model_description::guid()).unwrap();
+    let cb = fmi2CallbackFunctions {
+        logger: Some(counting_logger()),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    unsafe {
+        let c = fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        assert!(!c.is_null());
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        let vrs = [
+            vr::KINGPIN_VR_road_source,
+            vr::KINGPIN_VR_mode,
+            vr::KINGPIN_VR_road_generator,
+        ];
+        assert_eq!(fmi2SetInteger(c, vrs.as_ptr(), 3, [3, mode, road_generator].as_ptr()), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+        c
+    }
+}
+
+/// Steps of h = 10 ms (ten internal road substeps each) through several block refills of the
+/// streaming road, and past the period of the periodic road and of the playback, where the
+/// wrap warning is logged: no allocation anywhere.
+#[test]
+fn block_refills_substeps_and_the_wrap_warning_do_not_allocate() {
+    for (mode, generator, seconds) in [(1, 1, 700.0), (1, 2, 60.0), (2, 1, 60.0)] {
+        let c = generated(mode, generator);
+        let outputs = [vr::KINGPIN_VR_F, vr::KINGPIN_VR_road_1, vr::KINGPIN_VR_road_6];
+        let mut y = [0.0; 3];
+        let h = 1e-2;
+        let steps = (seconds / h) as usize;
+        let warnings_before = WARNINGS.load(std::sync::atomic::Ordering::Relaxed);
+        let mut warned_steps = 0;
+        let before = allocations();
+        for n in 0..steps {
+            unsafe {
+                let status = fmi2DoStep(c, n as f64 * h, h, 1);
+                if status == fmi2Warning {
+                    warned_steps += 1;
+                } else {
+                    assert_eq!(status, fmi2OK);
+                }
+                assert_eq!(fmi2GetReal(c, outputs.as_ptr(), 3, y.as_mut_ptr()), fmi2OK);
+            }
+        }
+        let counted = allocations() - before;
+        let warnings = WARNINGS.load(std::sync::atomic::Ordering::Relaxed) - warnings_before;
+        assert!(y.iter().all(|v| v.is_finite() && *v != 0.0), "{y:?}");
+        assert_eq!(
+            counted, 0,
+            "mode {mode}, road_generator {generator}: {counted} allocations in {steps} steps"
+        );
+        // The periodic ones (51.25 s) wrapped once and said so once; the streaming one never.
+        let want = if (mode, generator) == (1, 1) { 0 } else { 1 };
+        assert_eq!(warnings, want, "mode {mode}, road_generator {generator}: wrap warnings");
+        assert_eq!(warned_steps, want, "mode {mode}, road_generator {generator}: fmi2Warning returns");
+        unsafe { fmi2FreeInstance(c) };
+    }
+}
+
 fn instance(road_source: i32) -> fmi2Component {
     let name = CString::new("noalloc").unwrap();
     let guid = CString::new(model_description::guid()).unwrap();

@@ -33,6 +33,7 @@ pub type fmi2Type = c_int;
 pub type fmi2StatusKind = c_int;
 
 pub const fmi2OK: fmi2Status = Status::Ok as c_int;
+pub const fmi2Warning: fmi2Status = Status::Warning as c_int;
 pub const fmi2Discard: fmi2Status = Status::Discard as c_int;
 pub const fmi2Error: fmi2Status = Status::Error as c_int;
 pub const fmi2ModelExchange: fmi2Type = 0;
@@ -689,8 +690,9 @@ pub unsafe extern "C" fn fmi2DoStep(
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     let _ = noSetFMUStatePriorToCurrentPoint;
-    guarded(c, "fmi2DoStep", mask::DO_STEP, |i| {
+    guarded_status(c, "fmi2DoStep", mask::DO_STEP, |i| {
         i.do_step(currentCommunicationPoint, communicationStepSize)
+            .map(|s| s as fmi2Status)
     })
 }
 

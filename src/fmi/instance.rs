@@ -818,8 +818,9 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2DoStep. Allocates nothing on success.
-    pub fn do_step(&mut self, t_c: f64, h: f64) -> Result<()> {
+    /// fmi2DoStep. Allocates nothing on success. Warning: a periodic road started to repeat
+    /// in this step (logged once).
+    pub fn do_step(&mut self, t_c: f64, h: f64) -> Result<Status> {
         if !(h.is_finite() && h > 0.0) {
             return err(format!(
                 "fmi2DoStep: communicationStepSize = {h} must be a finite number > 0"
@@ -882,7 +883,9 @@ impl Instance {
                 return err(format!("fmi2DoStep: {e}"));
             }
         }
+        let mut status = Status::Ok;
         if sim.take_wrap() {
+            status = Status::Warning;
             if let Some(m) = self.prepared.as_ref().and_then(|p| p.wrap_warning.as_ref()) {
                 if self.log.warnings {
                     self.sink.emit_prepared(Status::Warning, m);
@@ -890,8 +893,8 @@ impl Instance {
             }
         }
         self.time = t_c + h;
-        self.last_step = Status::Ok;
-        Ok(())
+        self.last_step = status;
+        Ok(status)
     }
 
     pub fn time(&self) -> f64 {
