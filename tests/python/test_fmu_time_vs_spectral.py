@@ -1,7 +1,10 @@
 """End-to-end proof that model, integrator, delays, transmittances and generator agree
-(issue 4): with the same seed, road and speed, the time-domain integration of the generated
-road (mode 1, road_source 3) and the spectral IDFT playback (mode 2) give the same F, road
-heights under every axle and z_T over the second half of a run longer than two periods."""
+(issue 4): with the same seed, road and speed, the time-domain integration of the periodic
+generated road (mode 1, road_source 3, road_generator 2) and the spectral IDFT playback
+(mode 2) give the same F, road heights under every axle and z_T over the second half of a run
+longer than two periods. The run leaves stopTime undefined, so that both keep df = 20/1025 Hz
+and wrap (each logs one warning); the default streaming road of mode 1 never repeats and is
+a different road (tests/python/test_fmu_long_road.py)."""
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
@@ -15,12 +18,14 @@ OUTPUTS = ["F", "z_T"] + [f"road_{i}" for i in range(1, 7)]
 def run(mode, v, road_class, seed):
     res = simulate_fmu(
         fmu_path(),
-        start_values={"mode": mode, "road_source": 3, "v": v, "road_class": road_class, "seed": seed},
+        start_values={"mode": mode, "road_source": 3, "road_generator": 2, "v": v, "road_class": road_class,
+                      "seed": seed},
         step_size=1e-3,
         output_interval=1e-3,
         stop_time=2.2 * PERIOD,
         output=OUTPUTS,
         validate=False,
+        set_stop_time=False,
     )
     return res
 
