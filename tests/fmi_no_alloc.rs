@@ -74,7 +74,15 @@ fn generated(mode: i32, road_generator: i32) -> fmi2Component {
         componentEnvironment: std::ptr::null_mut(),
     };
     unsafe {
-        let c = fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        let c = fmi2Instantiate(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
         assert!(!c.is_null());
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
@@ -83,7 +91,10 @@ fn generated(mode: i32, road_generator: i32) -> fmi2Component {
             vr::KINGPIN_VR_mode,
             vr::KINGPIN_VR_road_generator,
         ];
-        assert_eq!(fmi2SetInteger(c, vrs.as_ptr(), 3, [3, mode, road_generator].as_ptr()), fmi2OK);
+        assert_eq!(
+            fmi2SetInteger(c, vrs.as_ptr(), 3, [3, mode, road_generator].as_ptr()),
+            fmi2OK
+        );
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
         c
     }
@@ -123,8 +134,14 @@ fn block_refills_substeps_and_the_wrap_warning_do_not_allocate() {
         );
         // The periodic ones (51.25 s) wrapped once and said so once; the streaming one never.
         let want = if (mode, generator) == (1, 1) { 0 } else { 1 };
-        assert_eq!(warnings, want, "mode {mode}, road_generator {generator}: wrap warnings");
-        assert_eq!(warned_steps, want, "mode {mode}, road_generator {generator}: fmi2Warning returns");
+        assert_eq!(
+            warnings, want,
+            "mode {mode}, road_generator {generator}: wrap warnings"
+        );
+        assert_eq!(
+            warned_steps, want,
+            "mode {mode}, road_generator {generator}: fmi2Warning returns"
+        );
         unsafe { fmi2FreeInstance(c) };
     }
 }

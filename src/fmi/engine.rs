@@ -59,9 +59,12 @@ impl Engine {
         }
     }
 
+    /// Past t_start + period by more than the communication-point tolerance (a run that ends
+    /// at stopTime = t_start + period, with the master's rounding, has not wrapped).
     fn past_period(&self) -> bool {
+        let t = self.time();
         self.period
-            .is_some_and(|p| self.time() - self.t_start > p * (1.0 + 1e-12))
+            .is_some_and(|p| t - self.t_start > p + super::instance::time_tolerance(t))
     }
 
     /// True exactly once: on the first call after the time passed t_start + period.

@@ -4,7 +4,8 @@
  *   robust_cycles SO N
  *
  * runs N cycles of instantiate -> initialize (road_source 1, 2, 3 in turn, every 6th cycle mode 2)
- * -> 20 steps -> FMU state get/serialize/deserialize/set
+ * -> 20 steps (of 1 ms; of 8 s for road_source 3 in every 6th cycle, which crosses a block refill
+ * of the streaming road) -> FMU state get/serialize/deserialize/set
  * -> refused calls (unknown value reference, bad step size, NaN input, truncated state, illegal call
  * sequence) -> terminate -> free, with an FMU state left for fmi2FreeInstance every other cycle and
  * a refused fmi2Instantiate (wrong GUID) every fifth. The logger formats every message with
@@ -117,7 +118,9 @@ int main(int argc, char **argv) {
         EXPECT(fmi2SetInteger(c, &vr_seed, 1, &seed), fmi2OK);
         EXPECT(fmi2SetReal(c, &vr_v, 1, &v), fmi2OK);
         EXPECT(fmi2ExitInitializationMode(c), fmi2OK);
-        const double h = 1e-3;
+        /* Every 6th cycle (road_source 3, mode 1) steps 8 s at a time: 8000 internal road
+         * substeps per step and, at 136.5 s, a block refill of the streaming road. */
+        const double h = source == 3 && mode == 1 && cycle % 2 == 0 ? 8.0 : 1e-3;
         double y[4] = {0, 0, 0, 0};
         fmi2FMUstate s1 = NULL, s2 = NULL;
         for (int i = 0; i < 20; i++) {

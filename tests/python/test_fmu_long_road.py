@@ -266,3 +266,44 @@ def test_same_seed_same_road_in_two_instances_and_across_state_round_trips():
     assert not np.array_equal(yo, ya[:100])
     for f in (a, b, other):
         f.freeInstance()
+
+
+def spectral_instance(stop_time, log=None):
+    fmu = instance(log=log)
+    fmu.setupExperiment(startTime=0.0, stopTime=stop_time)
+    fmu.enterInitializationMode()
+    fmu.setInteger([vr(n) for n in ["road_source", "mode", "road_class", "seed"]], [3, 2, ROAD_CLASS, SEED])
+    fmu.setReal([vr("v")], [V])
+    return fmu
+
+
+def test_mode_2_takes_its_period_from_stop_time_and_warns_at_a_wrap():
+    # stopTime = 120 s > 1/df: df = 1/120 Hz, so the playback does not repeat within the run.
+    fmu = spectral_instance(120.0)
+    fmu.exitInitializationMode()
+    _, y = Fast(fmu, ["F", "road_1"]).run(0.0, np.full(120_000, 1e-3))
+    assert not [m for s, c, m in fmu.log.messages if s == 1]
+    assert abs(pooled_correlation(y[:, 1], OLD_PERIOD)) < 0.2
+    fmu.freeInstance()
+    # Without stopTime it keeps 1/df = 51.25 s, repeats, and says so once, when it wraps.
+    fmu = spectral_instance(None)
+    fmu.exitInitializationMode()
+    fast = Fast(fmu, ["F"])
+    fast.run(0.0, np.full(51_000, 1e-3))
+    assert not fmu.log.messages
+    fast.run(51.0, np.full(1_000, 1e-3))
+    warnings = [m for s, c, m in fmu.log.messages if s == 1]
+    assert len(warnings) == 1 and "51.25" in warnings[0] and "repeat" in warnings[0], fmu.log.messages
+    fast.run(52.0, np.full(60_000, 1e-3))
+    assert len(fmu.log.messages) == 1
+    fmu.freeInstance()
+
+
+def test_mode_2_refuses_a_stop_time_whose_playback_would_not_fit_in_memory():
+    log = Log()
+    fmu = spectral_instance(10 * 3600.0, log=log)
+    with pytest.raises(Exception):
+        fmu.exitInitializationMode()
+    (msg,) = log.errors()
+    assert "stopTime" in msg and "mode = 1" in msg and "MB" in msg, msg
+    fmu.freeInstance()
