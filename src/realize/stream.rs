@@ -331,17 +331,25 @@ impl StreamingRoad {
     }
 
     /// (ζ_1(s), dζ_1/dt(s)) for a held s; NaN outside the held range.
+    #[inline]
     pub fn front(&self, s: f64) -> (f64, f64) {
         let u = s / self.dt;
-        let j0 = u.floor();
-        let j = j0 as i64;
-        if !(u.is_finite() && j >= self.valid_lo && j + 1 < self.complete_end()) {
+        if !u.is_finite() {
             return (f64::NAN, f64::NAN);
         }
-        let len = self.ring.len() as i64;
-        let a = self.ring[j.rem_euclid(len) as usize];
-        let b = self.ring[(j + 1).rem_euclid(len) as usize];
-        let (value, d) = hermite(a, b, u - j0);
+        // floor without the libm call (the x86-64 baseline has no rounding instruction);
+        // exact for the |u| < 2^53 of any held time.
+        let mut j = u as i64;
+        if j as f64 > u {
+            j -= 1;
+        }
+        if !(j >= self.valid_lo && j + 1 < self.complete_end()) {
+            return (f64::NAN, f64::NAN);
+        }
+        let len = self.ring.len();
+        let i = j.rem_euclid(len as i64) as usize;
+        let i1 = if i + 1 == len { 0 } else { i + 1 };
+        let (value, d) = hermite(self.ring[i], self.ring[i1], u - j as f64);
         (value, d / self.dt)
     }
 }

@@ -1,0 +1,118 @@
+//! ns per step of the internal road (road_source 3, mode 1) at h = 1 ms through the C ABI:
+//! fmi2DoStep + fmi2GetReal(F), the streaming road (road_generator 1, block refills amortized
+//! over 10^6 steps = 1000 s, seven refills) against the periodic generator (road_generator 2)
+//! in the same run, repeats interleaved. Also the slowest single step of each (a refill's
+//! latency).
+//!
+//! usage: road_step REPEATS [STEPS [GENERATOR]]   (prints JSON; GENERATOR 1 or 2 runs only that
+//! one, for instruction counts: benches/road_step_instructions.sh)
+use kingpin::fmi::exports::*;
+use kingpin::fmi::{model_description, vr};
+use std::ffi::CString;
+use std::hint::black_box;
+use std::time::Instant;
+
+const H: f64 = 1e-3;
+/// Steps per repeat (the second argument overrides it, e.g. for callgrind).
+const N: usize = 1_000_000;
+
+type DoStep = unsafe extern "C" fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2Status;
+type GetReal = unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut f64) -> fmi2Status;
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn instance(generator: i32) -> fmi2Component {
+    let name = CString::new("bench").unwrap();
+    let guid = CString::new(model_description::guid()).unwrap();
+    let callbacks = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    unsafe {
+        let c = fmi2Instantiate(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &callbacks,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        let vrs = [
+            vr::KINGPIN_VR_road_source,
+            vr::KINGPIN_VR_road_generator,
+            vr::KINGPIN_VR_seed,
+        ];
+        assert_eq!(
+            fmi2SetInteger(c, vrs.as_ptr(), 3, [3, generator, 7].as_ptr()),
+            fmi2OK
+        );
+        assert_eq!(fmi2SetReal(c, &vr::KINGPIN_VR_v, 1, &20.0), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+        c
+    }
+}
+
+/// (ns per step over n steps, slowest step in µs).
+fn run(generator: i32, n_steps: usize, do_step: DoStep, get_real: GetReal) -> (f64, f64) {
+    let c = instance(generator);
+    let f_vr = [vr::KINGPIN_VR_F];
+    let mut y = [0.0];
+    let mut slowest = 0.0f64;
+    let t0 = Instant::now();
+    unsafe {
+        for n in 0..n_steps {
+            let s0 = Instant::now();
+            let status = do_step(c, n as f64 * H, H, 1);
+            slowest = slowest.max(s0.elapsed().as_secs_f64());
+            if status != fmi2OK && status != fmi2Warning {
+                panic!("fmi2DoStep failed at step {n}");
+            }
+            get_real(c, f_vr.as_ptr(), 1, y.as_mut_ptr());
+        }
+    }
+    let per_step = t0.elapsed().as_secs_f64() / n_steps as f64;
+    black_box(y);
+    unsafe { fmi2FreeInstance(c) };
+    (per_step * 1e9, slowest * 1e6)
+}
+
+fn main() {
+    let arg = |i: usize| std::env::args().nth(i).and_then(|s| s.parse().ok());
+    let repeats: usize = arg(1).unwrap_or(5);
+    let steps: usize = arg(2).unwrap_or(N);
+    // Through pointers the compiler cannot see into: a real C-ABI call per function.
+    let do_step: DoStep = black_box(fmi2DoStep);
+    let get_real: GetReal = black_box(fmi2GetReal);
+    if let Some(generator) = arg(3) {
+        let (ns, _) = run(generator as i32, steps, do_step, get_real);
+        println!("{{\"generator\": {generator}, \"steps\": {steps}, \"ns\": {ns:.1}}}");
+        return;
+    }
+    let (mut streaming, mut periodic, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut slow_s, mut slow_p) = (0.0f64, 0.0f64);
+    for _ in 0..repeats {
+        let (p, sp) = run(2, steps, do_step, get_real);
+        let (s, ss) = run(1, steps, do_step, get_real);
+        periodic.push(p);
+        streaming.push(s);
+        ratios.push(s / p);
+        slow_s = slow_s.max(ss);
+        slow_p = slow_p.max(sp);
+    }
+    println!(
+        "{{\"streaming_ns\": {:.1}, \"periodic_ns\": {:.1}, \"ratio\": {:.3}, \"slowest_streaming_us\": {slow_s:.0}, \"slowest_periodic_us\": {slow_p:.0}, \"repeats\": {repeats}, \"steps\": {steps}, \"h\": {H}}}",
+        median(streaming),
+        median(periodic),
+        median(ratios)
+    );
+}
