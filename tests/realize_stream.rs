@@ -10,8 +10,10 @@ const FS: f64 = 200.0; // samples per second: the road's variance sits below 5 H
 const HOUR: f64 = 3600.0;
 
 fn road(seed: u64) -> StreamingRoad {
-    let mut p = Params::default();
-    p.v = 20.0;
+    let p = Params {
+        v: 20.0,
+        ..Params::default()
+    };
     StreamingRoad::new(
         &p,
         &RealizeOptions {

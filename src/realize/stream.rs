@@ -48,14 +48,14 @@ const MARGIN: i64 = 8;
 /// Gauss–Legendre nodes and weights on [−1, 1], 8 points: exact for polynomials of degree 15,
 /// ample for S_df on one cell (a power law times the footprint's sinc², smooth inside the band).
 const GAUSS8: [(f64, f64); 8] = [
-    (-0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
-    (-0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
-    (-0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
-    (-0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
-    (0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
-    (0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
-    (0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
-    (0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
+    (-0.960_289_856_497_536_2, 0.101_228_536_290_377_06),
+    (-0.796_666_477_413_626_7, 0.222_381_034_453_374_43),
+    (-0.525_532_409_916_329, 0.313_706_645_877_886_9),
+    (-0.183_434_642_495_649_78, 0.362_683_783_378_361_66),
+    (0.183_434_642_495_649_78, 0.362_683_783_378_361_66),
+    (0.525_532_409_916_329, 0.313_706_645_877_886_9),
+    (0.796_666_477_413_626_7, 0.222_381_034_453_374_43),
+    (0.960_289_856_497_536_2, 0.101_228_536_290_377_06),
 ];
 
 /// ∫_a^b f by 8-point Gauss–Legendre (0 for an empty interval).
@@ -381,9 +381,15 @@ impl RoadProfile for StreamingRoad {
 mod tests {
     use super::*;
 
+    fn params() -> Params {
+        Params {
+            v: 20.0,
+            ..Params::default()
+        }
+    }
+
     fn road(seed: u64) -> StreamingRoad {
-        let mut p = Params::default();
-        p.v = 20.0;
+        let p = params();
         let opts = RealizeOptions {
             seed,
             ..RealizeOptions::default()
@@ -465,11 +471,7 @@ mod tests {
     #[test]
     fn cell_powers_sum_to_the_band_integral() {
         let r = road(1);
-        let p = {
-            let mut p = Params::default();
-            p.v = 20.0;
-            p
-        };
+        let p = params();
         let e = Excitation {
             road: p.road,
             l_op: p.l_op,
@@ -488,11 +490,7 @@ mod tests {
     #[test]
     fn rear_axles_see_the_front_road_delayed() {
         let mut r = road(9);
-        let p = {
-            let mut p = Params::default();
-            p.v = 20.0;
-            p
-        };
+        let p = params();
         let theta = p.delays();
         let t = 5.0;
         r.advance(t);
