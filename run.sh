@@ -16,9 +16,14 @@ echo "== FMU"
 ./packaging/build_fmu.sh
 venv=$(bash tests/venv.sh)
 "$venv/bin/python" - <<'PY'
+import sys
 import fmpy, numpy as np
+from fmpy.validation import validate_fmu
 fmu = "target/fmu/TractorSemitrailer.fmu"
-print("fmpy validate_fmu:", fmpy.validate_fmu(fmu) or "no problems")
+problems = validate_fmu(fmu)
+print("fmpy validate_fmu:", problems or "no problems")
+if problems:
+    sys.exit("run.sh: fmpy found problems in the FMU")
 r = fmpy.simulate_fmu(fmu, start_values={"road_source": 3, "road_class": 3, "v": 20, "seed": 7},
                       stop_time=120, step_size=1e-3, output_interval=1e-3, output=["F", "F_total", "sigma_F"])
 late = r["time"] > 10

@@ -23,13 +23,19 @@ else
   echo "lint: rustfmt or clippy is not installed with this toolchain; lint NOT run" >&2
 fi
 
-echo "== release binaries (CLI and generators the Python tests call)"
-cargo build --release --locked --bins
+echo "== release binaries and examples (CLI, generators and the RPC III tool the Python tests call)"
+cargo build --release --locked --bins --examples
 
 if [ -x packaging/build_fmu.sh ]; then
   echo "== build FMU"
   ./packaging/build_fmu.sh
 fi
+
+# The README's main job, exactly as a new user runs it on a fresh clone. It reuses the build above
+# (cargo and the FMU packaging find nothing to rebuild), so it costs only its own fmpy run; a
+# failure in any of its steps fails CI (set -e).
+echo "== main job (./run.sh)"
+./run.sh
 
 if compgen -G "tests/python/test_*.py" > /dev/null; then
   echo "== pytest"
