@@ -10,5 +10,6 @@ pub mod fmi;
 pub mod model;
 pub mod realize;
 pub mod road;
+pub mod rpc3;
 pub mod sim;
 pub mod spectral;

@@ -43,6 +43,28 @@ impl DriveFile {
         duration: Option<f64>,
         dt: f64,
     ) -> Result<DriveFile, RealizeError> {
+        let (opts, duration) = Self::checked(opts, duration, dt)?;
+        let r = Realization::new(params, &opts)?;
+        let n = r.grid_size();
+        let road = r.road_signal(0, n)?;
+        let force = r.output_signal(F_INDEX, n)?;
+        Ok(DriveFile {
+            opts,
+            duration,
+            dt,
+            F_stat: r.model().statics.F_stat,
+            road,
+            force,
+        })
+    }
+
+    /// The checks of a drive file's options, duration and step (shared by every drive-file
+    /// format): the options with df refined for the duration, and the duration.
+    pub fn checked(
+        opts: &RealizeOptions,
+        duration: Option<f64>,
+        dt: f64,
+    ) -> Result<(RealizeOptions, f64), RealizeError> {
         let bad = |name, message: String| Err(RealizeError::Option { name, message });
         // The line count check of opts validates f_max and df before they are used here.
         opts.line_count()?;
@@ -74,18 +96,7 @@ impl DriveFile {
             df: Self::refined_df(opts.df, duration),
             ..*opts
         };
-        let r = Realization::new(params, &opts)?;
-        let n = r.grid_size();
-        let road = r.road_signal(0, n)?;
-        let force = r.output_signal(F_INDEX, n)?;
-        Ok(DriveFile {
-            opts,
-            duration,
-            dt,
-            F_stat: r.model().statics.F_stat,
-            road,
-            force,
-        })
+        Ok((opts, duration))
     }
 
     /// Rows t_j = j·dt < duration.

@@ -43,6 +43,7 @@
 #![allow(non_snake_case)]
 
 pub mod drive_file;
+pub mod drive_rpc3;
 pub mod irfft;
 pub mod lines;
 pub mod periodic;
