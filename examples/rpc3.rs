@@ -15,12 +15,18 @@ use std::path::Path;
 use std::process::ExitCode;
 
 fn value<'a>(args: &'a [String], flag: &str) -> Option<&'a str> {
-    args.iter().position(|a| a == flag).and_then(|i| args.get(i + 1)).map(|s| s.as_str())
+    args.iter()
+        .position(|a| a == flag)
+        .and_then(|i| args.get(i + 1))
+        .map(|s| s.as_str())
 }
 
 fn number(args: &[String], flag: &str) -> Result<Option<f64>, String> {
     value(args, flag)
-        .map(|s| s.parse::<f64>().map_err(|_| format!("{flag}: {s:?} is not a number")))
+        .map(|s| {
+            s.parse::<f64>()
+                .map_err(|_| format!("{flag}: {s:?} is not a number"))
+        })
         .transpose()
 }
 
@@ -57,7 +63,11 @@ fn drive(args: &[String]) -> Result<String, String> {
     };
     file.write_file(Path::new(out), &wopts, |_, _| {})
         .map_err(|e| e.to_string())?;
-    Ok(format!("wrote {out}: {} rows of {} channels\n", file.rows(), DriveRpc3::channel_info().len()))
+    Ok(format!(
+        "wrote {out}: {} rows of {} channels\n",
+        file.rows(),
+        DriveRpc3::channel_info().len()
+    ))
 }
 
 fn dump(args: &[String]) -> Result<String, String> {

@@ -174,7 +174,10 @@ fn header_bytes(file: &str, entries: &[(String, String)]) -> Result<Vec<u8>, Rpc
     let mut out = vec![0u8; blocks * RECORD];
     for (i, (k, v)) in all.iter().enumerate() {
         if k.is_empty() || k.len() > KEY || !k.bytes().all(|b| (0x21..0x7f).contains(&b)) {
-            return err(file, format!("keyword {k:?} must be 1..{KEY} printable ASCII characters"));
+            return err(
+                file,
+                format!("keyword {k:?} must be 1..{KEY} printable ASCII characters"),
+            );
         }
         check_text(file, k, v)?;
         out[i * ENTRY..i * ENTRY + k.len()].copy_from_slice(k.as_bytes());
@@ -229,13 +232,21 @@ pub fn write<W: Write>(
             if !x.is_finite() {
                 return err(
                     file,
-                    format!("channel {} ({}), point {j}: value {x} is not finite", i + 1, channels[i].name),
+                    format!(
+                        "channel {} ({}), point {j}: value {x} is not finite",
+                        i + 1,
+                        channels[i].name
+                    ),
                 );
             }
             if opts.data_type == DataType::FloatingPoint && x.abs() > f32::MAX as f64 {
                 return err(
                     file,
-                    format!("channel {} ({}), point {j}: value {x} is beyond the FLOATING_POINT (f32) range", i + 1, channels[i].name),
+                    format!(
+                        "channel {} ({}), point {j}: value {x} is beyond the FLOATING_POINT (f32) range",
+                        i + 1,
+                        channels[i].name
+                    ),
                 );
             }
             lo[i] = lo[i].min(x);
@@ -262,7 +273,11 @@ pub fn write<W: Write>(
         if !(s.is_finite() && *s > 0.0) {
             return err(
                 file,
-                format!("SCALE.CHAN_{}: peak of {} gives scale {s}", i + 1, channels[i].name),
+                format!(
+                    "SCALE.CHAN_{}: peak of {} gives scale {s}",
+                    i + 1,
+                    channels[i].name
+                ),
             );
         }
     }
@@ -284,7 +299,10 @@ pub fn write<W: Write>(
         ("PARTITIONS".into(), "1".into()),
         ("PART.CHAN_1".into(), "1".into()),
         ("PART.NCHAN_1".into(), c.to_string()),
-        ("OPERATION".into(), format!("kingpin {}", env!("CARGO_PKG_VERSION"))),
+        (
+            "OPERATION".into(),
+            format!("kingpin {}", env!("CARGO_PKG_VERSION")),
+        ),
     ];
     for (i, ch) in channels.iter().enumerate() {
         let n = i + 1;
@@ -330,7 +348,11 @@ pub fn write<W: Write>(
                         if !(-32768.0..=32767.0).contains(&q) {
                             return err(
                                 file,
-                                format!("channel {} ({}): count {q} out of the 16-bit range", i + 1, channels[i].name),
+                                format!(
+                                    "channel {} ({}): count {q} out of the 16-bit range",
+                                    i + 1,
+                                    channels[i].name
+                                ),
                             );
                         }
                         bytes.extend_from_slice(&(q as i16).to_le_bytes());
@@ -420,7 +442,10 @@ pub struct Rpc3File {
 impl Rpc3File {
     /// The value of a header keyword.
     pub fn get(&self, keyword: &str) -> Option<&str> {
-        self.header.iter().find(|(k, _)| k == keyword).map(|(_, v)| v.as_str())
+        self.header
+            .iter()
+            .find(|(k, _)| k == keyword)
+            .map(|(_, v)| v.as_str())
     }
 
     /// The channel named `name` (`DESC.CHAN_n`).
@@ -453,7 +478,8 @@ pub fn read_file(path: &Path) -> Result<Rpc3File, Rpc3Error> {
 fn field(bytes: &[u8]) -> String {
     let end = bytes.iter().position(|&b| b == 0).unwrap_or(bytes.len());
     let s: String = bytes[..end].iter().map(|&b| b as char).collect();
-    s.trim_matches(|c: char| c == ' ' || c == '\t' || c == '\r' || c == '\n').to_string()
+    s.trim_matches(|c: char| c == ' ' || c == '\t' || c == '\r' || c == '\n')
+        .to_string()
 }
 
 fn entry(bytes: &[u8], i: usize) -> (String, String) {
@@ -516,7 +542,10 @@ pub fn read_bytes(bytes: &[u8], file: &str) -> Result<Rpc3File, Rpc3Error> {
         if k != *want {
             return err(
                 file,
-                format!("header record 1, entry {}: keyword {k:?} where {want} must be (not an RPC III file?)", i + 1),
+                format!(
+                    "header record 1, entry {}: keyword {k:?} where {want} must be (not an RPC III file?)",
+                    i + 1
+                ),
             );
         }
         header.push((k, v));
@@ -524,12 +553,12 @@ pub fn read_bytes(bytes: &[u8], file: &str) -> Result<Rpc3File, Rpc3Error> {
     let big_endian = match header[0].1.as_str() {
         "BINARY" | "BINARY_IEEE_LITTLE_END" => false,
         "BINARY_IEEE_BIG_END" => true,
-        other => {
-            return err(
-                file,
-                format!("FORMAT: {other:?} is not supported (BINARY, BINARY_IEEE_LITTLE_END or BINARY_IEEE_BIG_END)"),
-            )
-        }
+        other => return err(
+            file,
+            format!(
+                "FORMAT: {other:?} is not supported (BINARY, BINARY_IEEE_LITTLE_END or BINARY_IEEE_BIG_END)"
+            ),
+        ),
     };
     let blocks = parse_int(file, "NUM_HEADER_BLOCKS", &header[1].1, 1, 1 << 16)? as usize;
     let n_params = parse_int(file, "NUM_PARAMS", &header[2].1, 4, 4 * blocks as u64)? as usize;
@@ -552,7 +581,10 @@ pub fn read_bytes(bytes: &[u8], file: &str) -> Result<Rpc3File, Rpc3Error> {
         let (k, v) = entry(bytes, i);
         let at = format!("header record {}, entry {}", i / 4 + 1, i % 4 + 1);
         if k.is_empty() {
-            return err(file, format!("{at}: empty keyword within NUM_PARAMS = {n_params}"));
+            return err(
+                file,
+                format!("{at}: empty keyword within NUM_PARAMS = {n_params}"),
+            );
         }
         if !k.bytes().all(|b| (0x21..0x7f).contains(&b)) {
             return err(file, format!("{at}: keyword {k:?} is not printable ASCII"));
@@ -565,7 +597,10 @@ pub fn read_bytes(bytes: &[u8], file: &str) -> Result<Rpc3File, Rpc3Error> {
     let h = Header { file, map };
     let file_type = h.required("FILE_TYPE")?;
     if file_type != "TIME_HISTORY" {
-        return err(file, format!("FILE_TYPE: {file_type:?} is not supported (TIME_HISTORY)"));
+        return err(
+            file,
+            format!("FILE_TYPE: {file_type:?} is not supported (TIME_HISTORY)"),
+        );
     }
     let delta_t = h.real("DELTA_T")?;
     let delta_t = match delta_t {
