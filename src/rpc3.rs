@@ -553,12 +553,14 @@ pub fn read_bytes(bytes: &[u8], file: &str) -> Result<Rpc3File, Rpc3Error> {
     let big_endian = match header[0].1.as_str() {
         "BINARY" | "BINARY_IEEE_LITTLE_END" => false,
         "BINARY_IEEE_BIG_END" => true,
-        other => return err(
-            file,
-            format!(
+        other => {
+            return err(
+                file,
+                format!(
                 "FORMAT: {other:?} is not supported (BINARY, BINARY_IEEE_LITTLE_END or BINARY_IEEE_BIG_END)"
             ),
-        ),
+            )
+        }
     };
     let blocks = parse_int(file, "NUM_HEADER_BLOCKS", &header[1].1, 1, 1 << 16)? as usize;
     let n_params = parse_int(file, "NUM_PARAMS", &header[2].1, 4, 4 * blocks as u64)? as usize;
