@@ -367,6 +367,25 @@ pub fn write<W: Write>(
     Ok(())
 }
 
+/// File-name extensions that mean RPC III (case-insensitive): `.rsp` (response), `.tim` (time
+/// history), `.drv` (drive).
+pub const EXTENSIONS: [&str; 3] = ["rsp", "tim", "drv"];
+
+/// Whether `path` names an RPC III file by its extension ([`EXTENSIONS`]).
+pub fn is_rpc3_path(path: &Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| EXTENSIONS.iter().any(|x| e.eq_ignore_ascii_case(x)))
+}
+
+/// The `TIME_TYPE` a file name implies: `DRIVE` for `.drv`, `RESPONSE` otherwise.
+pub fn time_type_for_path(path: &Path) -> TimeType {
+    match path.extension().and_then(|e| e.to_str()) {
+        Some(e) if e.eq_ignore_ascii_case("drv") => TimeType::Drive,
+        _ => TimeType::Response,
+    }
+}
+
 /// `path` with `.partial` appended: where [`write_file`] writes before the rename.
 pub fn partial_path(path: &Path) -> PathBuf {
     let mut p = path.as_os_str().to_owned();

@@ -668,3 +668,25 @@ fn fuzz_the_reader_never_panics_and_what_it_accepts_is_consistent() {
     );
     assert!(accepted > 0 && rejected > 0);
 }
+
+#[test]
+fn rpc3_file_names_by_extension() {
+    use std::path::Path;
+    for (name, is, drive) in [
+        ("a.rsp", true, false),
+        ("dir/b.TIM", true, false),
+        ("c.drv", true, true),
+        ("c.DRV", true, true),
+        ("drive.csv", false, false),
+        ("rsp", false, false),
+        ("x.rsp.partial", false, false),
+    ] {
+        assert_eq!(rpc3::is_rpc3_path(Path::new(name)), is, "{name}");
+        let want = if drive {
+            TimeType::Drive
+        } else {
+            TimeType::Response
+        };
+        assert_eq!(rpc3::time_type_for_path(Path::new(name)), want, "{name}");
+    }
+}
