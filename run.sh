@@ -27,6 +27,7 @@ if problems:
 r = fmpy.simulate_fmu(fmu, start_values={"road_source": 3, "road_class": 3, "v": 20, "seed": 7},
                       stop_time=120, step_size=1e-3, output_interval=1e-3, output=["F", "F_total", "sigma_F"])
 late = r["time"] > 10
-print(f"fmpy, road C at 72 km/h, 120 s, h = 1 ms: std(F) = {r['F'][late].std():.1f} N, "
+print(f"fmpy, road C at 72 km/h, 120 s, h = 1 ms: std(F) = {r['F'][late].std():.1f} N over 110 s of a "
+      f"random road that never repeats (a few % from sigma_F; an hour: 0.2 %), "
       f"sigma_F (spectral) = {r['sigma_F'][-1]:.1f} N, max F_total = {r['F_total'].max():.0f} N")
 PY
