@@ -12,7 +12,7 @@ out_dir="$root/target/fmu"
 stage="$out_dir/stage"
 
 build_linux64() {
-  cargo build --release --locked --lib
+  cargo build --release --locked -p kingpin --lib
   local dir="$stage/binaries/linux64"
   mkdir -p "$dir"
   # modelIdentifier is the binary's name (FMI 2.0 §2.1): libkingpin.so -> TractorSemitrailer.so

@@ -16,7 +16,7 @@ cd "$root"
 # RUSTFLAGS/CARGO_ENCODED_RUSTFLAGS from the environment would replace the target's rustflags of
 # .cargo/config.toml (cargo takes only one source) and silently drop the static-runtime flags.
 env -u RUSTFLAGS -u CARGO_ENCODED_RUSTFLAGS \
-  cargo build --release --locked --lib --target "$target" >&2
+  cargo build --release --locked -p kingpin --lib --target "$target" >&2
 target_dir=${CARGO_TARGET_DIR:-$root/target}
 dll="$target_dir/$target/release/kingpin.dll"
 if ! x86_64-w64-mingw32-objdump -f "$dll" | grep -q 'file format pei-x86-64'; then

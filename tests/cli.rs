@@ -83,7 +83,7 @@ fn bad_arguments_fail_with_a_message_naming_them() {
         (vec!["spectra", "--road", "C", "--csv"], "--speed"),
         (vec!["spectra", "--road", "C", "--speed", "20"], "--csv"),
         (vec!["frobnicate"], "frobnicate"),
-        (vec![], "usage"),
+        (vec![], "Usage:"),
     ] {
         let (code, out, err) = kingpin(&args);
         assert_ne!(code, 0, "{args:?} succeeded");

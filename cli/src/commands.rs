@@ -1,0 +1,289 @@
+//! The computing subcommands: each returns its stdout text, or the message of an error (which
+//! names the flag or parameter) for stderr.
+#![allow(non_snake_case)]
+
+use crate::{
+    AnalyzeArgs, Command, ExtremesArgs, FrequenciesArgs, GridArgs, ModelArgs, RealizeArgs, SpectraArgs,
+};
+use kingpin::model::{Model, Params};
+use kingpin::realize::drive_file::DriveFile;
+use kingpin::realize::{RealizeError, RealizeOptions};
+use kingpin::spectral::{Spectral, SpectralError, SpectralOptions};
+
+pub fn run(cmd: &Command) -> Result<String, String> {
+    match cmd {
+        Command::Frequencies(a) => frequencies(a),
+        Command::Analyze(a) => analyze(a),
+        Command::Spectra(a) => spectra(a),
+        Command::Extremes(a) => extremes(a),
+        Command::Realize(a) => realize(a),
+    }
+}
+
+impl ModelArgs {
+    pub fn params(&self) -> Result<Params, String> {
+        Ok(self.preset.map(|p| p.params()).unwrap_or_default())
+    }
+}
+
+impl GridArgs {
+    fn spectral_options(&self) -> SpectralOptions {
+        let d = SpectralOptions::default();
+        SpectralOptions {
+            f_max: self.f_max.unwrap_or(d.f_max),
+            n_points: self.points.unwrap_or(d.n_points),
+        }
+    }
+}
+
+/// The CLI flag of a spectral option named in a [`SpectralError`].
+fn spectral_error(e: SpectralError) -> String {
+    match &e {
+        SpectralError::Option { name, .. } => {
+            let flag = match *name {
+                "f_max" => "--f-max",
+                "n_points" => "--points",
+                _ => return e.to_string(),
+            };
+            format!("{flag}: {e}")
+        }
+        _ => e.to_string(),
+    }
+}
+
+fn frequencies(o: &FrequenciesArgs) -> Result<String, String> {
+    let model = Model::new(&o.model.params()?).map_err(|e| e.to_string())?;
+    let f = model.natural_frequencies();
+    let mut s = String::new();
+    if o.csv {
+        s.push_str("mode,f_hz\n");
+        for (i, fi) in f.iter().enumerate() {
+            s.push_str(&format!("{},{fi:.6}\n", i + 1));
+        }
+    } else {
+        for (i, fi) in f.iter().enumerate() {
+            s.push_str(&format!("f_{} = {fi:.2} Hz\n", i + 1));
+        }
+    }
+    Ok(s)
+}
+
+fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
+    let (roads, speeds) = (&o.road, &o.speeds);
+    let params = o.model.params()?;
+    let spectral = Spectral::new(&params, o.grid.spectral_options()).map_err(spectral_error)?;
+    let road_specs: Vec<_> = roads
+        .iter()
+        .map(|c| kingpin::model::Road {
+            S_d0: c.S_d0(),
+            ..params.road
+        })
+        .collect();
+    let rows = spectral.analyze(&road_specs, speeds).map_err(spectral_error)?;
+    let csv = o.csv;
+    let mut s = String::new();
+    if csv {
+        s.push_str("road,v,sigma_F,three_sigma_F,F_stat,F_max,F_min\n");
+    } else {
+        s.push_str("road  v [m/s]  sigma_F [N]  3sigma_F [N]  F_stat [N]  F_max [N]  F_min [N]\n");
+    }
+    for (i, r) in rows.iter().enumerate() {
+        let road = roads[i / speeds.len()].letter();
+        if csv {
+            s.push_str(&format!(
+                "{road},{},{:.6},{:.6},{:.6},{:.6},{:.6}\n",
+                r.v,
+                r.sigma_F,
+                r.three_sigma_F(),
+                r.F_stat,
+                r.F_max(),
+                r.F_min()
+            ));
+        } else {
+            s.push_str(&format!(
+                "{road:<4}  {:>7}  {:>11.1}  {:>12.1}  {:>10.1}  {:>9.1}  {:>9.1}\n",
+                r.v,
+                r.sigma_F,
+                r.three_sigma_F(),
+                r.F_stat,
+                r.F_max(),
+                r.F_min()
+            ));
+        }
+    }
+    for (i, r) in rows.iter().enumerate().filter(|(_, r)| r.F_min() < 0.0) {
+        eprintln!(
+            "kingpin: warning: road {} at {} m/s: F_min = F_stat - 3 sigma_F = {:.0} N < 0: the fifth wheel \
+             would have to pull the kingpin down, which it cannot; the linear model's extreme is not valid there",
+            roads[i / speeds.len()].letter(),
+            r.v,
+            r.F_min()
+        );
+    }
+    Ok(s)
+}
+
+/// Rates and extremes over a duration for every road × speed (`spectral::extremes`).
+fn extremes(o: &ExtremesArgs) -> Result<String, String> {
+    let (roads, speeds) = (&o.road, &o.speeds);
+    let duration = o.duration;
+    if !(duration.is_finite() && duration > 0.0) {
+        return Err(format!("--duration: {duration} is not a duration > 0 in s"));
+    }
+    let params = o.model.params()?;
+    let spectral = Spectral::new(&params, o.grid.spectral_options()).map_err(spectral_error)?;
+    let F_stat = spectral.model.statics.F_stat;
+    let csv = o.csv;
+    let mut s = String::from(if csv {
+        "road,v,sigma_F,nu_0,nu_p,alpha_2,upcrossings_3sigma_per_h,duration,expected_max_F,max_F_1pct,F_total_max,F_total_min\n"
+    } else {
+        "road  v [m/s]  sigma_F [N]  nu_0 [Hz]  nu_p [Hz]  alpha_2  3sigma up/h  E[max F] [N]  1% level [N]  F_total max/min [N]\n"
+    });
+    for road in roads {
+        let spec = kingpin::model::Road {
+            S_d0: road.S_d0(),
+            ..params.road
+        };
+        for &v in speeds {
+            let m = spectral.moments(&spec, v).map_err(spectral_error)?;
+            let too_short = || {
+                format!(
+                    "--duration: {duration} s holds only {:.2} zero up-crossings of F at road {} and {v} m/s; \
+                     the extreme-value formulas need several (use a longer duration)",
+                    m.nu_0() * duration,
+                    road.letter()
+                )
+            };
+            let e_max = m.expected_max(duration).ok_or_else(too_short)?;
+            let a_1pct = m.level_exceeded(duration, 0.01).ok_or_else(too_short)?;
+            let per_h = m.upcrossing_rate(3.0 * m.sigma()) * 3600.0;
+            let (hi, lo) = (F_stat + e_max, F_stat - e_max);
+            let letter = road.letter();
+            if csv {
+                s.push_str(&format!(
+                    "{letter},{v},{:.6},{:.6},{:.6},{:.6},{per_h:.6},{duration},{e_max:.6},{a_1pct:.6},{hi:.6},{lo:.6}\n",
+                    m.sigma(),
+                    m.nu_0(),
+                    m.nu_p(),
+                    m.alpha_2()
+                ));
+            } else {
+                s.push_str(&format!(
+                    "{letter:<4}  {v:>7}  {:>11.1}  {:>9.3}  {:>9.3}  {:>7.3}  {per_h:>11.1}  {e_max:>12.1}  {a_1pct:>12.1}  {hi:>9.1} / {lo:.1}\n",
+                    m.sigma(),
+                    m.nu_0(),
+                    m.nu_p(),
+                    m.alpha_2()
+                ));
+            }
+            if lo < 0.0 {
+                eprintln!(
+                    "kingpin: warning: road {letter} at {v} m/s: the expected largest dynamic force over {duration} s \
+                     ({e_max:.0} N) exceeds F_stat = {F_stat:.0} N: the kingpin would lift off, where the linear model is not valid"
+                );
+            }
+        }
+    }
+    Ok(s)
+}
+
+fn spectra(o: &SpectraArgs) -> Result<String, String> {
+    let (road, v) = (o.road, o.speed);
+    let params = o.model.params()?;
+    let spectral = Spectral::new(&params, o.grid.spectral_options()).map_err(spectral_error)?;
+    let rows = spectral
+        .spectra(
+            &kingpin::model::Road {
+                S_d0: road.S_d0(),
+                ..params.road
+            },
+            v,
+        )
+        .map_err(spectral_error)?;
+    let mut s = String::from("omega,S_df,H_F_abs,S_F\n");
+    for [w, sd, h, sf] in rows {
+        s.push_str(&format!("{w:.9},{sd:.9e},{h:.9e},{sf:.9e}\n"));
+    }
+    Ok(s)
+}
+
+/// The CLI flag of a realization option named in a [`RealizeError`].
+fn realize_flag(name: &str) -> String {
+    match name {
+        "f_max" => "--f-max".into(),
+        "v" => "--speed".into(),
+        other => format!("--{other}"),
+    }
+}
+
+fn realize_error(e: RealizeError) -> String {
+    match e {
+        RealizeError::Option { name, message } => format!("realize: {}: {message}", realize_flag(name)),
+        other => format!("realize: {other}"),
+    }
+}
+
+fn realize(o: &RealizeArgs) -> Result<String, String> {
+    let (road, v, path) = (o.road, o.speed, o.output.clone());
+    let d = RealizeOptions::default();
+    let opts = RealizeOptions {
+        f_max: o.f_max.unwrap_or(d.f_max),
+        df: o.df.unwrap_or(d.df),
+        seed: o.seed,
+        amplitudes: o.amplitudes,
+    };
+    let duration = o.duration;
+    let dt = o.dt;
+    let mut params = o.model.params()?;
+    params.road.S_d0 = road.S_d0();
+    params.v = v;
+
+    let started = std::time::Instant::now();
+    let file = DriveFile::new(&params, &opts, duration, dt).map_err(realize_error)?;
+    let rows = file.rows();
+    let long = rows >= 1 << 20;
+    if long {
+        eprintln!(
+            "kingpin realize: {} lines, df = {:.6e} Hz, generated in {:.1} s; writing {rows} rows",
+            (file.opts.f_max / file.opts.df).floor(),
+            file.opts.df,
+            started.elapsed().as_secs_f64()
+        );
+    }
+    // Write beside the target and rename on success: a failed run never leaves a truncated
+    // file under the requested name, nor destroys an earlier one.
+    let mut partial = path.clone().into_os_string();
+    partial.push(".partial");
+    let partial = std::path::PathBuf::from(partial);
+    let result = (|| -> std::io::Result<()> {
+        let f = std::fs::File::create(&partial)?;
+        let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
+        let mut last_pct = u64::MAX;
+        file.write_csv(&mut w, |done, total| {
+            let pct = 100 * done / total.max(1);
+            if long && pct != last_pct {
+                eprint!("\rkingpin realize: {pct:3}% ({done}/{total} rows)");
+                last_pct = pct;
+            }
+        })?;
+        let f = w.into_inner().map_err(|e| e.into_error())?;
+        f.sync_all()?;
+        std::fs::rename(&partial, &path)
+    })();
+    if long {
+        eprintln!();
+    }
+    if let Err(e) = result {
+        let _ = std::fs::remove_file(&partial);
+        return Err(format!("realize: cannot write {}: {e}", path.display()));
+    }
+    Ok(format!(
+        "wrote {}: {rows} rows covering [0, {}) s every {} s, df = {:.9e} Hz (period {} s), F_stat = {:.1} N\n",
+        path.display(),
+        file.duration,
+        file.dt,
+        file.opts.df,
+        1.0 / file.opts.df,
+        file.F_stat
+    ))
+}

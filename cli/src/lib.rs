@@ -1,0 +1,276 @@
+//! The `kingpin` command line on clap (derive): one definition gives the parser, the `--help`
+//! text and (through `tests/readme_cli.rs`) the README's command-line block.
+//!
+//! Every error, from clap or from our own validation, goes to stderr and exits with status 2;
+//! `--help` and `--version` go to stdout with status 0.
+#![allow(non_snake_case)]
+
+pub mod commands;
+
+use clap::{Args, Parser, Subcommand};
+use kingpin::model::Preset;
+use kingpin::road::IsoClass;
+use std::ffi::OsString;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Comma-separated lists, parsed whole (an alias, so clap does not take them as repeated flags).
+pub type Classes = Vec<IsoClass>;
+pub type Speeds = Vec<f64>;
+
+/// Exit status of every usage or input error (clap's own usage errors use it too).
+pub const EXIT_USAGE: u8 = 2;
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "kingpin",
+    version,
+    about = "Dynamic kingpin (fifth-wheel) force of a tractor-semitrailer on a random road: \
+             the 9-DOF model, spectral analysis and drive files of the paper",
+    after_help = "Units are SI (m, s, kg, N; speeds in m/s, frequencies in Hz). \
+                  Run `kingpin <COMMAND> --help` for the flags of a command.",
+    subcommand_required = true,
+    term_width = 100,
+    max_term_width = 100
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    Frequencies(FrequenciesArgs),
+    Analyze(AnalyzeArgs),
+    Spectra(SpectraArgs),
+    Extremes(ExtremesArgs),
+    Realize(RealizeArgs),
+}
+
+/// Which parameter set the command computes with.
+#[derive(Debug, Args, Clone)]
+pub struct ModelArgs {
+    /// Parameter preset: corrected (default; section 4.1 with k_14 = k_15 = k_16 = 2.5e6 N/m)
+    /// or paper-as-printed
+    #[arg(long, value_name = "NAME", value_parser = parse_preset)]
+    pub preset: Option<Preset>,
+}
+
+/// The spectral grid of eqs. (67)-(69).
+#[derive(Debug, Args, Clone)]
+pub struct GridArgs {
+    /// Upper end of the analysis band in Hz [default: 20]
+    #[arg(long = "f-max", value_name = "HZ", allow_negative_numbers = true)]
+    pub f_max: Option<f64>,
+    /// Number of trapezoid nodes over 0..f-max [default: 20001]
+    #[arg(long, value_name = "N")]
+    pub points: Option<usize>,
+}
+
+/// Natural frequencies of the undamped model, eqs. (71)-(74)
+#[derive(Debug, Args)]
+#[command(long_about = None, after_help = "CSV header: mode,f_hz")]
+pub struct FrequenciesArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Print CSV instead of the text table
+    #[arg(long)]
+    pub csv: bool,
+}
+
+/// sigma_F and F_stat +- 3 sigma_F, eqs. (67)-(70), for every road x speed
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "CSV header: road,v,sigma_F,three_sigma_F,F_stat,F_max,F_min"
+)]
+pub struct AnalyzeArgs {
+    /// ISO 8608 road classes A..H, comma-separated
+    #[arg(long, value_name = "CLASSES", default_value = "B,C,D", value_parser = parse_roads)]
+    pub road: Classes,
+    /// Speeds in m/s, comma-separated
+    #[arg(long, value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
+    pub speeds: Speeds,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub grid: GridArgs,
+    /// Print CSV instead of the text table
+    #[arg(long)]
+    pub csv: bool,
+}
+
+/// The spectra of Figs. 9-11 for one road and speed
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "Columns: omega [rad/s], the road PSD at the tire after the footprint filter S_df, \
+                  |H_F| and the force PSD S_F. CSV header: omega,S_df,H_F_abs,S_F"
+)]
+pub struct SpectraArgs {
+    /// ISO 8608 road class A..H
+    #[arg(long, value_name = "CLASS", value_parser = parse_one_road)]
+    pub road: IsoClass,
+    /// Speed in m/s
+    #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
+    pub speed: f64,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub grid: GridArgs,
+    /// Print CSV (the only output format of this command; required)
+    #[arg(long, required = true)]
+    pub csv: bool,
+}
+
+/// Crossing rates of F and its largest value over a test duration (Rice, Davenport)
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "From the spectral moments m0, m2, m4 of S_F. CSV header:\n\
+                  road,v,sigma_F,nu_0,nu_p,alpha_2,upcrossings_3sigma_per_h,duration,expected_max_F,\
+                  max_F_1pct,F_total_max,F_total_min"
+)]
+pub struct ExtremesArgs {
+    /// ISO 8608 road classes A..H, comma-separated
+    #[arg(long, value_name = "CLASSES", default_value = "B,C,D", value_parser = parse_roads)]
+    pub road: Classes,
+    /// Speeds in m/s, comma-separated
+    #[arg(long, value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
+    pub speeds: Speeds,
+    /// Duration of the test in s
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 3600.0,
+        allow_negative_numbers = true
+    )]
+    pub duration: f64,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub grid: GridArgs,
+    /// Print CSV instead of the text table
+    #[arg(long)]
+    pub csv: bool,
+}
+
+/// Writes a drive file for the rig: road and kingpin force over time
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "The IDFT realization of section 3.2.13 on a seeded road, over [0, duration). \
+                  CSV header: t,zeta_1,F,F_total. A duration above 1/df = 51.25 s sets \
+                  df = 1/duration, so the load never repeats."
+)]
+pub struct RealizeArgs {
+    /// ISO 8608 road class A..H
+    #[arg(long, value_name = "CLASS", value_parser = parse_one_road)]
+    pub road: IsoClass,
+    /// Speed in m/s
+    #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Seed of the random phases (an integer 0..2^64-1)
+    #[arg(long, value_name = "N", value_parser = parse_seed, allow_negative_numbers = true)]
+    pub seed: u64,
+    /// Length of the file in s [default: 1/df]
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// Time step in s
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 0.001,
+        allow_negative_numbers = true
+    )]
+    pub dt: f64,
+    /// Spectral line spacing in Hz [default: 20/1025]
+    #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
+    pub df: Option<f64>,
+    /// Highest spectral line in Hz [default: 20]
+    #[arg(long = "f-max", value_name = "HZ", allow_negative_numbers = true)]
+    pub f_max: Option<f64>,
+    /// Road amplitudes: deterministic sqrt(2 S_df dw) or rayleigh-distributed
+    #[arg(long, value_name = "KIND", default_value = "deterministic", value_parser = parse_amplitudes)]
+    pub amplitudes: kingpin::realize::Amplitudes,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// The drive file to write (via FILE.partial, renamed when complete)
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    pub output: PathBuf,
+}
+
+fn parse_preset(s: &str) -> Result<Preset, String> {
+    Preset::from_name(s).ok_or_else(|| {
+        let names: Vec<&str> = Preset::NAMES.iter().map(|(n, _)| *n).collect();
+        format!("unknown preset {s:?} ({})", names.join(", "))
+    })
+}
+
+fn parse_roads(s: &str) -> Result<Vec<IsoClass>, String> {
+    s.split(',')
+        .map(|r| IsoClass::from_letter(r).ok_or_else(|| format!("{r:?} is not an ISO 8608 class A..H")))
+        .collect()
+}
+
+fn parse_one_road(s: &str) -> Result<IsoClass, String> {
+    match parse_roads(s)?[..] {
+        [road] => Ok(road),
+        _ => Err(format!("{s:?}: takes exactly one class")),
+    }
+}
+
+fn parse_speeds(s: &str) -> Result<Vec<f64>, String> {
+    s.split(',')
+        .map(|x| match x.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+            _ => Err(format!("{x:?} is not a speed > 0 in m/s")),
+        })
+        .collect()
+}
+
+fn parse_one_speed(s: &str) -> Result<f64, String> {
+    match parse_speeds(s)?[..] {
+        [v] => Ok(v),
+        _ => Err(format!("{s:?}: takes exactly one value")),
+    }
+}
+
+fn parse_seed(s: &str) -> Result<u64, String> {
+    s.parse()
+        .map_err(|_| format!("{s:?} is not an integer 0..2^64-1"))
+}
+
+fn parse_amplitudes(s: &str) -> Result<kingpin::realize::Amplitudes, String> {
+    match s {
+        "deterministic" => Ok(kingpin::realize::Amplitudes::Deterministic),
+        "rayleigh" => Ok(kingpin::realize::Amplitudes::Rayleigh),
+        other => Err(format!("{other:?} is not deterministic or rayleigh")),
+    }
+}
+
+/// Parses `args` (program name first), runs the command, prints its output; the exit status.
+pub fn main_with<I, T>(args: I) -> ExitCode
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            // --help and --version print to stdout with status 0; usage errors to stderr, 2.
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { EXIT_USAGE } else { 0 });
+        }
+    };
+    match commands::run(&cli.command) {
+        Ok(text) => {
+            print!("{text}");
+            ExitCode::SUCCESS
+        }
+        Err(msg) => {
+            eprintln!("kingpin: {msg}");
+            ExitCode::from(EXIT_USAGE)
+        }
+    }
+}

@@ -1,0 +1,57 @@
+//! The library (rlib and the cdylib FMU binary) depends on none of the command line's crates:
+//! the argument parser and the file readers belong to the workspace member `cli/` only.
+use std::process::Command;
+
+/// The names of the packages in the normal (non-dev, non-build) dependency tree of `package`.
+fn normal_dependencies(package: &str) -> Vec<String> {
+    let out = Command::new(env!("CARGO"))
+        .args([
+            "tree",
+            "--locked",
+            "--offline",
+            "-e",
+            "normal",
+            "--prefix",
+            "none",
+        ])
+        .args(["--format", "{p}", "-p", package])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "cargo tree -p {package}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut names: Vec<String> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .filter_map(|l| l.split_whitespace().next().map(str::to_string))
+        .collect();
+    names.sort();
+    names.dedup();
+    names
+}
+
+const CLI_ONLY: [&str; 6] = ["clap", "clap_builder", "clap_derive", "toml", "serde", "strsim"];
+
+#[test]
+fn the_library_has_no_cli_dependency() {
+    let lib = normal_dependencies("kingpin");
+    assert!(lib.contains(&"nalgebra".to_string()), "{lib:?}");
+    for name in CLI_ONLY {
+        assert!(
+            !lib.iter().any(|d| d == name),
+            "the kingpin library depends on {name}: {lib:?}"
+        );
+    }
+}
+
+#[test]
+fn the_check_sees_the_cli_dependencies_where_they_are() {
+    // The same query on the CLI package finds its parser, so the check above can fail.
+    let cli = normal_dependencies("kingpin-cli");
+    for name in ["kingpin", "clap"] {
+        assert!(cli.iter().any(|d| d == name), "{name} not in {cli:?}");
+    }
+}
