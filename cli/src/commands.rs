@@ -2,13 +2,17 @@
 //! names the flag or parameter) for stderr.
 #![allow(non_snake_case)]
 
+use crate::vehicle::{self, Vehicle};
 use crate::{
-    AnalyzeArgs, Command, ExtremesArgs, FrequenciesArgs, GridArgs, ModelArgs, RealizeArgs, SpectraArgs,
+    AnalyzeArgs, Command, ExtremesArgs, FrequenciesArgs, GridArgs, ModelArgs, ParamsArgs, RealizeArgs,
+    SpectraArgs,
 };
+use kingpin::model::Preset;
 use kingpin::model::{Model, Params};
 use kingpin::realize::drive_file::DriveFile;
 use kingpin::realize::{RealizeError, RealizeOptions};
 use kingpin::spectral::{Spectral, SpectralError, SpectralOptions};
+use std::path::Path;
 
 pub fn run(cmd: &Command) -> Result<String, String> {
     match cmd {
@@ -17,23 +21,99 @@ pub fn run(cmd: &Command) -> Result<String, String> {
         Command::Spectra(a) => spectra(a),
         Command::Extremes(a) => extremes(a),
         Command::Realize(a) => realize(a),
+        Command::Params(a) => params(a),
     }
 }
 
 impl ModelArgs {
+    /// The parameter set: the vehicle file, else the preset, else the corrected set.
+    pub fn vehicle(&self) -> Result<Vehicle, String> {
+        match &self.vehicle {
+            Some(path) => vehicle::load(path).map_err(|e| format!("--vehicle: {e}")),
+            None => Ok(Vehicle::from_preset(self.preset.unwrap_or(Preset::Corrected))),
+        }
+    }
+
     pub fn params(&self) -> Result<Params, String> {
-        Ok(self.preset.map(|p| p.params()).unwrap_or_default())
+        Ok(self.vehicle()?.params)
+    }
+
+    /// The parameter set of a command that takes S_d0 from --road and v from --speed(s): says
+    /// so on stderr when the vehicle file holds other values (they stay the FMU's start values).
+    fn params_for(&self, cmd: &str) -> Result<Vehicle, String> {
+        let v = self.vehicle()?;
+        let base = v.base.params();
+        for (key, flag, mine, theirs) in [
+            ("v", "--speed(s)", v.params.v, base.v),
+            ("road.S_d0", "--road", v.params.road.S_d0, base.road.S_d0),
+        ] {
+            if v.set.iter().any(|k| k == key) && mine.to_bits() != theirs.to_bits() {
+                eprintln!(
+                    "kingpin {cmd}: note: {key} = {mine:?} of {} is not used here: {cmd} takes it from {flag}",
+                    self.vehicle.as_deref().map_or(String::new(), |p| p.display().to_string())
+                );
+            }
+        }
+        Ok(v)
     }
 }
 
 impl GridArgs {
-    fn spectral_options(&self) -> SpectralOptions {
+    /// The grid; f_max defaults to the vehicle file's road.f_max.
+    fn spectral_options(&self, vehicle: &Vehicle) -> SpectralOptions {
         let d = SpectralOptions::default();
         SpectralOptions {
-            f_max: self.f_max.unwrap_or(d.f_max),
+            f_max: self.f_max.unwrap_or(vehicle.f_max),
             n_points: self.points.unwrap_or(d.n_points),
         }
     }
+}
+
+/// Writes `contents` to `FILE.partial` and renames it to `path` when complete: a failed write
+/// never leaves a half-written file under the requested name, nor destroys an earlier one.
+pub fn write_atomically(path: &Path, contents: &[u8]) -> Result<(), String> {
+    let mut partial = path.as_os_str().to_owned();
+    partial.push(".partial");
+    let partial = std::path::PathBuf::from(partial);
+    let result = (|| -> std::io::Result<()> {
+        use std::io::Write;
+        let mut f = std::fs::File::create(&partial)?;
+        f.write_all(contents)?;
+        f.sync_all()?;
+        std::fs::rename(&partial, path)
+    })();
+    result.map_err(|e| {
+        let _ = std::fs::remove_file(&partial);
+        format!("cannot write {}: {e}", path.display())
+    })
+}
+
+fn params(o: &ParamsArgs) -> Result<String, String> {
+    let v = o.model.vehicle()?;
+    let Some(path) = &o.ssv else {
+        return Ok(v.to_toml());
+    };
+    let name = o
+        .model
+        .vehicle
+        .as_deref()
+        .and_then(Path::file_stem)
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| {
+            Preset::NAMES
+                .iter()
+                .find(|(_, p)| *p == v.base)
+                .unwrap()
+                .0
+                .to_string()
+        });
+    let doc = crate::ssv::to_ssv(&v, &name);
+    write_atomically(path, doc.as_bytes()).map_err(|e| format!("params: --ssv: {e}"))?;
+    Ok(format!(
+        "wrote {}: SSP 1.0 parameter set {name:?}, {} parameters\n",
+        path.display(),
+        crate::ssv::parameters(&v).len()
+    ))
 }
 
 /// The CLI flag of a spectral option named in a [`SpectralError`].
@@ -58,7 +138,11 @@ fn frequencies(o: &FrequenciesArgs) -> Result<String, String> {
     if o.csv {
         s.push_str("mode,f_hz\n");
         for (i, fi) in f.iter().enumerate() {
-            s.push_str(&format!("{},{fi:.6}\n", i + 1));
+            if o.full_precision {
+                s.push_str(&format!("{},{fi:?}\n", i + 1));
+            } else {
+                s.push_str(&format!("{},{fi:.6}\n", i + 1));
+            }
         }
     } else {
         for (i, fi) in f.iter().enumerate() {
@@ -70,8 +154,9 @@ fn frequencies(o: &FrequenciesArgs) -> Result<String, String> {
 
 fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
     let (roads, speeds) = (&o.road, &o.speeds);
-    let params = o.model.params()?;
-    let spectral = Spectral::new(&params, o.grid.spectral_options()).map_err(spectral_error)?;
+    let vehicle = o.model.params_for("analyze")?;
+    let params = vehicle.params;
+    let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
     let road_specs: Vec<_> = roads
         .iter()
         .map(|c| kingpin::model::Road {
@@ -89,7 +174,17 @@ fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
     }
     for (i, r) in rows.iter().enumerate() {
         let road = roads[i / speeds.len()].letter();
-        if csv {
+        if o.full_precision {
+            s.push_str(&format!(
+                "{road},{:?},{:?},{:?},{:?},{:?},{:?}\n",
+                r.v,
+                r.sigma_F,
+                r.three_sigma_F(),
+                r.F_stat,
+                r.F_max(),
+                r.F_min()
+            ));
+        } else if csv {
             s.push_str(&format!(
                 "{road},{},{:.6},{:.6},{:.6},{:.6},{:.6}\n",
                 r.v,
@@ -130,8 +225,9 @@ fn extremes(o: &ExtremesArgs) -> Result<String, String> {
     if !(duration.is_finite() && duration > 0.0) {
         return Err(format!("--duration: {duration} is not a duration > 0 in s"));
     }
-    let params = o.model.params()?;
-    let spectral = Spectral::new(&params, o.grid.spectral_options()).map_err(spectral_error)?;
+    let vehicle = o.model.params_for("extremes")?;
+    let params = vehicle.params;
+    let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
     let F_stat = spectral.model.statics.F_stat;
     let csv = o.csv;
     let mut s = String::from(if csv {
@@ -189,8 +285,9 @@ fn extremes(o: &ExtremesArgs) -> Result<String, String> {
 
 fn spectra(o: &SpectraArgs) -> Result<String, String> {
     let (road, v) = (o.road, o.speed);
-    let params = o.model.params()?;
-    let spectral = Spectral::new(&params, o.grid.spectral_options()).map_err(spectral_error)?;
+    let vehicle = o.model.params_for("spectra")?;
+    let params = vehicle.params;
+    let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
     let rows = spectral
         .spectra(
             &kingpin::model::Road {
@@ -225,16 +322,17 @@ fn realize_error(e: RealizeError) -> String {
 
 fn realize(o: &RealizeArgs) -> Result<String, String> {
     let (road, v, path) = (o.road, o.speed, o.output.clone());
+    let vehicle = o.model.params_for("realize")?;
     let d = RealizeOptions::default();
     let opts = RealizeOptions {
-        f_max: o.f_max.unwrap_or(d.f_max),
+        f_max: o.f_max.unwrap_or(vehicle.f_max),
         df: o.df.unwrap_or(d.df),
         seed: o.seed,
         amplitudes: o.amplitudes,
     };
     let duration = o.duration;
     let dt = o.dt;
-    let mut params = o.model.params()?;
+    let mut params = vehicle.params;
     params.road.S_d0 = road.S_d0();
     params.v = v;
 

@@ -6,6 +6,8 @@
 #![allow(non_snake_case)]
 
 pub mod commands;
+pub mod ssv;
+pub mod vehicle;
 
 use clap::{Args, Parser, Subcommand};
 use kingpin::model::Preset;
@@ -45,6 +47,7 @@ pub enum Command {
     Spectra(SpectraArgs),
     Extremes(ExtremesArgs),
     Realize(RealizeArgs),
+    Params(ParamsArgs),
 }
 
 /// Which parameter set the command computes with.
@@ -54,12 +57,16 @@ pub struct ModelArgs {
     /// or paper-as-printed
     #[arg(long, value_name = "NAME", value_parser = parse_preset)]
     pub preset: Option<Preset>,
+    /// Vehicle file (TOML; `kingpin params` prints a complete one): the keys it sets replace
+    /// those of its base preset
+    #[arg(long, value_name = "FILE", conflicts_with = "preset")]
+    pub vehicle: Option<PathBuf>,
 }
 
 /// The spectral grid of eqs. (67)-(69).
 #[derive(Debug, Args, Clone)]
 pub struct GridArgs {
-    /// Upper end of the analysis band in Hz [default: 20]
+    /// Upper end of the analysis band in Hz [default: 20, or the vehicle file's road.f_max]
     #[arg(long = "f-max", value_name = "HZ", allow_negative_numbers = true)]
     pub f_max: Option<f64>,
     /// Number of trapezoid nodes over 0..f-max [default: 20001]
@@ -76,6 +83,9 @@ pub struct FrequenciesArgs {
     /// Print CSV instead of the text table
     #[arg(long)]
     pub csv: bool,
+    /// CSV numbers in the shortest form that reads back to the same double, instead of 6 decimals
+    #[arg(long, requires = "csv")]
+    pub full_precision: bool,
 }
 
 /// sigma_F and F_stat +- 3 sigma_F, eqs. (67)-(70), for every road x speed
@@ -98,6 +108,9 @@ pub struct AnalyzeArgs {
     /// Print CSV instead of the text table
     #[arg(long)]
     pub csv: bool,
+    /// CSV numbers in the shortest form that reads back to the same double, instead of 6 decimals
+    #[arg(long, requires = "csv")]
+    pub full_precision: bool,
 }
 
 /// The spectra of Figs. 9-11 for one road and speed
@@ -187,7 +200,7 @@ pub struct RealizeArgs {
     /// Spectral line spacing in Hz [default: 20/1025]
     #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
     pub df: Option<f64>,
-    /// Highest spectral line in Hz [default: 20]
+    /// Highest spectral line in Hz [default: 20, or the vehicle file's road.f_max]
     #[arg(long = "f-max", value_name = "HZ", allow_negative_numbers = true)]
     pub f_max: Option<f64>,
     /// Road amplitudes: deterministic sqrt(2 S_df dw) or rayleigh-distributed
@@ -198,6 +211,24 @@ pub struct RealizeArgs {
     /// The drive file to write (via FILE.partial, renamed when complete)
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     pub output: PathBuf,
+}
+
+/// Prints the complete parameter set as a TOML vehicle file, or writes it as SSP 1.0
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "The TOML has one key per paper symbol with the FMU's parameter names (m_S, m_T, I_S, \
+                  I_T, m_11 .. L_56, v, g), each with its unit and meaning in a comment, and the road \
+                  and band keys (S_d0, Omega_0, w, L_min, L_max, l_op, f_max) in the [road] table. \
+                  Edit it, keep only the keys you change, and pass it to any command with --vehicle."
+)]
+pub struct ParamsArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Write an SSP 1.0 parameter-values file (ssv:ParameterSet, the FMU's names and units)
+    /// instead of printing TOML
+    #[arg(long, value_name = "OUT.ssv")]
+    pub ssv: Option<PathBuf>,
 }
 
 fn parse_preset(s: &str) -> Result<Preset, String> {

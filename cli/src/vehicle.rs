@@ -1,0 +1,408 @@
+//! Vehicle files: the model's parameter set as TOML, one key per paper symbol with exactly the
+//! FMU's parameter names.
+//!
+//! ```toml
+//! base = "corrected"        # or "paper-as-printed": the keys not set here
+//! m_T = 30000.0             # top level: masses, inertias, stiffnesses, dampings, lengths, v, g
+//! [road]                    # the road and band keys
+//! S_d0 = 1.6e-5             # S_d0, Omega_0, w, L_min, L_max, l_op, f_max
+//! ```
+//!
+//! The reader is [`Vehicle::parse`]: every error carries the file's line and column and names
+//! the key (unknown keys get the closest known key). [`Vehicle::to_toml`] writes every key in
+//! Rust's shortest round-trip form, so its output loads back bit for bit.
+#![allow(non_snake_case)]
+
+use kingpin::model::params::Field;
+use kingpin::model::{ParamError, Params, Preset};
+use std::fmt;
+use toml::de::{DeTable, DeValue};
+use toml::Spanned;
+
+/// The name of the table of the road and band keys.
+pub const ROAD_TABLE: &str = "road";
+
+/// `Params` fields that live in the `[road]` table (with [`F_MAX`]); all others are top-level.
+pub const ROAD_KEYS: [&str; 6] = ["S_d0", "Omega_0", "w", "L_min", "L_max", "l_op"];
+
+/// The band's upper frequency: not part of [`Params`] but an FMU parameter and the default of
+/// every `--f-max`.
+pub const F_MAX: &str = "f_max";
+pub const F_MAX_UNIT: &str = "Hz";
+pub const F_MAX_DESCRIPTION: &str =
+    "Upper end of the analysis band (sigma_F, spectra) and of the road generator's lines";
+/// The FMU's and the CLI's default f_max [Hz].
+pub const F_MAX_DEFAULT: f64 = 20.0;
+
+/// A complete parameter set read from (or to be written as) a vehicle file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vehicle {
+    /// The preset that supplies every key the file does not set.
+    pub base: Preset,
+    pub params: Params,
+    /// Upper end of the analysis band [Hz].
+    pub f_max: f64,
+    /// Qualified keys (`m_T`, `road.S_d0`) that the file set, in file order.
+    pub set: Vec<String>,
+}
+
+/// An error in a vehicle file: `file:line:column: message`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VehicleError {
+    pub file: String,
+    /// 1-based line and column; `None` when the error has no place in the file.
+    pub position: Option<(usize, usize)>,
+    pub message: String,
+}
+
+impl fmt::Display for VehicleError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.position {
+            Some((line, col)) => write!(f, "{}:{line}:{col}: {}", self.file, self.message),
+            None => write!(f, "{}: {}", self.file, self.message),
+        }
+    }
+}
+
+impl std::error::Error for VehicleError {}
+
+/// Where a key goes.
+#[derive(Clone, Copy)]
+enum Target {
+    Param(&'static Field),
+    FMax,
+}
+
+fn preset_name(p: Preset) -> &'static str {
+    Preset::NAMES.iter().find(|(_, q)| *q == p).unwrap().0
+}
+
+fn is_road_key(name: &str) -> bool {
+    ROAD_KEYS.contains(&name) || name == F_MAX
+}
+
+/// Top-level parameter keys, in the order of [`Params::FIELDS`].
+pub fn top_fields() -> impl Iterator<Item = &'static Field> {
+    Params::FIELDS.iter().filter(|f| !is_road_key(f.name))
+}
+
+/// The `[road]` parameter keys (without f_max), in the order of [`ROAD_KEYS`].
+pub fn road_fields() -> impl Iterator<Item = &'static Field> {
+    ROAD_KEYS
+        .iter()
+        .map(|k| Params::field(k).expect("ROAD_KEYS are Params fields"))
+}
+
+/// Every qualified key a file may hold.
+pub fn known_keys() -> Vec<String> {
+    let mut keys = vec!["base".to_string()];
+    keys.extend(top_fields().map(|f| f.name.to_string()));
+    keys.extend(road_fields().map(|f| format!("{ROAD_TABLE}.{}", f.name)));
+    keys.push(format!("{ROAD_TABLE}.{F_MAX}"));
+    keys
+}
+
+fn top_target(name: &str) -> Option<Target> {
+    top_fields().find(|f| f.name == name).map(Target::Param)
+}
+
+fn road_target(name: &str) -> Option<Target> {
+    if name == F_MAX {
+        return Some(Target::FMax);
+    }
+    road_fields().find(|f| f.name == name).map(Target::Param)
+}
+
+/// The known key closest to the unknown `qualified` key: same letters in another case first,
+/// then the smallest edit distance.
+pub fn closest_key(qualified: &str) -> String {
+    let keys = known_keys();
+    if let Some(k) = keys.iter().find(|k| k.eq_ignore_ascii_case(qualified)) {
+        return k.clone();
+    }
+    let short = qualified.rsplit('.').next().unwrap_or(qualified);
+    keys.into_iter()
+        .min_by_key(|k| {
+            let ks = k.rsplit('.').next().unwrap();
+            (
+                strsim::levenshtein(qualified, k).min(strsim::levenshtein(short, ks) + 1),
+                k.len(),
+            )
+        })
+        .unwrap()
+}
+
+/// 1-based line and column of byte `offset` of `text`.
+pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let offset = offset.min(text.len());
+    let mut off = offset;
+    while !text.is_char_boundary(off) {
+        off -= 1;
+    }
+    let before = &text[..off];
+    let line = before.matches('\n').count() + 1;
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    (line, before[line_start..].chars().count() + 1)
+}
+
+struct Reader<'a> {
+    file: &'a str,
+    text: &'a str,
+}
+
+impl Reader<'_> {
+    fn err(&self, offset: Option<usize>, message: String) -> VehicleError {
+        VehicleError {
+            file: self.file.to_string(),
+            position: offset.map(|o| line_col(self.text, o)),
+            message,
+        }
+    }
+
+    fn unknown(&self, key: &Spanned<std::borrow::Cow<'_, str>>, table: Option<&str>) -> VehicleError {
+        let name: &str = key.get_ref();
+        let qualified = match table {
+            Some(t) => format!("{t}.{name}"),
+            None => name.to_string(),
+        };
+        let hint = match table {
+            None if is_road_key(name) => {
+                format!("{name} belongs in the [{ROAD_TABLE}] table ({ROAD_TABLE}.{name})")
+            }
+            Some(_) if top_target(name).is_some() || name == "base" => {
+                format!("{name} is a top-level key, not one of [{ROAD_TABLE}]")
+            }
+            _ => format!("did you mean {}?", closest_key(&qualified)),
+        };
+        self.err(Some(key.span().start), format!("unknown key {qualified}: {hint}"))
+    }
+
+    /// The number of a parameter key: a TOML float, or an integer that f64 holds exactly.
+    fn number(&self, key: &str, value: &Spanned<DeValue<'_>>) -> Result<f64, VehicleError> {
+        let at = Some(value.span().start);
+        match value.get_ref() {
+            DeValue::Float(f) => f
+                .as_str()
+                .parse::<f64>()
+                .map_err(|_| self.err(at, format!("{key}: {:?} is not a number", f.as_str()))),
+            DeValue::Integer(i) => {
+                const EXACT: i64 = 1 << 53;
+                match i64::from_str_radix(i.as_str(), i.radix()) {
+                    Ok(n) if (-EXACT..=EXACT).contains(&n) => Ok(n as f64),
+                    _ => Err(self.err(
+                        at,
+                        format!(
+                            "{key}: the integer {i} is not exactly representable as a 64-bit float; write it as a float"
+                        ),
+                    )),
+                }
+            }
+            other => Err(self.err(
+                at,
+                format!(
+                    "{key} must be a number (float or integer), not {}",
+                    describe(other)
+                ),
+            )),
+        }
+    }
+}
+
+fn describe(v: &DeValue<'_>) -> &'static str {
+    match v {
+        DeValue::String(_) => "a string",
+        DeValue::Integer(_) => "an integer",
+        DeValue::Float(_) => "a float",
+        DeValue::Boolean(_) => "a boolean",
+        DeValue::Datetime(_) => "a date-time",
+        DeValue::Array(_) => "an array",
+        DeValue::Table(_) => "a table",
+    }
+}
+
+impl Vehicle {
+    /// A preset as a vehicle (nothing set by a file).
+    pub fn from_preset(base: Preset) -> Vehicle {
+        Vehicle {
+            base,
+            params: base.params(),
+            f_max: F_MAX_DEFAULT,
+            set: Vec::new(),
+        }
+    }
+
+    /// Reads a vehicle file's text; `file` names it in the errors.
+    pub fn parse(text: &str, file: &str) -> Result<Vehicle, VehicleError> {
+        let r = Reader { file, text };
+        let doc = DeTable::parse(text).map_err(|e| {
+            r.err(
+                Some(e.span().map_or(0, |s| s.start)),
+                format!("TOML syntax error: {}", e.message().trim_end()),
+            )
+        })?;
+        let doc = doc.get_ref();
+
+        let mut base = Preset::Corrected;
+        if let Some((_, v)) = doc.iter().find(|(k, _)| k.get_ref() == "base") {
+            let at = Some(v.span().start);
+            let names: Vec<&str> = Preset::NAMES.iter().map(|(n, _)| *n).collect();
+            let name = v.get_ref().as_str().ok_or_else(|| {
+                r.err(
+                    at,
+                    format!(
+                        "base must be a string ({}), not {}",
+                        names.join(" or "),
+                        describe(v.get_ref())
+                    ),
+                )
+            })?;
+            base = Preset::from_name(name).ok_or_else(|| {
+                r.err(
+                    at,
+                    format!("base = {name:?} is not a preset ({})", names.join(", ")),
+                )
+            })?;
+        }
+        let mut vehicle = Vehicle::from_preset(base);
+        // Offsets of the values the file set, for the validation errors.
+        let mut places: Vec<(String, usize)> = Vec::new();
+
+        let mut apply = |vehicle: &mut Vehicle,
+                         target: Target,
+                         qualified: String,
+                         value: &Spanned<DeValue<'_>>|
+         -> Result<(), VehicleError> {
+            let x = r.number(&qualified, value)?;
+            match target {
+                Target::Param(f) => (f.set)(&mut vehicle.params, x),
+                Target::FMax => vehicle.f_max = x,
+            }
+            places.push((qualified.clone(), value.span().start));
+            vehicle.set.push(qualified);
+            Ok(())
+        };
+
+        for (key, value) in doc.iter() {
+            let name: &str = key.get_ref();
+            if name == "base" {
+                continue;
+            }
+            if name == ROAD_TABLE {
+                let DeValue::Table(road) = value.get_ref() else {
+                    return Err(r.err(
+                        Some(value.span().start),
+                        format!(
+                            "{ROAD_TABLE} must be a table ([{ROAD_TABLE}]), not {}",
+                            describe(value.get_ref())
+                        ),
+                    ));
+                };
+                for (rk, rv) in road.iter() {
+                    let target = road_target(rk.get_ref()).ok_or_else(|| r.unknown(rk, Some(ROAD_TABLE)))?;
+                    apply(&mut vehicle, target, format!("{ROAD_TABLE}.{}", rk.get_ref()), rv)?;
+                }
+                continue;
+            }
+            let target = top_target(name).ok_or_else(|| r.unknown(key, None))?;
+            apply(&mut vehicle, target, name.to_string(), value)?;
+        }
+
+        // The model's own rules, at the place of the offending key.
+        let place = |names: &[&str]| {
+            places
+                .iter()
+                .find(|(q, _)| names.iter().any(|n| q.rsplit('.').next() == Some(*n)))
+                .map(|(_, at)| *at)
+        };
+        if let Err(e) = vehicle.params.validate() {
+            let (names, key): (Vec<&str>, String) = match &e {
+                ParamError::NotFinite { name, .. }
+                | ParamError::NotPositive { name, .. }
+                | ParamError::Negative { name, .. } => (vec![*name], qualify(name)),
+                ParamError::SingularGeometry { definition, name, .. } => (
+                    definition.split(" + ").collect(),
+                    format!("{name} = {definition}"),
+                ),
+                ParamError::EmptyBand { .. } => (
+                    vec!["L_min", "L_max"],
+                    format!("{ROAD_TABLE}.L_min, {ROAD_TABLE}.L_max"),
+                ),
+                ParamError::UnknownParameter(n) => (vec![], n.clone()),
+            };
+            return Err(r.err(place(&names), format!("{key}: {e}")));
+        }
+        if !(vehicle.f_max.is_finite() && vehicle.f_max > 0.0) {
+            return Err(r.err(
+                place(&[F_MAX]),
+                format!(
+                    "{ROAD_TABLE}.{F_MAX}: parameter f_max = {} must be a finite number > 0",
+                    vehicle.f_max
+                ),
+            ));
+        }
+        Ok(vehicle)
+    }
+
+    /// The complete parameter set as a vehicle file: every key, its unit and meaning in a
+    /// comment, numbers in Rust's shortest round-trip form (they load back bit for bit).
+    pub fn to_toml(&self) -> String {
+        let base = preset_name(self.base);
+        let mut s = String::new();
+        s.push_str(
+            "# kingpin vehicle file: the tractor-semitrailer's complete parameter set, one key per\n\
+             # paper symbol with the FMU's parameter names. Units are SI; each key's unit and meaning\n\
+             # follow it. A file may set only some keys: the others come from `base`.\n\
+             # Use it with `kingpin <command> --vehicle FILE`; `kingpin params --vehicle FILE --ssv\n\
+             # OUT.ssv` writes it as an SSP 1.0 parameter set for the FMU.\n",
+        );
+        s.push_str(&format!(
+            "# v and road.S_d0 are the FMU's operating point; the commands take them from --speed(s)\n\
+             # and --road.\n\
+             base = \"{base}\"  # preset under the keys: corrected or paper-as-printed\n\n"
+        ));
+        let line = |s: &mut String, name: &str, x: f64, unit: &str, desc: &str| {
+            let kv = format!("{name} = {x:?}");
+            s.push_str(&format!("{kv:<22}  # [{unit}] {desc}\n"));
+        };
+        for f in top_fields() {
+            line(&mut s, f.name, (f.get)(&self.params), f.unit, f.description);
+        }
+        s.push_str(&format!(
+            "\n[{ROAD_TABLE}]  # road roughness, eq. (63), and the analysis band\n"
+        ));
+        for f in road_fields() {
+            line(&mut s, f.name, (f.get)(&self.params), f.unit, f.description);
+        }
+        line(&mut s, F_MAX, self.f_max, F_MAX_UNIT, F_MAX_DESCRIPTION);
+        s
+    }
+}
+
+/// `name` as a file key (`road.S_d0` for a road key).
+pub fn qualify(name: &str) -> String {
+    if is_road_key(name) {
+        format!("{ROAD_TABLE}.{name}")
+    } else {
+        name.to_string()
+    }
+}
+
+/// Reads a vehicle file from disk.
+pub fn load(path: &std::path::Path) -> Result<Vehicle, VehicleError> {
+    let file = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|e| VehicleError {
+        file: file.clone(),
+        position: None,
+        message: format!("cannot read the vehicle file: {e}"),
+    })?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        let valid = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+        let text = String::from_utf8_lossy(valid);
+        VehicleError {
+            file: file.clone(),
+            position: Some(line_col(&text, text.len())),
+            message: "the file is not UTF-8 text".into(),
+        }
+    })?;
+    Vehicle::parse(&text, &file)
+}
