@@ -113,18 +113,24 @@ fn road_target(name: &str) -> Option<Target> {
     road_fields().find(|f| f.name == name).map(Target::Param)
 }
 
-/// The known key closest to the unknown `qualified` key: same letters in another case first,
-/// then the smallest edit distance.
+/// The known key closest to the unknown `qualified` key: the smallest edit distance once case
+/// and underscores are ignored (`k14`, `M_T`), then the smallest plain edit distance (of the key
+/// or of its name without the table), then the shorter key.
 pub fn closest_key(qualified: &str) -> String {
-    let keys = known_keys();
-    if let Some(k) = keys.iter().find(|k| k.eq_ignore_ascii_case(qualified)) {
-        return k.clone();
-    }
+    let norm = |s: &str| -> String {
+        s.chars()
+            .filter(|c| *c != '_')
+            .map(|c| c.to_ascii_lowercase())
+            .collect()
+    };
     let short = qualified.rsplit('.').next().unwrap_or(qualified);
-    keys.into_iter()
+    known_keys()
+        .into_iter()
         .min_by_key(|k| {
             let ks = k.rsplit('.').next().unwrap();
             (
+                strsim::levenshtein(&norm(qualified), &norm(k))
+                    .min(strsim::levenshtein(&norm(short), &norm(ks)) + 1),
                 strsim::levenshtein(qualified, k).min(strsim::levenshtein(short, ks) + 1),
                 k.len(),
             )
