@@ -1,0 +1,154 @@
+"""A vehicle file that is not the default, applied to the FMU: as fmpy start values read from
+the TOML (Python's own tomllib) and from the SSP 1.0 .ssv (fmpy's SSP reader). The FMU's
+f_1..f_9, F_stat and sigma_F must equal the CLI's to 1e-12 relative. The .ssv is validated
+against the SSP 1.0 XSD that fmpy ships."""
+import math
+import pathlib
+import subprocess
+import tomllib
+
+import fmpy
+import fmpy.ssp.ssd
+import pytest
+from lxml import etree
+
+from fmu_support import ROOT, csv_rows, fmu_path, model_description
+
+KINGPIN = ROOT / "target" / "release" / "kingpin"
+SSV_XSD = pathlib.Path(fmpy.__file__).parent / "ssp" / "schema" / "SystemStructureParameterValues.xsd"
+NS = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+      "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon"}
+
+# A 30 t semitrailer with other springs, geometry, road shape and band: only some keys, on top of
+# the corrected set. S_d0 is class D's 4^3 * 1e-6 m3/rad; v = 15 m/s.
+VEHICLE = """\
+base = "corrected"
+m_T = 30000.0
+I_T = 301000.5
+k_4 = 420000.0
+k_5 = 420000.0
+c_14 = 1500.0
+L_SB = 2.6
+L_4T = -0.9
+v = 15.0
+g = 9.80665
+
+[road]
+S_d0 = 6.4e-5
+w = 2.3
+L_min = 0.2
+l_op = 0.15
+f_max = 15.0
+"""
+ROAD, SPEED = "D", "15"
+CALCULATED = [f"f_{i}" for i in range(1, 10)] + ["F_stat", "sigma_F"]
+
+
+def kingpin(*args):
+    assert KINGPIN.exists(), f"{KINGPIN} is missing: cargo build --release --locked --bins"
+    r = subprocess.run([str(KINGPIN), *map(str, args)], capture_output=True, text=True, check=False)
+    assert r.returncode == 0, f"kingpin {args}: {r.stderr}"
+    return r.stdout
+
+
+@pytest.fixture(scope="module")
+def files(tmp_path_factory):
+    d = tmp_path_factory.mktemp("vehicle")
+    vehicle = d / "truck30.toml"
+    vehicle.write_text(VEHICLE)
+    ssv = d / "truck30.ssv"
+    kingpin("params", "--vehicle", vehicle, "--ssv", ssv)
+    return vehicle, ssv
+
+
+def cli_values(vehicle):
+    """f_1..f_9, F_stat and sigma_F from the CLI, in full precision."""
+    f = csv_rows(kingpin("frequencies", "--vehicle", vehicle, "--csv", "--full-precision"))
+    row = csv_rows(kingpin("analyze", "--vehicle", vehicle, "--road", ROAD, "--speeds", SPEED,
+                           "--csv", "--full-precision"))[0]
+    values = {f"f_{r['mode']}": float(r["f_hz"]) for r in f}
+    values.update(F_stat=float(row["F_stat"]), sigma_F=float(row["sigma_F"]))
+    return values
+
+
+def fmu_values(start_values):
+    """The calculated parameters of the FMU started with `start_values`, through fmpy."""
+    r = fmpy.simulate_fmu(fmu_path(), start_values=start_values, stop_time=0.01, step_size=1e-3,
+                          output=CALCULATED)
+    return {n: float(r[n][-1]) for n in CALCULATED}
+
+
+def assert_equal_12(fmu, cli):
+    for n in CALCULATED:
+        assert math.isclose(fmu[n], cli[n], rel_tol=1e-12, abs_tol=0.0), (n, fmu[n], cli[n])
+
+
+def test_params_prints_the_file_on_top_of_its_base(files):
+    vehicle, _ = files
+    full = tomllib.loads(kingpin("params", "--vehicle", vehicle))
+    partial = tomllib.loads(VEHICLE)
+    default = tomllib.loads(kingpin("params"))
+    for table in (None, "road"):
+        got = full[table] if table else full
+        mine = partial.get(table, {}) if table else partial
+        base = default[table] if table else default
+        for key, x in got.items():
+            if isinstance(x, dict):
+                continue
+            # Exactly the file's value where it sets the key, else the base's.
+            assert x == mine.get(key, base[key]), key
+    # Every FMU Real parameter except the generator's df is a key of the file.
+    names = {k for k, x in full.items() if not isinstance(x, (dict, str))} | set(full["road"])
+    fmu = {v.name for v in model_description().modelVariables
+           if v.causality == "parameter" and v.type == "Real"}
+    assert fmu - names == {"df"} and names <= fmu
+
+
+def test_fmu_started_from_the_toml_equals_the_cli(files):
+    vehicle, _ = files
+    full = tomllib.loads(kingpin("params", "--vehicle", vehicle))
+    start = {k: x for k, x in full.items() if isinstance(x, float)}
+    start.update(full["road"])
+    fmu = fmu_values(start)
+    cli = cli_values(vehicle)
+    assert_equal_12(fmu, cli)
+    # Not the default truck: the file moves every compared value.
+    default = fmu_values({"v": 15.0, "road_class": 4, "w": 2.3})
+    for n in ["f_1", "F_stat", "sigma_F"]:
+        assert abs(default[n] / fmu[n] - 1) > 1e-3, n
+
+
+def test_ssv_is_valid_ssp_1_0(files):
+    _, ssv = files
+    schema = etree.XMLSchema(etree.parse(str(SSV_XSD)))
+    doc = etree.parse(str(ssv))
+    assert schema.validate(doc), schema.error_log
+    root = doc.getroot()
+    assert root.tag == "{%s}ParameterSet" % NS["ssv"] and root.get("version") == "1.0"
+    # The units of the parameters are the FMU's, and defined as in its modelDescription.xml.
+    md = model_description()
+    fmu_unit = {v.name: v.unit for v in md.modelVariables}
+    for p in root.findall("ssv:Parameters/ssv:Parameter", NS):
+        assert p.find("ssv:Real", NS).get("unit") == fmu_unit[p.get("name")], p.get("name")
+    md_units = {u.name: u.baseUnit for u in md.unitDefinitions}
+    defined = root.findall("ssv:Units/ssc:Unit", NS)
+    used = {p.find("ssv:Real", NS).get("unit") for p in root.findall("ssv:Parameters/ssv:Parameter", NS)}
+    assert {u.get("name") for u in defined} == used
+    for u in defined:
+        b = u.find("ssc:BaseUnit", NS)
+        ref = md_units[u.get("name")]
+        for e in ["kg", "m", "s", "A", "K", "mol", "cd", "rad"]:
+            assert int(b.get(e, "0")) == (getattr(ref, e) if ref else 0), (u.get("name"), e)
+    # A broken document fails the same validation (the check can fail).
+    bad = etree.fromstring(etree.tostring(root).replace(b'version="1.0"', b'version="one"'))
+    assert not schema.validate(bad)
+
+
+def test_fmu_started_from_the_ssv_equals_the_cli(files):
+    vehicle, ssv = files
+    ps = fmpy.ssp.ssd.read_ssv(str(ssv))  # fmpy's reader, validating against the XSD again
+    start = {p.name: float(p.value) for p in ps.parameters}
+    full = tomllib.loads(kingpin("params", "--vehicle", vehicle))
+    flat = {k: x for k, x in full.items() if isinstance(x, float)} | full["road"]
+    assert start == flat  # bit for bit, both text forms read back to the same doubles
+    assert_equal_12(fmu_values(start), cli_values(vehicle))
