@@ -31,9 +31,11 @@ fn expected_block() -> String {
     let top = help(&["--help"]);
     let cmds = commands(&top);
     assert!(cmds.len() >= 5, "{cmds:?}");
-    let mut s = format!("{BEGIN}```text\n$ kingpin --help\n{top}");
+    // A `$ ` transcript (no blank line between one output and the next command), which
+    // tests/python/test_readme.py also runs (`<!-- run -->`).
+    let mut s = format!("{BEGIN}<!-- run -->\n```text\n$ kingpin --help\n{top}");
     for c in &cmds {
-        s.push_str(&format!("\n$ kingpin {c} --help\n{}", help(&[c, "--help"])));
+        s.push_str(&format!("$ kingpin {c} --help\n{}", help(&[c, "--help"])));
     }
     s.push_str("```\n");
     s.push_str(END);

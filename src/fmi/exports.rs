@@ -11,7 +11,7 @@
 )]
 
 use super::fmu_state;
-use super::instance::{Instance, LogSink, Snapshot, Status};
+use super::instance::{Instance, LogSink, PreparedMessage, Snapshot, Status};
 use super::model_description::guid;
 use super::state_machine::{mask, State};
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
@@ -33,6 +33,7 @@ pub type fmi2Type = c_int;
 pub type fmi2StatusKind = c_int;
 
 pub const fmi2OK: fmi2Status = Status::Ok as c_int;
+pub const fmi2Warning: fmi2Status = Status::Warning as c_int;
 pub const fmi2Discard: fmi2Status = Status::Discard as c_int;
 pub const fmi2Error: fmi2Status = Status::Error as c_int;
 pub const fmi2ModelExchange: fmi2Type = 0;
@@ -80,6 +81,20 @@ impl LogSink for CLogger {
                 status as c_int,
                 category.as_ptr(),
                 message.as_ptr(),
+            )
+        }
+    }
+
+    fn emit_prepared(&self, status: Status, message: &PreparedMessage) {
+        let Some(logger) = self.logger else { return };
+        // SAFETY: as in `emit`; the prepared strings are NUL-terminated, '%' escaped.
+        unsafe {
+            logger(
+                self.env,
+                self.name.as_ptr(),
+                status as c_int,
+                message.c_category.as_ptr(),
+                message.c_text.as_ptr(),
             )
         }
     }
@@ -675,8 +690,9 @@ pub unsafe extern "C" fn fmi2DoStep(
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     let _ = noSetFMUStatePriorToCurrentPoint;
-    guarded(c, "fmi2DoStep", mask::DO_STEP, |i| {
+    guarded_status(c, "fmi2DoStep", mask::DO_STEP, |i| {
         i.do_step(currentCommunicationPoint, communicationStepSize)
+            .map(|s| s as fmi2Status)
     })
 }
 

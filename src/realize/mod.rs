@@ -43,6 +43,7 @@
 #![allow(non_snake_case)]
 
 pub mod drive_file;
+pub mod drive_rpc3;
 pub mod irfft;
 pub mod lines;
 pub mod periodic;
@@ -50,12 +51,14 @@ pub mod playback;
 pub mod prng;
 pub mod realization;
 pub mod road_profile;
+pub mod stream;
 
 pub use lines::{Amplitudes, RealizeOptions, RoadLines, DEFAULT_DF};
 pub use periodic::PeriodicSignal;
 pub use playback::Playback;
 pub use realization::Realization;
 pub use road_profile::GeneratedRoad;
+pub use stream::StreamingRoad;
 
 use crate::model::ModelError;
 
