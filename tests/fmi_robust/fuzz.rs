@@ -640,7 +640,7 @@ impl Fuzzer {
                                 .collect::<Vec<_>>()
                                 .join(" ")
                         });
-                        let ints = ["road_source", "road_class", "seed", "mode"].map(|n| {
+                        let ints = ["road_source", "road_class", "seed", "mode", "road_generator"].map(|n| {
                             let mut i = 0;
                             fmi2GetInteger(c, [vr(n)].as_ptr(), 1, &mut i);
                             format!("{n}={i}")
