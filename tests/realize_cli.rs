@@ -244,3 +244,90 @@ fn a_failed_write_keeps_an_earlier_file_and_names_the_path() {
     assert_eq!(code, 2);
     assert!(err.contains("x.csv"), "{err}");
 }
+
+/// RPC III output: chosen by the extension or --format, read back by the library's reader with
+/// the channels, units and DELTA_T of issue 11, and its F equal to the CSV's within half a
+/// quantization step (the CSV prints 10 significant digits).
+#[test]
+fn rpc3_output_by_extension_or_format_flag() {
+    use kingpin::rpc3;
+    let road = ["--road", "C", "--speed", "20", "--seed", "7", "--duration", "4"];
+    let csv = realize(&road, "rpc.csv");
+    for (name, extra, time_type, data_type) in [
+        ("rpc.rsp", vec![], "RESPONSE", "SHORT_INTEGER"),
+        ("rpc.drv", vec!["--rpc-float"], "DRIVE", "FLOATING_POINT"),
+        ("rpc.bin", vec!["--format", "rpc3"], "RESPONSE", "SHORT_INTEGER"),
+    ] {
+        let path = temp(name);
+        let mut args = vec!["realize"];
+        args.extend_from_slice(&road);
+        args.extend_from_slice(&extra);
+        args.extend_from_slice(&["-o", path.to_str().unwrap()]);
+        let (code, out, err) = kingpin(&args);
+        assert_eq!(code, 0, "{name}: {err}");
+        assert!(out.contains("RPC III"), "{out}");
+        let f = rpc3::read_file(&path).unwrap();
+        assert_eq!(f.get("TIME_TYPE"), Some(time_type), "{name}");
+        assert_eq!(f.data_type.keyword(), data_type, "{name}");
+        assert_eq!(f.delta_t, 0.001);
+        let names: Vec<(&str, &str)> = f.channels.iter().map(|c| (&*c.name, &*c.units)).collect();
+        assert_eq!(
+            names,
+            [
+                ("zeta_1", "m"),
+                ("zeta_2", "m"),
+                ("zeta_3", "m"),
+                ("zeta_4", "m"),
+                ("zeta_5", "m"),
+                ("zeta_6", "m"),
+                ("F", "N"),
+                ("F_total", "N")
+            ]
+        );
+        let F = &f.channel("F").unwrap();
+        assert_eq!(F.values.len(), csv.len());
+        let half_step = 0.5 * F.scale;
+        for (row, got) in csv.iter().zip(&F.values) {
+            let tol = if data_type == "SHORT_INTEGER" {
+                half_step * (1.0 + 1e-9)
+            } else {
+                row[2].abs() * 2f64.powi(-23)
+            } + 1e-9 * row[2].abs();
+            assert!((got - row[2]).abs() <= tol, "{name}: {got} vs {}", row[2]);
+        }
+    }
+    // --format csv wins over the extension.
+    let path = temp("forced.rsp");
+    let mut args = vec!["realize"];
+    args.extend_from_slice(&road);
+    args.extend_from_slice(&["--format", "csv", "-o", path.to_str().unwrap()]);
+    assert_eq!(kingpin(&args).0, 0);
+    assert_eq!(read_csv(&path).len(), csv.len());
+}
+
+#[test]
+fn rpc3_bad_combinations_and_unwritable_places_are_refused_and_write_nothing() {
+    let road = ["--road", "C", "--speed", "20", "--seed", "7", "--duration", "1"];
+    let dir = temp("unwritable-does-not-exist");
+    let cases: Vec<(Vec<String>, &str, PathBuf)> = vec![
+        (vec!["--rpc-float".into()], "--rpc-float", temp("float.csv")),
+        (vec!["--format".into(), "xyz".into()], "--format", temp("xyz.rsp")),
+        (vec![], "cannot write", dir.join("drive.rsp")),
+        (vec![], "cannot write", dir.join("drive.csv")),
+    ];
+    for (extra, needle, path) in cases {
+        let mut args: Vec<&str> = vec!["realize"];
+        args.extend_from_slice(&road);
+        args.extend(extra.iter().map(|s| s.as_str()));
+        let p = path.to_str().unwrap().to_string();
+        args.extend_from_slice(&["-o", &p]);
+        let (code, out, err) = kingpin(&args);
+        assert_eq!(code, 2, "{args:?}: {out}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(!path.exists(), "{p} was written");
+        assert!(
+            !PathBuf::from(format!("{p}.partial")).exists(),
+            "{p}.partial was left"
+        );
+    }
+}

@@ -4,13 +4,15 @@
 
 use crate::vehicle::{self, Vehicle};
 use crate::{
-    AnalyzeArgs, Command, ExtremesArgs, FrequenciesArgs, GridArgs, ModelArgs, ParamsArgs, RealizeArgs,
-    SpectraArgs,
+    AnalyzeArgs, Command, DriveFormat, ExtremesArgs, FrequenciesArgs, GridArgs, ModelArgs, ParamsArgs,
+    RealizeArgs, SpectraArgs,
 };
 use kingpin::model::Preset;
 use kingpin::model::{Model, Params};
 use kingpin::realize::drive_file::DriveFile;
+use kingpin::realize::drive_rpc3::DriveRpc3;
 use kingpin::realize::{RealizeError, RealizeOptions};
+use kingpin::rpc3::{self, DataType, WriteOptions};
 use kingpin::spectral::{Spectral, SpectralError, SpectralOptions};
 use std::path::Path;
 
@@ -320,6 +322,46 @@ fn realize_error(e: RealizeError) -> String {
     }
 }
 
+/// The drive file as RPC III (zeta_1..zeta_6, F, F_total), written atomically.
+fn realize_rpc3(o: &RealizeArgs, params: &Params, opts: &RealizeOptions) -> Result<String, String> {
+    let path = &o.output;
+    let file = DriveRpc3::new(params, opts, o.duration, o.dt).map_err(realize_error)?;
+    let rows = file.rows();
+    let long = rows >= 1 << 20;
+    let data_type = if o.rpc_float {
+        DataType::FloatingPoint
+    } else {
+        DataType::ShortInteger
+    };
+    let wopts = WriteOptions {
+        data_type,
+        time_type: rpc3::time_type_for_path(path),
+        ..WriteOptions::default()
+    };
+    let mut last_pct = u64::MAX;
+    let result = file.write_file(path, &wopts, |done, total| {
+        let pct = 100 * done / total.max(1);
+        if long && pct != last_pct {
+            eprint!("\rkingpin realize: {pct:3}% ({done}/{total})");
+            last_pct = pct;
+        }
+    });
+    if long {
+        eprintln!();
+    }
+    result.map_err(|e| format!("realize: {e}"))?;
+    Ok(format!(
+        "wrote {} (RPC III, {}, channels zeta_1..zeta_6, F, F_total): {rows} points covering [0, {}) s every {} s, df = {:.9e} Hz (period {} s), F_stat = {:.1} N\n",
+        path.display(),
+        data_type.keyword(),
+        file.duration,
+        file.dt,
+        file.opts.df,
+        1.0 / file.opts.df,
+        file.F_stat
+    ))
+}
+
 fn realize(o: &RealizeArgs) -> Result<String, String> {
     let (road, v, path) = (o.road, o.speed, o.output.clone());
     let vehicle = o.model.params_for("realize")?;
@@ -336,6 +378,20 @@ fn realize(o: &RealizeArgs) -> Result<String, String> {
     params.road.S_d0 = road.S_d0();
     params.v = v;
 
+    let format = o.format.unwrap_or(if rpc3::is_rpc3_path(&path) {
+        DriveFormat::Rpc3
+    } else {
+        DriveFormat::Csv
+    });
+    if o.rpc_float && format == DriveFormat::Csv {
+        return Err(format!(
+            "realize: --rpc-float: only for RPC III output (--format rpc3, or a FILE ending in .rsp, .tim or .drv), not the CSV file {}",
+            path.display()
+        ));
+    }
+    if format == DriveFormat::Rpc3 {
+        return realize_rpc3(o, &params, &opts);
+    }
     let started = std::time::Instant::now();
     let file = DriveFile::new(&params, &opts, duration, dt).map_err(realize_error)?;
     let rows = file.rows();

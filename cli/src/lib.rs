@@ -173,8 +173,10 @@ pub struct ExtremesArgs {
 #[command(
     long_about = None,
     after_help = "The IDFT realization of section 3.2.13 on a seeded road, over [0, duration). \
-                  CSV header: t,zeta_1,F,F_total. A duration above 1/df = 51.25 s sets \
-                  df = 1/duration, so the load never repeats."
+                  CSV header: t,zeta_1,F,F_total. RPC III (a FILE ending in .rsp, .tim or .drv, or \
+                  --format rpc3): channels zeta_1..zeta_6 [m], F and F_total [N], SHORT_INTEGER \
+                  scaled to each channel's peak, FLOATING_POINT with --rpc-float. A duration above \
+                  1/df = 51.25 s sets df = 1/duration, so the load never repeats."
 )]
 pub struct RealizeArgs {
     /// ISO 8608 road class A..H
@@ -211,6 +213,27 @@ pub struct RealizeArgs {
     /// The drive file to write (via FILE.partial, renamed when complete)
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     pub output: PathBuf,
+    /// Output format [default: rpc3 for .rsp/.tim/.drv, else csv]
+    #[arg(long, value_name = "FORMAT", value_parser = parse_format)]
+    pub format: Option<DriveFormat>,
+    /// RPC III with DATA_TYPE FLOATING_POINT instead of 16-bit integers
+    #[arg(long = "rpc-float")]
+    pub rpc_float: bool,
+}
+
+/// The file format of a drive file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DriveFormat {
+    Csv,
+    Rpc3,
+}
+
+fn parse_format(s: &str) -> Result<DriveFormat, String> {
+    match s {
+        "csv" => Ok(DriveFormat::Csv),
+        "rpc3" => Ok(DriveFormat::Rpc3),
+        other => Err(format!("{other:?} is not csv or rpc3")),
+    }
 }
 
 /// Prints the complete parameter set as a TOML vehicle file, or writes it as SSP 1.0

@@ -1,5 +1,5 @@
 """RPC III drive files against an independent reader and writer: the PyPI package rpc3-file
-(pinned in tests/requirements.txt) reads what the library writes (examples/rpc3.rs), and the
+(pinned in tests/requirements.txt) reads what `kingpin realize` writes, and the
 library's reader reads what rpc3-file writes. Reference values come from the CLI's CSV drive
 file (`kingpin realize`) and from numpy, never from the RPC writer itself."""
 import math
@@ -33,8 +33,8 @@ def files(tmp_path_factory):
     d = tmp_path_factory.mktemp("rpc3")
     code, _, err = run(RELEASE / "kingpin", "realize", *ROAD, "-o", d / "drive.csv")
     assert code == 0, err
-    for name, extra in [("drive.rsp", []), ("drive_float.rsp", ["--float"])]:
-        code, out, err = run(TOOL, "drive", *ROAD, *extra, "-o", d / name)
+    for name, extra in [("drive.rsp", []), ("drive_float.rsp", ["--rpc-float"])]:
+        code, out, err = run(RELEASE / "kingpin", "realize", *ROAD, *extra, "-o", d / name)
         assert code == 0, err
         assert not (d / (name + ".partial")).exists()
     csv = np.loadtxt(d / "drive.csv", delimiter=",", skiprows=1)
@@ -107,7 +107,7 @@ def test_axles_two_to_six_are_the_front_road_delayed_by_theta(tmp_path):
     args = [*ROAD, "--dt", repr(GRID_DT)]
     code, _, err = run(RELEASE / "kingpin", "realize", *args, "-o", tmp_path / "grid.csv")
     assert code == 0, err
-    code, _, err = run(TOOL, "drive", *args, "-o", tmp_path / "grid.rsp")
+    code, _, err = run(RELEASE / "kingpin", "realize", *args, "-o", tmp_path / "grid.rsp")
     assert code == 0, err
     z1 = np.loadtxt(tmp_path / "grid.csv", delimiter=",", skiprows=1)[:, 1]
     channels, _ = read(tmp_path / "grid.rsp")
