@@ -254,7 +254,13 @@ def test_same_seed_same_road_in_two_instances_and_across_state_round_trips():
         assert np.array_equal(ya, yb)
         t = ta[-1]
         saved[save_at] = (t, a.serializeFMUstate(a.getFMUstate()))
+    mid_state, t_mid = a.getFMUstate(), t
     ta, ya = fa.run(t, np.full(5000, h))  # the original goes on to 250 s
+    # The same instance set back to its own state (no serialization) repeats itself exactly.
+    a.setFMUstate(mid_state)
+    _, again = fa.run(t_mid, np.full(5000, h))
+    assert np.array_equal(again, ya)
+    a.freeFMUstate(mid_state)
     for save_at, (t0, blob) in saved.items():
         c = initialized(road_source=3, reals={"v": V}, integers={"road_class": ROAD_CLASS, "seed": SEED})
         c.setFMUstate(c.deSerializeFMUstate(blob))
