@@ -10,7 +10,7 @@
 
 /* The modelIdentifier (binary name) and the GUID that fmi2Instantiate expects. */
 #define KINGPIN_MODEL_IDENTIFIER "TractorSemitrailer"
-#define KINGPIN_GUID "{57b06b3b-8f5e-0b05-06db-85eb89a1e174}"
+#define KINGPIN_GUID "{ac07d50d-e6d9-8219-5203-001a926e722a}"
 
 
 /**
@@ -339,6 +339,11 @@
 #define KINGPIN_VR_F_min 313
 
 /**
+ * DEL_dirlik (calculatedParameter, Real) [N]: Damage-equivalent load range (Dirlik 1985) of F for the current v and road: (sum n dF^k / N_ref)^(1/k) with k = k_SN over the cycles of T_DEL (docs/fatigue.md)
+ */
+#define KINGPIN_VR_DEL_dirlik 314
+
+/**
  * m_S (parameter, Real) [kg]: Tractor body mass
  */
 #define KINGPIN_VR_m_S 1000
@@ -597,6 +602,21 @@
  * df (parameter, Real) [Hz]: Line spacing of the periodic road realization (road_source 3 with mode 2 or road_generator 2); it repeats after 1/df, refined to 1/(stopTime - startTime) when that is longer
  */
 #define KINGPIN_VR_df 1101
+
+/**
+ * k_SN (parameter, Real) [1]: S-N exponent k of N dF^k = C (ranges) for DEL_dirlik
+ */
+#define KINGPIN_VR_k_SN 1102
+
+/**
+ * N_ref (parameter, Real) [1]: Reference cycle count of DEL_dirlik (the DEL does that damage in N_ref cycles)
+ */
+#define KINGPIN_VR_N_ref 1103
+
+/**
+ * T_DEL (parameter, Real) [s]: Duration whose cycles DEL_dirlik counts
+ */
+#define KINGPIN_VR_T_DEL 1104
 
 /**
  * road_source (parameter, Integer): 1 = six inputs zeta_1..zeta_6; 2 = zeta_1 only, delayed to axles 2-6 by eqs. (26)-(30); 3 = internal seeded ISO 8608 generator

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TractorSemitrailer" guid="{57b06b3b-8f5e-0b05-06db-85eb89a1e174}" description="Tractor-semitrailer, 9-DOF pitch-plane model: road roughness to the dynamic vertical kingpin force F" version="0.1.0" generationTool="kingpin 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TractorSemitrailer" guid="{ac07d50d-e6d9-8219-5203-001a926e722a}" description="Tractor-semitrailer, 9-DOF pitch-plane model: road roughness to the dynamic vertical kingpin force F" version="0.1.0" generationTool="kingpin 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TractorSemitrailer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -41,6 +41,9 @@
     </Unit>
     <Unit name="rad/m">
       <BaseUnit m="-1" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -310,231 +313,247 @@
     <ScalarVariable name="F_min" valueReference="313" description="F_stat - 3 sigma_F, eq. (70)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 66, vr 1000 -->
+    <!-- index 66, vr 314 -->
+    <ScalarVariable name="DEL_dirlik" valueReference="314" description="Damage-equivalent load range (Dirlik 1985) of F for the current v and road: (sum n dF^k / N_ref)^(1/k) with k = k_SN over the cycles of T_DEL (docs/fatigue.md)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 67, vr 1000 -->
     <ScalarVariable name="m_S" valueReference="1000" description="Tractor body mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="5470" min="0"/>
     </ScalarVariable>
-    <!-- index 67, vr 1001 -->
+    <!-- index 68, vr 1001 -->
     <ScalarVariable name="m_T" valueReference="1001" description="Semitrailer body mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="25035" min="0"/>
     </ScalarVariable>
-    <!-- index 68, vr 1002 -->
+    <!-- index 69, vr 1002 -->
     <ScalarVariable name="I_S" valueReference="1002" description="Tractor body pitch moment of inertia about S" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="10500" min="0"/>
     </ScalarVariable>
-    <!-- index 69, vr 1003 -->
+    <!-- index 70, vr 1003 -->
     <ScalarVariable name="I_T" valueReference="1003" description="Semitrailer body pitch moment of inertia about T" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="244800" min="0"/>
     </ScalarVariable>
-    <!-- index 70, vr 1004 -->
+    <!-- index 71, vr 1004 -->
     <ScalarVariable name="m_11" valueReference="1004" description="Unsprung mass of tractor axle 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="430" min="0"/>
     </ScalarVariable>
-    <!-- index 71, vr 1005 -->
+    <!-- index 72, vr 1005 -->
     <ScalarVariable name="m_12" valueReference="1005" description="Unsprung mass of tractor axle 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="1100" min="0"/>
     </ScalarVariable>
-    <!-- index 72, vr 1006 -->
+    <!-- index 73, vr 1006 -->
     <ScalarVariable name="m_13" valueReference="1006" description="Unsprung mass of tractor axle 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="1100" min="0"/>
     </ScalarVariable>
-    <!-- index 73, vr 1007 -->
+    <!-- index 74, vr 1007 -->
     <ScalarVariable name="m_14" valueReference="1007" description="Unsprung mass of semitrailer axle 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="600" min="0"/>
     </ScalarVariable>
-    <!-- index 74, vr 1008 -->
+    <!-- index 75, vr 1008 -->
     <ScalarVariable name="m_15" valueReference="1008" description="Unsprung mass of semitrailer axle 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="600" min="0"/>
     </ScalarVariable>
-    <!-- index 75, vr 1009 -->
+    <!-- index 76, vr 1009 -->
     <ScalarVariable name="m_16" valueReference="1009" description="Unsprung mass of semitrailer axle 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="600" min="0"/>
     </ScalarVariable>
-    <!-- index 76, vr 1010 -->
+    <!-- index 77, vr 1010 -->
     <ScalarVariable name="k_1" valueReference="1010" description="Suspension stiffness, axle 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="411800" min="0"/>
     </ScalarVariable>
-    <!-- index 77, vr 1011 -->
+    <!-- index 78, vr 1011 -->
     <ScalarVariable name="k_2" valueReference="1011" description="Suspension stiffness, axle 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="715550" min="0"/>
     </ScalarVariable>
-    <!-- index 78, vr 1012 -->
+    <!-- index 79, vr 1012 -->
     <ScalarVariable name="k_3" valueReference="1012" description="Suspension stiffness, axle 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="715550" min="0"/>
     </ScalarVariable>
-    <!-- index 79, vr 1013 -->
+    <!-- index 80, vr 1013 -->
     <ScalarVariable name="k_4" valueReference="1013" description="Suspension stiffness, axle 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="385140" min="0"/>
     </ScalarVariable>
-    <!-- index 80, vr 1014 -->
+    <!-- index 81, vr 1014 -->
     <ScalarVariable name="k_5" valueReference="1014" description="Suspension stiffness, axle 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="385140" min="0"/>
     </ScalarVariable>
-    <!-- index 81, vr 1015 -->
+    <!-- index 82, vr 1015 -->
     <ScalarVariable name="k_6" valueReference="1015" description="Suspension stiffness, axle 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="385140" min="0"/>
     </ScalarVariable>
-    <!-- index 82, vr 1016 -->
+    <!-- index 83, vr 1016 -->
     <ScalarVariable name="k_11" valueReference="1016" description="Tire radial stiffness, axle 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="2140000" min="0"/>
     </ScalarVariable>
-    <!-- index 83, vr 1017 -->
+    <!-- index 84, vr 1017 -->
     <ScalarVariable name="k_12" valueReference="1017" description="Tire radial stiffness, axle 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="4542000" min="0"/>
     </ScalarVariable>
-    <!-- index 84, vr 1018 -->
+    <!-- index 85, vr 1018 -->
     <ScalarVariable name="k_13" valueReference="1018" description="Tire radial stiffness, axle 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="4542000" min="0"/>
     </ScalarVariable>
-    <!-- index 85, vr 1019 -->
+    <!-- index 86, vr 1019 -->
     <ScalarVariable name="k_14" valueReference="1019" description="Tire radial stiffness, axle 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="2500000" min="0"/>
     </ScalarVariable>
-    <!-- index 86, vr 1020 -->
+    <!-- index 87, vr 1020 -->
     <ScalarVariable name="k_15" valueReference="1020" description="Tire radial stiffness, axle 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="2500000" min="0"/>
     </ScalarVariable>
-    <!-- index 87, vr 1021 -->
+    <!-- index 88, vr 1021 -->
     <ScalarVariable name="k_16" valueReference="1021" description="Tire radial stiffness, axle 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="2500000" min="0"/>
     </ScalarVariable>
-    <!-- index 88, vr 1022 -->
+    <!-- index 89, vr 1022 -->
     <ScalarVariable name="c_1" valueReference="1022" description="Suspension damping, axle 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="23225" min="0"/>
     </ScalarVariable>
-    <!-- index 89, vr 1023 -->
+    <!-- index 90, vr 1023 -->
     <ScalarVariable name="c_2" valueReference="1023" description="Suspension damping, axle 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="52560" min="0"/>
     </ScalarVariable>
-    <!-- index 90, vr 1024 -->
+    <!-- index 91, vr 1024 -->
     <ScalarVariable name="c_3" valueReference="1024" description="Suspension damping, axle 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="52560" min="0"/>
     </ScalarVariable>
-    <!-- index 91, vr 1025 -->
+    <!-- index 92, vr 1025 -->
     <ScalarVariable name="c_4" valueReference="1025" description="Suspension damping, axle 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="43440" min="0"/>
     </ScalarVariable>
-    <!-- index 92, vr 1026 -->
+    <!-- index 93, vr 1026 -->
     <ScalarVariable name="c_5" valueReference="1026" description="Suspension damping, axle 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="43440" min="0"/>
     </ScalarVariable>
-    <!-- index 93, vr 1027 -->
+    <!-- index 94, vr 1027 -->
     <ScalarVariable name="c_6" valueReference="1027" description="Suspension damping, axle 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="43440" min="0"/>
     </ScalarVariable>
-    <!-- index 94, vr 1028 -->
+    <!-- index 95, vr 1028 -->
     <ScalarVariable name="c_11" valueReference="1028" description="Tire radial damping, axle 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="1000" min="0"/>
     </ScalarVariable>
-    <!-- index 95, vr 1029 -->
+    <!-- index 96, vr 1029 -->
     <ScalarVariable name="c_12" valueReference="1029" description="Tire radial damping, axle 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="1800" min="0"/>
     </ScalarVariable>
-    <!-- index 96, vr 1030 -->
+    <!-- index 97, vr 1030 -->
     <ScalarVariable name="c_13" valueReference="1030" description="Tire radial damping, axle 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="1800" min="0"/>
     </ScalarVariable>
-    <!-- index 97, vr 1031 -->
+    <!-- index 98, vr 1031 -->
     <ScalarVariable name="c_14" valueReference="1031" description="Tire radial damping, axle 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="1200" min="0"/>
     </ScalarVariable>
-    <!-- index 98, vr 1032 -->
+    <!-- index 99, vr 1032 -->
     <ScalarVariable name="c_15" valueReference="1032" description="Tire radial damping, axle 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="1200" min="0"/>
     </ScalarVariable>
-    <!-- index 99, vr 1033 -->
+    <!-- index 100, vr 1033 -->
     <ScalarVariable name="c_16" valueReference="1033" description="Tire radial damping, axle 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="1200" min="0"/>
     </ScalarVariable>
-    <!-- index 100, vr 1034 -->
+    <!-- index 101, vr 1034 -->
     <ScalarVariable name="L_1S" valueReference="1034" description="Horizontal distance from point 1 (axle 1) to S" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.502"/>
     </ScalarVariable>
-    <!-- index 101, vr 1035 -->
+    <!-- index 102, vr 1035 -->
     <ScalarVariable name="L_S2" valueReference="1035" description="Horizontal distance from S to point 2 (axle 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.798"/>
     </ScalarVariable>
-    <!-- index 102, vr 1036 -->
+    <!-- index 103, vr 1036 -->
     <ScalarVariable name="L_23" valueReference="1036" description="Horizontal distance from point 2 to point 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.35"/>
     </ScalarVariable>
-    <!-- index 103, vr 1037 -->
+    <!-- index 104, vr 1037 -->
     <ScalarVariable name="L_SB" valueReference="1037" description="Horizontal distance from S to the kingpin B" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="2.473"/>
     </ScalarVariable>
-    <!-- index 104, vr 1038 -->
+    <!-- index 105, vr 1038 -->
     <ScalarVariable name="L_B4" valueReference="1038" description="Horizontal distance from B to point 4 (axle 4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="4.89"/>
     </ScalarVariable>
-    <!-- index 105, vr 1039 -->
+    <!-- index 106, vr 1039 -->
     <ScalarVariable name="L_4T" valueReference="1039" description="Horizontal distance from point 4 to T (negative: T is ahead of axle 4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.047"/>
     </ScalarVariable>
-    <!-- index 106, vr 1040 -->
+    <!-- index 107, vr 1040 -->
     <ScalarVariable name="L_T5" valueReference="1040" description="Horizontal distance from T to point 5 (axle 5)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="2.357"/>
     </ScalarVariable>
-    <!-- index 107, vr 1041 -->
+    <!-- index 108, vr 1041 -->
     <ScalarVariable name="L_56" valueReference="1041" description="Horizontal distance from point 5 to point 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.31"/>
     </ScalarVariable>
-    <!-- index 108, vr 1042 -->
+    <!-- index 109, vr 1042 -->
     <ScalarVariable name="v" valueReference="1042" description="Forward speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" start="20" min="0"/>
     </ScalarVariable>
-    <!-- index 109, vr 1043 -->
+    <!-- index 110, vr 1043 -->
     <ScalarVariable name="l_op" valueReference="1043" description="Half-length of the tire footprint, eq. (64)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.125" min="0"/>
     </ScalarVariable>
-    <!-- index 110, vr 1044 -->
+    <!-- index 111, vr 1044 -->
     <ScalarVariable name="g" valueReference="1044" description="Gravitational acceleration (static load F_stat only)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81" min="0"/>
     </ScalarVariable>
-    <!-- index 111, vr 1045 -->
+    <!-- index 112, vr 1045 -->
     <ScalarVariable name="S_d0" valueReference="1045" description="Road PSD S_d(Omega_0), eq. (63); default ISO 8608 class C; 0 = take it from road_class (4^(k-1)e-6 m3/rad)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/rad" start="0" min="0"/>
     </ScalarVariable>
-    <!-- index 112, vr 1046 -->
+    <!-- index 113, vr 1046 -->
     <ScalarVariable name="Omega_0" valueReference="1046" description="Reference angular spatial frequency" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/m" start="1" min="0"/>
     </ScalarVariable>
-    <!-- index 113, vr 1047 -->
+    <!-- index 114, vr 1047 -->
     <ScalarVariable name="w" valueReference="1047" description="Road waviness exponent" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="2"/>
     </ScalarVariable>
-    <!-- index 114, vr 1048 -->
+    <!-- index 115, vr 1048 -->
     <ScalarVariable name="L_min" valueReference="1048" description="Shortest road wavelength" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.1" min="0"/>
     </ScalarVariable>
-    <!-- index 115, vr 1049 -->
+    <!-- index 116, vr 1049 -->
     <ScalarVariable name="L_max" valueReference="1049" description="Longest road wavelength" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="100" min="0"/>
     </ScalarVariable>
-    <!-- index 116, vr 1100 -->
+    <!-- index 117, vr 1100 -->
     <ScalarVariable name="f_max" valueReference="1100" description="Upper frequency of the spectral band for sigma_F and the road generator" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" start="20" min="0"/>
     </ScalarVariable>
-    <!-- index 117, vr 1101 -->
+    <!-- index 118, vr 1101 -->
     <ScalarVariable name="df" valueReference="1101" description="Line spacing of the periodic road realization (road_source 3 with mode 2 or road_generator 2); it repeats after 1/df, refined to 1/(stopTime - startTime) when that is longer" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" start="0.01951219512195122" min="0"/>
     </ScalarVariable>
-    <!-- index 118, vr 2000 -->
+    <!-- index 119, vr 1102 -->
+    <ScalarVariable name="k_SN" valueReference="1102" description="S-N exponent k of N dF^k = C (ranges) for DEL_dirlik" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="5" min="0"/>
+    </ScalarVariable>
+    <!-- index 120, vr 1103 -->
+    <ScalarVariable name="N_ref" valueReference="1103" description="Reference cycle count of DEL_dirlik (the DEL does that damage in N_ref cycles)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1000000" min="0"/>
+    </ScalarVariable>
+    <!-- index 121, vr 1104 -->
+    <ScalarVariable name="T_DEL" valueReference="1104" description="Duration whose cycles DEL_dirlik counts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="3600" min="0"/>
+    </ScalarVariable>
+    <!-- index 122, vr 2000 -->
     <ScalarVariable name="road_source" valueReference="2000" description="1 = six inputs zeta_1..zeta_6; 2 = zeta_1 only, delayed to axles 2-6 by eqs. (26)-(30); 3 = internal seeded ISO 8608 generator" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="3"/>
     </ScalarVariable>
-    <!-- index 119, vr 2001 -->
+    <!-- index 123, vr 2001 -->
     <ScalarVariable name="road_class" valueReference="2001" description="ISO 8608 road class 1..8 = A..H (used when S_d0 = 0)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="3" min="1" max="8"/>
     </ScalarVariable>
-    <!-- index 120, vr 2002 -->
+    <!-- index 124, vr 2002 -->
     <ScalarVariable name="seed" valueReference="2002" description="Seed of the road generator (road_source 3, mode 2)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="0"/>
     </ScalarVariable>
-    <!-- index 121, vr 2003 -->
+    <!-- index 125, vr 2003 -->
     <ScalarVariable name="mode" valueReference="2003" description="1 = time-domain integration; 2 = spectral IDFT playback" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
-    <!-- index 122, vr 2004 -->
+    <!-- index 126, vr 2004 -->
     <ScalarVariable name="road_generator" valueReference="2004" description="Generated road of mode 1 (road_source 3): 1 = streaming overlap-add of independent seeded blocks, never repeats; 2 = the periodic line spectrum of mode 2 (period 1/df)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
@@ -589,65 +608,66 @@
       <Unknown index="52" dependencies="1 2 3 4 5 6"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="7" dependencies="1 2 3 4 5 6 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="8" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="9" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="10" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="11" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="12" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="13" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="14" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="15" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="16" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="17" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="18" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="19" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="20" dependencies="1 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="21" dependencies="1 2 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="22" dependencies="1 3 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="23" dependencies="1 4 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="24" dependencies="1 5 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="25" dependencies="1 6 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="26" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="27" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="28" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="29" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="30" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="31" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="32" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="33" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="34" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="35" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="36" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="37" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="38" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="39" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="40" dependencies="1 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="41" dependencies="1 2 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="42" dependencies="1 3 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="43" dependencies="1 4 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="44" dependencies="1 5 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="45" dependencies="1 6 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="46" dependencies="1 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="47" dependencies="1 2 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="48" dependencies="1 3 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="49" dependencies="1 4 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="50" dependencies="1 5 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="51" dependencies="1 6 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122"/>
-      <Unknown index="53" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 100 101 102 103 104 105 106 107"/>
-      <Unknown index="54" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 100 101 102 103 104 105 106 107"/>
-      <Unknown index="55" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 100 101 102 103 104 105 106 107"/>
-      <Unknown index="56" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 100 101 102 103 104 105 106 107"/>
-      <Unknown index="57" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 100 101 102 103 104 105 106 107"/>
-      <Unknown index="58" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 100 101 102 103 104 105 106 107"/>
-      <Unknown index="59" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 100 101 102 103 104 105 106 107"/>
-      <Unknown index="60" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 100 101 102 103 104 105 106 107"/>
-      <Unknown index="61" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 100 101 102 103 104 105 106 107"/>
-      <Unknown index="62" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 100 101 102 103 104 105 106 107 110"/>
-      <Unknown index="63" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 111 112 113 114 115 116 119"/>
-      <Unknown index="64" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 119"/>
-      <Unknown index="65" dependencies="66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 119"/>
+      <Unknown index="7" dependencies="1 2 3 4 5 6 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="8" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="9" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="10" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="11" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="12" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="13" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="14" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="15" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="16" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="17" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="18" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="19" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="20" dependencies="1 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="21" dependencies="1 2 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="22" dependencies="1 3 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="23" dependencies="1 4 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="24" dependencies="1 5 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="25" dependencies="1 6 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="26" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="27" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="28" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="29" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="30" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="31" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="32" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="33" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="34" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="35" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="36" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="37" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="38" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="39" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="40" dependencies="1 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="41" dependencies="1 2 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="42" dependencies="1 3 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="43" dependencies="1 4 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="44" dependencies="1 5 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="45" dependencies="1 6 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="46" dependencies="1 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="47" dependencies="1 2 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="48" dependencies="1 3 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="49" dependencies="1 4 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="50" dependencies="1 5 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="51" dependencies="1 6 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126"/>
+      <Unknown index="53" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 101 102 103 104 105 106 107 108"/>
+      <Unknown index="54" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 101 102 103 104 105 106 107 108"/>
+      <Unknown index="55" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 101 102 103 104 105 106 107 108"/>
+      <Unknown index="56" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 101 102 103 104 105 106 107 108"/>
+      <Unknown index="57" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 101 102 103 104 105 106 107 108"/>
+      <Unknown index="58" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 101 102 103 104 105 106 107 108"/>
+      <Unknown index="59" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 101 102 103 104 105 106 107 108"/>
+      <Unknown index="60" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 101 102 103 104 105 106 107 108"/>
+      <Unknown index="61" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 101 102 103 104 105 106 107 108"/>
+      <Unknown index="62" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 101 102 103 104 105 106 107 108 111"/>
+      <Unknown index="63" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 112 113 114 115 116 117 123"/>
+      <Unknown index="64" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 123"/>
+      <Unknown index="65" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 123"/>
+      <Unknown index="66" dependencies="67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 112 113 114 115 116 117 119 120 121 123"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -6,6 +6,7 @@
 //! FMI edge.
 #![deny(unsafe_code)]
 
+pub mod fatigue;
 pub mod fmi;
 pub mod model;
 pub mod realize;

@@ -48,12 +48,16 @@ fn binding_expr(b: Binding) -> String {
         Calculated::sigma_F => "Calculated::sigma_F".into(),
         Calculated::F_max => "Calculated::F_max".into(),
         Calculated::F_min => "Calculated::F_min".into(),
+        Calculated::DEL_dirlik => "Calculated::DEL_dirlik".into(),
     };
     match b {
         Binding::Param(i) => format!("Binding::Param({i})"),
         Binding::S_d0 => "Binding::S_d0".into(),
         Binding::f_max => "Binding::f_max".into(),
         Binding::df => "Binding::df".into(),
+        Binding::k_SN => "Binding::k_SN".into(),
+        Binding::N_ref => "Binding::N_ref".into(),
+        Binding::T_DEL => "Binding::T_DEL".into(),
         Binding::RoadSource => "Binding::RoadSource".into(),
         Binding::RoadClass => "Binding::RoadClass".into(),
         Binding::Seed => "Binding::Seed".into(),

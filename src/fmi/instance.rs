@@ -7,6 +7,7 @@ use super::engine::Engine;
 use super::model_description::LOG_CATEGORIES;
 use super::state_machine::{describe, State};
 use super::variables::{self, defaults, Binding, Calculated, Causality, VarType, Variable};
+use crate::fatigue::{SnOptions, SpectralDel};
 use crate::model::params::Kind;
 use crate::model::{Model, Params, F_INDEX, NQ, NZETA};
 use crate::realize::{
@@ -99,6 +100,10 @@ pub struct Config {
     pub params: Params,
     pub f_max: f64,
     pub df: f64,
+    /// S-N exponent, reference cycle count and duration of DEL_dirlik.
+    pub k_SN: f64,
+    pub N_ref: f64,
+    pub T_DEL: f64,
     pub road_source: i32,
     pub road_class: i32,
     pub seed: i32,
@@ -114,6 +119,9 @@ impl Default for Config {
             params,
             f_max: defaults::F_MAX,
             df: defaults::DF,
+            k_SN: defaults::K_SN,
+            N_ref: defaults::N_REF,
+            T_DEL: defaults::T_DEL,
             road_source: defaults::ROAD_SOURCE,
             road_class: defaults::ROAD_CLASS,
             seed: defaults::SEED,
@@ -146,6 +154,9 @@ impl Config {
             Binding::S_d0 => self.params.road.S_d0,
             Binding::f_max => self.f_max,
             Binding::df => self.df,
+            Binding::k_SN => self.k_SN,
+            Binding::N_ref => self.N_ref,
+            Binding::T_DEL => self.T_DEL,
             _ => return None,
         })
     }
@@ -196,11 +207,14 @@ impl Config {
                 ))
             }
             Binding::S_d0 => self.params.road.S_d0 = x,
-            Binding::f_max | Binding::df if x <= 0.0 => {
+            Binding::f_max | Binding::df | Binding::k_SN | Binding::N_ref | Binding::T_DEL if x <= 0.0 => {
                 return err(format!("parameter {name} = {x} must be > 0"))
             }
             Binding::f_max => self.f_max = x,
             Binding::df => self.df = x,
+            Binding::k_SN => self.k_SN = x,
+            Binding::N_ref => self.N_ref = x,
+            Binding::T_DEL => self.T_DEL = x,
             Binding::RoadSource => self.road_source = x as i32,
             Binding::RoadClass => self.road_class = x as i32,
             Binding::Seed => self.seed = x as i32,
@@ -343,6 +357,7 @@ pub struct CalcValues {
     pub f: [f64; NQ],
     pub F_stat: f64,
     pub sigma_F: f64,
+    pub DEL_dirlik: f64,
 }
 
 impl CalcValues {
@@ -356,11 +371,28 @@ impl CalcValues {
         let sigma_F = spectral
             .sigma_F(&p.road, p.v)
             .map_err(|e| FmiError(e.to_string()))?;
+        let DEL_dirlik = Self::del_dirlik(cfg, &spectral);
         Ok(CalcValues {
             f: model.natural_frequencies(),
             F_stat: model.statics.F_stat,
             sigma_F,
+            DEL_dirlik,
         })
+    }
+
+    /// Dirlik's DEL of F for the model's road and speed over T_DEL (`crate::fatigue`). NaN
+    /// when it is out of the floating-point range (a huge k_SN): reading DEL_dirlik is then an
+    /// error, but initialization, which does not need it, still succeeds.
+    fn del_dirlik(cfg: &Config, spectral: &Spectral) -> f64 {
+        let p = &spectral.model.params;
+        let sn = SnOptions {
+            k: cfg.k_SN,
+            n_ref: cfg.N_ref,
+        };
+        spectral
+            .fatigue_moments(&p.road, p.v)
+            .and_then(|m| SpectralDel::new(&m, sn, cfg.T_DEL))
+            .map_or(f64::NAN, |d| d.del_dirlik())
     }
 
     pub fn get(&self, c: Calculated) -> f64 {
@@ -370,6 +402,7 @@ impl CalcValues {
             Calculated::sigma_F => self.sigma_F,
             Calculated::F_max => self.F_stat + 3.0 * self.sigma_F,
             Calculated::F_min => self.F_stat - 3.0 * self.sigma_F,
+            Calculated::DEL_dirlik => self.DEL_dirlik,
         }
     }
 }

@@ -45,6 +45,7 @@ const UNITS: &[UnitDef] = &[
     ("m3/rad", &[("m", 3), ("rad", -1)], None),
     ("rad", &[("rad", 1)], None),
     ("rad/m", &[("m", -1), ("rad", 1)], None),
+    ("s", &[("s", 1)], None),
 ];
 
 /// Which inputs an output depends on directly at a communication point (y = c·x + d·ζ + d_v·ζ̇),
@@ -86,6 +87,18 @@ fn calculated_depends_on(c: Calculated, v: &Variable) -> bool {
                 v.binding,
                 Binding::Param(_) | Binding::S_d0 | Binding::f_max | Binding::RoadClass
             )
+        }
+        Calculated::DEL_dirlik => {
+            matches!(
+                v.binding,
+                Binding::Param(_)
+                    | Binding::S_d0
+                    | Binding::f_max
+                    | Binding::RoadClass
+                    | Binding::k_SN
+                    | Binding::N_ref
+                    | Binding::T_DEL
+            ) && v.name != "g"
         }
     }
 }

@@ -6,9 +6,9 @@
 use super::variables::{Binding, Calculated, Causality, Initial, VarType, Variability, Variable};
 use std::borrow::Cow;
 
-pub const GUID: &str = "{57b06b3b-8f5e-0b05-06db-85eb89a1e174}";
+pub const GUID: &str = "{ac07d50d-e6d9-8219-5203-001a926e722a}";
 
-pub static TABLE: [Variable; 122] = [
+pub static TABLE: [Variable; 126] = [
     Variable { name: Cow::Borrowed("zeta_1"), vr: 1, ty: VarType::Real, causality: Causality::Input, variability: Variability::Continuous, initial: None, unit: Some("m"), display_unit: None, start: Some(0.0), min: None, max: None, description: Cow::Borrowed("Road height under axle 1, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only)"), binding: Binding::Input(0) },
     Variable { name: Cow::Borrowed("zeta_2"), vr: 2, ty: VarType::Real, causality: Causality::Input, variability: Variability::Continuous, initial: None, unit: Some("m"), display_unit: None, start: Some(0.0), min: None, max: None, description: Cow::Borrowed("Road height under axle 2, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only)"), binding: Binding::Input(1) },
     Variable { name: Cow::Borrowed("zeta_3"), vr: 3, ty: VarType::Real, causality: Causality::Input, variability: Variability::Continuous, initial: None, unit: Some("m"), display_unit: None, start: Some(0.0), min: None, max: None, description: Cow::Borrowed("Road height under axle 3, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only)"), binding: Binding::Input(2) },
@@ -74,6 +74,7 @@ pub static TABLE: [Variable; 122] = [
     Variable { name: Cow::Borrowed("sigma_F"), vr: 311, ty: VarType::Real, causality: Causality::CalculatedParameter, variability: Variability::Fixed, initial: Some(Initial::Calculated), unit: Some("N"), display_unit: None, start: None, min: None, max: None, description: Cow::Borrowed("Standard deviation of F from the spectral analysis for the current v and road, eq. (68)"), binding: Binding::Calculated(Calculated::sigma_F) },
     Variable { name: Cow::Borrowed("F_max"), vr: 312, ty: VarType::Real, causality: Causality::CalculatedParameter, variability: Variability::Fixed, initial: Some(Initial::Calculated), unit: Some("N"), display_unit: None, start: None, min: None, max: None, description: Cow::Borrowed("F_stat + 3 sigma_F, eq. (70)"), binding: Binding::Calculated(Calculated::F_max) },
     Variable { name: Cow::Borrowed("F_min"), vr: 313, ty: VarType::Real, causality: Causality::CalculatedParameter, variability: Variability::Fixed, initial: Some(Initial::Calculated), unit: Some("N"), display_unit: None, start: None, min: None, max: None, description: Cow::Borrowed("F_stat - 3 sigma_F, eq. (70)"), binding: Binding::Calculated(Calculated::F_min) },
+    Variable { name: Cow::Borrowed("DEL_dirlik"), vr: 314, ty: VarType::Real, causality: Causality::CalculatedParameter, variability: Variability::Fixed, initial: Some(Initial::Calculated), unit: Some("N"), display_unit: None, start: None, min: None, max: None, description: Cow::Borrowed("Damage-equivalent load range (Dirlik 1985) of F for the current v and road: (sum n dF^k / N_ref)^(1/k) with k = k_SN over the cycles of T_DEL (docs/fatigue.md)"), binding: Binding::Calculated(Calculated::DEL_dirlik) },
     Variable { name: Cow::Borrowed("m_S"), vr: 1000, ty: VarType::Real, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: Some("kg"), display_unit: None, start: Some(5470.0), min: Some(0.0), max: None, description: Cow::Borrowed("Tractor body mass"), binding: Binding::Param(0) },
     Variable { name: Cow::Borrowed("m_T"), vr: 1001, ty: VarType::Real, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: Some("kg"), display_unit: None, start: Some(25035.0), min: Some(0.0), max: None, description: Cow::Borrowed("Semitrailer body mass"), binding: Binding::Param(1) },
     Variable { name: Cow::Borrowed("I_S"), vr: 1002, ty: VarType::Real, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: Some("kg.m2"), display_unit: None, start: Some(10500.0), min: Some(0.0), max: None, description: Cow::Borrowed("Tractor body pitch moment of inertia about S"), binding: Binding::Param(2) },
@@ -126,6 +127,9 @@ pub static TABLE: [Variable; 122] = [
     Variable { name: Cow::Borrowed("L_max"), vr: 1049, ty: VarType::Real, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: Some("m"), display_unit: None, start: Some(100.0), min: Some(0.0), max: None, description: Cow::Borrowed("Longest road wavelength"), binding: Binding::Param(49) },
     Variable { name: Cow::Borrowed("f_max"), vr: 1100, ty: VarType::Real, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: Some("Hz"), display_unit: None, start: Some(20.0), min: Some(0.0), max: None, description: Cow::Borrowed("Upper frequency of the spectral band for sigma_F and the road generator"), binding: Binding::f_max },
     Variable { name: Cow::Borrowed("df"), vr: 1101, ty: VarType::Real, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: Some("Hz"), display_unit: None, start: Some(0.01951219512195122), min: Some(0.0), max: None, description: Cow::Borrowed("Line spacing of the periodic road realization (road_source 3 with mode 2 or road_generator 2); it repeats after 1/df, refined to 1/(stopTime - startTime) when that is longer"), binding: Binding::df },
+    Variable { name: Cow::Borrowed("k_SN"), vr: 1102, ty: VarType::Real, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: Some("1"), display_unit: None, start: Some(5.0), min: Some(0.0), max: None, description: Cow::Borrowed("S-N exponent k of N dF^k = C (ranges) for DEL_dirlik"), binding: Binding::k_SN },
+    Variable { name: Cow::Borrowed("N_ref"), vr: 1103, ty: VarType::Real, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: Some("1"), display_unit: None, start: Some(1000000.0), min: Some(0.0), max: None, description: Cow::Borrowed("Reference cycle count of DEL_dirlik (the DEL does that damage in N_ref cycles)"), binding: Binding::N_ref },
+    Variable { name: Cow::Borrowed("T_DEL"), vr: 1104, ty: VarType::Real, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: Some("s"), display_unit: None, start: Some(3600.0), min: Some(0.0), max: None, description: Cow::Borrowed("Duration whose cycles DEL_dirlik counts"), binding: Binding::T_DEL },
     Variable { name: Cow::Borrowed("road_source"), vr: 2000, ty: VarType::Integer, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: None, display_unit: None, start: Some(1.0), min: Some(1.0), max: Some(3.0), description: Cow::Borrowed("1 = six inputs zeta_1..zeta_6; 2 = zeta_1 only, delayed to axles 2-6 by eqs. (26)-(30); 3 = internal seeded ISO 8608 generator"), binding: Binding::RoadSource },
     Variable { name: Cow::Borrowed("road_class"), vr: 2001, ty: VarType::Integer, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: None, display_unit: None, start: Some(3.0), min: Some(1.0), max: Some(8.0), description: Cow::Borrowed("ISO 8608 road class 1..8 = A..H (used when S_d0 = 0)"), binding: Binding::RoadClass },
     Variable { name: Cow::Borrowed("seed"), vr: 2002, ty: VarType::Integer, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: None, display_unit: None, start: Some(1.0), min: Some(0.0), max: None, description: Cow::Borrowed("Seed of the road generator (road_source 3, mode 2)"), binding: Binding::Seed },
@@ -153,7 +157,7 @@ pub static INDEX: [u16; 2005] = [
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 52, 53, 54,
-    55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65535, 65535, 65535, 65535, 65535, 65535,
+    55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
@@ -196,13 +200,14 @@ pub static INDEX: [u16; 2005] = [
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
-    65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65, 66, 67, 68, 69, 70, 71, 72,
-    73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88,
-    89, 90, 91, 92, 93, 94, 95, 96, 97, 98, 99, 100, 101, 102, 103, 104,
-    105, 106, 107, 108, 109, 110, 111, 112, 113, 114, 65535, 65535, 65535, 65535, 65535, 65535,
+    65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 66, 67, 68, 69, 70, 71, 72, 73,
+    74, 75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88, 89,
+    90, 91, 92, 93, 94, 95, 96, 97, 98, 99, 100, 101, 102, 103, 104, 105,
+    106, 107, 108, 109, 110, 111, 112, 113, 114, 115, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
-    65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 115, 116, 65535, 65535,
+    65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 116, 117, 118, 119,
+    120, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
@@ -258,6 +263,5 @@ pub static INDEX: [u16; 2005] = [
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
-    65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
-    117, 118, 119, 120, 121,
+    121, 122, 123, 124, 125,
 ];

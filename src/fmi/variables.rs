@@ -77,6 +77,8 @@ pub enum Calculated {
     sigma_F,
     F_max,
     F_min,
+    /// Dirlik damage-equivalent load over T_DEL for k_SN and N_ref (`crate::fatigue`).
+    DEL_dirlik,
 }
 
 /// What a variable reads or writes in the instance.
@@ -90,6 +92,12 @@ pub enum Binding {
     f_max,
     /// Frequency step of the spectral road generator [Hz] (reserved for the generator issue).
     df,
+    /// S-N exponent k of N·ΔF^k = C for DEL_dirlik.
+    k_SN,
+    /// Reference cycle count of DEL_dirlik.
+    N_ref,
+    /// Duration [s] whose cycles DEL_dirlik counts.
+    T_DEL,
     RoadSource,
     RoadClass,
     Seed,
@@ -133,11 +141,12 @@ pub mod vr_base {
     pub const OUTPUT: u32 = 100;
     /// Outputs the FMU adds: F_total = 200.
     pub const FMU_OUTPUT: u32 = 200;
-    /// Calculated parameters: f_1..f_9 = 301..309, F_stat, sigma_F, F_max, F_min = 310..313.
+    /// Calculated parameters: f_1..f_9 = 301..309, F_stat, sigma_F, F_max, F_min = 310..313,
+    /// DEL_dirlik = 314.
     pub const CALCULATED: u32 = 300;
     /// `Params::FIELDS` in order: m_S = 1000, ...
     pub const PARAM: u32 = 1000;
-    /// Real parameters the FMU adds: f_max = 1100, df = 1101.
+    /// Real parameters the FMU adds: f_max = 1100, df = 1101, k_SN, N_ref, T_DEL = 1102..1104.
     pub const FMU_PARAM: u32 = 1100;
     /// Integer parameters: road_source = 2000, road_class, seed, mode, road_generator.
     pub const INTEGER: u32 = 2000;
@@ -156,6 +165,12 @@ pub mod defaults {
     pub const F_MAX: f64 = 20.0;
     /// 1025 spectral lines over 0..20 Hz.
     pub const DF: f64 = 20.0 / 1025.0;
+    /// S-N exponent of DEL_dirlik (`crate::fatigue::DEFAULT_K`).
+    pub const K_SN: f64 = crate::fatigue::DEFAULT_K;
+    /// Reference cycle count of DEL_dirlik (`crate::fatigue::DEFAULT_N_REF`).
+    pub const N_REF: f64 = crate::fatigue::DEFAULT_N_REF;
+    /// DEL_dirlik counts the cycles of one hour.
+    pub const T_DEL: f64 = crate::fatigue::spectral::DEFAULT_DURATION;
 }
 
 fn param(
@@ -318,6 +333,11 @@ pub fn build(model: &Model) -> Vec<Variable> {
         ),
         ("F_max", "F_stat + 3 sigma_F, eq. (70)", Calculated::F_max),
         ("F_min", "F_stat - 3 sigma_F, eq. (70)", Calculated::F_min),
+        (
+            "DEL_dirlik",
+            "Damage-equivalent load range (Dirlik 1985) of F for the current v and road: (sum n dF^k / N_ref)^(1/k) with k = k_SN over the cycles of T_DEL (docs/fatigue.md)",
+            Calculated::DEL_dirlik,
+        ),
     ];
     for (j, (name, desc, c)) in calc.into_iter().enumerate() {
         v.push(computed(
@@ -374,6 +394,33 @@ pub fn build(model: &Model) -> Vec<Variable> {
         Some(0.0),
         "Line spacing of the periodic road realization (road_source 3 with mode 2 or road_generator 2); it repeats after 1/df, refined to 1/(stopTime - startTime) when that is longer".into(),
         Binding::df,
+    ));
+    v.push(param(
+        "k_SN".into(),
+        vr_base::FMU_PARAM + 2,
+        "1",
+        defaults::K_SN,
+        Some(0.0),
+        "S-N exponent k of N dF^k = C (ranges) for DEL_dirlik".into(),
+        Binding::k_SN,
+    ));
+    v.push(param(
+        "N_ref".into(),
+        vr_base::FMU_PARAM + 3,
+        "1",
+        defaults::N_REF,
+        Some(0.0),
+        "Reference cycle count of DEL_dirlik (the DEL does that damage in N_ref cycles)".into(),
+        Binding::N_ref,
+    ));
+    v.push(param(
+        "T_DEL".into(),
+        vr_base::FMU_PARAM + 4,
+        "s",
+        defaults::T_DEL,
+        Some(0.0),
+        "Duration whose cycles DEL_dirlik counts".into(),
+        Binding::T_DEL,
     ));
     v.push(int_param(
         "road_source",
@@ -560,6 +607,11 @@ mod tests {
         assert_eq!(by_name("F_total"), 200);
         assert_eq!(by_name("f_1"), 301);
         assert_eq!(by_name("F_min"), 313);
+        assert_eq!(by_name("DEL_dirlik"), 314);
+        assert_eq!(by_name("df"), 1101);
+        assert_eq!(by_name("k_SN"), 1102);
+        assert_eq!(by_name("N_ref"), 1103);
+        assert_eq!(by_name("T_DEL"), 1104);
         assert_eq!(by_name("m_S"), 1000);
         assert_eq!(by_name("f_max"), 1100);
         assert_eq!(by_name("road_source"), 2000);

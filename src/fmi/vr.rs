@@ -200,6 +200,9 @@ pub const KINGPIN_VR_F_max: u32 = 312;
 /// F_min (calculatedParameter, Real) [N]: F_stat - 3 sigma_F, eq. (70)
 pub const KINGPIN_VR_F_min: u32 = 313;
 
+/// DEL_dirlik (calculatedParameter, Real) [N]: Damage-equivalent load range (Dirlik 1985) of F for the current v and road: (sum n dF^k / N_ref)^(1/k) with k = k_SN over the cycles of T_DEL (docs/fatigue.md)
+pub const KINGPIN_VR_DEL_dirlik: u32 = 314;
+
 /// m_S (parameter, Real) [kg]: Tractor body mass
 pub const KINGPIN_VR_m_S: u32 = 1000;
 
@@ -355,6 +358,15 @@ pub const KINGPIN_VR_f_max: u32 = 1100;
 
 /// df (parameter, Real) [Hz]: Line spacing of the periodic road realization (road_source 3 with mode 2 or road_generator 2); it repeats after 1/df, refined to 1/(stopTime - startTime) when that is longer
 pub const KINGPIN_VR_df: u32 = 1101;
+
+/// k_SN (parameter, Real) [1]: S-N exponent k of N dF^k = C (ranges) for DEL_dirlik
+pub const KINGPIN_VR_k_SN: u32 = 1102;
+
+/// N_ref (parameter, Real) [1]: Reference cycle count of DEL_dirlik (the DEL does that damage in N_ref cycles)
+pub const KINGPIN_VR_N_ref: u32 = 1103;
+
+/// T_DEL (parameter, Real) [s]: Duration whose cycles DEL_dirlik counts
+pub const KINGPIN_VR_T_DEL: u32 = 1104;
 
 /// road_source (parameter, Integer): 1 = six inputs zeta_1..zeta_6; 2 = zeta_1 only, delayed to axles 2-6 by eqs. (26)-(30); 3 = internal seeded ISO 8608 generator
 pub const KINGPIN_VR_road_source: u32 = 2000;

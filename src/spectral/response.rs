@@ -242,6 +242,34 @@ impl Spectral {
         v: f64,
         h_grid: &[C64],
     ) -> Result<[f64; N], SpectralError> {
+        self.weighted_from_grid(road, v, h_grid, |w| {
+            let mut p = [1.0; N];
+            for j in 1..N {
+                p[j] = p[j - 1] * (w * w);
+            }
+            p
+        })
+    }
+
+    /// m_0, m_1, m_2, m_3, m_4 of S_F (every power of ω up to 4) in the band and quadrature of
+    /// σ_F: m_0, m_2 and m_4 are bit for bit those of [`Self::moments`]. m_1 enters
+    /// spectral fatigue (Dirlik, Tovo–Benasciutti: `crate::fatigue::spectral`).
+    pub fn moments_0_to_4(&self, road: &Road, v: f64, h_grid: &[C64]) -> Result<[f64; 5], SpectralError> {
+        check_speed(v)?;
+        self.weighted_from_grid(road, v, h_grid, |w| {
+            let w2 = w * w;
+            [1.0, w, w2, w2 * w, w2 * w2]
+        })
+    }
+
+    /// ∫ weights(ω)·S_F(ω) dω for every weight at once, by the trapezoid rule of σ_F.
+    fn weighted_from_grid<const N: usize>(
+        &self,
+        road: &Road,
+        v: f64,
+        h_grid: &[C64],
+        weights: impl Fn(f64) -> [f64; N],
+    ) -> Result<[f64; N], SpectralError> {
         let exc = Excitation {
             road: *road,
             l_op: self.model.params.l_op,
@@ -255,13 +283,11 @@ impl Spectral {
             return Ok(m);
         }
         let s_F = |omega: f64, h: C64| h.norm_sqr() * exc.S_df(omega);
-        // Trapezoid of ω^{2j}·S_F for every j at once.
+        // Trapezoid of weight_j(ω)·S_F for every j at once.
         let mut add = |w0: f64, s0: f64, w1: f64, s1: f64| {
-            let (mut p0, mut p1) = (1.0, 1.0);
-            for mj in m.iter_mut() {
-                *mj += 0.5 * (p0 * s0 + p1 * s1) * (w1 - w0);
-                p0 *= w0 * w0;
-                p1 *= w1 * w1;
+            let (p0, p1) = (weights(w0), weights(w1));
+            for (j, mj) in m.iter_mut().enumerate() {
+                *mj += 0.5 * (p0[j] * s0 + p1[j] * s1) * (w1 - w0);
             }
         };
         let (mut w_prev, mut s_prev) = (lo, s_F(lo, self.h_F(lo, v)));

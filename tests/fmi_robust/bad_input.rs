@@ -279,7 +279,7 @@ fn unknown_and_mistyped_value_references_are_named() {
     let mut b = [0 as fmi2Boolean; 1];
     let mut s = [ptr::null::<c_char>(); 1];
     unsafe {
-        for bad in [0u32, 7, 99, 314, 999, 1099, 1102, 1999, 2005, 123_456, u32::MAX] {
+        for bad in [0u32, 7, 99, 315, 999, 1099, 1105, 1999, 2005, 123_456, u32::MAX] {
             assert_error_names(
                 &fmu,
                 fmi2GetReal(c, [bad].as_ptr(), 1, y.as_mut_ptr()),
@@ -432,6 +432,12 @@ fn bad_parameter_values_are_refused_by_name() {
         ("f_max", -20.0, "> 0"),
         ("df", 0.0, "> 0"),
         ("df", f64::NAN, "finite"),
+        ("k_SN", 0.0, "> 0"),
+        ("k_SN", -5.0, "> 0"),
+        ("N_ref", 0.0, "> 0"),
+        ("N_ref", f64::INFINITY, "finite"),
+        ("T_DEL", -3600.0, "> 0"),
+        ("T_DEL", f64::NAN, "finite"),
     ];
     let fmu = Fmu::new("params");
     fmu.setup_and_enter();

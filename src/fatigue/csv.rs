@@ -1,0 +1,184 @@
+//! Streaming rainflow of one column of a CSV file (the `kingpin rainflow` input): the file is
+//! read line by line, so memory is the counter's residue, not the file. Errors name the line.
+#![allow(non_snake_case)]
+
+use super::rainflow::{Cycle, Rainflow, RainflowOptions, RainflowSummary, RangeMeanMatrix, HEADER};
+use super::FatigueError;
+use std::io::{BufRead, BufReader, Write};
+use std::path::Path;
+
+/// The column `kingpin rainflow` reads by default.
+pub const DEFAULT_COLUMN: &str = "F";
+
+/// Reads one named column of a CSV with a header line, one value per call.
+pub struct ColumnReader<R: BufRead> {
+    reader: R,
+    column: String,
+    index: usize,
+    line: u64,
+    buf: String,
+}
+
+fn io(e: std::io::Error) -> FatigueError {
+    FatigueError::Io(e.to_string())
+}
+
+impl<R: BufRead> ColumnReader<R> {
+    /// Reads the header and finds `column` (exact match after trimming spaces and quotes).
+    pub fn new(mut reader: R, column: &str) -> Result<ColumnReader<R>, FatigueError> {
+        let mut header = String::new();
+        if reader.read_line(&mut header).map_err(io)? == 0 {
+            return Err(FatigueError::Csv {
+                line: 1,
+                message: "the file is empty (a header line is expected)".into(),
+            });
+        }
+        let header = header.trim_end_matches(['\n', '\r']).to_string();
+        let index = header
+            .split(',')
+            .position(|h| h.trim().trim_matches('"') == column)
+            .ok_or_else(|| FatigueError::MissingColumn {
+                column: column.into(),
+                header: header.clone(),
+            })?;
+        Ok(ColumnReader {
+            reader,
+            column: column.into(),
+            index,
+            line: 1,
+            buf: String::new(),
+        })
+    }
+
+    /// The line number of the last value read (1-based; the header is line 1).
+    pub fn line(&self) -> u64 {
+        self.line
+    }
+
+    /// The next value; None at the end. Empty lines are skipped; a missing field, a
+    /// non-number, NaN or an infinity is an error naming the line and the column.
+    pub fn next_value(&mut self) -> Result<Option<f64>, FatigueError> {
+        loop {
+            self.buf.clear();
+            if self.reader.read_line(&mut self.buf).map_err(io)? == 0 {
+                return Ok(None);
+            }
+            self.line += 1;
+            let row = self.buf.trim_end_matches(['\n', '\r']);
+            if row.trim().is_empty() {
+                continue;
+            }
+            let bad = |message: String| FatigueError::Csv {
+                line: self.line,
+                message,
+            };
+            let field = row.split(',').nth(self.index).ok_or_else(|| {
+                bad(format!(
+                    "column {:?} (field {}) is missing",
+                    self.column,
+                    self.index + 1
+                ))
+            })?;
+            let field = field.trim();
+            let x: f64 = field
+                .parse()
+                .map_err(|_| bad(format!("column {:?}: {field:?} is not a number", self.column)))?;
+            if !x.is_finite() {
+                return Err(bad(format!(
+                    "column {:?}: {field:?} is not a finite number",
+                    self.column
+                )));
+            }
+            return Ok(Some(x));
+        }
+    }
+}
+
+/// The smallest and largest value of the column (the first pass of a binned count).
+pub fn column_limits<R: BufRead>(reader: R, column: &str) -> Result<(f64, f64, u64), FatigueError> {
+    let mut r = ColumnReader::new(reader, column)?;
+    let (mut lo, mut hi, mut n) = (f64::INFINITY, f64::NEG_INFINITY, 0u64);
+    while let Some(x) = r.next_value()? {
+        lo = lo.min(x);
+        hi = hi.max(x);
+        n += 1;
+    }
+    if n == 0 {
+        (lo, hi) = (0.0, 0.0);
+    }
+    Ok((lo, hi, n))
+}
+
+/// Rainflow of `column`, streaming. `cycles`: writes the header `range,mean,count` and one row
+/// per counted cycle as it is counted. `matrix`: bins every cycle (then write its rows with
+/// [`write_rows`]).
+pub fn rainflow_reader<R: BufRead>(
+    reader: R,
+    column: &str,
+    opts: &RainflowOptions,
+    matrix: Option<RangeMeanMatrix>,
+    mut cycles: Option<&mut dyn Write>,
+) -> Result<(RainflowSummary, Option<RangeMeanMatrix>), FatigueError> {
+    opts.validate()?;
+    let mut r = ColumnReader::new(reader, column)?;
+    let mut rf = Rainflow::new(opts.sn, matrix)?;
+    let mut write_err: Option<std::io::Error> = None;
+    if let Some(w) = cycles.as_mut() {
+        writeln!(w, "{HEADER}").map_err(io)?;
+    }
+    let mut each = |c: &Cycle| {
+        if let (Some(w), None) = (cycles.as_mut(), &write_err) {
+            if let Err(e) = writeln!(w, "{}", c.csv_row()) {
+                write_err = Some(e);
+            }
+        }
+    };
+    while let Some(x) = r.next_value()? {
+        // next_value refuses non-finite numbers with the line, so push cannot fail here.
+        rf.push(x, &mut each)?;
+    }
+    let out = rf.finish(&mut each);
+    if let Some(e) = write_err {
+        return Err(io(e));
+    }
+    Ok(out)
+}
+
+/// Writes `range,mean,count` and the rows.
+pub fn write_rows(mut w: impl Write, rows: &[Cycle]) -> Result<(), FatigueError> {
+    writeln!(w, "{HEADER}").map_err(io)?;
+    for c in rows {
+        writeln!(w, "{}", c.csv_row()).map_err(io)?;
+    }
+    w.flush().map_err(io)
+}
+
+/// `kingpin rainflow FILE [--column NAME] [--k K] [--n-ref N] [--bins B] [--csv]` in one
+/// call: with `csv` the rows go to `out` (one row per cycle, or with bins the B×B matrix;
+/// binning reads the file twice, first for its limits). The summary (stderr) is the Display
+/// of the result.
+pub fn rainflow_file(
+    path: &Path,
+    column: &str,
+    opts: &RainflowOptions,
+    csv: Option<&mut dyn Write>,
+) -> Result<RainflowSummary, FatigueError> {
+    opts.validate()?;
+    let open = || {
+        std::fs::File::open(path)
+            .map(BufReader::new)
+            .map_err(|e| FatigueError::Io(format!("{}: {e}", path.display())))
+    };
+    match opts.bins {
+        None => Ok(rainflow_reader(open()?, column, opts, None, csv)?.0),
+        Some(b) => {
+            let (lo, hi, _) = column_limits(open()?, column)?;
+            let m = RangeMeanMatrix::for_signal(b, lo, hi)?;
+            let (s, m) = rainflow_reader(open()?, column, opts, Some(m), None)?;
+            if let (Some(w), Some(m)) = (csv, m) {
+                write_rows(w, &m.rows())?;
+            }
+            Ok(s)
+        }
+    }
+}
