@@ -4,9 +4,11 @@
 
 use crate::vehicle::{self, Vehicle};
 use crate::{
-    AnalyzeArgs, Command, DriveFormat, ExtremesArgs, FrequenciesArgs, GridArgs, ModelArgs, ParamsArgs,
-    RealizeArgs, SpectraArgs,
+    AnalyzeArgs, Command, DriveFormat, ExtremesArgs, FatigueArgs, FrequenciesArgs, GridArgs, ModelArgs,
+    ParamsArgs, RainflowArgs, RealizeArgs, SnArgs, SpectraArgs,
 };
+use kingpin::fatigue::spectral::{fatigue_table, FatigueOptions, FatigueRow};
+use kingpin::fatigue::{FatigueError, RainflowOptions, SnOptions};
 use kingpin::model::Preset;
 use kingpin::model::{Model, Params};
 use kingpin::realize::drive_file::DriveFile;
@@ -24,7 +26,117 @@ pub fn run(cmd: &Command) -> Result<String, String> {
         Command::Extremes(a) => extremes(a),
         Command::Realize(a) => realize(a),
         Command::Params(a) => params(a),
+        Command::Rainflow(a) => rainflow(a),
+        Command::Fatigue(a) => fatigue(a),
     }
+}
+
+impl SnArgs {
+    fn options(&self) -> SnOptions {
+        SnOptions {
+            k: self.k,
+            n_ref: self.n_ref,
+        }
+    }
+}
+
+/// A fatigue error with the flag it came from.
+fn fatigue_error(command: &str, e: FatigueError) -> String {
+    let flag = |name: &str| match name {
+        "k" => "--k".to_string(),
+        "N_ref" | "n_ref" => "--n-ref".to_string(),
+        "C" => "--C".to_string(),
+        other => format!("--{other}"),
+    };
+    match e {
+        FatigueError::NotPositive { name, value } => {
+            format!("{command}: {}: {value} must be a finite number > 0", flag(name))
+        }
+        FatigueError::Invalid { name, message } => format!("{command}: {}: {message}", flag(name)),
+        FatigueError::MissingColumn { .. } => format!("{command}: --column: {e}"),
+        other => format!("{command}: {other}"),
+    }
+}
+
+/// `kingpin rainflow`: cycles to stdout as they are counted (--csv), the summary to stderr.
+fn rainflow(o: &RainflowArgs) -> Result<String, String> {
+    let opts = RainflowOptions {
+        sn: o.sn.options(),
+        bins: o.bins,
+    };
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    let csv: Option<&mut dyn std::io::Write> = if o.csv { Some(&mut out) } else { None };
+    let summary = kingpin::fatigue::csv::rainflow_file(&o.file, &o.column, &opts, csv)
+        .map_err(|e| fatigue_error("rainflow", e))?;
+    drop(out);
+    eprintln!("kingpin rainflow: {}: {summary}", o.file.display());
+    // The same numbers for scripts, in the shortest form that reads back to the same double.
+    eprintln!(
+        "totals: sum_n_sk={} del={} cycles={} max_range={} max_residue={}",
+        summary.sum_n_sk,
+        summary.del(),
+        summary.cycles(),
+        summary.max_range,
+        summary.max_residue
+    );
+    Ok(String::new())
+}
+
+/// `kingpin fatigue`: the spectral DEL (and damage) table of roads x speeds.
+fn fatigue(o: &FatigueArgs) -> Result<String, String> {
+    let vehicle = o.model.params_for("fatigue")?;
+    let params = vehicle.params;
+    let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
+    let roads: Vec<(String, kingpin::model::Road)> = o
+        .road
+        .iter()
+        .map(|r| {
+            (
+                r.letter().to_string(),
+                kingpin::model::Road {
+                    S_d0: r.S_d0(),
+                    ..params.road
+                },
+            )
+        })
+        .collect();
+    let opts = FatigueOptions {
+        sn: o.sn.options(),
+        duration: o.duration,
+        c: o.c,
+    };
+    let rows = fatigue_table(&spectral, &roads, &o.speeds, &opts).map_err(|e| fatigue_error("fatigue", e))?;
+    if o.csv {
+        let mut s = FatigueRow::header(&opts);
+        s.push('\n');
+        for r in &rows {
+            s.push_str(&r.csv_row());
+            s.push('\n');
+        }
+        return Ok(s);
+    }
+    let mut s = format!(
+        "road  v [m/s]  nu_p [Hz]  DEL_nb [N]  DEL_dirlik [N]  DEL_tb [N]   (k = {}, N_ref = {}, {} s)\n",
+        opts.sn.k, opts.sn.n_ref, opts.duration
+    );
+    for r in &rows {
+        let d = &r.del;
+        s.push_str(&format!(
+            "{:<4}  {:>7}  {:>9.3}  {:>10.1}  {:>14.1}  {:>10.1}",
+            r.road,
+            r.v,
+            d.nu_p,
+            d.del_nb(),
+            d.del_dirlik(),
+            d.del_tb()
+        ));
+        if let Some([nb, dk, tb]) = r.damage {
+            s.push_str(&format!("   D = {nb:.4e} / {dk:.4e} / {tb:.4e}"));
+        }
+        s.push('\n');
+    }
+    Ok(s)
 }
 
 impl ModelArgs {

@@ -48,6 +48,8 @@ pub enum Command {
     Extremes(ExtremesArgs),
     Realize(RealizeArgs),
     Params(ParamsArgs),
+    Rainflow(RainflowArgs),
+    Fatigue(FatigueArgs),
 }
 
 /// Which parameter set the command computes with.
@@ -234,6 +236,77 @@ fn parse_format(s: &str) -> Result<DriveFormat, String> {
         "rpc3" => Ok(DriveFormat::Rpc3),
         other => Err(format!("{other:?} is not csv or rpc3")),
     }
+}
+
+/// The S-N line N dF^k = C and the reference cycle count of the damage-equivalent load.
+#[derive(Debug, Args, Clone)]
+pub struct SnArgs {
+    /// Slope k of the S-N line N dF^k = C
+    #[arg(long, value_name = "K", default_value_t = kingpin::fatigue::DEFAULT_K, allow_negative_numbers = true)]
+    pub k: f64,
+    /// Cycles N_ref of the damage-equivalent load
+    #[arg(long = "n-ref", value_name = "N", default_value_t = kingpin::fatigue::DEFAULT_N_REF, allow_negative_numbers = true)]
+    pub n_ref: f64,
+}
+
+/// Rainflow cycles of a load history (ASTM E1049-85) and its damage-equivalent load
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "FILE is a CSV with a header line (one column is counted, F by default) or an RPC \
+                  III file (.rsp, .tim, .drv: the channel of that name). Ranges, not amplitudes; the \
+                  residue counts as half cycles; DEL = (sum n_i dF_i^k / N_ref)^(1/k). CSV header: \
+                  range,mean,count (count 0.5 for a half cycle; with --bins a BxB range-mean \
+                  matrix). The summary (cycles, DEL, largest range) goes to stderr."
+)]
+pub struct RainflowArgs {
+    /// The load history
+    #[arg(value_name = "FILE")]
+    pub file: PathBuf,
+    /// Column (CSV) or channel (RPC III) to count
+    #[arg(long, value_name = "NAME", default_value = kingpin::fatigue::csv::DEFAULT_COLUMN)]
+    pub column: String,
+    #[command(flatten)]
+    pub sn: SnArgs,
+    /// Count into a B x B range-mean matrix instead of one row per cycle
+    #[arg(long, value_name = "B")]
+    pub bins: Option<usize>,
+    /// Print the cycles as CSV on stdout
+    #[arg(long)]
+    pub csv: bool,
+}
+
+/// Spectral fatigue of F: narrow-band, Dirlik and Tovo-Benasciutti DEL from S_F
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "From the spectral moments m0, m1, m2, m4 of S_F (the band and quadrature of \
+                  sigma_F); the cycles of --duration. CSV header: \
+                  road,v,k,n_ref,duration,nu_p,DEL_nb,DEL_dirlik,DEL_tb, and with --C the damage \
+                  over the duration: D_nb,D_dirlik,D_tb."
+)]
+pub struct FatigueArgs {
+    /// ISO 8608 road classes A..H, comma-separated
+    #[arg(long, value_name = "CLASSES", default_value = "B,C,D", value_parser = parse_roads)]
+    pub road: Classes,
+    /// Speeds in m/s, comma-separated
+    #[arg(long, value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
+    pub speeds: Speeds,
+    #[command(flatten)]
+    pub sn: SnArgs,
+    /// Duration in s whose cycles the DEL and the damage count
+    #[arg(long, value_name = "S", default_value_t = kingpin::fatigue::spectral::DEFAULT_DURATION, allow_negative_numbers = true)]
+    pub duration: f64,
+    /// C of the S-N line N dF^k = C: adds the damage columns
+    #[arg(long = "C", value_name = "C", allow_negative_numbers = true)]
+    pub c: Option<f64>,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub grid: GridArgs,
+    /// Print CSV instead of the text table
+    #[arg(long)]
+    pub csv: bool,
 }
 
 /// Prints the complete parameter set as a TOML vehicle file, or writes it as SSP 1.0

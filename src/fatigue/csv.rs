@@ -1,5 +1,6 @@
-//! Streaming rainflow of one column of a CSV file (the `kingpin rainflow` input): the file is
-//! read line by line, so memory is the counter's residue, not the file. Errors name the line.
+//! Rainflow of one column of a file (the `kingpin rainflow` input). A CSV is streamed line by
+//! line, so memory is the counter's residue, not the file; errors name the line. An RPC III file
+//! (`.rsp`, `.tim`, `.drv`) is read with [`crate::rpc3`] and counted on its named channel.
 #![allow(non_snake_case)]
 
 use super::rainflow::{Cycle, Rainflow, RainflowOptions, RainflowSummary, RangeMeanMatrix, HEADER};
@@ -117,10 +118,27 @@ pub fn rainflow_reader<R: BufRead>(
     column: &str,
     opts: &RainflowOptions,
     matrix: Option<RangeMeanMatrix>,
-    mut cycles: Option<&mut dyn Write>,
+    cycles: Option<&mut dyn Write>,
 ) -> Result<(RainflowSummary, Option<RangeMeanMatrix>), FatigueError> {
     opts.validate()?;
     let mut r = ColumnReader::new(reader, column)?;
+    rainflow_series(
+        std::iter::from_fn(|| r.next_value().transpose()),
+        opts,
+        matrix,
+        cycles,
+    )
+}
+
+/// Rainflow of a series of samples (an error item stops the count and is returned), with the
+/// outputs of [`rainflow_reader`].
+pub fn rainflow_series(
+    series: impl IntoIterator<Item = Result<f64, FatigueError>>,
+    opts: &RainflowOptions,
+    matrix: Option<RangeMeanMatrix>,
+    mut cycles: Option<&mut dyn Write>,
+) -> Result<(RainflowSummary, Option<RangeMeanMatrix>), FatigueError> {
+    opts.validate()?;
     let mut rf = Rainflow::new(opts.sn, matrix)?;
     let mut write_err: Option<std::io::Error> = None;
     if let Some(w) = cycles.as_mut() {
@@ -133,9 +151,8 @@ pub fn rainflow_reader<R: BufRead>(
             }
         }
     };
-    while let Some(x) = r.next_value()? {
-        // next_value refuses non-finite numbers with the line, so push cannot fail here.
-        rf.push(x, &mut each)?;
+    for x in series {
+        rf.push(x?, &mut each)?;
     }
     let out = rf.finish(&mut each);
     if let Some(e) = write_err {
@@ -164,6 +181,9 @@ pub fn rainflow_file(
     csv: Option<&mut dyn Write>,
 ) -> Result<RainflowSummary, FatigueError> {
     opts.validate()?;
+    if crate::rpc3::is_rpc3_path(path) {
+        return rainflow_rpc3(path, column, opts, csv);
+    }
     let open = || {
         std::fs::File::open(path)
             .map(BufReader::new)
@@ -175,6 +195,38 @@ pub fn rainflow_file(
             let (lo, hi, _) = column_limits(open()?, column)?;
             let m = RangeMeanMatrix::for_signal(b, lo, hi)?;
             let (s, m) = rainflow_reader(open()?, column, opts, Some(m), None)?;
+            if let (Some(w), Some(m)) = (csv, m) {
+                write_rows(w, &m.rows())?;
+            }
+            Ok(s)
+        }
+    }
+}
+
+/// [`rainflow_file`] of the channel named `column` of an RPC III file.
+fn rainflow_rpc3(
+    path: &Path,
+    column: &str,
+    opts: &RainflowOptions,
+    csv: Option<&mut dyn Write>,
+) -> Result<RainflowSummary, FatigueError> {
+    let file = crate::rpc3::read_file(path).map_err(|e| FatigueError::Io(e.to_string()))?;
+    let Some(channel) = file.channel(column) else {
+        let names: Vec<&str> = file.channels.iter().map(|c| c.name.as_str()).collect();
+        return Err(FatigueError::MissingColumn {
+            column: column.to_string(),
+            header: names.join(","),
+        });
+    };
+    let values = &channel.values;
+    let series = || values.iter().map(|&x| Ok(x));
+    match opts.bins {
+        None => Ok(rainflow_series(series(), opts, None, csv)?.0),
+        Some(b) => {
+            let lo = values.iter().cloned().fold(f64::INFINITY, f64::min);
+            let hi = values.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+            let m = RangeMeanMatrix::for_signal(b, lo, hi)?;
+            let (s, m) = rainflow_series(series(), opts, Some(m), None)?;
             if let (Some(w), Some(m)) = (csv, m) {
                 write_rows(w, &m.rows())?;
             }
