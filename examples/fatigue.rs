@@ -1,5 +1,6 @@
-//! Fatigue from the library, until the `kingpin` CLI has `rainflow` and `fatigue`
-//! (tests/python/test_fatigue.py and test_fmu_fatigue.py use this; see docs/fatigue.md):
+//! Fatigue from the library for the Python tests (tests/python/test_fatigue.py and
+//! test_fmu_fatigue.py; `spectral --set NAME=VALUE` sets any model parameter). Users run
+//! `kingpin rainflow` and `kingpin fatigue` (see docs/fatigue.md):
 //!
 //!   fatigue rainflow FILE [--column NAME] [--k K] [--n-ref N] [--bins B]
 //!       stdout: `range,mean,count`, one row per cycle (with --bins the B×B matrix);
