@@ -28,7 +28,72 @@ pub fn run(cmd: &Command) -> Result<String, String> {
         Command::Params(a) => params(a),
         Command::Rainflow(a) => rainflow(a),
         Command::Fatigue(a) => fatigue(a),
+        Command::Mission(a) => mission(a),
     }
+}
+
+/// `kingpin mission`: per segment hours, DEL and damage share; the life DEL and the rig hours.
+fn mission(o: &crate::MissionArgs) -> Result<String, String> {
+    use crate::mission::{evaluate, Mission, HEADER, SUMMARY_HEADER};
+    let sn = o.sn.options();
+    sn.validate().map_err(|e| fatigue_error("mission", e))?;
+    let m = Mission::load(&o.file).map_err(|e| format!("mission: {e}"))?;
+    let r = evaluate(&m, sn, &o.grid).map_err(|e| format!("mission: {}: {e}", o.file.display()))?;
+    let rig_text = match r.rig {
+        Some((seg, hours)) => format!("{seg},{hours}"),
+        None => ",".to_string(),
+    };
+    if let Some(path) = &o.summary_csv {
+        let row = format!("{SUMMARY_HEADER}\n{},{},{rig_text}\n", m.life_km, r.del_life);
+        write_atomically(path, row.as_bytes()).map_err(|e| format!("mission: --summary-csv: {e}"))?;
+    }
+    eprintln!(
+        "kingpin mission: life {} km in {:.1} h: DEL_life = {:.1} N (Dirlik, k = {}, N_ref = {})",
+        m.life_km,
+        r.segments.iter().map(|s| s.hours).sum::<f64>(),
+        r.del_life,
+        sn.k,
+        sn.n_ref
+    );
+    match (r.rig, &m.rig) {
+        (Some((seg, hours)), Some(rig)) => eprintln!(
+            "kingpin mission: the rig replays segment {seg} scaled by {}: {hours:.2} h give the life damage",
+            rig.scale
+        ),
+        _ => eprintln!("kingpin mission: no [rig] table: no rig duration"),
+    }
+    let mut s = String::new();
+    if o.csv {
+        s.push_str(HEADER);
+        s.push('\n');
+        for (i, g) in r.segments.iter().enumerate() {
+            s.push_str(&format!(
+                "{},{},{},{},{},{},{}\n",
+                i + 1,
+                g.label,
+                g.v,
+                g.vehicle,
+                g.hours,
+                g.del_dirlik,
+                g.damage_share
+            ));
+        }
+    } else {
+        s.push_str("segment  road  v [m/s]  vehicle      hours  DEL_dirlik [N]  damage share\n");
+        for (i, g) in r.segments.iter().enumerate() {
+            s.push_str(&format!(
+                "{:>7}  {:<4}  {:>7}  {:<10}  {:>8.1}  {:>14.1}  {:>12.4}\n",
+                i + 1,
+                g.label,
+                g.v,
+                g.vehicle,
+                g.hours,
+                g.del_dirlik,
+                g.damage_share
+            ));
+        }
+    }
+    Ok(s)
 }
 
 impl SnArgs {
@@ -174,7 +239,7 @@ impl ModelArgs {
 
 impl GridArgs {
     /// The grid; f_max defaults to the vehicle file's road.f_max.
-    fn spectral_options(&self, vehicle: &Vehicle) -> SpectralOptions {
+    pub fn spectral_options(&self, vehicle: &Vehicle) -> SpectralOptions {
         let d = SpectralOptions::default();
         SpectralOptions {
             f_max: self.f_max.unwrap_or(vehicle.f_max),

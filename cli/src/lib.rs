@@ -6,6 +6,7 @@
 #![allow(non_snake_case)]
 
 pub mod commands;
+pub mod mission;
 pub mod ssv;
 pub mod vehicle;
 
@@ -50,6 +51,7 @@ pub enum Command {
     Params(ParamsArgs),
     Rainflow(RainflowArgs),
     Fatigue(FatigueArgs),
+    Mission(MissionArgs),
 }
 
 /// Which parameter set the command computes with.
@@ -307,6 +309,33 @@ pub struct FatigueArgs {
     /// Print CSV instead of the text table
     #[arg(long)]
     pub csv: bool,
+}
+
+/// Life damage of a mission profile and the rig test duration
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "FILE.toml: life_km, then one [[segment]] per road/speed/load state (road = \"B\" or \
+                  psd = [S_d0, w]; speed in m/s; share of life_km, the shares summing to 1; \
+                  optional vehicle = \"FILE.toml\"), and an optional [rig] table (segment, 1-based; \
+                  scale s, damage ~ s^k). Dirlik damage adds over the segments (Miner). CSV header: \
+                  segment,road,v,vehicle,hours,DEL_dirlik,damage_share. The life DEL and the rig hours \
+                  go to stderr; --summary-csv FILE writes life_km,DEL_life,rig_segment,rig_hours."
+)]
+pub struct MissionArgs {
+    /// The mission profile (TOML)
+    #[arg(value_name = "FILE.toml")]
+    pub file: PathBuf,
+    #[command(flatten)]
+    pub sn: SnArgs,
+    #[command(flatten)]
+    pub grid: GridArgs,
+    /// Print CSV instead of the text table
+    #[arg(long)]
+    pub csv: bool,
+    /// Write the one-row summary (life_km,DEL_life,rig_segment,rig_hours) to FILE
+    #[arg(long = "summary-csv", value_name = "FILE")]
+    pub summary_csv: Option<PathBuf>,
 }
 
 /// Prints the complete parameter set as a TOML vehicle file, or writes it as SSP 1.0

@@ -1,0 +1,397 @@
+//! Mission profiles (`kingpin mission FILE.toml`): the life of the vehicle as segments of road,
+//! speed and load state, their damage by the Dirlik method, the life DEL, and how long the rig
+//! must replay one segment's drive file to do the life damage.
+//!
+//! ```toml
+//! life_km = 1000000          # design life, km
+//! [[segment]]                # one per road/speed/load state
+//! road = "B"                 # an ISO class, or psd = [S_d0, w]
+//! speed = 25                 # m/s
+//! share = 0.7                # share of life_km; the shares sum to 1
+//! vehicle = "laden.toml"     # optional vehicle file (default: the corrected set)
+//! [rig]                      # optional
+//! segment = 2                # 1-based: the segment whose drive file the rig replays
+//! scale = 1.0                # optional load scale factor s (damage ∝ s^k)
+//! ```
+//!
+//! Damage adds linearly (Miner): segment i runs h_i = share_i·life_km/(3.6·v_i) hours and does
+//! Σ n·ΔF^k = S_i (Dirlik over h_i); the life has S = Σ S_i, DEL_life = (S/N_ref)^(1/k), and the
+//! rig, replaying segment r scaled by s, needs S / (s^k·S_r/h_r) hours.
+#![allow(non_snake_case)]
+
+use crate::vehicle::{self, line_col, Vehicle};
+use kingpin::fatigue::spectral::{fatigue_table, FatigueOptions};
+use kingpin::fatigue::SnOptions;
+use kingpin::model::Road;
+use kingpin::road::IsoClass;
+use kingpin::spectral::{Spectral, SpectralOptions};
+use std::path::{Path, PathBuf};
+use toml::de::{DeTable, DeValue};
+use toml::Spanned;
+
+/// The CSV header of the segment table.
+pub const HEADER: &str = "segment,road,v,vehicle,hours,DEL_dirlik,damage_share";
+/// The CSV header of `--summary-csv`.
+pub const SUMMARY_HEADER: &str = "life_km,DEL_life,rig_segment,rig_hours";
+
+/// How far the shares may be from summing to 1 (decimal shares like 0.7 + 0.2 + 0.1 round).
+const SHARE_TOLERANCE: f64 = 1e-9;
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum SegmentRoad {
+    Iso(IsoClass),
+    /// S_d0 [m³/rad] at Ω0 = 1 rad/m and the exponent w.
+    Psd(f64, f64),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Segment {
+    pub road: SegmentRoad,
+    pub speed: f64,
+    pub share: f64,
+    /// As written in the file, and resolved against the mission file's directory.
+    pub vehicle: Option<(String, PathBuf)>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rig {
+    /// 1-based.
+    pub segment: usize,
+    pub scale: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mission {
+    pub life_km: f64,
+    pub segments: Vec<Segment>,
+    pub rig: Option<Rig>,
+}
+
+/// One row of the result.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SegmentResult {
+    pub label: String,
+    pub v: f64,
+    pub vehicle: String,
+    pub hours: f64,
+    pub del_dirlik: f64,
+    /// Σ n·ΔF^k over the segment's hours.
+    pub sum: f64,
+    pub damage_share: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct MissionResult {
+    pub segments: Vec<SegmentResult>,
+    pub life_sum: f64,
+    pub del_life: f64,
+    /// (1-based segment, hours) when the file has a [rig] table.
+    pub rig: Option<(usize, f64)>,
+}
+
+struct Reader<'a> {
+    file: &'a str,
+    text: &'a str,
+}
+
+impl Reader<'_> {
+    fn err(&self, offset: usize, message: String) -> String {
+        let (line, col) = line_col(self.text, offset);
+        format!("{}:{line}:{col}: {message}", self.file)
+    }
+
+    fn number(&self, key: &str, v: &Spanned<DeValue<'_>>) -> Result<f64, String> {
+        let at = v.span().start;
+        let x = match v.get_ref() {
+            DeValue::Float(f) => f.as_str().parse::<f64>().ok(),
+            DeValue::Integer(i) => i64::from_str_radix(i.as_str(), i.radix()).ok().map(|n| n as f64),
+            _ => None,
+        };
+        match x {
+            Some(x) if x.is_finite() => Ok(x),
+            _ => Err(self.err(at, format!("{key} must be a finite number"))),
+        }
+    }
+
+    fn positive(&self, key: &str, v: &Spanned<DeValue<'_>>) -> Result<f64, String> {
+        let x = self.number(key, v)?;
+        if x > 0.0 {
+            Ok(x)
+        } else {
+            Err(self.err(v.span().start, format!("{key} = {x} must be > 0")))
+        }
+    }
+
+    fn unknown(&self, key: &Spanned<std::borrow::Cow<'_, str>>, table: &str, known: &[&str]) -> String {
+        let name: &str = key.get_ref();
+        let closest = known
+            .iter()
+            .min_by_key(|k| strsim::levenshtein(name, k))
+            .copied()
+            .unwrap_or("");
+        self.err(
+            key.span().start,
+            format!(
+                "unknown key {name} in {table}: did you mean {closest}? (keys: {})",
+                known.join(", ")
+            ),
+        )
+    }
+}
+
+const TOP_KEYS: [&str; 3] = ["life_km", "segment", "rig"];
+const SEGMENT_KEYS: [&str; 6] = ["road", "psd", "profile", "speed", "share", "vehicle"];
+const RIG_KEYS: [&str; 2] = ["segment", "scale"];
+
+impl Mission {
+    /// Reads a mission file's text; `path` names it in the errors and anchors relative vehicle
+    /// paths.
+    pub fn parse(text: &str, path: &Path) -> Result<Mission, String> {
+        let file = path.display().to_string();
+        let r = Reader { file: &file, text };
+        let doc = DeTable::parse(text).map_err(|e| {
+            r.err(
+                e.span().map_or(0, |s| s.start),
+                format!("TOML syntax error: {}", e.message().trim_end()),
+            )
+        })?;
+        let doc = doc.get_ref();
+        let dir = path.parent().unwrap_or(Path::new(""));
+        let (mut life_km, mut segments, mut rig) = (None, Vec::new(), None);
+        let mut rig_at = 0;
+        for (key, value) in doc.iter() {
+            match key.get_ref().as_ref() {
+                "life_km" => life_km = Some(r.positive("life_km", value)?),
+                "segment" => {
+                    let DeValue::Array(items) = value.get_ref() else {
+                        return Err(r.err(
+                            value.span().start,
+                            "segment must be an array of tables ([[segment]])".into(),
+                        ));
+                    };
+                    for item in items.iter() {
+                        let DeValue::Table(t) = item.get_ref() else {
+                            return Err(r.err(item.span().start, "each [[segment]] must be a table".into()));
+                        };
+                        segments.push(r.segment(t, item.span().start, segments.len() + 1, dir)?);
+                    }
+                }
+                "rig" => {
+                    let DeValue::Table(t) = value.get_ref() else {
+                        return Err(r.err(value.span().start, "rig must be a table ([rig])".into()));
+                    };
+                    rig_at = value.span().start;
+                    rig = Some(r.rig(t, rig_at)?);
+                }
+                _ => return Err(r.unknown(key, "the mission", &TOP_KEYS)),
+            }
+        }
+        let life_km = life_km.ok_or_else(|| format!("{file}: life_km is missing (the design life in km)"))?;
+        if segments.is_empty() {
+            return Err(format!("{file}: no [[segment]]: a mission needs at least one"));
+        }
+        let sum: f64 = segments.iter().map(|s| s.share).sum();
+        if (sum - 1.0).abs() > SHARE_TOLERANCE {
+            return Err(format!(
+                "{file}: the shares of the {} segments sum to {sum}, not 1",
+                segments.len()
+            ));
+        }
+        if let Some(rg) = &rig {
+            if rg.segment > segments.len() {
+                return Err(r.err(
+                    rig_at,
+                    format!(
+                        "rig.segment = {} but the mission has {} segments (1-based)",
+                        rg.segment,
+                        segments.len()
+                    ),
+                ));
+            }
+        }
+        Ok(Mission {
+            life_km,
+            segments,
+            rig,
+        })
+    }
+
+    /// Reads and parses a mission file.
+    pub fn load(path: &Path) -> Result<Mission, String> {
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        Mission::parse(&text, path)
+    }
+}
+
+impl Reader<'_> {
+    fn segment(&self, t: &DeTable<'_>, at: usize, number: usize, dir: &Path) -> Result<Segment, String> {
+        let name = |k: &str| format!("segment {number}: {k}");
+        let (mut road, mut speed, mut share, mut vehicle) = (None, None, None, None);
+        for (key, value) in t.iter() {
+            let k: &str = key.get_ref();
+            let v_at = value.span().start;
+            match k {
+                "road" | "psd" | "profile" if road.is_some() => {
+                    return Err(self.err(v_at, format!("{}: give one of road, psd or profile", name(k))))
+                }
+                "road" => {
+                    let letter = value.get_ref().as_str().unwrap_or("");
+                    road = Some(SegmentRoad::Iso(IsoClass::from_letter(letter).ok_or_else(
+                        || {
+                            self.err(
+                                v_at,
+                                format!("{} must be an ISO 8608 class \"A\"..\"H\"", name(k)),
+                            )
+                        },
+                    )?));
+                }
+                "psd" => {
+                    let DeValue::Array(a) = value.get_ref() else {
+                        return Err(self.err(v_at, format!("{} must be [S_d0, w]", name(k))));
+                    };
+                    let xs: Vec<&Spanned<DeValue<'_>>> = a.iter().collect();
+                    let [s0, w] = xs[..] else {
+                        return Err(self.err(v_at, format!("{} must be [S_d0, w]", name(k))));
+                    };
+                    road = Some(SegmentRoad::Psd(
+                        self.positive(&name("psd S_d0"), s0)?,
+                        self.positive(&name("psd w"), w)?,
+                    ));
+                }
+                "profile" => {
+                    return Err(self.err(
+                        v_at,
+                        format!(
+                            "{}: measured-profile segments are not supported yet; use road or psd",
+                            name(k)
+                        ),
+                    ))
+                }
+                "speed" => speed = Some(self.positive(&name(k), value)?),
+                "share" => {
+                    let x = self.number(&name(k), value)?;
+                    if !(0.0..=1.0).contains(&x) || x == 0.0 {
+                        return Err(self.err(v_at, format!("{} = {x} must be in (0, 1]", name(k))));
+                    }
+                    share = Some(x);
+                }
+                "vehicle" => {
+                    let p = value.get_ref().as_str().ok_or_else(|| {
+                        self.err(v_at, format!("{} must be a file name (a string)", name(k)))
+                    })?;
+                    vehicle = Some((p.to_string(), dir.join(p)));
+                }
+                _ => return Err(self.unknown(key, &format!("segment {number}"), &SEGMENT_KEYS)),
+            }
+        }
+        let missing = |k: &str| self.err(at, format!("segment {number}: {k} is missing"));
+        Ok(Segment {
+            road: road.ok_or_else(|| missing("road (or psd)"))?,
+            speed: speed.ok_or_else(|| missing("speed"))?,
+            share: share.ok_or_else(|| missing("share"))?,
+            vehicle,
+        })
+    }
+
+    fn rig(&self, t: &DeTable<'_>, at: usize) -> Result<Rig, String> {
+        let (mut segment, mut scale) = (None, 1.0);
+        for (key, value) in t.iter() {
+            match key.get_ref().as_ref() {
+                "segment" => {
+                    let x = self.number("rig.segment", value)?;
+                    if x < 1.0 || x.fract() != 0.0 {
+                        return Err(self.err(
+                            value.span().start,
+                            format!("rig.segment = {x} must be a segment number 1, 2, ..."),
+                        ));
+                    }
+                    segment = Some(x as usize);
+                }
+                "scale" => scale = self.positive("rig.scale", value)?,
+                _ => return Err(self.unknown(key, "[rig]", &RIG_KEYS)),
+            }
+        }
+        Ok(Rig {
+            segment: segment.ok_or_else(|| self.err(at, "rig.segment is missing".into()))?,
+            scale,
+        })
+    }
+}
+
+/// The damage of every segment, the life DEL and the rig hours.
+pub fn evaluate(m: &Mission, sn: SnOptions, grid: &crate::GridArgs) -> Result<MissionResult, String> {
+    let mut segments = Vec::new();
+    for (i, s) in m.segments.iter().enumerate() {
+        let n = i + 1;
+        let veh = match &s.vehicle {
+            Some((_, path)) => vehicle::load(path).map_err(|e| format!("segment {n}: vehicle: {e}"))?,
+            None => Vehicle::from_preset(kingpin::model::Preset::Corrected),
+        };
+        let mut params = veh.params;
+        params.v = s.speed;
+        let (label, road) = match s.road {
+            SegmentRoad::Iso(c) => (
+                c.letter().to_string(),
+                Road {
+                    S_d0: c.S_d0(),
+                    ..params.road
+                },
+            ),
+            SegmentRoad::Psd(S_d0, w) => (
+                format!("psd({S_d0:e};{w})"),
+                Road {
+                    S_d0,
+                    w,
+                    ..params.road
+                },
+            ),
+        };
+        let opts: SpectralOptions = grid.spectral_options(&veh);
+        let spectral = Spectral::new(&params, opts).map_err(|e| format!("segment {n}: {e}"))?;
+        let hours = s.share * m.life_km / (3.6 * s.speed);
+        let fopts = FatigueOptions {
+            sn,
+            duration: hours * 3600.0,
+            c: None,
+        };
+        let row = fatigue_table(&spectral, &[(label.clone(), road)], &[s.speed], &fopts)
+            .map_err(|e| format!("segment {n}: {e}"))?
+            .remove(0);
+        segments.push(SegmentResult {
+            label,
+            v: s.speed,
+            vehicle: s
+                .vehicle
+                .as_ref()
+                .map_or("corrected".into(), |(name, _)| name.clone()),
+            hours,
+            del_dirlik: row.del.del_dirlik(),
+            sum: row.del.sum_dirlik,
+            damage_share: 0.0,
+        });
+    }
+    let life_sum: f64 = segments.iter().map(|s| s.sum).sum();
+    for s in &mut segments {
+        s.damage_share = if life_sum > 0.0 { s.sum / life_sum } else { 0.0 };
+    }
+    let rig = match &m.rig {
+        Some(r) => {
+            let seg = &segments[r.segment - 1];
+            let rate = r.scale.powf(sn.k) * seg.sum / seg.hours;
+            if rate.is_nan() || rate <= 0.0 {
+                return Err(format!(
+                    "rig.segment = {}: its drive file does no damage, so no rig duration reproduces the life",
+                    r.segment
+                ));
+            }
+            Some((r.segment, life_sum / rate))
+        }
+        None => None,
+    };
+    Ok(MissionResult {
+        del_life: sn.del(life_sum),
+        life_sum,
+        segments,
+        rig,
+    })
+}
