@@ -5,7 +5,7 @@
 use crate::vehicle::{self, Vehicle};
 use crate::{
     AnalyzeArgs, Command, DriveFormat, ExtremesArgs, FrequenciesArgs, GridArgs, ModelArgs, ParamsArgs,
-    RealizeArgs, SpectraArgs,
+    PlotArgs, RealizeArgs, SpectraArgs,
 };
 use kingpin::model::Preset;
 use kingpin::model::{Model, Params};
@@ -24,6 +24,7 @@ pub fn run(cmd: &Command) -> Result<String, String> {
         Command::Extremes(a) => extremes(a),
         Command::Realize(a) => realize(a),
         Command::Params(a) => params(a),
+        Command::Plot(a) => plot(a),
     }
 }
 
@@ -440,4 +441,48 @@ fn realize(o: &RealizeArgs) -> Result<String, String> {
         1.0 / file.opts.df,
         file.F_stat
     ))
+}
+
+/// The figures of `kingpin plot`, PNG and SVG, written into --out all or nothing.
+fn plot(o: &PlotArgs) -> Result<String, String> {
+    if o.speeds.len() > crate::plot::MAX_SPEEDS {
+        return Err(format!(
+            "plot: --speeds: {} speeds given, at most {} (one colour each)",
+            o.speeds.len(),
+            crate::plot::MAX_SPEEDS
+        ));
+    }
+    let vehicle = o.model.params_for("plot")?;
+    let created = crate::plot::prepare_out_dir(&o.out).map_err(|e| format!("plot: {e}"))?;
+    let input = crate::plot::PlotInput {
+        params: vehicle.params,
+        f_max: vehicle.f_max,
+        road: o.road,
+        speeds: o.speeds.clone(),
+        seed: o.seed,
+        size: o.size,
+    };
+    let result = (|| {
+        let figures = crate::plot::figures(&input)?;
+        let mut files = Vec::new();
+        let mut s = String::new();
+        for fig in &figures {
+            let r = crate::plot::render(fig, o.size)?;
+            s.push_str(&format!(
+                "wrote {}.png, .svg ({}x{} px): {}\n",
+                o.out.join(r.name).display(),
+                o.size.0,
+                o.size.1,
+                r.title
+            ));
+            files.push((format!("{}.png", r.name), r.png));
+            files.push((format!("{}.svg", r.name), r.svg.into_bytes()));
+        }
+        crate::plot::write_all(&o.out, &files, created)?;
+        Ok(s)
+    })();
+    if result.is_err() && created {
+        let _ = std::fs::remove_dir(&o.out);
+    }
+    result.map_err(|e: String| format!("plot: {e}"))
 }

@@ -6,6 +6,7 @@
 #![allow(non_snake_case)]
 
 pub mod commands;
+pub mod plot;
 pub mod ssv;
 pub mod vehicle;
 
@@ -48,6 +49,7 @@ pub enum Command {
     Extremes(ExtremesArgs),
     Realize(RealizeArgs),
     Params(ParamsArgs),
+    Plot(PlotArgs),
 }
 
 /// Which parameter set the command computes with.
@@ -252,6 +254,57 @@ pub struct ParamsArgs {
     /// instead of printing TOML
     #[arg(long, value_name = "OUT.ssv")]
     pub ssv: Option<PathBuf>,
+}
+
+/// Writes the paper's Figs. 7-14 as PNG and SVG files into a directory
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "Files (each NAME.png and NAME.svg): fig07_iso_classes (S_d of the ISO 8608 classes, log-log), \
+                  fig08_footprint (|H_op|^2), fig09_S_df, fig10_H_F (|H_F|), fig11_S_F (for each speed, \
+                  against f in Hz), fig12_3sigma_speed (3 sigma_F against v, roads B, C, D and --road), \
+                  fig13_F_t (the first 5 s of the realization of --seed), fig14_3sigma_check (3 sigma_F: \
+                  spectral against that realization). The font is embedded; nothing is read from the system. \
+                  Each file is written as NAME.partial and renamed when all are complete."
+)]
+pub struct PlotArgs {
+    /// Directory to write the figures into (created if missing; its parent must exist)
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// ISO 8608 road class A..H of Figs. 9, 11, 13 and 14
+    #[arg(long, value_name = "CLASS", default_value = "C", value_parser = parse_one_road)]
+    pub road: IsoClass,
+    /// Speeds in m/s, comma-separated (at most 10)
+    #[arg(long, value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
+    pub speeds: Speeds,
+    /// Seed of the realization of Figs. 13-14
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
+    pub seed: u64,
+    /// Figure size in pixels, WIDTHxHEIGHT (600x400 .. 4000x4000)
+    #[arg(long, value_name = "WxH", default_value = "1000x700", value_parser = parse_size)]
+    pub size: (u32, u32),
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let bad = || {
+        format!(
+            "{s:?} is not WIDTHxHEIGHT in pixels between {}x{} and {max}x{max}",
+            plot::MIN_SIZE.0,
+            plot::MIN_SIZE.1,
+            max = plot::MAX_SIZE
+        )
+    };
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let (w, h): (u32, u32) = (
+        w.trim().parse().map_err(|_| bad())?,
+        h.trim().parse().map_err(|_| bad())?,
+    );
+    if w < plot::MIN_SIZE.0 || h < plot::MIN_SIZE.1 || w > plot::MAX_SIZE || h > plot::MAX_SIZE {
+        return Err(bad());
+    }
+    Ok((w, h))
 }
 
 fn parse_preset(s: &str) -> Result<Preset, String> {

@@ -4,12 +4,29 @@
 //!   fmu-gen write        regenerate modelDescription.xml, src/fmi/table_gen.rs, src/fmi/vr.rs,
 //!                        include/kingpin_fmu.h
 //!   fmu-gen check        exit 1 if any committed file differs from the code
-//!   fmu-gen doc PATH     write documentation/index.html to PATH
+//!   fmu-gen doc PATH [FIGURE.svg ..]
+//!                        write documentation/index.html to PATH, with the given SVG files
+//!                        (`kingpin plot` writes them) inline, captioned by their file names
 //!   fmu-gen hf SPEED F1,F2,..   print the core's H_F(i·2πf) at speed SPEED [m/s] as CSV
 //!                        (f_hz,re,im): the reference the FMU's sine-response test compares with
 use kingpin::fmi::{codegen, doc_html};
 use std::path::Path;
 use std::process::ExitCode;
+
+/// The documentation page with the SVG files `svgs` inline.
+fn doc(path: &str, svgs: &[&str]) -> Result<(), String> {
+    let figures = svgs
+        .iter()
+        .map(|f| {
+            let text = std::fs::read_to_string(f).map_err(|e| format!("{f}: {e}"))?;
+            let name = Path::new(f)
+                .file_name()
+                .map_or(f.to_string(), |n| n.to_string_lossy().into_owned());
+            doc_html::Figure::new(&name, &text)
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    std::fs::write(path, doc_html::index_html_with_figures(&figures)).map_err(|e| format!("{path}: {e}"))
+}
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -46,10 +63,10 @@ fn main() -> ExitCode {
                 ExitCode::from(1)
             }
         }
-        ["doc", path] => match std::fs::write(path, doc_html::index_html()) {
+        ["doc", path, ref svgs @ ..] => match doc(path, svgs) {
             Ok(()) => ExitCode::SUCCESS,
             Err(e) => {
-                eprintln!("fmu-gen: {path}: {e}");
+                eprintln!("fmu-gen: {e}");
                 ExitCode::from(2)
             }
         },
@@ -64,7 +81,7 @@ fn main() -> ExitCode {
             }
         },
         _ => {
-            eprintln!("usage: fmu-gen write | check | doc PATH | hf SPEED F1,F2,..");
+            eprintln!("usage: fmu-gen write | check | doc PATH [FIGURE.svg ..] | hf SPEED F1,F2,..");
             ExitCode::from(2)
         }
     }

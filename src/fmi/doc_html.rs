@@ -11,6 +11,46 @@ fn esc(s: &str) -> String {
 }
 
 pub fn index_html() -> String {
+    index_html_with_figures(&[])
+}
+
+/// A figure shown inline in the page: an SVG document (`kingpin plot` writes them) and its caption.
+#[derive(Debug, Clone)]
+pub struct Figure {
+    pub caption: String,
+    pub svg: String,
+}
+
+impl Figure {
+    /// The figure of an SVG document; refuses text without an `<svg` element. An XML
+    /// declaration and anything before the `<svg` element are dropped (inline SVG in HTML has none).
+    pub fn new(caption: &str, svg: &str) -> Result<Figure, String> {
+        let start = svg
+            .find("<svg")
+            .ok_or_else(|| format!("{caption}: no <svg> element"))?;
+        let end = svg
+            .rfind("</svg>")
+            .ok_or_else(|| format!("{caption}: no </svg> end tag"))?;
+        Ok(Figure {
+            caption: caption.to_string(),
+            svg: svg[start..end + "</svg>".len()].to_string(),
+        })
+    }
+}
+
+/// The page with `figures` inline (as `<figure>` elements holding the SVG) after the reference.
+pub fn index_html_with_figures(figures: &[Figure]) -> String {
+    let mut figs = String::new();
+    if !figures.is_empty() {
+        figs.push_str("\n<h2>Figures</h2>\n<p>Drawn by <code>kingpin plot</code> for the default parameter set and road C.</p>\n");
+        for f in figures {
+            figs.push_str(&format!(
+                "<figure>\n{}\n<figcaption>{}</figcaption>\n</figure>\n",
+                f.svg,
+                esc(&f.caption)
+            ));
+        }
+    }
     let mut rows = String::new();
     for v in variables::table() {
         let start = v.start.map(|s| format!("{s}")).unwrap_or_else(|| "-".into());
@@ -47,7 +87,7 @@ kingpin. GUID <code>{guid}</code>, crate version {ver}.</p>
 corrected to 2 500 000 N/m as eq. (74) requires) and the spectral method follow the paper
 <em>Application of Modelling and Simulation in Durability Tests of Vehicles and Their
 Components</em>; equation numbers in the descriptions refer to it.</p>
-
+{figs}
 <h2>Conventions</h2>
 <ul>
 <li>SI units throughout; <code>v</code> is in m/s (display unit km/h).</li>
@@ -107,6 +147,7 @@ logStatusError, logStatusWarning, logCalls.</p>
         p = vr_base::PARAM,
         fp = vr_base::FMU_PARAM,
         ip = vr_base::INTEGER,
-        rows = rows
+        rows = rows,
+        figs = figs
     )
 }

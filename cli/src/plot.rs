@@ -1,0 +1,867 @@
+//! `kingpin plot`: the paper's Figs. 7–14 as PNG and SVG files, drawn with `plotters` in memory.
+//!
+//! Headless by construction: text is rendered with DejaVu Sans embedded in the binary
+//! (`cli/fonts/`, registered with plotters' `ab_glyph` backend), so no system font, fontconfig
+//! or external program is used. The output is deterministic: the same inputs give the same bytes
+//! (no timestamps; the PNG has only the image chunks).
+//!
+//! Layout of every single-panel figure of W×H pixels (default 1000×700): the title above the
+//! plot area; the plot area spans the columns [`PLOT_LEFT`, W − [`PLOT_RIGHT`]) and the rows
+//! [`PLOT_TOP`, H − [`PLOT_BOTTOM`]); the axis ranges map linearly onto it (on a logarithmic axis,
+//! log10 of the value does); the legend sits right of the plot area. Curve colours are
+//! [`PALETTE`] in the order of the legend.
+#![allow(non_snake_case)]
+
+use kingpin::model::{Params, Road, F_INDEX};
+use kingpin::realize::realization::Realization;
+use kingpin::realize::RealizeOptions;
+use kingpin::road::{footprint_gain, IsoClass};
+use kingpin::spectral::{Spectral, SpectralOptions};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use std::f64::consts::PI;
+use std::path::{Path, PathBuf};
+
+/// DejaVu Sans 2.37 (Debian fonts-dejavu-core; Bitstream Vera licence, `cli/fonts/`).
+static FONT: &[u8] = include_bytes!("../fonts/DejaVuSans.ttf");
+/// The family name the figures use (plotters' `FontFamily::SansSerif`).
+const FAMILY: &str = "sans-serif";
+
+/// Default figure size in pixels.
+pub const DEFAULT_SIZE: (u32, u32) = (1000, 700);
+/// Smallest and largest figure sizes accepted by `--size`.
+pub const MIN_SIZE: (u32, u32) = (600, 400);
+pub const MAX_SIZE: u32 = 4000;
+/// First column of the plot area.
+pub const PLOT_LEFT: u32 = 100;
+/// Columns right of the plot area (the legend).
+pub const PLOT_RIGHT: u32 = 200;
+/// First row of the plot area (the title above it).
+pub const PLOT_TOP: u32 = 60;
+/// Rows below the plot area (the x-axis labels).
+pub const PLOT_BOTTOM: u32 = 70;
+/// Curve colours, in legend order (speeds, road classes, series).
+pub const PALETTE: [(u8, u8, u8); 10] = [
+    (0x1f, 0x77, 0xb4),
+    (0xd6, 0x27, 0x28),
+    (0x2c, 0xa0, 0x2c),
+    (0xff, 0x7f, 0x0e),
+    (0x94, 0x67, 0xbd),
+    (0x8c, 0x56, 0x4b),
+    (0xe3, 0x77, 0xc2),
+    (0x7f, 0x7f, 0x7f),
+    (0xbc, 0xbd, 0x22),
+    (0x17, 0xbe, 0xcf),
+];
+/// Most speeds one figure shows (one colour each).
+pub const MAX_SPEEDS: usize = PALETTE.len();
+/// Seconds of F(t) shown in Fig. 13.
+pub const REALIZATION_SECONDS: f64 = 5.0;
+/// Grid of the spectral curves (Figs. 9–11): nodes over 0..f_max (σ_F uses the default grid).
+pub const CURVE_POINTS: usize = 4001;
+
+/// The file names (without extension) of the figures, in the paper's order.
+pub const NAMES: [&str; 8] = [
+    "fig07_iso_classes",
+    "fig08_footprint",
+    "fig09_S_df",
+    "fig10_H_F",
+    "fig11_S_F",
+    "fig12_3sigma_speed",
+    "fig13_F_t",
+    "fig14_3sigma_check",
+];
+
+/// What to draw: the parameter set, the road of Figs. 9, 11, 13, 14, the speeds, the seed.
+#[derive(Debug, Clone)]
+pub struct PlotInput {
+    pub params: Params,
+    pub f_max: f64,
+    pub road: IsoClass,
+    pub speeds: Vec<f64>,
+    pub seed: u64,
+    pub size: (u32, u32),
+}
+
+/// One curve.
+#[derive(Debug, Clone)]
+struct Series {
+    label: String,
+    color: RGBColor,
+    points: Vec<(f64, f64)>,
+    /// Draw a marker at each point (short series such as 3σ against speed).
+    markers: bool,
+}
+
+/// One axis: label with unit, range (of the value, also on a logarithmic axis), scale.
+#[derive(Debug, Clone)]
+struct Axis {
+    label: String,
+    range: (f64, f64),
+    log: bool,
+}
+
+#[derive(Debug, Clone)]
+struct Panel {
+    x: Axis,
+    y: Axis,
+    series: Vec<Series>,
+    /// A note inside the panel (top left), e.g. the speed of a stacked panel.
+    note: Option<String>,
+}
+
+/// A figure: title and one or more panels stacked vertically.
+#[derive(Debug, Clone)]
+pub struct Figure {
+    pub name: &'static str,
+    pub title: String,
+    panels: Vec<Panel>,
+}
+
+/// A written figure: its PNG and SVG bytes.
+pub struct Rendered {
+    pub name: &'static str,
+    pub title: String,
+    pub png: Vec<u8>,
+    pub svg: String,
+}
+
+fn color(i: usize) -> RGBColor {
+    let (r, g, b) = PALETTE[i % PALETTE.len()];
+    RGBColor(r, g, b)
+}
+
+fn register_font() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        if plotters::style::register_font(FAMILY, FontStyle::Normal, FONT).is_err() {
+            panic!("the embedded font cli/fonts/DejaVuSans.ttf does not parse");
+        }
+    });
+}
+
+/// `lo..hi` as whole decades around the positive values of `ys` (at most `max_decades` below the top).
+fn decades(ys: impl Iterator<Item = f64>, max_decades: f64) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for y in ys.filter(|y| *y > 0.0 && y.is_finite()) {
+        lo = lo.min(y);
+        hi = hi.max(y);
+    }
+    if !(lo.is_finite() && hi.is_finite()) {
+        return (1e-1, 1e1);
+    }
+    let top = hi.log10().ceil();
+    let bottom = lo.log10().floor().max(top - max_decades).min(top - 1.0);
+    (10f64.powf(bottom), 10f64.powf(top))
+}
+
+/// `0..` a round number above the largest of `ys`.
+fn zero_to_round(ys: impl Iterator<Item = f64>) -> (f64, f64) {
+    let hi = ys.fold(0.0f64, f64::max);
+    if hi <= 0.0 {
+        return (0.0, 1.0);
+    }
+    let step = 10f64.powf((hi * 1.1).log10().floor()) / 2.0;
+    (0.0, ((hi * 1.1) / step).ceil() * step)
+}
+
+fn symmetric_round(ys: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (_, hi) = zero_to_round(ys.map(f64::abs));
+    (-hi, hi)
+}
+
+fn speed_label(v: f64) -> String {
+    format!("v = {v} m/s")
+}
+
+fn road_of(params: &Params, class: IsoClass) -> Road {
+    Road {
+        S_d0: class.S_d0(),
+        ..params.road
+    }
+}
+
+/// The figures for `input`, computed by the library (no drawing yet).
+pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
+    let p = &input.params;
+    let road = road_of(p, input.road);
+    let letter = input.road.letter();
+    let (om_lo, om_hi) = p.road.omega_band();
+    let mut figs = Vec::new();
+
+    // Fig. 7: ISO 8608 classes, S_d(Ω) over the wavelength band, log-log.
+    let n = 400;
+    let omegas: Vec<f64> = (0..=n)
+        .map(|i| om_lo * (om_hi / om_lo).powf(i as f64 / n as f64))
+        .collect();
+    let classes: Vec<Series> = (1..=8)
+        .map(|k| {
+            let c = IsoClass::from_index(k).unwrap();
+            let r = road_of(p, c);
+            Series {
+                label: format!("class {}", c.letter()),
+                color: color(k as usize - 1),
+                points: omegas.iter().map(|&w| (w, r.S_d(w))).collect(),
+                markers: false,
+            }
+        })
+        .collect();
+    let y = decades(classes.iter().flat_map(|s| s.points.iter().map(|q| q.1)), 14.0);
+    figs.push(Figure {
+        name: NAMES[0],
+        title: format!(
+            "Fig. 7: ISO 8608 road classes A-H, S_d(Ω) = S_d(Ω₀)·(Ω/Ω₀)^-{}, L = {}-{} m",
+            p.road.w, p.road.L_min, p.road.L_max
+        ),
+        panels: vec![Panel {
+            x: Axis {
+                label: "angular road frequency Ω = 2π/L [rad/m]".into(),
+                range: (om_lo, om_hi),
+                log: true,
+            },
+            y: Axis {
+                label: "road PSD S_d(Ω) [m³/rad]".into(),
+                range: y,
+                log: true,
+            },
+            series: classes,
+            note: None,
+        }],
+    });
+
+    // Fig. 8: the footprint filter |H_op(Ω)|², log Ω.
+    let footprint = Series {
+        label: format!("l_op = {} m", p.l_op),
+        color: color(0),
+        points: omegas
+            .iter()
+            .map(|&w| (w, footprint_gain(w, p.l_op).powi(2)))
+            .collect(),
+        markers: false,
+    };
+    figs.push(Figure {
+        name: NAMES[1],
+        title: "Fig. 8: fixed-footprint tire filter |H_op(Ω)|² = (sin(Ω·l_op)/(Ω·l_op))², eq. (64)".into(),
+        panels: vec![Panel {
+            x: Axis {
+                label: "angular road frequency Ω [rad/m]".into(),
+                range: (om_lo, om_hi),
+                log: true,
+            },
+            y: Axis {
+                label: "|H_op(Ω)|² [-]".into(),
+                range: (0.0, 1.05),
+                log: false,
+            },
+            series: vec![footprint],
+            note: None,
+        }],
+    });
+
+    // Figs. 9–11: S_df(ω), |H_F(iω)|, S_F(ω) against f = ω/2π for each speed.
+    let curves = Spectral::new(
+        p,
+        SpectralOptions {
+            f_max: input.f_max,
+            n_points: CURVE_POINTS,
+        },
+    )
+    .map_err(|e| e.to_string())?;
+    let mut s_df = Vec::new();
+    let mut h_f = Vec::new();
+    let mut s_f = Vec::new();
+    for (i, &v) in input.speeds.iter().enumerate() {
+        let rows = curves.spectra(&road, v).map_err(|e| e.to_string())?;
+        let mk = |col: usize| Series {
+            label: speed_label(v),
+            color: color(i),
+            points: rows.iter().map(|r| (r[0] / (2.0 * PI), r[col])).collect(),
+            markers: false,
+        };
+        s_df.push(mk(1));
+        let mut h = mk(2);
+        h.points.iter_mut().for_each(|q| q.1 /= 1e6);
+        h_f.push(h);
+        s_f.push(mk(3));
+    }
+    let f_axis = || Axis {
+        label: "frequency f = ω/2π [Hz]".into(),
+        range: (0.0, input.f_max),
+        log: false,
+    };
+    let ys = |s: &[Series]| {
+        s.iter()
+            .flat_map(|s| s.points.iter().map(|q| q.1))
+            .collect::<Vec<_>>()
+    };
+    let y9 = decades(ys(&s_df).into_iter(), 8.0);
+    figs.push(Figure {
+        name: NAMES[2],
+        title: format!("Fig. 9: road excitation S_df(ω) after the tire filter, road {letter}"),
+        panels: vec![Panel {
+            x: f_axis(),
+            y: Axis {
+                label: "S_df(ω) [m²·s/rad]".into(),
+                range: y9,
+                log: true,
+            },
+            series: s_df,
+            note: None,
+        }],
+    });
+    let y10 = zero_to_round(ys(&h_f).into_iter());
+    figs.push(Figure {
+        name: NAMES[3],
+        title: "Fig. 10: kingpin force transmittance |H_F(iω)|, eq. (62)".into(),
+        panels: vec![Panel {
+            x: f_axis(),
+            y: Axis {
+                label: "|H_F(iω)| [MN/m]".into(),
+                range: y10,
+                log: false,
+            },
+            series: h_f,
+            note: None,
+        }],
+    });
+    let y11 = decades(ys(&s_f).into_iter(), 8.0);
+    figs.push(Figure {
+        name: NAMES[4],
+        title: format!("Fig. 11: kingpin force PSD S_F(ω) = |H_F|²·S_df, eq. (67), road {letter}"),
+        panels: vec![Panel {
+            x: f_axis(),
+            y: Axis {
+                label: "S_F(ω) [N²·s/rad]".into(),
+                range: y11,
+                log: true,
+            },
+            series: s_f,
+            note: None,
+        }],
+    });
+
+    // Fig. 12: 3σ_F against speed, roads B, C, D (and --road), on the default grid.
+    let spectral = Spectral::new(
+        p,
+        SpectralOptions {
+            f_max: input.f_max,
+            ..SpectralOptions::default()
+        },
+    )
+    .map_err(|e| e.to_string())?;
+    let mut classes: Vec<IsoClass> = ["B", "C", "D"]
+        .iter()
+        .map(|l| IsoClass::from_letter(l).unwrap())
+        .collect();
+    if !classes.contains(&input.road) {
+        classes.push(input.road);
+        classes.sort_by_key(|c| c.index());
+    }
+    let roads: Vec<Road> = classes.iter().map(|&c| road_of(p, c)).collect();
+    let rows = spectral
+        .analyze(&roads, &input.speeds)
+        .map_err(|e| e.to_string())?;
+    let ns = input.speeds.len();
+    let three_sigma: Vec<Series> = classes
+        .iter()
+        .enumerate()
+        .map(|(i, c)| Series {
+            label: format!("road {}", c.letter()),
+            color: color(i),
+            points: rows[i * ns..(i + 1) * ns]
+                .iter()
+                .map(|r| (r.v, r.three_sigma_F() / 1e3))
+                .collect(),
+            markers: true,
+        })
+        .collect();
+    let v_max = input.speeds.iter().cloned().fold(0.0, f64::max);
+    let v_range = zero_to_round(std::iter::once(v_max));
+    figs.push(Figure {
+        name: NAMES[5],
+        title: format!(
+            "Fig. 12: 3σ_F of the dynamic kingpin force against speed (F_stat = {:.1} kN)",
+            spectral.model.statics.F_stat / 1e3
+        ),
+        panels: vec![Panel {
+            x: Axis {
+                label: "speed v [m/s]".into(),
+                range: v_range,
+                log: false,
+            },
+            y: Axis {
+                label: "3σ_F [kN]".into(),
+                range: zero_to_round(three_sigma.iter().flat_map(|s| s.points.iter().map(|q| q.1))),
+                log: false,
+            },
+            series: three_sigma,
+            note: None,
+        }],
+    });
+
+    // Figs. 13–14: the IDFT realization of F (one period 1/df, on its FFT grid) per speed.
+    let opts = RealizeOptions {
+        f_max: input.f_max,
+        seed: input.seed,
+        ..RealizeOptions::default()
+    };
+    let mut panels = Vec::new();
+    let mut spectral_3s = Vec::new();
+    let mut realized_3s = Vec::new();
+    let road_row = classes.iter().position(|&c| c == input.road).unwrap();
+    for (i, &v) in input.speeds.iter().enumerate() {
+        let mut pv = *p;
+        pv.v = v;
+        pv.road = road;
+        let r = Realization::new(&pv, &opts).map_err(|e| e.to_string())?;
+        let n = r.grid_size();
+        let values = r.output_values(F_INDEX, n).map_err(|e| e.to_string())?;
+        let dt = r.period() / n as f64;
+        let mean = values.iter().sum::<f64>() / n as f64;
+        let sigma = (values.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64).sqrt();
+        realized_3s.push((v, 3.0 * sigma / 1e3));
+        spectral_3s.push((v, rows[road_row * ns + i].three_sigma_F() / 1e3));
+        let shown: Vec<(f64, f64)> = values
+            .iter()
+            .enumerate()
+            .map(|(j, &x)| (j as f64 * dt, x / 1e3))
+            .take_while(|q| q.0 <= REALIZATION_SECONDS)
+            .collect();
+        panels.push((v, i, shown, r.period()));
+    }
+    let f_range = symmetric_round(panels.iter().flat_map(|p| p.2.iter().map(|q| q.1)));
+    let period = panels.first().map_or(0.0, |p| p.3);
+    figs.push(Figure {
+        name: NAMES[6],
+        title: format!(
+            "Fig. 13: realization F(t), road {letter}, seed {}: first {REALIZATION_SECONDS} s of {period:.2} s",
+            input.seed
+        ),
+        panels: panels
+            .into_iter()
+            .map(|(v, i, shown, _)| Panel {
+                x: Axis {
+                    label: "time t [s]".into(),
+                    range: (0.0, REALIZATION_SECONDS),
+                    log: false,
+                },
+                y: Axis {
+                    label: "F [kN]".into(),
+                    range: f_range,
+                    log: false,
+                },
+                series: vec![Series {
+                    label: speed_label(v),
+                    color: color(i),
+                    points: shown,
+                    markers: false,
+                }],
+                note: Some(speed_label(v)),
+            })
+            .collect(),
+    });
+    let y14 = zero_to_round(spectral_3s.iter().chain(&realized_3s).map(|q| q.1));
+    figs.push(Figure {
+        name: NAMES[7],
+        title: format!("Fig. 14: 3σ_F spectral (eq. 68) against the realization of Fig. 13, road {letter}"),
+        panels: vec![Panel {
+            x: Axis {
+                label: "speed v [m/s]".into(),
+                range: v_range,
+                log: false,
+            },
+            y: Axis {
+                label: "3σ_F [kN]".into(),
+                range: y14,
+                log: false,
+            },
+            series: vec![
+                Series {
+                    label: "spectral".into(),
+                    color: color(0),
+                    points: spectral_3s,
+                    markers: true,
+                },
+                Series {
+                    label: "realization".into(),
+                    color: color(1),
+                    points: realized_3s,
+                    markers: true,
+                },
+            ],
+            note: None,
+        }],
+    });
+    Ok(figs)
+}
+
+/// The value a coordinate of `axis` carries (log10 on a logarithmic axis).
+fn coord(axis: &Axis, v: f64) -> Option<f64> {
+    if axis.log {
+        (v > 0.0 && v.is_finite()).then(|| v.log10())
+    } else {
+        v.is_finite().then_some(v)
+    }
+}
+
+/// A tick label: on a logarithmic axis `c` is log10 of the value.
+fn tick(axis: &Axis, c: f64) -> String {
+    if !axis.log {
+        let s = format!("{:.6}", c);
+        let s = s.trim_end_matches('0').trim_end_matches('.');
+        return if s == "-0" { "0".into() } else { s.into() };
+    }
+    let k = c.round();
+    if (c - k).abs() > 1e-9 {
+        return format!("{:.2e}", 10f64.powf(c));
+    }
+    let sup: String = format!("{}", k as i64)
+        .chars()
+        .map(|ch| match ch {
+            '-' => '⁻',
+            '0' => '⁰',
+            '1' => '¹',
+            '2' => '²',
+            '3' => '³',
+            '4' => '⁴',
+            '5' => '⁵',
+            '6' => '⁶',
+            '7' => '⁷',
+            '8' => '⁸',
+            _ => '⁹',
+        })
+        .collect();
+    format!("10{sup}")
+}
+
+/// Number of tick labels: one per decade on a logarithmic axis (thinned to at most 12).
+fn n_labels(axis: &Axis) -> usize {
+    if axis.log {
+        let d = (axis.range.1.log10() - axis.range.0.log10()).round() as usize;
+        let mut step = 1;
+        while d / step > 11 {
+            step += 1;
+        }
+        d / step + 1
+    } else {
+        11
+    }
+}
+
+/// Splits a curve into the runs of points that lie inside `y` (log axes have no zero).
+fn runs(points: &[(f64, f64)], x: &Axis, y: &Axis) -> Vec<Vec<(f64, f64)>> {
+    let (ylo, yhi) = (coord(y, y.range.0).unwrap(), coord(y, y.range.1).unwrap());
+    let mut out: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+    for &(px, py) in points {
+        match (coord(x, px), coord(y, py)) {
+            (Some(cx), Some(cy)) if (ylo..=yhi).contains(&cy) => out.last_mut().unwrap().push((cx, cy)),
+            _ => {
+                if !out.last().unwrap().is_empty() {
+                    out.push(Vec::new());
+                }
+            }
+        }
+    }
+    out.retain(|r| !r.is_empty());
+    out
+}
+
+type DrawResult<DB, T> = Result<T, DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+/// A plot area in pixels: (columns, rows), end exclusive.
+pub type PixelArea = (std::ops::Range<i32>, std::ops::Range<i32>);
+
+/// Draws `fig` on `root`; the plot area of each panel.
+fn draw_figure<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    fig: &Figure,
+) -> DrawResult<DB, Vec<PixelArea>> {
+    root.fill(&WHITE)?;
+    let (w, h) = root.dim_in_pixel();
+    let title = TextStyle::from((FAMILY, 20).into_font())
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Center, VPos::Center));
+    root.draw_text(&fig.title, &title, ((w / 2) as i32, (PLOT_TOP / 2) as i32))?;
+    let n = fig.panels.len() as u32;
+    // The stacked panels share the rows between the title and the x labels of the last one.
+    let inner = h - PLOT_TOP - PLOT_BOTTOM;
+    let mut areas = Vec::new();
+    for (k, panel) in fig.panels.iter().enumerate() {
+        let k = k as u32;
+        let top = PLOT_TOP + k * inner / n;
+        let bottom = PLOT_TOP + (k + 1) * inner / n;
+        let last = k + 1 == n;
+        let area = root.clone().shrink(
+            (0, top as i32),
+            (w, bottom - top + if last { PLOT_BOTTOM } else { 0 }),
+        );
+        areas.push(draw_panel(&area, panel, last, k == 0)?);
+    }
+    Ok(areas)
+}
+
+/// One panel on `area` (whose top row is the panel's first plot row), with the x labels below
+/// it when `x_labels`, the legend right of it when `legend`.
+fn draw_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    panel: &Panel,
+    x_labels: bool,
+    legend: bool,
+) -> DrawResult<DB, PixelArea> {
+    let (w, _) = area.dim_in_pixel();
+    let (x, y) = (&panel.x, &panel.y);
+    let xr = coord(x, x.range.0).unwrap()..coord(x, x.range.1).unwrap();
+    let yr = coord(y, y.range.0).unwrap()..coord(y, y.range.1).unwrap();
+    let mut chart = ChartBuilder::on(&area)
+        .margin_right(PLOT_RIGHT)
+        .margin_left(10)
+        .margin_bottom(if x_labels { 10 } else { 0 })
+        .x_label_area_size(if x_labels { PLOT_BOTTOM - 10 } else { 0 })
+        .y_label_area_size(PLOT_LEFT - 10)
+        .build_cartesian_2d(xr, yr)?;
+    let label_font = (FAMILY, 16).into_font();
+    let x_fmt = |c: &f64| tick(x, *c);
+    let y_fmt = |c: &f64| tick(y, *c);
+    let mut mesh = chart.configure_mesh();
+    mesh.x_labels(n_labels(x))
+        .y_labels(if panel.note.is_some() { 5 } else { n_labels(y) })
+        .x_label_formatter(&x_fmt)
+        .y_label_formatter(&y_fmt)
+        .label_style(label_font.clone())
+        .axis_desc_style((FAMILY, 17).into_font())
+        .light_line_style(RGBColor(0xf0, 0xf0, 0xf0))
+        .bold_line_style(RGBColor(0xd8, 0xd8, 0xd8))
+        .y_desc(y.label.as_str());
+    if x_labels {
+        mesh.x_desc(x.label.as_str());
+    }
+    mesh.draw()?;
+    let pixels = chart.plotting_area().get_pixel_range();
+    for s in &panel.series {
+        let style = s.color.stroke_width(2);
+        for run in runs(&s.points, x, y) {
+            if s.markers {
+                chart.draw_series(run.iter().map(|&q| Circle::new(q, 5, s.color.filled())))?;
+            }
+            chart.draw_series(LineSeries::new(run, style))?;
+        }
+    }
+    let plot_right = w as i32 - PLOT_RIGHT as i32;
+    if let Some(note) = &panel.note {
+        let style = TextStyle::from(label_font.clone())
+            .color(&BLACK)
+            .pos(Pos::new(HPos::Left, VPos::Top));
+        area.draw_text(note, &style, (plot_right + 15, 8))?;
+    } else if legend {
+        for (i, s) in panel.series.iter().enumerate() {
+            let yy = 20 + 26 * i as i32;
+            let x0 = plot_right + 15;
+            area.draw(&PathElement::new(
+                vec![(x0, yy), (x0 + 30, yy)],
+                s.color.stroke_width(3),
+            ))?;
+            if s.markers {
+                area.draw(&Circle::new((x0 + 15, yy), 5, s.color.filled()))?;
+            }
+            let style = TextStyle::from(label_font.clone())
+                .color(&BLACK)
+                .pos(Pos::new(HPos::Left, VPos::Center));
+            area.draw_text(&s.label, &style, (x0 + 40, yy))?;
+        }
+    }
+    Ok(pixels)
+}
+
+/// The plot area of a single-panel figure of `size`: (columns, rows) in pixels, end exclusive.
+pub fn plot_area(size: (u32, u32)) -> (std::ops::Range<u32>, std::ops::Range<u32>) {
+    (PLOT_LEFT..size.0 - PLOT_RIGHT, PLOT_TOP..size.1 - PLOT_BOTTOM)
+}
+
+/// The figure as PNG (8-bit RGB) and SVG.
+pub fn render(fig: &Figure, size: (u32, u32)) -> Result<Rendered, String> {
+    register_font();
+    let (w, h) = size;
+    let mut rgb = vec![0u8; (w * h * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area();
+        draw_figure(&root, fig).map_err(|e| format!("{}: drawing failed: {e}", fig.name))?;
+        root.present()
+            .map_err(|e| format!("{}: drawing failed: {e}", fig.name))?;
+    }
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        draw_figure(&root, fig).map_err(|e| format!("{}: drawing failed: {e}", fig.name))?;
+        root.present()
+            .map_err(|e| format!("{}: drawing failed: {e}", fig.name))?;
+    }
+    Ok(Rendered {
+        name: fig.name,
+        title: fig.title.clone(),
+        png: encode_png(&rgb, size)?,
+        svg,
+    })
+}
+
+/// PNG of an RGB buffer: indexed colour when it has at most 256 colours, else 8-bit RGB;
+/// no ancillary chunks, so the bytes depend on the pixels only.
+pub fn encode_png(rgb: &[u8], (w, h): (u32, u32)) -> Result<Vec<u8>, String> {
+    let mut palette: Vec<[u8; 3]> = Vec::new();
+    let mut index = std::collections::HashMap::new();
+    let mut indexed = Vec::with_capacity((w * h) as usize);
+    for px in rgb.chunks_exact(3) {
+        let c = [px[0], px[1], px[2]];
+        let i = *index.entry(c).or_insert_with(|| {
+            palette.push(c);
+            palette.len() - 1
+        });
+        if palette.len() > 256 {
+            break;
+        }
+        indexed.push(i as u8);
+    }
+    let mut out = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut out, w, h);
+        enc.set_compression(png::Compression::Best);
+        enc.set_filter(png::FilterType::Paeth);
+        enc.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
+        let data: &[u8] = if palette.len() <= 256 {
+            enc.set_color(png::ColorType::Indexed);
+            enc.set_depth(png::BitDepth::Eight);
+            enc.set_palette(palette.concat());
+            enc.set_filter(png::FilterType::NoFilter);
+            enc.set_adaptive_filter(png::AdaptiveFilterType::NonAdaptive);
+            &indexed
+        } else {
+            enc.set_color(png::ColorType::Rgb);
+            enc.set_depth(png::BitDepth::Eight);
+            rgb
+        };
+        let mut writer = enc.write_header().map_err(|e| e.to_string())?;
+        writer.write_image_data(data).map_err(|e| e.to_string())?;
+        writer.finish().map_err(|e| e.to_string())?;
+    }
+    Ok(out)
+}
+
+/// Checks `--out` before anything is computed: an existing directory, or a path whose parent
+/// exists (it is then created). Returns whether it was created.
+pub fn prepare_out_dir(dir: &Path) -> Result<bool, String> {
+    match std::fs::metadata(dir) {
+        Ok(m) if m.is_dir() => Ok(false),
+        Ok(_) => Err(format!("--out: {} is not a directory", dir.display())),
+        Err(_) => std::fs::create_dir(dir)
+            .map(|()| true)
+            .map_err(|e| format!("--out: cannot create the directory {}: {e}", dir.display())),
+    }
+}
+
+/// Writes every file as NAME.partial, then renames them all; on any error removes the
+/// partials (and the directory when this run created it) so nothing is half-written.
+pub fn write_all(dir: &Path, files: &[(String, Vec<u8>)], created: bool) -> Result<Vec<PathBuf>, String> {
+    let mut partials: Vec<(PathBuf, PathBuf)> = Vec::new();
+    let result = (|| -> Result<(), String> {
+        for (name, bytes) in files {
+            let path = dir.join(name);
+            let partial = dir.join(format!("{name}.partial"));
+            partials.push((partial.clone(), path.clone()));
+            let write = || -> std::io::Result<()> {
+                use std::io::Write;
+                let mut f = std::fs::File::create(&partial)?;
+                f.write_all(bytes)?;
+                f.sync_all()
+            };
+            write().map_err(|e| format!("--out: cannot write {}: {e}", path.display()))?;
+        }
+        for (partial, path) in &partials {
+            std::fs::rename(partial, path)
+                .map_err(|e| format!("--out: cannot write {}: {e}", path.display()))?;
+        }
+        Ok(())
+    })();
+    match result {
+        Ok(()) => Ok(partials.into_iter().map(|p| p.1).collect()),
+        Err(e) => {
+            for (partial, _) in &partials {
+                let _ = std::fs::remove_file(partial);
+            }
+            if created {
+                let _ = std::fs::remove_dir(dir);
+            }
+            Err(e)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_documented_plot_area_is_the_one_plotters_draws_on() {
+        register_font();
+        let axis = |log| Axis {
+            label: "x [m]".into(),
+            range: (1.0, 100.0),
+            log,
+        };
+        for size in [DEFAULT_SIZE, (800, 500)] {
+            let fig = Figure {
+                name: "test",
+                title: "title".into(),
+                panels: vec![Panel {
+                    x: axis(false),
+                    y: axis(true),
+                    series: vec![],
+                    note: None,
+                }],
+            };
+            let mut rgb = vec![0u8; (size.0 * size.1 * 3) as usize];
+            let root = BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area();
+            let areas = draw_figure(&root, &fig).unwrap();
+            let (cols, rows) = plot_area(size);
+            assert_eq!(areas.len(), 1);
+            assert_eq!(
+                (areas[0].0.start as u32, areas[0].0.end as u32),
+                (cols.start, cols.end)
+            );
+            assert_eq!(
+                (areas[0].1.start as u32, areas[0].1.end as u32),
+                (rows.start, rows.end)
+            );
+        }
+    }
+
+    #[test]
+    fn log_ticks_are_powers_of_ten() {
+        let a = Axis {
+            label: String::new(),
+            range: (1e-3, 1e2),
+            log: true,
+        };
+        assert_eq!(tick(&a, -3.0), "10⁻³");
+        assert_eq!(tick(&a, 2.0), "10²");
+        assert_eq!(n_labels(&a), 6);
+    }
+
+    #[test]
+    fn runs_break_at_points_outside_a_log_axis() {
+        let x = Axis {
+            label: String::new(),
+            range: (0.0, 10.0),
+            log: false,
+        };
+        let y = Axis {
+            label: String::new(),
+            range: (1e-2, 1e2),
+            log: true,
+        };
+        let r = runs(
+            &[(1.0, 1.0), (2.0, 0.0), (3.0, 10.0), (4.0, 1e-5), (5.0, 1.0)],
+            &x,
+            &y,
+        );
+        assert_eq!(r, vec![vec![(1.0, 0.0)], vec![(3.0, 1.0)], vec![(5.0, 0.0)]]);
+    }
+}
