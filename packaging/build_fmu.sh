@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the release library and packages target/fmu/TractorSemitrailer.fmu:
 #   modelDescription.xml, binaries/<platform>/TractorSemitrailer.<ext>, documentation/index.html
+#   (with Figs. 10 and 11 of `kingpin plot` inline as SVG)
 # Platforms: KINGPIN_PLATFORMS (space-separated, default "linux64 win64"); add one by writing a
 # build_<platform> function that puts the binary into "$stage/binaries/<platform>/".
 set -euo pipefail
@@ -29,7 +30,13 @@ mkdir -p "$stage/documentation"
 # The committed model description must be what the code generates (the binary checks the GUID).
 cargo run --release --locked --quiet --bin fmu-gen -- check
 cp modelDescription/modelDescription.xml "$stage/modelDescription.xml"
-cargo run --release --locked --quiet --bin fmu-gen -- doc "$stage/documentation/index.html"
+# documentation/index.html shows |H_F| and S_F inline: the SVGs come from `kingpin plot` (the
+# plotting crates belong to the CLI only, never to the FMU library).
+figures="$out_dir/figures"
+rm -rf "$figures"
+cargo run --release --locked --quiet -p kingpin-cli --bin kingpin -- plot --out "$figures" > /dev/null
+cargo run --release --locked --quiet --bin fmu-gen -- doc "$stage/documentation/index.html" \
+  "$figures/fig10_H_F.svg" "$figures/fig11_S_F.svg"
 for p in $platforms; do
   if ! declare -F "build_$p" > /dev/null; then
     echo "build_fmu.sh: unknown platform '$p' in KINGPIN_PLATFORMS (known: $(declare -F | sed -n 's/.* build_//p' | tr '\n' ' '))" >&2

@@ -25,7 +25,30 @@ fn normal_dependencies(package: &str) -> Vec<String> {
     names
 }
 
-const CLI_ONLY: [&str; 6] = ["clap", "clap_builder", "clap_derive", "toml", "serde", "strsim"];
+const CLI_ONLY: [&str; 11] = [
+    "clap",
+    "clap_builder",
+    "clap_derive",
+    "toml",
+    "serde",
+    "strsim",
+    // `kingpin plot` only: the FMU draws no pictures (its documentation gets the CLI's SVGs).
+    "plotters",
+    "plotters-bitmap",
+    "plotters-svg",
+    "ab_glyph",
+    "png",
+];
+
+/// Crates that look up fonts on the system (fontconfig and friends): none anywhere, so the
+/// figures cannot depend on what a machine has installed.
+const SYSTEM_FONT_CRATES: [&str; 5] = [
+    "font-kit",
+    "yeslogic-fontconfig-sys",
+    "servo-fontconfig",
+    "servo-fontconfig-sys",
+    "dwrote",
+];
 
 #[test]
 fn the_library_has_no_cli_dependency() {
@@ -43,7 +66,20 @@ fn the_library_has_no_cli_dependency() {
 fn the_check_sees_the_cli_dependencies_where_they_are() {
     // The same query on the CLI package finds its parser, so the check above can fail.
     let cli = normal_dependencies("kingpin-cli");
-    for name in ["kingpin", "clap"] {
+    for name in ["kingpin", "clap", "plotters", "ab_glyph"] {
         assert!(cli.iter().any(|d| d == name), "{name} not in {cli:?}");
+    }
+}
+
+#[test]
+fn nothing_reads_system_fonts() {
+    for package in ["kingpin", "kingpin-cli"] {
+        let deps = normal_dependencies(package);
+        for name in SYSTEM_FONT_CRATES {
+            assert!(
+                !deps.iter().any(|d| d == name),
+                "{package} depends on {name}: {deps:?}"
+            );
+        }
     }
 }

@@ -92,6 +92,8 @@ struct Series {
     points: Vec<(f64, f64)>,
     /// Draw a marker at each point (short series such as 3σ against speed).
     markers: bool,
+    /// Crosses only, no line: a series drawn over another that it may hide (Fig. 14).
+    crosses: bool,
 }
 
 /// One axis: label with unit, range (of the value, also on a logarithmic axis), scale.
@@ -162,7 +164,7 @@ fn zero_to_round(ys: impl Iterator<Item = f64>) -> (f64, f64) {
     if hi <= 0.0 {
         return (0.0, 1.0);
     }
-    let step = 10f64.powf((hi * 1.1).log10().floor()) / 2.0;
+    let step = 10f64.powf((hi * 1.1).log10().floor()) / 5.0;
     (0.0, ((hi * 1.1) / step).ceil() * step)
 }
 
@@ -204,6 +206,7 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
                 color: color(k as usize - 1),
                 points: omegas.iter().map(|&w| (w, r.S_d(w))).collect(),
                 markers: false,
+                crosses: false,
             }
         })
         .collect();
@@ -239,6 +242,7 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
             .map(|&w| (w, footprint_gain(w, p.l_op).powi(2)))
             .collect(),
         markers: false,
+        crosses: false,
     };
     figs.push(Figure {
         name: NAMES[1],
@@ -278,6 +282,7 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
             color: color(i),
             points: rows.iter().map(|r| (r[0] / (2.0 * PI), r[col])).collect(),
             markers: false,
+            crosses: false,
         };
         s_df.push(mk(1));
         let mut h = mk(2);
@@ -374,6 +379,7 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
                 .map(|r| (r.v, r.three_sigma_F() / 1e3))
                 .collect(),
             markers: true,
+            crosses: false,
         })
         .collect();
     let v_max = input.speeds.iter().cloned().fold(0.0, f64::max);
@@ -456,6 +462,7 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
                     color: color(i),
                     points: shown,
                     markers: false,
+                    crosses: false,
                 }],
                 note: Some(speed_label(v)),
             })
@@ -482,12 +489,14 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
                     color: color(0),
                     points: spectral_3s,
                     markers: true,
+                    crosses: false,
                 },
                 Series {
                     label: "realization".into(),
                     color: color(1),
                     points: realized_3s,
-                    markers: true,
+                    markers: false,
+                    crosses: true,
                 },
             ],
             note: None,
@@ -640,6 +649,10 @@ fn draw_panel<DB: DrawingBackend>(
     for s in &panel.series {
         let style = s.color.stroke_width(2);
         for run in runs(&s.points, x, y) {
+            if s.crosses {
+                chart.draw_series(run.iter().map(|&q| Cross::new(q, 8, s.color.stroke_width(3))))?;
+                continue;
+            }
             if s.markers {
                 chart.draw_series(run.iter().map(|&q| Circle::new(q, 5, s.color.filled())))?;
             }
@@ -656,10 +669,14 @@ fn draw_panel<DB: DrawingBackend>(
         for (i, s) in panel.series.iter().enumerate() {
             let yy = 20 + 26 * i as i32;
             let x0 = plot_right + 15;
-            area.draw(&PathElement::new(
-                vec![(x0, yy), (x0 + 30, yy)],
-                s.color.stroke_width(3),
-            ))?;
+            if s.crosses {
+                area.draw(&Cross::new((x0 + 15, yy), 8, s.color.stroke_width(3)))?;
+            } else {
+                area.draw(&PathElement::new(
+                    vec![(x0, yy), (x0 + 30, yy)],
+                    s.color.stroke_width(3),
+                ))?;
+            }
             if s.markers {
                 area.draw(&Circle::new((x0 + 15, yy), 5, s.color.filled()))?;
             }
@@ -677,7 +694,7 @@ pub fn plot_area(size: (u32, u32)) -> (std::ops::Range<u32>, std::ops::Range<u32
     (PLOT_LEFT..size.0 - PLOT_RIGHT, PLOT_TOP..size.1 - PLOT_BOTTOM)
 }
 
-/// The figure as PNG (8-bit RGB) and SVG.
+/// The figure as PNG and SVG.
 pub fn render(fig: &Figure, size: (u32, u32)) -> Result<Rendered, String> {
     register_font();
     let (w, h) = size;

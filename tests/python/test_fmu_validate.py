@@ -26,6 +26,30 @@ def test_archive_layout_and_committed_model_description():
     assert "Application of Modelling and Simulation in Durability Tests" in doc
 
 
+def test_documentation_shows_h_f_and_s_f_inline_as_svg():
+    """packaging/build_fmu.sh passes Figs. 10 and 11 of `kingpin plot` to `fmu-gen doc`."""
+    import re
+    import xml.etree.ElementTree as ET
+
+    with zipfile.ZipFile(fmu_path()) as z:
+        doc = z.read("documentation/index.html").decode()
+    svgs = re.findall(r"<svg\b.*?</svg>", doc, flags=re.S)
+    assert len(svgs) == 2, f"{len(svgs)} inline <svg> elements"
+    titles = []
+    for svg in svgs:
+        root = ET.fromstring(svg)  # each one is well-formed XML on its own
+        assert root.tag.endswith("svg")
+        assert (root.get("width"), root.get("height")) == ("1000", "700")
+        text = " ".join(t.text or "" for t in root.iter() if t.tag.endswith("text"))
+        assert "[Hz]" in text
+        titles.append(text)
+    assert "|H_F(iω)| [MN/m]" in titles[0]
+    assert "S_F(ω) [N²·s/rad]" in titles[1]
+    # No file reference: the page stands alone inside the FMU.
+    assert "fig10_H_F.svg" in doc and "fig11_S_F.svg" in doc
+    assert "<img" not in doc
+
+
 def test_capabilities_and_units():
     md = model_description()
     cs = md.coSimulation

@@ -1,0 +1,352 @@
+//! `kingpin plot`: the figures of Figs. 7–14 as PNG and SVG, headless, on the documented layout
+//! (docs/plots.md), with bad input refused by flag and nothing half-written.
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const KINGPIN: &str = env!("CARGO_BIN_EXE_kingpin");
+
+/// The figure names of docs/plots.md.
+const NAMES: [&str; 8] = [
+    "fig07_iso_classes",
+    "fig08_footprint",
+    "fig09_S_df",
+    "fig10_H_F",
+    "fig11_S_F",
+    "fig12_3sigma_speed",
+    "fig13_F_t",
+    "fig14_3sigma_check",
+];
+
+/// docs/plots.md: the first curve colours, in legend order.
+const PALETTE: [[u8; 3]; 5] = [
+    [0x1f, 0x77, 0xb4],
+    [0xd6, 0x27, 0x28],
+    [0x2c, 0xa0, 0x2c],
+    [0xff, 0x7f, 0x0e],
+    [0x94, 0x67, 0xbd],
+];
+
+fn temp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("kingpin-plot-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Runs `kingpin` where no font can be found: no fontconfig configuration, an empty HOME and XDG
+/// directories, no other environment.
+fn kingpin_without_fonts(args: &[&str], home: &Path) -> Output {
+    Command::new(KINGPIN)
+        .args(args)
+        .env_clear()
+        .env("FONTCONFIG_FILE", "/dev/null")
+        .env("FONTCONFIG_PATH", home.join("no-fontconfig"))
+        .env("HOME", home)
+        .env("XDG_DATA_HOME", home.join("no-data"))
+        .env("XDG_DATA_DIRS", home.join("no-data-dirs"))
+        .env("XDG_CONFIG_HOME", home.join("no-config"))
+        .output()
+        .unwrap()
+}
+
+fn kingpin(args: &[&str]) -> Output {
+    Command::new(KINGPIN).args(args).output().unwrap()
+}
+
+struct Image {
+    width: u32,
+    height: u32,
+    rgb: Vec<[u8; 3]>,
+}
+
+impl Image {
+    fn at(&self, x: u32, y: u32) -> [u8; 3] {
+        self.rgb[(y * self.width + x) as usize]
+    }
+}
+
+fn decode_png(path: &Path) -> Image {
+    let mut decoder = png::Decoder::new(std::fs::File::open(path).unwrap());
+    decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
+    let mut reader = decoder
+        .read_info()
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader
+        .next_frame(&mut buf)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let channels = match info.color_type {
+        png::ColorType::Rgb => 3,
+        png::ColorType::Rgba => 4,
+        other => panic!("{}: colour type {other:?}", path.display()),
+    };
+    let rgb = buf[..info.buffer_size()]
+        .chunks_exact(channels)
+        .map(|p| [p[0], p[1], p[2]])
+        .collect();
+    Image {
+        width: info.width,
+        height: info.height,
+        rgb,
+    }
+}
+
+/// Parses the whole document as XML (end tags must match); the root element's attributes.
+fn parse_svg(path: &Path) -> Vec<(String, String)> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut reader = quick_xml::Reader::from_str(&text);
+    let mut root = None;
+    let mut depth = 0i64;
+    loop {
+        match reader.read_event() {
+            Ok(quick_xml::events::Event::Start(e)) => {
+                if root.is_none() {
+                    assert_eq!(e.name().as_ref(), "svg", "{}", path.display());
+                    root = Some(
+                        e.attributes()
+                            .map(|a| {
+                                let a = a.unwrap();
+                                (a.key.as_ref().to_string(), a.value.to_string())
+                            })
+                            .collect(),
+                    );
+                }
+                depth += 1;
+            }
+            Ok(quick_xml::events::Event::End(_)) => depth -= 1,
+            Ok(quick_xml::events::Event::Eof) => break,
+            Ok(_) => {}
+            Err(e) => panic!("{}: not XML: {e}", path.display()),
+        }
+    }
+    assert_eq!(depth, 0, "{}: unclosed elements", path.display());
+    root.unwrap_or_else(|| panic!("{}: no root element", path.display()))
+}
+
+fn listing(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn every_figure_is_written_headless_with_no_fonts_as_a_full_png_and_an_svg() {
+    let home = temp("headless");
+    let out = home.join("figures");
+    let o = kingpin_without_fonts(&["plot", "--out", out.to_str().unwrap()], &home);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8(o.stdout).unwrap();
+    let mut expected: Vec<String> = NAMES
+        .iter()
+        .flat_map(|n| [format!("{n}.png"), format!("{n}.svg")])
+        .collect();
+    expected.sort();
+    assert_eq!(listing(&out), expected, "no .partial file is left");
+    for name in NAMES {
+        assert!(
+            stdout.contains(&format!("{name}.png, .svg (1000x700 px)")),
+            "{stdout}"
+        );
+        let img = decode_png(&out.join(format!("{name}.png")));
+        assert_eq!(
+            (img.width, img.height),
+            (1000, 700),
+            "{name}: the documented size"
+        );
+        // Not blank: a white background with enough drawn pixels and colours, curves included.
+        let white = [255, 255, 255];
+        assert_eq!(img.at(0, 0), white, "{name}: background");
+        let drawn = img.rgb.iter().filter(|p| **p != white).count();
+        assert!(
+            drawn > img.rgb.len() / 50,
+            "{name}: only {drawn} non-background pixels"
+        );
+        let colours: HashSet<[u8; 3]> = img.rgb.iter().copied().collect();
+        assert!(colours.len() >= 16, "{name}: only {} colours", colours.len());
+        // Text is drawn: dark anti-aliased pixels in the title band above the plot area.
+        let title_ink = (0..1000)
+            .flat_map(|x| (0..55).map(move |y| (x, y)))
+            .filter(|&(x, y)| img.at(x, y).iter().all(|&c| c < 100))
+            .count();
+        assert!(title_ink > 300, "{name}: no title text ({title_ink} dark pixels)");
+        let first_curve = img.rgb.iter().filter(|p| **p == PALETTE[0]).count();
+        assert!(
+            first_curve > 100,
+            "{name}: the first curve colour has {first_curve} pixels"
+        );
+
+        let attrs = parse_svg(&out.join(format!("{name}.svg")));
+        let get = |k: &str| attrs.iter().find(|a| a.0 == k).map(|a| a.1.as_str());
+        assert_eq!(
+            (get("width"), get("height")),
+            (Some("1000"), Some("700")),
+            "{name}.svg"
+        );
+    }
+    // Every speed has its colour in the speed figures (Figs. 9-11, 13).
+    for name in ["fig09_S_df", "fig10_H_F", "fig11_S_F", "fig13_F_t"] {
+        let img = decode_png(&out.join(format!("{name}.png")));
+        for (i, c) in PALETTE.iter().enumerate() {
+            let n = img.rgb.iter().filter(|p| *p == c).count();
+            assert!(n > 100, "{name}: speed {} ({c:?}) has {n} pixels", i + 1);
+        }
+    }
+}
+
+#[test]
+fn the_h_f_peak_sits_at_the_11_hz_column_of_the_documented_axis() {
+    // docs/plots.md: a 1000x700 figure has its plot area at columns 100..800 and rows 60..630;
+    // Fig. 10's x axis is f = 0..20 Hz (f_max), linear. The paper's eq. (74) puts the six
+    // unsprung-mass modes at 11.01-11.05 Hz, where |H_F| of the default set peaks.
+    let dir = temp("probe");
+    let o = kingpin(&["plot", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let img = decode_png(&dir.join("fig10_H_F.png"));
+    let (left, right, top, bottom) = (100u32, 800u32, 60u32, 630u32);
+    let col_11 = left as f64 + 11.0 / 20.0 * (right - left) as f64;
+    // The highest curve pixel of any speed inside the plot area.
+    let mut best: Option<(u32, u32)> = None;
+    for y in top..bottom {
+        for x in left..right {
+            if PALETTE.contains(&img.at(x, y)) {
+                best = Some((x, y));
+                break;
+            }
+        }
+        if best.is_some() {
+            break;
+        }
+    }
+    let (x, y) = best.expect("no curve pixel in the plot area");
+    let tolerance = 0.015 * (right - left) as f64; // 0.3 Hz
+    assert!(
+        (x as f64 - col_11).abs() <= tolerance,
+        "the highest point of |H_F| is at column {x} ({:.2} Hz), not at 11 Hz (column {col_11})",
+        (x - left) as f64 / (right - left) as f64 * 20.0
+    );
+    // And it is the top of the data: the y axis ends within 25 % above it.
+    assert!(y < top + (bottom - top) / 4, "peak row {y}");
+}
+
+#[test]
+fn the_readme_figures_are_what_docs_figures_sh_writes() {
+    let dir = temp("docs");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+    let status = Command::new("bash")
+        .arg(root.join("docs/figures.sh"))
+        .arg(&dir)
+        .env("KINGPIN", KINGPIN)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    for name in ["fig10_H_F.png", "fig12_3sigma_speed.png"] {
+        let fresh = std::fs::read(dir.join(name)).unwrap();
+        let committed = std::fs::read(root.join("docs").join(name)).unwrap();
+        assert!(
+            fresh == committed,
+            "docs/{name} is not current: run docs/figures.sh and commit it"
+        );
+        let img = decode_png(&root.join("docs").join(name));
+        assert_eq!((img.width, img.height), (800, 500), "docs/{name}");
+        assert!(
+            committed.len() < 100_000,
+            "docs/{name}: {} bytes",
+            committed.len()
+        );
+    }
+}
+
+/// Exit status 2, a message naming `flag`, nothing new in `dir` (and no output directory made).
+fn refused(args: &[&str], flag: &str, dir: &Path) {
+    let before = listing(dir);
+    let o = kingpin(args);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {stderr}");
+    assert!(stderr.contains(flag), "{args:?}: {stderr}");
+    assert!(o.stdout.is_empty(), "{args:?}");
+    assert_eq!(listing(dir), before, "{args:?} left files behind");
+}
+
+#[test]
+fn bad_input_is_refused_by_flag_with_status_2_and_nothing_written() {
+    let dir = temp("bad");
+    let out = dir.join("figures");
+    let out_s = out.to_str().unwrap();
+    let file = dir.join("a-file");
+    std::fs::write(&file, "x").unwrap();
+    let missing_parent = dir.join("no/such/dir");
+    for (args, flag) in [
+        (vec!["plot", "--out", out_s, "--road", "Z"], "--road"),
+        (vec!["plot", "--out", out_s, "--road", "C,D"], "--road"),
+        (vec!["plot", "--out", out_s, "--speeds", "-5"], "--speeds"),
+        (vec!["plot", "--out", out_s, "--speeds", "5,abc"], "--speeds"),
+        (vec!["plot", "--out", out_s, "--speeds", "0"], "--speeds"),
+        (
+            vec!["plot", "--out", out_s, "--speeds", "1,2,3,4,5,6,7,8,9,10,11"],
+            "--speeds",
+        ),
+        (vec!["plot", "--out", out_s, "--size", "10x10"], "--size"),
+        (vec!["plot", "--out", out_s, "--size", "wide"], "--size"),
+        (vec!["plot", "--out", file.to_str().unwrap()], "--out"),
+        (vec!["plot", "--out", missing_parent.to_str().unwrap()], "--out"),
+        (vec!["plot"], "--out"),
+    ] {
+        refused(&args, flag, &dir);
+    }
+    assert_eq!(std::fs::read(&file).unwrap(), b"x");
+}
+
+#[test]
+fn a_failed_write_removes_every_partial_file_and_keeps_earlier_figures() {
+    let dir = temp("partial");
+    let dir_s = dir.to_str().unwrap();
+    // An earlier figure stays untouched, and the write of a later one cannot succeed: its
+    // .partial name is taken by a directory.
+    std::fs::write(dir.join("fig07_iso_classes.png"), b"earlier").unwrap();
+    std::fs::create_dir(dir.join("fig11_S_F.svg.partial")).unwrap();
+    let o = kingpin(&["plot", "--out", dir_s]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--out") && stderr.contains("fig11_S_F.svg"),
+        "{stderr}"
+    );
+    assert_eq!(
+        listing(&dir),
+        ["fig07_iso_classes.png", "fig11_S_F.svg.partial"],
+        "only what was there before"
+    );
+    assert_eq!(
+        std::fs::read(dir.join("fig07_iso_classes.png")).unwrap(),
+        b"earlier"
+    );
+}
+
+#[test]
+fn an_unwritable_out_directory_is_refused() {
+    let dir = temp("readonly");
+    let ro = dir.join("ro");
+    std::fs::create_dir(&ro).unwrap();
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o555)).unwrap();
+    // Root ignores the mode bits; /proc refuses new files to everyone. Take whichever refuses.
+    let probe = ro.join("probe");
+    let target = if std::fs::write(&probe, b"").is_err() {
+        ro.clone()
+    } else {
+        std::fs::remove_file(&probe).unwrap();
+        PathBuf::from("/proc")
+    };
+    let o = kingpin(&["plot", "--out", target.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("--out: cannot write"), "{stderr}");
+    if target == ro {
+        assert!(listing(&ro).is_empty());
+    }
+    std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o755)).unwrap();
+}
