@@ -151,3 +151,42 @@ logStatusError, logStatusWarning, logCalls.</p>
         figs = figs
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SVG: &str = "<?xml version=\"1.0\"?>\n<svg width=\"10\" height=\"10\" xmlns=\"http://www.w3.org/2000/svg\"><text>a &amp; b</text></svg>\n";
+
+    #[test]
+    fn the_page_without_figures_has_no_svg_and_no_figures_section() {
+        let page = index_html();
+        assert!(!page.contains("<svg") && !page.contains("<h2>Figures</h2>"));
+        assert_eq!(page, index_html_with_figures(&[]));
+    }
+
+    #[test]
+    fn figures_are_inline_in_order_without_their_xml_declaration() {
+        let figs = [
+            Figure::new("first.svg", SVG).unwrap(),
+            Figure::new("second <2>.svg", &SVG.replace("a &amp; b", "c")).unwrap(),
+        ];
+        let page = index_html_with_figures(&figs);
+        assert_eq!(page.matches("<svg ").count(), 2);
+        assert!(!page.contains("<?xml"));
+        let first = page.find("<text>a &amp; b</text>").unwrap();
+        let second = page.find("<text>c</text>").unwrap();
+        assert!(page.find("<h2>Figures</h2>").unwrap() < first && first < second);
+        assert!(page.contains("<figcaption>second &lt;2&gt;.svg</figcaption>"));
+        // The figures come before the variable table.
+        assert!(second < page.find("<h2>Variables</h2>").unwrap());
+    }
+
+    #[test]
+    fn text_without_an_svg_element_is_refused_by_name() {
+        let e = Figure::new("plot.png", "\u{89}PNG").unwrap_err();
+        assert!(e.contains("plot.png") && e.contains("<svg>"), "{e}");
+        let e = Figure::new("cut.svg", "<svg width=\"1\">").unwrap_err();
+        assert!(e.contains("cut.svg") && e.contains("</svg>"), "{e}");
+    }
+}
