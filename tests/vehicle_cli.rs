@@ -441,6 +441,7 @@ fn toml_syntax_errors_give_line_and_column() {
 fn every_computing_command_rejects_a_bad_file_and_writes_nothing() {
     let csv = temp("never.csv");
     let ssv = temp("never.ssv");
+    let figures = temp("never-figures");
     for args in [
         &["frequencies"][..],
         &["analyze"],
@@ -459,10 +460,12 @@ fn every_computing_command_rejects_a_bad_file_and_writes_nothing() {
         ],
         &["params"],
         &["params", "--ssv", ssv.to_str().unwrap()],
+        &["plot", "--out", figures.to_str().unwrap()],
     ] {
         rejected("m_T = 0.0\n", args, &["bad.toml:1:7:", "m_T"]);
         rejected("m_TT = 1.0\n", args, &["m_TT", "m_T"]);
         assert!(!csv.exists() && !ssv.exists(), "{args:?} wrote a file");
+        assert!(!figures.exists(), "{args:?} created the figure directory");
         assert!(!temp("never.csv.partial").exists() && !temp("never.ssv.partial").exists());
     }
     let (code, _, err) = kingpin(&["analyze", "--preset", "corrected", "--vehicle", "x.toml"]);

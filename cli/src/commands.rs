@@ -460,7 +460,6 @@ fn plot(o: &PlotArgs) -> Result<String, String> {
         road: o.road,
         speeds: o.speeds.clone(),
         seed: o.seed,
-        size: o.size,
     };
     let result = (|| {
         let figures = crate::plot::figures(&input)?;

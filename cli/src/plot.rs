@@ -73,7 +73,8 @@ pub const NAMES: [&str; 8] = [
     "fig14_3sigma_check",
 ];
 
-/// What to draw: the parameter set, the road of Figs. 9, 11, 13, 14, the speeds, the seed.
+/// What to draw: the parameter set and band, the road of Figs. 9, 11, 13, 14, the speeds, the
+/// seed of the realization.
 #[derive(Debug, Clone)]
 pub struct PlotInput {
     pub params: Params,
@@ -81,7 +82,6 @@ pub struct PlotInput {
     pub road: IsoClass,
     pub speeds: Vec<f64>,
     pub seed: u64,
-    pub size: (u32, u32),
 }
 
 /// One curve.
@@ -621,7 +621,7 @@ fn draw_panel<DB: DrawingBackend>(
     let (x, y) = (&panel.x, &panel.y);
     let xr = coord(x, x.range.0).unwrap()..coord(x, x.range.1).unwrap();
     let yr = coord(y, y.range.0).unwrap()..coord(y, y.range.1).unwrap();
-    let mut chart = ChartBuilder::on(&area)
+    let mut chart = ChartBuilder::on(area)
         .margin_right(PLOT_RIGHT)
         .margin_left(10)
         .margin_bottom(if x_labels { 10 } else { 0 })

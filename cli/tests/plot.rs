@@ -350,3 +350,41 @@ fn an_unwritable_out_directory_is_refused() {
     }
     std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o755)).unwrap();
 }
+
+#[test]
+fn the_parameter_set_and_the_road_reach_the_figures() {
+    let dir = temp("inputs");
+    let run = |name: &str, extra: &[&str]| {
+        let out = dir.join(name);
+        let mut args = vec!["plot", "--out", out.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        let o = kingpin(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        out
+    };
+    let default = run("default", &[]);
+    let printed = run("printed", &["--preset", "paper-as-printed"]);
+    let road_d = run("road-d", &["--road", "D"]);
+    let read = |d: &Path, f: &str| std::fs::read(d.join(f)).unwrap();
+    // The preset changes the model (|H_F|), not the road figures.
+    assert_ne!(read(&default, "fig10_H_F.png"), read(&printed, "fig10_H_F.png"));
+    assert_eq!(
+        read(&default, "fig07_iso_classes.png"),
+        read(&printed, "fig07_iso_classes.png")
+    );
+    // The road changes S_df and S_F, not |H_F|.
+    assert_ne!(read(&default, "fig09_S_df.png"), read(&road_d, "fig09_S_df.png"));
+    assert_ne!(read(&default, "fig11_S_F.png"), read(&road_d, "fig11_S_F.png"));
+    assert_eq!(read(&default, "fig10_H_F.png"), read(&road_d, "fig10_H_F.png"));
+    // Deterministic: the same call gives the same bytes.
+    let again = run("again", &[]);
+    for name in NAMES {
+        for ext in ["png", "svg"] {
+            let f = format!("{name}.{ext}");
+            assert!(
+                read(&default, &f) == read(&again, &f),
+                "{f} differs between two runs"
+            );
+        }
+    }
+}
