@@ -59,7 +59,7 @@ pub const MAX_SPEEDS: usize = PALETTE.len();
 /// Seconds of F(t) shown in Fig. 13.
 pub const REALIZATION_SECONDS: f64 = 5.0;
 /// Grid of the spectral curves (Figs. 9–11): nodes over 0..f_max (σ_F uses the default grid).
-pub const CURVE_POINTS: usize = 4001;
+pub const CURVE_POINTS: usize = 1401;
 
 /// The file names (without extension) of the figures, in the paper's order.
 pub const NAMES: [&str; 8] = [
