@@ -388,3 +388,24 @@ fn the_parameter_set_and_the_road_reach_the_figures() {
         }
     }
 }
+
+#[test]
+fn the_binary_links_no_font_library() {
+    // By construction: no fontconfig/freetype in the build (tests/lib_dependencies.rs), so the
+    // executable names none of their libraries or configuration files.
+    let exe = std::fs::read(KINGPIN).unwrap();
+    for needle in [&b"libfontconfig"[..], b"libfreetype", b"fonts.conf"] {
+        assert!(
+            !exe.windows(needle.len()).any(|w| w == needle),
+            "the kingpin binary mentions {}",
+            String::from_utf8_lossy(needle)
+        );
+    }
+    // The embedded font is in it (its first 64 bytes: the header and table directory).
+    let font = std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("fonts/DejaVuSans.ttf")).unwrap();
+    assert!(font.len() < 1_000_000);
+    assert!(
+        exe.windows(64).any(|w| w == &font[..64]),
+        "DejaVuSans.ttf is not embedded"
+    );
+}
