@@ -587,7 +587,9 @@ fn draw_figure<DB: DrawingBackend>(
 ) -> DrawResult<DB, Vec<PixelArea>> {
     root.fill(&WHITE)?;
     let (w, h) = root.dim_in_pixel();
-    let title = TextStyle::from((FAMILY, 20).into_font())
+    // 20 px, smaller on figures narrower than 770 px so that the longest title fits.
+    let title_px = (w as f64 * 0.026).min(20.0);
+    let title = TextStyle::from((FAMILY, title_px).into_font())
         .color(&BLACK)
         .pos(Pos::new(HPos::Center, VPos::Center));
     root.draw_text(&fig.title, &title, ((w / 2) as i32, (PLOT_TOP / 2) as i32))?;
