@@ -101,7 +101,7 @@ def test_params_prints_the_file_on_top_of_its_base(files):
     names = {k for k, x in full.items() if not isinstance(x, (dict, str))} | set(full["road"])
     fmu = {v.name for v in model_description().modelVariables
            if v.causality == "parameter" and v.type == "Real"}
-    assert fmu - names == {"df"} and names <= fmu
+    assert fmu - names == {"df", "k_SN", "N_ref", "T_DEL"} and names <= fmu
 
 
 def test_fmu_started_from_the_toml_equals_the_cli(files):
