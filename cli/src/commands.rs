@@ -630,6 +630,22 @@ fn plot(o: &PlotArgs) -> Result<String, String> {
         ));
     }
     let vehicle = o.model.params_for("plot")?;
+    // The mission is read and evaluated before --out is touched: a bad file writes nothing.
+    let mission = match &o.mission {
+        Some(path) => {
+            use crate::mission::{evaluate, Mission};
+            let sn = kingpin::fatigue::SnOptions::default();
+            let grid = crate::GridArgs {
+                f_max: None,
+                points: None,
+            };
+            let m = Mission::load(path).map_err(|e| format!("plot: --mission: {e}"))?;
+            let r =
+                evaluate(&m, sn, &grid).map_err(|e| format!("plot: --mission: {}: {e}", path.display()))?;
+            Some(crate::plot::MissionPlot::new(path, sn, &r))
+        }
+        None => None,
+    };
     let created = crate::plot::prepare_out_dir(&o.out).map_err(|e| format!("plot: {e}"))?;
     let input = crate::plot::PlotInput {
         params: vehicle.params,
@@ -637,6 +653,7 @@ fn plot(o: &PlotArgs) -> Result<String, String> {
         road: o.road,
         speeds: o.speeds.clone(),
         seed: o.seed,
+        mission,
     };
     let result = (|| {
         let figures = crate::plot::figures(&input)?;

@@ -358,7 +358,7 @@ pub struct ParamsArgs {
     pub ssv: Option<PathBuf>,
 }
 
-/// Writes the paper's Figs. 7-14 as PNG and SVG files into a directory
+/// Writes the paper's Figs. 7-14 and the damage figures 15-16 as PNG and SVG files into a directory
 #[derive(Debug, Args)]
 #[command(
     long_about = None,
@@ -366,8 +366,11 @@ pub struct ParamsArgs {
                   fig08_footprint (|H_op|^2), fig09_S_df, fig10_H_F (|H_F|), fig11_S_F (for each speed, \
                   against f in Hz), fig12_3sigma_speed (3 sigma_F against v, roads B, C, D and --road), \
                   fig13_F_t (the first 5 s of the realization of --seed), fig14_3sigma_check (3 sigma_F: \
-                  spectral against that realization). The font is embedded; nothing is read from the system. \
-                  Each file is written as NAME.partial and renamed when all are complete."
+                  spectral against that realization), fig15_rainflow_matrix (rainflow range-mean matrix of \
+                  the whole period of that realization at the first speed, 32x32 cells coloured by cycle count, \
+                  log scale), fig16_mission_damage (only with --mission: the damage share of each segment, \
+                  Dirlik, k = 5, N_ref = 1e6, as kingpin mission). The font is embedded; nothing is read from \
+                  the system. Each file is written as NAME.partial and renamed when all are complete."
 )]
 pub struct PlotArgs {
     /// Directory to write the figures into (created if missing; its parent must exist)
@@ -387,6 +390,10 @@ pub struct PlotArgs {
     /// Figure size in pixels, WIDTHxHEIGHT (600x400 .. 4000x4000)
     #[arg(long, value_name = "WxH", default_value = "1000x700", value_parser = parse_size)]
     pub size: (u32, u32),
+    /// Mission profile (as kingpin mission) whose damage shares Fig. 16 shows; without it Fig. 16
+    /// is not written
+    #[arg(long, value_name = "FILE.toml")]
+    pub mission: Option<PathBuf>,
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {

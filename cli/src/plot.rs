@@ -61,8 +61,26 @@ pub const REALIZATION_SECONDS: f64 = 5.0;
 /// Grid of the spectral curves (Figs. 9–11): nodes over 0..f_max (σ_F uses the default grid).
 pub const CURVE_POINTS: usize = 1401;
 
-/// The file names (without extension) of the figures, in the paper's order.
-pub const NAMES: [&str; 8] = [
+/// B of the B×B rainflow range–mean matrix of Fig. 15.
+pub const MATRIX_BINS: usize = 32;
+/// The colour map of Fig. 15, from the fewest cycles (t = 0) to the most (t = 1), linear in
+/// t = (log10 n − log10 n_min)/(log10 n_max − log10 n_min) between these stops (viridis, reversed).
+pub const HEAT_STOPS: [(u8, u8, u8); 5] = [
+    (0xfd, 0xe7, 0x25),
+    (0x5e, 0xc9, 0x62),
+    (0x21, 0x91, 0x8c),
+    (0x3b, 0x52, 0x8b),
+    (0x44, 0x01, 0x54),
+];
+/// The colour bar of Fig. 15 in the legend: columns [W − PLOT_RIGHT + .0, W − PLOT_RIGHT + .1),
+/// rows [PLOT_TOP + 40, H − PLOT_BOTTOM − 20).
+pub const COLOUR_BAR: (u32, u32) = (20, 44);
+/// Half the width of a bar of Fig. 16, in units of the segment spacing.
+pub const BAR_HALF_WIDTH: f64 = 0.35;
+
+/// The file names (without extension) of the figures, in the paper's order; Figs. 15–16 are
+/// the damage figures (rainflow matrix, and the mission's damage shares with `--mission` only).
+pub const NAMES: [&str; 10] = [
     "fig07_iso_classes",
     "fig08_footprint",
     "fig09_S_df",
@@ -71,6 +89,8 @@ pub const NAMES: [&str; 8] = [
     "fig12_3sigma_speed",
     "fig13_F_t",
     "fig14_3sigma_check",
+    "fig15_rainflow_matrix",
+    "fig16_mission_damage",
 ];
 
 /// What to draw: the parameter set and band, the road of Figs. 9, 11, 13, 14, the speeds, the
@@ -82,6 +102,44 @@ pub struct PlotInput {
     pub road: IsoClass,
     pub speeds: Vec<f64>,
     pub seed: u64,
+    /// Fig. 16 is drawn only with a mission.
+    pub mission: Option<MissionPlot>,
+}
+
+/// What Fig. 16 shows of an evaluated mission (`crate::mission::evaluate`).
+#[derive(Debug, Clone)]
+pub struct MissionPlot {
+    /// The file name, for the title.
+    pub file: String,
+    pub k: f64,
+    pub n_ref: f64,
+    pub del_life: f64,
+    /// Per segment: its label (road, speed) and its damage share.
+    pub segments: Vec<(String, f64)>,
+}
+
+impl MissionPlot {
+    pub fn new(
+        file: &Path,
+        sn: kingpin::fatigue::SnOptions,
+        r: &crate::mission::MissionResult,
+    ) -> MissionPlot {
+        MissionPlot {
+            file: file.file_name().map_or_else(
+                || file.display().to_string(),
+                |n| n.to_string_lossy().into_owned(),
+            ),
+            k: sn.k,
+            n_ref: sn.n_ref,
+            del_life: r.del_life,
+            segments: r
+                .segments
+                .iter()
+                .enumerate()
+                .map(|(i, g)| (format!("{}: {}, {} m/s", i + 1, g.label, g.v), g.damage_share))
+                .collect(),
+        }
+    }
 }
 
 /// One curve.
@@ -111,6 +169,30 @@ struct Panel {
     series: Vec<Series>,
     /// A note inside the panel (top left), e.g. the speed of a stacked panel.
     note: Option<String>,
+    /// Cells coloured by count on a log scale, with a colour bar as the legend (Fig. 15).
+    heatmap: Option<Heatmap>,
+    /// One bar per category at x = 1, 2, .. from y = 0, labelled below the axis (Fig. 16).
+    bars: Vec<Bar>,
+}
+
+/// A matrix of counts over a rectangle of the (linear) axes: `nx` × `ny` equal cells, x outer.
+/// Empty cells (count 0) are not drawn.
+#[derive(Debug, Clone)]
+struct Heatmap {
+    x: (f64, f64),
+    y: (f64, f64),
+    nx: usize,
+    ny: usize,
+    counts: Vec<f64>,
+    /// The caption of the colour bar.
+    label: String,
+}
+
+/// One bar: its label under the axis and its height.
+#[derive(Debug, Clone)]
+struct Bar {
+    label: String,
+    value: f64,
 }
 
 /// A figure: title and one or more panels stacked vertically.
@@ -127,6 +209,17 @@ pub struct Rendered {
     pub title: String,
     pub png: Vec<u8>,
     pub svg: String,
+}
+
+/// The colour of `t` in 0..=1 on [`HEAT_STOPS`].
+pub fn heat_colour(t: f64) -> (u8, u8, u8) {
+    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 1.0 };
+    let x = t * (HEAT_STOPS.len() - 1) as f64;
+    let i = (x.floor() as usize).min(HEAT_STOPS.len() - 2);
+    let f = x - i as f64;
+    let (a, b) = (HEAT_STOPS[i], HEAT_STOPS[i + 1]);
+    let mix = |p: u8, q: u8| (p as f64 + f * (q as f64 - p as f64)).round() as u8;
+    (mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
 fn color(i: usize) -> RGBColor {
@@ -230,6 +323,8 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
             },
             series: classes,
             note: None,
+            heatmap: None,
+            bars: Vec::new(),
         }],
     });
 
@@ -260,6 +355,8 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
             },
             series: vec![footprint],
             note: None,
+            heatmap: None,
+            bars: Vec::new(),
         }],
     });
 
@@ -313,6 +410,8 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
             },
             series: s_df,
             note: None,
+            heatmap: None,
+            bars: Vec::new(),
         }],
     });
     let y10 = zero_to_round(ys(&h_f).into_iter());
@@ -328,6 +427,8 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
             },
             series: h_f,
             note: None,
+            heatmap: None,
+            bars: Vec::new(),
         }],
     });
     let y11 = decades(ys(&s_f).into_iter(), 8.0);
@@ -343,6 +444,8 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
             },
             series: s_f,
             note: None,
+            heatmap: None,
+            bars: Vec::new(),
         }],
     });
 
@@ -403,6 +506,8 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
             },
             series: three_sigma,
             note: None,
+            heatmap: None,
+            bars: Vec::new(),
         }],
     });
 
@@ -416,6 +521,7 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
     let mut spectral_3s = Vec::new();
     let mut realized_3s = Vec::new();
     let road_row = classes.iter().position(|&c| c == input.road).unwrap();
+    let mut first_speed_F = Vec::new();
     for (i, &v) in input.speeds.iter().enumerate() {
         let mut pv = *p;
         pv.v = v;
@@ -424,6 +530,9 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
         let n = r.grid_size();
         let values = r.output_values(F_INDEX, n).map_err(|e| e.to_string())?;
         let dt = r.period() / n as f64;
+        if i == 0 {
+            first_speed_F = values.clone();
+        }
         let mean = values.iter().sum::<f64>() / n as f64;
         let sigma = (values.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64).sqrt();
         realized_3s.push((v, 3.0 * sigma / 1e3));
@@ -465,6 +574,8 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
                     crosses: false,
                 }],
                 note: Some(speed_label(v)),
+                heatmap: None,
+                bars: Vec::new(),
             })
             .collect(),
     });
@@ -500,9 +611,106 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
                 },
             ],
             note: None,
+            heatmap: None,
+            bars: Vec::new(),
         }],
     });
+
+    // Fig. 15: the rainflow range–mean matrix of the whole period of Fig. 13's first speed.
+    figs.push(rainflow_figure(&first_speed_F, input, letter, period)?);
+
+    // Fig. 16: the damage share of each mission segment.
+    if let Some(m) = &input.mission {
+        figs.push(mission_figure(m));
+    }
     Ok(figs)
+}
+
+/// Fig. 15 from the samples of F [N] over one period.
+fn rainflow_figure(F: &[f64], input: &PlotInput, letter: char, period: f64) -> Result<Figure, String> {
+    use kingpin::fatigue::rainflow::{Rainflow, RangeMeanMatrix};
+    use kingpin::fatigue::SnOptions;
+    let lo = F.iter().cloned().fold(f64::INFINITY, f64::min);
+    let hi = F.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let matrix = RangeMeanMatrix::for_signal(MATRIX_BINS, lo, hi).map_err(|e| e.to_string())?;
+    let mut rf = Rainflow::new(SnOptions::default(), Some(matrix)).map_err(|e| e.to_string())?;
+    rf.push_slice(F, &mut |_| {}).map_err(|e| e.to_string())?;
+    let (summary, matrix) = rf.finish(&mut |_| {});
+    let matrix = matrix.expect("the matrix was given");
+    // rows(): ranges outer, means inner, as the heatmap's x outer.
+    let counts: Vec<f64> = matrix.rows().iter().map(|c| c.count).collect();
+    let v = input.speeds.first().copied().unwrap_or(0.0);
+    let range_max = (hi - lo) / 1e3;
+    Ok(Figure {
+        name: NAMES[8],
+        title: format!(
+            "Fig. 15: rainflow range-mean matrix of F, road {letter}, v = {v} m/s, seed {}, {period:.2} s: {} cycles",
+            input.seed,
+            summary.cycles()
+        ),
+        panels: vec![Panel {
+            x: Axis {
+                label: "range of F [kN]".into(),
+                range: (0.0, if range_max > 0.0 { range_max } else { 1.0 }),
+                log: false,
+            },
+            y: Axis {
+                label: "mean of F [kN]".into(),
+                range: if hi > lo { (lo / 1e3, hi / 1e3) } else { (lo / 1e3 - 1.0, lo / 1e3 + 1.0) },
+                log: false,
+            },
+            series: Vec::new(),
+            note: None,
+            heatmap: Some(Heatmap {
+                x: (0.0, range_max),
+                y: (lo / 1e3, hi / 1e3),
+                nx: MATRIX_BINS,
+                ny: MATRIX_BINS,
+                counts,
+                label: "cycles".into(),
+            }),
+            bars: Vec::new(),
+        }],
+    })
+}
+
+/// Fig. 16: one bar per segment, its damage share in %.
+fn mission_figure(m: &MissionPlot) -> Figure {
+    let n = m.segments.len();
+    let y = zero_to_round(m.segments.iter().map(|s| s.1 * 100.0));
+    Figure {
+        name: NAMES[9],
+        title: format!(
+            "Fig. 16: damage share per segment of {} (Dirlik, k = {}, N_ref = {:e}), DEL_life = {:.1} kN",
+            m.file,
+            m.k,
+            m.n_ref,
+            m.del_life / 1e3
+        ),
+        panels: vec![Panel {
+            x: Axis {
+                label: "segment: road, speed".into(),
+                range: (0.5, n as f64 + 0.5),
+                log: false,
+            },
+            y: Axis {
+                label: "damage share [%]".into(),
+                range: y,
+                log: false,
+            },
+            series: Vec::new(),
+            note: None,
+            heatmap: None,
+            bars: m
+                .segments
+                .iter()
+                .map(|(label, share)| Bar {
+                    label: label.clone(),
+                    value: share * 100.0,
+                })
+                .collect(),
+        }],
+    }
 }
 
 /// The value a coordinate of `axis` carries (log10 on a logarithmic axis).
@@ -631,7 +839,14 @@ fn draw_panel<DB: DrawingBackend>(
         .y_label_area_size(PLOT_LEFT - 10)
         .build_cartesian_2d(xr, yr)?;
     let label_font = (FAMILY, 16).into_font();
-    let x_fmt = |c: &f64| tick(x, *c);
+    // A bar chart labels its bars itself (below the axis), not the x ticks.
+    let x_fmt = |c: &f64| {
+        if panel.bars.is_empty() {
+            tick(x, *c)
+        } else {
+            String::new()
+        }
+    };
     let y_fmt = |c: &f64| tick(y, *c);
     let mut mesh = chart.configure_mesh();
     mesh.x_labels(n_labels(x))
@@ -648,6 +863,47 @@ fn draw_panel<DB: DrawingBackend>(
     }
     mesh.draw()?;
     let pixels = chart.plotting_area().get_pixel_range();
+    let heat = panel.heatmap.as_ref().map(heat_scale);
+    if let (Some(hm), Some((lo, hi))) = (&panel.heatmap, heat) {
+        let (dx, dy) = ((hm.x.1 - hm.x.0) / hm.nx as f64, (hm.y.1 - hm.y.0) / hm.ny as f64);
+        let cells = hm
+            .counts
+            .iter()
+            .enumerate()
+            .filter(|(_, &c)| c > 0.0)
+            .map(|(ij, &c)| {
+                let (i, j) = ((ij / hm.ny) as f64, (ij % hm.ny) as f64);
+                let (r, g, b) = heat_colour(heat_t(c, lo, hi));
+                Rectangle::new(
+                    [
+                        (hm.x.0 + i * dx, hm.y.0 + j * dy),
+                        (hm.x.0 + (i + 1.0) * dx, hm.y.0 + (j + 1.0) * dy),
+                    ],
+                    RGBColor(r, g, b).filled(),
+                )
+            });
+        chart.draw_series(cells)?;
+    }
+    let label_style = TextStyle::from(label_font.clone())
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Center, VPos::Top));
+    for (i, bar) in panel.bars.iter().enumerate() {
+        let c = (i + 1) as f64;
+        chart.draw_series(std::iter::once(Rectangle::new(
+            [(c - BAR_HALF_WIDTH, 0.0), (c + BAR_HALF_WIDTH, bar.value)],
+            color(0).filled(),
+        )))?;
+        // backend_coord and the plotting area are absolute pixels, text on `area` is relative.
+        let (px, top) = chart.backend_coord(&(c, bar.value));
+        let (bx, by) = area.get_base_pixel();
+        let above = TextStyle::from(label_font.clone())
+            .color(&BLACK)
+            .pos(Pos::new(HPos::Center, VPos::Bottom));
+        area.draw_text(&format!("{:.2} %", bar.value), &above, (px - bx, top - by - 4))?;
+        if x_labels {
+            area.draw_text(&bar.label, &label_style, (px - bx, pixels.1.end - by + 14))?;
+        }
+    }
     for s in &panel.series {
         let style = s.color.stroke_width(2);
         for run in runs(&s.points, x, y) {
@@ -662,7 +918,9 @@ fn draw_panel<DB: DrawingBackend>(
         }
     }
     let plot_right = w as i32 - PLOT_RIGHT as i32;
-    if let Some(note) = &panel.note {
+    if let (Some(hm), Some((lo, hi))) = (&panel.heatmap, heat) {
+        draw_colour_bar(area, &hm.label, lo, hi, plot_right, pixels.1.end - pixels.1.start)?;
+    } else if let Some(note) = &panel.note {
         let style = TextStyle::from(label_font.clone())
             .color(&BLACK)
             .pos(Pos::new(HPos::Left, VPos::Top));
@@ -689,6 +947,91 @@ fn draw_panel<DB: DrawingBackend>(
         }
     }
     Ok(pixels)
+}
+
+/// log10 of the smallest and the largest non-zero count of a heatmap (None: all empty).
+fn heat_scale(hm: &Heatmap) -> (f64, f64) {
+    let nonzero = hm.counts.iter().cloned().filter(|c| *c > 0.0);
+    let lo = nonzero.clone().fold(f64::INFINITY, f64::min);
+    let hi = nonzero.fold(0.0, f64::max);
+    if lo.is_finite() {
+        (lo.log10(), hi.log10())
+    } else {
+        (0.0, 0.0)
+    }
+}
+
+/// The colour-map coordinate of `count` between log10 counts `lo` and `hi` (1 when they are equal).
+fn heat_t(count: f64, lo: f64, hi: f64) -> f64 {
+    if hi > lo {
+        (count.log10() - lo) / (hi - lo)
+    } else {
+        1.0
+    }
+}
+
+/// The colour bar right of the plot area (rows from the panel's top row): the colour map from
+/// the fewest cycles (bottom) to the most (top), labelled at whole decades and at both ends.
+fn draw_colour_bar<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    caption: &str,
+    lo: f64,
+    hi: f64,
+    plot_right: i32,
+    plot_rows: i32,
+) -> DrawResult<DB, ()> {
+    let (x0, x1) = (plot_right + COLOUR_BAR.0 as i32, plot_right + COLOUR_BAR.1 as i32);
+    let (top, bottom) = (40, plot_rows - 20);
+    let rows = bottom - top;
+    for r in 0..rows {
+        let t = 1.0 - (r as f64 + 0.5) / rows as f64;
+        let (cr, cg, cb) = heat_colour(t);
+        area.draw(&Rectangle::new(
+            [(x0, top + r), (x1, top + r + 1)],
+            RGBColor(cr, cg, cb).filled(),
+        ))?;
+    }
+    area.draw(&Rectangle::new([(x0, top), (x1, bottom)], BLACK.stroke_width(1)))?;
+    let font = (FAMILY, 16).into_font();
+    let caption_style = TextStyle::from(font.clone())
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Top));
+    area.draw_text(caption, &caption_style, (x0, 12))?;
+    let style = TextStyle::from(font)
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Center));
+    let row_of = |c: f64| {
+        let t = if hi > lo { (c - lo) / (hi - lo) } else { 1.0 };
+        bottom - (t * rows as f64).round() as i32
+    };
+    let log_axis = Axis {
+        label: String::new(),
+        range: (1.0, 10.0),
+        log: true,
+    };
+    let mut labels: Vec<(f64, String)> = Vec::new();
+    let first = lo.ceil() as i64;
+    let last = hi.floor() as i64;
+    for k in first..=last {
+        labels.push((k as f64, tick(&log_axis, k as f64)));
+    }
+    for end in [lo, hi] {
+        if labels
+            .iter()
+            .all(|(c, _)| (c - end).abs() > 0.15 * (hi - lo).max(1e-9))
+        {
+            labels.push((end, format!("{}", 10f64.powf(end) as f32)));
+        }
+    }
+    for (c, text) in labels {
+        let y = row_of(c);
+        area.draw(&PathElement::new(
+            vec![(x1, y), (x1 + 5, y)],
+            BLACK.stroke_width(1),
+        ))?;
+        area.draw_text(&text, &style, (x1 + 9, y))?;
+    }
+    Ok(())
 }
 
 /// The plot area of a single-panel figure of `size`: (columns, rows) in pixels, end exclusive.
@@ -834,6 +1177,8 @@ mod tests {
                     y: axis(true),
                     series: vec![],
                     note: None,
+                    heatmap: None,
+                    bars: Vec::new(),
                 }],
             };
             let mut rgb = vec![0u8; (size.0 * size.1 * 3) as usize];
