@@ -1,4 +1,4 @@
-//! `kingpin plot`: the figures of Figs. 7–14 as PNG and SVG, headless, on the documented layout
+//! `kingpin plot`: the figures of Figs. 7–16 as PNG and SVG, headless, on the documented layout
 //! (docs/plots.md), with bad input refused by flag and nothing half-written.
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
@@ -6,8 +6,8 @@ use std::process::{Command, Output};
 
 const KINGPIN: &str = env!("CARGO_BIN_EXE_kingpin");
 
-/// The figure names of docs/plots.md.
-const NAMES: [&str; 8] = [
+/// The figure names of docs/plots.md written without --mission.
+const NAMES: [&str; 9] = [
     "fig07_iso_classes",
     "fig08_footprint",
     "fig09_S_df",
@@ -16,7 +16,10 @@ const NAMES: [&str; 8] = [
     "fig12_3sigma_speed",
     "fig13_F_t",
     "fig14_3sigma_check",
+    "fig15_rainflow_matrix",
 ];
+/// Written only with --mission.
+const MISSION_FIGURE: &str = "fig16_mission_damage";
 
 /// docs/plots.md: the first curve colours, in legend order.
 const PALETTE: [[u8; 3]; 5] = [
@@ -173,11 +176,14 @@ fn every_figure_is_written_headless_with_no_fonts_as_a_full_png_and_an_svg() {
             .filter(|&(x, y)| img.at(x, y).iter().all(|&c| c < 100))
             .count();
         assert!(title_ink > 300, "{name}: no title text ({title_ink} dark pixels)");
-        let first_curve = img.rgb.iter().filter(|p| **p == PALETTE[0]).count();
-        assert!(
-            first_curve > 100,
-            "{name}: the first curve colour has {first_curve} pixels"
-        );
+        // Fig. 15 has no curve, its cells are probed by the_rainflow_matrix_... below.
+        if name != "fig15_rainflow_matrix" {
+            let first_curve = img.rgb.iter().filter(|p| **p == PALETTE[0]).count();
+            assert!(
+                first_curve > 100,
+                "{name}: the first curve colour has {first_curve} pixels"
+            );
+        }
 
         let attrs = parse_svg(&out.join(format!("{name}.svg")));
         let get = |k: &str| attrs.iter().find(|a| a.0 == k).map(|a| a.1.as_str());
@@ -407,5 +413,280 @@ fn the_binary_links_no_font_library() {
     assert!(
         exe.windows(64).any(|w| w == &font[..64]),
         "DejaVuSans.ttf is not embedded"
+    );
+}
+
+/// docs/plots.md: the stops of Fig. 15's colour map, from the fewest cycles to the most.
+const HEAT_STOPS: [[u8; 3]; 5] = [
+    [0xfd, 0xe7, 0x25],
+    [0x5e, 0xc9, 0x62],
+    [0x21, 0x91, 0x8c],
+    [0x3b, 0x52, 0x8b],
+    [0x44, 0x01, 0x54],
+];
+const HEAT_LOW: [u8; 3] = HEAT_STOPS[0];
+const HEAT_HIGH: [u8; 3] = HEAT_STOPS[4];
+
+/// docs/plots.md: the colour of t in 0..1, linear between the stops.
+fn heat(t: f64) -> [f64; 3] {
+    let x = t * 4.0;
+    let i = (x.floor() as usize).min(3);
+    let f = x - i as f64;
+    let (a, b) = (HEAT_STOPS[i], HEAT_STOPS[i + 1]);
+    [0, 1, 2].map(|k| a[k] as f64 + f * (b[k] as f64 - a[k] as f64))
+}
+
+/// A colour, not white, black or a grey (grid lines, text and its anti-aliasing are grey).
+fn coloured(p: [u8; 3]) -> bool {
+    let (lo, hi) = (p.iter().min().unwrap(), p.iter().max().unwrap());
+    hi - lo > 30
+}
+
+#[test]
+fn the_rainflow_matrix_cells_are_the_library_count_binned_in_the_test() {
+    use kingpin::fatigue::rainflow::count;
+    use kingpin::fatigue::SnOptions;
+    use kingpin::model::{Params, F_INDEX};
+    use kingpin::realize::realization::Realization;
+    use kingpin::realize::RealizeOptions;
+    use kingpin::road::IsoClass;
+
+    let dir = temp("rainflow");
+    let o = kingpin(&["plot", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let img = decode_png(&dir.join("fig15_rainflow_matrix.png"));
+    assert_eq!((img.width, img.height), (1000, 700));
+
+    // docs/plots.md: F of Fig. 13's realization at the first speed (5 m/s), road C, seed 1, over
+    // the whole period, counted (ASTM E1049-85) and binned 32x32 here: ranges over [0, max - min]
+    // (x axis), means over [min, max] (y axis), the upper edge in the last bin.
+    let mut p = Params::default();
+    p.v = 5.0;
+    p.road.S_d0 = IsoClass::from_letter("C").unwrap().S_d0();
+    let opts = RealizeOptions {
+        f_max: 20.0,
+        seed: 1,
+        ..RealizeOptions::default()
+    };
+    let r = Realization::new(&p, &opts).unwrap();
+    let F = r.output_values(F_INDEX, r.grid_size()).unwrap();
+    let (cycles, _) = count(&F, SnOptions::default()).unwrap();
+    let lo = F.iter().cloned().fold(f64::INFINITY, f64::min);
+    let hi = F.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    const B: usize = 32;
+    let bin = |x: f64, a: f64, b: f64| (((x - a) / (b - a) * B as f64) as usize).min(B - 1);
+    let mut m = [[0.0f64; B]; B];
+    for c in &cycles {
+        m[bin(c.range, 0.0, hi - lo)][bin(c.mean, lo, hi)] += c.count;
+    }
+    let max = m.iter().flatten().cloned().fold(0.0, f64::max);
+    let min = m
+        .iter()
+        .flatten()
+        .cloned()
+        .filter(|c| *c > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    assert!(max > min, "the matrix has distinct counts");
+
+    // Cell (i, j) has its centre at the documented axis mapping of the 1000x700 plot area.
+    let (left, right, top, bottom) = (100.0, 800.0, 60.0, 630.0);
+    let centre = |i: usize, j: usize| {
+        let x = left + (i as f64 + 0.5) / B as f64 * (right - left);
+        let y = bottom - (j as f64 + 0.5) / B as f64 * (bottom - top);
+        img.at(x as u32, y as u32)
+    };
+    let mut highest = Vec::new();
+    for (i, row) in m.iter().enumerate() {
+        for (j, &n) in row.iter().enumerate() {
+            let px = centre(i, j);
+            assert_eq!(
+                coloured(px),
+                n > 0.0,
+                "cell range bin {i}, mean bin {j} with {n} cycles has the pixel {px:?}"
+            );
+            if n > 0.0 {
+                // Log scale between the fewest and the most cycles of the matrix.
+                let t = (n.log10() - min.log10()) / (max.log10() - min.log10());
+                let want = heat(t);
+                assert!(
+                    (0..3).all(|k| (px[k] as f64 - want[k]).abs() <= 1.0),
+                    "bin {i},{j}: {n} cycles (t = {t:.3}) drawn as {px:?}, the colour map gives {want:?}"
+                );
+            }
+            if n == max {
+                assert_eq!(px, HEAT_HIGH, "the most cycles ({n}) at bin {i},{j}");
+                highest.push(i);
+            } else {
+                assert_ne!(px, HEAT_HIGH, "bin {i},{j} has {n} < {max} cycles");
+            }
+            if n == min {
+                assert_eq!(px, HEAT_LOW, "the fewest cycles ({n}) at bin {i},{j}");
+            }
+        }
+    }
+    // Most cycles are small: the highest cell lies in the first eighth of the ranges.
+    assert!(
+        highest.iter().all(|&i| i < B / 8),
+        "highest-count cells at range bins {highest:?}"
+    );
+    // Every coloured pixel left of the legend lies inside the plot area.
+    for y in 0..img.height {
+        for x in 0..800 {
+            if coloured(img.at(x, y)) {
+                assert!(
+                    (100..800).contains(&x) && (60..630).contains(&y),
+                    "coloured pixel {:?} at ({x}, {y}) outside the plot area",
+                    img.at(x, y)
+                );
+            }
+        }
+    }
+    // The colour bar: columns 820..844, rows 100..610, the most cycles at the top.
+    let near = |p: [u8; 3], q: [u8; 3]| p.iter().zip(q).all(|(a, b)| (*a as i32 - b as i32).abs() <= 4);
+    assert!(near(img.at(832, 101), HEAT_HIGH), "{:?}", img.at(832, 101));
+    assert!(near(img.at(832, 608), HEAT_LOW), "{:?}", img.at(832, 608));
+}
+
+const PLOT_MISSION: &str = r#"
+life_km = 1000000
+[[segment]]
+road = "C"
+speed = 25
+share = 0.6
+[[segment]]
+road = "C"
+speed = 15
+share = 0.25
+[[segment]]
+road = "D"
+speed = 10
+share = 0.15
+"#;
+
+#[test]
+fn the_mission_bars_are_as_tall_as_the_damage_shares() {
+    use kingpin_cli::mission::{evaluate, Mission};
+    let dir = temp("mission");
+    let file = dir.join("mission.toml");
+    std::fs::write(&file, PLOT_MISSION).unwrap();
+    let out = dir.join("figures");
+    let o = kingpin(&[
+        "plot",
+        "--out",
+        out.to_str().unwrap(),
+        "--mission",
+        file.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        stdout.contains(&format!("{MISSION_FIGURE}.png, .svg (1000x700 px)")),
+        "{stdout}"
+    );
+    assert_eq!(listing(&out).len(), 2 * (NAMES.len() + 1));
+    let img = decode_png(&out.join(format!("{MISSION_FIGURE}.png")));
+    assert_eq!((img.width, img.height), (1000, 700));
+    let attrs = parse_svg(&out.join(format!("{MISSION_FIGURE}.svg")));
+    assert!(attrs.iter().any(|a| a.0 == "width" && a.1 == "1000"));
+
+    // The shares as `kingpin mission` computes them (k = 5, N_ref = 1e6, default grid).
+    let m = Mission::load(&file).unwrap();
+    let grid = kingpin_cli::GridArgs {
+        f_max: None,
+        points: None,
+    };
+    let r = evaluate(&m, kingpin::fatigue::SnOptions::default(), &grid).unwrap();
+    let shares: Vec<f64> = r.segments.iter().map(|s| s.damage_share).collect();
+    let n = shares.len();
+    // docs/plots.md: bar i (1-based) is centred at column 100 + (i - 0.5)/n·700, in the first
+    // curve colour, from value 0 at the bottom row of the plot area (629) up to its share.
+    let (left, right, top, bottom) = (100.0, 800.0, 60u32, 630u32);
+    let heights: Vec<f64> = (1..=n)
+        .map(|i| {
+            let x = (left + (i as f64 - 0.5) / n as f64 * (right - left)) as u32;
+            let rows: Vec<u32> = (top..bottom).filter(|&y| img.at(x, y) == PALETTE[0]).collect();
+            assert!(!rows.is_empty(), "bar {i}: no pixel in column {x}");
+            let (first, last) = (rows[0], *rows.last().unwrap());
+            // It stands on the x axis: value 0 is row 629, which the grid line at 0 keeps.
+            assert!(last + 2 >= bottom, "bar {i} ends at row {last}");
+            assert_eq!(rows.len() as u32, last - first + 1, "bar {i} is solid");
+            // Its width: 0.7 of the spacing (inside at ±0.3, outside at ±0.45).
+            let spacing = (right - left) / n as f64;
+            for (d, inside) in [(0.3, true), (0.45, false)] {
+                for xx in [x as f64 - d * spacing, x as f64 + d * spacing] {
+                    assert_eq!(
+                        img.at(xx as u32, last) == PALETTE[0],
+                        inside,
+                        "bar {i} at column {xx}"
+                    );
+                }
+            }
+            // Rows from the value's row down to value 0 (row 629).
+            (bottom - 1 - first) as f64
+        })
+        .collect();
+    let (h_max, s_max) = (
+        heights.iter().cloned().fold(0.0, f64::max),
+        shares.iter().cloned().fold(0.0, f64::max),
+    );
+    for (i, (h, s)) in heights.iter().zip(&shares).enumerate() {
+        let expected = h_max * s / s_max;
+        assert!(
+            (h - expected).abs() <= 1.0,
+            "bar {}: {h} px for share {s}, expected {expected:.2} px from the largest bar ({h_max} px, {s_max})",
+            i + 1
+        );
+    }
+    assert!(
+        shares.iter().cloned().fold(1.0, f64::min) < 0.5 * s_max,
+        "the mission has bars of different heights: {shares:?}"
+    );
+}
+
+#[test]
+fn a_bad_mission_file_is_refused_by_file_and_line_with_nothing_written() {
+    let dir = temp("bad-mission");
+    let out = dir.join("figures");
+    let bad = dir.join("bad.toml");
+    std::fs::write(
+        &bad,
+        "life_km = 1000\n[[segment]]\nspeed = \"fast\"\nroad = \"C\"\nshare = 1\n",
+    )
+    .unwrap();
+    let o = kingpin(&[
+        "plot",
+        "--out",
+        out.to_str().unwrap(),
+        "--mission",
+        bad.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--mission") && stderr.contains(&format!("{}:3:", bad.display())),
+        "{stderr}"
+    );
+    assert!(!out.exists(), "the output directory was created");
+    assert_eq!(listing(&dir), ["bad.toml"]);
+    // Into an existing directory: nothing added, earlier figures kept.
+    std::fs::create_dir(&out).unwrap();
+    std::fs::write(out.join("fig07_iso_classes.png"), b"earlier").unwrap();
+    let missing = dir.join("missing.toml");
+    for m in [&bad, &missing] {
+        refused(
+            &[
+                "plot",
+                "--out",
+                out.to_str().unwrap(),
+                "--mission",
+                m.to_str().unwrap(),
+            ],
+            m.file_name().unwrap().to_str().unwrap(),
+            &out,
+        );
+    }
+    assert_eq!(
+        std::fs::read(out.join("fig07_iso_classes.png")).unwrap(),
+        b"earlier"
     );
 }
