@@ -358,7 +358,7 @@ pub struct ParamsArgs {
     pub ssv: Option<PathBuf>,
 }
 
-/// Writes the paper's Figs. 7-14 and the damage figures 15-16 as PNG and SVG files into a directory
+/// Writes Figs. 7-14 of the paper and the damage Figs. 15-16 as PNG and SVG files
 #[derive(Debug, Args)]
 #[command(
     long_about = None,
@@ -392,7 +392,7 @@ pub struct PlotArgs {
     pub size: (u32, u32),
     /// Mission profile (as kingpin mission) whose damage shares Fig. 16 shows; without it Fig. 16
     /// is not written
-    #[arg(long, value_name = "FILE.toml")]
+    #[arg(long, value_name = "FILE")]
     pub mission: Option<PathBuf>,
 }
 

@@ -1,4 +1,5 @@
-//! `kingpin plot`: the paper's Figs. 7–14 as PNG and SVG files, drawn with `plotters` in memory.
+//! `kingpin plot`: the paper's Figs. 7–14 and the damage Figs. 15–16 (rainflow range–mean
+//! matrix, mission damage shares) as PNG and SVG files, drawn with `plotters` in memory.
 //!
 //! Headless by construction: text is rendered with DejaVu Sans embedded in the binary
 //! (`cli/fonts/`, registered with plotters' `ab_glyph` backend), so no system font, fontconfig

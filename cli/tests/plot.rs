@@ -460,19 +460,25 @@ fn the_rainflow_matrix_cells_are_the_library_count_binned_in_the_test() {
     // docs/plots.md: F of Fig. 13's realization at the first speed (5 m/s), road C, seed 1, over
     // the whole period, counted (ASTM E1049-85) and binned 32x32 here: ranges over [0, max - min]
     // (x axis), means over [min, max] (y axis), the upper edge in the last bin.
-    let mut p = Params::default();
-    p.v = 5.0;
-    p.road.S_d0 = IsoClass::from_letter("C").unwrap().S_d0();
+    let defaults = Params::default();
+    let p = Params {
+        v: 5.0,
+        road: kingpin::model::Road {
+            S_d0: IsoClass::from_letter("C").unwrap().S_d0(),
+            ..defaults.road
+        },
+        ..defaults
+    };
     let opts = RealizeOptions {
         f_max: 20.0,
         seed: 1,
         ..RealizeOptions::default()
     };
     let r = Realization::new(&p, &opts).unwrap();
-    let F = r.output_values(F_INDEX, r.grid_size()).unwrap();
-    let (cycles, _) = count(&F, SnOptions::default()).unwrap();
-    let lo = F.iter().cloned().fold(f64::INFINITY, f64::min);
-    let hi = F.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let f = r.output_values(F_INDEX, r.grid_size()).unwrap();
+    let (cycles, _) = count(&f, SnOptions::default()).unwrap();
+    let lo = f.iter().cloned().fold(f64::INFINITY, f64::min);
+    let hi = f.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
     const B: usize = 32;
     let bin = |x: f64, a: f64, b: f64| (((x - a) / (b - a) * B as f64) as usize).min(B - 1);
     let mut m = [[0.0f64; B]; B];
