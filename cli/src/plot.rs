@@ -113,7 +113,7 @@ pub struct MissionPlot {
     /// The file name, for the title.
     pub file: String,
     pub k: f64,
-    pub n_ref: f64,
+    /// The life DEL [N] (at the default N_ref = 1e6).
     pub del_life: f64,
     /// Per segment: its label (road, speed) and its damage share.
     pub segments: Vec<(String, f64)>,
@@ -131,7 +131,6 @@ impl MissionPlot {
                 |n| n.to_string_lossy().into_owned(),
             ),
             k: sn.k,
-            n_ref: sn.n_ref,
             del_life: r.del_life,
             segments: r
                 .segments
@@ -645,9 +644,8 @@ fn rainflow_figure(F: &[f64], input: &PlotInput, letter: char, period: f64) -> R
     Ok(Figure {
         name: NAMES[8],
         title: format!(
-            "Fig. 15: rainflow range-mean matrix of F, road {letter}, v = {v} m/s, seed {}, {period:.2} s: {} cycles",
-            input.seed,
-            summary.cycles()
+            "Fig. 15: rainflow range-mean matrix of F, road {letter}, v = {v} m/s, seed {}, {period:.2} s",
+            input.seed
         ),
         panels: vec![Panel {
             x: Axis {
@@ -657,7 +655,11 @@ fn rainflow_figure(F: &[f64], input: &PlotInput, letter: char, period: f64) -> R
             },
             y: Axis {
                 label: "mean of F [kN]".into(),
-                range: if hi > lo { (lo / 1e3, hi / 1e3) } else { (lo / 1e3 - 1.0, lo / 1e3 + 1.0) },
+                range: if hi > lo {
+                    (lo / 1e3, hi / 1e3)
+                } else {
+                    (lo / 1e3 - 1.0, lo / 1e3 + 1.0)
+                },
                 log: false,
             },
             series: Vec::new(),
@@ -668,7 +670,7 @@ fn rainflow_figure(F: &[f64], input: &PlotInput, letter: char, period: f64) -> R
                 nx: MATRIX_BINS,
                 ny: MATRIX_BINS,
                 counts,
-                label: "cycles".into(),
+                label: format!("cycles (Σ {})", summary.cycles()),
             }),
             bars: Vec::new(),
         }],
@@ -682,10 +684,9 @@ fn mission_figure(m: &MissionPlot) -> Figure {
     Figure {
         name: NAMES[9],
         title: format!(
-            "Fig. 16: damage share per segment of {} (Dirlik, k = {}, N_ref = {:e}), DEL_life = {:.1} kN",
+            "Fig. 16: damage shares of {}, Dirlik k = {}, DEL_life = {:.1} kN",
             m.file,
             m.k,
-            m.n_ref,
             m.del_life / 1e3
         ),
         panels: vec![Panel {
