@@ -634,7 +634,11 @@ fn plot(o: &PlotArgs) -> Result<String, String> {
     let mission = match &o.mission {
         Some(path) => {
             use crate::mission::{evaluate, Mission};
-            let sn = kingpin::fatigue::SnOptions::default();
+            let sn = SnOptions {
+                k: o.k,
+                n_ref: o.n_ref,
+            };
+            sn.validate().map_err(|e| fatigue_error("plot", e))?;
             let grid = crate::GridArgs {
                 f_max: None,
                 points: None,

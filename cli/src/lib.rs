@@ -369,7 +369,7 @@ pub struct ParamsArgs {
                   spectral against that realization), fig15_rainflow_matrix (rainflow range-mean matrix of \
                   the whole period of that realization at the first speed, 32x32 cells coloured by cycle count, \
                   log scale), fig16_mission_damage (only with --mission: the damage share of each segment, \
-                  Dirlik, k = 5, N_ref = 1e6, as kingpin mission). The font is embedded; nothing is read from \
+                  Dirlik at --k, as kingpin mission). The font is embedded; nothing is read from \
                   the system. Each file is written as NAME.partial and renamed when all are complete."
 )]
 pub struct PlotArgs {
@@ -394,6 +394,12 @@ pub struct PlotArgs {
     /// is not written
     #[arg(long, value_name = "FILE")]
     pub mission: Option<PathBuf>,
+    /// Slope k of the S-N line N dF^k = C for Fig. 16 (with --mission)
+    #[arg(long, value_name = "K", default_value_t = kingpin::fatigue::DEFAULT_K, allow_negative_numbers = true, requires = "mission")]
+    pub k: f64,
+    /// Cycles N_ref of the life DEL in Fig. 16's title (with --mission)
+    #[arg(long = "n-ref", value_name = "N", default_value_t = kingpin::fatigue::DEFAULT_N_REF, allow_negative_numbers = true, requires = "mission")]
+    pub n_ref: f64,
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {

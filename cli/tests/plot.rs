@@ -571,18 +571,32 @@ share = 0.15
 
 #[test]
 fn the_mission_bars_are_as_tall_as_the_damage_shares() {
-    use kingpin_cli::mission::{evaluate, Mission};
     let dir = temp("mission");
     let file = dir.join("mission.toml");
     std::fs::write(&file, PLOT_MISSION).unwrap();
-    let out = dir.join("figures");
-    let o = kingpin(&[
+    // Default k = 5, and --k 3 (the damage shares shift towards the smoother segments).
+    let k5 = bar_heights_against_evaluate(&dir, &file, None);
+    let k3 = bar_heights_against_evaluate(&dir, &file, Some(3.0));
+    assert!(k5[0] < k3[0], "--k reaches Fig. 16: {k5:?} {k3:?}");
+}
+
+/// Runs `kingpin plot --mission FILE [--k K]`, checks Fig. 16's bars against
+/// `mission::evaluate` and returns the shares.
+fn bar_heights_against_evaluate(dir: &Path, file: &Path, k: Option<f64>) -> Vec<f64> {
+    use kingpin_cli::mission::{evaluate, Mission};
+    let out = dir.join(format!("figures-{k:?}"));
+    let k_text = k.map(|k| k.to_string());
+    let mut args = vec![
         "plot",
         "--out",
         out.to_str().unwrap(),
         "--mission",
         file.to_str().unwrap(),
-    ]);
+    ];
+    if let Some(t) = &k_text {
+        args.extend(["--k", t.as_str()]);
+    }
+    let o = kingpin(&args);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let stdout = String::from_utf8(o.stdout).unwrap();
     assert!(
@@ -596,12 +610,16 @@ fn the_mission_bars_are_as_tall_as_the_damage_shares() {
     assert!(attrs.iter().any(|a| a.0 == "width" && a.1 == "1000"));
 
     // The shares as `kingpin mission` computes them (k = 5, N_ref = 1e6, default grid).
-    let m = Mission::load(&file).unwrap();
+    let m = Mission::load(file).unwrap();
     let grid = kingpin_cli::GridArgs {
         f_max: None,
         points: None,
     };
-    let r = evaluate(&m, kingpin::fatigue::SnOptions::default(), &grid).unwrap();
+    let mut sn = kingpin::fatigue::SnOptions::default();
+    if let Some(k) = k {
+        sn.k = k;
+    }
+    let r = evaluate(&m, sn, &grid).unwrap();
     let shares: Vec<f64> = r.segments.iter().map(|s| s.damage_share).collect();
     let n = shares.len();
     // docs/plots.md: bar i (1-based) is centred at column 100 + (i - 0.5)/n·700, in the first
@@ -647,6 +665,7 @@ fn the_mission_bars_are_as_tall_as_the_damage_shares() {
         shares.iter().cloned().fold(1.0, f64::min) < 0.5 * s_max,
         "the mission has bars of different heights: {shares:?}"
     );
+    shares
 }
 
 #[test]
@@ -695,4 +714,21 @@ fn a_bad_mission_file_is_refused_by_file_and_line_with_nothing_written() {
         std::fs::read(out.join("fig07_iso_classes.png")).unwrap(),
         b"earlier"
     );
+    // The S-N flags: validated, and only with --mission.
+    let good = dir.join("good.toml");
+    std::fs::write(&good, PLOT_MISSION).unwrap();
+    let (out_s, good_s) = (out.to_str().unwrap(), good.to_str().unwrap());
+    for (args, flag) in [
+        (
+            vec!["plot", "--out", out_s, "--mission", good_s, "--k", "0"],
+            "--k",
+        ),
+        (
+            vec!["plot", "--out", out_s, "--mission", good_s, "--n-ref", "-1"],
+            "--n-ref",
+        ),
+        (vec!["plot", "--out", out_s, "--k", "3"], "--mission"),
+    ] {
+        refused(&args, flag, &out);
+    }
 }
