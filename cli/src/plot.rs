@@ -73,8 +73,9 @@ pub const HEAT_STOPS: [(u8, u8, u8); 5] = [
     (0x3b, 0x52, 0x8b),
     (0x44, 0x01, 0x54),
 ];
-/// The colour bar of Fig. 15 in the legend: columns [W − PLOT_RIGHT + .0, W − PLOT_RIGHT + .1),
-/// rows [PLOT_TOP + 40, H − PLOT_BOTTOM − 20).
+/// The colour bar of Fig. 15, right of the plot area: the columns
+/// [W − PLOT_RIGHT + COLOUR_BAR.0, W − PLOT_RIGHT + COLOUR_BAR.1) and the rows
+/// [PLOT_TOP + 40, H − PLOT_BOTTOM − 20).
 pub const COLOUR_BAR: (u32, u32) = (20, 44);
 /// Half the width of a bar of Fig. 16, in units of the segment spacing.
 pub const BAR_HALF_WIDTH: f64 = 0.35;
@@ -113,7 +114,7 @@ pub struct MissionPlot {
     /// The file name, for the title.
     pub file: String,
     pub k: f64,
-    /// The life DEL [N] (at the default N_ref = 1e6).
+    /// The life DEL [N] at the N_ref of the evaluation.
     pub del_life: f64,
     /// Per segment: its label (road, speed) and its damage share.
     pub segments: Vec<(String, f64)>,
@@ -951,7 +952,7 @@ fn draw_panel<DB: DrawingBackend>(
     Ok(pixels)
 }
 
-/// log10 of the smallest and the largest non-zero count of a heatmap (None: all empty).
+/// log10 of the smallest and the largest non-zero count of a heatmap ((0, 0) when all are empty).
 fn heat_scale(hm: &Heatmap) -> (f64, f64) {
     let nonzero = hm.counts.iter().cloned().filter(|c| *c > 0.0);
     let lo = nonzero.clone().fold(f64::INFINITY, f64::min);
