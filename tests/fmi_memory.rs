@@ -2,10 +2,10 @@
 //! road) and independent of the run length. A global allocator in this test binary keeps the
 //! live heap bytes of this thread; the test runs on one thread.
 use kingpin::fmi::exports::*;
-use kingpin::fmi::{model_description, vr};
+use kingpin::fmi::vr;
+mod fmi_common;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
-use std::ffi::CString;
 
 struct Live;
 
@@ -42,36 +42,17 @@ fn live() -> i64 {
 /// Live bytes of an initialized instance (road_source 3, mode 1, road_generator `generator`,
 /// v), and after `seconds` of steps of 10 ms.
 fn instance_bytes(generator: i32, v: f64, seconds: f64) -> (i64, i64) {
-    let name = CString::new("memory").unwrap();
-    let guid = CString::new(model_description::guid()).unwrap();
-    let cb = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
     let before = live();
+    let c = fmi_common::initialized(
+        "memory",
+        None,
+        &[
+            (vr::KINGPIN_VR_road_source, 3),
+            (vr::KINGPIN_VR_road_generator, generator),
+        ],
+        &[(vr::KINGPIN_VR_v, v)],
+    );
     unsafe {
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-        let vrs = [vr::KINGPIN_VR_road_source, vr::KINGPIN_VR_road_generator];
-        assert_eq!(
-            fmi2SetInteger(c, vrs.as_ptr(), 2, [3, generator].as_ptr()),
-            fmi2OK
-        );
-        assert_eq!(fmi2SetReal(c, &vr::KINGPIN_VR_v, 1, &v), fmi2OK);
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
         let initialized = live() - before;
         let h = 0.01;
         for n in 0..(seconds / h) as usize {

@@ -1,10 +1,10 @@
 //! fmi2DoStep (and the rest of a rig's per-step calls) never allocate: a counting global
 //! allocator, in this test binary only, counts every allocation made on this thread.
 use kingpin::fmi::exports::*;
-use kingpin::fmi::{model_description, vr};
+use kingpin::fmi::vr;
+mod fmi_common;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
-use std::ffi::CString;
 
 struct Counting;
 
@@ -64,40 +64,16 @@ fn counting_logger() -> fmi2CallbackLogger {
 
 /// An initialized instance with the internal road (road_source 3), no stopTime.
 fn generated(mode: i32, road_generator: i32) -> fmi2Component {
-    let name = CString::new("noalloc-generated").unwrap();
-    let guid = CString::new(model_description::guid()).unwrap();
-    let cb = fmi2CallbackFunctions {
-        logger: Some(counting_logger()),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
-    unsafe {
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-        let vrs = [
-            vr::KINGPIN_VR_road_source,
-            vr::KINGPIN_VR_mode,
-            vr::KINGPIN_VR_road_generator,
-        ];
-        assert_eq!(
-            fmi2SetInteger(c, vrs.as_ptr(), 3, [3, mode, road_generator].as_ptr()),
-            fmi2OK
-        );
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
-        c
-    }
+    fmi_common::initialized(
+        "noalloc-generated",
+        Some(counting_logger()),
+        &[
+            (vr::KINGPIN_VR_road_source, 3),
+            (vr::KINGPIN_VR_mode, mode),
+            (vr::KINGPIN_VR_road_generator, road_generator),
+        ],
+        &[],
+    )
 }
 
 /// Steps of h = 10 ms (ten internal road substeps each) through several block refills of the
@@ -147,33 +123,7 @@ fn block_refills_substeps_and_the_wrap_warning_do_not_allocate() {
 }
 
 fn instance(road_source: i32) -> fmi2Component {
-    let name = CString::new("noalloc").unwrap();
-    let guid = CString::new(model_description::guid()).unwrap();
-    let cb = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
-    unsafe {
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-        let vr_source = vr::KINGPIN_VR_road_source;
-        assert_eq!(fmi2SetInteger(c, &vr_source, 1, &road_source), fmi2OK);
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
-        c
-    }
+    fmi_common::initialized("noalloc", None, &[(vr::KINGPIN_VR_road_source, road_source)], &[])
 }
 
 #[test]

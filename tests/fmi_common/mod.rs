@@ -1,0 +1,47 @@
+//! An initialized FMU instance through the C ABI, for the test binaries that need their own
+//! global allocator (and so cannot share `tests/fmi_robust/support.rs`).
+#![allow(dead_code)]
+use kingpin::fmi::exports::*;
+use kingpin::fmi::model_description;
+use std::ffi::CString;
+
+/// Instantiated (Co-Simulation), startTime 0 without stopTime, the given Integer and Real
+/// parameters set, initialized.
+pub fn initialized(
+    name: &str,
+    logger: Option<fmi2CallbackLogger>,
+    integers: &[(u32, i32)],
+    reals: &[(u32, f64)],
+) -> fmi2Component {
+    let name = CString::new(name).unwrap();
+    let guid = CString::new(model_description::guid()).unwrap();
+    let cb = fmi2CallbackFunctions {
+        logger,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    unsafe {
+        let c = fmi2Instantiate(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+        for (vr, x) in integers {
+            assert_eq!(fmi2SetInteger(c, vr, 1, x), fmi2OK);
+        }
+        for (vr, x) in reals {
+            assert_eq!(fmi2SetReal(c, vr, 1, x), fmi2OK);
+        }
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+        c
+    }
+}
