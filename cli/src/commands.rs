@@ -2,6 +2,7 @@
 //! names the flag or parameter) for stderr.
 #![allow(non_snake_case)]
 
+use crate::roads::{self, csv_field};
 use crate::vehicle::{self, Vehicle};
 use crate::{
     AnalyzeArgs, Command, DriveFormat, ExtremesArgs, FrequenciesArgs, GridArgs, ModelArgs, ParamsArgs,
@@ -13,7 +14,8 @@ use kingpin::realize::drive_file::DriveFile;
 use kingpin::realize::drive_rpc3::DriveRpc3;
 use kingpin::realize::{RealizeError, RealizeOptions};
 use kingpin::rpc3::{self, DataType, WriteOptions};
-use kingpin::spectral::{Spectral, SpectralError, SpectralOptions};
+use kingpin::road::RoadPsd;
+use kingpin::spectral::{AnalysisRow, Spectral, SpectralError, SpectralOptions};
 use std::path::Path;
 
 pub fn run(cmd: &Command) -> Result<String, String> {
@@ -23,6 +25,7 @@ pub fn run(cmd: &Command) -> Result<String, String> {
         Command::Spectra(a) => spectra(a),
         Command::Extremes(a) => extremes(a),
         Command::Realize(a) => realize(a),
+        Command::Road(a) => crate::roads::road_command(a),
         Command::Params(a) => params(a),
     }
 }
@@ -155,18 +158,35 @@ fn frequencies(o: &FrequenciesArgs) -> Result<String, String> {
 }
 
 fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
-    let (roads, speeds) = (&o.road, &o.speeds);
+    let speeds = &o.speeds;
     let vehicle = o.model.params_for("analyze")?;
     let params = vehicle.params;
     let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
-    let road_specs: Vec<_> = roads
+    let roads = o.road.roads(&params.road)?;
+    let formula: Option<Vec<kingpin::model::Road>> = roads
         .iter()
-        .map(|c| kingpin::model::Road {
-            S_d0: c.S_d0(),
-            ..params.road
+        .map(|r| match &r.psd {
+            RoadPsd::Formula(road) => Some(*road),
+            RoadPsd::Tabulated(_) => None,
         })
         .collect();
-    let rows = spectral.analyze(&road_specs, speeds).map_err(spectral_error)?;
+    let rows = match formula {
+        Some(road_specs) => spectral.analyze(&road_specs, speeds).map_err(spectral_error)?,
+        None => {
+            let mut rows = Vec::new();
+            for r in &roads {
+                for &v in speeds {
+                    rows.push(AnalysisRow {
+                        road: params.road,
+                        v,
+                        sigma_F: spectral.sigma_F_psd(&r.psd, v).map_err(spectral_error)?,
+                        F_stat: spectral.model.statics.F_stat,
+                    });
+                }
+            }
+            rows
+        }
+    };
     let csv = o.csv;
     let mut s = String::new();
     if csv {
@@ -175,7 +195,8 @@ fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
         s.push_str("road  v [m/s]  sigma_F [N]  3sigma_F [N]  F_stat [N]  F_max [N]  F_min [N]\n");
     }
     for (i, r) in rows.iter().enumerate() {
-        let road = roads[i / speeds.len()].letter();
+        let label = &roads[i / speeds.len()].label;
+        let road = if csv { csv_field(label) } else { label.clone() };
         if o.full_precision {
             s.push_str(&format!(
                 "{road},{:?},{:?},{:?},{:?},{:?},{:?}\n",
@@ -212,7 +233,7 @@ fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
         eprintln!(
             "kingpin: warning: road {} at {} m/s: F_min = F_stat - 3 sigma_F = {:.0} N < 0: the fifth wheel \
              would have to pull the kingpin down, which it cannot; the linear model's extreme is not valid there",
-            roads[i / speeds.len()].letter(),
+            roads[i / speeds.len()].label,
             r.v,
             r.F_min()
         );
@@ -222,7 +243,7 @@ fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
 
 /// Rates and extremes over a duration for every road × speed (`spectral::extremes`).
 fn extremes(o: &ExtremesArgs) -> Result<String, String> {
-    let (roads, speeds) = (&o.road, &o.speeds);
+    let speeds = &o.speeds;
     let duration = o.duration;
     if !(duration.is_finite() && duration > 0.0) {
         return Err(format!("--duration: {duration} is not a duration > 0 in s"));
@@ -231,32 +252,29 @@ fn extremes(o: &ExtremesArgs) -> Result<String, String> {
     let params = vehicle.params;
     let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
     let F_stat = spectral.model.statics.F_stat;
+    let roads = o.road.roads(&params.road)?;
     let csv = o.csv;
     let mut s = String::from(if csv {
         "road,v,sigma_F,nu_0,nu_p,alpha_2,upcrossings_3sigma_per_h,duration,expected_max_F,max_F_1pct,F_total_max,F_total_min\n"
     } else {
         "road  v [m/s]  sigma_F [N]  nu_0 [Hz]  nu_p [Hz]  alpha_2  3sigma up/h  E[max F] [N]  1% level [N]  F_total max/min [N]\n"
     });
-    for road in roads {
-        let spec = kingpin::model::Road {
-            S_d0: road.S_d0(),
-            ..params.road
-        };
+    for road in &roads {
         for &v in speeds {
-            let m = spectral.moments(&spec, v).map_err(spectral_error)?;
+            let m = spectral.moments_psd(&road.psd, v).map_err(spectral_error)?;
             let too_short = || {
                 format!(
                     "--duration: {duration} s holds only {:.2} zero up-crossings of F at road {} and {v} m/s; \
                      the extreme-value formulas need several (use a longer duration)",
                     m.nu_0() * duration,
-                    road.letter()
+                    road.label
                 )
             };
             let e_max = m.expected_max(duration).ok_or_else(too_short)?;
             let a_1pct = m.level_exceeded(duration, 0.01).ok_or_else(too_short)?;
             let per_h = m.upcrossing_rate(3.0 * m.sigma()) * 3600.0;
             let (hi, lo) = (F_stat + e_max, F_stat - e_max);
-            let letter = road.letter();
+            let letter = if csv { csv_field(&road.label) } else { road.label.clone() };
             if csv {
                 s.push_str(&format!(
                     "{letter},{v},{:.6},{:.6},{:.6},{:.6},{per_h:.6},{duration},{e_max:.6},{a_1pct:.6},{hi:.6},{lo:.6}\n",
@@ -286,19 +304,12 @@ fn extremes(o: &ExtremesArgs) -> Result<String, String> {
 }
 
 fn spectra(o: &SpectraArgs) -> Result<String, String> {
-    let (road, v) = (o.road, o.speed);
+    let v = o.speed;
     let vehicle = o.model.params_for("spectra")?;
     let params = vehicle.params;
     let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
-    let rows = spectral
-        .spectra(
-            &kingpin::model::Road {
-                S_d0: road.S_d0(),
-                ..params.road
-            },
-            v,
-        )
-        .map_err(spectral_error)?;
+    let road = roads::resolve(o.road.map(|c| vec![c]), &o.psd_profile, &params.road)?;
+    let rows = spectral.spectra_psd(&road[0].psd, v).map_err(spectral_error)?;
     let mut s = String::from("omega,S_df,H_F_abs,S_F\n");
     for [w, sd, h, sf] in rows {
         s.push_str(&format!("{w:.9},{sd:.9e},{h:.9e},{sf:.9e}\n"));
@@ -375,7 +386,15 @@ fn realize(o: &RealizeArgs) -> Result<String, String> {
     let duration = o.duration;
     let dt = o.dt;
     let mut params = vehicle.params;
-    params.road.S_d0 = road.S_d0();
+    match (road, o.psd) {
+        (_, Some(p)) => {
+            params.road.S_d0 = p.S_d0;
+            params.road.w = p.w;
+            params.road.Omega_0 = 1.0;
+        }
+        (Some(c), None) => params.road.S_d0 = c.S_d0(),
+        (None, None) => return Err("realize: --road: one of --road CLASS or --psd S_d0,w is required".into()),
+    }
     params.v = v;
 
     let format = o.format.unwrap_or(if rpc3::is_rpc3_path(&path) {

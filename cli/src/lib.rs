@@ -6,6 +6,7 @@
 #![allow(non_snake_case)]
 
 pub mod commands;
+pub mod roads;
 pub mod ssv;
 pub mod vehicle;
 
@@ -47,6 +48,7 @@ pub enum Command {
     Spectra(SpectraArgs),
     Extremes(ExtremesArgs),
     Realize(RealizeArgs),
+    Road(RoadCmdArgs),
     Params(ParamsArgs),
 }
 
@@ -95,9 +97,8 @@ pub struct FrequenciesArgs {
     after_help = "CSV header: road,v,sigma_F,three_sigma_F,F_stat,F_max,F_min"
 )]
 pub struct AnalyzeArgs {
-    /// ISO 8608 road classes A..H, comma-separated
-    #[arg(long, value_name = "CLASSES", default_value = "B,C,D", value_parser = parse_roads)]
-    pub road: Classes,
+    #[command(flatten)]
+    pub road: RoadArgs,
     /// Speeds in m/s, comma-separated
     #[arg(long, value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
     pub speeds: Speeds,
@@ -121,9 +122,11 @@ pub struct AnalyzeArgs {
                   |H_F| and the force PSD S_F. CSV header: omega,S_df,H_F_abs,S_F"
 )]
 pub struct SpectraArgs {
-    /// ISO 8608 road class A..H
-    #[arg(long, value_name = "CLASS", value_parser = parse_one_road)]
-    pub road: IsoClass,
+    /// ISO 8608 road class A..H (or --psd, or --profile)
+    #[arg(long, value_name = "CLASS", value_parser = parse_one_road, required_unless_present_any = ["psd", "profile"])]
+    pub road: Option<IsoClass>,
+    #[command(flatten)]
+    pub psd_profile: PsdProfileArgs,
     /// Speed in m/s
     #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
     pub speed: f64,
@@ -145,9 +148,8 @@ pub struct SpectraArgs {
                   max_F_1pct,F_total_max,F_total_min"
 )]
 pub struct ExtremesArgs {
-    /// ISO 8608 road classes A..H, comma-separated
-    #[arg(long, value_name = "CLASSES", default_value = "B,C,D", value_parser = parse_roads)]
-    pub road: Classes,
+    #[command(flatten)]
+    pub road: RoadArgs,
     /// Speeds in m/s, comma-separated
     #[arg(long, value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
     pub speeds: Speeds,
@@ -179,9 +181,13 @@ pub struct ExtremesArgs {
                   1/df = 51.25 s sets df = 1/duration, so the load never repeats."
 )]
 pub struct RealizeArgs {
-    /// ISO 8608 road class A..H
-    #[arg(long, value_name = "CLASS", value_parser = parse_one_road)]
-    pub road: IsoClass,
+    /// ISO 8608 road class A..H (or --psd)
+    #[arg(long, value_name = "CLASS", value_parser = parse_one_road, required_unless_present = "psd")]
+    pub road: Option<IsoClass>,
+    /// Road PSD of eq. (63): S_d0 in m^3/rad at Omega_0 = 1 rad/m and the exponent w, instead of
+    /// a class (the band stays [L_min, L_max])
+    #[arg(long, value_name = "S_d0,w", value_parser = roads::parse_psd, conflicts_with = "road")]
+    pub psd: Option<roads::PsdSpec>,
     /// Speed in m/s
     #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
     pub speed: f64,
@@ -219,6 +225,75 @@ pub struct RealizeArgs {
     /// RPC III with DATA_TYPE FLOATING_POINT instead of 16-bit integers
     #[arg(long = "rpc-float")]
     pub rpc_float: bool,
+}
+
+/// The road of analyze and extremes: classes, a formula PSD or a measured profile.
+#[derive(Debug, Args, Clone)]
+pub struct RoadArgs {
+    /// ISO 8608 road classes A..H, comma-separated [default: B,C,D]
+    #[arg(long, value_name = "CLASSES", value_parser = parse_roads)]
+    pub road: Option<Classes>,
+    #[command(flatten)]
+    pub psd_profile: PsdProfileArgs,
+}
+
+/// The roads other than a class: `--psd S_d0,w` or `--profile FILE`.
+#[derive(Debug, Args, Clone)]
+pub struct PsdProfileArgs {
+    /// Road PSD of eq. (63): S_d0 in m^3/rad at Omega_0 = 1 rad/m and the exponent w, instead of
+    /// a class (the band stays [L_min, L_max]); rows are labelled psd(S_d0,w)
+    #[arg(long, value_name = "S_d0,w", value_parser = roads::parse_psd, conflicts_with = "road")]
+    pub psd: Option<roads::PsdSpec>,
+    #[command(flatten)]
+    pub profile: ProfileArgs,
+}
+
+/// A measured profile as the road.
+#[derive(Debug, Args, Clone)]
+pub struct ProfileArgs {
+    /// Measured road profile, CSV with the header x,z [m]: its Welch PSD estimate (as `kingpin
+    /// road`) is the road, interpolated log-log between bins and 0 outside the band it resolves
+    /// within [L_min, L_max]; rows are labelled profile(NAME)
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["road", "psd"])]
+    pub profile: Option<PathBuf>,
+    /// Use the fitted line S_d0 (Omega/Omega_0)^-w of the profile over [L_min, L_max] instead of
+    /// its estimate; rows are labelled fit(NAME)
+    #[arg(long = "use-fit", requires = "profile")]
+    pub use_fit: bool,
+    /// Interpolate the profile linearly onto a uniform grid of DX m (else x must be uniform)
+    #[arg(long, value_name = "DX", requires = "profile", allow_negative_numbers = true)]
+    pub resample: Option<f64>,
+    /// Welch segment length in m [default: 4096 samples, or the largest power of two the
+    /// profile holds]
+    #[arg(long, value_name = "M", requires = "profile", allow_negative_numbers = true)]
+    pub segment: Option<f64>,
+}
+
+/// One-sided PSD of a measured profile (Welch), its fit S_d0, w and ISO 8608 class
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "Welch: periodic Hann window, 50 % overlap, each segment's mean removed (as                   scipy.signal.welch); S_d(Omega) = G(n)/(2 pi) in m^3/rad over Omega = 2 pi n                   [rad/m], one-sided. The fit is least squares of log S_d = log S_d0 - w                   log(Omega/Omega_0), Omega_0 = 1 rad/m, each bin weighted 1/Omega, over the                   band the profile resolves (bin 4 .. 0.8 Nyquist) within [L_min, L_max] of                   the vehicle. ISO class k spans S_d0 in [4^(k-1.5), 4^(k-0.5)] 1e-6. CSV                   header: S_d0,w,iso_class,length_m,dx_m; with --psd: Omega,S_d,S_d_fit"
+)]
+pub struct RoadCmdArgs {
+    /// Measured road profile, CSV with the header x,z [m], x uniformly spaced
+    #[arg(long, value_name = "FILE")]
+    pub profile: PathBuf,
+    /// Interpolate the profile linearly onto a uniform grid of DX m (else x must be uniform)
+    #[arg(long, value_name = "DX", allow_negative_numbers = true)]
+    pub resample: Option<f64>,
+    /// Welch segment length in m [default: 4096 samples, or the largest power of two the
+    /// profile holds]
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub segment: Option<f64>,
+    /// Print the estimate and the fitted line per Welch bin (with --csv)
+    #[arg(long, requires = "csv")]
+    pub psd: bool,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Print CSV instead of the text report
+    #[arg(long)]
+    pub csv: bool,
 }
 
 /// The file format of a drive file.
@@ -319,7 +394,9 @@ where
     };
     match commands::run(&cli.command) {
         Ok(text) => {
-            print!("{text}");
+            // A closed pipe (`| head`) ends the output quietly, not in a panic.
+            use std::io::Write;
+            let _ = std::io::stdout().lock().write_all(text.as_bytes());
             ExitCode::SUCCESS
         }
         Err(msg) => {

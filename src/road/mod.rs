@@ -12,6 +12,8 @@
 //!   variance is unchanged.
 #![allow(non_snake_case)]
 
+pub mod profile;
+
 use crate::model::params::Road;
 use std::f64::consts::PI;
 
@@ -107,5 +109,99 @@ impl Excitation {
     pub fn omega_band(&self) -> (f64, f64) {
         let (lo, hi) = self.road.omega_band();
         (lo * self.v, hi * self.v)
+    }
+}
+
+/// A road PSD given as a table, e.g. the Welch estimate of a measured profile: S_d(Ω) is
+/// interpolated linearly in log–log between the nodes (linearly where a node is 0) and is 0
+/// outside `band`, the Ω range the table resolves [rad/m].
+#[derive(Debug, Clone, PartialEq)]
+pub struct TabulatedPsd {
+    omega: Vec<f64>,
+    s: Vec<f64>,
+    band: (f64, f64),
+}
+
+impl TabulatedPsd {
+    /// Nodes Ω (strictly increasing, > 0) and S_d ≥ 0 [m³/rad]; `band` ⊆ [Ω_first, Ω_last].
+    pub fn new(omega: Vec<f64>, s: Vec<f64>, band: (f64, f64)) -> Result<TabulatedPsd, String> {
+        if omega.len() < 2 || omega.len() != s.len() {
+            return Err(format!("a tabulated PSD needs >= 2 nodes and one S_d per node ({} Omega, {} S_d)", omega.len(), s.len()));
+        }
+        if !omega.windows(2).all(|p| p[0] < p[1]) || !(omega[0] > 0.0) || !omega[omega.len() - 1].is_finite() {
+            return Err("the Omega nodes of a tabulated PSD must be finite, > 0 and strictly increasing".into());
+        }
+        if let Some(x) = s.iter().find(|x| !(x.is_finite() && **x >= 0.0)) {
+            return Err(format!("a tabulated PSD has S_d = {x}: must be finite and >= 0"));
+        }
+        let (lo, hi) = band;
+        if !(lo >= omega[0] && hi <= omega[omega.len() - 1] && lo < hi) {
+            return Err(format!(
+                "the band [{lo}, {hi}] rad/m of a tabulated PSD must lie inside its nodes [{}, {}]",
+                omega[0],
+                omega[omega.len() - 1]
+            ));
+        }
+        Ok(TabulatedPsd { omega, s, band })
+    }
+
+    pub fn omega(&self) -> &[f64] {
+        &self.omega
+    }
+
+    pub fn values(&self) -> &[f64] {
+        &self.s
+    }
+
+    /// The Ω band where S_d may be non-zero [rad/m].
+    pub fn band(&self) -> (f64, f64) {
+        self.band
+    }
+
+    /// S_d(Ω) [m³/rad]: log–log interpolation inside the band, 0 outside.
+    pub fn S_d(&self, Omega: f64) -> f64 {
+        if !(Omega >= self.band.0 && Omega <= self.band.1) {
+            return 0.0;
+        }
+        let j = self.omega.partition_point(|&o| o <= Omega).clamp(1, self.omega.len() - 1);
+        let (o0, o1, s0, s1) = (self.omega[j - 1], self.omega[j], self.s[j - 1], self.s[j]);
+        if s0 > 0.0 && s1 > 0.0 {
+            let t = (Omega / o0).ln() / (o1 / o0).ln();
+            (s0.ln() + t * (s1 / s0).ln()).exp()
+        } else {
+            s0 + (Omega - o0) / (o1 - o0) * (s1 - s0)
+        }
+    }
+}
+
+/// The road PSD of an analysis: the formula of eq. (63) over [L_min, L_max], or a table.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RoadPsd {
+    Formula(Road),
+    Tabulated(TabulatedPsd),
+}
+
+impl RoadPsd {
+    /// S_d(Ω) inside the band, 0 outside [m³/rad].
+    pub fn S_d(&self, Omega: f64) -> f64 {
+        match self {
+            RoadPsd::Formula(r) => {
+                let (lo, hi) = r.omega_band();
+                if Omega < lo || Omega > hi {
+                    0.0
+                } else {
+                    r.S_d(Omega)
+                }
+            }
+            RoadPsd::Tabulated(t) => t.S_d(Omega),
+        }
+    }
+
+    /// The Ω band where S_d may be non-zero [rad/m].
+    pub fn omega_band(&self) -> (f64, f64) {
+        match self {
+            RoadPsd::Formula(r) => r.omega_band(),
+            RoadPsd::Tabulated(t) => t.band(),
+        }
     }
 }

@@ -20,6 +20,7 @@
 
 use super::response::{check_speed, Spectral, SpectralError};
 use crate::model::params::Road;
+use crate::road::RoadPsd;
 use std::f64::consts::PI;
 
 /// Euler–Mascheroni constant.
@@ -81,6 +82,19 @@ impl Spectral {
     pub fn moments(&self, road: &Road, v: f64) -> Result<SpectralMoments, SpectralError> {
         check_speed(v)?;
         let [m0, m2, m4] = self.moments_from_grid::<3>(road, v, &self.h_F_grid(v))?;
+        Self::checked_moments(m0, m2, m4, v)
+    }
+
+    /// [`Self::moments`] for any road PSD (the formula road takes exactly that path).
+    pub fn moments_psd(&self, psd: &RoadPsd, v: f64) -> Result<SpectralMoments, SpectralError> {
+        if let RoadPsd::Formula(road) = psd {
+            return self.moments(road, v);
+        }
+        let [m0, m2, m4] = self.moments_psd_grid::<3>(psd, v)?;
+        Self::checked_moments(m0, m2, m4, v)
+    }
+
+    fn checked_moments(m0: f64, m2: f64, m4: f64, v: f64) -> Result<SpectralMoments, SpectralError> {
         if !(m0 > 0.0 && m2 > 0.0 && m4 > 0.0) {
             return Err(SpectralError::Option {
                 name: "road",

@@ -9,7 +9,7 @@ use super::modal::{Modal, Transfer};
 use super::C64;
 use crate::model::params::Road;
 use crate::model::{Model, ModelError, Params, F_INDEX, NZETA};
-use crate::road::Excitation;
+use crate::road::{footprint_gain, Excitation, RoadPsd, TabulatedPsd};
 use std::f64::consts::PI;
 
 /// Options of the spectral analysis.
@@ -247,14 +247,25 @@ impl Spectral {
             l_op: self.model.params.l_op,
             v,
         };
-        let (band_lo, band_hi) = exc.omega_band();
+        self.moments_with::<N>(|omega| exc.S_df(omega), exc.omega_band(), v, h_grid)
+    }
+
+    /// [`Self::moments_from_grid`] for any S_df(ω) [m²·s/rad] that vanishes outside `band` [rad/s].
+    fn moments_with<const N: usize>(
+        &self,
+        s_df: impl Fn(f64) -> f64,
+        band: (f64, f64),
+        v: f64,
+        h_grid: &[C64],
+    ) -> Result<[f64; N], SpectralError> {
+        let (band_lo, band_hi) = band;
         let lo = band_lo.max(0.0);
         let hi = band_hi.min(self.opts.omega_max());
         let mut m = [0.0; N];
         if lo >= hi {
             return Ok(m);
         }
-        let s_F = |omega: f64, h: C64| h.norm_sqr() * exc.S_df(omega);
+        let s_F = |omega: f64, h: C64| h.norm_sqr() * s_df(omega);
         // Trapezoid of ω^{2j}·S_F for every j at once.
         let mut add = |w0: f64, s0: f64, w1: f64, s1: f64| {
             let (mut p0, mut p1) = (1.0, 1.0);
@@ -340,6 +351,57 @@ impl Spectral {
             .zip(self.h_F_grid(v))
             .map(|(&w, h)| {
                 let s = exc.S_df(w);
+                [w, s, h.norm(), h.norm_sqr() * s]
+            })
+            .collect())
+    }
+}
+
+/// The footprint-filtered, speed-transformed S_df(ω) of a tabulated road, eqs. (64)–(66).
+fn tabulated_S_df(t: &TabulatedPsd, l_op: f64, v: f64, omega: f64) -> f64 {
+    let Omega = omega / v;
+    let h = footprint_gain(Omega, l_op);
+    h * h * t.S_d(Omega) / v
+}
+
+/// Any road PSD ([`RoadPsd`]): the formula road takes exactly the paths above.
+impl Spectral {
+    /// m_0, m_2, … of S_F for `psd` at speed v.
+    pub(crate) fn moments_psd_grid<const N: usize>(&self, psd: &RoadPsd, v: f64) -> Result<[f64; N], SpectralError> {
+        check_speed(v)?;
+        let h_grid = self.h_F_grid(v);
+        match psd {
+            RoadPsd::Formula(road) => self.moments_from_grid::<N>(road, v, &h_grid),
+            RoadPsd::Tabulated(t) => {
+                let l_op = self.model.params.l_op;
+                let (lo, hi) = t.band();
+                self.moments_with::<N>(|w| tabulated_S_df(t, l_op, v, w), (lo * v, hi * v), v, &h_grid)
+            }
+        }
+    }
+
+    /// σ_F of eq. (68) for any road PSD at speed v.
+    pub fn sigma_F_psd(&self, psd: &RoadPsd, v: f64) -> Result<f64, SpectralError> {
+        match psd {
+            RoadPsd::Formula(road) => self.sigma_F(road, v),
+            RoadPsd::Tabulated(_) => Ok(self.moments_psd_grid::<1>(psd, v)?[0].sqrt()),
+        }
+    }
+
+    /// [`Self::spectra`] for any road PSD.
+    pub fn spectra_psd(&self, psd: &RoadPsd, v: f64) -> Result<Vec<[f64; 4]>, SpectralError> {
+        let t = match psd {
+            RoadPsd::Formula(road) => return self.spectra(road, v),
+            RoadPsd::Tabulated(t) => t,
+        };
+        check_speed(v)?;
+        let l_op = self.model.params.l_op;
+        Ok(self
+            .omega
+            .iter()
+            .zip(self.h_F_grid(v))
+            .map(|(&w, h)| {
+                let s = tabulated_S_df(t, l_op, v, w);
                 [w, s, h.norm(), h.norm_sqr() * s]
             })
             .collect())

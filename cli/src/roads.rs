@@ -1,0 +1,285 @@
+//! The roads of a command: ISO 8608 classes (`--road`), a formula PSD (`--psd S_d0,w`), or a
+//! measured profile (`--profile FILE`, its Welch estimate or with `--use-fit` its fitted line);
+//! and the `road` command that estimates and fits the PSD of a profile (docs/roads.md).
+#![allow(non_snake_case)]
+
+use crate::{PsdProfileArgs, RoadArgs};
+use kingpin::model::Road;
+use kingpin::road::profile::{self, Profile, PsdEstimate, PsdFit};
+use kingpin::road::{IsoClass, RoadPsd, TabulatedPsd};
+use std::path::Path;
+
+/// `--psd S_d0,w`: a road of eq. (63) with S_d0 [m³/rad] at Ω_0 = 1 rad/m and exponent w.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PsdSpec {
+    pub S_d0: f64,
+    pub w: f64,
+}
+
+impl PsdSpec {
+    /// The row label of such a road, e.g. `psd(1.6e-5,2)`.
+    pub fn label(&self) -> String {
+        format!("psd({:e},{})", self.S_d0, self.w)
+    }
+}
+
+pub fn parse_psd(s: &str) -> Result<PsdSpec, String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let [a, b] = parts[..] else {
+        return Err(format!("{s:?} is not S_d0,w (two numbers, e.g. 16e-6,2)"));
+    };
+    let S_d0: f64 = a
+        .parse()
+        .map_err(|_| format!("S_d0 = {a:?} is not a number (m^3/rad at Omega_0 = 1 rad/m)"))?;
+    let w: f64 = b.parse().map_err(|_| format!("w = {b:?} is not a number"))?;
+    if !(S_d0.is_finite() && S_d0 > 0.0) {
+        return Err(format!("S_d0 = {S_d0} must be a finite number > 0 (m^3/rad)"));
+    }
+    if !(w.is_finite() && w > 0.0 && w < 10.0) {
+        return Err(format!("w = {w} must be a finite number in (0, 10)"));
+    }
+    Ok(PsdSpec { S_d0, w })
+}
+
+/// A road of a command, with the label of its table rows.
+#[derive(Debug, Clone)]
+pub struct NamedRoad {
+    pub label: String,
+    pub psd: RoadPsd,
+    /// The class letter (the default roads), for the messages that name it.
+    pub class: Option<IsoClass>,
+}
+
+/// The label quoted for a CSV field when it holds a comma or a quote (RFC 4180).
+pub fn csv_field(label: &str) -> String {
+    if label.contains([',', '"']) {
+        format!("\"{}\"", label.replace('"', "\"\""))
+    } else {
+        label.to_string()
+    }
+}
+
+/// A measured profile and what the `road` command derives from it.
+pub struct ProfileAnalysis {
+    pub file: String,
+    pub profile: Profile,
+    pub est: PsdEstimate,
+    pub fit: PsdFit,
+}
+
+/// The default Welch segment: 2^12 samples, or the largest power of two the profile holds.
+pub const DEFAULT_SEGMENT_SAMPLES: usize = 4096;
+
+/// Reads the profile, estimates its PSD and fits eq. (63) over the band it resolves ∩
+/// [L_min, L_max] of `road` (the vehicle's band). `segment` in m (None: the default).
+pub fn analyze_profile(
+    path: &Path,
+    resample: Option<f64>,
+    segment: Option<f64>,
+    road: &Road,
+) -> Result<ProfileAnalysis, String> {
+    {
+        let file = path.display().to_string();
+        if path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("crg"))
+        {
+            return Err(format!(
+                "--profile: {file}: OpenCRG files are not read yet; give the profile as CSV with the header x,z"
+            ));
+        }
+        let profile = Profile::read_csv(path, resample).map_err(|e| {
+            if e.message.starts_with("--resample") {
+                e.message.clone()
+            } else {
+                format!("--profile: {e}")
+            }
+        })?;
+        let n = profile.z.len();
+        let nperseg = match segment {
+            None => {
+                let mut p = DEFAULT_SEGMENT_SAMPLES;
+                while p > n {
+                    p /= 2;
+                }
+                p
+            }
+            Some(m) => {
+                if !(m.is_finite() && m > 0.0) {
+                    return Err(format!("--segment: {m} is not a length > 0 in m"));
+                }
+                let k = (m / profile.dx / 2.0).round() as usize * 2;
+                if k < 8 || k > n {
+                    return Err(format!(
+                        "--segment: {m} m is {k} samples at dx = {} m; it must hold 8 .. {n} samples (the profile is {} m long)",
+                        profile.dx,
+                        profile.length()
+                    ));
+                }
+                k
+            }
+        };
+        let est = profile::welch(&profile.z, profile.dx, nperseg).ok_or_else(|| {
+            format!("--profile: {file}: {n} samples are too few for a Welch segment of {nperseg} samples")
+        })?;
+        let fit = profile::fit(&est, road.omega_band()).map_err(|e| format!("--profile: {file}: {e}"))?;
+        Ok(ProfileAnalysis {
+            file,
+            profile,
+            est,
+            fit,
+        })
+    }
+}
+
+impl ProfileAnalysis {
+    /// The estimate as a road PSD over the fitted band (or with `use_fit` the fitted line over
+    /// the vehicle's [L_min, L_max]).
+    pub fn road_psd(&self, road: &Road, use_fit: bool) -> Result<RoadPsd, String> {
+        if use_fit {
+            return Ok(RoadPsd::Formula(Road {
+                S_d0: self.fit.S_d0,
+                Omega_0: self.fit.Omega_0,
+                w: self.fit.w,
+                ..*road
+            }));
+        }
+        let _ = road;
+        // Bin 0 (Ω = 0) is no node of a log–log table.
+        let t = TabulatedPsd::new(self.est.omega[1..].to_vec(), self.est.s[1..].to_vec(), self.fit.band)
+            .map_err(|e| format!("--profile: {}: {e}", self.file))?;
+        Ok(RoadPsd::Tabulated(t))
+    }
+
+    pub fn label(&self, use_fit: bool) -> String {
+        let name = Path::new(&self.file)
+            .file_name()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| self.file.clone());
+        if use_fit {
+            format!("fit({name})")
+        } else {
+            format!("profile({name})")
+        }
+    }
+}
+
+impl RoadArgs {
+    /// The roads of analyze and extremes (default: classes B, C, D).
+    pub fn roads(&self, base: &Road) -> Result<Vec<NamedRoad>, String> {
+        resolve(self.road.clone(), &self.psd_profile, base)
+    }
+}
+
+/// The roads over the vehicle's band and Ω_0: the --psd road, the profile, or the classes
+/// (default B, C, D).
+pub fn resolve(classes: Option<Vec<IsoClass>>, pp: &PsdProfileArgs, base: &Road) -> Result<Vec<NamedRoad>, String> {
+    if let Some(p) = pp.psd {
+        let road = Road {
+            S_d0: p.S_d0,
+            w: p.w,
+            Omega_0: 1.0,
+            ..*base
+        };
+        return Ok(vec![NamedRoad {
+            label: p.label(),
+            psd: RoadPsd::Formula(road),
+            class: None,
+        }]);
+    }
+    let pa = &pp.profile;
+    if let Some(path) = &pa.profile {
+        let a = analyze_profile(path, pa.resample, pa.segment, base)?;
+        return Ok(vec![NamedRoad {
+            label: a.label(pa.use_fit),
+            psd: a.road_psd(base, pa.use_fit)?,
+            class: None,
+        }]);
+    }
+    let classes = classes.unwrap_or_else(|| {
+        "BCD"
+            .chars()
+            .map(|c| IsoClass::from_letter(&c.to_string()).unwrap())
+            .collect()
+    });
+    Ok(classes
+        .into_iter()
+        .map(|c| NamedRoad {
+            label: c.letter().to_string(),
+            psd: RoadPsd::Formula(Road {
+                S_d0: c.S_d0(),
+                ..*base
+            }),
+            class: Some(c),
+        })
+        .collect())
+}
+
+/// `kingpin road`: the PSD estimate, its fit and class.
+pub fn road_command(o: &crate::RoadCmdArgs) -> Result<String, String> {
+    let vehicle = o.model.vehicle()?;
+    let road = vehicle.params.road;
+    let a = analyze_profile(&o.profile, o.resample, o.segment, &road)?;
+    let (class, inside) = a.fit.iso_class();
+    if !inside {
+        eprintln!(
+            "kingpin road: note: S_d0 = {:e} m^3/rad lies beyond the ISO 8608 classes A..H; reported as the nearest, {}",
+            a.fit.S_d0,
+            class.letter()
+        );
+    }
+    let mut s = String::new();
+    if o.psd {
+        s.push_str("Omega,S_d,S_d_fit\n");
+        for (&om, &sd) in a.est.omega.iter().zip(&a.est.s).skip(1) {
+            s.push_str(&format!("{om:?},{sd:?},{:?}\n", a.fit.S_d(om)));
+        }
+        return Ok(s);
+    }
+    let p = &a.profile;
+    if o.csv {
+        s.push_str("S_d0,w,iso_class,length_m,dx_m\n");
+        s.push_str(&format!(
+            "{:?},{:?},{},{:?},{:?}\n",
+            a.fit.S_d0,
+            a.fit.w,
+            class.letter(),
+            p.length(),
+            p.dx
+        ));
+        return Ok(s);
+    }
+    let (lo, hi) = a.fit.band;
+    let k = class.index() as i32;
+    s.push_str(&format!(
+        "profile  {}: {} samples every {} m, {} m\n",
+        a.file,
+        p.z.len(),
+        p.dx,
+        p.length()
+    ));
+    s.push_str(&format!(
+        "Welch    Hann, 50 % overlap, {} segments of {} samples ({} m)\n",
+        a.est.segments,
+        a.est.nperseg,
+        a.est.nperseg as f64 * p.dx
+    ));
+    s.push_str(&format!(
+        "band     Omega {lo:.4} .. {hi:.4} rad/m (wavelengths {:.3} .. {:.3} m), {} bins\n",
+        2.0 * std::f64::consts::PI / hi,
+        2.0 * std::f64::consts::PI / lo,
+        a.fit.bins
+    ));
+    s.push_str(&format!(
+        "fit      S_d0 = {:.4e} m^3/rad at Omega_0 = 1 rad/m, w = {:.4}\n",
+        a.fit.S_d0, a.fit.w
+    ));
+    s.push_str(&format!(
+        "class    ISO 8608 {} (S_d0 {:.2e} .. {:.2e}, mean {:.2e} m^3/rad)\n",
+        class.letter(),
+        4f64.powf(k as f64 - 1.5) * 1e-6,
+        4f64.powf(k as f64 - 0.5) * 1e-6,
+        class.S_d0()
+    ));
+    Ok(s)
+}

@@ -1,0 +1,350 @@
+//! Measured longitudinal road profiles: the CSV reader (`x,z` in metres on a uniform grid, or
+//! resampled onto one), the one-sided PSD estimate of a profile by Welch's method, and the
+//! least-squares fit of eq. (63) to it (docs/roads.md).
+//!
+//! The estimate follows `scipy.signal.welch` exactly (periodic Hann window, 50 % overlap, the
+//! mean of each segment removed, density scaling, one-sided; the tail that does not fill a
+//! segment is dropped), then converts from the cyclic spatial frequency n [cycle/m] to the
+//! angular one Ω = 2πn [rad/m]: S_d(Ω) = G(n)/(2π), so ∫ S_d dΩ = ∫ G dn = σ_z².
+#![allow(non_snake_case)]
+
+use super::IsoClass;
+use num_complex::Complex;
+use std::f64::consts::PI;
+use std::fmt;
+
+/// A profile on a uniform grid: z[i] is the elevation at x0 + i·dx [m].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Profile {
+    pub x0: f64,
+    pub dx: f64,
+    pub z: Vec<f64>,
+}
+
+/// An error of a profile file, at `file:line` where a line is to blame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProfileError {
+    pub file: String,
+    /// 1-based line number, or None for the file as a whole.
+    pub line: Option<usize>,
+    pub message: String,
+}
+
+impl fmt::Display for ProfileError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.line {
+            Some(l) => write!(f, "{}:{l}: {}", self.file, self.message),
+            None => write!(f, "{}: {}", self.file, self.message),
+        }
+    }
+}
+
+impl std::error::Error for ProfileError {}
+
+/// Relative tolerance of the uniform spacing of a CSV profile.
+pub const SPACING_TOLERANCE: f64 = 1e-6;
+
+/// The fewest samples a profile may have.
+pub const MIN_SAMPLES: usize = 8;
+
+impl Profile {
+    /// Length covered, (N − 1)·dx [m].
+    pub fn length(&self) -> f64 {
+        (self.z.len().saturating_sub(1)) as f64 * self.dx
+    }
+
+    /// Reads a CSV profile: a header `x,z`, then one `x,z` pair per line (metres), x strictly
+    /// increasing. Without `resample`, x must be uniformly spaced (every step within 1e-6
+    /// relative of the first); with `resample = Some(dx)`, the profile is interpolated
+    /// linearly onto x0, x0 + dx, … ≤ x_last instead. Blank lines and lines starting with `#`
+    /// are skipped. `file` names the source in errors.
+    pub fn from_csv(text: &str, file: &str, resample: Option<f64>) -> Result<Profile, ProfileError> {
+        let err = |line: Option<usize>, message: String| ProfileError {
+            file: file.to_string(),
+            line,
+            message,
+        };
+        if let Some(d) = resample {
+            if !(d.is_finite() && d > 0.0) {
+                return Err(err(None, format!("--resample {d}: not a spacing > 0 in m")));
+            }
+        }
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .map(|(i, l)| (i + 1, l.trim()))
+            .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+        let Some((hl, header)) = lines.next() else {
+            return Err(err(None, "empty file: expected the header `x,z` and at least 8 rows".into()));
+        };
+        let cols: Vec<&str> = header.split(',').map(str::trim).collect();
+        if cols != ["x", "z"] {
+            return Err(err(Some(hl), format!("the header is {header:?}, expected exactly `x,z`")));
+        }
+        let mut xs: Vec<f64> = Vec::new();
+        let mut zs: Vec<f64> = Vec::new();
+        let mut step0 = 0.0;
+        for (ln, line) in lines {
+            let mut it = line.split(',');
+            let (Some(a), Some(b), None) = (it.next(), it.next(), it.next()) else {
+                return Err(err(Some(ln), format!("expected two fields x,z, found {line:?}")));
+            };
+            let num = |s: &str, name: &str| -> Result<f64, ProfileError> {
+                let v: f64 = s
+                    .trim()
+                    .parse()
+                    .map_err(|_| err(Some(ln), format!("{name} = {:?} is not a number", s.trim())))?;
+                if v.is_finite() {
+                    Ok(v)
+                } else {
+                    Err(err(Some(ln), format!("{name} = {v} is not finite")))
+                }
+            };
+            let (x, z) = (num(a, "x")?, num(b, "z")?);
+            if let Some(&xp) = xs.last() {
+                let step = x - xp;
+                if !(step > 0.0) {
+                    return Err(err(
+                        Some(ln),
+                        format!("x = {x} does not increase (the previous row has x = {xp}): x must be strictly increasing"),
+                    ));
+                }
+                if xs.len() == 1 {
+                    step0 = step;
+                } else if resample.is_none() && (step - step0).abs() > SPACING_TOLERANCE * step0 {
+                    return Err(err(
+                        Some(ln),
+                        format!(
+                            "x = {x}: step {step} m differs from the first step {step0} m by more than 1e-6 relative \
+                             (the profile must be uniformly spaced; use --resample DX to interpolate onto a uniform grid)"
+                        ),
+                    ));
+                }
+            }
+            xs.push(x);
+            zs.push(z);
+        }
+        if xs.len() < MIN_SAMPLES {
+            return Err(err(
+                None,
+                format!("only {} data rows: a profile needs at least {MIN_SAMPLES}", xs.len()),
+            ));
+        }
+        let x0 = xs[0];
+        match resample {
+            None => {
+                // The mean step over the whole profile: exact for an x written with rounding.
+                let dx = (xs[xs.len() - 1] - x0) / (xs.len() - 1) as f64;
+                Ok(Profile { x0, dx, z: zs })
+            }
+            Some(d) => {
+                let span = xs[xs.len() - 1] - x0;
+                let n = (span / d * (1.0 + 1e-12)).floor() as usize + 1;
+                if n < MIN_SAMPLES {
+                    return Err(err(
+                        None,
+                        format!("--resample {d}: gives {n} samples over {span} m: a profile needs at least {MIN_SAMPLES}"),
+                    ));
+                }
+                if n > 1 << 31 {
+                    return Err(err(None, format!("--resample {d}: gives {n} samples over {span} m: too many")));
+                }
+                let mut z = Vec::with_capacity(n);
+                let mut j = 0;
+                for i in 0..n {
+                    let x = (x0 + i as f64 * d).min(xs[xs.len() - 1]);
+                    while j + 2 < xs.len() && xs[j + 1] < x {
+                        j += 1;
+                    }
+                    let t = ((x - xs[j]) / (xs[j + 1] - xs[j])).clamp(0.0, 1.0);
+                    z.push(zs[j] + t * (zs[j + 1] - zs[j]));
+                }
+                Ok(Profile { x0, dx: d, z })
+            }
+        }
+    }
+
+    /// Reads a CSV profile file (see [`Profile::from_csv`]).
+    pub fn read_csv(path: &std::path::Path, resample: Option<f64>) -> Result<Profile, ProfileError> {
+        let file = path.display().to_string();
+        let bytes = std::fs::read(path).map_err(|e| ProfileError {
+            file: file.clone(),
+            line: None,
+            message: format!("cannot read: {e}"),
+        })?;
+        let text = String::from_utf8(bytes).map_err(|e| {
+            let line = 1 + e.as_bytes()[..e.utf8_error().valid_up_to()]
+                .iter()
+                .filter(|&&b| b == b'\n')
+                .count();
+            ProfileError {
+                file: file.clone(),
+                line: Some(line),
+                message: "not UTF-8 text".into(),
+            }
+        })?;
+        Profile::from_csv(&text, &file, resample)
+    }
+}
+
+/// The one-sided PSD estimate of a profile.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PsdEstimate {
+    /// Ω_k = 2π·k/(nperseg·dx) for k = 0 … nperseg/2 [rad/m].
+    pub omega: Vec<f64>,
+    /// S_d(Ω_k) [m³/rad].
+    pub s: Vec<f64>,
+    /// Samples per segment.
+    pub nperseg: usize,
+    /// Number of segments averaged.
+    pub segments: usize,
+    pub dx: f64,
+}
+
+/// Welch's one-sided PSD of `z` sampled every `dx` [m], in m³/rad over Ω [rad/m]: periodic
+/// Hann window of `nperseg` samples (even, ≥ 8), 50 % overlap, each segment's mean removed.
+/// None if `z` is shorter than one segment or nperseg is odd or < 8.
+pub fn welch(z: &[f64], dx: f64, nperseg: usize) -> Option<PsdEstimate> {
+    if nperseg < 8 || nperseg % 2 != 0 || z.len() < nperseg || !(dx > 0.0) {
+        return None;
+    }
+    let step = nperseg / 2;
+    let segments = (z.len() - nperseg) / step + 1;
+    let win: Vec<f64> = (0..nperseg)
+        .map(|i| 0.5 - 0.5 * (2.0 * PI * i as f64 / nperseg as f64).cos())
+        .collect();
+    let win_sq: f64 = win.iter().map(|w| w * w).sum();
+    let nf = nperseg / 2 + 1;
+    let mut acc = vec![0.0; nf];
+    let mut planner = rustfft::FftPlanner::<f64>::new();
+    let fft = planner.plan_fft_forward(nperseg);
+    let mut buf = vec![Complex::new(0.0, 0.0); nperseg];
+    let mut scratch = vec![Complex::new(0.0, 0.0); fft.get_inplace_scratch_len()];
+    for s in 0..segments {
+        let seg = &z[s * step..s * step + nperseg];
+        let mean = seg.iter().sum::<f64>() / nperseg as f64;
+        for ((b, &v), &w) in buf.iter_mut().zip(seg).zip(&win) {
+            *b = Complex::new((v - mean) * w, 0.0);
+        }
+        fft.process_with_scratch(&mut buf, &mut scratch);
+        for (a, b) in acc.iter_mut().zip(&buf) {
+            *a += b.norm_sqr();
+        }
+    }
+    // Density in m²/(cycle/m) = m³: |X|²·dx/Σw², doubled except at 0 and Nyquist; then /2π.
+    let scale = dx / win_sq / segments as f64 / (2.0 * PI);
+    let s = acc
+        .iter()
+        .enumerate()
+        .map(|(k, a)| {
+            let one_sided = if k == 0 || k == nf - 1 { 1.0 } else { 2.0 };
+            a * scale * one_sided
+        })
+        .collect();
+    let omega = (0..nf).map(|k| 2.0 * PI * k as f64 / (nperseg as f64 * dx)).collect();
+    Some(PsdEstimate {
+        omega,
+        s,
+        nperseg,
+        segments,
+        dx,
+    })
+}
+
+/// The lowest Welch bin taken as resolved: below it the Hann window's main lobe (±2 bins)
+/// mixes in the removed mean and the wavelengths longer than a segment.
+pub const FIRST_RESOLVED_BIN: usize = 4;
+
+/// The highest resolved Ω as a fraction of the Nyquist Ω = π/dx (anti-aliasing of real
+/// profilometers rolls off below Nyquist).
+pub const NYQUIST_FRACTION: f64 = 0.8;
+
+impl PsdEstimate {
+    /// [Ω_lo, Ω_hi] the estimate resolves: bin 4 up to 0.8 of the Nyquist Ω [rad/m].
+    pub fn resolved_band(&self) -> (f64, f64) {
+        (self.omega[FIRST_RESOLVED_BIN], NYQUIST_FRACTION * PI / self.dx)
+    }
+}
+
+/// Least-squares fit of eq. (63), log S_d = log S_d0 − w·log(Ω/Ω_0), to an estimate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PsdFit {
+    pub S_d0: f64,
+    pub Omega_0: f64,
+    pub w: f64,
+    /// The Ω band fitted [rad/m].
+    pub band: (f64, f64),
+    /// Welch bins inside it.
+    pub bins: usize,
+}
+
+impl PsdFit {
+    pub fn S_d(&self, Omega: f64) -> f64 {
+        self.S_d0 * (self.Omega_0 / Omega).powf(self.w)
+    }
+
+    /// The ISO 8608 class of S_d0 (class k spans [4^(k−1.5), 4^(k−0.5)]·10⁻⁶ m³/rad around
+    /// its mean 4^(k−1)·10⁻⁶), clamped to A..H; the bool is false when S_d0 lies beyond
+    /// A or H.
+    pub fn iso_class(&self) -> (IsoClass, bool) {
+        iso_class_of(self.S_d0 * self.Omega_0.powf(self.w))
+    }
+}
+
+/// The ISO 8608 class of S_d(Ω_0 = 1 rad/m), see [`PsdFit::iso_class`].
+pub fn iso_class_of(S_d0: f64) -> (IsoClass, bool) {
+    let k = ((S_d0 / 1e-6).log(4.0) + 1.0).round();
+    let inside = (1.0..=8.0).contains(&k);
+    let k = if k.is_nan() { 1 } else { k.clamp(1.0, 8.0) as i64 };
+    (IsoClass::from_index(k).unwrap(), inside)
+}
+
+/// The fewest Welch bins a fit may use.
+pub const MIN_FIT_BINS: usize = 5;
+
+/// Fits eq. (63) at Ω_0 = 1 rad/m over the bins of `est` inside `band` ∩ the resolved band,
+/// each bin weighted by 1/Ω (equal weight per octave, as the ISO 8608 octave bands have):
+/// Err(message) when fewer than 5 bins remain or a bin is not positive.
+pub fn fit(est: &PsdEstimate, band: (f64, f64)) -> Result<PsdFit, String> {
+    let (r_lo, r_hi) = est.resolved_band();
+    let (lo, hi) = (band.0.max(r_lo), band.1.min(r_hi));
+    let (mut sw, mut sx, mut sy, mut sxx, mut sxy) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    let mut bins = 0;
+    for (&o, &s) in est.omega.iter().zip(&est.s) {
+        if o < lo || o > hi {
+            continue;
+        }
+        if !(s > 0.0) {
+            return Err(format!("the PSD estimate is {s} at Omega = {o} rad/m: a log-log fit needs S_d > 0"));
+        }
+        let (x, y, wt) = (o.ln(), s.ln(), 1.0 / o);
+        sw += wt;
+        sx += wt * x;
+        sy += wt * y;
+        sxx += wt * x * x;
+        sxy += wt * x * y;
+        bins += 1;
+    }
+    if bins < MIN_FIT_BINS {
+        return Err(format!(
+            "the profile resolves Omega in [{r_lo:.4}, {r_hi:.4}] rad/m (wavelengths {:.3} .. {:.3} m with {} samples per \
+             segment), which leaves {bins} Welch bins in the band [{:.4}, {:.4}] rad/m of L_min, L_max; a fit needs {MIN_FIT_BINS}: \
+             the profile is too short or too coarse for the band (a longer profile or --segment)",
+            2.0 * PI / r_hi,
+            2.0 * PI / r_lo,
+            est.nperseg,
+            band.0,
+            band.1
+        ));
+    }
+    let (mx, my) = (sx / sw, sy / sw);
+    let slope = (sxy / sw - mx * my) / (sxx / sw - mx * mx);
+    let intercept = my - slope * mx;
+    Ok(PsdFit {
+        S_d0: intercept.exp(),
+        Omega_0: 1.0,
+        w: -slope,
+        band: (lo, hi),
+        bins,
+    })
+}
