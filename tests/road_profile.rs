@@ -1,0 +1,282 @@
+//! `kingpin road --profile`: profiles synthesized here (a sum of cosines with random phases on
+//! the PSD of eq. (63), summed by an inverse FFT: independent of the crate's generator and of
+//! its Welch code) are classified into their ISO 8608 class, with S_d0 and w recovered; bad
+//! profiles exit with status 2 and name file:line; the profile as a road in analyze.
+mod cli_support;
+use cli_support::kingpin;
+use rand_xoshiro::rand_core::{RngCore, SeedableRng};
+use rand_xoshiro::Xoshiro256PlusPlus;
+use rustfft::num_complex::Complex;
+use std::f64::consts::PI;
+use std::path::PathBuf;
+
+/// N samples every dx of z(x) = Σ_k A_k cos(2π n_k x + φ_k), n_k = k/(N dx), k = 1 … N/2 − 1,
+/// A_k = √(2 G(n_k) Δn) with the cyclic one-sided PSD G(n) = 2π·S_d0·(2πn/Ω_0)^(−w) [m³]
+/// (S_d in m³/rad over Ω = 2πn), so that Σ A_k²/2 = ∫ G dn = ∫ S_d dΩ.
+fn synthesize(s_d0: f64, w: f64, n: usize, dx: f64, seed: u64) -> Vec<f64> {
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+    let dn = 1.0 / (n as f64 * dx);
+    let mut spec = vec![Complex::new(0.0, 0.0); n];
+    for k in 1..n / 2 {
+        let nk = k as f64 * dn;
+        let g = 2.0 * PI * s_d0 * (2.0 * PI * nk).powf(-w);
+        let a = (2.0 * g * dn).sqrt();
+        let phi = 2.0 * PI * (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        spec[k] = Complex::from_polar(a / 2.0, phi);
+        spec[n - k] = spec[k].conj();
+    }
+    let mut planner = rustfft::FftPlanner::<f64>::new();
+    planner.plan_fft_inverse(n).process(&mut spec);
+    spec.iter().map(|c| c.re).collect()
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("kingpin-road-profile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn write_profile(name: &str, z: &[f64], dx: f64) -> PathBuf {
+    let path = tmp(name);
+    let mut s = String::from("x,z\n");
+    for (i, zi) in z.iter().enumerate() {
+        s.push_str(&format!("{:?},{zi:?}\n", i as f64 * dx));
+    }
+    std::fs::write(&path, s).unwrap();
+    path
+}
+
+/// `kingpin road --profile FILE --csv [extra]`: (S_d0, w, class, length, dx).
+fn road_csv(path: &PathBuf, extra: &[&str]) -> (f64, f64, String, f64, f64) {
+    let p = path.to_str().unwrap();
+    let mut args = vec!["road", "--profile", p, "--csv"];
+    args.extend_from_slice(extra);
+    let (code, out, err) = kingpin(&args);
+    assert_eq!(code, 0, "{err}");
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 2, "{out}");
+    assert_eq!(lines[0], "S_d0,w,iso_class,length_m,dx_m");
+    let f: Vec<&str> = lines[1].split(',').collect();
+    (
+        f[0].parse().unwrap(),
+        f[1].parse().unwrap(),
+        f[2].to_string(),
+        f[3].parse().unwrap(),
+        f[4].parse().unwrap(),
+    )
+}
+
+#[test]
+fn classes_b_c_d_recovered_on_2_km_for_10_seeds() {
+    let (n, dx) = (40_000, 0.05);
+    // Class means 4^(k−1)·1e-6 (B = 4e-6, C = 16e-6, D = 64e-6), w = 2.
+    for (class, s_d0) in [("B", 4e-6), ("C", 16e-6), ("D", 64e-6)] {
+        for seed in 0..10u64 {
+            let z = synthesize(s_d0, 2.0, n, dx, 1000 * seed + s_d0.to_bits() % 997);
+            let path = write_profile(&format!("{class}{seed}.csv"), &z, dx);
+            let (fit_s, fit_w, fit_class, length, fit_dx) = road_csv(&path, &[]);
+            assert!(
+                (fit_s / s_d0 - 1.0).abs() < 0.15,
+                "class {class} seed {seed}: S_d0 = {fit_s:e}, true {s_d0:e}"
+            );
+            assert!((fit_w - 2.0).abs() < 0.15, "class {class} seed {seed}: w = {fit_w}");
+            assert_eq!(fit_class, class, "seed {seed}: S_d0 = {fit_s:e}");
+            assert!((length - (n - 1) as f64 * dx).abs() < 1e-9, "{length}");
+            assert!((fit_dx - dx).abs() < 1e-12, "{fit_dx}");
+            std::fs::remove_file(&path).unwrap();
+        }
+    }
+}
+
+#[test]
+fn another_exponent_and_the_class_between_means() {
+    let (n, dx) = (40_000, 0.05);
+    // w = 2.5 and 1.6: the fit follows the slope, not the ISO default.
+    for (w, seed) in [(2.5, 7u64), (1.6, 8)] {
+        let z = synthesize(16e-6, w, n, dx, seed);
+        let path = write_profile(&format!("w{w}.csv"), &z, dx);
+        let (s, fw, class, _, _) = road_csv(&path, &[]);
+        assert!((s / 16e-6 - 1.0).abs() < 0.15, "w {w}: S_d0 = {s:e}");
+        assert!((fw - w).abs() < 0.15, "w {w}: fitted {fw}");
+        assert_eq!(class, "C");
+    }
+    // C's upper bound is 4^1.5·1e-6 = 32e-6 (geometric, not the arithmetic midpoint 40e-6 of
+    // the means 16e-6 and 64e-6): 28e-6 is C, 37e-6 is D.
+    for (s_d0, want) in [(28e-6, "C"), (37e-6, "D")] {
+        let z = synthesize(s_d0, 2.0, 200_000, dx, 3);
+        let path = write_profile("between.csv", &z, dx);
+        let (s, _, class, _, _) = road_csv(&path, &[]);
+        assert_eq!(class, want, "S_d0 {s_d0:e}: fitted {s:e}");
+    }
+}
+
+#[test]
+fn psd_csv_prints_the_estimate_and_the_fit_per_bin() {
+    let dx = 0.05;
+    let z = synthesize(16e-6, 2.0, 40_000, dx, 11);
+    let path = write_profile("psd.csv", &z, dx);
+    let p = path.to_str().unwrap();
+    let (code, out, err) = kingpin(&["road", "--profile", p, "--psd", "--csv", "--segment", "51.2"]);
+    assert_eq!(code, 0, "{err}");
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[0], "Omega,S_d,S_d_fit");
+    // 51.2 m = 1024 samples: bins 1 … 512 of ΔΩ = 2π/51.2 rad/m.
+    assert_eq!(lines.len(), 1 + 512);
+    let (s_d0, w, ..) = road_csv(&path, &["--segment", "51.2"]);
+    // Parseval on the estimate: Σ S_d ΔΩ over every bin ≈ the sample variance, which is
+    // ∫ S_d dΩ of the synthesis (the long waves beyond a segment are partly removed with the
+    // segment mean, so only the resolved bins are compared with the formula below).
+    for l in &lines[1..] {
+        let f: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+        assert!(f[1] >= 0.0 && f[1].is_finite());
+        let fit = s_d0 * f[0].powf(-w);
+        assert!((f[2] / fit - 1.0).abs() < 1e-12, "{l}");
+        // Inside the resolved band the estimate follows the synthesis within its noise.
+        let omega = f[0];
+        if omega > 4.0 * 2.0 * PI / 51.2 && omega < 0.8 * PI / dx {
+            let truth = 16e-6 * omega.powf(-2.0);
+            assert!((f[1] / truth).ln().abs() < 0.6, "{l}: truth {truth:e}");
+        }
+    }
+}
+
+#[test]
+fn the_text_report_names_class_band_and_segments() {
+    let dx = 0.05;
+    let z = synthesize(64e-6, 2.0, 40_000, dx, 5);
+    let path = write_profile("text.csv", &z, dx);
+    let (code, out, err) = kingpin(&["road", "--profile", path.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("ISO 8608 D"), "{out}");
+    assert!(out.contains("18 segments of 4096 samples (204.8 m)"), "{out}");
+}
+
+fn expect_error(name: &str, text: &str, extra: &[&str], want: &[&str]) {
+    let path = tmp(name);
+    std::fs::write(&path, text).unwrap();
+    let p = path.to_str().unwrap();
+    let mut args = vec!["road", "--profile", p, "--csv"];
+    args.extend_from_slice(extra);
+    let (code, out, err) = kingpin(&args);
+    assert_eq!(code, 2, "{name}: {out}{err}");
+    assert!(out.is_empty(), "{name}: {out}");
+    assert!(!err.contains("panicked"), "{err}");
+    for w in want {
+        assert!(err.contains(w), "{name}: {err:?} lacks {w:?}");
+    }
+    // The same profile as the road of analyze: the same error, exit 2.
+    let (code, _, err2) = kingpin(&["analyze", "--profile", p, "--speeds", "20", "--csv"]);
+    assert_eq!(code, 2, "{err2}");
+    assert!(err2.contains(want[0]), "{err2}");
+}
+
+fn rows(n: usize, dx: f64) -> String {
+    let mut s = String::from("x,z\n");
+    for i in 0..n {
+        s.push_str(&format!("{},{}\n", i as f64 * dx, (i as f64 * 0.37).sin() * 1e-3));
+    }
+    s
+}
+
+#[test]
+fn bad_profiles_exit_2_naming_file_and_line() {
+    let good = rows(40_000, 0.05);
+    let mut lines: Vec<String> = good.lines().map(str::to_string).collect();
+    // Line numbers are 1-based and count the header: data row i is line i + 2.
+    let with = |line: usize, text: &str| {
+        let mut l = lines.clone();
+        l[line - 1] = text.to_string();
+        l.join("\n")
+    };
+    let nan = with(101, "4.95,NaN");
+    let inf = with(102, "5,inf");
+    let back = with(1000, "1.0,0.0");
+    let gap = with(500, "24.93,0.0");
+    let garbage = with(7, "0.25;0.1");
+    let text = with(8, "0.3,abc");
+    for (name, t, want) in [
+        ("nan.csv", nan.as_str(), vec!["nan.csv:101:", "z = NaN is not finite"]),
+        ("inf.csv", inf.as_str(), vec!["inf.csv:102:", "not finite"]),
+        ("back.csv", back.as_str(), vec!["back.csv:1000:", "does not increase"]),
+        ("gap.csv", gap.as_str(), vec!["gap.csv:500:", "1e-6 relative", "--resample"]),
+        ("garbage.csv", garbage.as_str(), vec!["garbage.csv:7:", "two fields"]),
+        ("text.csv", text.as_str(), vec!["text.csv:8:", "not a number"]),
+        ("empty.csv", "", vec!["empty.csv: empty file"]),
+        ("header.csv", "x,y\n0,0\n", vec!["header.csv:1:", "x,z"]),
+        ("few.csv", "x,z\n0,0\n1,0\n", vec!["few.csv: only 2 data rows"]),
+    ] {
+        expect_error(name, t, &[], &want);
+    }
+    // 40 m at 2 m spacing: one segment of 16 samples resolves Ω in [0.785, 1.257] rad/m only,
+    // 3 Welch bins: too few for the band.
+    expect_error(
+        "short.csv",
+        &rows(21, 2.0),
+        &[],
+        &["short.csv:", "too short or too coarse for the band"],
+    );
+}
+
+#[test]
+fn resample_interpolates_an_irregular_profile() {
+    // x with a varying step: refused without --resample, accepted with it.
+    let dx = 0.05;
+    let z = synthesize(16e-6, 2.0, 40_000, dx, 21);
+    let mut s = String::from("x,z\n");
+    for (i, zi) in z.iter().enumerate() {
+        // Every other row dropped in the second half: the step doubles there.
+        if i > 20_000 && i % 2 == 1 {
+            continue;
+        }
+        s.push_str(&format!("{:?},{zi:?}\n", i as f64 * dx));
+    }
+    let path = tmp("irregular.csv");
+    std::fs::write(&path, &s).unwrap();
+    let p = path.to_str().unwrap();
+    let (code, _, err) = kingpin(&["road", "--profile", p, "--csv"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("irregular.csv:20003:"), "{err}");
+    let (s_d0, w, class, _, rdx) = road_csv(&path, &["--resample", "0.05"]);
+    assert_eq!(rdx, 0.05);
+    assert_eq!(class, "C");
+    // The coarse half loses its shortest waves to linear interpolation: w rises a little.
+    assert!((s_d0 / 16e-6 - 1.0).abs() < 0.15 && (w - 2.0).abs() < 0.15, "{s_d0:e} {w}");
+    for bad in ["0", "-1", "nan"] {
+        let (code, _, err) = kingpin(&["road", "--profile", p, "--resample", bad]);
+        assert_eq!(code, 2);
+        assert!(err.contains("--resample"), "{err}");
+    }
+    let (code, _, err) = kingpin(&["road", "--profile", p, "--resample", "0.05", "--segment", "0.1"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--segment"), "{err}");
+}
+
+/// The analysis of the profile as the road: the Welch estimate (interpolated between bins)
+/// and the fitted line give σ_F of the PSD it was synthesized from. 20 km of class C with
+/// 1000 m segments, so the estimate resolves all of [L_min, L_max] = [0.1, 100] m.
+#[test]
+fn analyze_with_the_profile_gives_sigma_f_of_its_psd() {
+    let dx = 0.05;
+    let z = synthesize(16e-6, 2.0, 400_000, dx, 99);
+    let path = write_profile("c20km.csv", &z, dx);
+    let p = path.to_str().unwrap();
+    let sigma = |args: &[&str]| -> f64 {
+        let mut a = vec!["analyze", "--speeds", "20", "--csv", "--full-precision"];
+        a.extend_from_slice(args);
+        let (code, out, err) = kingpin(&a);
+        assert_eq!(code, 0, "{err}");
+        out.lines().nth(1).unwrap().rsplit(',').nth(4).unwrap().parse().unwrap()
+    };
+    let class_c = sigma(&["--road", "C"]);
+    let est = sigma(&["--profile", p, "--segment", "1000"]);
+    let fit = sigma(&["--profile", p, "--segment", "1000", "--use-fit"]);
+    assert!((est / class_c - 1.0).abs() < 0.03, "estimate {est} vs class C {class_c}");
+    assert!((fit / class_c - 1.0).abs() < 0.03, "fit {fit} vs class C {class_c}");
+    // The label says which road it was.
+    let (_, out, _) = kingpin(&["analyze", "--profile", p, "--segment", "1000", "--speeds", "20", "--csv"]);
+    assert!(out.lines().nth(1).unwrap().starts_with("profile(c20km.csv),20,"), "{out}");
+    // With the default 204.8 m segments the wavelengths above 51.2 m are not resolved (the
+    // estimate is 0 there), which at 20 m/s lies below the body modes: σ_F stays close.
+    let short = sigma(&["--profile", p]);
+    assert!((short / class_c - 1.0).abs() < 0.03, "default segment {short} vs class C {class_c}");
+}
