@@ -5,7 +5,7 @@
 use crate::roads::{self, csv_field};
 use crate::vehicle::{self, Vehicle};
 use crate::{
-    AnalyzeArgs, Command, DriveFormat, ExtremesArgs, FrequenciesArgs, GridArgs, ModelArgs, ParamsArgs,
+    AnalyzeArgs, Command, DriveArgs, DriveFormat, ExtremesArgs, FrequenciesArgs, GridArgs, ModelArgs, ParamsArgs,
     RealizeArgs, SpectraArgs,
 };
 use kingpin::model::Preset;
@@ -26,6 +26,7 @@ pub fn run(cmd: &Command) -> Result<String, String> {
         Command::Extremes(a) => extremes(a),
         Command::Realize(a) => realize(a),
         Command::Road(a) => crate::roads::road_command(a),
+        Command::Drive(a) => drive(a),
         Command::Params(a) => params(a),
     }
 }
@@ -458,5 +459,89 @@ fn realize(o: &RealizeArgs) -> Result<String, String> {
         file.opts.df,
         1.0 / file.opts.df,
         file.F_stat
+    ))
+}
+
+/// `kingpin drive`: the profile through the time-domain model, CSV or RPC III, atomically.
+fn drive(o: &DriveArgs) -> Result<String, String> {
+    let path = &o.output;
+    let vehicle = o.model.params_for("drive")?;
+    let format = o.format.unwrap_or(if rpc3::is_rpc3_path(path) {
+        DriveFormat::Rpc3
+    } else {
+        DriveFormat::Csv
+    });
+    if o.rpc_float && format == DriveFormat::Csv {
+        return Err(format!(
+            "drive: --rpc-float: only for RPC III output (--format rpc3, or a FILE ending in .rsp, .tim or .drv), not the CSV file {}",
+            path.display()
+        ));
+    }
+    if !(o.dt.is_finite() && o.dt > 0.0) {
+        return Err(format!("drive: --dt: {} is not a time step > 0 in s", o.dt));
+    }
+    let profile = kingpin::road::profile::Profile::read_csv(&o.profile, o.resample).map_err(|e| {
+        if e.message.starts_with("--resample") {
+            format!("drive: {}", e.message)
+        } else {
+            format!("drive: --profile: {e}")
+        }
+    })?;
+    let run = kingpin::road::drive::drive(&profile, &vehicle.params, o.speed, o.dt)
+        .map_err(|e| format!("drive: --profile {}: {e}", o.profile.display()))?;
+    let n = run.rows.len();
+    if format == DriveFormat::Rpc3 {
+        let wopts = WriteOptions {
+            data_type: if o.rpc_float {
+                DataType::FloatingPoint
+            } else {
+                DataType::ShortInteger
+            },
+            time_type: rpc3::time_type_for_path(path),
+            ..WriteOptions::default()
+        };
+        rpc3::write_file(
+            path,
+            run.dt,
+            &DriveRpc3::channel_info(),
+            n as u64,
+            &wopts,
+            |j, row| row.copy_from_slice(&run.rows[j as usize][1..]),
+            |_, _| {},
+        )
+        .map_err(|e| format!("drive: {e}"))?;
+    } else {
+        let mut partial = path.clone().into_os_string();
+        partial.push(".partial");
+        let partial = std::path::PathBuf::from(partial);
+        let result = (|| -> std::io::Result<()> {
+            use std::io::Write;
+            let f = std::fs::File::create(&partial)?;
+            let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
+            writeln!(w, "{}", kingpin::road::drive::COLUMNS.join(","))?;
+            for r in &run.rows {
+                writeln!(
+                    w,
+                    "{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?}",
+                    r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]
+                )?;
+            }
+            let f = w.into_inner().map_err(|e| e.into_error())?;
+            f.sync_all()?;
+            std::fs::rename(&partial, path)
+        })();
+        if let Err(e) = result {
+            let _ = std::fs::remove_file(&partial);
+            return Err(format!("drive: cannot write {}: {e}", path.display()));
+        }
+    }
+    let last = run.rows.last().map_or(0.0, |r| r[0]);
+    Ok(format!(
+        "wrote {} ({}): {n} rows over [0, {last}] s every {} s at {} m/s, F_stat = {:.1} N\n",
+        path.display(),
+        if format == DriveFormat::Rpc3 { "RPC III" } else { "CSV" },
+        run.dt,
+        run.v,
+        run.F_stat
     ))
 }

@@ -49,6 +49,7 @@ pub enum Command {
     Extremes(ExtremesArgs),
     Realize(RealizeArgs),
     Road(RoadCmdArgs),
+    Drive(DriveArgs),
     Params(ParamsArgs),
 }
 
@@ -294,6 +295,38 @@ pub struct RoadCmdArgs {
     /// Print CSV instead of the text report
     #[arg(long)]
     pub csv: bool,
+}
+
+/// Runs a measured profile through the time-domain model: a drive file of the axles' road and F
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "Axle k sees the profile at x_s + v t - a_k (a_k its distance behind axle 1, eqs.                   26-30), averaged over the footprint 2 l_op (eqs. 64-65 in the space domain). The                   run starts at rest in static equilibrium with axle 1 at x_s = first x + l_op;                   the profile is ramped in by a raised cosine over its first 10 m and ends when                   axle 1 reaches the last x - l_op. The time-domain model (first-order hold of the                   six inputs) gives F. CSV header: t,zeta_1,zeta_2,zeta_3,zeta_4,zeta_5,zeta_6,F,F_total                   (shortest round-trip numbers). RPC III (FILE ending in .rsp, .tim or .drv, or                   --format rpc3): channels zeta_1..zeta_6, F, F_total."
+)]
+pub struct DriveArgs {
+    /// Measured road profile, CSV with the header x,z [m], x uniformly spaced
+    #[arg(long, value_name = "FILE")]
+    pub profile: PathBuf,
+    /// Interpolate the profile linearly onto a uniform grid of DX m (else x must be uniform)
+    #[arg(long, value_name = "DX", allow_negative_numbers = true)]
+    pub resample: Option<f64>,
+    /// Speed in m/s
+    #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Time step in s
+    #[arg(long, value_name = "S", default_value_t = 0.001, allow_negative_numbers = true)]
+    pub dt: f64,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// The drive file to write (via FILE.partial, renamed when complete)
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    pub output: PathBuf,
+    /// Output format [default: rpc3 for .rsp/.tim/.drv, else csv]
+    #[arg(long, value_name = "FORMAT", value_parser = parse_format)]
+    pub format: Option<DriveFormat>,
+    /// RPC III with DATA_TYPE FLOATING_POINT instead of 16-bit integers
+    #[arg(long = "rpc-float")]
+    pub rpc_float: bool,
 }
 
 /// The file format of a drive file.
