@@ -4,47 +4,10 @@
 //! profiles exit with status 2 and name file:line; the profile as a road in analyze.
 mod cli_support;
 use cli_support::kingpin;
-use rand_xoshiro::rand_core::{RngCore, SeedableRng};
-use rand_xoshiro::Xoshiro256PlusPlus;
-use rustfft::num_complex::Complex;
+mod road_support;
+use road_support::{synthesize, tmp, write_profile};
 use std::f64::consts::PI;
 use std::path::PathBuf;
-
-/// N samples every dx of z(x) = Σ_k A_k cos(2π n_k x + φ_k), n_k = k/(N dx), k = 1 … N/2 − 1,
-/// A_k = √(2 G(n_k) Δn) with the cyclic one-sided PSD G(n) = 2π·S_d0·(2πn/Ω_0)^(−w) [m³]
-/// (S_d in m³/rad over Ω = 2πn), so that Σ A_k²/2 = ∫ G dn = ∫ S_d dΩ.
-fn synthesize(s_d0: f64, w: f64, n: usize, dx: f64, seed: u64) -> Vec<f64> {
-    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
-    let dn = 1.0 / (n as f64 * dx);
-    let mut spec = vec![Complex::new(0.0, 0.0); n];
-    for k in 1..n / 2 {
-        let nk = k as f64 * dn;
-        let g = 2.0 * PI * s_d0 * (2.0 * PI * nk).powf(-w);
-        let a = (2.0 * g * dn).sqrt();
-        let phi = 2.0 * PI * (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        spec[k] = Complex::from_polar(a / 2.0, phi);
-        spec[n - k] = spec[k].conj();
-    }
-    let mut planner = rustfft::FftPlanner::<f64>::new();
-    planner.plan_fft_inverse(n).process(&mut spec);
-    spec.iter().map(|c| c.re).collect()
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("kingpin-road-profile-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
-
-fn write_profile(name: &str, z: &[f64], dx: f64) -> PathBuf {
-    let path = tmp(name);
-    let mut s = String::from("x,z\n");
-    for (i, zi) in z.iter().enumerate() {
-        s.push_str(&format!("{:?},{zi:?}\n", i as f64 * dx));
-    }
-    std::fs::write(&path, s).unwrap();
-    path
-}
 
 /// `kingpin road --profile FILE --csv [extra]`: (S_d0, w, class, length, dx).
 fn road_csv(path: &PathBuf, extra: &[&str]) -> (f64, f64, String, f64, f64) {
@@ -181,7 +144,7 @@ fn rows(n: usize, dx: f64) -> String {
 #[test]
 fn bad_profiles_exit_2_naming_file_and_line() {
     let good = rows(40_000, 0.05);
-    let mut lines: Vec<String> = good.lines().map(str::to_string).collect();
+    let lines: Vec<String> = good.lines().map(str::to_string).collect();
     // Line numbers are 1-based and count the header: data row i is line i + 2.
     let with = |line: usize, text: &str| {
         let mut l = lines.clone();
