@@ -68,7 +68,12 @@ fn axles_see_the_footprint_mean_of_a_sine_delayed_by_their_offsets() {
             };
             let want = ramp * amp * gain * (om * x).sin();
             // Linear interpolation of the sampled sine: error ≤ A (Ω dx)²/8 ≈ 5.5e-7 m.
-            assert!((r[1 + k] - want).abs() < 6e-7, "t {t} axle {}: {} vs {want}", k + 1, r[1 + k]);
+            assert!(
+                (r[1 + k] - want).abs() < 6e-7,
+                "t {t} axle {}: {} vs {want}",
+                k + 1,
+                r[1 + k]
+            );
         }
         assert_eq!(r[8], r[7] + rows[0][8], "F_total = F_stat + F");
     }
@@ -118,9 +123,20 @@ fn std_f_on_20_km_of_class_c_equals_the_spectral_sigma_f() {
         "--full-precision",
     ]);
     assert_eq!(code, 0, "{err}");
-    let sigma: f64 = csv.lines().nth(1).unwrap().rsplit(',').nth(4).unwrap().parse().unwrap();
+    let sigma: f64 = csv
+        .lines()
+        .nth(1)
+        .unwrap()
+        .rsplit(',')
+        .nth(4)
+        .unwrap()
+        .parse()
+        .unwrap();
     eprintln!("std(F) = {std}, spectral sigma_F = {sigma}");
-    assert!((std / sigma - 1.0).abs() < 0.03, "std(F) = {std}, spectral sigma_F = {sigma}");
+    assert!(
+        (std / sigma - 1.0).abs() < 0.03,
+        "std(F) = {std}, spectral sigma_F = {sigma}"
+    );
     assert!(mean.abs() < 0.05 * sigma, "mean {mean}");
 }
 
@@ -136,12 +152,36 @@ fn bad_drives_exit_2_and_write_nothing() {
     let out = tmp("bad_out.csv");
     let o = out.to_str().unwrap();
     for (args, want) in [
-        (vec!["--profile", short.to_str().unwrap(), "--speed", "20"], "a drive needs more than"),
-        (vec!["--profile", nan.to_str().unwrap(), "--speed", "20"], "nan.csv:4:"),
-        (vec!["--profile", good.to_str().unwrap(), "--speed", "0"], "--speed"),
-        (vec!["--profile", good.to_str().unwrap(), "--speed", "20", "--dt", "-1"], "--dt"),
-        (vec!["--profile", good.to_str().unwrap(), "--speed", "20", "--rpc-float"], "--rpc-float"),
-        (vec!["--profile", "/nonexistent/p.csv", "--speed", "20"], "/nonexistent/p.csv"),
+        (
+            vec!["--profile", short.to_str().unwrap(), "--speed", "20"],
+            "a drive needs more than",
+        ),
+        (
+            vec!["--profile", nan.to_str().unwrap(), "--speed", "20"],
+            "nan.csv:4:",
+        ),
+        (
+            vec!["--profile", good.to_str().unwrap(), "--speed", "0"],
+            "--speed",
+        ),
+        (
+            vec!["--profile", good.to_str().unwrap(), "--speed", "20", "--dt", "-1"],
+            "--dt",
+        ),
+        (
+            vec![
+                "--profile",
+                good.to_str().unwrap(),
+                "--speed",
+                "20",
+                "--rpc-float",
+            ],
+            "--rpc-float",
+        ),
+        (
+            vec!["--profile", "/nonexistent/p.csv", "--speed", "20"],
+            "/nonexistent/p.csv",
+        ),
     ] {
         let mut a = vec!["drive"];
         a.extend(args.iter().copied());

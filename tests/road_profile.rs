@@ -42,7 +42,10 @@ fn classes_b_c_d_recovered_on_2_km_for_10_seeds() {
                 (fit_s / s_d0 - 1.0).abs() < 0.15,
                 "class {class} seed {seed}: S_d0 = {fit_s:e}, true {s_d0:e}"
             );
-            assert!((fit_w - 2.0).abs() < 0.15, "class {class} seed {seed}: w = {fit_w}");
+            assert!(
+                (fit_w - 2.0).abs() < 0.15,
+                "class {class} seed {seed}: w = {fit_w}"
+            );
             assert_eq!(fit_class, class, "seed {seed}: S_d0 = {fit_s:e}");
             assert!((length - (n - 1) as f64 * dx).abs() < 1e-9, "{length}");
             assert!((fit_dx - dx).abs() < 1e-12, "{fit_dx}");
@@ -158,11 +161,27 @@ fn bad_profiles_exit_2_naming_file_and_line() {
     let garbage = with(7, "0.25;0.1");
     let text = with(8, "0.3,abc");
     for (name, t, want) in [
-        ("nan.csv", nan.as_str(), vec!["nan.csv:101:", "z = NaN is not finite"]),
+        (
+            "nan.csv",
+            nan.as_str(),
+            vec!["nan.csv:101:", "z = NaN is not finite"],
+        ),
         ("inf.csv", inf.as_str(), vec!["inf.csv:102:", "not finite"]),
-        ("back.csv", back.as_str(), vec!["back.csv:1000:", "does not increase"]),
-        ("gap.csv", gap.as_str(), vec!["gap.csv:500:", "1e-6 relative", "--resample"]),
-        ("garbage.csv", garbage.as_str(), vec!["garbage.csv:7:", "two fields"]),
+        (
+            "back.csv",
+            back.as_str(),
+            vec!["back.csv:1000:", "does not increase"],
+        ),
+        (
+            "gap.csv",
+            gap.as_str(),
+            vec!["gap.csv:500:", "1e-6 relative", "--resample"],
+        ),
+        (
+            "garbage.csv",
+            garbage.as_str(),
+            vec!["garbage.csv:7:", "two fields"],
+        ),
         ("text.csv", text.as_str(), vec!["text.csv:8:", "not a number"]),
         ("empty.csv", "", vec!["empty.csv: empty file"]),
         ("header.csv", "x,y\n0,0\n", vec!["header.csv:1:", "x,z"]),
@@ -203,7 +222,10 @@ fn resample_interpolates_an_irregular_profile() {
     assert_eq!(rdx, 0.05);
     assert_eq!(class, "C");
     // The coarse half loses its shortest waves to linear interpolation: w rises a little.
-    assert!((s_d0 / 16e-6 - 1.0).abs() < 0.15 && (w - 2.0).abs() < 0.15, "{s_d0:e} {w}");
+    assert!(
+        (s_d0 / 16e-6 - 1.0).abs() < 0.15 && (w - 2.0).abs() < 0.15,
+        "{s_d0:e} {w}"
+    );
     for bad in ["0", "-1", "nan"] {
         let (code, _, err) = kingpin(&["road", "--profile", p, "--resample", bad]);
         assert_eq!(code, 2);
@@ -228,18 +250,46 @@ fn analyze_with_the_profile_gives_sigma_f_of_its_psd() {
         a.extend_from_slice(args);
         let (code, out, err) = kingpin(&a);
         assert_eq!(code, 0, "{err}");
-        out.lines().nth(1).unwrap().rsplit(',').nth(4).unwrap().parse().unwrap()
+        out.lines()
+            .nth(1)
+            .unwrap()
+            .rsplit(',')
+            .nth(4)
+            .unwrap()
+            .parse()
+            .unwrap()
     };
     let class_c = sigma(&["--road", "C"]);
     let est = sigma(&["--profile", p, "--segment", "1000"]);
     let fit = sigma(&["--profile", p, "--segment", "1000", "--use-fit"]);
-    assert!((est / class_c - 1.0).abs() < 0.03, "estimate {est} vs class C {class_c}");
-    assert!((fit / class_c - 1.0).abs() < 0.03, "fit {fit} vs class C {class_c}");
+    assert!(
+        (est / class_c - 1.0).abs() < 0.03,
+        "estimate {est} vs class C {class_c}"
+    );
+    assert!(
+        (fit / class_c - 1.0).abs() < 0.03,
+        "fit {fit} vs class C {class_c}"
+    );
     // The label says which road it was.
-    let (_, out, _) = kingpin(&["analyze", "--profile", p, "--segment", "1000", "--speeds", "20", "--csv"]);
-    assert!(out.lines().nth(1).unwrap().starts_with("profile(c20km.csv),20,"), "{out}");
+    let (_, out, _) = kingpin(&[
+        "analyze",
+        "--profile",
+        p,
+        "--segment",
+        "1000",
+        "--speeds",
+        "20",
+        "--csv",
+    ]);
+    assert!(
+        out.lines().nth(1).unwrap().starts_with("profile(c20km.csv),20,"),
+        "{out}"
+    );
     // With the default 204.8 m segments the wavelengths above 51.2 m are not resolved (the
     // estimate is 0 there), which at 20 m/s lies below the body modes: σ_F stays close.
     let short = sigma(&["--profile", p]);
-    assert!((short / class_c - 1.0).abs() < 0.03, "default segment {short} vs class C {class_c}");
+    assert!(
+        (short / class_c - 1.0).abs() < 0.03,
+        "default segment {short} vs class C {class_c}"
+    );
 }

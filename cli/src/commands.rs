@@ -5,16 +5,16 @@
 use crate::roads::{self, csv_field};
 use crate::vehicle::{self, Vehicle};
 use crate::{
-    AnalyzeArgs, Command, DriveArgs, DriveFormat, ExtremesArgs, FrequenciesArgs, GridArgs, ModelArgs, ParamsArgs,
-    RealizeArgs, SpectraArgs,
+    AnalyzeArgs, Command, DriveArgs, DriveFormat, ExtremesArgs, FrequenciesArgs, GridArgs, ModelArgs,
+    ParamsArgs, RealizeArgs, SpectraArgs,
 };
 use kingpin::model::Preset;
 use kingpin::model::{Model, Params};
 use kingpin::realize::drive_file::DriveFile;
 use kingpin::realize::drive_rpc3::DriveRpc3;
 use kingpin::realize::{RealizeError, RealizeOptions};
-use kingpin::rpc3::{self, DataType, WriteOptions};
 use kingpin::road::RoadPsd;
+use kingpin::rpc3::{self, DataType, WriteOptions};
 use kingpin::spectral::{AnalysisRow, Spectral, SpectralError, SpectralOptions};
 use std::path::Path;
 
@@ -275,7 +275,11 @@ fn extremes(o: &ExtremesArgs) -> Result<String, String> {
             let a_1pct = m.level_exceeded(duration, 0.01).ok_or_else(too_short)?;
             let per_h = m.upcrossing_rate(3.0 * m.sigma()) * 3600.0;
             let (hi, lo) = (F_stat + e_max, F_stat - e_max);
-            let letter = if csv { csv_field(&road.label) } else { road.label.clone() };
+            let letter = if csv {
+                csv_field(&road.label)
+            } else {
+                road.label.clone()
+            };
             if csv {
                 s.push_str(&format!(
                     "{letter},{v},{:.6},{:.6},{:.6},{:.6},{per_h:.6},{duration},{e_max:.6},{a_1pct:.6},{hi:.6},{lo:.6}\n",
@@ -539,7 +543,11 @@ fn drive(o: &DriveArgs) -> Result<String, String> {
     Ok(format!(
         "wrote {} ({}): {n} rows over [0, {last}] s every {} s at {} m/s, F_stat = {:.1} N\n",
         path.display(),
-        if format == DriveFormat::Rpc3 { "RPC III" } else { "CSV" },
+        if format == DriveFormat::Rpc3 {
+            "RPC III"
+        } else {
+            "CSV"
+        },
         run.dt,
         run.v,
         run.F_stat

@@ -314,7 +314,12 @@ pub struct DriveArgs {
     #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
     pub speed: f64,
     /// Time step in s
-    #[arg(long, value_name = "S", default_value_t = 0.001, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 0.001,
+        allow_negative_numbers = true
+    )]
     pub dt: f64,
     #[command(flatten)]
     pub model: ModelArgs,

@@ -80,10 +80,7 @@ pub fn analyze_profile(
 ) -> Result<ProfileAnalysis, String> {
     {
         let file = path.display().to_string();
-        if path
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("crg"))
-        {
+        if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("crg")) {
             return Err(format!(
                 "--profile: {file}: OpenCRG files are not read yet; give the profile as CSV with the header x,z"
             ));
@@ -146,8 +143,12 @@ impl ProfileAnalysis {
         }
         let _ = road;
         // Bin 0 (Ω = 0) is no node of a log–log table.
-        let t = TabulatedPsd::new(self.est.omega[1..].to_vec(), self.est.s[1..].to_vec(), self.fit.band)
-            .map_err(|e| format!("--profile: {}: {e}", self.file))?;
+        let t = TabulatedPsd::new(
+            self.est.omega[1..].to_vec(),
+            self.est.s[1..].to_vec(),
+            self.fit.band,
+        )
+        .map_err(|e| format!("--profile: {}: {e}", self.file))?;
         Ok(RoadPsd::Tabulated(t))
     }
 
@@ -173,7 +174,11 @@ impl RoadArgs {
 
 /// The roads over the vehicle's band and Ω_0: the --psd road, the profile, or the classes
 /// (default B, C, D).
-pub fn resolve(classes: Option<Vec<IsoClass>>, pp: &PsdProfileArgs, base: &Road) -> Result<Vec<NamedRoad>, String> {
+pub fn resolve(
+    classes: Option<Vec<IsoClass>>,
+    pp: &PsdProfileArgs,
+    base: &Road,
+) -> Result<Vec<NamedRoad>, String> {
     if let Some(p) = pp.psd {
         let road = Road {
             S_d0: p.S_d0,

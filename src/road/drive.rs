@@ -21,7 +21,9 @@ use crate::sim::{RoadSource, Simulator};
 pub const RAMP_LENGTH: f64 = 10.0;
 
 /// Columns of a drive row: t, zeta_1..zeta_6, F, F_total.
-pub const COLUMNS: [&str; 9] = ["t", "zeta_1", "zeta_2", "zeta_3", "zeta_4", "zeta_5", "zeta_6", "F", "F_total"];
+pub const COLUMNS: [&str; 9] = [
+    "t", "zeta_1", "zeta_2", "zeta_3", "zeta_4", "zeta_5", "zeta_6", "F", "F_total",
+];
 
 /// The footprint-filtered, ramped profile ζ(x) of [`drive`].
 #[derive(Debug, Clone)]
@@ -138,7 +140,11 @@ pub fn drive(profile: &Profile, params: &Params, v: f64, dt: f64) -> Result<Prof
     for j in 0..n {
         let t = j as f64 * dt;
         sim.set_inputs(&z_now).map_err(|e| e.to_string())?;
-        let z_next = if j + 1 < n { Some(zeta_at((j + 1) as f64 * dt)) } else { None };
+        let z_next = if j + 1 < n {
+            Some(zeta_at((j + 1) as f64 * dt))
+        } else {
+            None
+        };
         if let Some(zn) = &z_next {
             slope = std::array::from_fn(|k| (zn[k] - z_now[k]) / dt);
         }

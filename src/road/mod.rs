@@ -127,10 +127,17 @@ impl TabulatedPsd {
     /// Nodes Ω (strictly increasing, > 0) and S_d ≥ 0 [m³/rad]; `band` ⊆ [Ω_first, Ω_last].
     pub fn new(omega: Vec<f64>, s: Vec<f64>, band: (f64, f64)) -> Result<TabulatedPsd, String> {
         if omega.len() < 2 || omega.len() != s.len() {
-            return Err(format!("a tabulated PSD needs >= 2 nodes and one S_d per node ({} Omega, {} S_d)", omega.len(), s.len()));
+            return Err(format!(
+                "a tabulated PSD needs >= 2 nodes and one S_d per node ({} Omega, {} S_d)",
+                omega.len(),
+                s.len()
+            ));
         }
-        if !omega.windows(2).all(|p| p[0] < p[1]) || !(omega[0] > 0.0) || !omega[omega.len() - 1].is_finite() {
-            return Err("the Omega nodes of a tabulated PSD must be finite, > 0 and strictly increasing".into());
+        if !omega.windows(2).all(|p| p[0] < p[1]) || !(omega[0] > 0.0) || !omega[omega.len() - 1].is_finite()
+        {
+            return Err(
+                "the Omega nodes of a tabulated PSD must be finite, > 0 and strictly increasing".into(),
+            );
         }
         if let Some(x) = s.iter().find(|x| !(x.is_finite() && **x >= 0.0)) {
             return Err(format!("a tabulated PSD has S_d = {x}: must be finite and >= 0"));
@@ -164,7 +171,10 @@ impl TabulatedPsd {
         if !(Omega >= self.band.0 && Omega <= self.band.1) {
             return 0.0;
         }
-        let j = self.omega.partition_point(|&o| o <= Omega).clamp(1, self.omega.len() - 1);
+        let j = self
+            .omega
+            .partition_point(|&o| o <= Omega)
+            .clamp(1, self.omega.len() - 1);
         let (o0, o1, s0, s1) = (self.omega[j - 1], self.omega[j], self.s[j - 1], self.s[j]);
         if s0 > 0.0 && s1 > 0.0 {
             let t = (Omega / o0).ln() / (o1 / o0).ln();

@@ -75,11 +75,17 @@ impl Profile {
             .map(|(i, l)| (i + 1, l.trim()))
             .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
         let Some((hl, header)) = lines.next() else {
-            return Err(err(None, "empty file: expected the header `x,z` and at least 8 rows".into()));
+            return Err(err(
+                None,
+                "empty file: expected the header `x,z` and at least 8 rows".into(),
+            ));
         };
         let cols: Vec<&str> = header.split(',').map(str::trim).collect();
         if cols != ["x", "z"] {
-            return Err(err(Some(hl), format!("the header is {header:?}, expected exactly `x,z`")));
+            return Err(err(
+                Some(hl),
+                format!("the header is {header:?}, expected exactly `x,z`"),
+            ));
         }
         let mut xs: Vec<f64> = Vec::new();
         let mut zs: Vec<f64> = Vec::new();
@@ -127,7 +133,10 @@ impl Profile {
         if xs.len() < MIN_SAMPLES {
             return Err(err(
                 None,
-                format!("only {} data rows: a profile needs at least {MIN_SAMPLES}", xs.len()),
+                format!(
+                    "only {} data rows: a profile needs at least {MIN_SAMPLES}",
+                    xs.len()
+                ),
             ));
         }
         let x0 = xs[0];
@@ -147,7 +156,10 @@ impl Profile {
                     ));
                 }
                 if n > 1 << 31 {
-                    return Err(err(None, format!("--resample {d}: gives {n} samples over {span} m: too many")));
+                    return Err(err(
+                        None,
+                        format!("--resample {d}: gives {n} samples over {span} m: too many"),
+                    ));
                 }
                 let mut z = Vec::with_capacity(n);
                 let mut j = 0;
@@ -241,7 +253,9 @@ pub fn welch(z: &[f64], dx: f64, nperseg: usize) -> Option<PsdEstimate> {
             a * scale * one_sided
         })
         .collect();
-    let omega = (0..nf).map(|k| 2.0 * PI * k as f64 / (nperseg as f64 * dx)).collect();
+    let omega = (0..nf)
+        .map(|k| 2.0 * PI * k as f64 / (nperseg as f64 * dx))
+        .collect();
     Some(PsdEstimate {
         omega,
         s,
@@ -315,7 +329,9 @@ pub fn fit(est: &PsdEstimate, band: (f64, f64)) -> Result<PsdFit, String> {
             continue;
         }
         if !(s > 0.0) {
-            return Err(format!("the PSD estimate is {s} at Omega = {o} rad/m: a log-log fit needs S_d > 0"));
+            return Err(format!(
+                "the PSD estimate is {s} at Omega = {o} rad/m: a log-log fit needs S_d > 0"
+            ));
         }
         let (x, y, wt) = (o.ln(), s.ln(), 1.0 / o);
         sw += wt;

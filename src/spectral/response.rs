@@ -367,7 +367,11 @@ fn tabulated_S_df(t: &TabulatedPsd, l_op: f64, v: f64, omega: f64) -> f64 {
 /// Any road PSD ([`RoadPsd`]): the formula road takes exactly the paths above.
 impl Spectral {
     /// m_0, m_2, … of S_F for `psd` at speed v.
-    pub(crate) fn moments_psd_grid<const N: usize>(&self, psd: &RoadPsd, v: f64) -> Result<[f64; N], SpectralError> {
+    pub(crate) fn moments_psd_grid<const N: usize>(
+        &self,
+        psd: &RoadPsd,
+        v: f64,
+    ) -> Result<[f64; N], SpectralError> {
         check_speed(v)?;
         let h_grid = self.h_F_grid(v);
         match psd {
