@@ -7,10 +7,10 @@ use cli_support::kingpin;
 mod road_support;
 use road_support::{synthesize, tmp, write_profile};
 use std::f64::consts::PI;
-use std::path::PathBuf;
+use std::path::Path;
 
 /// `kingpin road --profile FILE --csv [extra]`: (S_d0, w, class, length, dx).
-fn road_csv(path: &PathBuf, extra: &[&str]) -> (f64, f64, String, f64, f64) {
+fn road_csv(path: &Path, extra: &[&str]) -> (f64, f64, String, f64, f64) {
     let p = path.to_str().unwrap();
     let mut args = vec!["road", "--profile", p, "--csv"];
     args.extend_from_slice(extra);

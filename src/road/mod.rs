@@ -133,7 +133,10 @@ impl TabulatedPsd {
                 s.len()
             ));
         }
-        if !omega.windows(2).all(|p| p[0] < p[1]) || !(omega[0] > 0.0) || !omega[omega.len() - 1].is_finite()
+        if !omega.windows(2).all(|p| p[0] < p[1])
+            || omega[0].is_nan()
+            || omega[0] <= 0.0
+            || !omega[omega.len() - 1].is_finite()
         {
             return Err(
                 "the Omega nodes of a tabulated PSD must be finite, > 0 and strictly increasing".into(),

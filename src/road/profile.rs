@@ -44,6 +44,9 @@ impl std::error::Error for ProfileError {}
 /// Relative tolerance of the uniform spacing of a CSV profile.
 pub const SPACING_TOLERANCE: f64 = 1e-6;
 
+/// The largest |x| and |z| a profile may hold [m] (so that no sum of squares overflows).
+pub const MAX_ABS: f64 = 1e9;
+
 /// The fewest samples a profile may have.
 pub const MIN_SAMPLES: usize = 8;
 
@@ -100,16 +103,18 @@ impl Profile {
                     .trim()
                     .parse()
                     .map_err(|_| err(Some(ln), format!("{name} = {:?} is not a number", s.trim())))?;
-                if v.is_finite() {
-                    Ok(v)
-                } else {
+                if !v.is_finite() {
                     Err(err(Some(ln), format!("{name} = {v} is not finite")))
+                } else if v.abs() > MAX_ABS {
+                    Err(err(Some(ln), format!("{name} = {v} m is outside +-1e9 m")))
+                } else {
+                    Ok(v)
                 }
             };
             let (x, z) = (num(a, "x")?, num(b, "z")?);
             if let Some(&xp) = xs.last() {
                 let step = x - xp;
-                if !(step > 0.0) {
+                if step.is_nan() || step <= 0.0 {
                     return Err(err(
                         Some(ln),
                         format!("x = {x} does not increase (the previous row has x = {xp}): x must be strictly increasing"),
@@ -140,14 +145,25 @@ impl Profile {
             ));
         }
         let x0 = xs[0];
+        let span = xs[xs.len() - 1] - x0;
+        let mean_step = span / (xs.len() - 1) as f64;
+        if !(span.is_finite() && mean_step.is_normal()) {
+            return Err(err(
+                None,
+                format!(
+                    "x spans {x0} .. {} m: the length and the step must be finite numbers > 0",
+                    xs[xs.len() - 1]
+                ),
+            ));
+        }
         match resample {
-            None => {
-                // The mean step over the whole profile: exact for an x written with rounding.
-                let dx = (xs[xs.len() - 1] - x0) / (xs.len() - 1) as f64;
-                Ok(Profile { x0, dx, z: zs })
-            }
+            // The mean step over the whole profile: exact for an x written with rounding.
+            None => Ok(Profile {
+                x0,
+                dx: mean_step,
+                z: zs,
+            }),
             Some(d) => {
-                let span = xs[xs.len() - 1] - x0;
                 let n = (span / d * (1.0 + 1e-12)).floor() as usize + 1;
                 if n < MIN_SAMPLES {
                     return Err(err(
@@ -217,7 +233,7 @@ pub struct PsdEstimate {
 /// Hann window of `nperseg` samples (even, ≥ 8), 50 % overlap, each segment's mean removed.
 /// None if `z` is shorter than one segment or nperseg is odd or < 8.
 pub fn welch(z: &[f64], dx: f64, nperseg: usize) -> Option<PsdEstimate> {
-    if nperseg < 8 || nperseg % 2 != 0 || z.len() < nperseg || !(dx > 0.0) {
+    if nperseg < 8 || nperseg % 2 != 0 || z.len() < nperseg || dx.is_nan() || dx <= 0.0 {
         return None;
     }
     let step = nperseg / 2;
@@ -328,7 +344,7 @@ pub fn fit(est: &PsdEstimate, band: (f64, f64)) -> Result<PsdFit, String> {
         if o < lo || o > hi {
             continue;
         }
-        if !(s > 0.0) {
+        if s.is_nan() || s <= 0.0 {
             return Err(format!(
                 "the PSD estimate is {s} at Omega = {o} rad/m: a log-log fit needs S_d > 0"
             ));
@@ -356,6 +372,11 @@ pub fn fit(est: &PsdEstimate, band: (f64, f64)) -> Result<PsdFit, String> {
     let (mx, my) = (sx / sw, sy / sw);
     let slope = (sxy / sw - mx * my) / (sxx / sw - mx * mx);
     let intercept = my - slope * mx;
+    if !(slope.is_finite() && intercept.exp().is_normal()) {
+        return Err(format!(
+            "the log-log fit over {bins} bins in [{lo}, {hi}] rad/m gives no finite S_d0 and w (a flat or degenerate profile)"
+        ));
+    }
     Ok(PsdFit {
         S_d0: intercept.exp(),
         Omega_0: 1.0,
