@@ -248,15 +248,28 @@ pub fn welch(z: &[f64], dx: f64, nperseg: usize) -> Option<PsdEstimate> {
     let fft = planner.plan_fft_forward(nperseg);
     let mut buf = vec![Complex::new(0.0, 0.0); nperseg];
     let mut scratch = vec![Complex::new(0.0, 0.0); fft.get_inplace_scratch_len()];
-    for s in 0..segments {
+    // Two real segments a, b per complex FFT of a + i·b: with X = FFT(a + i·b),
+    // |A_k|² + |B_k|² = (|X_k|² + |X_{N−k}|²)/2 exactly (an odd last segment goes with b = 0).
+    let detrended = |s: usize| {
         let seg = &z[s * step..s * step + nperseg];
         let mean = seg.iter().sum::<f64>() / nperseg as f64;
-        for ((b, &v), &w) in buf.iter_mut().zip(seg).zip(&win) {
-            *b = Complex::new((v - mean) * w, 0.0);
+        (seg, mean)
+    };
+    for pair in (0..segments).step_by(2) {
+        let (sa, ma) = detrended(pair);
+        if pair + 1 < segments {
+            let (sb, mb) = detrended(pair + 1);
+            for (((c, &a), &b), &w) in buf.iter_mut().zip(sa).zip(sb).zip(&win) {
+                *c = Complex::new((a - ma) * w, (b - mb) * w);
+            }
+        } else {
+            for ((c, &a), &w) in buf.iter_mut().zip(sa).zip(&win) {
+                *c = Complex::new((a - ma) * w, 0.0);
+            }
         }
         fft.process_with_scratch(&mut buf, &mut scratch);
-        for (a, b) in acc.iter_mut().zip(&buf) {
-            *a += b.norm_sqr();
+        for (k, a) in acc.iter_mut().enumerate() {
+            *a += 0.5 * (buf[k].norm_sqr() + buf[(nperseg - k) % nperseg].norm_sqr());
         }
     }
     // Density in m²/(cycle/m) = m³: |X|²·dx/Σw², doubled except at 0 and Nyquist; then /2π.
