@@ -24,7 +24,10 @@ fn main() {
         acc += ((x >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 4.5e-3;
         z.push(acc);
     }
-    let band = (2.0 * std::f64::consts::PI / 100.0, 2.0 * std::f64::consts::PI / 0.1);
+    let band = (
+        2.0 * std::f64::consts::PI / 100.0,
+        2.0 * std::f64::consts::PI / 0.1,
+    );
     let mut times = Vec::new();
     let mut fit = None;
     for _ in 0..repeats.max(1) {

@@ -484,13 +484,8 @@ fn drive(o: &DriveArgs) -> Result<String, String> {
     if !(o.dt.is_finite() && o.dt > 0.0) {
         return Err(format!("drive: --dt: {} is not a time step > 0 in s", o.dt));
     }
-    let profile = kingpin::road::profile::Profile::read_csv(&o.profile, o.resample).map_err(|e| {
-        if e.message.starts_with("--resample") {
-            format!("drive: {}", e.message)
-        } else {
-            format!("drive: --profile: {e}")
-        }
-    })?;
+    let profile = crate::roads::load_profile(&o.profile, o.resample, o.track_offset, o.track_width)
+        .map_err(|e| format!("drive: {e}"))?;
     let run = kingpin::road::drive::drive(&profile, &vehicle.params, o.speed, o.dt)
         .map_err(|e| format!("drive: --profile {}: {e}", o.profile.display()))?;
     let n = run.rows.len();

@@ -252,8 +252,8 @@ pub struct PsdProfileArgs {
 /// A measured profile as the road.
 #[derive(Debug, Args, Clone)]
 pub struct ProfileArgs {
-    /// Measured road profile, CSV with the header x,z [m]: its Welch PSD estimate (as `kingpin
-    /// road`) is the road, interpolated log-log between bins and 0 outside the band it resolves
+    /// Measured road profile, CSV with the header x,z [m] or OpenCRG (.crg): its Welch PSD
+    /// estimate (as `kingpin road`) is the road, interpolated log-log between bins and 0 outside the band it resolves
     /// within [L_min, L_max]; rows are labelled profile(NAME)
     #[arg(long, value_name = "FILE", conflicts_with_all = ["road", "psd"])]
     pub profile: Option<PathBuf>,
@@ -268,6 +268,25 @@ pub struct ProfileArgs {
     /// profile holds]
     #[arg(long, value_name = "M", requires = "profile", allow_negative_numbers = true)]
     pub segment: Option<f64>,
+    /// OpenCRG (.crg) only: the lateral offset of the track from the reference line in m
+    /// (positive to the left) [default: 0]
+    #[arg(
+        long = "track-offset",
+        value_name = "V",
+        requires = "profile",
+        allow_negative_numbers = true
+    )]
+    pub track_offset: Option<f64>,
+    /// OpenCRG (.crg) only: the mean of the two wheel tracks at +-W/2 m (what a pitch-plane
+    /// model sees), instead of one track
+    #[arg(
+        long = "track-width",
+        value_name = "W",
+        requires = "profile",
+        conflicts_with = "track_offset",
+        allow_negative_numbers = true
+    )]
+    pub track_width: Option<f64>,
 }
 
 /// One-sided PSD of a measured profile (Welch), its fit S_d0, w and ISO 8608 class
@@ -277,7 +296,7 @@ pub struct ProfileArgs {
     after_help = "Welch: periodic Hann window, 50 % overlap, each segment's mean removed (as                   scipy.signal.welch); S_d(Omega) = G(n)/(2 pi) in m^3/rad over Omega = 2 pi n                   [rad/m], one-sided. The fit is least squares of log S_d = log S_d0 - w                   log(Omega/Omega_0), Omega_0 = 1 rad/m, each bin weighted 1/Omega, over the                   band the profile resolves (bin 4 .. 0.8 Nyquist) within [L_min, L_max] of                   the vehicle. ISO class k spans S_d0 in [4^(k-1.5), 4^(k-0.5)] 1e-6. CSV                   header: S_d0,w,iso_class,length_m,dx_m; with --psd: Omega,S_d,S_d_fit"
 )]
 pub struct RoadCmdArgs {
-    /// Measured road profile, CSV with the header x,z [m], x uniformly spaced
+    /// Measured road profile: CSV with the header x,z [m], x uniformly spaced, or OpenCRG (.crg)
     #[arg(long, value_name = "FILE")]
     pub profile: PathBuf,
     /// Interpolate the profile linearly onto a uniform grid of DX m (else x must be uniform)
@@ -287,9 +306,25 @@ pub struct RoadCmdArgs {
     /// profile holds]
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub segment: Option<f64>,
+    /// OpenCRG (.crg) only: the lateral offset of the track from the reference line in m
+    /// (positive to the left) [default: 0]
+    #[arg(long = "track-offset", value_name = "V", allow_negative_numbers = true)]
+    pub track_offset: Option<f64>,
+    /// OpenCRG (.crg) only: the mean of the two wheel tracks at +-W/2 m (what a pitch-plane
+    /// model sees), instead of one track
+    #[arg(
+        long = "track-width",
+        value_name = "W",
+        conflicts_with = "track_offset",
+        allow_negative_numbers = true
+    )]
+    pub track_width: Option<f64>,
     /// Print the estimate and the fitted line per Welch bin (with --csv)
     #[arg(long, requires = "csv")]
     pub psd: bool,
+    /// Print the profile as read (CSV x,z; e.g. to convert a .crg) instead of its PSD
+    #[arg(long = "print-profile", conflicts_with_all = ["psd", "csv"])]
+    pub print_profile: bool,
     #[command(flatten)]
     pub model: ModelArgs,
     /// Print CSV instead of the text report
@@ -304,12 +339,25 @@ pub struct RoadCmdArgs {
     after_help = "Axle k sees the profile at x_s + v t - a_k (a_k its distance behind axle 1, eqs.                   26-30), averaged over the footprint 2 l_op (eqs. 64-65 in the space domain). The                   run starts at rest in static equilibrium with axle 1 at x_s = first x + l_op;                   the profile is ramped in by a raised cosine over its first 10 m and ends when                   axle 1 reaches the last x - l_op. The time-domain model (first-order hold of the                   six inputs) gives F. CSV header: t,zeta_1,zeta_2,zeta_3,zeta_4,zeta_5,zeta_6,F,F_total                   (shortest round-trip numbers). RPC III (FILE ending in .rsp, .tim or .drv, or                   --format rpc3): channels zeta_1..zeta_6, F, F_total."
 )]
 pub struct DriveArgs {
-    /// Measured road profile, CSV with the header x,z [m], x uniformly spaced
+    /// Measured road profile: CSV with the header x,z [m], x uniformly spaced, or OpenCRG (.crg)
     #[arg(long, value_name = "FILE")]
     pub profile: PathBuf,
     /// Interpolate the profile linearly onto a uniform grid of DX m (else x must be uniform)
     #[arg(long, value_name = "DX", allow_negative_numbers = true)]
     pub resample: Option<f64>,
+    /// OpenCRG (.crg) only: the lateral offset of the track from the reference line in m
+    /// (positive to the left) [default: 0]
+    #[arg(long = "track-offset", value_name = "V", allow_negative_numbers = true)]
+    pub track_offset: Option<f64>,
+    /// OpenCRG (.crg) only: the mean of the two wheel tracks at +-W/2 m (what a pitch-plane
+    /// model sees), instead of one track
+    #[arg(
+        long = "track-width",
+        value_name = "W",
+        conflicts_with = "track_offset",
+        allow_negative_numbers = true
+    )]
+    pub track_width: Option<f64>,
     /// Speed in m/s
     #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
     pub speed: f64,

@@ -72,26 +72,70 @@ pub const DEFAULT_SEGMENT_SAMPLES: usize = 4096;
 
 /// Reads the profile, estimates its PSD and fits eq. (63) over the band it resolves ∩
 /// [L_min, L_max] of `road` (the vehicle's band). `segment` in m (None: the default).
-pub fn analyze_profile(
+/// Reads a profile: OpenCRG for a `.crg` file (at the track of `track_offset`/`track_width`),
+/// else CSV (`resample` applies to CSV only).
+pub fn load_profile(
     path: &Path,
     resample: Option<f64>,
-    segment: Option<f64>,
-    road: &Road,
-) -> Result<ProfileAnalysis, String> {
-    {
-        let file = path.display().to_string();
-        if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("crg")) {
+    track_offset: Option<f64>,
+    track_width: Option<f64>,
+) -> Result<Profile, String> {
+    let file = path.display().to_string();
+    let is_crg = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("crg"));
+    if is_crg {
+        if resample.is_some() {
             return Err(format!(
-                "--profile: {file}: OpenCRG files are not read yet; give the profile as CSV with the header x,z"
+                "--resample: only for CSV profiles; {file} is OpenCRG (equidistant in u)"
             ));
         }
-        let profile = Profile::read_csv(path, resample).map_err(|e| {
-            if e.message.starts_with("--resample") {
-                e.message.clone()
+        let track = match (track_offset, track_width) {
+            (_, Some(w)) => {
+                if !(w.is_finite() && w > 0.0) {
+                    return Err(format!("--track-width: {w} is not a width > 0 in m"));
+                }
+                kingpin::road::crg::Track::Width(w)
+            }
+            (Some(v), None) => {
+                if !v.is_finite() {
+                    return Err(format!("--track-offset: {v} is not a finite offset in m"));
+                }
+                kingpin::road::crg::Track::Offset(v)
+            }
+            (None, None) => kingpin::road::crg::Track::Offset(0.0),
+        };
+        return kingpin::road::crg::read_crg(path, track).map_err(|e| {
+            if e.message.starts_with("--track") {
+                format!("{}: {}", e.message, e.file)
             } else {
                 format!("--profile: {e}")
             }
-        })?;
+        });
+    }
+    if track_offset.is_some() || track_width.is_some() {
+        return Err(format!(
+            "--track-{}: only for OpenCRG (.crg) profiles, not the CSV file {file}",
+            if track_width.is_some() { "width" } else { "offset" }
+        ));
+    }
+    Profile::read_csv(path, resample).map_err(|e| {
+        if e.message.starts_with("--resample") {
+            e.message.clone()
+        } else {
+            format!("--profile: {e}")
+        }
+    })
+}
+
+/// Reads the profile, estimates its PSD and fits eq. (63) over the band it resolves ∩
+/// [L_min, L_max] of `road` (the vehicle's band). `segment` in m (None: the default).
+pub fn analyze_profile(
+    path: &Path,
+    profile: Profile,
+    segment: Option<f64>,
+    road: &Road,
+) -> Result<ProfileAnalysis, String> {
+    let file = path.display().to_string();
+    {
         let n = profile.z.len();
         let nperseg = match segment {
             None => {
@@ -194,7 +238,8 @@ pub fn resolve(
     }
     let pa = &pp.profile;
     if let Some(path) = &pa.profile {
-        let a = analyze_profile(path, pa.resample, pa.segment, base)?;
+        let p = load_profile(path, pa.resample, pa.track_offset, pa.track_width)?;
+        let a = analyze_profile(path, p, pa.segment, base)?;
         return Ok(vec![NamedRoad {
             label: a.label(pa.use_fit),
             psd: a.road_psd(base, pa.use_fit)?,
@@ -224,7 +269,15 @@ pub fn resolve(
 pub fn road_command(o: &crate::RoadCmdArgs) -> Result<String, String> {
     let vehicle = o.model.vehicle()?;
     let road = vehicle.params.road;
-    let a = analyze_profile(&o.profile, o.resample, o.segment, &road)?;
+    let p = load_profile(&o.profile, o.resample, o.track_offset, o.track_width)?;
+    if o.print_profile {
+        let mut s = String::from("x,z\n");
+        for (i, z) in p.z.iter().enumerate() {
+            s.push_str(&format!("{:?},{z:?}\n", p.x0 + i as f64 * p.dx));
+        }
+        return Ok(s);
+    }
+    let a = analyze_profile(&o.profile, p, o.segment, &road)?;
     let (class, inside) = a.fit.iso_class();
     if !inside {
         eprintln!(

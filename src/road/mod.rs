@@ -12,6 +12,7 @@
 //!   variance is unchanged.
 #![allow(non_snake_case)]
 
+pub mod crg;
 pub mod drive;
 pub mod profile;
 
