@@ -33,7 +33,10 @@ fn base(rng: &mut Rng) -> Vec<u8> {
     s.push_str(&format!("reference_line_end_u = {}\n", (nu - 1) as f64 * 0.5));
     s.push_str("reference_line_increment = 0.5\n");
     s.push_str("long_section_v_right = -1.0\n");
-    s.push_str(&format!("long_section_v_left = {}\n", if nv == 1 { -1.0 } else { 1.0 }));
+    s.push_str(&format!(
+        "long_section_v_left = {}\n",
+        if nv == 1 { -1.0 } else { 1.0 }
+    ));
     if nv > 1 {
         s.push_str(&format!("long_section_v_increment = {}\n", 2.0 / (nv - 1) as f64));
     }
@@ -50,7 +53,9 @@ fn base(rng: &mut Rng) -> Vec<u8> {
     s.push('\n');
     let nch = nv + slope as usize;
     let mut b = s.into_bytes();
-    let vals: Vec<f64> = (0..nu * nch).map(|k| ((k * 7919) % 101) as f64 * 1e-3 - 0.05).collect();
+    let vals: Vec<f64> = (0..nu * nch)
+        .map(|k| ((k * 7919) % 101) as f64 * 1e-3 - 0.05)
+        .collect();
     match form {
         "KRBI" => vals.iter().for_each(|v| b.extend((*v as f32).to_be_bytes())),
         "KDBI" => vals.iter().for_each(|v| b.extend(v.to_be_bytes())),
@@ -70,8 +75,22 @@ fn base(rng: &mut Rng) -> Vec<u8> {
 }
 
 const TOKENS: [&str; 16] = [
-    "$", "$$$$", "\n", "=", "nan", "inf", "-1e308", "1e308", "0", "*****", "#:KRBI", "#:LDFI", "D:long section at v = 0.5,m",
-    "U:reference line u,m", "reference_line_increment = 0", "reference_line_end_u = 1e12",
+    "$",
+    "$$$$",
+    "\n",
+    "=",
+    "nan",
+    "inf",
+    "-1e308",
+    "1e308",
+    "0",
+    "*****",
+    "#:KRBI",
+    "#:LDFI",
+    "D:long section at v = 0.5,m",
+    "U:reference line u,m",
+    "reference_line_increment = 0",
+    "reference_line_end_u = 1e12",
 ];
 
 #[test]
@@ -109,8 +128,12 @@ fn fuzz_the_crg_reader_never_panics_and_what_it_accepts_is_consistent() {
             0 => Track::Width([1.6, 0.0, -1.0, f64::NAN, 10.0][rng.below(5)]),
             _ => Track::Offset([0.0, 0.3, -0.99, 1.0, 5.0, f64::NAN][rng.below(6)]),
         };
-        let r = std::panic::catch_unwind(|| from_crg_bytes(&b, "fuzz.crg", track))
-            .unwrap_or_else(|_| panic!("case {case} (seed {seed}) panicked on {:?}", String::from_utf8_lossy(&b)));
+        let r = std::panic::catch_unwind(|| from_crg_bytes(&b, "fuzz.crg", track)).unwrap_or_else(|_| {
+            panic!(
+                "case {case} (seed {seed}) panicked on {:?}",
+                String::from_utf8_lossy(&b)
+            )
+        });
         match r {
             Err(e) => {
                 rejected += 1;
@@ -123,5 +146,8 @@ fn fuzz_the_crg_reader_never_panics_and_what_it_accepts_is_consistent() {
             }
         }
     }
-    assert!(accepted > cases / 20 && rejected > cases / 20, "accepted {accepted}, rejected {rejected}");
+    assert!(
+        accepted > cases / 20 && rejected > cases / 20,
+        "accepted {accepted}, rejected {rejected}"
+    );
 }
