@@ -187,7 +187,7 @@ pub struct RealizeArgs {
     pub road: Option<IsoClass>,
     /// Road PSD of eq. (63): S_d0 in m^3/rad at Omega_0 = 1 rad/m and the exponent w, instead of
     /// a class (the band stays [L_min, L_max])
-    #[arg(long, value_name = "S_d0,w", value_parser = roads::parse_psd, conflicts_with = "road")]
+    #[arg(long, value_name = "S_d0,w", value_parser = roads::parse_psd, conflicts_with = "road", allow_hyphen_values = true)]
     pub psd: Option<roads::PsdSpec>,
     /// Speed in m/s
     #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
@@ -243,7 +243,7 @@ pub struct RoadArgs {
 pub struct PsdProfileArgs {
     /// Road PSD of eq. (63): S_d0 in m^3/rad at Omega_0 = 1 rad/m and the exponent w, instead of
     /// a class (the band stays [L_min, L_max]); rows are labelled psd(S_d0,w)
-    #[arg(long, value_name = "S_d0,w", value_parser = roads::parse_psd, conflicts_with = "road")]
+    #[arg(long, value_name = "S_d0,w", value_parser = roads::parse_psd, conflicts_with = "road", allow_hyphen_values = true)]
     pub psd: Option<roads::PsdSpec>,
     #[command(flatten)]
     pub profile: ProfileArgs,
