@@ -293,7 +293,13 @@ pub struct ProfileArgs {
 #[derive(Debug, Args)]
 #[command(
     long_about = None,
-    after_help = "Welch: periodic Hann window, 50 % overlap, each segment's mean removed (as                   scipy.signal.welch); S_d(Omega) = G(n)/(2 pi) in m^3/rad over Omega = 2 pi n                   [rad/m], one-sided. The fit is least squares of log S_d = log S_d0 - w                   log(Omega/Omega_0), Omega_0 = 1 rad/m, each bin weighted 1/Omega, over the                   band the profile resolves (bin 4 .. 0.8 Nyquist) within [L_min, L_max] of                   the vehicle. ISO class k spans S_d0 in [4^(k-1.5), 4^(k-0.5)] 1e-6. CSV                   header: S_d0,w,iso_class,length_m,dx_m; with --psd: Omega,S_d,S_d_fit"
+    after_help = "Welch: periodic Hann window, 50 % overlap, each segment's mean removed (as \
+                  scipy.signal.welch); S_d(Omega) = G(n)/(2 pi) in m^3/rad over Omega = 2 pi n \
+                  [rad/m], one-sided. The fit is least squares of log S_d = log S_d0 - w \
+                  log(Omega/Omega_0), Omega_0 = 1 rad/m, each bin weighted 1/Omega, over the band \
+                  the profile resolves (bin 4 .. 0.8 Nyquist) within [L_min, L_max] of the \
+                  vehicle. ISO class k spans S_d0 in [4^(k-1.5), 4^(k-0.5)] 1e-6. CSV header: \
+                  S_d0,w,iso_class,length_m,dx_m; with --psd: Omega,S_d,S_d_fit"
 )]
 pub struct RoadCmdArgs {
     /// Measured road profile: CSV with the header x,z [m], x uniformly spaced, or OpenCRG (.crg)
@@ -336,7 +342,15 @@ pub struct RoadCmdArgs {
 #[derive(Debug, Args)]
 #[command(
     long_about = None,
-    after_help = "Axle k sees the profile at x_s + v t - a_k (a_k its distance behind axle 1, eqs.                   26-30), averaged over the footprint 2 l_op (eqs. 64-65 in the space domain). The                   run starts at rest in static equilibrium with axle 1 at x_s = first x + l_op;                   the profile is ramped in by a raised cosine over its first 10 m and ends when                   axle 1 reaches the last x - l_op. The time-domain model (first-order hold of the                   six inputs) gives F. CSV header: t,zeta_1,zeta_2,zeta_3,zeta_4,zeta_5,zeta_6,F,F_total                   (shortest round-trip numbers). RPC III (FILE ending in .rsp, .tim or .drv, or                   --format rpc3): channels zeta_1..zeta_6, F, F_total."
+    after_help = "Axle k sees the profile at x_s + v t - a_k (a_k its distance behind axle 1, eqs. \
+                  26-30), averaged over the footprint 2 l_op (eqs. 64-65 in the space domain). The \
+                  run starts at rest in static equilibrium with axle 1 at x_s = first x + l_op; \
+                  the profile is ramped in by a raised cosine over its first 10 m and ends when \
+                  axle 1 reaches the last x - l_op. The time-domain model (first-order hold of the \
+                  six inputs) gives F. CSV header: \
+                  t,zeta_1,zeta_2,zeta_3,zeta_4,zeta_5,zeta_6,F,F_total (shortest round-trip \
+                  numbers). RPC III (FILE ending in .rsp, .tim or .drv, or --format rpc3): \
+                  channels zeta_1..zeta_6, F, F_total."
 )]
 pub struct DriveArgs {
     /// Measured road profile: CSV with the header x,z [m], x uniformly spaced, or OpenCRG (.crg)
