@@ -117,3 +117,21 @@ def test_truncated_and_garbage_crg_exit_2(tmp_path, cut):
     bad.write_bytes(b"\x00\xff garbage\n" * 20)
     r = kingpin("road", "--profile", bad, "--csv", ok=False)
     assert r.returncode == 2 and "bad.crg:1:" in r.stderr, r.stderr
+
+
+def test_drive_on_a_crg_equals_drive_on_its_csv(tmp_path):
+    grid = surface(8)
+    crg = tmp_path / "road.crg"
+    pycrg.write(str(crg), grid, DU, V, fmt="KDBI", mods={})
+    csv = tmp_path / "road.csv"
+    with open(csv, "w") as f:
+        f.write("x,z\n")
+        for i, zi in enumerate(expected(grid, -0.8) / 2 + expected(grid, 0.8) / 2):
+            f.write(f"{i * DU!r},{float(zi)!r}\n")
+    a, b = tmp_path / "a.csv", tmp_path / "b.csv"
+    kingpin("drive", "--profile", crg, "--track-width", 1.6, "--speed", 15, "-o", a)
+    kingpin("drive", "--profile", csv, "--speed", 15, "-o", b)
+    fa = np.loadtxt(a, delimiter=",", skiprows=1)
+    fb = np.loadtxt(b, delimiter=",", skiprows=1)
+    assert fa.shape == fb.shape and fa.shape[0] > 5000
+    np.testing.assert_allclose(fa, fb, rtol=1e-12, atol=1e-12)
