@@ -203,7 +203,15 @@ fn rpc3_drive_holds_the_csv_channels() {
     let p = path.to_str().unwrap();
     let (csv, rsp, tim) = (tmp("rpc_drive.csv"), tmp("rpc_drive.rsp"), tmp("rpc_drive.tim"));
     for (out, extra) in [(&csv, None), (&rsp, Some("--rpc-float")), (&tim, None)] {
-        let mut a = vec!["drive", "--profile", p, "--speed", "20", "-o", out.to_str().unwrap()];
+        let mut a = vec![
+            "drive",
+            "--profile",
+            p,
+            "--speed",
+            "20",
+            "-o",
+            out.to_str().unwrap(),
+        ];
         a.extend(extra);
         let (code, _, err) = kingpin(&a);
         assert_eq!(code, 0, "{err}");
@@ -213,7 +221,9 @@ fn rpc3_drive_holds_the_csv_channels() {
     let short = kingpin::rpc3::read_file(&tim).unwrap();
     assert_eq!(float.len(), rows.len());
     assert_eq!(float.delta_t, 0.001);
-    let names = ["zeta_1", "zeta_2", "zeta_3", "zeta_4", "zeta_5", "zeta_6", "F", "F_total"];
+    let names = [
+        "zeta_1", "zeta_2", "zeta_3", "zeta_4", "zeta_5", "zeta_6", "F", "F_total",
+    ];
     for (c, name) in names.iter().enumerate() {
         let f = &float.channel(name).unwrap().values;
         let s = short.channel(name).unwrap();
@@ -221,7 +231,10 @@ fn rpc3_drive_holds_the_csv_channels() {
         for (j, r) in rows.iter().enumerate() {
             assert_eq!(f[j], r[1 + c] as f32 as f64, "{name} row {j}");
             // 16-bit integers, SCALE = peak/32752 (INT_FULL_SCALE): within half a step.
-            assert!((s.values[j] - r[1 + c]).abs() <= 0.5 * peak / 32752.0 * 1.000001, "{name} row {j}");
+            assert!(
+                (s.values[j] - r[1 + c]).abs() <= 0.5 * peak / 32752.0 * 1.000001,
+                "{name} row {j}"
+            );
         }
     }
 }
