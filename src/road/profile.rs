@@ -94,13 +94,16 @@ impl Profile {
         let mut zs: Vec<f64> = Vec::new();
         let mut step0 = 0.0;
         for (ln, line) in lines {
-            let mut it = line.split(',');
-            let (Some(a), Some(b), None) = (it.next(), it.next(), it.next()) else {
-                return Err(err(Some(ln), format!("expected two fields x,z, found {line:?}")));
+            // One comma, found bytewise (a line is short: an iterator per line costs more).
+            let bytes = line.as_bytes();
+            let comma = bytes.iter().position(|&c| c == b',');
+            let (a, b) = match comma {
+                Some(k) if !bytes[k + 1..].contains(&b',') => (&line[..k], &line[k + 1..]),
+                _ => return Err(err(Some(ln), format!("expected two fields x,z, found {line:?}"))),
             };
             let num = |s: &str, name: &str| -> Result<f64, ProfileError> {
                 let v: f64 = s
-                    .trim()
+                    .trim_ascii()
                     .parse()
                     .map_err(|_| err(Some(ln), format!("{name} = {:?} is not a number", s.trim())))?;
                 if !v.is_finite() {
