@@ -24,10 +24,12 @@ fn read_csv(path: &std::path::Path) -> Vec<[f64; 9]> {
 
 #[test]
 fn axles_see_the_footprint_mean_of_a_sine_delayed_by_their_offsets() {
-    // z = A sin(Ω x) on 400 m: the mean over [x − l_op, x + l_op] is A sin(Ω x)·sin(Ω l_op)/(Ω l_op).
+    // z = A sin(Ω x) on 400 m: the mean over [x − l_op, x + l_op] is A sin(Ω x)·sin(Ω l_op)/(Ω l_op),
+    // taken relative to its value at x_s and ramped in over 10 m.
     let (dx, amp, om) = (0.01, 0.01, 2.0 * PI / 3.0);
     let n = 40_001;
-    let z: Vec<f64> = (0..n).map(|i| amp * (om * i as f64 * dx).sin()).collect();
+    // Plus 300 m of absolute elevation, which the drive must not see.
+    let z: Vec<f64> = (0..n).map(|i| 300.0 + amp * (om * i as f64 * dx).sin()).collect();
     let path = write_profile("sine.csv", &z, dx);
     let out = tmp("sine_drive.csv");
     let v = 15.0;
@@ -66,7 +68,8 @@ fn axles_see_the_footprint_mean_of_a_sine_delayed_by_their_offsets() {
             } else {
                 0.5 * (1.0 - (PI * s / 10.0).cos())
             };
-            let want = ramp * amp * gain * (om * x).sin();
+            // Relative to the level where axle 1 starts, z_f(x_s).
+            let want = ramp * amp * gain * ((om * x).sin() - (om * x_s).sin());
             // Linear interpolation of the sampled sine: error ≤ A (Ω dx)²/8 ≈ 5.5e-7 m.
             assert!(
                 (r[1 + k] - want).abs() < 6e-7,

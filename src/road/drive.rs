@@ -4,9 +4,11 @@
 //!   profile over [x − l_op, x + l_op], computed exactly for the linearly interpolated profile
 //!   from its running integral (|H_op(Ω)| = |sin(Ωl_op)/(Ωl_op)| is this moving average).
 //! - The run starts at t = 0 with axle 1 at x_s = x_first + l_op and the vehicle at rest in
-//!   static equilibrium on a flat road at 0. The profile is ramped in by a raised cosine over
-//!   its first [`RAMP_LENGTH`] = 10 m: ζ(x) = c(x)·z_f(x), c = ½(1 − cos(π(x − x_s)/10 m)) on
-//!   [x_s, x_s + 10 m], 1 beyond, 0 before (where the axles behind axle 1 start).
+//!   static equilibrium on a flat road at 0, the profile's level there: the road is
+//!   z_f(x) − z_f(x_s), so an absolute elevation (an OpenCRG `reference_line_start_z`, a
+//!   survey height) does not enter. It is ramped in by a raised cosine over its first
+//!   [`RAMP_LENGTH`] = 10 m: ζ(x) = c(x)·(z_f(x) − z_f(x_s)), c = ½(1 − cos(π(x − x_s)/10 m))
+//!   on [x_s, x_s + 10 m], 1 beyond, 0 before (where the axles behind axle 1 start).
 //! - Axle k sees ζ(x_s + v·t − a_k), a_k = `Params::axle_offsets()` (eqs. 26–30 as lengths).
 //! - [`crate::sim::Simulator`] with [`RoadSource::SixInputs`] and a first-order hold: at each
 //!   t_n the six heights and the chord slopes (ζ(t_{n+1}) − ζ(t_n))/dt; the run ends when axle 1
@@ -33,6 +35,8 @@ pub struct FilteredProfile<'a> {
     integral: Vec<f64>,
     l_op: f64,
     pub x_start: f64,
+    /// z_f(x_start): the road is taken relative to its level where the vehicle starts.
+    pub level: f64,
 }
 
 impl<'a> FilteredProfile<'a> {
@@ -44,12 +48,15 @@ impl<'a> FilteredProfile<'a> {
             acc += 0.5 * (w[0] + w[1]) * p.dx;
             integral.push(acc);
         }
-        FilteredProfile {
+        let mut f = FilteredProfile {
             p,
             integral,
             l_op,
             x_start: p.x0 + l_op,
-        }
+            level: 0.0,
+        };
+        f.level = f.filtered(f.x_start);
+        f
     }
 
     /// Position → (segment index, fraction), clamped to the profile.
@@ -81,7 +88,7 @@ impl<'a> FilteredProfile<'a> {
         (self.integral_at(x + self.l_op) - self.integral_at(x - self.l_op)) / (2.0 * self.l_op)
     }
 
-    /// ζ(x) = c(x)·z_f(x) with the raised-cosine ramp c from x_start.
+    /// ζ(x) = c(x)·(z_f(x) − z_f(x_start)) with the raised-cosine ramp c from x_start.
     pub fn zeta(&self, x: f64) -> f64 {
         let s = x - self.x_start;
         if s <= 0.0 {
@@ -92,7 +99,7 @@ impl<'a> FilteredProfile<'a> {
         } else {
             0.5 * (1.0 - (std::f64::consts::PI * s / RAMP_LENGTH).cos())
         };
-        c * self.filtered(x)
+        c * (self.filtered(x) - self.level)
     }
 }
 
