@@ -13,10 +13,24 @@ fn temp(name: &str, text: &str) -> PathBuf {
     p
 }
 
+/// Rows of a CSV whose fields may be quoted (RFC 4180, no embedded quotes here).
 fn csv_rows(out: &str, header: &str) -> Vec<Vec<String>> {
     let mut lines = out.lines();
     assert_eq!(lines.next(), Some(header));
-    lines.map(|l| l.split(',').map(String::from).collect()).collect()
+    lines
+        .map(|l| {
+            let mut fields = vec![String::new()];
+            let mut quoted = false;
+            for ch in l.chars() {
+                match ch {
+                    '"' => quoted = !quoted,
+                    ',' if !quoted => fields.push(String::new()),
+                    c => fields.last_mut().unwrap().push(c),
+                }
+            }
+            fields
+        })
+        .collect()
 }
 
 const MISSION: &str = r#"

@@ -2,10 +2,11 @@
 //! names the flag or parameter) for stderr.
 #![allow(non_snake_case)]
 
+use crate::roads::{self, csv_field};
 use crate::vehicle::{self, Vehicle};
 use crate::{
-    AnalyzeArgs, Command, DriveFormat, ExtremesArgs, FatigueArgs, FrequenciesArgs, GridArgs, ModelArgs,
-    ParamsArgs, PlotArgs, RainflowArgs, RealizeArgs, SnArgs, SpectraArgs,
+    AnalyzeArgs, Command, DriveArgs, DriveFormat, ExtremesArgs, FatigueArgs, FrequenciesArgs, GridArgs,
+    ModelArgs, ParamsArgs, PlotArgs, RainflowArgs, RealizeArgs, SnArgs, SpectraArgs,
 };
 use kingpin::fatigue::spectral::{fatigue_table, FatigueOptions, FatigueRow};
 use kingpin::fatigue::{FatigueError, RainflowOptions, SnOptions};
@@ -14,8 +15,9 @@ use kingpin::model::{Model, Params};
 use kingpin::realize::drive_file::DriveFile;
 use kingpin::realize::drive_rpc3::DriveRpc3;
 use kingpin::realize::{RealizeError, RealizeOptions};
+use kingpin::road::RoadPsd;
 use kingpin::rpc3::{self, DataType, WriteOptions};
-use kingpin::spectral::{Spectral, SpectralError, SpectralOptions};
+use kingpin::spectral::{AnalysisRow, Spectral, SpectralError, SpectralOptions};
 use std::path::Path;
 
 pub fn run(cmd: &Command) -> Result<String, String> {
@@ -25,6 +27,8 @@ pub fn run(cmd: &Command) -> Result<String, String> {
         Command::Spectra(a) => spectra(a),
         Command::Extremes(a) => extremes(a),
         Command::Realize(a) => realize(a),
+        Command::Road(a) => crate::roads::road_command(a),
+        Command::Drive(a) => drive(a),
         Command::Params(a) => params(a),
         Command::Rainflow(a) => rainflow(a),
         Command::Fatigue(a) => fatigue(a),
@@ -71,9 +75,9 @@ fn mission(o: &crate::MissionArgs) -> Result<String, String> {
             s.push_str(&format!(
                 "{},{},{},{},{},{},{}\n",
                 i + 1,
-                g.label,
+                crate::roads::csv_field(&g.label),
                 g.v,
-                g.vehicle,
+                crate::roads::csv_field(&g.vehicle),
                 g.hours,
                 g.del_dirlik,
                 g.damage_share
@@ -333,18 +337,35 @@ fn frequencies(o: &FrequenciesArgs) -> Result<String, String> {
 }
 
 fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
-    let (roads, speeds) = (&o.road, &o.speeds);
+    let speeds = &o.speeds;
     let vehicle = o.model.params_for("analyze")?;
     let params = vehicle.params;
     let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
-    let road_specs: Vec<_> = roads
+    let roads = o.road.roads(&params.road)?;
+    let formula: Option<Vec<kingpin::model::Road>> = roads
         .iter()
-        .map(|c| kingpin::model::Road {
-            S_d0: c.S_d0(),
-            ..params.road
+        .map(|r| match &r.psd {
+            RoadPsd::Formula(road) => Some(*road),
+            RoadPsd::Tabulated(_) => None,
         })
         .collect();
-    let rows = spectral.analyze(&road_specs, speeds).map_err(spectral_error)?;
+    let rows = match formula {
+        Some(road_specs) => spectral.analyze(&road_specs, speeds).map_err(spectral_error)?,
+        None => {
+            let mut rows = Vec::new();
+            for r in &roads {
+                for &v in speeds {
+                    rows.push(AnalysisRow {
+                        road: params.road,
+                        v,
+                        sigma_F: spectral.sigma_F_psd(&r.psd, v).map_err(spectral_error)?,
+                        F_stat: spectral.model.statics.F_stat,
+                    });
+                }
+            }
+            rows
+        }
+    };
     let csv = o.csv;
     let mut s = String::new();
     if csv {
@@ -353,7 +374,8 @@ fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
         s.push_str("road  v [m/s]  sigma_F [N]  3sigma_F [N]  F_stat [N]  F_max [N]  F_min [N]\n");
     }
     for (i, r) in rows.iter().enumerate() {
-        let road = roads[i / speeds.len()].letter();
+        let label = &roads[i / speeds.len()].label;
+        let road = if csv { csv_field(label) } else { label.clone() };
         if o.full_precision {
             s.push_str(&format!(
                 "{road},{:?},{:?},{:?},{:?},{:?},{:?}\n",
@@ -390,7 +412,7 @@ fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
         eprintln!(
             "kingpin: warning: road {} at {} m/s: F_min = F_stat - 3 sigma_F = {:.0} N < 0: the fifth wheel \
              would have to pull the kingpin down, which it cannot; the linear model's extreme is not valid there",
-            roads[i / speeds.len()].letter(),
+            roads[i / speeds.len()].label,
             r.v,
             r.F_min()
         );
@@ -400,7 +422,7 @@ fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
 
 /// Rates and extremes over a duration for every road × speed (`spectral::extremes`).
 fn extremes(o: &ExtremesArgs) -> Result<String, String> {
-    let (roads, speeds) = (&o.road, &o.speeds);
+    let speeds = &o.speeds;
     let duration = o.duration;
     if !(duration.is_finite() && duration > 0.0) {
         return Err(format!("--duration: {duration} is not a duration > 0 in s"));
@@ -409,32 +431,33 @@ fn extremes(o: &ExtremesArgs) -> Result<String, String> {
     let params = vehicle.params;
     let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
     let F_stat = spectral.model.statics.F_stat;
+    let roads = o.road.roads(&params.road)?;
     let csv = o.csv;
     let mut s = String::from(if csv {
         "road,v,sigma_F,nu_0,nu_p,alpha_2,upcrossings_3sigma_per_h,duration,expected_max_F,max_F_1pct,F_total_max,F_total_min\n"
     } else {
         "road  v [m/s]  sigma_F [N]  nu_0 [Hz]  nu_p [Hz]  alpha_2  3sigma up/h  E[max F] [N]  1% level [N]  F_total max/min [N]\n"
     });
-    for road in roads {
-        let spec = kingpin::model::Road {
-            S_d0: road.S_d0(),
-            ..params.road
-        };
+    for road in &roads {
         for &v in speeds {
-            let m = spectral.moments(&spec, v).map_err(spectral_error)?;
+            let m = spectral.moments_psd(&road.psd, v).map_err(spectral_error)?;
             let too_short = || {
                 format!(
                     "--duration: {duration} s holds only {:.2} zero up-crossings of F at road {} and {v} m/s; \
                      the extreme-value formulas need several (use a longer duration)",
                     m.nu_0() * duration,
-                    road.letter()
+                    road.label
                 )
             };
             let e_max = m.expected_max(duration).ok_or_else(too_short)?;
             let a_1pct = m.level_exceeded(duration, 0.01).ok_or_else(too_short)?;
             let per_h = m.upcrossing_rate(3.0 * m.sigma()) * 3600.0;
             let (hi, lo) = (F_stat + e_max, F_stat - e_max);
-            let letter = road.letter();
+            let letter = if csv {
+                csv_field(&road.label)
+            } else {
+                road.label.clone()
+            };
             if csv {
                 s.push_str(&format!(
                     "{letter},{v},{:.6},{:.6},{:.6},{:.6},{per_h:.6},{duration},{e_max:.6},{a_1pct:.6},{hi:.6},{lo:.6}\n",
@@ -464,19 +487,12 @@ fn extremes(o: &ExtremesArgs) -> Result<String, String> {
 }
 
 fn spectra(o: &SpectraArgs) -> Result<String, String> {
-    let (road, v) = (o.road, o.speed);
+    let v = o.speed;
     let vehicle = o.model.params_for("spectra")?;
     let params = vehicle.params;
     let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
-    let rows = spectral
-        .spectra(
-            &kingpin::model::Road {
-                S_d0: road.S_d0(),
-                ..params.road
-            },
-            v,
-        )
-        .map_err(spectral_error)?;
+    let road = roads::resolve(o.road.map(|c| vec![c]), &o.psd_profile, &params.road)?;
+    let rows = spectral.spectra_psd(&road[0].psd, v).map_err(spectral_error)?;
     let mut s = String::from("omega,S_df,H_F_abs,S_F\n");
     for [w, sd, h, sf] in rows {
         s.push_str(&format!("{w:.9},{sd:.9e},{h:.9e},{sf:.9e}\n"));
@@ -553,7 +569,15 @@ fn realize(o: &RealizeArgs) -> Result<String, String> {
     let duration = o.duration;
     let dt = o.dt;
     let mut params = vehicle.params;
-    params.road.S_d0 = road.S_d0();
+    match (road, o.psd) {
+        (_, Some(p)) => {
+            params.road.S_d0 = p.S_d0;
+            params.road.w = p.w;
+            params.road.Omega_0 = 1.0;
+        }
+        (Some(c), None) => params.road.S_d0 = c.S_d0(),
+        (None, None) => return Err("realize: --road: one of --road CLASS or --psd S_d0,w is required".into()),
+    }
     params.v = v;
 
     let format = o.format.unwrap_or(if rpc3::is_rpc3_path(&path) {
@@ -682,4 +706,87 @@ fn plot(o: &PlotArgs) -> Result<String, String> {
         let _ = std::fs::remove_dir(&o.out);
     }
     result.map_err(|e: String| format!("plot: {e}"))
+}
+
+/// `kingpin drive`: the profile through the time-domain model, CSV or RPC III, atomically.
+fn drive(o: &DriveArgs) -> Result<String, String> {
+    let path = &o.output;
+    let vehicle = o.model.params_for("drive")?;
+    let format = o.format.unwrap_or(if rpc3::is_rpc3_path(path) {
+        DriveFormat::Rpc3
+    } else {
+        DriveFormat::Csv
+    });
+    if o.rpc_float && format == DriveFormat::Csv {
+        return Err(format!(
+            "drive: --rpc-float: only for RPC III output (--format rpc3, or a FILE ending in .rsp, .tim or .drv), not the CSV file {}",
+            path.display()
+        ));
+    }
+    if !(o.dt.is_finite() && o.dt > 0.0) {
+        return Err(format!("drive: --dt: {} is not a time step > 0 in s", o.dt));
+    }
+    let profile = crate::roads::load_profile(&o.profile, o.resample, o.track_offset, o.track_width)
+        .map_err(|e| format!("drive: {e}"))?;
+    let run = kingpin::road::drive::drive(&profile, &vehicle.params, o.speed, o.dt)
+        .map_err(|e| format!("drive: --profile {}: {e}", o.profile.display()))?;
+    let n = run.rows.len();
+    if format == DriveFormat::Rpc3 {
+        let wopts = WriteOptions {
+            data_type: if o.rpc_float {
+                DataType::FloatingPoint
+            } else {
+                DataType::ShortInteger
+            },
+            time_type: rpc3::time_type_for_path(path),
+            ..WriteOptions::default()
+        };
+        rpc3::write_file(
+            path,
+            run.dt,
+            &DriveRpc3::channel_info(),
+            n as u64,
+            &wopts,
+            |j, row| row.copy_from_slice(&run.rows[j as usize][1..]),
+            |_, _| {},
+        )
+        .map_err(|e| format!("drive: {e}"))?;
+    } else {
+        let mut partial = path.clone().into_os_string();
+        partial.push(".partial");
+        let partial = std::path::PathBuf::from(partial);
+        let result = (|| -> std::io::Result<()> {
+            use std::io::Write;
+            let f = std::fs::File::create(&partial)?;
+            let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
+            writeln!(w, "{}", kingpin::road::drive::COLUMNS.join(","))?;
+            for r in &run.rows {
+                writeln!(
+                    w,
+                    "{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?}",
+                    r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]
+                )?;
+            }
+            let f = w.into_inner().map_err(|e| e.into_error())?;
+            f.sync_all()?;
+            std::fs::rename(&partial, path)
+        })();
+        if let Err(e) = result {
+            let _ = std::fs::remove_file(&partial);
+            return Err(format!("drive: cannot write {}: {e}", path.display()));
+        }
+    }
+    let last = run.rows.last().map_or(0.0, |r| r[0]);
+    Ok(format!(
+        "wrote {} ({}): {n} rows over [0, {last}] s every {} s at {} m/s, F_stat = {:.1} N\n",
+        path.display(),
+        if format == DriveFormat::Rpc3 {
+            "RPC III"
+        } else {
+            "CSV"
+        },
+        run.dt,
+        run.v,
+        run.F_stat
+    ))
 }

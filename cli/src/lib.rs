@@ -8,6 +8,7 @@
 pub mod commands;
 pub mod mission;
 pub mod plot;
+pub mod roads;
 pub mod ssv;
 pub mod vehicle;
 
@@ -49,6 +50,8 @@ pub enum Command {
     Spectra(SpectraArgs),
     Extremes(ExtremesArgs),
     Realize(RealizeArgs),
+    Road(RoadCmdArgs),
+    Drive(DriveArgs),
     Params(ParamsArgs),
     Rainflow(RainflowArgs),
     Fatigue(FatigueArgs),
@@ -101,9 +104,8 @@ pub struct FrequenciesArgs {
     after_help = "CSV header: road,v,sigma_F,three_sigma_F,F_stat,F_max,F_min"
 )]
 pub struct AnalyzeArgs {
-    /// ISO 8608 road classes A..H, comma-separated
-    #[arg(long, value_name = "CLASSES", default_value = "B,C,D", value_parser = parse_roads)]
-    pub road: Classes,
+    #[command(flatten)]
+    pub road: RoadArgs,
     /// Speeds in m/s, comma-separated
     #[arg(long, value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
     pub speeds: Speeds,
@@ -127,9 +129,11 @@ pub struct AnalyzeArgs {
                   |H_F| and the force PSD S_F. CSV header: omega,S_df,H_F_abs,S_F"
 )]
 pub struct SpectraArgs {
-    /// ISO 8608 road class A..H
-    #[arg(long, value_name = "CLASS", value_parser = parse_one_road)]
-    pub road: IsoClass,
+    /// ISO 8608 road class A..H (or --psd, or --profile)
+    #[arg(long, value_name = "CLASS", value_parser = parse_one_road, required_unless_present_any = ["psd", "profile"])]
+    pub road: Option<IsoClass>,
+    #[command(flatten)]
+    pub psd_profile: PsdProfileArgs,
     /// Speed in m/s
     #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
     pub speed: f64,
@@ -151,9 +155,8 @@ pub struct SpectraArgs {
                   max_F_1pct,F_total_max,F_total_min"
 )]
 pub struct ExtremesArgs {
-    /// ISO 8608 road classes A..H, comma-separated
-    #[arg(long, value_name = "CLASSES", default_value = "B,C,D", value_parser = parse_roads)]
-    pub road: Classes,
+    #[command(flatten)]
+    pub road: RoadArgs,
     /// Speeds in m/s, comma-separated
     #[arg(long, value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
     pub speeds: Speeds,
@@ -185,9 +188,13 @@ pub struct ExtremesArgs {
                   1/df = 51.25 s sets df = 1/duration, so the load never repeats."
 )]
 pub struct RealizeArgs {
-    /// ISO 8608 road class A..H
-    #[arg(long, value_name = "CLASS", value_parser = parse_one_road)]
-    pub road: IsoClass,
+    /// ISO 8608 road class A..H (or --psd)
+    #[arg(long, value_name = "CLASS", value_parser = parse_one_road, required_unless_present = "psd")]
+    pub road: Option<IsoClass>,
+    /// Road PSD of eq. (63): S_d0 in m^3/rad at Omega_0 = 1 rad/m and the exponent w, instead of
+    /// a class (the band stays [L_min, L_max])
+    #[arg(long, value_name = "S_d0,w", value_parser = roads::parse_psd, conflicts_with = "road", allow_hyphen_values = true)]
+    pub psd: Option<roads::PsdSpec>,
     /// Speed in m/s
     #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
     pub speed: f64,
@@ -214,6 +221,174 @@ pub struct RealizeArgs {
     /// Road amplitudes: deterministic sqrt(2 S_df dw) or rayleigh-distributed
     #[arg(long, value_name = "KIND", default_value = "deterministic", value_parser = parse_amplitudes)]
     pub amplitudes: kingpin::realize::Amplitudes,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// The drive file to write (via FILE.partial, renamed when complete)
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    pub output: PathBuf,
+    /// Output format [default: rpc3 for .rsp/.tim/.drv, else csv]
+    #[arg(long, value_name = "FORMAT", value_parser = parse_format)]
+    pub format: Option<DriveFormat>,
+    /// RPC III with DATA_TYPE FLOATING_POINT instead of 16-bit integers
+    #[arg(long = "rpc-float")]
+    pub rpc_float: bool,
+}
+
+/// The road of analyze and extremes: classes, a formula PSD or a measured profile.
+#[derive(Debug, Args, Clone)]
+pub struct RoadArgs {
+    /// ISO 8608 road classes A..H, comma-separated [default: B,C,D]
+    #[arg(long, value_name = "CLASSES", value_parser = parse_roads)]
+    pub road: Option<Classes>,
+    #[command(flatten)]
+    pub psd_profile: PsdProfileArgs,
+}
+
+/// The roads other than a class: `--psd S_d0,w` or `--profile FILE`.
+#[derive(Debug, Args, Clone)]
+pub struct PsdProfileArgs {
+    /// Road PSD of eq. (63): S_d0 in m^3/rad at Omega_0 = 1 rad/m and the exponent w, instead of
+    /// a class (the band stays [L_min, L_max]); rows are labelled psd(S_d0,w)
+    #[arg(long, value_name = "S_d0,w", value_parser = roads::parse_psd, conflicts_with = "road", allow_hyphen_values = true)]
+    pub psd: Option<roads::PsdSpec>,
+    #[command(flatten)]
+    pub profile: ProfileArgs,
+}
+
+/// A measured profile as the road.
+#[derive(Debug, Args, Clone)]
+pub struct ProfileArgs {
+    /// Measured road profile, CSV with the header x,z [m] or OpenCRG (.crg): its Welch PSD
+    /// estimate (as `kingpin road`) is the road, interpolated log-log between bins and 0 outside the band it resolves
+    /// within [L_min, L_max]; rows are labelled profile(NAME)
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["road", "psd"])]
+    pub profile: Option<PathBuf>,
+    /// Use the fitted line S_d0 (Omega/Omega_0)^-w of the profile over [L_min, L_max] instead of
+    /// its estimate; rows are labelled fit(NAME)
+    #[arg(long = "use-fit", requires = "profile")]
+    pub use_fit: bool,
+    /// Interpolate the profile linearly onto a uniform grid of DX m (else x must be uniform)
+    #[arg(long, value_name = "DX", requires = "profile", allow_negative_numbers = true)]
+    pub resample: Option<f64>,
+    /// Welch segment length in m [default: 4096 samples, or the largest power of two the
+    /// profile holds]
+    #[arg(long, value_name = "M", requires = "profile", allow_negative_numbers = true)]
+    pub segment: Option<f64>,
+    /// OpenCRG (.crg) only: the lateral offset of the track from the reference line in m
+    /// (positive to the left) [default: 0]
+    #[arg(
+        long = "track-offset",
+        value_name = "V",
+        requires = "profile",
+        allow_negative_numbers = true
+    )]
+    pub track_offset: Option<f64>,
+    /// OpenCRG (.crg) only: the mean of the two wheel tracks at +-W/2 m (what a pitch-plane
+    /// model sees), instead of one track
+    #[arg(
+        long = "track-width",
+        value_name = "W",
+        requires = "profile",
+        conflicts_with = "track_offset",
+        allow_negative_numbers = true
+    )]
+    pub track_width: Option<f64>,
+}
+
+/// One-sided PSD of a measured profile (Welch), its fit S_d0, w and ISO 8608 class
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "Welch: periodic Hann window, 50 % overlap, each segment's mean removed (as \
+                  scipy.signal.welch); S_d(Omega) = G(n)/(2 pi) in m^3/rad over Omega = 2 pi n \
+                  [rad/m], one-sided. The fit is least squares of log S_d = log S_d0 - w \
+                  log(Omega/Omega_0), Omega_0 = 1 rad/m, each bin weighted 1/Omega, over the band \
+                  the profile resolves (bin 4 .. 0.8 Nyquist) within [L_min, L_max] of the \
+                  vehicle. ISO class k spans S_d0 in [4^(k-1.5), 4^(k-0.5)] 1e-6. CSV header: \
+                  S_d0,w,iso_class,length_m,dx_m; with --psd: Omega,S_d,S_d_fit"
+)]
+pub struct RoadCmdArgs {
+    /// Measured road profile: CSV with the header x,z [m], x uniformly spaced, or OpenCRG (.crg)
+    #[arg(long, value_name = "FILE")]
+    pub profile: PathBuf,
+    /// Interpolate the profile linearly onto a uniform grid of DX m (else x must be uniform)
+    #[arg(long, value_name = "DX", allow_negative_numbers = true)]
+    pub resample: Option<f64>,
+    /// Welch segment length in m [default: 4096 samples, or the largest power of two the
+    /// profile holds]
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub segment: Option<f64>,
+    /// OpenCRG (.crg) only: the lateral offset of the track from the reference line in m
+    /// (positive to the left) [default: 0]
+    #[arg(long = "track-offset", value_name = "V", allow_negative_numbers = true)]
+    pub track_offset: Option<f64>,
+    /// OpenCRG (.crg) only: the mean of the two wheel tracks at +-W/2 m (what a pitch-plane
+    /// model sees), instead of one track
+    #[arg(
+        long = "track-width",
+        value_name = "W",
+        conflicts_with = "track_offset",
+        allow_negative_numbers = true
+    )]
+    pub track_width: Option<f64>,
+    /// Print the estimate and the fitted line per Welch bin (with --csv)
+    #[arg(long, requires = "csv")]
+    pub psd: bool,
+    /// Print the profile as read (CSV x,z; e.g. to convert a .crg) instead of its PSD
+    #[arg(long = "print-profile", conflicts_with_all = ["psd", "csv"])]
+    pub print_profile: bool,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Print CSV instead of the text report
+    #[arg(long)]
+    pub csv: bool,
+}
+
+/// Runs a measured profile through the time-domain model: a drive file of the axles' road and F
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "Axle k sees the profile at x_s + v t - a_k (a_k its distance behind axle 1, eqs. \
+                  26-30), averaged over the footprint 2 l_op (eqs. 64-65 in the space domain). The \
+                  run starts at rest in static equilibrium with axle 1 at x_s = first x + l_op; \
+                  the profile is ramped in by a raised cosine over its first 10 m and ends when \
+                  axle 1 reaches the last x - l_op. The time-domain model (first-order hold of the \
+                  six inputs) gives F. CSV header: \
+                  t,zeta_1,zeta_2,zeta_3,zeta_4,zeta_5,zeta_6,F,F_total (shortest round-trip \
+                  numbers). RPC III (FILE ending in .rsp, .tim or .drv, or --format rpc3): \
+                  channels zeta_1..zeta_6, F, F_total."
+)]
+pub struct DriveArgs {
+    /// Measured road profile: CSV with the header x,z [m], x uniformly spaced, or OpenCRG (.crg)
+    #[arg(long, value_name = "FILE")]
+    pub profile: PathBuf,
+    /// Interpolate the profile linearly onto a uniform grid of DX m (else x must be uniform)
+    #[arg(long, value_name = "DX", allow_negative_numbers = true)]
+    pub resample: Option<f64>,
+    /// OpenCRG (.crg) only: the lateral offset of the track from the reference line in m
+    /// (positive to the left) [default: 0]
+    #[arg(long = "track-offset", value_name = "V", allow_negative_numbers = true)]
+    pub track_offset: Option<f64>,
+    /// OpenCRG (.crg) only: the mean of the two wheel tracks at +-W/2 m (what a pitch-plane
+    /// model sees), instead of one track
+    #[arg(
+        long = "track-width",
+        value_name = "W",
+        conflicts_with = "track_offset",
+        allow_negative_numbers = true
+    )]
+    pub track_width: Option<f64>,
+    /// Speed in m/s
+    #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Time step in s
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 0.001,
+        allow_negative_numbers = true
+    )]
+    pub dt: f64,
     #[command(flatten)]
     pub model: ModelArgs,
     /// The drive file to write (via FILE.partial, renamed when complete)
@@ -487,7 +662,9 @@ where
     };
     match commands::run(&cli.command) {
         Ok(text) => {
-            print!("{text}");
+            // A closed pipe (`| head`) ends the output quietly, not in a panic.
+            use std::io::Write;
+            let _ = std::io::stdout().lock().write_all(text.as_bytes());
             ExitCode::SUCCESS
         }
         Err(msg) => {
