@@ -8,6 +8,7 @@ use kingpin::rpc3::{self, ChannelInfo, WriteOptions};
 use kingpin::spectral::{Spectral, SpectralOptions};
 use std::path::PathBuf;
 mod cli_support;
+mod road_support;
 use cli_support::kingpin;
 
 fn temp(name: &str) -> PathBuf {
@@ -166,4 +167,57 @@ fn bad_input_exits_2_and_names_the_flag_line_or_column() {
     let (code, _, err) = kingpin(&["rainflow", &p(&constant)]);
     assert_eq!(code, 0, "{err}");
     assert!(err.contains("del=0 "), "{err}");
+}
+
+fn csv_fields(line: &str) -> Vec<String> {
+    let mut fields = vec![String::new()];
+    let mut quoted = false;
+    for ch in line.chars() {
+        match ch {
+            '"' => quoted = !quoted,
+            ',' if !quoted => fields.push(String::new()),
+            c => fields.last_mut().unwrap().push(c),
+        }
+    }
+    fields
+}
+
+/// `--psd` of class C's S_d0 and w is class C; a measured profile goes through the same moments
+/// as `analyze`/`extremes --profile`: its narrow-band DEL at k = 2, 2√2·σ_F·√(ν_0·T/N_ref)
+/// (ν_0 T Rayleigh ranges of mean square 8σ², Γ(2) = 1), follows from their σ_F and ν_0.
+#[test]
+fn fatigue_takes_psd_and_profile_roads() {
+    let run = |args: &[&str]| {
+        let (code, out, err) = kingpin(args);
+        assert_eq!(code, 0, "{args:?}: {err}");
+        out.lines().skip(1).map(csv_fields).collect::<Vec<_>>()
+    };
+    let c = run(&["fatigue", "--road", "C", "--speeds", "10,20", "--csv"]);
+    let psd = run(&["fatigue", "--psd", "16e-6,2", "--speeds", "10,20", "--csv"]);
+    for (a, b) in c.iter().zip(&psd) {
+        assert_eq!(b[0], "psd(1.6e-5,2)");
+        assert_eq!(a[1..], b[1..]);
+    }
+    let z = road_support::synthesize(64e-6, 2.0, 1 << 15, 0.05, 3);
+    let profile = road_support::write_profile("profile_D.csv", &z, 0.05);
+    let p = profile.to_str().unwrap();
+    let f = run(&["fatigue", "--profile", p, "--speeds", "20", "--k", "2", "--csv"]);
+    let a = run(&[
+        "analyze",
+        "--profile",
+        p,
+        "--speeds",
+        "20",
+        "--csv",
+        "--full-precision",
+    ]);
+    let e = run(&["extremes", "--profile", p, "--speeds", "20", "--csv"]);
+    let sigma: f64 = a[0][2].parse().unwrap();
+    let (nu_p_f, nu_p_e): (f64, f64) = (f[0][5].parse().unwrap(), e[0][4].parse().unwrap());
+    assert!((nu_p_f / nu_p_e - 1.0).abs() < 1e-6, "nu_p {nu_p_f} vs {nu_p_e}");
+    let del_nb: f64 = f[0][6].parse().unwrap();
+    let nu_0: f64 = e[0][3].parse().unwrap(); // 6 decimals
+    let want = 2.0 * 2f64.sqrt() * sigma * (nu_0 * 3600.0 / 1e6).sqrt();
+    assert!((del_nb / want - 1.0).abs() < 1e-6, "DEL_nb {del_nb} vs {want}");
+    assert!(f[0][0].starts_with("profile("), "{:?}", f[0][0]);
 }

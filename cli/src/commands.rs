@@ -8,7 +8,7 @@ use crate::{
     AnalyzeArgs, Command, DriveArgs, DriveFormat, ExtremesArgs, FatigueArgs, FrequenciesArgs, GridArgs,
     ModelArgs, ParamsArgs, PlotArgs, RainflowArgs, RealizeArgs, SnArgs, SpectraArgs,
 };
-use kingpin::fatigue::spectral::{fatigue_table, FatigueOptions, FatigueRow};
+use kingpin::fatigue::spectral::{fatigue_table_psd, FatigueOptions, FatigueRow};
 use kingpin::fatigue::{FatigueError, RainflowOptions, SnOptions};
 use kingpin::model::Preset;
 use kingpin::model::{Model, Params};
@@ -158,30 +158,28 @@ fn fatigue(o: &FatigueArgs) -> Result<String, String> {
     let vehicle = o.model.params_for("fatigue")?;
     let params = vehicle.params;
     let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
-    let roads: Vec<(String, kingpin::model::Road)> = o
+    let roads: Vec<(String, RoadPsd)> = o
         .road
-        .iter()
-        .map(|r| {
-            (
-                r.letter().to_string(),
-                kingpin::model::Road {
-                    S_d0: r.S_d0(),
-                    ..params.road
-                },
-            )
-        })
+        .roads(&params.road)?
+        .into_iter()
+        .map(|r| (r.label, r.psd))
         .collect();
     let opts = FatigueOptions {
         sn: o.sn.options(),
         duration: o.duration,
         c: o.c,
     };
-    let rows = fatigue_table(&spectral, &roads, &o.speeds, &opts).map_err(|e| fatigue_error("fatigue", e))?;
+    let rows =
+        fatigue_table_psd(&spectral, &roads, &o.speeds, &opts).map_err(|e| fatigue_error("fatigue", e))?;
     if o.csv {
         let mut s = FatigueRow::header(&opts);
         s.push('\n');
         for r in &rows {
-            s.push_str(&r.csv_row());
+            // The label may hold a comma (psd(S_d0,w)): quote it as the other tables do.
+            let row = r.csv_row();
+            let rest = &row[r.road.len()..];
+            s.push_str(&crate::roads::csv_field(&r.road));
+            s.push_str(rest);
             s.push('\n');
         }
         return Ok(s);

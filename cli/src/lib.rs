@@ -465,9 +465,8 @@ pub struct RainflowArgs {
                   over the duration: D_nb,D_dirlik,D_tb."
 )]
 pub struct FatigueArgs {
-    /// ISO 8608 road classes A..H, comma-separated
-    #[arg(long, value_name = "CLASSES", default_value = "B,C,D", value_parser = parse_roads)]
-    pub road: Classes,
+    #[command(flatten)]
+    pub road: RoadArgs,
     /// Speeds in m/s, comma-separated
     #[arg(long, value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
     pub speeds: Speeds,

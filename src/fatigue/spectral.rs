@@ -25,6 +25,7 @@
 use super::gamma::ln_gamma;
 use super::{check_positive, FatigueError, SnOptions};
 use crate::model::params::Road;
+use crate::road::RoadPsd;
 use crate::spectral::Spectral;
 use std::f64::consts::PI;
 
@@ -302,6 +303,21 @@ pub fn fatigue_table(
     speeds: &[f64],
     opts: &FatigueOptions,
 ) -> Result<Vec<FatigueRow>, FatigueError> {
+    let roads: Vec<(String, RoadPsd)> = roads
+        .iter()
+        .map(|(label, road)| (label.clone(), RoadPsd::Formula(*road)))
+        .collect();
+    fatigue_table_psd(spectral, &roads, speeds, opts)
+}
+
+/// [`fatigue_table`] for any road PSD: formula roads as there, a tabulated one (a measured
+/// profile's estimate) through the same quadrature.
+pub fn fatigue_table_psd(
+    spectral: &Spectral,
+    roads: &[(String, RoadPsd)],
+    speeds: &[f64],
+    opts: &FatigueOptions,
+) -> Result<Vec<FatigueRow>, FatigueError> {
     opts.validate()?;
     for &v in speeds {
         check_positive("v", v)?;
@@ -310,17 +326,22 @@ pub fn fatigue_table(
     for (iv, &v) in speeds.iter().enumerate() {
         let h = spectral.h_F_grid(v);
         let mut done: Vec<(Road, [f64; 5])> = Vec::new();
-        for (ir, (label, road)) in roads.iter().enumerate() {
-            let unit = Road { S_d0: 1.0, ..*road };
-            let mu = match done.iter().find(|(r, _)| *r == unit) {
-                Some(&(_, m)) => m,
-                None => {
-                    let m = spectral.moments_0_to_4(&unit, v, &h)?;
-                    done.push((unit, m));
-                    m
+        for (ir, (label, psd)) in roads.iter().enumerate() {
+            let (s, mu) = match psd {
+                RoadPsd::Formula(road) => {
+                    let unit = Road { S_d0: 1.0, ..*road };
+                    let mu = match done.iter().find(|(r, _)| *r == unit) {
+                        Some(&(_, m)) => m,
+                        None => {
+                            let m = spectral.moments_0_to_4(&unit, v, &h)?;
+                            done.push((unit, m));
+                            m
+                        }
+                    };
+                    (road.S_d0, mu)
                 }
+                tabulated => (1.0, spectral.moments_0_to_4_psd(tabulated, v, &h)?),
             };
-            let s = road.S_d0;
             let moments = FatigueMoments {
                 m0: s * mu[0],
                 m1: s * mu[1],

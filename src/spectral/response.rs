@@ -412,6 +412,33 @@ impl Spectral {
         }
     }
 
+    /// [`Self::moments_0_to_4`] for any road PSD: the formula road takes exactly that path.
+    pub fn moments_0_to_4_psd(
+        &self,
+        psd: &RoadPsd,
+        v: f64,
+        h_grid: &[C64],
+    ) -> Result<[f64; 5], SpectralError> {
+        check_speed(v)?;
+        match psd {
+            RoadPsd::Formula(road) => self.moments_0_to_4(road, v, h_grid),
+            RoadPsd::Tabulated(t) => {
+                let l_op = self.model.params.l_op;
+                let (lo, hi) = t.band();
+                self.weighted_with::<5>(
+                    |w| tabulated_S_df(t, l_op, v, w),
+                    (lo * v, hi * v),
+                    v,
+                    h_grid,
+                    |w| {
+                        let w2 = w * w;
+                        [1.0, w, w2, w2 * w, w2 * w2]
+                    },
+                )
+            }
+        }
+    }
+
     /// σ_F of eq. (68) for any road PSD at speed v.
     pub fn sigma_F_psd(&self, psd: &RoadPsd, v: f64) -> Result<f64, SpectralError> {
         match psd {
