@@ -3,6 +3,7 @@
 //! are refused by name with exit status 2.
 use std::path::PathBuf;
 mod cli_support;
+mod road_support;
 use cli_support::kingpin;
 
 fn temp(name: &str, text: &str) -> PathBuf {
@@ -167,7 +168,7 @@ fn bad_missions_exit_2_naming_the_problem() {
         (format!("{base}[rig]\nsegment = 3\n"), "rig.segment = 3"),
         (
             base.replace("road = \"B\"", "profile = \"p.csv\""),
-            "not supported yet",
+            "p.csv: cannot read",
         ),
         (base.replace("road = \"B\"", "road = \"Q\""), "segment 2: road"),
         (
@@ -195,4 +196,36 @@ fn bad_missions_exit_2_naming_the_problem() {
     let (code, _, err) = kingpin(&["mission", p.to_str().unwrap(), "--k", "0"]);
     assert_eq!(code, 2);
     assert!(err.contains("--k"), "{err}");
+}
+
+/// A measured-profile segment is the profile's Welch estimate, as `kingpin fatigue --profile`.
+#[test]
+fn a_profile_segment_is_fatigue_of_the_profile() {
+    let z = road_support::synthesize(16e-6, 2.0, 1 << 15, 0.05, 5);
+    let profile = road_support::write_profile("mission_profile.csv", &z, 0.05);
+    let path = temp(
+        "profile_mission.toml",
+        &format!(
+            "life_km = 36000\n[[segment]]\nprofile = {:?}\nspeed = 20\nshare = 1\n",
+            profile.to_str().unwrap()
+        ),
+    );
+    let (code, out, err) = kingpin(&["mission", path.to_str().unwrap(), "--csv"]);
+    assert_eq!(code, 0, "{err}");
+    let row = &csv_rows(&out, "segment,road,v,vehicle,hours,DEL_dirlik,damage_share")[0];
+    assert_eq!(row[1], "profile(mission_profile.csv)");
+    assert_eq!(row[4], "500");
+    let (code, f, err) = kingpin(&[
+        "fatigue",
+        "--profile",
+        profile.to_str().unwrap(),
+        "--speeds",
+        "20",
+        "--duration",
+        "1800000",
+        "--csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let f = &csv_rows(&f, "road,v,k,n_ref,duration,nu_p,DEL_nb,DEL_dirlik,DEL_tb")[0];
+    assert_eq!(row[5], f[7]);
 }

@@ -491,8 +491,8 @@ pub struct FatigueArgs {
 #[derive(Debug, Args)]
 #[command(
     long_about = None,
-    after_help = "FILE.toml: life_km, then one [[segment]] per road/speed/load state (road = \"B\" or \
-                  psd = [S_d0, w]; speed in m/s; share of life_km, the shares summing to 1; \
+    after_help = "FILE.toml: life_km, then one [[segment]] per road/speed/load state (road = \"B\", \
+                  psd = [S_d0, w] or profile = \"FILE\", a measured profile; speed in m/s; share of life_km, the shares summing to 1; \
                   optional vehicle = \"FILE.toml\"), and an optional [rig] table (segment, 1-based; \
                   scale s, damage ~ s^k). Dirlik damage adds over the segments (Miner). CSV header: \
                   segment,road,v,vehicle,hours,DEL_dirlik,damage_share. The life DEL and the rig hours \

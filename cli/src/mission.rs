@@ -5,7 +5,7 @@
 //! ```toml
 //! life_km = 1000000          # design life, km
 //! [[segment]]                # one per road/speed/load state
-//! road = "B"                 # an ISO class, or psd = [S_d0, w]
+//! road = "B"                 # an ISO class, or psd = [S_d0, w], or profile = "file.csv"
 //! speed = 25                 # m/s
 //! share = 0.7                # share of life_km; the shares sum to 1
 //! vehicle = "laden.toml"     # optional vehicle file (default: the corrected set)
@@ -20,10 +20,11 @@
 #![allow(non_snake_case)]
 
 use crate::vehicle::{self, line_col, Vehicle};
-use kingpin::fatigue::spectral::{fatigue_table, FatigueOptions};
+use kingpin::fatigue::spectral::{fatigue_table_psd, FatigueOptions};
 use kingpin::fatigue::SnOptions;
 use kingpin::model::Road;
 use kingpin::road::IsoClass;
+use kingpin::road::RoadPsd;
 use kingpin::spectral::{Spectral, SpectralOptions};
 use std::path::{Path, PathBuf};
 use toml::de::{DeTable, DeValue};
@@ -42,6 +43,9 @@ pub enum SegmentRoad {
     Iso(IsoClass),
     /// S_d0 [m³/rad] at Ω0 = 1 rad/m and the exponent w.
     Psd(f64, f64),
+    /// A measured profile (CSV `x,z` or OpenCRG), as written and resolved against the mission
+    /// file's directory: its Welch estimate is the road, as `--profile` of the other commands.
+    Profile(String, PathBuf),
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -259,13 +263,10 @@ impl Reader<'_> {
                     ));
                 }
                 "profile" => {
-                    return Err(self.err(
-                        v_at,
-                        format!(
-                            "{}: measured-profile segments are not supported yet; use road or psd",
-                            name(k)
-                        ),
-                    ))
+                    let p = value.get_ref().as_str().ok_or_else(|| {
+                        self.err(v_at, format!("{} must be a file name (a string)", name(k)))
+                    })?;
+                    road = Some(SegmentRoad::Profile(p.to_string(), dir.join(p)));
                 }
                 "speed" => speed = Some(self.positive(&name(k), value)?),
                 "share" => {
@@ -329,22 +330,33 @@ pub fn evaluate(m: &Mission, sn: SnOptions, grid: &crate::GridArgs) -> Result<Mi
         };
         let mut params = veh.params;
         params.v = s.speed;
-        let (label, road) = match s.road {
+        let (label, road) = match &s.road {
             SegmentRoad::Iso(c) => (
                 c.letter().to_string(),
-                Road {
+                RoadPsd::Formula(Road {
                     S_d0: c.S_d0(),
                     ..params.road
-                },
+                }),
             ),
-            SegmentRoad::Psd(S_d0, w) => (
-                format!("psd({S_d0:e};{w})"),
-                Road {
+            &SegmentRoad::Psd(S_d0, w) => (
+                crate::roads::PsdSpec { S_d0, w }.label(),
+                RoadPsd::Formula(Road {
                     S_d0,
                     w,
+                    Omega_0: 1.0,
                     ..params.road
-                },
+                }),
             ),
+            SegmentRoad::Profile(_, path) => {
+                let a = crate::roads::load_profile(path, None, None, None)
+                    .and_then(|p| crate::roads::analyze_profile(path, p, None, &params.road))
+                    .map_err(|e| format!("segment {n}: {e}"))?;
+                (
+                    a.label(false),
+                    a.road_psd(&params.road, false)
+                        .map_err(|e| format!("segment {n}: {e}"))?,
+                )
+            }
         };
         let opts: SpectralOptions = grid.spectral_options(&veh);
         let spectral = Spectral::new(&params, opts).map_err(|e| format!("segment {n}: {e}"))?;
@@ -354,7 +366,7 @@ pub fn evaluate(m: &Mission, sn: SnOptions, grid: &crate::GridArgs) -> Result<Mi
             duration: hours * 3600.0,
             c: None,
         };
-        let row = fatigue_table(&spectral, &[(label.clone(), road)], &[s.speed], &fopts)
+        let row = fatigue_table_psd(&spectral, &[(label.clone(), road)], &[s.speed], &fopts)
             .map_err(|e| format!("segment {n}: {e}"))?
             .remove(0);
         segments.push(SegmentResult {
