@@ -6,21 +6,9 @@
 //! 1e5 cases in the normal run; the long run of 1e6:
 //! `KINGPIN_CRG_FUZZ_CASES=1000000 cargo test --profile ci-test --test crg_fuzz`
 //! (`KINGPIN_CRG_FUZZ_SEED` picks another sequence).
+mod fuzz_support;
+use fuzz_support::Rng;
 use kingpin::road::crg::{from_crg_bytes, Track};
-
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
 
 /// A small valid file (written here from the format: header, KD definition, data).
 fn base(rng: &mut Rng) -> Vec<u8> {
@@ -95,15 +83,9 @@ const TOKENS: [&str; 16] = [
 
 #[test]
 fn fuzz_the_crg_reader_never_panics_and_what_it_accepts_is_consistent() {
-    let cases: u64 = std::env::var("KINGPIN_CRG_FUZZ_CASES")
-        .ok()
-        .map(|s| s.parse().expect("KINGPIN_CRG_FUZZ_CASES: an integer"))
-        .unwrap_or(100_000);
-    let seed: u64 = std::env::var("KINGPIN_CRG_FUZZ_SEED")
-        .ok()
-        .map(|s| s.parse().expect("KINGPIN_CRG_FUZZ_SEED: an integer"))
-        .unwrap_or(5);
-    let mut rng = Rng(seed);
+    let cases: u64 = fuzz_support::env_u64("KINGPIN_CRG_FUZZ_CASES", 100_000);
+    let seed: u64 = fuzz_support::env_u64("KINGPIN_CRG_FUZZ_SEED", 5);
+    let mut rng = Rng::new(seed);
     let (mut accepted, mut rejected) = (0u64, 0u64);
     for case in 0..cases {
         let mut b = base(&mut rng);

@@ -6,23 +6,10 @@
 //! 1e5 cases in the normal run (a few seconds); the long run of 1e6:
 //! `KINGPIN_PROFILE_FUZZ_CASES=1000000 cargo test --profile ci-test --test profile_fuzz`
 //! (`KINGPIN_PROFILE_FUZZ_SEED` picks another sequence).
+mod fuzz_support;
+use fuzz_support::Rng;
 use kingpin::road::drive::FilteredProfile;
 use kingpin::road::profile::{self, Profile};
-
-/// SplitMix64: the fuzzer's own generator.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
 
 const TOKENS: [&str; 24] = [
     ",", "\n", "\r\n", "x,z\n", "nan", "NaN", "inf", "-inf", "1e308", "-1e308", "5e-324", "0", "-0", "1e-7",
@@ -64,15 +51,9 @@ fn mutate(rng: &mut Rng, text: &str) -> String {
 
 #[test]
 fn fuzz_the_profile_reader_never_panics_and_what_it_accepts_is_consistent() {
-    let cases: u64 = std::env::var("KINGPIN_PROFILE_FUZZ_CASES")
-        .ok()
-        .map(|s| s.parse().expect("KINGPIN_PROFILE_FUZZ_CASES: an integer"))
-        .unwrap_or(100_000);
-    let seed: u64 = std::env::var("KINGPIN_PROFILE_FUZZ_SEED")
-        .ok()
-        .map(|s| s.parse().expect("KINGPIN_PROFILE_FUZZ_SEED: an integer"))
-        .unwrap_or(9);
-    let mut rng = Rng(seed);
+    let cases: u64 = fuzz_support::env_u64("KINGPIN_PROFILE_FUZZ_CASES", 100_000);
+    let seed: u64 = fuzz_support::env_u64("KINGPIN_PROFILE_FUZZ_SEED", 9);
+    let mut rng = Rng::new(seed);
     let (mut accepted, mut rejected) = (0u64, 0u64);
     for case in 0..cases {
         let base = seed_text(&mut rng);

@@ -5,6 +5,8 @@
 //! The independent reader (PyPI rpc3-file) is in tests/python/test_rpc3.py.
 #![allow(non_snake_case)]
 
+mod fuzz_support;
+use fuzz_support::Rng;
 use kingpin::model::Params;
 use kingpin::realize::drive_file::DriveFile;
 use kingpin::realize::drive_rpc3::{DriveRpc3, CHANNELS};
@@ -553,21 +555,6 @@ fn files_of_other_writers_read_space_padding_big_endian_no_samples_keyword() {
     assert_eq!(f.channels[1].values, [-2.0, -4.0, -6.0, -8.0, -10.0, -12.0]);
 }
 
-/// SplitMix64: the fuzzer's own generator.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
-
 /// Mutates a valid file: byte flips, truncation or extension, header values replaced by hostile
 /// numbers, entries swapped or duplicated, data bytes set to NaN patterns.
 fn mutate(rng: &mut Rng, base: &[u8]) -> Vec<u8> {
@@ -628,16 +615,10 @@ fn mutate(rng: &mut Rng, base: &[u8]) -> Vec<u8> {
 
 #[test]
 fn fuzz_the_reader_never_panics_and_what_it_accepts_is_consistent() {
-    let cases: u64 = std::env::var("KINGPIN_RPC3_FUZZ_CASES")
-        .ok()
-        .map(|s| s.parse().expect("KINGPIN_RPC3_FUZZ_CASES: an integer"))
-        .unwrap_or(100_000);
-    let seed: u64 = std::env::var("KINGPIN_RPC3_FUZZ_SEED")
-        .ok()
-        .map(|s| s.parse().expect("KINGPIN_RPC3_FUZZ_SEED: an integer"))
-        .unwrap_or(1);
+    let cases: u64 = fuzz_support::env_u64("KINGPIN_RPC3_FUZZ_CASES", 100_000);
+    let seed: u64 = fuzz_support::env_u64("KINGPIN_RPC3_FUZZ_SEED", 1);
     let bases = [small(DataType::ShortInteger), small(DataType::FloatingPoint)];
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let (mut accepted, mut rejected) = (0u64, 0u64);
     let started = std::time::Instant::now();
     for case in 0..cases {

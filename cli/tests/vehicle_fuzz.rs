@@ -4,26 +4,11 @@
 //!
 //! 100 000 inputs by default (a few seconds); `KINGPIN_FUZZ_ITERS=1000000` for the long run
 //! (docs/vehicle.md), `KINGPIN_FUZZ_SEED` to vary the stream.
+#[path = "../../tests/fuzz_support/mod.rs"]
+mod fuzz_support;
+use fuzz_support::Rng;
 use kingpin::model::{Params, Preset};
 use kingpin_cli::vehicle::{line_col, Vehicle};
-
-/// SplitMix64: a cheap deterministic stream.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-    fn pick<'a>(&mut self, xs: &[&'a str]) -> &'a str {
-        xs[self.below(xs.len())]
-    }
-}
 
 /// Fragments that reach the reader's branches: keys (known, near-miss, misplaced), values of
 /// every TOML type and awkward numbers, table headers, and broken syntax.
@@ -218,15 +203,9 @@ fn check(text: &str) {
 
 #[test]
 fn the_reader_survives_mutated_files() {
-    let iters: usize = std::env::var("KINGPIN_FUZZ_ITERS")
-        .ok()
-        .map(|s| s.parse().expect("KINGPIN_FUZZ_ITERS is a count"))
-        .unwrap_or(100_000);
-    let seed: u64 = std::env::var("KINGPIN_FUZZ_SEED")
-        .ok()
-        .map(|s| s.parse().expect("KINGPIN_FUZZ_SEED is an integer"))
-        .unwrap_or(1);
-    let mut rng = Rng(seed);
+    let iters: usize = fuzz_support::env_u64("KINGPIN_FUZZ_ITERS", 100_000) as usize;
+    let seed: u64 = fuzz_support::env_u64("KINGPIN_FUZZ_SEED", 1);
+    let mut rng = Rng::new(seed);
     let mut corpus = seeds();
     let (mut accepted, mut rejected) = (0usize, 0usize);
     let started = std::time::Instant::now();
