@@ -5,9 +5,10 @@
 //! usage: fmu_step REPEATS OUT_DIR   (writes system.json, u.bin, F.bin there; prints JSON)
 #![allow(non_snake_case)]
 use kingpin::fmi::exports::*;
-use kingpin::fmi::{model_description, variables, vr};
+use kingpin::fmi::{variables, vr};
 use kingpin::model::F_INDEX;
-use std::ffi::CString;
+#[path = "../tests/fmi_common/mod.rs"]
+mod fmi_common;
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -121,31 +122,7 @@ fn main() {
 }
 
 fn new_instance() -> fmi2Component {
-    let name = CString::new("bench").unwrap();
-    let guid = CString::new(model_description::guid()).unwrap();
-    let callbacks = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
-    unsafe {
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &callbacks,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
-        c
-    }
+    fmi_common::initialized("bench", None, &[], &[])
 }
 
 fn write_f64(path: &std::path::Path, x: &[f64]) {

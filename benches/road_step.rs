@@ -7,8 +7,9 @@
 //! usage: road_step REPEATS [STEPS [GENERATOR]]   (prints JSON; GENERATOR 1 or 2 runs only that
 //! one, for instruction counts: benches/road_step_instructions.sh)
 use kingpin::fmi::exports::*;
-use kingpin::fmi::{model_description, vr};
-use std::ffi::CString;
+use kingpin::fmi::vr;
+#[path = "../tests/fmi_common/mod.rs"]
+mod fmi_common;
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -25,41 +26,16 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 fn instance(generator: i32) -> fmi2Component {
-    let name = CString::new("bench").unwrap();
-    let guid = CString::new(model_description::guid()).unwrap();
-    let callbacks = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
-    unsafe {
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &callbacks,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-        let vrs = [
-            vr::KINGPIN_VR_road_source,
-            vr::KINGPIN_VR_road_generator,
-            vr::KINGPIN_VR_seed,
-        ];
-        assert_eq!(
-            fmi2SetInteger(c, vrs.as_ptr(), 3, [3, generator, 7].as_ptr()),
-            fmi2OK
-        );
-        assert_eq!(fmi2SetReal(c, &vr::KINGPIN_VR_v, 1, &20.0), fmi2OK);
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
-        c
-    }
+    fmi_common::initialized(
+        "bench",
+        None,
+        &[
+            (vr::KINGPIN_VR_road_source, 3),
+            (vr::KINGPIN_VR_road_generator, generator),
+            (vr::KINGPIN_VR_seed, 7),
+        ],
+        &[(vr::KINGPIN_VR_v, 20.0)],
+    )
 }
 
 /// (ns per step over n steps, slowest step in µs).
