@@ -229,3 +229,183 @@ fn a_profile_segment_is_fatigue_of_the_profile() {
     let f = &csv_rows(&f, "road,v,k,n_ref,duration,nu_p,DEL_nb,DEL_dirlik,DEL_tb")[0];
     assert_eq!(row[5], f[7]);
 }
+
+/// The rainflow DEL of a segment over its hours from a series of `seconds`, computed here
+/// from `kingpin rainflow`'s stderr summary (Σ n·ΔF^k = N_ref·DEL^k of the series).
+fn rainflow_del_over(file: &std::path::Path, seconds: f64, hours: f64, k: f64) -> f64 {
+    let (code, _, err) = kingpin(&[
+        "rainflow",
+        file.to_str().unwrap(),
+        "--column",
+        "F",
+        "--k",
+        &k.to_string(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    // The full-precision line "totals: sum_n_sk=... del=<x> ...".
+    let del: f64 = err
+        .split(" del=")
+        .nth(1)
+        .and_then(|r| r.split_whitespace().next())
+        .unwrap_or_else(|| panic!("no del= in {err}"))
+        .parse()
+        .unwrap();
+    let sum = 1e6 * del.powf(k) * hours * 3600.0 / seconds;
+    (sum / 1e6).powf(1.0 / k)
+}
+
+const TD_COLUMNS: &str =
+    "segment,road,v,vehicle,hours,DEL_dirlik,damage_share,DEL_rainflow,damage_share_rainflow,rainflow_seconds";
+
+/// `--time-domain`: each generated segment's rainflow DEL is `kingpin realize` (the same seed,
+/// one period of df = 1/T at 1 kHz) counted by `kingpin rainflow`, scaled to the
+/// segment's hours; the rainflow sums add over segments and give the rig hours as the Dirlik
+/// ones do; and rainflow agrees with Dirlik within the literature's few percent.
+#[test]
+fn time_domain_column_is_realize_then_rainflow_and_adds_over_segments() {
+    let path = temp(
+        "td_mission.toml",
+        "life_km = 500000\n[[segment]]\nroad = \"C\"\nspeed = 20\nshare = 0.75\n\
+         [[segment]]\nroad = \"D\"\nspeed = 10\nshare = 0.25\n[rig]\nsegment = 2\nscale = 1.1\n",
+    );
+    let summary = std::env::temp_dir().join(format!("kingpin-td-summary-{}.csv", std::process::id()));
+    let (code, out, err) = kingpin(&[
+        "mission",
+        path.to_str().unwrap(),
+        "--csv",
+        "--time-domain",
+        "--td-hours",
+        "0.25",
+        "--seed",
+        "40",
+        "--summary-csv",
+        summary.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let rows = csv_rows(&out, TD_COLUMNS);
+    let num = |r: &Vec<String>, i: usize| r[i].parse::<f64>().unwrap();
+    let seconds = 900.0;
+    for (n, (road, v)) in [("C", "20"), ("D", "10")].iter().enumerate() {
+        let row = &rows[n];
+        assert_eq!(num(row, 9), seconds);
+        let dt = 0.001;
+        let file = std::env::temp_dir().join(format!("kingpin-td-{}-{n}.csv", std::process::id()));
+        let (code, _, err) = kingpin(&[
+            "realize",
+            "--road",
+            road,
+            "--speed",
+            v,
+            "--seed",
+            &(40 + n).to_string(),
+            "--df",
+            &format!("{:?}", 1.0 / seconds),
+            "--duration",
+            &format!("{seconds:?}"),
+            "--dt",
+            &format!("{dt:?}"),
+            "-o",
+            file.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let expected = rainflow_del_over(&file, seconds, num(row, 4), 5.0);
+        let got = num(row, 7);
+        // realize writes 10 significant digits: ranges to ~1e-10, the DEL to ~1e-9.
+        assert!(
+            (got / expected - 1.0).abs() < 1e-8,
+            "segment {}: mission {got} against realize + rainflow {expected}",
+            n + 1
+        );
+        // Dirlik within a few percent of rainflow (Dirlik 1985; the ±5 % of the fatigue tests).
+        let ratio = num(row, 5) / got;
+        assert!(
+            (0.95..1.05).contains(&ratio),
+            "segment {}: Dirlik/rainflow = {ratio}",
+            n + 1
+        );
+    }
+    // Miner over the rainflow sums: Σ N_ref·DEL_i^k = N_ref·DEL_life^k, shares are the parts.
+    let k = 5.0;
+    let sums: Vec<f64> = rows.iter().map(|r| 1e6 * num(r, 7).powf(k)).collect();
+    let life: f64 = sums.iter().sum();
+    for (r, s) in rows.iter().zip(&sums) {
+        assert!((num(r, 8) - s / life).abs() < 1e-12);
+    }
+    let text = std::fs::read_to_string(&summary).unwrap();
+    let srow = &csv_rows(
+        &text,
+        "life_km,DEL_life,rig_segment,rig_hours,DEL_life_rainflow,rig_hours_rainflow",
+    )[0];
+    let del_life: f64 = srow[4].parse().unwrap();
+    assert!(((1e6 * del_life.powf(k)) / life - 1.0).abs() < 1e-12);
+    // The rig replays segment 2 scaled by 1.1: hours = life damage / its damage rate.
+    let rate = 1.1f64.powf(k) * sums[1] / num(&rows[1], 4);
+    let rig: f64 = srow[5].parse().unwrap();
+    assert!(
+        (rig / (life / rate) - 1.0).abs() < 1e-12,
+        "{rig} against {}",
+        life / rate
+    );
+}
+
+/// A measured profile's time-domain column is the profile driven at 1 kHz (`kingpin drive`),
+/// counted by `kingpin rainflow` and scaled to the segment's hours.
+#[test]
+fn time_domain_of_a_profile_segment_is_its_drive() {
+    let z = road_support::synthesize(16e-6, 2.0, 1 << 13, 0.05, 6);
+    let profile = road_support::write_profile("td_profile.csv", &z, 0.05);
+    let path = temp(
+        "td_profile_mission.toml",
+        &format!(
+            "life_km = 36000\n[[segment]]\nprofile = {:?}\nspeed = 20\nshare = 1\n",
+            profile.to_str().unwrap()
+        ),
+    );
+    let (code, out, err) = kingpin(&[
+        "mission",
+        path.to_str().unwrap(),
+        "--csv",
+        "--time-domain",
+        "--k",
+        "3",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let row = &csv_rows(&out, TD_COLUMNS)[0];
+    let drive = std::env::temp_dir().join(format!("kingpin-td-drive-{}.csv", std::process::id()));
+    let (code, _, err) = kingpin(&[
+        "drive",
+        "--profile",
+        profile.to_str().unwrap(),
+        "--speed",
+        "20",
+        "--dt",
+        "0.001",
+        "-o",
+        drive.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let rows = std::fs::read_to_string(&drive).unwrap().lines().count() - 1;
+    let seconds: f64 = row[9].parse().unwrap();
+    assert!(
+        (seconds - rows as f64 * 0.001).abs() < 1e-9,
+        "{seconds} s against {rows} rows"
+    );
+    let expected = rainflow_del_over(&drive, seconds, 500.0, 3.0);
+    let got: f64 = row[7].parse().unwrap();
+    // drive writes every value in full (shortest round-trip) precision.
+    assert!((got / expected - 1.0).abs() < 1e-12, "{got} against {expected}");
+}
+
+#[test]
+fn time_domain_options_are_checked_by_name() {
+    let p = temp(
+        "td_bad.toml",
+        "life_km = 1000\n[[segment]]\nroad = \"C\"\nspeed = 20\nshare = 1\n",
+    );
+    let (code, _, err) = kingpin(&["mission", p.to_str().unwrap(), "--time-domain", "--td-hours", "0"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--td-hours"), "{err}");
+    let (code, _, err) = kingpin(&["mission", p.to_str().unwrap(), "--td-hours", "1"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--time-domain"), "{err}");
+}

@@ -39,17 +39,38 @@ pub fn run(cmd: &Command) -> Result<String, String> {
 
 /// `kingpin mission`: per segment hours, DEL and damage share; the life DEL and the rig hours.
 fn mission(o: &crate::MissionArgs) -> Result<String, String> {
-    use crate::mission::{evaluate, Mission, HEADER, SUMMARY_HEADER};
+    use crate::mission::{
+        evaluate, Mission, TimeDomain, HEADER, SUMMARY_HEADER, TIME_DOMAIN_COLUMNS,
+        TIME_DOMAIN_SUMMARY_COLUMNS,
+    };
     let sn = o.sn.options();
     sn.validate().map_err(|e| fatigue_error("mission", e))?;
+    let td = o.time_domain.then_some(TimeDomain {
+        hours: o.td_hours,
+        seed: o.seed,
+    });
     let m = Mission::load(&o.file).map_err(|e| format!("mission: {e}"))?;
-    let r = evaluate(&m, sn, &o.grid).map_err(|e| format!("mission: {}: {e}", o.file.display()))?;
-    let rig_text = match r.rig {
-        Some((seg, hours)) => format!("{seg},{hours}"),
-        None => ",".to_string(),
-    };
+    let r =
+        evaluate(&m, sn, &o.grid, td.as_ref()).map_err(|e| format!("mission: {}: {e}", o.file.display()))?;
+    let opt = |x: Option<f64>| x.map_or(String::new(), |x| x.to_string());
     if let Some(path) = &o.summary_csv {
-        let row = format!("{SUMMARY_HEADER}\n{},{},{rig_text}\n", m.life_km, r.del_life);
+        let rig_text = r
+            .rig
+            .map_or(",".to_string(), |(seg, hours)| format!("{seg},{hours}"));
+        let mut row = format!(
+            "{SUMMARY_HEADER}{}\n{},{},{rig_text}",
+            if td.is_some() {
+                format!(",{TIME_DOMAIN_SUMMARY_COLUMNS}")
+            } else {
+                String::new()
+            },
+            m.life_km,
+            r.del_life,
+        );
+        if let Some((del, rig)) = r.rainflow {
+            row.push_str(&format!(",{del},{}", opt(rig)));
+        }
+        row.push('\n');
         write_atomically(path, row.as_bytes()).map_err(|e| format!("mission: --summary-csv: {e}"))?;
     }
     eprintln!(
@@ -60,20 +81,38 @@ fn mission(o: &crate::MissionArgs) -> Result<String, String> {
         sn.k,
         sn.n_ref
     );
+    if let Some((del, _)) = r.rainflow {
+        eprintln!(
+            "kingpin mission: DEL_life = {del:.1} N by rainflow of the time-domain series ({:.1} s counted)",
+            r.segments
+                .iter()
+                .filter_map(|s| s.rainflow.as_ref().map(|x| x.seconds))
+                .sum::<f64>()
+        );
+    }
     match (r.rig, &m.rig) {
-        (Some((seg, hours)), Some(rig)) => eprintln!(
-            "kingpin mission: the rig replays segment {seg} scaled by {}: {hours:.2} h give the life damage",
-            rig.scale
-        ),
+        (Some((seg, hours)), Some(rig)) => {
+            eprintln!(
+                "kingpin mission: the rig replays segment {seg} scaled by {}: {hours:.2} h give the life damage",
+                rig.scale
+            );
+            if let Some((_, Some(h))) = r.rainflow {
+                eprintln!("kingpin mission: by rainflow of the time-domain series: {h:.2} h");
+            }
+        }
         _ => eprintln!("kingpin mission: no [rig] table: no rig duration"),
     }
     let mut s = String::new();
     if o.csv {
         s.push_str(HEADER);
+        if td.is_some() {
+            s.push(',');
+            s.push_str(TIME_DOMAIN_COLUMNS);
+        }
         s.push('\n');
         for (i, g) in r.segments.iter().enumerate() {
             s.push_str(&format!(
-                "{},{},{},{},{},{},{}\n",
+                "{},{},{},{},{},{},{}",
                 i + 1,
                 crate::roads::csv_field(&g.label),
                 g.v,
@@ -82,12 +121,20 @@ fn mission(o: &crate::MissionArgs) -> Result<String, String> {
                 g.del_dirlik,
                 g.damage_share
             ));
+            if let Some(x) = &g.rainflow {
+                s.push_str(&format!(",{},{},{}", x.del, x.damage_share, x.seconds));
+            }
+            s.push('\n');
         }
     } else {
-        s.push_str("segment  road  v [m/s]  vehicle      hours  DEL_dirlik [N]  damage share\n");
+        s.push_str("segment  road  v [m/s]  vehicle      hours  DEL_dirlik [N]  damage share");
+        if td.is_some() {
+            s.push_str("  DEL_rainflow [N]  share (rainflow)");
+        }
+        s.push('\n');
         for (i, g) in r.segments.iter().enumerate() {
             s.push_str(&format!(
-                "{:>7}  {:<4}  {:>7}  {:<10}  {:>8.1}  {:>14.1}  {:>12.4}\n",
+                "{:>7}  {:<4}  {:>7}  {:<10}  {:>8.1}  {:>14.1}  {:>12.4}",
                 i + 1,
                 g.label,
                 g.v,
@@ -96,6 +143,10 @@ fn mission(o: &crate::MissionArgs) -> Result<String, String> {
                 g.del_dirlik,
                 g.damage_share
             ));
+            if let Some(x) = &g.rainflow {
+                s.push_str(&format!("  {:>16.1}  {:>16.4}", x.del, x.damage_share));
+            }
+            s.push('\n');
         }
     }
     Ok(s)
@@ -666,8 +717,8 @@ fn plot(o: &PlotArgs) -> Result<String, String> {
                 points: None,
             };
             let m = Mission::load(path).map_err(|e| format!("plot: --mission: {e}"))?;
-            let r =
-                evaluate(&m, sn, &grid).map_err(|e| format!("plot: --mission: {}: {e}", path.display()))?;
+            let r = evaluate(&m, sn, &grid, None)
+                .map_err(|e| format!("plot: --mission: {}: {e}", path.display()))?;
             Some(crate::plot::MissionPlot::new(path, sn, &r))
         }
         None => None,

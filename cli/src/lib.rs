@@ -495,8 +495,10 @@ pub struct FatigueArgs {
                   psd = [S_d0, w] or profile = \"FILE\", a measured profile; speed in m/s; share of life_km, the shares summing to 1; \
                   optional vehicle = \"FILE.toml\"), and an optional [rig] table (segment, 1-based; \
                   scale s, damage ~ s^k). Dirlik damage adds over the segments (Miner). CSV header: \
-                  segment,road,v,vehicle,hours,DEL_dirlik,damage_share. The life DEL and the rig hours \
-                  go to stderr; --summary-csv FILE writes life_km,DEL_life,rig_segment,rig_hours."
+                  segment,road,v,vehicle,hours,DEL_dirlik,damage_share, and with --time-domain \
+                  DEL_rainflow,damage_share_rainflow,rainflow_seconds. The life DEL and the rig hours \
+                  go to stderr; --summary-csv FILE writes life_km,DEL_life,rig_segment,rig_hours \
+                  (with --time-domain also DEL_life_rainflow,rig_hours_rainflow)."
 )]
 pub struct MissionArgs {
     /// The mission profile (TOML)
@@ -512,6 +514,22 @@ pub struct MissionArgs {
     /// Write the one-row summary (life_km,DEL_life,rig_segment,rig_hours) to FILE
     #[arg(long = "summary-csv", value_name = "FILE")]
     pub summary_csv: Option<PathBuf>,
+    /// Also count F by rainflow in the time domain: a seeded realization of each generated
+    /// road (--td-hours long), a measured profile driven through the model at 1 kHz
+    #[arg(long = "time-domain")]
+    pub time_domain: bool,
+    /// Length of each generated road's realization for --time-domain [h]
+    #[arg(
+        long = "td-hours",
+        value_name = "H",
+        default_value_t = 1.0,
+        allow_negative_numbers = true,
+        requires = "time_domain"
+    )]
+    pub td_hours: f64,
+    /// Seed of the realizations for --time-domain (segment n uses N + n - 1)
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = parse_seed, requires = "time_domain")]
+    pub seed: u64,
 }
 
 /// Prints the complete parameter set as a TOML vehicle file, or writes it as SSP 1.0

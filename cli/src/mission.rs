@@ -17,12 +17,22 @@
 //! Damage adds linearly (Miner): segment i runs h_i = share_i·life_km/(3.6·v_i) hours and does
 //! Σ n·ΔF^k = S_i (Dirlik over h_i); the life has S = Σ S_i, DEL_life = (S/N_ref)^(1/k), and the
 //! rig, replaying segment r scaled by s, needs S / (s^k·S_r/h_r) hours.
+//!
+//! `--time-domain` adds the rainflow count of F in the time domain for every segment: a
+//! seeded realization of the segment's road (an ISO class or psd; [`TimeDomain::hours`] long,
+//! one period of the line spectrum at df = 1/T, sampled at 1 kHz as `kingpin realize`), or, for a measured
+//! profile, the profile itself driven through the time-domain model at 1 kHz
+//! (`kingpin drive`). Its rainflow Σ n·ΔF^k per second, times the segment's seconds, is the
+//! segment's time-domain damage sum; shares, the life DEL and the rig hours follow as above.
 #![allow(non_snake_case)]
 
 use crate::vehicle::{self, line_col, Vehicle};
+use kingpin::fatigue::rainflow::count;
 use kingpin::fatigue::spectral::{fatigue_table_psd, FatigueOptions};
 use kingpin::fatigue::SnOptions;
-use kingpin::model::Road;
+use kingpin::model::{Params, Road};
+use kingpin::realize::drive_file::DriveFile;
+use kingpin::realize::RealizeOptions;
 use kingpin::road::IsoClass;
 use kingpin::road::RoadPsd;
 use kingpin::spectral::{Spectral, SpectralOptions};
@@ -34,6 +44,34 @@ use toml::Spanned;
 pub const HEADER: &str = "segment,road,v,vehicle,hours,DEL_dirlik,damage_share";
 /// The CSV header of `--summary-csv`.
 pub const SUMMARY_HEADER: &str = "life_km,DEL_life,rig_segment,rig_hours";
+/// The columns `--time-domain` appends to [`HEADER`].
+pub const TIME_DOMAIN_COLUMNS: &str = "DEL_rainflow,damage_share_rainflow,rainflow_seconds";
+/// The columns `--time-domain` appends to [`SUMMARY_HEADER`].
+pub const TIME_DOMAIN_SUMMARY_COLUMNS: &str = "DEL_life_rainflow,rig_hours_rainflow";
+
+/// Samples per second of the time-domain series (the peaks of the 20 Hz band to < 0.2 % of
+/// their height).
+pub const TIME_DOMAIN_RATE: f64 = 1000.0;
+
+/// `--time-domain`: the realization length and seed of the generated roads.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TimeDomain {
+    /// Length of each generated road's realization [h] (one period: df = 1/(3600·hours)).
+    pub hours: f64,
+    /// Segment n's road is realized with seed + n − 1.
+    pub seed: u64,
+}
+
+/// The time-domain (rainflow) result of one segment.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RainflowResult {
+    /// Σ n·ΔF^k over the segment's hours (the counted rate times the hours).
+    pub sum: f64,
+    pub del: f64,
+    /// Length of the counted series [s].
+    pub seconds: f64,
+    pub damage_share: f64,
+}
 
 /// How far the shares may be from summing to 1 (decimal shares like 0.7 + 0.2 + 0.1 round).
 const SHARE_TOLERANCE: f64 = 1e-9;
@@ -82,6 +120,8 @@ pub struct SegmentResult {
     /// Σ n·ΔF^k over the segment's hours.
     pub sum: f64,
     pub damage_share: f64,
+    /// With `--time-domain`.
+    pub rainflow: Option<RainflowResult>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -91,6 +131,8 @@ pub struct MissionResult {
     pub del_life: f64,
     /// (1-based segment, hours) when the file has a [rig] table.
     pub rig: Option<(usize, f64)>,
+    /// With `--time-domain`: the life DEL and the rig hours from the rainflow sums.
+    pub rainflow: Option<(f64, Option<f64>)>,
 }
 
 struct Reader<'a> {
@@ -319,8 +361,73 @@ impl Reader<'_> {
     }
 }
 
-/// The damage of every segment, the life DEL and the rig hours.
-pub fn evaluate(m: &Mission, sn: SnOptions, grid: &crate::GridArgs) -> Result<MissionResult, String> {
+/// Rainflow Σ n·ΔF^k of F over the time-domain series of one segment, and its length [s].
+fn rainflow_series(
+    road: &SegmentRoad,
+    params: &Params,
+    f_max: f64,
+    td: &TimeDomain,
+    n: usize,
+    sn: SnOptions,
+) -> Result<(f64, f64), String> {
+    let (f, seconds) = match road {
+        SegmentRoad::Profile(_, path) => {
+            let dt = 1.0 / TIME_DOMAIN_RATE;
+            let profile = crate::roads::load_profile(path, None, None, None)?;
+            let run = kingpin::road::drive::drive(&profile, params, params.v, dt)
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+            let f: Vec<f64> = run.rows.iter().map(|r| r[7]).collect();
+            let seconds = f.len() as f64 * dt;
+            (f, seconds)
+        }
+        _ => {
+            // Exactly the series `kingpin realize --df 1/T --duration T --dt 0.001` writes.
+            let seconds = td.hours * 3600.0;
+            let opts = RealizeOptions {
+                f_max,
+                df: 1.0 / seconds,
+                seed: td.seed.wrapping_add(n as u64 - 1),
+                ..Default::default()
+            };
+            let file = DriveFile::new(params, &opts, Some(seconds), 1.0 / TIME_DOMAIN_RATE)
+                .map_err(|e| e.to_string())?;
+            let f: Vec<f64> = (0..file.rows()).map(|j| file.row(j)[2]).collect();
+            (f, seconds)
+        }
+    };
+    let (_, summary) = count(&f, sn).map_err(|e| e.to_string())?;
+    Ok((summary.sum_n_sk, seconds))
+}
+
+/// The hours the rig needs to do the damage sum `life_sum`, replaying the rig segment whose
+/// damage sum over `hours` is `sum`, scaled by s.
+fn rig_hours(rig: &Rig, sn: SnOptions, life_sum: f64, sum: f64, hours: f64) -> Result<f64, String> {
+    let rate = rig.scale.powf(sn.k) * sum / hours;
+    if rate.is_nan() || rate <= 0.0 {
+        return Err(format!(
+            "rig.segment = {}: its drive file does no damage, so no rig duration reproduces the life",
+            rig.segment
+        ));
+    }
+    Ok(life_sum / rate)
+}
+
+/// The damage of every segment, the life DEL and the rig hours; with `td`, also from the
+/// rainflow count of the time-domain series.
+pub fn evaluate(
+    m: &Mission,
+    sn: SnOptions,
+    grid: &crate::GridArgs,
+    td: Option<&TimeDomain>,
+) -> Result<MissionResult, String> {
+    if let Some(td) = td {
+        if !(td.hours.is_finite() && td.hours > 0.0) {
+            return Err(format!(
+                "--td-hours = {}: must be a duration > 0 in hours",
+                td.hours
+            ));
+        }
+    }
     let mut segments = Vec::new();
     for (i, s) in m.segments.iter().enumerate() {
         let n = i + 1;
@@ -366,9 +473,28 @@ pub fn evaluate(m: &Mission, sn: SnOptions, grid: &crate::GridArgs) -> Result<Mi
             duration: hours * 3600.0,
             c: None,
         };
+        // The time-domain road is the segment's own (a profile is driven as measured).
+        let road_params = match &road {
+            RoadPsd::Formula(r) => Params { road: *r, ..params },
+            RoadPsd::Tabulated(_) => params,
+        };
         let row = fatigue_table_psd(&spectral, &[(label.clone(), road)], &[s.speed], &fopts)
             .map_err(|e| format!("segment {n}: {e}"))?
             .remove(0);
+        let rainflow = match td {
+            Some(td) => {
+                let (sum, seconds) = rainflow_series(&s.road, &road_params, opts.f_max, td, n, sn)
+                    .map_err(|e| format!("segment {n}: --time-domain: {e}"))?;
+                let sum = sum / seconds * hours * 3600.0;
+                Some(RainflowResult {
+                    sum,
+                    del: sn.del(sum),
+                    seconds,
+                    damage_share: 0.0,
+                })
+            }
+            None => None,
+        };
         segments.push(SegmentResult {
             label,
             v: s.speed,
@@ -380,23 +506,39 @@ pub fn evaluate(m: &Mission, sn: SnOptions, grid: &crate::GridArgs) -> Result<Mi
             del_dirlik: row.del.del_dirlik(),
             sum: row.del.sum_dirlik,
             damage_share: 0.0,
+            rainflow,
         });
     }
+    let share = |sum: f64, total: f64| if total > 0.0 { sum / total } else { 0.0 };
     let life_sum: f64 = segments.iter().map(|s| s.sum).sum();
     for s in &mut segments {
-        s.damage_share = if life_sum > 0.0 { s.sum / life_sum } else { 0.0 };
+        s.damage_share = share(s.sum, life_sum);
     }
     let rig = match &m.rig {
         Some(r) => {
             let seg = &segments[r.segment - 1];
-            let rate = r.scale.powf(sn.k) * seg.sum / seg.hours;
-            if rate.is_nan() || rate <= 0.0 {
-                return Err(format!(
-                    "rig.segment = {}: its drive file does no damage, so no rig duration reproduces the life",
-                    r.segment
-                ));
+            Some((r.segment, rig_hours(r, sn, life_sum, seg.sum, seg.hours)?))
+        }
+        None => None,
+    };
+    let rainflow = match td {
+        Some(_) => {
+            let sum_of = |s: &SegmentResult| s.rainflow.as_ref().map_or(0.0, |r| r.sum);
+            let life_rf: f64 = segments.iter().map(sum_of).sum();
+            for s in &mut segments {
+                let own = sum_of(s);
+                if let Some(r) = &mut s.rainflow {
+                    r.damage_share = share(own, life_rf);
+                }
             }
-            Some((r.segment, life_sum / rate))
+            let rig_rf = match &m.rig {
+                Some(r) => {
+                    let seg = &segments[r.segment - 1];
+                    Some(rig_hours(r, sn, life_rf, sum_of(seg), seg.hours)?)
+                }
+                None => None,
+            };
+            Some((sn.del(life_rf), rig_rf))
         }
         None => None,
     };
@@ -405,5 +547,6 @@ pub fn evaluate(m: &Mission, sn: SnOptions, grid: &crate::GridArgs) -> Result<Mi
         life_sum,
         segments,
         rig,
+        rainflow,
     })
 }
