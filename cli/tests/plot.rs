@@ -619,7 +619,7 @@ fn bar_heights_against_evaluate(dir: &Path, file: &Path, k: Option<f64>) -> Vec<
     if let Some(k) = k {
         sn.k = k;
     }
-    let r = evaluate(&m, sn, &grid).unwrap();
+    let r = evaluate(&m, sn, &grid, None).unwrap();
     let shares: Vec<f64> = r.segments.iter().map(|s| s.damage_share).collect();
     let n = shares.len();
     // docs/plots.md: bar i (1-based) is centred at column 100 + (i - 0.5)/n·700, in the first
