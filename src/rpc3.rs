@@ -492,6 +492,167 @@ pub fn read_file(path: &Path) -> Result<Rpc3File, Rpc3Error> {
     read_bytes(&bytes, &name)
 }
 
+/// The header of the file at `path`, its channels without values: what [`ChannelStream`]
+/// needs to pick a channel, read without reading the data.
+pub fn read_header(path: &Path) -> Result<Rpc3File, Rpc3Error> {
+    let (_, layout) = open_layout(path)?;
+    Ok(Rpc3File {
+        delta_t: layout.delta_t,
+        data_type: layout.data_type,
+        big_endian: layout.big_endian,
+        pts_per_frame: layout.pts_per_frame,
+        pts_per_group: layout.pts_per_group,
+        frames: layout.frames,
+        header: layout.header,
+        channels: layout.channels,
+    })
+}
+
+fn open_layout(path: &Path) -> Result<(std::fs::File, Layout), Rpc3Error> {
+    use std::io::Read;
+    let name = path.display().to_string();
+    let io = |e: std::io::Error| Rpc3Error {
+        file: name.clone(),
+        message: format!("cannot read: {e}"),
+    };
+    let mut f = std::fs::File::open(path).map_err(io)?;
+    let len = f.metadata().map_err(io)?.len();
+    let mut head = Vec::new();
+    (&mut f).take(RECORD as u64).read_to_end(&mut head).map_err(io)?;
+    let size = header_size(&head);
+    (&mut f)
+        .take((size - head.len().min(size)) as u64)
+        .read_to_end(&mut head)
+        .map_err(io)?;
+    let layout = parse_header(&head, len, &name)?;
+    Ok((f, layout))
+}
+
+/// One channel of a file on disk, read one group at a time: the memory is one group's points
+/// whatever the length of the file (a rainflow count of hours at 1 kHz streams through it).
+/// Yields the points in engineering units, as [`read_file`] would give them, or the error of
+/// the first point that is not finite or cannot be read.
+pub struct ChannelStream {
+    file: std::fs::File,
+    name: String,
+    channel: usize,
+    channel_name: String,
+    scale: f64,
+    data_type: DataType,
+    big_endian: bool,
+    channels: usize,
+    pts_per_group: usize,
+    samples: usize,
+    data_start: usize,
+    buf: Vec<u8>,
+    /// Index of the next point, and of the group in `buf` (u64::MAX: none yet).
+    point: usize,
+    group: u64,
+    failed: bool,
+}
+
+impl ChannelStream {
+    /// Opens channel `channel` (0-based; [`read_header`] lists them) of the file at `path`.
+    pub fn open(path: &Path, channel: usize) -> Result<ChannelStream, Rpc3Error> {
+        let (file, layout) = open_layout(path)?;
+        let name = path.display().to_string();
+        let Some(ch) = layout.channels.get(channel) else {
+            return err(
+                &name,
+                format!(
+                    "channel {} does not exist: the file has CHANNELS = {}",
+                    channel + 1,
+                    layout.channels.len()
+                ),
+            );
+        };
+        Ok(ChannelStream {
+            channel_name: ch.name.clone(),
+            scale: ch.scale,
+            file,
+            name,
+            channel,
+            data_type: layout.data_type,
+            big_endian: layout.big_endian,
+            channels: layout.channels.len(),
+            pts_per_group: layout.pts_per_group,
+            samples: layout.samples,
+            data_start: layout.data_start,
+            buf: vec![0; layout.pts_per_group * layout.data_type.size()],
+            point: 0,
+            group: u64::MAX,
+            failed: false,
+        })
+    }
+
+    /// Points in the channel.
+    pub fn len(&self) -> usize {
+        self.samples
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.samples == 0
+    }
+
+    /// Byte offset of the channel's block in group g.
+    fn offset(&self, g: u64) -> u64 {
+        let block = (self.pts_per_group * self.data_type.size()) as u64;
+        self.data_start as u64 + (g * self.channels as u64 + self.channel as u64) * block
+    }
+
+    fn next_point(&mut self) -> Result<f64, Rpc3Error> {
+        use std::io::{Read, Seek, SeekFrom};
+        let g = (self.point / self.pts_per_group) as u64;
+        let k = self.point % self.pts_per_group;
+        let at = self.offset(g);
+        if g != self.group {
+            let read = self
+                .file
+                .seek(SeekFrom::Start(at))
+                .and_then(|_| self.file.read_exact(&mut self.buf));
+            if let Err(e) = read {
+                return err(
+                    &self.name,
+                    format!("cannot read data record {}: {e}", at as usize / RECORD + 1),
+                );
+            }
+            self.group = g;
+        }
+        let size = self.data_type.size();
+        let x = decode(
+            &self.buf[k * size..(k + 1) * size],
+            self.data_type,
+            self.big_endian,
+            self.scale,
+        );
+        if !x.is_finite() {
+            return Err(not_finite(
+                &self.name,
+                self.channel + 1,
+                &self.channel_name,
+                self.point,
+                x,
+                at as usize + k * size,
+            ));
+        }
+        Ok(x)
+    }
+}
+
+impl Iterator for ChannelStream {
+    type Item = Result<f64, Rpc3Error>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        if self.failed || self.point >= self.samples {
+            return None;
+        }
+        let r = self.next_point();
+        self.failed = r.is_err();
+        self.point += 1;
+        Some(r)
+    }
+}
+
 /// The text of a keyword or value field: up to the first NUL, Latin-1, surrounding spaces
 /// trimmed.
 fn field(bytes: &[u8]) -> String {
@@ -546,8 +707,36 @@ fn parse_int(file: &str, key: &str, v: &str, min: u64, max: u64) -> Result<u64, 
     }
 }
 
-/// Reads a file from its bytes; `file` names it in errors.
-pub fn read_bytes(bytes: &[u8], file: &str) -> Result<Rpc3File, Rpc3Error> {
+/// Where the data of a file are, and its channels (without values): the header, checked
+/// against the file's length before anything is read or allocated for the data.
+struct Layout {
+    delta_t: f64,
+    data_type: DataType,
+    big_endian: bool,
+    pts_per_frame: usize,
+    pts_per_group: usize,
+    frames: u64,
+    groups: u64,
+    samples: usize,
+    data_start: usize,
+    header: Vec<(String, String)>,
+    channels: Vec<Channel>,
+}
+
+/// The header records' size in bytes, from the first record: NUM_HEADER_BLOCKS when it reads
+/// as such, else one record (then [`parse_header`] names what is wrong, in its own order).
+fn header_size(bytes: &[u8]) -> usize {
+    let blocks = (bytes.len() >= RECORD)
+        .then(|| entry(bytes, 1))
+        .filter(|(k, _)| k == "NUM_HEADER_BLOCKS")
+        .and_then(|(_, v)| v.parse::<usize>().ok())
+        .filter(|b| (1..=1 << 16).contains(b));
+    blocks.unwrap_or(1) * RECORD
+}
+
+/// Parses the header in `bytes` (the file's first bytes, at least its header records when the
+/// file has them) of a file of `file_len` bytes.
+fn parse_header(bytes: &[u8], file_len: u64, file: &str) -> Result<Layout, Rpc3Error> {
     if bytes.len() < RECORD {
         return err(
             file,
@@ -590,7 +779,7 @@ pub fn read_bytes(bytes: &[u8], file: &str) -> Result<Rpc3File, Rpc3Error> {
             format!(
                 "truncated: header record {} of NUM_HEADER_BLOCKS = {blocks} is incomplete (the file has {} bytes)",
                 bytes.len() / RECORD + 1,
-                bytes.len()
+                file_len
             ),
         );
     }
@@ -656,13 +845,13 @@ pub fn read_bytes(bytes: &[u8], file: &str) -> Result<Rpc3File, Rpc3Error> {
     let frames_per_group = (pts_per_group / pts_per_frame) as u64;
     let groups = frames.div_ceil(frames_per_group);
     let need = (groups as u128) * (channels as u128) * (pts_per_group as u128) * (data_type.size() as u128);
-    let have = (bytes.len() - data_start) as u128;
+    let have = (file_len - data_start as u64) as u128;
     if have < need {
         return err(
             file,
             format!(
                 "truncated: FRAMES = {frames} of {pts_per_frame} points in {groups} groups of {pts_per_group} points × CHANNELS = {channels} need {need} data bytes, the file has {have}: data record {} is incomplete",
-                bytes.len() / RECORD + 1
+                file_len as usize / RECORD + 1
             ),
         );
     }
@@ -699,8 +888,62 @@ pub fn read_bytes(bytes: &[u8], file: &str) -> Result<Rpc3File, Rpc3Error> {
             scale,
             lower_limit: h.real(&format!("LOWER_LIMIT.CHAN_{n}"))?,
             upper_limit: h.real(&format!("UPPER_LIMIT.CHAN_{n}"))?,
-            values: Vec::with_capacity(samples),
+            values: Vec::new(),
         });
+    }
+    Ok(Layout {
+        delta_t,
+        data_type,
+        big_endian,
+        pts_per_frame,
+        pts_per_group,
+        frames,
+        groups,
+        samples,
+        data_start,
+        header,
+        channels: chans,
+    })
+}
+
+/// One point of the data in engineering units.
+fn decode(p: &[u8], data_type: DataType, big_endian: bool, scale: f64) -> f64 {
+    match (data_type, big_endian) {
+        (DataType::ShortInteger, false) => i16::from_le_bytes([p[0], p[1]]) as f64 * scale,
+        (DataType::ShortInteger, true) => i16::from_be_bytes([p[0], p[1]]) as f64 * scale,
+        (DataType::FloatingPoint, false) => f32::from_le_bytes([p[0], p[1], p[2], p[3]]) as f64,
+        (DataType::FloatingPoint, true) => f32::from_be_bytes([p[0], p[1], p[2], p[3]]) as f64,
+    }
+}
+
+/// The error of a non-finite point: channel (1-based) and name, point (0-based), data record.
+fn not_finite(file: &str, channel: usize, name: &str, point: usize, x: f64, offset: usize) -> Rpc3Error {
+    Rpc3Error {
+        file: file.to_string(),
+        message: format!(
+            "channel {channel} ({name}), point {point}: value {x} is not finite (data record {})",
+            offset / RECORD + 1
+        ),
+    }
+}
+
+/// Reads a file from its bytes; `file` names it in errors.
+pub fn read_bytes(bytes: &[u8], file: &str) -> Result<Rpc3File, Rpc3Error> {
+    let Layout {
+        delta_t,
+        data_type,
+        big_endian,
+        pts_per_frame,
+        pts_per_group,
+        frames,
+        groups,
+        samples,
+        data_start,
+        header,
+        channels: mut chans,
+    } = parse_header(bytes, bytes.len() as u64, file)?;
+    for ch in &mut chans {
+        ch.values.reserve_exact(samples);
     }
     let size = data_type.size();
     let data = &bytes[data_start..];
@@ -714,23 +957,16 @@ pub fn read_bytes(bytes: &[u8], file: &str) -> Result<Rpc3File, Rpc3Error> {
                 if j + k >= samples {
                     break;
                 }
-                let x = match (data_type, big_endian) {
-                    (DataType::ShortInteger, false) => i16::from_le_bytes([p[0], p[1]]) as f64 * ch.scale,
-                    (DataType::ShortInteger, true) => i16::from_be_bytes([p[0], p[1]]) as f64 * ch.scale,
-                    (DataType::FloatingPoint, false) => f32::from_le_bytes([p[0], p[1], p[2], p[3]]) as f64,
-                    (DataType::FloatingPoint, true) => f32::from_be_bytes([p[0], p[1], p[2], p[3]]) as f64,
-                };
+                let x = decode(p, data_type, big_endian, ch.scale);
                 if !x.is_finite() {
-                    return err(
+                    return Err(not_finite(
                         file,
-                        format!(
-                            "channel {} ({}), point {}: value {x} is not finite (data record {})",
-                            i + 1,
-                            ch.name,
-                            j + k,
-                            (data_start + at - pts_per_group * size + k * size) / RECORD + 1
-                        ),
-                    );
+                        i + 1,
+                        &ch.name,
+                        j + k,
+                        x,
+                        data_start + at - pts_per_group * size + k * size,
+                    ));
                 }
                 ch.values.push(x);
             }

@@ -1,14 +1,16 @@
 //! Rainflow streams: counting 3.6·10⁶ samples (one hour of F at 1 kHz) fed in chunks, and a
 //! 10⁶-line CSV read through a generator that never holds the file, allocate nothing beyond
-//! the counter's residue stack. Counted by a global allocator (one test in this binary, so no
+//! the counter's residue stack, and the same hour as an RPC III file is read one group at a
+//! time. Counted by a global allocator (one test in this binary, so no
 //! other test thread allocates while counting).
 
-use kingpin::fatigue::csv::rainflow_reader;
+use kingpin::fatigue::csv::{rainflow_file, rainflow_reader};
 use kingpin::fatigue::rainflow::Rainflow;
 use kingpin::fatigue::{RainflowOptions, SnOptions};
 use kingpin::model::{Params, F_INDEX};
 use kingpin::realize::{Realization, RealizeOptions};
 use kingpin::road::IsoClass;
+use kingpin::rpc3::{write_file, ChannelInfo, DataType, WriteOptions};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::io::Read;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -122,4 +124,36 @@ fn streaming_allocates_only_the_residue() {
         a1 - a0,
         b1 - b0
     );
+
+    // The hour of F as a 2-channel RPC III file (29 MB of FLOATING_POINT data), counted on its
+    // channel F, against its first 36 s (1/100 of it): the reader holds one group (1024
+    // points), so both allocate the same (the header's), whatever the length of the file.
+    let rpc = |n: usize| {
+        let path =
+            std::env::temp_dir().join(format!("kingpin-rainflow-alloc-{}-{n}.rsp", std::process::id()));
+        let info = [ChannelInfo::new("zeta_1", "m"), ChannelInfo::new("F", "N")];
+        let wopts = WriteOptions {
+            data_type: DataType::FloatingPoint,
+            ..WriteOptions::default()
+        };
+        let fill = |j: u64, row: &mut [f64]| {
+            row[0] = 0.0;
+            row[1] = f[j as usize];
+        };
+        write_file(&path, 1e-3, &info, n as u64, &wopts, fill, |_, _| {}).unwrap();
+        let (a0, b0) = (ALLOCATIONS.load(Ordering::SeqCst), BYTES.load(Ordering::SeqCst));
+        let s = rainflow_file(&path, "F", &RainflowOptions::default(), None).unwrap();
+        let (a1, b1) = (ALLOCATIONS.load(Ordering::SeqCst), BYTES.load(Ordering::SeqCst));
+        std::fs::remove_file(&path).unwrap();
+        assert_eq!(s.samples, n as u64);
+        (a1 - a0, b1 - b0)
+    };
+    let (long, short) = (rpc(3_600_000), rpc(36_000));
+    println!("RPC III, 1 h: {long:?} (allocations, bytes); 36 s: {short:?}");
+    assert_eq!(long.0, short.0, "allocations: 1 h {long:?}, 36 s {short:?}");
+    assert!(
+        long.1.abs_diff(short.1) < 64,
+        "bytes: 1 h {long:?}, 36 s {short:?}"
+    );
+    assert!(long.1 < 256 * 1024, "{long:?}");
 }

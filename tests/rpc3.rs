@@ -628,6 +628,17 @@ fn fuzz_the_reader_never_panics_and_what_it_accepts_is_consistent() {
             Err(_) => panic!("the reader panicked on case {case} (seed {seed}); input: {b:?}"),
             Ok(Err(e)) => {
                 assert!(e.file == "fuzz.rsp" && !e.message.is_empty());
+                // The streaming reader rejects it too, with read_bytes' message (the header's,
+                // or the first bad point's, in the channel that has it).
+                if case % 50 == 0 {
+                    match stream_all(&b, "fuzz_stream.rsp") {
+                        Ok(_) => panic!(
+                            "case {case}: read_bytes rejects ({}) but the stream accepts",
+                            e.message
+                        ),
+                        Err(m) => assert!(m.contains(&e.message), "case {case}: {m:?} against {}", e.message),
+                    }
+                }
                 rejected += 1;
             }
             Ok(Ok(f)) => {
@@ -638,6 +649,14 @@ fn fuzz_the_reader_never_panics_and_what_it_accepts_is_consistent() {
                 for ch in &f.channels {
                     assert_eq!(ch.values.len(), n);
                     assert!(ch.values.iter().all(|x| x.is_finite()));
+                }
+                if case % 50 == 0 {
+                    let (h, values) = stream_all(&b, "fuzz_stream.rsp")
+                        .unwrap_or_else(|m| panic!("case {case}: read_bytes accepts, the stream: {m:?}"));
+                    assert_eq!(h.header, f.header);
+                    for (ch, v) in f.channels.iter().zip(&values) {
+                        assert_eq!(&ch.values, v, "case {case}");
+                    }
                 }
                 accepted += 1;
             }
@@ -669,5 +688,61 @@ fn rpc3_file_names_by_extension() {
             TimeType::Response
         };
         assert_eq!(rpc3::time_type_for_path(Path::new(name)), want, "{name}");
+    }
+}
+
+/// Every channel of `bytes` through the streaming reader (the file written to disk): the header
+/// and each channel's points, or the first error.
+fn stream_all(bytes: &[u8], name: &str) -> Result<(rpc3::Rpc3File, Vec<Vec<f64>>), Vec<String>> {
+    let path = temp(name);
+    std::fs::write(&path, bytes).unwrap();
+    let header = rpc3::read_header(&path).map_err(|e| vec![e.message])?;
+    let mut values = Vec::new();
+    let mut errors = Vec::new();
+    for c in 0..header.channels.len() {
+        let s = rpc3::ChannelStream::open(&path, c).map_err(|e| vec![e.message])?;
+        assert_eq!(s.len(), header_len(&header, bytes));
+        match s.collect::<Result<Vec<f64>, _>>() {
+            Ok(v) => values.push(v),
+            Err(e) => errors.push(e.message),
+        }
+    }
+    if errors.is_empty() {
+        Ok((header, values))
+    } else {
+        Err(errors)
+    }
+}
+
+/// The point count read_bytes gives, for the length check of the stream (0 when it rejects).
+fn header_len(_h: &rpc3::Rpc3File, bytes: &[u8]) -> usize {
+    rpc3::read_bytes(bytes, "x").map_or_else(|_| usize::MAX, |f| f.len())
+}
+
+/// The streaming reader (one group in memory) gives read_bytes' channels exactly.
+#[test]
+fn streamed_channels_equal_the_whole_file_reader() {
+    for data_type in [DataType::ShortInteger, DataType::FloatingPoint] {
+        for (channels, n, ppf, fpg) in [
+            (1, 1, 1, 1),
+            (3, 1000, 7, 3),
+            (5, 2049, 1024, 2),
+            (2, 5000, 64, 4),
+        ] {
+            let opts = WriteOptions {
+                data_type,
+                time_type: TimeType::Response,
+                pts_per_frame: ppf,
+                frames_per_group: fpg,
+            };
+            let bytes = write_mem(channels, n, &opts);
+            let whole = rpc3::read_bytes(&bytes, "mem.rsp").unwrap();
+            let (header, values) = stream_all(&bytes, "stream.rsp").unwrap();
+            assert_eq!(header.header, whole.header);
+            assert_eq!(header.delta_t, whole.delta_t);
+            for (ch, v) in whole.channels.iter().zip(&values) {
+                assert_eq!(&ch.values, v, "{data_type:?} {channels} {n} {ppf} {fpg}");
+            }
+        }
     }
 }

@@ -203,30 +203,36 @@ pub fn rainflow_file(
     }
 }
 
-/// [`rainflow_file`] of the channel named `column` of an RPC III file.
+/// [`rainflow_file`] of the channel named `column` of an RPC III file, streamed one group of
+/// points at a time ([`crate::rpc3::ChannelStream`]; binning reads the channel twice).
 fn rainflow_rpc3(
     path: &Path,
     column: &str,
     opts: &RainflowOptions,
     csv: Option<&mut dyn Write>,
 ) -> Result<RainflowSummary, FatigueError> {
-    let file = crate::rpc3::read_file(path).map_err(|e| FatigueError::Io(e.to_string()))?;
-    let Some(channel) = file.channel(column) else {
-        let names: Vec<&str> = file.channels.iter().map(|c| c.name.as_str()).collect();
+    use crate::rpc3::{read_header, ChannelStream};
+    let io = |e: crate::rpc3::Rpc3Error| FatigueError::Io(e.to_string());
+    let header = read_header(path).map_err(io)?;
+    let Some(channel) = header.channels.iter().position(|c| c.name == column) else {
+        let names: Vec<&str> = header.channels.iter().map(|c| c.name.as_str()).collect();
         return Err(FatigueError::MissingColumn {
             column: column.to_string(),
             header: names.join(","),
         });
     };
-    let values = &channel.values;
-    let series = || values.iter().map(|&x| Ok(x));
+    let series = || ChannelStream::open(path, channel).map(|s| s.map(move |x| x.map_err(io)));
     match opts.bins {
-        None => Ok(rainflow_series(series(), opts, None, csv)?.0),
+        None => Ok(rainflow_series(series().map_err(io)?, opts, None, csv)?.0),
         Some(b) => {
-            let lo = values.iter().cloned().fold(f64::INFINITY, f64::min);
-            let hi = values.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for x in series().map_err(io)? {
+                let x = x?;
+                lo = lo.min(x);
+                hi = hi.max(x);
+            }
             let m = RangeMeanMatrix::for_signal(b, lo, hi)?;
-            let (s, m) = rainflow_series(series(), opts, Some(m), None)?;
+            let (s, m) = rainflow_series(series().map_err(io)?, opts, Some(m), None)?;
             if let (Some(w), Some(m)) = (csv, m) {
                 write_rows(w, &m.rows())?;
             }
