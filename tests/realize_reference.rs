@@ -19,8 +19,6 @@ fn params(road: char, v: f64) -> Params {
     }
 }
 
-/// Z_k of the module docs, rebuilt from the definitions: A_k = √(2·S_df·Δω), φ_k = 2π·u_k with
-/// two draws per line.
 /// The force lines H_F(iω_k)·Z_k of the reference road lines, with H_F from the core at any ω.
 fn reference_force_lines(p: &Params, road: &[(f64, C64)]) -> Vec<(f64, C64)> {
     let spectral = Spectral::new(
@@ -34,6 +32,8 @@ fn reference_force_lines(p: &Params, road: &[(f64, C64)]) -> Vec<(f64, C64)> {
     road.iter().map(|&(w, z)| (w, spectral.h_F(w, p.v) * z)).collect()
 }
 
+/// Z_k of the module docs, rebuilt from the definitions: A_k = √(2·S_df·Δω), φ_k = 2π·u_k with
+/// two draws per line.
 fn reference_road_lines(p: &Params, opts: &RealizeOptions) -> Vec<(f64, C64)> {
     let exc = Excitation {
         road: p.road,

@@ -12,6 +12,10 @@ export KINGPIN_PYTHON="$venv/bin/python"
 echo "== cross toolchain"
 ./packaging/setup_cross.sh
 
+# rustfmt, clippy and valgrind (skips what is installed; under CI=true a missing tool fails here).
+echo "== test tools"
+bash tests/setup_tools.sh
+
 echo "== cargo test"
 cargo test --profile ci-test --locked 2>&1
 
@@ -19,6 +23,9 @@ echo "== lint (rustfmt, clippy with warnings as errors)"
 if cargo fmt --version > /dev/null 2>&1 && cargo clippy --version > /dev/null 2>&1; then
   cargo fmt --check
   cargo clippy --profile ci-test --locked --all-targets -- -D warnings 2>&1
+elif [ "${CI:-}" = "true" ]; then
+  echo "lint: rustfmt or clippy is not installed with this toolchain: CI must lint" >&2
+  exit 1
 else
   echo "lint: rustfmt or clippy is not installed with this toolchain; lint NOT run" >&2
 fi

@@ -55,8 +55,9 @@ impl Kinematics {
         let z_4 = z_T - alpha_T * p.L_4T; // (7)
         let z_5 = z_T + alpha_T * p.L_T5; // (8)
         let z_6 = z_T + alpha_T * p.L_T6(); // (9)
-                                            // z_1 and z_2 are generalized coordinates; (14) and (15) confirm z_1 = z_S − α_S·L_1S
-                                            // and z_2 = z_S + α_S·L_S2, which the rows above reproduce exactly.
+
+        // z_1 and z_2 are generalized coordinates; (14) and (15) confirm z_1 = z_S − α_S·L_1S
+        // and z_2 = z_S + α_S·L_S2, which the rows above reproduce exactly.
         Kinematics {
             z_S,
             alpha_S,

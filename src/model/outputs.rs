@@ -5,7 +5,7 @@
 //! semitrailer, positive upward (Fig. 6); the static part F_stat is added apart.
 #![allow(non_snake_case)]
 
-use super::kinematics::{q, Kinematics, Row, NQ, NZETA};
+use super::kinematics::{q, Kinematics, Row, NZETA};
 use super::params::Params;
 use nalgebra::SVector;
 
@@ -48,10 +48,6 @@ impl OutputRow {
         self.c_q.dot(q) + self.c_v.dot(qd) + self.c_a.dot(qdd) + self.d.dot(zeta) + self.d_v.dot(zeta_dot)
     }
 }
-
-/// Identifies an output; the index into [`output_table`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct OutputId(pub usize);
 
 /// A named output.
 #[derive(Debug, Clone)]
@@ -187,6 +183,5 @@ pub fn output_table(p: &Params, kin: &Kinematics) -> Vec<Output> {
         );
     }
     debug_assert_eq!(out[F_INDEX].name, "F");
-    let _ = NQ;
     out
 }

@@ -45,12 +45,9 @@ impl Synthesizer {
         }
     }
 
-    pub fn len(&self) -> usize {
+    /// Grid size n (≥ 2 by construction).
+    pub fn grid_size(&self) -> usize {
         self.n
-    }
-
-    pub fn is_empty(&self) -> bool {
-        false
     }
 
     fn check(&self, coeffs: &[C64]) {

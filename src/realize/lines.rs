@@ -1,4 +1,4 @@
-//! The road's line spectrum: Z_k = A_k·e^{iφ_k} on ω_k = k·2π·df (see the module docs above).
+//! The road's line spectrum: Z_k = A_k·e^{iφ_k} on ω_k = k·2π·df (see the `realize` module docs).
 #![allow(non_snake_case)]
 
 use super::prng::Xoshiro256StarStar;

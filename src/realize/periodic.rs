@@ -34,7 +34,7 @@ impl PeriodicSignal {
     pub fn from_lines(coeffs: &[C64], period: f64, synth: &mut Synthesizer) -> PeriodicSignal {
         PeriodicSignal {
             period,
-            h: period / synth.len() as f64,
+            h: period / synth.grid_size() as f64,
             grid: synth.values_and_slopes(coeffs),
         }
     }

@@ -45,7 +45,7 @@ pub enum RoadSource {
     SixInputs,
     /// 2: the external front-axle input ζ_1 only; axles 2..6 see it delayed by θ_k, eqs. (26)–(30).
     FrontAxleDelayed,
-    /// 3: a generated road (filled in by the generator issue; the sim asks a `RoadProfile`).
+    /// 3: the internal generated road, a `RoadProfile` (realize/: streaming or periodic).
     Generated,
 }
 
@@ -527,10 +527,6 @@ impl Simulator {
     /// Their slopes dζ_k/dt [m/s] (the hold slopes; road source 3: the profile's slopes).
     pub fn applied_road_slopes(&self) -> [f64; NZETA] {
         self.zeta_dot
-    }
-    /// Time resolution of the road source 2 history [s] (None for the other sources).
-    pub fn delay_resolution(&self) -> Option<f64> {
-        self.delay.as_ref().map(|d| d.resolution())
     }
     /// Matrix exponentials computed so far (one per step-size cache miss).
     pub fn discretizations_computed(&self) -> u64 {

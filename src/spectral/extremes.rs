@@ -1,10 +1,11 @@
 //! Extremes of F over a test duration, from the spectral moments of S_F (beyond the paper).
 //!
 //! The paper's extremes F_stat ± 3σ_F, eq. (70), do not depend on how long the load acts. A
-//! durability test or a drive file does: at ν_0 ≈ 2 crossings per second, F passes 3σ_F about
-//! 80 times an hour. For a stationary Gaussian F (a linear model under a Gaussian road) Rice's
-//! formula gives the rate of up-crossings of a level a, and the Poisson approximation of high
-//! up-crossings the distribution of the largest value over a duration T:
+//! durability test or a drive file does: at ν_0 ≈ 6–8 crossings per second (the paper's model,
+//! road C at 5–25 m/s), F passes 3σ_F some 250–330 times an hour. For a stationary Gaussian F
+//! (a linear model under a Gaussian road) Rice's formula gives the rate of up-crossings of a
+//! level a, and the Poisson approximation of high up-crossings the distribution of the largest
+//! value over a duration T:
 //!
 //! - ν_0 = √(m_2/m_0)/2π, zero up-crossings per second; ν_p = √(m_4/m_2)/2π, peaks per second;
 //!   α_2 = m_2/√(m_0·m_4) = ν_0/ν_p, the irregularity factor (1 = narrow band);

@@ -1077,11 +1077,16 @@ fn fuzz_long() {
 
 /// Negative control for the sanitizer runs: frees an instance twice, a C programming error the
 /// FMU cannot detect. Under AddressSanitizer this test must be reported ("attempting
-/// double-free"); it shows that the sanitizer sees the FMU's own allocations. Never run it
-/// without a sanitizer.
+/// double-free"); it shows that the sanitizer sees the FMU's own allocations. Without a
+/// sanitizer it is undefined behaviour, so it does nothing unless KINGPIN_SANITIZER=1 says
+/// the binary is instrumented (`--include-ignored` alone does not run it).
 #[test]
 #[ignore]
 fn sanitizer_control_double_free() {
+    if std::env::var("KINGPIN_SANITIZER").as_deref() != Ok("1") {
+        eprintln!("sanitizer_control_double_free: KINGPIN_SANITIZER=1 not set: not run (undefined behaviour without a sanitizer)");
+        return;
+    }
     let fmu = Fmu::new("control");
     unsafe {
         fmi2FreeInstance(fmu.c);

@@ -15,6 +15,11 @@ from fmu_support import ROOT, unzip_dir
 CODE = pathlib.Path(os.path.dirname(fmpy.__file__)) / "c-code"
 SO = pathlib.Path(unzip_dir()) / "binaries" / "linux64" / "TractorSemitrailer.so"
 VALGRIND = shutil.which("valgrind")
+# Under CI=true valgrind must be there (tests/setup_tools.sh installs it): a missing tool fails
+# the run instead of skipping the memory checks.
+if VALGRIND is None and os.environ.get("CI") == "true":
+    pytest.fail("valgrind is not installed, and CI=true requires the memory checks "
+                "(tests/setup_tools.sh installs it)", pytrace=False)
 
 
 @pytest.fixture(scope="module")
