@@ -55,6 +55,21 @@ impl From<ParamError> for ModelError {
 }
 
 /// A prepared model: everything that depends on the parameters only, computed once.
+///
+/// The default parameters (section 4.1, with the corrected trailer tire stiffness) give the
+/// paper's natural frequencies, eq. (74):
+///
+/// ```
+/// use kingpin::model::{Model, Params};
+///
+/// let model = Model::new(&Params::default())?;
+/// let f = model.natural_frequencies(); // Hz, ascending
+/// let eq_74 = [1.28, 1.62, 1.95, 11.01, 11.02, 11.04, 11.04, 11.05, 12.29];
+/// for (fi, printed) in f.iter().zip(eq_74) {
+///     assert_eq!((fi * 100.0).round() / 100.0, printed);
+/// }
+/// # Ok::<(), kingpin::model::ModelError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct Model {
     pub params: Params,

@@ -123,6 +123,28 @@ const HEADER: usize = 7 + NX + 2 * NZETA;
 
 /// The integrator: state x = [q; p] of `model::state_space`, inputs, time, caches.
 /// Every allocation happens in `new`; `do_step`, `output`, `set_*` never allocate.
+///
+/// A 1 cm step under all six wheels at once lifts the vehicle as a whole: the dynamic kingpin
+/// force F rings while the suspensions settle, then returns to zero (a uniform lift changes no
+/// spring force at the new equilibrium):
+///
+/// ```
+/// use kingpin::model::{Model, Params, F_INDEX};
+/// use kingpin::sim::{RoadSource, Simulator};
+///
+/// let model = Model::new(&Params::default())?;
+/// let mut sim = Simulator::new(&model, RoadSource::SixInputs, None, 0.0)?;
+/// sim.do_step(1e-3)?; // at rest on the flat road
+/// sim.set_inputs(&[0.01; 6])?;
+/// let mut peak = 0.0_f64;
+/// for _ in 0..30_000 {
+///     sim.do_step(1e-3)?;
+///     peak = peak.max(sim.output(F_INDEX).abs());
+/// }
+/// assert!(peak > 1e3, "the step excites the body: {peak} N");
+/// assert!(sim.output(F_INDEX).abs() < 1e-6 * peak, "settled after 30 s");
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub struct Simulator {
     model: Model,
     source: RoadSource,

@@ -107,6 +107,22 @@ impl AnalysisRow {
 }
 
 /// A model prepared for spectral work on one frequency grid.
+///
+/// σ_F of eq. (69) for ISO 8608 roads: each class up multiplies S_d0 by 4, so σ_F doubles
+/// exactly (the model is linear), and it grows with speed (the paper's Fig. 12):
+///
+/// ```
+/// use kingpin::model::Params;
+/// use kingpin::road::IsoClass;
+/// use kingpin::spectral::{Spectral, SpectralOptions};
+///
+/// let spectral = Spectral::new(&Params::default(), SpectralOptions::default())?;
+/// let road = |c: &str| IsoClass::from_letter(c).unwrap().road();
+/// let (c20, d20) = (spectral.sigma_F(&road("C"), 20.0)?, spectral.sigma_F(&road("D"), 20.0)?);
+/// assert!((d20 / c20 - 2.0).abs() < 1e-12);
+/// assert!(spectral.sigma_F(&road("C"), 25.0)? > c20);
+/// # Ok::<(), kingpin::spectral::SpectralError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct Spectral {
     pub model: Model,
