@@ -1,5 +1,5 @@
 //! The `kingpin` command line on clap (derive): one definition gives the parser, the `--help`
-//! text and (through `tests/readme_cli.rs`) the README's command-line block.
+//! text and (through `tests/cli/readme_cli.rs`) the README's command-line block.
 //!
 //! Every error, from clap or from our own validation, goes to stderr and exits with status 2;
 //! `--help` and `--version` go to stdout with status 0.

@@ -9,7 +9,7 @@
 //! The 30×30 exponential is scaling and squaring with the degree-13 Padé approximant (Higham
 //! 2005, the algorithm behind nalgebra's and scipy's `expm`), computed in a workspace that is
 //! allocated once with the cache: a cache miss recomputes without touching the heap
-//! (`tests/sim_alloc.rs`) and within a 64 KB thread stack (`tests/sim_exact.rs`; nalgebra's
+//! (`tests/sim_alloc.rs`) and within a 64 KB thread stack (`tests/core/sim_exact.rs`; nalgebra's
 //! `exp()` needs ~250 KB of stack for this size, too much for an importer's worker thread). The result is then
 //! transformed to the modal coordinates of [`Basis`] when there is one, where Φ is block
 //! diagonal.

@@ -1,5 +1,5 @@
 //! The `kingpin` command line: output formats, defaults and error reporting.
-mod cli_support;
+use crate::cli_support;
 use cli_support::kingpin;
 
 #[test]

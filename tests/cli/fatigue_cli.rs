@@ -1,5 +1,8 @@
 //! `kingpin rainflow` and `kingpin fatigue`: the CLI gives the library's cycles and DEL exactly,
 //! reads RPC III as it reads CSV, and refuses bad input with exit status 2 naming the flag.
+use crate::cli_support;
+use crate::road_support;
+use cli_support::kingpin;
 use kingpin::fatigue::spectral::{fatigue_table, FatigueOptions};
 use kingpin::fatigue::{rainflow, SnOptions};
 use kingpin::model::Params;
@@ -7,9 +10,6 @@ use kingpin::road::IsoClass;
 use kingpin::rpc3::{self, ChannelInfo, WriteOptions};
 use kingpin::spectral::{Spectral, SpectralOptions};
 use std::path::PathBuf;
-mod cli_support;
-mod road_support;
-use cli_support::kingpin;
 
 fn temp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("kingpin-fatigue-cli-{}", std::process::id()));

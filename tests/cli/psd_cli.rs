@@ -2,9 +2,9 @@
 //! last digit in analyze, extremes, spectra and realize; other roads follow eq. (63) (σ_F ∝
 //! √S_d0); errors name the flag. And the fitted line of a profile (`--use-fit`) is the same
 //! road as `--psd` with the fitted S_d0, w printed by `kingpin road --csv`.
-mod cli_support;
+use crate::cli_support;
+use crate::road_support;
 use cli_support::kingpin;
-mod road_support;
 use road_support::{synthesize, tmp, write_profile};
 
 fn ok(args: &[&str]) -> String {

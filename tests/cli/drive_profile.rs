@@ -1,9 +1,9 @@
 //! `kingpin drive --profile`: the axles see the footprint-averaged profile delayed by their
 //! distance behind axle 1, the run starts at rest, std(F) on 20 km of class C equals the
 //! spectral σ_F of the same PSD, bad input exits 2 with nothing written.
-mod cli_support;
+use crate::cli_support;
+use crate::road_support;
 use cli_support::kingpin;
-mod road_support;
 use kingpin::model::Preset;
 use road_support::{synthesize_band, tmp, write_profile};
 use std::f64::consts::PI;
@@ -90,8 +90,8 @@ fn std_f_on_20_km_of_class_c_equals_the_spectral_sigma_f() {
     let n = 400_000;
     let band = (2.0 * PI / 100.0, 2.0 * PI / 0.1);
     let z = synthesize_band(16e-6, 2.0, n, dx, 2024, band);
-    let path = write_profile("c20km.csv", &z, dx);
-    let out = tmp("c20km.rsp");
+    let path = write_profile("c20km_drive.csv", &z, dx);
+    let out = tmp("c20km_drive.rsp");
     let (code, _, err) = kingpin(&[
         "drive",
         "--profile",

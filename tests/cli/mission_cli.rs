@@ -1,10 +1,10 @@
 //! `kingpin mission`: damage adds over segments (Miner), one segment reproduces `kingpin
 //! fatigue`, the rig hours are the life damage over the rig segment's damage rate, and bad files
 //! are refused by name with exit status 2.
-use std::path::PathBuf;
-mod cli_support;
-mod road_support;
+use crate::cli_support;
+use crate::road_support;
 use cli_support::kingpin;
+use std::path::PathBuf;
 
 fn temp(name: &str, text: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("kingpin-mission-cli-{}", std::process::id()));

@@ -3,6 +3,7 @@
 //! value against counts in long realizations of F (the time series of `realize`).
 #![allow(non_snake_case)]
 
+use crate::close_support::assert_close;
 use kingpin::model::{Model, Params, F_INDEX};
 use kingpin::realize::{Realization, RealizeOptions};
 use kingpin::road::{Excitation, IsoClass};
@@ -52,7 +53,7 @@ fn moments_equal_a_brute_force_reference() {
             ("m2", fast.m2, slow[1]),
             ("m4", fast.m4, slow[2]),
         ] {
-            assert!(((a - b) / b).abs() < 5e-4, "{road} {v}: {name} {a} vs {b}");
+            assert_close(&format!("{road} {v}: {name}"), a, b, 5e-4, 0.0);
         }
         assert_eq!(fast.sigma(), spectral.sigma_F(&p.road, v).unwrap());
     }

@@ -4,9 +4,9 @@
 //! what it refuses names the file.
 //!
 //! 1e5 cases in the normal run; the long run of 1e6:
-//! `KINGPIN_CRG_FUZZ_CASES=1000000 cargo test --profile ci-test --test crg_fuzz`
+//! `KINGPIN_CRG_FUZZ_CASES=1000000 cargo test --profile ci-test --test core crg_fuzz`
 //! (`KINGPIN_CRG_FUZZ_SEED` picks another sequence).
-mod fuzz_support;
+use crate::fuzz_support;
 use fuzz_support::Rng;
 use kingpin::road::crg::{from_crg_bytes, Track};
 

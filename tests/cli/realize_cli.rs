@@ -2,13 +2,13 @@
 //! σ, the refinement of df for long files, and the errors.
 #![allow(non_snake_case)]
 
+use crate::cli_support;
+use cli_support::kingpin;
 use kingpin::model::Params;
 use kingpin::realize::{GeneratedRoad, RealizeOptions};
 use kingpin::road::IsoClass;
 use kingpin::sim::RoadProfile;
 use std::path::PathBuf;
-mod cli_support;
-use cli_support::kingpin;
 
 fn temp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("kingpin-realize-cli-{}", std::process::id()));

@@ -4,10 +4,10 @@
 //! nothing.
 #![allow(non_snake_case)]
 
+use crate::cli_support;
+use cli_support::kingpin;
 use kingpin::model::Params;
 use std::path::PathBuf;
-mod cli_support;
-use cli_support::kingpin;
 
 fn temp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("kingpin-vehicle-cli-{}", std::process::id()));

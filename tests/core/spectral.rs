@@ -1,6 +1,7 @@
 //! The spectral path against an independent slow reference and against physical limits.
 #![allow(non_snake_case)]
 
+use crate::close_support::assert_close;
 use kingpin::model::{Model, Params, Road};
 use kingpin::road::{footprint_gain, Excitation, IsoClass};
 use kingpin::spectral::{reference, six_input, Spectral, SpectralOptions, C64};
@@ -125,7 +126,7 @@ fn sigma_has_converged_on_the_default_grid() {
         let road = IsoClass::from_letter(road).unwrap().road();
         for v in [5.0, 10.0, 15.0, 20.0, 25.0] {
             let (sa, sb) = (a.sigma_F(&road, v).unwrap(), b.sigma_F(&road, v).unwrap());
-            assert!(((sa - sb) / sb).abs() < 5e-4, "v = {v}: {sa} vs {sb}");
+            assert_close(&format!("sigma_F at v = {v}"), sa, sb, 5e-4, 0.0);
         }
     }
 }
@@ -160,7 +161,7 @@ fn sigma_equals_brute_force_reference() {
     for v in [5.0, 20.0] {
         let fast = spectral.sigma_F(&road, v).unwrap();
         let slow = sigma_slow(&params, &road, v, 20.0, 40000);
-        assert!(((fast - slow) / slow).abs() < 2e-4, "v = {v}: {fast} vs {slow}");
+        assert_close(&format!("sigma_F at v = {v}"), fast, slow, 2e-4, 0.0);
     }
 }
 
@@ -175,7 +176,7 @@ fn analyze_table_equals_single_sigma_calls_and_scales_with_road_class() {
     let rows = spectral.analyze(&roads, &speeds).unwrap();
     for (i, r) in rows.iter().enumerate() {
         let direct = spectral.sigma_F(&roads[i / 3], speeds[i % 3]).unwrap();
-        assert!(((r.sigma_F - direct) / direct).abs() < 1e-12);
+        assert_close("sigma_F of the table", r.sigma_F, direct, 1e-12, 0.0);
         assert!((r.F_max() - r.F_stat - 3.0 * r.sigma_F).abs() < 1e-9 * r.F_stat);
         assert!((r.F_stat - r.F_min() - 3.0 * r.sigma_F).abs() < 1e-9 * r.F_stat);
     }
@@ -218,7 +219,7 @@ fn road_psd_conventions() {
             exc.S_df(lo * 17.0 + (i as f64 + 0.5) * d) * d
         })
         .sum();
-    assert!(((spatial - temporal) / spatial).abs() < 1e-9);
+    assert_close("variance, temporal against spatial", temporal, spatial, 1e-9, 0.0);
     // Outside the wavelength band the PSD is zero; the footprint filter is sin(x)/x.
     assert_eq!(exc.S_df_spatial(lo * 0.99), 0.0);
     assert_eq!(exc.S_df_spatial(hi * 1.01), 0.0);

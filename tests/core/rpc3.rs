@@ -5,7 +5,7 @@
 //! The independent reader (PyPI rpc3-file) is in tests/python/test_rpc3.py.
 #![allow(non_snake_case)]
 
-mod fuzz_support;
+use crate::fuzz_support;
 use fuzz_support::Rng;
 use kingpin::model::Params;
 use kingpin::realize::drive_file::DriveFile;

@@ -6,6 +6,7 @@
 // The reference constants are quoted with all their published digits.
 #![allow(clippy::excessive_precision)]
 
+use crate::close_support::assert_close;
 use kingpin::fatigue::gamma::{gamma, ln_gamma};
 use kingpin::fatigue::rainflow::count;
 use kingpin::fatigue::spectral::{
@@ -97,8 +98,8 @@ fn moments_equal_a_brute_force_reference_and_the_sigma_quadrature() {
             ("m2", fast.m2, slow[2]),
             ("m4", fast.m4, slow[3]),
         ] {
-            // As tests/extremes.rs: the two quadratures differ by < 5e-4.
-            assert!(((a - b) / b).abs() < 5e-4, "{road} {v}: {name} {a} vs {b}");
+            // As tests/core/extremes.rs: the two quadratures differ by < 5e-4.
+            assert_close(&format!("{road} {v}: {name}"), a, b, 5e-4, 0.0);
         }
         // The same band and quadrature as sigma_F and the crossing rates: bit for bit.
         let even = spectral.moments(&p.road, v).unwrap();
@@ -278,7 +279,13 @@ fn table_rows_and_header() {
             .fatigue_moments(&IsoClass::from_letter(&r.road).unwrap().road(), r.v)
             .unwrap();
         let d = SpectralDel::new(&direct, opts.sn, opts.duration).unwrap();
-        assert!((r.del.del_dirlik() / d.del_dirlik() - 1.0).abs() < 1e-13);
+        assert_close(
+            "DEL_dirlik of the table",
+            r.del.del_dirlik(),
+            d.del_dirlik(),
+            1e-13,
+            0.0,
+        );
         assert_eq!(r.csv_row().split(',').count(), 12);
         assert!(r
             .csv_row()

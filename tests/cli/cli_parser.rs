@@ -1,6 +1,6 @@
 //! The clap front end: `--flag=value` and `--flag value` are the same, and every error (clap's
 //! usage errors and our own validation) goes to stderr, names the flag, and exits with 2.
-mod cli_support;
+use crate::cli_support;
 use cli_support::kingpin;
 
 /// Runs `args` in both spellings: `--flag value` as given, and `--flag=value` for every flag

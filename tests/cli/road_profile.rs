@@ -2,9 +2,9 @@
 //! the PSD of eq. (63), summed by an inverse FFT: independent of the crate's generator and of
 //! its Welch code) are classified into their ISO 8608 class, with S_d0 and w recovered; bad
 //! profiles exit with status 2 and name file:line; the profile as a road in analyze.
-mod cli_support;
+use crate::cli_support;
+use crate::road_support;
 use cli_support::kingpin;
-mod road_support;
 use road_support::{synthesize, tmp, write_profile};
 use std::f64::consts::PI;
 use std::path::Path;

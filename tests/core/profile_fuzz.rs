@@ -4,9 +4,9 @@
 //! is finite and ≥ 0, and a fit is finite or an error.
 //!
 //! 1e5 cases in the normal run (a few seconds); the long run of 1e6:
-//! `KINGPIN_PROFILE_FUZZ_CASES=1000000 cargo test --profile ci-test --test profile_fuzz`
+//! `KINGPIN_PROFILE_FUZZ_CASES=1000000 cargo test --profile ci-test --test core profile_fuzz`
 //! (`KINGPIN_PROFILE_FUZZ_SEED` picks another sequence).
-mod fuzz_support;
+use crate::fuzz_support;
 use fuzz_support::Rng;
 use kingpin::road::drive::FilteredProfile;
 use kingpin::road::profile::{self, Profile};
