@@ -198,7 +198,7 @@ pub struct RealizeArgs {
     /// Speed in m/s
     #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
     pub speed: f64,
-    /// Seed of the random phases (an integer 0..2^64-1)
+    /// Seed of the random phases (an integer 0..2147483647, as the FMU's seed)
     #[arg(long, value_name = "N", value_parser = parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
     /// Length of the file in s [default: 1/df]
@@ -650,9 +650,13 @@ fn parse_one_speed(s: &str) -> Result<f64, String> {
     }
 }
 
+/// Seeds are 0..=2^31-1, the FMU's `seed` range, so a CLI run can be reproduced in the FMU.
 fn parse_seed(s: &str) -> Result<u64, String> {
-    s.parse()
-        .map_err(|_| format!("{s:?} is not an integer 0..2^64-1"))
+    let max = kingpin::realize::MAX_SEED;
+    match s.parse::<u64>() {
+        Ok(n) if n <= max => Ok(n),
+        _ => Err(format!("{s:?} is not an integer 0..{max} (the FMU's seed range)")),
+    }
 }
 
 fn parse_amplitudes(s: &str) -> Result<kingpin::realize::Amplitudes, String> {

@@ -386,7 +386,7 @@ fn rainflow_series(
             let opts = RealizeOptions {
                 f_max,
                 df: 1.0 / seconds,
-                seed: td.seed.wrapping_add(n as u64 - 1),
+                seed: td.seed + n as u64 - 1,
                 ..Default::default()
             };
             let file = DriveFile::new(params, &opts, Some(seconds), 1.0 / TIME_DOMAIN_RATE)
@@ -425,6 +425,15 @@ pub fn evaluate(
             return Err(format!(
                 "--td-hours = {}: must be a duration > 0 in hours",
                 td.hours
+            ));
+        }
+        let last = td.seed + m.segments.len() as u64 - 1;
+        if last > kingpin::realize::MAX_SEED {
+            return Err(format!(
+                "--seed = {}: segment {} would use seed {last}, beyond the seed range 0..{}",
+                td.seed,
+                m.segments.len(),
+                kingpin::realize::MAX_SEED
             ));
         }
     }

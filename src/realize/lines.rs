@@ -8,6 +8,10 @@ use crate::road::Excitation;
 use crate::spectral::C64;
 use std::f64::consts::PI;
 
+/// The largest seed: 2³¹ − 1, so that every seed of the CLI is also a seed of the FMU (an FMI
+/// Integer, 32-bit signed in FMI 2.0 and Int32 in FMI 3.0; declared min 0, max this).
+pub const MAX_SEED: u64 = i32::MAX as u64;
+
 /// 20 Hz over 1025 lines: the paper's 51.25 s realization.
 pub const DEFAULT_DF: f64 = 20.0 / 1025.0;
 

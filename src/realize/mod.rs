@@ -53,7 +53,7 @@ pub mod realization;
 pub mod road_profile;
 pub mod stream;
 
-pub use lines::{Amplitudes, RealizeOptions, RoadLines, DEFAULT_DF};
+pub use lines::{Amplitudes, RealizeOptions, RoadLines, DEFAULT_DF, MAX_SEED};
 pub use periodic::PeriodicSignal;
 pub use playback::Playback;
 pub use realization::Realization;
