@@ -114,7 +114,15 @@ fn every_error_exits_2_on_stderr_and_names_the_flag() {
         // 2^31: beyond the FMU's seed range (an FMI Integer), so beyond the CLI's.
         (
             &[
-                "realize", "--road", "C", "--speed", "20", "--seed", "2147483648", "-o", "x.csv",
+                "realize",
+                "--road",
+                "C",
+                "--speed",
+                "20",
+                "--seed",
+                "2147483648",
+                "-o",
+                "x.csv",
             ],
             "--seed",
         ),
