@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TractorSemitrailer" guid="{ac07d50d-e6d9-8219-5203-001a926e722a}" description="Tractor-semitrailer, 9-DOF pitch-plane model: road roughness to the dynamic vertical kingpin force F" version="0.1.0" generationTool="kingpin 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TractorSemitrailer" guid="{60a545ed-32c6-ca1b-96d0-07c6c1dcea9c}" description="Tractor-semitrailer, 9-DOF pitch-plane model: road roughness to the dynamic vertical kingpin force F" version="0.1.0" generationTool="kingpin 0.1.0 (fmu-gen, tools/src/fmi2_xml.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TractorSemitrailer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">

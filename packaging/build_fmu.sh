@@ -27,15 +27,16 @@ build_win64() {
 
 rm -rf "$stage"
 mkdir -p "$stage/documentation"
-# The committed model description must be what the code generates (the binary checks the GUID).
-cargo run --release --locked --quiet --bin fmu-gen -- check
+# The committed generated files (model description, C header, compiled-in table, frozen VRs) must be
+# what the code generates (the binary checks the GUID). fmu-gen is the workspace member tools/.
+cargo run --release --locked --quiet -p kingpin-tools --bin fmu-gen -- check
 cp modelDescription/modelDescription.xml "$stage/modelDescription.xml"
 # documentation/index.html shows |H_F| and S_F inline: the SVGs come from `kingpin plot` (the
 # plotting crates belong to the CLI only, never to the FMU library).
 figures="$out_dir/figures"
 rm -rf "$figures"
 cargo run --release --locked --quiet -p kingpin-cli --bin kingpin -- plot --out "$figures" > /dev/null
-cargo run --release --locked --quiet --bin fmu-gen -- doc "$stage/documentation/index.html" \
+cargo run --release --locked --quiet -p kingpin-tools --bin fmu-gen -- doc "$stage/documentation/index.html" \
   "$figures/fig10_H_F.svg" "$figures/fig11_S_F.svg"
 for p in $platforms; do
   if ! declare -F "build_$p" > /dev/null; then

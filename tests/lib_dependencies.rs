@@ -1,5 +1,6 @@
-//! The library (rlib and the cdylib FMU binary) depends on none of the command line's crates:
-//! the argument parser and the file readers belong to the workspace member `cli/` only.
+//! The library (rlib and the cdylib FMU binary) depends on none of the command line's crates
+//! (the argument parser and the file readers belong to the workspace member `cli/` only) and
+//! none of the generator's (the XML writer belongs to `tools/`, package kingpin-tools).
 use std::process::Command;
 
 /// The names of the packages in the normal (non-dev, non-build) dependency tree of `package`.
@@ -59,6 +60,47 @@ fn the_library_has_no_cli_dependency() {
             !lib.iter().any(|d| d == name),
             "the kingpin library depends on {name}: {lib:?}"
         );
+    }
+}
+
+/// Crates of the generator `fmu-gen` (modelDescription.xml, the C header): not in the FMU binary.
+const GENERATOR_ONLY: [&str; 2] = ["quick-xml", "cbindgen"];
+
+#[test]
+fn the_library_has_no_generator_dependency() {
+    let lib = normal_dependencies("kingpin");
+    for name in GENERATOR_ONLY {
+        assert!(
+            !lib.iter().any(|d| d == name),
+            "the kingpin library (the FMU's cdylib) depends on {name}: {lib:?}"
+        );
+    }
+}
+
+#[test]
+fn the_library_has_no_build_script_and_no_build_dependency() {
+    // The C header is written by fmu-gen, not generated at build time (cbindgen, build.rs).
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    assert!(!root.join("build.rs").exists(), "build.rs is back");
+    let out = Command::new(env!("CARGO"))
+        .args([
+            "tree", "--locked", "-e", "build", "--prefix", "none", "--format", "{p}", "-p", "kingpin",
+        ])
+        .current_dir(root)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8(out.stdout).unwrap();
+    let packages: Vec<&str> = text.lines().filter_map(|l| l.split_whitespace().next()).collect();
+    assert_eq!(packages, ["kingpin"], "build dependencies of kingpin: {text}");
+}
+
+#[test]
+fn the_check_sees_the_generator_dependencies_where_they_are() {
+    // The same query on the generator finds the XML writer, so the check above can fail.
+    let tools = normal_dependencies("kingpin-tools");
+    for name in ["kingpin", "quick-xml"] {
+        assert!(tools.iter().any(|d| d == name), "{name} not in {tools:?}");
     }
 }
 

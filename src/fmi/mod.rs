@@ -3,12 +3,13 @@
 //! Call flow: importer → `exports` (C ABI: pointer checks, panic guard, state check) →
 //! [`instance::Instance`] (safe: parameters, inputs, state machine, logging) →
 //! [`crate::sim::Simulator`] (time-domain integration) and [`crate::spectral`] (calculated
-//! parameters). [`variables`] is the one table all of it, `modelDescription.xml`
-//! ([`model_description`]), the C header ([`vr`]) and the documentation ([`doc_html`]) derive
-//! from.
+//! parameters). [`variables`] reads the one variable table, compiled in as static data
+//! ([`table_gen`], with the GUID); [`vr`] holds its value references as Rust constants.
+//!
+//! Those two files are written by `fmu-gen` (workspace member `tools/`, package kingpin-tools),
+//! which also writes `modelDescription.xml`, `include/kingpin_fmu.h` and the documentation
+//! from the same table; the library does not depend on it.
 
-pub mod codegen;
-pub mod doc_html;
 pub mod engine;
 #[allow(unsafe_code)]
 pub mod exports;
@@ -19,5 +20,6 @@ pub mod state_machine;
 // Generated (fmu-gen): kept exactly as written so the drift test can compare it.
 #[rustfmt::skip]
 pub mod table_gen;
+pub mod variable;
 pub mod variables;
 pub mod vr;

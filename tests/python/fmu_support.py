@@ -84,7 +84,7 @@ def initialized(road_source=1, reals=None, integers=None, log=None):
 
 
 def cargo_bin(name, *args):
-    """stdout of a binary of this crate (built in release mode like the FMU)."""
+    """stdout of a binary of this workspace (kingpin, fmu-gen; built in release mode like the FMU)."""
     r = subprocess.run(
         ["cargo", "run", "--release", "--locked", "--quiet", "--bin", name, "--", *args],
         cwd=ROOT, capture_output=True, text=True, check=False,

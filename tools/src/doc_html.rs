@@ -1,7 +1,9 @@
 //! `documentation/index.html` of the FMU: variables, modes, conventions, paper reference.
 
-use super::model_description::{guid, MODEL_IDENTIFIER};
-use super::variables::{self, c_name, vr_base, VarType};
+use crate::rust_source::c_name;
+use crate::table::group;
+use kingpin::fmi::model_description::{guid, MODEL_IDENTIFIER, VERSION};
+use kingpin::fmi::variables::{self, VarType};
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -121,7 +123,8 @@ their held end values and the slopes expire.</li>
 refused with a logged error naming the parameter.</p>
 
 <h2>Value references</h2>
-<p>Stable, grouped: inputs from {i}, outputs of the core from {o} (F = {o}), F_total = {fo},
+<p>Frozen (a shipped value reference never changes or is reused; the FMU's source keeps them in
+the append-only list <code>modelDescription/value_references.txt</code>), grouped: inputs from {i}, outputs of the core from {o} (F = {o}), F_total = {fo},
 calculated parameters from {c}, model parameters from {p}, further Real parameters from {fp},
 Integer parameters from {ip}. C/C++: <code>#include "kingpin_fmu.h"</code> defines
 <code>KINGPIN_VR_&lt;name&gt;</code> for each (characters other than letters, digits and _ dropped,
@@ -139,14 +142,14 @@ logStatusError, logStatusWarning, logCalls.</p>
 "#,
         id = MODEL_IDENTIFIER,
         guid = guid(),
-        ver = env!("CARGO_PKG_VERSION"),
-        i = vr_base::INPUT,
-        o = vr_base::OUTPUT,
-        fo = vr_base::FMU_OUTPUT,
-        c = vr_base::CALCULATED + 1,
-        p = vr_base::PARAM,
-        fp = vr_base::FMU_PARAM,
-        ip = vr_base::INTEGER,
+        ver = VERSION,
+        i = group::INPUT.first,
+        o = group::OUTPUT.first,
+        fo = group::FMU_OUTPUT.first,
+        c = group::CALCULATED.first,
+        p = group::PARAM.first,
+        fp = group::FMU_PARAM.first,
+        ip = group::INTEGER.first,
         rows = rows,
         figs = figs
     )

@@ -1,15 +1,17 @@
 //! `fmu-gen`: writes or checks the committed generated files of the FMU, and writes its
 //! documentation page.
 //!
-//!   fmu-gen write        regenerate modelDescription.xml, src/fmi/table_gen.rs, src/fmi/vr.rs,
-//!                        include/kingpin_fmu.h
-//!   fmu-gen check        exit 1 if any committed file differs from the code
+//!   fmu-gen write        regenerate modelDescription/modelDescription.xml, include/kingpin_fmu.h,
+//!                        src/fmi/table_gen.rs, src/fmi/vr.rs; append new variables to
+//!                        modelDescription/value_references.txt (their frozen VRs)
+//!   fmu-gen check        exit 1 if any committed file differs from the code, or a variable is
+//!                        missing from the frozen list
 //!   fmu-gen doc PATH [FIGURE.svg ..]
 //!                        write documentation/index.html to PATH, with the given SVG files
 //!                        (`kingpin plot` writes them) inline, captioned by their file names
 //!   fmu-gen hf SPEED F1,F2,..   print the core's H_F(i·2πf) at speed SPEED [m/s] as CSV
 //!                        (f_hz,re,im): the reference the FMU's sine-response test compares with
-use kingpin::fmi::{codegen, doc_html};
+use kingpin_tools::{codegen, doc_html, frozen};
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -30,39 +32,38 @@ fn doc(path: &str, svgs: &[&str]) -> Result<(), String> {
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let root = codegen::repo_root();
     match args.iter().map(String::as_str).collect::<Vec<_>>()[..] {
-        ["write"] => {
-            for (path, content) in codegen::expected() {
-                let full = root.join(path);
-                let old = std::fs::read_to_string(&full).unwrap_or_default();
-                if old != content {
-                    if let Err(e) = std::fs::write(&full, &content) {
-                        eprintln!("fmu-gen: {}: {e}", full.display());
-                        return ExitCode::from(2);
-                    }
+        ["write"] => match codegen::write(&root) {
+            Ok(written) => {
+                for path in written {
                     println!("wrote {path}");
-                    if path == codegen::VR_PATH || path == codegen::XML_PATH {
-                        println!("note: {path} changed; rebuild and run `fmu-gen write` again to refresh the header");
+                    if path == frozen::PATH {
+                        println!("note: new variables were appended to {path} (their frozen VRs): commit it");
                     }
                 }
-            }
-            ExitCode::SUCCESS
-        }
-        ["check"] => {
-            let mut ok = true;
-            for (path, content) in codegen::expected() {
-                if std::fs::read_to_string(root.join(path)).ok().as_deref() != Some(content.as_str()) {
-                    eprintln!("fmu-gen: {path} differs from what the code generates (run `cargo run --bin fmu-gen -- write`)");
-                    ok = false;
-                }
-            }
-            if ok {
                 ExitCode::SUCCESS
-            } else {
+            }
+            Err(e) => {
+                eprintln!("fmu-gen: {e}");
+                ExitCode::from(2)
+            }
+        },
+        ["check"] => match codegen::check(&root) {
+            Ok(stale) if stale.is_empty() => ExitCode::SUCCESS,
+            Ok(stale) => {
+                for path in stale {
+                    eprintln!(
+                        "fmu-gen: {path} differs from what the code generates (run `cargo run -p kingpin-tools --bin fmu-gen -- write`)"
+                    );
+                }
                 ExitCode::from(1)
             }
-        }
+            Err(e) => {
+                eprintln!("fmu-gen: {e}");
+                ExitCode::from(1)
+            }
+        },
         ["doc", path, ref svgs @ ..] => match doc(path, svgs) {
             Ok(()) => ExitCode::SUCCESS,
             Err(e) => {

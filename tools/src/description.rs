@@ -1,0 +1,177 @@
+//! What every edition's model description says of the table, independent of the FMI version:
+//! units, the direct input dependencies of outputs, what calculated parameters depend on,
+//! number formatting and the GUID. The FMI 2.0 writer ([`crate::fmi2_xml`]) uses it; an FMI 3.0
+//! writer takes the same table and the same pieces.
+#![allow(non_snake_case)]
+
+use kingpin::fmi::variables::{Binding, Calculated, Variable};
+use kingpin::model::params::Kind;
+use kingpin::model::{Model, Params, NZETA};
+
+/// A unit: name, SI base-unit exponents, optional display unit (name, factor).
+pub type UnitDef = (
+    &'static str,
+    &'static [(&'static str, i32)],
+    Option<(&'static str, f64)>,
+);
+
+/// Units used by the variables (a unit no variable uses is not written).
+pub const UNITS: &[UnitDef] = &[
+    ("1", &[], None),
+    ("Hz", &[("s", -1)], None),
+    ("N", &[("kg", 1), ("m", 1), ("s", -2)], None),
+    ("N.s/m", &[("kg", 1), ("s", -1)], None),
+    ("N/m", &[("kg", 1), ("s", -2)], None),
+    ("kg", &[("kg", 1)], None),
+    ("kg.m2", &[("kg", 1), ("m", 2)], None),
+    ("m", &[("m", 1)], None),
+    // The forward speed's display unit (only `v` names it: vertical velocities stay in m/s).
+    ("m/s", &[("m", 1), ("s", -1)], Some(("km/h", 3.6))),
+    ("m/s2", &[("m", 1), ("s", -2)], None),
+    ("m3/rad", &[("m", 3), ("rad", -1)], None),
+    ("rad", &[("rad", 1)], None),
+    ("rad/m", &[("m", -1), ("rad", 1)], None),
+    ("s", &[("s", 1)], None),
+];
+
+/// The units `table` uses, in [`UNITS`] order.
+pub fn units_used(table: &[Variable]) -> impl Iterator<Item = &'static UnitDef> + '_ {
+    UNITS
+        .iter()
+        .filter(|(name, _, _)| table.iter().any(|v| v.unit == Some(*name)))
+}
+
+/// Which inputs an output depends on directly at a communication point (y = c·x + d·ζ + d_v·ζ̇),
+/// over every road source: with road_source 2 all six axles are fed from zeta_1, so any
+/// direct term also makes the output depend on zeta_1.
+pub fn input_dependencies(model: &Model, binding: Binding) -> [bool; NZETA] {
+    let index = match binding {
+        Binding::Output(i) => i,
+        Binding::F_total => kingpin::model::F_INDEX,
+        _ => return [false; NZETA],
+    };
+    let so = model.ss.output(&model.outputs[index].row);
+    let mut dep: [bool; NZETA] = core::array::from_fn(|k| so.d[k] != 0.0 || so.d_v[k] != 0.0);
+    if dep.iter().any(|&d| d) {
+        dep[0] = true;
+    }
+    dep
+}
+
+/// Which parameters a calculated parameter depends on.
+pub fn calculated_depends_on(c: Calculated, v: &Variable) -> bool {
+    let kind = |i: usize| Params::FIELDS[i].kind;
+    let body = |b: Binding| match b {
+        Binding::Param(i) => matches!(kind(i), Kind::Inertia | Kind::Stiffness | Kind::Length),
+        _ => false,
+    };
+    match c {
+        // Undamped: M and K only.
+        Calculated::NaturalFrequency(_) => body(v.binding),
+        Calculated::F_stat => body(v.binding) || v.name == "g",
+        Calculated::sigma_F => {
+            matches!(
+                v.binding,
+                Binding::Param(_) | Binding::S_d0 | Binding::f_max | Binding::RoadClass
+            ) && v.name != "g"
+        }
+        Calculated::F_max | Calculated::F_min => {
+            matches!(
+                v.binding,
+                Binding::Param(_) | Binding::S_d0 | Binding::f_max | Binding::RoadClass
+            )
+        }
+        Calculated::DEL_dirlik => {
+            matches!(
+                v.binding,
+                Binding::Param(_)
+                    | Binding::S_d0
+                    | Binding::f_max
+                    | Binding::RoadClass
+                    | Binding::k_SN
+                    | Binding::N_ref
+                    | Binding::T_DEL
+            ) && v.name != "g"
+        }
+    }
+}
+
+/// A number as an attribute value: Rust's shortest round-trip representation (stable and
+/// exact), in exponent form below 1e-6 (so the smallest positive normal double is
+/// `2.2250738585072014e-308`, not 300 zeros).
+pub fn fmt_num(x: f64) -> String {
+    if x != 0.0 && x.abs() < 1e-6 {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
+/// Space-separated indices.
+pub fn join(ix: &[usize]) -> String {
+    ix.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" ")
+}
+
+/// The placeholder the document is first written with; its hash is the GUID.
+pub const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
+
+/// The GUID of a document written with [`GUID_PLACEHOLDER`]: two FNV-1a hashes of it, so it
+/// changes exactly when the description changes and regeneration is reproducible.
+pub fn guid_of(draft: &str) -> String {
+    use kingpin::fmi::model_description::fnv1a64;
+    let h1 = fnv1a64(draft.as_bytes(), 0xcbf2_9ce4_8422_2325);
+    let h2 = fnv1a64(draft.as_bytes(), 0x6c62_272e_07bb_0142);
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        h1 >> 32,
+        (h1 >> 16) & 0xffff,
+        h1 & 0xffff,
+        h2 >> 48,
+        h2 & 0xffff_ffff_ffff
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kingpin::fmi::variables;
+
+    #[test]
+    fn direct_feedthrough_matches_the_output_rows() {
+        let model = variables::default_model();
+        let idx = |n: &str| Binding::Output(model.output_index(n).unwrap());
+        // Positions and velocities of the masses are states: no direct term.
+        assert_eq!(input_dependencies(&model, idx("z_T")), [false; 6]);
+        // q̇ = p + N·ζ: an axle velocity has the direct term of its own tire damper.
+        assert_eq!(
+            input_dependencies(&model, idx("der(z_14)")),
+            [true, false, false, true, false, false]
+        );
+        // The tire deflection of axle 4 is zeta_4 - z_14 (and zeta_1 through road_source 2).
+        assert_eq!(
+            input_dependencies(&model, idx("u_14")),
+            [true, false, false, true, false, false]
+        );
+        assert_eq!(
+            input_dependencies(&model, idx("road_3")),
+            [true, false, true, false, false, false]
+        );
+    }
+
+    #[test]
+    fn numbers_round_trip_and_tiny_ones_use_an_exponent() {
+        for x in [0.0, 20.0, 16e-6, 20.0 / 1025.0, 2.5e6, f64::MIN_POSITIVE, 1e-7] {
+            assert_eq!(fmt_num(x).parse::<f64>().unwrap(), x, "{x}");
+        }
+        assert_eq!(fmt_num(f64::MIN_POSITIVE), "2.2250738585072014e-308");
+        assert_eq!(fmt_num(20.0), "20");
+    }
+
+    #[test]
+    fn the_guid_follows_the_document() {
+        let a = guid_of("<a/>");
+        assert_eq!(a.len(), 38);
+        assert_ne!(a, guid_of("<b/>"));
+        assert_eq!(a, guid_of("<a/>"));
+    }
+}
