@@ -7,7 +7,7 @@
 
 /* The modelIdentifier (binary name) and the GUID that fmi2Instantiate expects. */
 #define KINGPIN_MODEL_IDENTIFIER "TractorSemitrailer"
-#define KINGPIN_GUID "{60a545ed-32c6-ca1b-96d0-07c6c1dcea9c}"
+#define KINGPIN_GUID "{0445088d-bbfe-d7c7-e19f-dd2aedca45ea}"
 
 /* zeta_1 (input, Real) [m]: Road height under axle 1, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only) */
 #define KINGPIN_VR_zeta_1 1

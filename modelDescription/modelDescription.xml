@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TractorSemitrailer" guid="{60a545ed-32c6-ca1b-96d0-07c6c1dcea9c}" description="Tractor-semitrailer, 9-DOF pitch-plane model: road roughness to the dynamic vertical kingpin force F" version="0.1.0" generationTool="kingpin 0.1.0 (fmu-gen, tools/src/fmi2_xml.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TractorSemitrailer" guid="{0445088d-bbfe-d7c7-e19f-dd2aedca45ea}" description="Tractor-semitrailer, 9-DOF pitch-plane model: road roughness to the dynamic vertical kingpin force F" version="0.1.0" generationTool="kingpin 0.1.0 (fmu-gen, tools/src/fmi2_xml.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TractorSemitrailer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -119,39 +119,39 @@
     </ScalarVariable>
     <!-- index 17, vr 110 -->
     <ScalarVariable name="der(z_1)" valueReference="110" description="Velocity of z_1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 18, vr 111 -->
     <ScalarVariable name="der(z_2)" valueReference="111" description="Velocity of z_2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 19, vr 112 -->
     <ScalarVariable name="der(z_T)" valueReference="112" description="Velocity of z_T" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 20, vr 113 -->
     <ScalarVariable name="der(z_11)" valueReference="113" description="Velocity of z_11" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 21, vr 114 -->
     <ScalarVariable name="der(z_12)" valueReference="114" description="Velocity of z_12" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 22, vr 115 -->
     <ScalarVariable name="der(z_13)" valueReference="115" description="Velocity of z_13" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 23, vr 116 -->
     <ScalarVariable name="der(z_14)" valueReference="116" description="Velocity of z_14" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 24, vr 117 -->
     <ScalarVariable name="der(z_15)" valueReference="117" description="Velocity of z_15" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 25, vr 118 -->
     <ScalarVariable name="der(z_16)" valueReference="118" description="Velocity of z_16" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 26, vr 119 -->
     <ScalarVariable name="z_S" valueReference="119" description="Vertical displacement of the tractor centre of mass S, eq. (3)" causality="output" variability="continuous" initial="calculated">
@@ -319,91 +319,91 @@
     </ScalarVariable>
     <!-- index 67, vr 1000 -->
     <ScalarVariable name="m_S" valueReference="1000" description="Tractor body mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="5470" min="0"/>
+      <Real unit="kg" start="5470" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 68, vr 1001 -->
     <ScalarVariable name="m_T" valueReference="1001" description="Semitrailer body mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="25035" min="0"/>
+      <Real unit="kg" start="25035" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 69, vr 1002 -->
     <ScalarVariable name="I_S" valueReference="1002" description="Tractor body pitch moment of inertia about S" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="10500" min="0"/>
+      <Real unit="kg.m2" start="10500" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 70, vr 1003 -->
     <ScalarVariable name="I_T" valueReference="1003" description="Semitrailer body pitch moment of inertia about T" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="244800" min="0"/>
+      <Real unit="kg.m2" start="244800" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 71, vr 1004 -->
     <ScalarVariable name="m_11" valueReference="1004" description="Unsprung mass of tractor axle 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="430" min="0"/>
+      <Real unit="kg" start="430" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 72, vr 1005 -->
     <ScalarVariable name="m_12" valueReference="1005" description="Unsprung mass of tractor axle 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1100" min="0"/>
+      <Real unit="kg" start="1100" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 73, vr 1006 -->
     <ScalarVariable name="m_13" valueReference="1006" description="Unsprung mass of tractor axle 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1100" min="0"/>
+      <Real unit="kg" start="1100" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 74, vr 1007 -->
     <ScalarVariable name="m_14" valueReference="1007" description="Unsprung mass of semitrailer axle 4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="600" min="0"/>
+      <Real unit="kg" start="600" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 75, vr 1008 -->
     <ScalarVariable name="m_15" valueReference="1008" description="Unsprung mass of semitrailer axle 5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="600" min="0"/>
+      <Real unit="kg" start="600" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 76, vr 1009 -->
     <ScalarVariable name="m_16" valueReference="1009" description="Unsprung mass of semitrailer axle 6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="600" min="0"/>
+      <Real unit="kg" start="600" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 77, vr 1010 -->
     <ScalarVariable name="k_1" valueReference="1010" description="Suspension stiffness, axle 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="411800" min="0"/>
+      <Real unit="N/m" start="411800" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 78, vr 1011 -->
     <ScalarVariable name="k_2" valueReference="1011" description="Suspension stiffness, axle 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="715550" min="0"/>
+      <Real unit="N/m" start="715550" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 79, vr 1012 -->
     <ScalarVariable name="k_3" valueReference="1012" description="Suspension stiffness, axle 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="715550" min="0"/>
+      <Real unit="N/m" start="715550" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 80, vr 1013 -->
     <ScalarVariable name="k_4" valueReference="1013" description="Suspension stiffness, axle 4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="385140" min="0"/>
+      <Real unit="N/m" start="385140" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 81, vr 1014 -->
     <ScalarVariable name="k_5" valueReference="1014" description="Suspension stiffness, axle 5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="385140" min="0"/>
+      <Real unit="N/m" start="385140" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 82, vr 1015 -->
     <ScalarVariable name="k_6" valueReference="1015" description="Suspension stiffness, axle 6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="385140" min="0"/>
+      <Real unit="N/m" start="385140" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 83, vr 1016 -->
     <ScalarVariable name="k_11" valueReference="1016" description="Tire radial stiffness, axle 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="2140000" min="0"/>
+      <Real unit="N/m" start="2140000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 84, vr 1017 -->
     <ScalarVariable name="k_12" valueReference="1017" description="Tire radial stiffness, axle 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="4542000" min="0"/>
+      <Real unit="N/m" start="4542000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 85, vr 1018 -->
     <ScalarVariable name="k_13" valueReference="1018" description="Tire radial stiffness, axle 3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="4542000" min="0"/>
+      <Real unit="N/m" start="4542000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 86, vr 1019 -->
     <ScalarVariable name="k_14" valueReference="1019" description="Tire radial stiffness, axle 4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="2500000" min="0"/>
+      <Real unit="N/m" start="2500000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 87, vr 1020 -->
     <ScalarVariable name="k_15" valueReference="1020" description="Tire radial stiffness, axle 5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="2500000" min="0"/>
+      <Real unit="N/m" start="2500000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 88, vr 1021 -->
     <ScalarVariable name="k_16" valueReference="1021" description="Tire radial stiffness, axle 6" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="2500000" min="0"/>
+      <Real unit="N/m" start="2500000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 89, vr 1022 -->
     <ScalarVariable name="c_1" valueReference="1022" description="Suspension damping, axle 1" causality="parameter" variability="fixed" initial="exact">
@@ -487,15 +487,15 @@
     </ScalarVariable>
     <!-- index 109, vr 1042 -->
     <ScalarVariable name="v" valueReference="1042" description="Forward speed" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="km/h" start="20" min="0"/>
+      <Real unit="m/s" displayUnit="km/h" start="20" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 110, vr 1043 -->
     <ScalarVariable name="l_op" valueReference="1043" description="Half-length of the tire footprint, eq. (64)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.125" min="0"/>
+      <Real unit="m" start="0.125" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 111, vr 1044 -->
     <ScalarVariable name="g" valueReference="1044" description="Gravitational acceleration (static load F_stat only)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="9.81" min="0"/>
+      <Real unit="m/s2" start="9.81" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 112, vr 1045 -->
     <ScalarVariable name="S_d0" valueReference="1045" description="Road PSD S_d(Omega_0), eq. (63); default ISO 8608 class C; 0 = take it from road_class (4^(k-1)e-6 m3/rad)" causality="parameter" variability="fixed" initial="exact">
@@ -503,7 +503,7 @@
     </ScalarVariable>
     <!-- index 113, vr 1046 -->
     <ScalarVariable name="Omega_0" valueReference="1046" description="Reference angular spatial frequency" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/m" start="1" min="0"/>
+      <Real unit="rad/m" start="1" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 114, vr 1047 -->
     <ScalarVariable name="w" valueReference="1047" description="Road waviness exponent" causality="parameter" variability="fixed" initial="exact">
@@ -511,31 +511,31 @@
     </ScalarVariable>
     <!-- index 115, vr 1048 -->
     <ScalarVariable name="L_min" valueReference="1048" description="Shortest road wavelength" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.1" min="0"/>
+      <Real unit="m" start="0.1" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 116, vr 1049 -->
     <ScalarVariable name="L_max" valueReference="1049" description="Longest road wavelength" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="100" min="0"/>
+      <Real unit="m" start="100" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 117, vr 1100 -->
     <ScalarVariable name="f_max" valueReference="1100" description="Upper frequency of the spectral band for sigma_F and the road generator" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="20" min="0"/>
+      <Real unit="Hz" start="20" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 118, vr 1101 -->
     <ScalarVariable name="df" valueReference="1101" description="Line spacing of the periodic road realization (road_source 3 with mode 2 or road_generator 2); it repeats after 1/df, refined to 1/(stopTime - startTime) when that is longer" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="0.01951219512195122" min="0"/>
+      <Real unit="Hz" start="0.01951219512195122" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 119, vr 1102 -->
     <ScalarVariable name="k_SN" valueReference="1102" description="S-N exponent k of N dF^k = C (ranges) for DEL_dirlik" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="5" min="0"/>
+      <Real unit="1" start="5" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 120, vr 1103 -->
     <ScalarVariable name="N_ref" valueReference="1103" description="Reference cycle count of DEL_dirlik (the DEL does that damage in N_ref cycles)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1000000" min="0"/>
+      <Real unit="1" start="1000000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 121, vr 1104 -->
     <ScalarVariable name="T_DEL" valueReference="1104" description="Duration whose cycles DEL_dirlik counts" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="3600" min="0"/>
+      <Real unit="s" start="3600" min="2.2250738585072014e-308"/>
     </ScalarVariable>
     <!-- index 122, vr 2000 -->
     <ScalarVariable name="road_source" valueReference="2000" description="1 = six inputs zeta_1..zeta_6; 2 = zeta_1 only, delayed to axles 2-6 by eqs. (26)-(30); 3 = internal seeded ISO 8608 generator" causality="parameter" variability="fixed" initial="exact">

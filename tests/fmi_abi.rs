@@ -111,3 +111,45 @@ fn version_and_platform() {
         );
     }
 }
+
+/// FMI's `min` is inclusive (value >= min). Every Real parameter the FMU refuses at 0 must
+/// declare a min above 0 (the issue: `v` declared min="0" and refused 0), and the declared min
+/// itself must be accepted.
+#[test]
+fn declared_min_of_every_real_parameter_is_what_the_setter_accepts() {
+    use kingpin::fmi::variables::{self, Causality, VarType};
+    let cb = callbacks();
+    let mut checked = 0;
+    for v in variables::table() {
+        if v.causality != Causality::Parameter || v.ty != VarType::Real {
+            continue;
+        }
+        let c = instantiate("min", fmi2CoSimulation, model_description::guid(), &cb);
+        assert!(!c.is_null());
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+            assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
+            let zero = fmi2SetReal(c, &v.vr, 1, &0.0);
+            match v.min {
+                Some(m) => {
+                    assert_eq!(
+                        fmi2SetReal(c, &v.vr, 1, &m),
+                        fmi2OK,
+                        "{} = its declared min {m:e}",
+                        v.name
+                    );
+                    assert_eq!(
+                        zero == fmi2OK,
+                        m <= 0.0,
+                        "{} = 0: the FMU says {zero}, the declared min is {m:e}",
+                        v.name
+                    );
+                }
+                None => assert_eq!(zero, fmi2OK, "{} refuses 0 but declares no min", v.name),
+            }
+            fmi2FreeInstance(c);
+        }
+        checked += 1;
+    }
+    assert!(checked > 50, "only {checked} Real parameters");
+}

@@ -59,6 +59,11 @@ def test_capabilities_and_units():
     assert cs.maxOutputDerivativeOrder == 0 and not cs.providesDirectionalDerivative
     v = next(x for x in md.modelVariables if x.name == "v")
     assert v.unit == "m/s" and v.displayUnit == "km/h"
+    # Only the forward speed is shown in km/h (not the vertical velocities der(z_1) ...), and v,
+    # refused at 0, declares a positive (inclusive) min.
+    assert [x.name for x in md.modelVariables if x.displayUnit] == ["v"]
+    assert next(x for x in md.modelVariables if x.name == "der(z_1)").unit == "m/s"
+    assert 0 < float(v.min) < 1e-300
     assert all(x.description and (x.type == "Integer" or x.unit) for x in md.modelVariables)
 
 

@@ -222,4 +222,21 @@ mod tests {
         let draft = xml.replace(&g.guid, crate::description::GUID_PLACEHOLDER);
         assert_eq!(crate::description::guid_of(&draft), g.guid);
     }
+
+    #[test]
+    fn only_the_forward_speed_is_displayed_in_km_per_h() {
+        let g = generate(&repo_root(), false).unwrap();
+        let shown: Vec<&str> = g
+            .table
+            .iter()
+            .filter(|v| v.display_unit.is_some())
+            .map(|v| &*v.name)
+            .collect();
+        assert_eq!(shown, ["v"]);
+        let v = g.table.iter().find(|v| v.name == "v").unwrap();
+        assert_eq!((v.unit, v.display_unit), (Some("m/s"), Some("km/h")));
+        // The vertical velocities share the unit, not the display unit.
+        let der = g.table.iter().find(|v| v.name == "der(z_14)").unwrap();
+        assert_eq!((der.unit, der.display_unit), (Some("m/s"), None));
+    }
 }

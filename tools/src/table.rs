@@ -101,7 +101,7 @@ fn param(
             variability: Variability::Fixed,
             initial: Some(Initial::Exact),
             unit: Some(unit),
-            display_unit: (unit == "m/s").then_some("km/h"),
+            display_unit: None,
             start: Some(start),
             min,
             max: None,
@@ -162,7 +162,7 @@ fn computed(
             variability,
             initial: Some(Initial::Calculated),
             unit: Some(unit),
-            display_unit: (unit == "m/s").then_some("km/h"),
+            display_unit: None,
             start: None,
             min: None,
             max: None,
@@ -172,11 +172,21 @@ fn computed(
     }
 }
 
+/// The declared `min` of a parameter that must be > 0.
+///
+/// The FMU refuses x <= 0 for these (`Params::validate`, the instance's setter), and FMI's
+/// `min` is inclusive (value >= min): `min="0"` would declare the refused 0 legal. FMI 2 has no
+/// exclusive bound, so the smallest positive normal double is declared: every value it admits
+/// is accepted. It leaves out only the subnormal values (below 2.2e-308, which no speed, mass
+/// or length is), and unlike the smallest subnormal it is a number every XML reader parses
+/// (C's strtod reports ERANGE for a subnormal result).
+pub const POSITIVE_MIN: f64 = f64::MIN_POSITIVE;
+
 /// The declared lower bound of a parameter of this kind (the core's `validate` has the rule).
 fn kind_min(kind: Kind) -> Option<f64> {
     match kind {
         Kind::Damping => Some(0.0),
-        Kind::Inertia | Kind::Stiffness | Kind::Positive => Some(0.0),
+        Kind::Inertia | Kind::Stiffness | Kind::Positive => Some(POSITIVE_MIN),
         Kind::Length | Kind::Finite => None,
     }
 }
@@ -287,7 +297,7 @@ pub fn build(model: &Model) -> Vec<Draft> {
                 Binding::S_d0,
             ));
         } else {
-            let d = param(
+            let mut d = param(
                 f.name.into(),
                 group::PARAM,
                 f.unit,
@@ -296,6 +306,11 @@ pub fn build(model: &Model) -> Vec<Draft> {
                 f.description.into(),
                 Binding::Param(i),
             );
+            // Only the forward speed is shown in km/h; vertical velocities (der(z_1), ...)
+            // share the unit m/s but keep it.
+            if f.name == "v" {
+                d.var.display_unit = Some("km/h");
+            }
             v.push(d);
         }
     }
@@ -304,7 +319,7 @@ pub fn build(model: &Model) -> Vec<Draft> {
         group::FMU_PARAM,
         "Hz",
         defaults::F_MAX,
-        Some(0.0),
+        Some(POSITIVE_MIN),
         "Upper frequency of the spectral band for sigma_F and the road generator".into(),
         Binding::f_max,
     ));
@@ -313,7 +328,7 @@ pub fn build(model: &Model) -> Vec<Draft> {
         group::FMU_PARAM,
         "Hz",
         defaults::DF,
-        Some(0.0),
+        Some(POSITIVE_MIN),
         "Line spacing of the periodic road realization (road_source 3 with mode 2 or road_generator 2); it repeats after 1/df, refined to 1/(stopTime - startTime) when that is longer".into(),
         Binding::df,
     ));
@@ -322,7 +337,7 @@ pub fn build(model: &Model) -> Vec<Draft> {
         group::FMU_PARAM,
         "1",
         defaults::K_SN,
-        Some(0.0),
+        Some(POSITIVE_MIN),
         "S-N exponent k of N dF^k = C (ranges) for DEL_dirlik".into(),
         Binding::k_SN,
     ));
@@ -331,7 +346,7 @@ pub fn build(model: &Model) -> Vec<Draft> {
         group::FMU_PARAM,
         "1",
         defaults::N_REF,
-        Some(0.0),
+        Some(POSITIVE_MIN),
         "Reference cycle count of DEL_dirlik (the DEL does that damage in N_ref cycles)".into(),
         Binding::N_ref,
     ));
@@ -340,7 +355,7 @@ pub fn build(model: &Model) -> Vec<Draft> {
         group::FMU_PARAM,
         "s",
         defaults::T_DEL,
-        Some(0.0),
+        Some(POSITIVE_MIN),
         "Duration whose cycles DEL_dirlik counts".into(),
         Binding::T_DEL,
     ));
