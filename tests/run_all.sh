@@ -12,6 +12,8 @@ export KINGPIN_PYTHON="$venv/bin/python"
 echo "== cross toolchain"
 ./packaging/setup_cross.sh
 
+# Every workspace member: the library (incl. tests/value_references.rs), kingpin-cli, and
+# kingpin-tools (fmu-gen's drift tests: the committed generated files match the code).
 echo "== cargo test"
 cargo test --profile ci-test --locked 2>&1
 
@@ -23,7 +25,7 @@ else
   echo "lint: rustfmt or clippy is not installed with this toolchain; lint NOT run" >&2
 fi
 
-echo "== release binaries and examples (CLI, generators and the RPC III tool the Python tests call)"
+echo "== release binaries and examples (CLI kingpin, fmu-gen of tools/ and the RPC III tool the Python tests call)"
 cargo build --release --locked --bins --examples
 
 if [ -x packaging/build_fmu.sh ]; then

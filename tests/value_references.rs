@@ -50,8 +50,9 @@ fn every_variable_of_the_table_has_its_listed_vr() {
         let ty = type_name(v.ty);
         match list.get(&*v.name) {
             None => panic!(
-                "{} ({ty}, VR {}) is missing from {LIST}: append the line `{} {ty} {}` \
-                 (`cargo run -p kingpin-tools --bin fmu-gen -- write` does) and commit it",
+                "{} ({ty}, VR {}) is missing from {LIST}: append it (`cargo run -p kingpin-tools --bin \
+                 fmu-gen -- write` appends new variables with the next VR of their group) and commit \
+                 the list; a shipped line is never removed (restore `{} {ty} {}`)",
                 v.name, v.vr, v.name, v.vr
             ),
             Some((t, vr)) => {
