@@ -16,6 +16,8 @@ echo "== cross toolchain"
 echo "== test tools"
 bash tests/setup_tools.sh
 
+# Every workspace member: the library (incl. tests/core/value_references.rs), kingpin-cli, and
+# kingpin-tools (fmu-gen's drift tests: the committed generated files match the code).
 echo "== cargo test"
 cargo test --profile ci-test --locked 2>&1
 
@@ -30,7 +32,7 @@ else
   echo "lint: rustfmt or clippy is not installed with this toolchain; lint NOT run" >&2
 fi
 
-echo "== release binaries and examples (CLI, generators and the RPC III tool the Python tests call)"
+echo "== release binaries and examples (CLI kingpin, fmu-gen of tools/ and the RPC III tool the Python tests call)"
 cargo build --release --locked --bins --examples
 
 if [ -x packaging/build_fmu.sh ]; then

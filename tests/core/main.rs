@@ -28,3 +28,4 @@ mod rpc3;
 mod sim_exact;
 mod sim_sine;
 mod spectral;
+mod value_references;
