@@ -4,6 +4,7 @@
 pub mod assembly;
 pub mod kinematics;
 pub mod modes;
+pub mod nonlinear;
 pub mod outputs;
 pub mod params;
 pub mod state_space;
@@ -11,6 +12,7 @@ pub mod statics;
 
 pub use assembly::Matrices;
 pub use kinematics::{Kinematics, NQ, NZETA};
+pub use nonlinear::Nonlinear;
 pub use outputs::{Output, OutputRow, F_INDEX};
 pub use params::{ParamError, Params, Preset, Road};
 pub use state_space::{StateOutput, StateSpace, NX};

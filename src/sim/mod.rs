@@ -31,12 +31,15 @@
 pub mod basis;
 pub mod delay;
 pub mod discretize;
+pub mod nonlinear;
 
-use crate::model::{Model, NQ, NX, NZETA};
+use crate::model::nonlinear::{Nonlinear, CHANNELS};
+use crate::model::{Model, F_INDEX, NQ, NX, NZETA};
 use basis::Basis;
 use delay::DelayLine;
 use discretize::{StepCache, NW};
 use nalgebra::SMatrix;
+use nonlinear::{Contact, NlCore, NlStats};
 
 /// Where the six road heights under the axles come from (FMU parameter `road_source`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -149,9 +152,25 @@ pub struct Simulator {
     fingerprint: [f64; 2],
     /// ‖A‖₁, for the step-size bound.
     a_norm: f64,
+    /// The nonlinear part (issue 12); None: the linear model, stepped exactly as before.
+    nl: Option<Box<NlCore>>,
+    /// Monitored rows and static tire loads of a linear simulator (for its tire forces).
+    contact_lin: Option<Box<Contact>>,
 }
 
-fn overflow(h: f64) -> SimError {
+/// Tire and bump-stop forces at the current time ([`Simulator::contact_forces`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactForces {
+    /// Total tire contact forces N_1..N_6 [N]. Linear model: N0_i + k_1i·u_1i + c_1i·u̇_1i,
+    /// which may be negative (what the linear model cannot represent).
+    pub N: [f64; NZETA],
+    /// Bump-stop forces B_1..B_6 [N] (0 for a linear model).
+    pub B: [f64; NZETA],
+    /// Tire i is on the ground: N_i > 0.
+    pub contact: [bool; NZETA],
+}
+
+pub(crate) fn overflow(h: f64) -> SimError {
     SimError::BadArgument(format!(
         "communicationStepSize h = {h} is too large: exp(A·h) overflows"
     ))
@@ -272,6 +291,8 @@ impl Simulator {
             delay,
             substep_max: f64::INFINITY,
             fingerprint: [0.0; 2],
+            nl: None,
+            contact_lin: None,
             a_norm: model
                 .ss
                 .A
@@ -279,6 +300,11 @@ impl Simulator {
                 .map(|c| c.abs().sum())
                 .fold(0.0, f64::max),
         };
+        sim.contact_lin = Some(Box::new(Contact::new(
+            model,
+            &Nonlinear::default(),
+            sim.basis.as_ref(),
+        )));
         sim.fingerprint = sim.compute_fingerprint();
         if let Some(p) = &mut sim.profile {
             if let Some(f) = p.top_frequency() {
@@ -296,6 +322,92 @@ impl Simulator {
         }
         sim.rest_if_not_started();
         Ok(sim)
+    }
+
+    /// As `new`, with the nonlinear options of issue 12 (docs/nonlinear.md). Options that are
+    /// all off (`Nonlinear::is_linear`) give exactly the linear simulator of `new`: the same
+    /// code path. Invalid options are refused with an error naming the field.
+    pub fn new_nonlinear(
+        model: &Model,
+        source: RoadSource,
+        profile: Option<Box<dyn RoadProfile>>,
+        t_start: f64,
+        nl: &Nonlinear,
+    ) -> Result<Simulator, SimError> {
+        Self::new_nonlinear_with_kernel(model, source, profile, t_start, nl, StepKernel::Auto)
+    }
+
+    /// As `new_nonlinear`, with the choice of step coordinates.
+    pub fn new_nonlinear_with_kernel(
+        model: &Model,
+        source: RoadSource,
+        profile: Option<Box<dyn RoadProfile>>,
+        t_start: f64,
+        nl: &Nonlinear,
+        kernel: StepKernel,
+    ) -> Result<Simulator, SimError> {
+        nl.validate().map_err(|e| SimError::BadArgument(e.to_string()))?;
+        let mut sim = Self::new_with_kernel(model, source, profile, t_start, kernel)?;
+        if !nl.is_linear(&model.params) {
+            sim.nl = Some(Box::new(NlCore::new(model, nl, sim.basis.as_ref())));
+            sim.contact_lin = None;
+            sim.fingerprint = sim.compute_fingerprint();
+        }
+        Ok(sim)
+    }
+
+    /// True when the nonlinear step is used (some option of issue 12 is on).
+    pub fn is_nonlinear(&self) -> bool {
+        self.nl.is_some()
+    }
+
+    /// Counters of the nonlinear step (all zero for a linear simulator).
+    pub fn nonlinear_stats(&self) -> NlStats {
+        self.nl.as_ref().map_or(NlStats::default(), |c| c.stats)
+    }
+
+    fn contact(&self) -> &Contact {
+        match (&self.nl, &self.contact_lin) {
+            (Some(c), _) => c.contact(),
+            (None, Some(c)) => c,
+            (None, None) => unreachable!("every simulator has its contact rows"),
+        }
+    }
+
+    /// Static tire loads N0_1..N0_6 [N] (sum: the total weight).
+    pub fn static_tire_loads(&self) -> [f64; NZETA] {
+        self.contact().ch.N0
+    }
+
+    /// Total tire forces, bump-stop forces and contact flags at the current time.
+    pub fn contact_forces(&self) -> ContactForces {
+        let c = self.contact();
+        let (z, zeta, zd) = (&self.z, &self.zeta, &self.zeta_dot);
+        let ch = &c.ch;
+        let mut out = ContactForces {
+            N: [0.0; NZETA],
+            B: [0.0; NZETA],
+            contact: [true; NZETA],
+        };
+        for i in 0..NZETA {
+            let j = NZETA + i;
+            let (u1, u1d) = (c.row(2 * j, z, zeta, zd), c.row(2 * j + 1, z, zeta, zd));
+            let lin = ch.N0[i] + ch.k_tire[i] * u1 + ch.c_tire[i] * u1d;
+            out.N[i] = lin + ch.tire(i, u1, u1d).value;
+            out.contact[i] = out.N[i] > 0.0;
+            if self.nl.is_some() {
+                out.B[i] = ch.bump(i, c.row(2 * i, z, zeta, zd));
+            }
+        }
+        out
+    }
+
+    /// Σ_j d_F[j]·w_j: what the residual forces add to F at the current state.
+    fn nonlinear_f(&self) -> f64 {
+        let Some(core) = &self.nl else { return 0.0 };
+        let c = core.contact();
+        let w = c.residuals(&self.z, &self.zeta, &self.zeta_dot);
+        (0..CHANNELS).map(|j| c.d_F[j] * w[j].value).sum()
     }
 
     pub fn model(&self) -> &Model {
@@ -382,6 +494,9 @@ impl Simulator {
             Some(b) => (b.T_inv * nalgebra::SVector::from(x)).into(),
             None => x,
         };
+        if let Some(c) = &mut self.nl {
+            c.invalidate();
+        }
     }
 
     /// Advances by h > 0 (any h, may change every step). Never allocates. On error nothing
@@ -413,11 +528,30 @@ impl Simulator {
         }
         // The hold over [t, t + h]: value and slope per axle (the inputs' own hold).
         let slope = self.zeta_dot;
-        let Some(g) = self.cache.get(&self.model.ss, self.basis.as_ref(), h) else {
-            return Err(overflow(h));
-        };
-        let foh = slope.iter().any(|&s| s != 0.0);
-        discretize::advance(g, &mut self.z, &self.zeta, &slope, foh, self.basis.is_some());
+        if let Some(core) = &mut self.nl {
+            let mut z = self.z;
+            let r = core.step(
+                &mut self.cache,
+                &self.model.ss,
+                self.basis.as_ref(),
+                h,
+                &mut z,
+                &self.zeta,
+                &slope,
+                self.t,
+            );
+            if let Err(e) = r {
+                core.invalidate();
+                return Err(e);
+            }
+            self.z = z;
+        } else {
+            let Some(g) = self.cache.get(&self.model.ss, self.basis.as_ref(), h) else {
+                return Err(overflow(h));
+            };
+            let foh = slope.iter().any(|&s| s != 0.0);
+            discretize::advance(g, &mut self.z, &self.zeta, &slope, foh, self.basis.is_some());
+        }
         self.t = t_next;
         self.started = true;
         for (z, s) in self.zeta.iter_mut().zip(slope) {
@@ -444,6 +578,15 @@ impl Simulator {
         }
         let count = count as u64;
         let dt = h / count as f64;
+        if self.nl.is_some() {
+            let r = self.step_generated_nl(count, dt, t_next);
+            if r.is_err() {
+                if let Some(c) = &mut self.nl {
+                    c.invalidate();
+                }
+            }
+            return r;
+        }
         let Some(g) = self.cache.get(&self.model.ss, self.basis.as_ref(), dt) else {
             return Err(overflow(dt));
         };
@@ -479,6 +622,48 @@ impl Simulator {
         Ok(())
     }
 
+    /// `step_generated` through the nonlinear step (the same substeps and chords).
+    fn step_generated_nl(&mut self, count: u64, dt: f64, t_next: f64) -> Result<(), SimError> {
+        let (Some(profile), Some(core)) = (self.profile.as_mut(), self.nl.as_mut()) else {
+            return Err(SimError::BadArgument(
+                "road_source 3 (generated road) needs a road profile".into(),
+            ));
+        };
+        let (mut z, mut zeta, mut zeta_dot) = (self.z, self.zeta, self.zeta_dot);
+        for i in 1..=count {
+            let t_i = if i == count {
+                t_next
+            } else {
+                self.t + i as f64 * dt
+            };
+            profile.advance(t_i);
+            let (z1, zd1) = sample_profile(profile.as_ref(), t_i)?;
+            let mut slope = [0.0; NZETA];
+            for k in 0..NZETA {
+                slope[k] = (z1[k] - zeta[k]) / dt;
+            }
+            let t_sub = self.t + (i - 1) as f64 * dt;
+            core.step(
+                &mut self.cache,
+                &self.model.ss,
+                self.basis.as_ref(),
+                dt,
+                &mut z,
+                &zeta,
+                &slope,
+                t_sub,
+            )?;
+            zeta = z1;
+            zeta_dot = zd1;
+        }
+        self.z = z;
+        self.zeta = zeta;
+        self.zeta_dot = zeta_dot;
+        self.t = t_next;
+        self.started = true;
+        Ok(())
+    }
+
     /// Number of outputs (`model.outputs.len()`).
     pub fn output_count(&self) -> usize {
         self.out_rows.len()
@@ -488,12 +673,16 @@ impl Simulator {
     /// NaN for an index ≥ `output_count()`; `try_output` names the error instead.
     pub fn output(&self, index: usize) -> f64 {
         match self.out_rows.get(index) {
+            Some(r) if index == F_INDEX && self.nl.is_some() => self.eval_row(r) + self.nonlinear_f(),
             Some(r) => self.eval_row(r),
             None => f64::NAN,
         }
     }
 
     pub fn try_output(&self, index: usize) -> Result<f64, SimError> {
+        if index < self.out_rows.len() {
+            return Ok(self.output(index));
+        }
         self.out_rows.get(index).map(|r| self.eval_row(r)).ok_or_else(|| {
             SimError::BadArgument(format!(
                 "output index {index} out of range (there are {} outputs)",
@@ -609,6 +798,9 @@ impl Simulator {
         self.z.copy_from_slice(&state[7..7 + NX]);
         self.zeta.copy_from_slice(&state[7 + NX..7 + NX + NZETA]);
         self.zeta_dot.copy_from_slice(&state[7 + NX + NZETA..HEADER]);
+        if let Some(c) = &mut self.nl {
+            c.invalidate();
+        }
         Ok(())
     }
 
@@ -627,6 +819,14 @@ impl Simulator {
         eat(self.source.code() as f64);
         eat(self.basis.is_some() as u8 as f64);
         eat(self.state_len() as f64);
+        if let Some(c) = &self.nl {
+            let ch = &c.contact().ch;
+            eat(ch.tire_liftoff as u8 as f64);
+            for v in [ch.gap_c, ch.gap_r, ch.k_bs, ch.dc_reb, ch.F_fr].iter().flatten() {
+                eat(*v);
+            }
+            eat(ch.v_fr);
+        }
         [(h >> 32) as f64, (h & 0xffff_ffff) as f64]
     }
 }

@@ -1,0 +1,601 @@
+//! The nonlinear step (issue 12, docs/nonlinear.md): an exponential integrator that keeps the
+//! linear part exact and treats the residual forces of the characteristics as a further input.
+//!
+//! With the residual forces w = (r_1..r_6, τ_1..τ_6) of [`Characteristics`] (what bump stops,
+//! asymmetric dampers, friction and lift-off add to the linear suspension and tire forces),
+//! eq. (37) becomes ẋ = A·x + B·ζ + B_w·w(x, ζ, ζ̇), B_w = [0; M⁻¹·F_w], with the column of r_i
+//! −∇u_i and that of τ_i e_i (the generalized forces of the issue's Lagrange form). Over a step
+//! h the road keeps its first-order hold and w is taken linear between its end values (the
+//! exponential trapezoid rule):
+//!
+//!   x_{n+1} = Φ·x_n + Γ0·ζ_n + Γ1·ζ̇_n + G0·w_n + G1·(w_{n+1} − w_n)/h,
+//!
+//! with [G0 | G1] the exact FOH input matrices of (A, B_w): the same exponential as the linear
+//! step ([`super::discretize::step_matrix`]), applied to B_w six columns at a time. The equation
+//! is implicit in w_{n+1} = w(x_{n+1}, ζ_{n+1}, ζ̇): since w depends on x only through the 24
+//! monitored quantities y = (u_i, u̇_i, u_1i, u̇_1i), linear in x, the unknown is w itself,
+//! y(w) = y_base + Q·(w − w_n) with Q = C_y·G1/h, solved by Newton's method on the (at most)
+//! 12 used channels with backtracking (semi-smooth for the piecewise-linear characteristics;
+//! quadratic for the friction tanh, whose stiffness F_fr/v_fr the implicit solve absorbs).
+//!
+//! A step in which a characteristic changes branch (a bump stop is hit or left, a tire lifts
+//! off or lands, a damper reverses with c_reb ≠ c) has a kink or a jump of w inside it, where
+//! the trapezoid is only first-order accurate: such a step is redone as [`EVENT_SUBSTEPS`]
+//! equal substeps. A step whose Newton iteration does not converge is halved, down to
+//! 2^-[`MAX_HALVINGS`] of the step; a non-finite state ends in an error, never in NaN.
+//!
+//! All step matrices live in preallocated LRU slots, so a step never allocates.
+#![allow(non_snake_case)]
+// The kernels index several fixed-size arrays by one channel/row index: a plain range reads
+// closer to the formulas than zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
+use super::basis::Basis;
+use super::discretize::{self, StepCache, StepMatrix, Workspace, NW};
+use super::SimError;
+use crate::model::kinematics::q;
+use crate::model::nonlinear::{Characteristics, Nonlinear, Residual, CHANNELS};
+use crate::model::outputs::OutputRow;
+use crate::model::state_space::StateSpace;
+use crate::model::{Model, NQ, NX, NZETA};
+use nalgebra::SVector;
+
+/// Monitored quantities: 2 per channel (channel j: rows 2j, 2j + 1).
+pub const MONITORED: usize = 2 * CHANNELS;
+/// Substeps of a step in which a characteristic switches branch.
+pub const EVENT_SUBSTEPS: usize = 4;
+/// A step whose Newton iteration fails is halved at most this many times.
+pub const MAX_HALVINGS: u32 = 6;
+const MAX_NEWTON: usize = 30;
+const NL_SLOTS: usize = 4;
+
+/// The monitored rows y = c·z + d·ζ + d_v·ζ̇ in the integrator's coordinates, the static tire
+/// loads and F's direct term in w. Built for every simulator (also a linear one, which uses
+/// them for the tire forces it reports).
+#[derive(Clone)]
+pub struct Contact {
+    pub ch: Characteristics,
+    pub rows: [[f64; NW]; MONITORED],
+    /// F = F_lin + Σ_j d_F[j]·w_j.
+    pub d_F: [f64; CHANNELS],
+    /// B_w in x coordinates, column j.
+    pub B_w: [[f64; NX]; CHANNELS],
+}
+
+/// Static tire loads N0_i = k_1i·(−z_1i,s) from the statics (ζ = 0).
+pub fn static_tire_loads(model: &Model) -> [f64; NZETA] {
+    let k = model.params.k_tire();
+    std::array::from_fn(|i| -k[i] * model.statics.q_s[q::AXLE + i])
+}
+
+impl Contact {
+    pub fn new(model: &Model, nl: &Nonlinear, basis: Option<&Basis>) -> Contact {
+        let ch = Characteristics::new(&model.params, nl, static_tire_loads(model));
+        let kin = &model.kin;
+        let zero = OutputRow {
+            c_q: SVector::zeros(),
+            c_v: SVector::zeros(),
+            c_a: SVector::zeros(),
+            d: SVector::zeros(),
+            d_v: SVector::zeros(),
+        };
+        let mut rows = [[0.0; NW]; MONITORED];
+        let mut put = |r: usize, row: OutputRow| {
+            let so = model.ss.output(&row);
+            let c = match basis {
+                Some(b) => (so.c.transpose() * b.T).transpose(),
+                None => so.c,
+            };
+            rows[r][..NX].copy_from_slice(c.as_slice());
+            rows[r][NX..NX + NZETA].copy_from_slice(so.d.as_slice());
+            rows[r][NX + NZETA..].copy_from_slice(so.d_v.as_slice());
+        };
+        for i in 0..NZETA {
+            let u = kin.u_susp(i);
+            put(2 * i, OutputRow { c_q: u, ..zero });
+            put(2 * i + 1, OutputRow { c_v: u, ..zero });
+            let e = kin.z_axle[i];
+            let mut u1 = OutputRow { c_q: -e, ..zero };
+            u1.d[i] = 1.0;
+            put(2 * (NZETA + i), u1);
+            let mut u1d = OutputRow { c_v: -e, ..zero };
+            u1d.d_v[i] = 1.0;
+            put(2 * (NZETA + i) + 1, u1d);
+        }
+        let m_inv = model.ss.M_inv();
+        let mut B_w = [[0.0; NX]; CHANNELS];
+        let mut d_F = [0.0; CHANNELS];
+        for j in 0..CHANNELS {
+            let f: SVector<f64, NQ> = if j < NZETA {
+                -kin.u_susp(j)
+            } else {
+                kin.z_axle[j - NZETA]
+            };
+            let acc = m_inv * f;
+            B_w[j][NQ..].copy_from_slice(acc.as_slice());
+            d_F[j] = model.params.m_T * kin.z_T.dot(&acc) - if (3..NZETA).contains(&j) { 1.0 } else { 0.0 };
+        }
+        Contact { ch, rows, d_F, B_w }
+    }
+
+    #[inline]
+    pub fn row(&self, r: usize, z: &[f64; NX], zeta: &[f64; NZETA], zd: &[f64; NZETA]) -> f64 {
+        dot_row(&self.rows[r], z, zeta, zd)
+    }
+
+    /// Every channel's residual at the state.
+    pub fn residuals(&self, z: &[f64; NX], zeta: &[f64; NZETA], zd: &[f64; NZETA]) -> [Residual; CHANNELS] {
+        std::array::from_fn(|j| {
+            if self.ch.channel_used(j) {
+                self.ch
+                    .channel(j, self.row(2 * j, z, zeta, zd), self.row(2 * j + 1, z, zeta, zd))
+            } else {
+                Residual {
+                    value: 0.0,
+                    d_a: 0.0,
+                    d_b: 0.0,
+                    region: 0,
+                }
+            }
+        })
+    }
+}
+
+#[inline]
+fn dot_row(r: &[f64; NW], z: &[f64; NX], zeta: &[f64; NZETA], zd: &[f64; NZETA]) -> f64 {
+    let mut acc = [0.0; NZETA];
+    for c in 0..NX / NZETA {
+        for l in 0..NZETA {
+            acc[l] += r[NZETA * c + l] * z[NZETA * c + l];
+        }
+    }
+    for l in 0..NZETA {
+        acc[l] += r[NX + l] * zeta[l] + r[NX + NZETA + l] * zd[l];
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + (acc[4] + acc[5])
+}
+
+#[derive(Clone)]
+struct Slot {
+    h_bits: u64,
+    last_use: u64,
+    /// Per used channel k: G0 column, G1/h column (integrator coordinates), Q column (y rows).
+    g0: [[f64; NX]; CHANNELS],
+    g1h: [[f64; NX]; CHANNELS],
+    q: [[f64; MONITORED]; CHANNELS],
+}
+
+/// The nonlinear part of a simulator: used channels, their step matrices per h, the Newton
+/// workspace and the monitored values at the end of the last step.
+pub struct NlCore {
+    contact: Contact,
+    /// Used channels (indices 0..12), compacted: k-th used channel is `chans[k]`.
+    chans: [usize; CHANNELS],
+    n: usize,
+    /// State spaces with B replaced by B_w's channels 0..5 and 6..11 (compacted order).
+    ss_w: [StateSpace; 2],
+    ws: Workspace,
+    slots: Box<[Slot; NL_SLOTS]>,
+    clock: u64,
+    tol: f64,
+    /// Monitored values (compacted: 2k, 2k + 1) at the end of the last step, with the road
+    /// value and slope they were computed with; valid until the state is set from outside.
+    y_end: [f64; MONITORED],
+    zeta_end: [f64; NZETA],
+    s_end: [f64; NZETA],
+    y_valid: bool,
+    pub stats: NlStats,
+}
+
+/// Counters of the nonlinear step (diagnostics; not part of the FMU state).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct NlStats {
+    pub steps: u64,
+    pub newton_iterations: u64,
+    /// Steps redone as substeps because a characteristic switched branch.
+    pub event_steps: u64,
+    /// Step halvings after a Newton failure.
+    pub halvings: u64,
+    /// Steps accepted at the smallest substep without a converged Newton iteration (a jump of
+    /// w, e.g. the tire damper at touchdown, may leave no exact fixed point).
+    pub unconverged: u64,
+}
+
+enum Outcome {
+    Smooth,
+    Switched,
+    NotConverged,
+}
+
+impl NlCore {
+    pub fn new(model: &Model, nl: &Nonlinear, basis: Option<&Basis>) -> NlCore {
+        let contact = Contact::new(model, nl, basis);
+        let mut chans = [0; CHANNELS];
+        let mut n = 0;
+        for j in 0..CHANNELS {
+            if contact.ch.channel_used(j) {
+                chans[n] = j;
+                n += 1;
+            }
+        }
+        let mut ss_w = [model.ss.clone(), model.ss.clone()];
+        for (half, ss) in ss_w.iter_mut().enumerate() {
+            ss.B.fill(0.0);
+            for c in 0..NZETA {
+                let k = half * NZETA + c;
+                if k < n {
+                    for i in 0..NX {
+                        ss.B[(i, c)] = contact.B_w[chans[k]][i];
+                    }
+                }
+            }
+        }
+        let empty = Slot {
+            h_bits: 0,
+            last_use: 0,
+            g0: [[0.0; NX]; CHANNELS],
+            g1h: [[0.0; NX]; CHANNELS],
+            q: [[0.0; MONITORED]; CHANNELS],
+        };
+        let scale = contact.ch.N0.iter().cloned().fold(1.0, f64::max);
+        NlCore {
+            contact,
+            chans,
+            n,
+            ss_w,
+            ws: Workspace::default(),
+            slots: Box::new(std::array::from_fn(|_| empty.clone())),
+            clock: 0,
+            tol: 1e-10 * scale,
+            y_end: [0.0; MONITORED],
+            zeta_end: [0.0; NZETA],
+            s_end: [0.0; NZETA],
+            y_valid: false,
+            stats: NlStats::default(),
+        }
+    }
+
+    pub fn contact(&self) -> &Contact {
+        &self.contact
+    }
+
+    /// The state was set from outside (rest position, FMU-state restore).
+    pub fn invalidate(&mut self) {
+        self.y_valid = false;
+    }
+
+    /// The step matrices of the residual input for h; None if they are not finite.
+    fn slot(&mut self, h: f64, basis: Option<&Basis>) -> Option<usize> {
+        self.clock += 1;
+        let bits = h.to_bits();
+        let idx = match self.slots.iter().position(|s| s.h_bits == bits) {
+            Some(i) => i,
+            None => {
+                let i = (0..NL_SLOTS).min_by_key(|&i| self.slots[i].last_use).unwrap_or(0);
+                for half in 0..2 {
+                    if half * NZETA >= self.n {
+                        break;
+                    }
+                    let g = discretize::step_matrix(&self.ss_w[half], basis, h, &mut self.ws)?;
+                    let s = &mut self.slots[i];
+                    for c in 0..NZETA.min(self.n - half * NZETA) {
+                        let k = half * NZETA + c;
+                        s.g0[k] = g[NX + c];
+                        s.g1h[k] = g[NX + NZETA + c].map(|v| v / h);
+                    }
+                }
+                let s = &mut self.slots[i];
+                for k in 0..self.n {
+                    for m in 0..self.n {
+                        let j = self.chans[m];
+                        for r in 0..2 {
+                            let row = &self.contact.rows[2 * j + r];
+                            s.q[k][2 * m + r] = (0..NX).map(|l| row[l] * s.g1h[k][l]).sum();
+                        }
+                    }
+                }
+                s.h_bits = bits;
+                i
+            }
+        };
+        self.slots[idx].last_use = self.clock;
+        Some(idx)
+    }
+
+    /// Monitored values of the used channels (compacted).
+    fn monitor(&self, z: &[f64; NX], zeta: &[f64; NZETA], zd: &[f64; NZETA], y: &mut [f64; MONITORED]) {
+        for k in 0..self.n {
+            let j = self.chans[k];
+            y[2 * k] = self.contact.row(2 * j, z, zeta, zd);
+            y[2 * k + 1] = self.contact.row(2 * j + 1, z, zeta, zd);
+        }
+    }
+
+    /// The monitored values at the start of a step: the end values of the last step updated
+    /// for a new road value/slope (linear in them), or computed afresh.
+    fn start_monitor(&self, z: &[f64; NX], zeta: &[f64; NZETA], s: &[f64; NZETA], y: &mut [f64; MONITORED]) {
+        if !self.y_valid {
+            return self.monitor(z, zeta, s, y);
+        }
+        *y = self.y_end;
+        for l in 0..NZETA {
+            let (dz, ds) = (zeta[l] - self.zeta_end[l], s[l] - self.s_end[l]);
+            if dz == 0.0 && ds == 0.0 {
+                continue;
+            }
+            for k in 0..self.n {
+                let j = self.chans[k];
+                for r in 0..2 {
+                    let row = &self.contact.rows[2 * j + r];
+                    y[2 * k + r] += row[NX + l] * dz + row[NX + NZETA + l] * ds;
+                }
+            }
+        }
+    }
+
+    /// One step of length h from z (the road held as ζ0 + s·τ), with event substeps and
+    /// halvings. `cache` gives the linear step matrices. On error z may be partly advanced:
+    /// the caller works on a copy.
+    #[allow(clippy::too_many_arguments)]
+    pub fn step(
+        &mut self,
+        cache: &mut StepCache,
+        ss: &StateSpace,
+        basis: Option<&Basis>,
+        h: f64,
+        z: &mut [f64; NX],
+        zeta0: &[f64; NZETA],
+        s: &[f64; NZETA],
+        t: f64,
+    ) -> Result<(), SimError> {
+        self.stats.steps += 1;
+        self.step_rec(cache, ss, basis, h, z, zeta0, s, t, 0, false)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn step_rec(
+        &mut self,
+        cache: &mut StepCache,
+        ss: &StateSpace,
+        basis: Option<&Basis>,
+        h: f64,
+        z: &mut [f64; NX],
+        zeta0: &[f64; NZETA],
+        s: &[f64; NZETA],
+        t: f64,
+        halvings: u32,
+        in_event: bool,
+    ) -> Result<(), SimError> {
+        let saved = (*z, self.y_end, self.zeta_end, self.s_end, self.y_valid);
+        let last_try = halvings >= MAX_HALVINGS;
+        let outcome = self.try_step(cache, ss, basis, h, z, zeta0, s, last_try, t)?;
+        let parts = match outcome {
+            Outcome::Smooth => return Ok(()),
+            Outcome::Switched if in_event || EVENT_SUBSTEPS <= 1 => return Ok(()),
+            Outcome::Switched => {
+                self.stats.event_steps += 1;
+                EVENT_SUBSTEPS
+            }
+            Outcome::NotConverged => {
+                self.stats.halvings += 1;
+                2
+            }
+        };
+        (*z, self.y_end, self.zeta_end, self.s_end, self.y_valid) = saved;
+        let dt = h / parts as f64;
+        let next_halvings = match outcome {
+            Outcome::NotConverged => halvings + 1,
+            _ => halvings,
+        };
+        for p in 0..parts {
+            let zeta_p: [f64; NZETA] = std::array::from_fn(|l| zeta0[l] + s[l] * (p as f64 * dt));
+            let t_p = t + p as f64 * dt;
+            self.step_rec(cache, ss, basis, dt, z, &zeta_p, s, t_p, next_halvings, true)?;
+        }
+        Ok(())
+    }
+
+    /// One exponential-trapezoid step without substeps.
+    #[allow(clippy::too_many_arguments)]
+    fn try_step(
+        &mut self,
+        cache: &mut StepCache,
+        ss: &StateSpace,
+        basis: Option<&Basis>,
+        h: f64,
+        z: &mut [f64; NX],
+        zeta0: &[f64; NZETA],
+        s: &[f64; NZETA],
+        accept_unconverged: bool,
+        t: f64,
+    ) -> Result<Outcome, SimError> {
+        let n = self.n;
+        let ch = &self.contact.ch;
+        // w_n at the start, with the new hold slope.
+        let mut y0 = [0.0; MONITORED];
+        self.start_monitor(z, zeta0, s, &mut y0);
+        let mut w0 = [0.0; CHANNELS];
+        let mut region0 = [0u8; CHANNELS];
+        let mut any_w0 = false;
+        for k in 0..n {
+            let r = ch.channel(self.chans[k], y0[2 * k], y0[2 * k + 1]);
+            w0[k] = r.value;
+            region0[k] = r.region;
+            any_w0 |= r.value != 0.0;
+        }
+        // The linear step, then w held at w_n: z_base.
+        let modal = basis.is_some();
+        let Some(g) = cache.get(ss, basis, h) else {
+            return Err(super::overflow(h));
+        };
+        let g: &StepMatrix = g;
+        let foh = s.iter().any(|&v| v != 0.0);
+        discretize::advance(g, z, zeta0, s, foh, modal);
+        let Some(si) = self.slot(h, basis) else {
+            return Err(super::overflow(h));
+        };
+        let slot = &self.slots[si];
+        if any_w0 {
+            for k in 0..n {
+                if w0[k] != 0.0 {
+                    for i in 0..NX {
+                        z[i] += slot.g0[k][i] * w0[k];
+                    }
+                }
+            }
+        }
+        let zeta1: [f64; NZETA] = std::array::from_fn(|l| zeta0[l] + s[l] * h);
+        let mut yb = [0.0; MONITORED];
+        self.monitor(z, &zeta1, s, &mut yb);
+        // Newton on g(w) = w − φ(y_base + Q·(w − w_n)).
+        let ch = &self.contact.ch;
+        let mut w = w0;
+        let mut y = yb;
+        let mut res = [Residual {
+            value: 0.0,
+            d_a: 0.0,
+            d_b: 0.0,
+            region: 0,
+        }; CHANNELS];
+        let mut gval = [0.0; CHANNELS];
+        let (mut w_prev, mut delta) = ([0.0; CHANNELS], [0.0; CHANNELS]);
+        let (mut prev_norm, mut lambda) = (f64::INFINITY, 1.0);
+        let (mut best_w, mut best_norm) = (w0, f64::INFINITY);
+        let mut converged = false;
+        for _ in 0..MAX_NEWTON {
+            self.stats.newton_iterations += 1;
+            y = yb;
+            for k in 0..n {
+                let dw = w[k] - w0[k];
+                if dw != 0.0 {
+                    for r in 0..2 * n {
+                        y[r] += slot.q[k][r] * dw;
+                    }
+                }
+            }
+            let mut norm = 0.0f64;
+            let mut wmax = 0.0f64;
+            for k in 0..n {
+                res[k] = ch.channel(self.chans[k], y[2 * k], y[2 * k + 1]);
+                gval[k] = w[k] - res[k].value;
+                norm = norm.max(gval[k].abs());
+                wmax = wmax.max(w[k].abs());
+            }
+            if !norm.is_finite() {
+                break;
+            }
+            if norm < best_norm {
+                (best_w, best_norm) = (w, norm);
+            }
+            if norm <= self.tol + 1e-12 * wmax {
+                converged = true;
+                break;
+            }
+            if norm > prev_norm && lambda > 1.0 / 32.0 {
+                // Backtrack along the last Newton direction.
+                lambda *= 0.5;
+                for k in 0..n {
+                    w[k] = w_prev[k] + lambda * delta[k];
+                }
+                continue;
+            }
+            // J = I − (∂φ/∂y)·Q on the used channels; solve J·δ = −g.
+            let mut jac = [[0.0; CHANNELS]; CHANNELS];
+            for j in 0..n {
+                for k in 0..n {
+                    jac[j][k] = -(res[j].d_a * slot.q[k][2 * j] + res[j].d_b * slot.q[k][2 * j + 1]);
+                }
+                jac[j][j] += 1.0;
+                delta[j] = -gval[j];
+            }
+            if !solve(&mut jac, &mut delta, n) {
+                break;
+            }
+            w_prev = w;
+            prev_norm = norm;
+            lambda = 1.0;
+            for k in 0..n {
+                w[k] += delta[k];
+            }
+        }
+        if !converged {
+            if !accept_unconverged || !best_norm.is_finite() {
+                if accept_unconverged {
+                    return Err(diverged(t));
+                }
+                return Ok(Outcome::NotConverged);
+            }
+            self.stats.unconverged += 1;
+            w = best_w;
+            y = yb;
+            for k in 0..n {
+                let dw = w[k] - w0[k];
+                for r in 0..2 * n {
+                    y[r] += slot.q[k][r] * dw;
+                }
+                res[k] = ch.channel(self.chans[k], y[2 * k], y[2 * k + 1]);
+            }
+        }
+        for k in 0..n {
+            let dw = w[k] - w0[k];
+            if dw != 0.0 {
+                for i in 0..NX {
+                    z[i] += slot.g1h[k][i] * dw;
+                }
+            }
+        }
+        if !z.iter().all(|v| v.is_finite()) {
+            return Err(diverged(t));
+        }
+        self.y_end = y;
+        self.zeta_end = zeta1;
+        self.s_end = *s;
+        self.y_valid = true;
+        let switched = (0..n).any(|k| res[k].region != region0[k]);
+        Ok(if switched {
+            Outcome::Switched
+        } else {
+            Outcome::Smooth
+        })
+    }
+}
+
+fn diverged(t: f64) -> SimError {
+    SimError::Unsupported(format!(
+        "the nonlinear step diverged at t = {t} s (state not finite): check the nonlinear parameters (k_bs, F_fr/v_fr) and the road"
+    ))
+}
+
+/// Gaussian elimination with partial pivoting on the leading n×n block; false if singular.
+fn solve(a: &mut [[f64; CHANNELS]; CHANNELS], b: &mut [f64; CHANNELS], n: usize) -> bool {
+    for k in 0..n {
+        let mut piv = k;
+        for i in k + 1..n {
+            if a[i][k].abs() > a[piv][k].abs() {
+                piv = i;
+            }
+        }
+        if !(a[piv][k].abs() > 0.0 && a[piv][k].is_finite()) {
+            return false;
+        }
+        a.swap(k, piv);
+        b.swap(k, piv);
+        for i in k + 1..n {
+            let f = a[i][k] / a[k][k];
+            if f != 0.0 {
+                for j in k..n {
+                    a[i][j] -= f * a[k][j];
+                }
+                b[i] -= f * b[k];
+            }
+        }
+    }
+    for k in (0..n).rev() {
+        let mut acc = b[k];
+        for j in k + 1..n {
+            acc -= a[k][j] * b[j];
+        }
+        b[k] = acc / a[k][k];
+    }
+    b[..n].iter().all(|v| v.is_finite())
+}
