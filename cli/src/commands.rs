@@ -29,6 +29,7 @@ pub fn run(cmd: &Command) -> Result<String, String> {
         Command::Realize(a) => realize(a),
         Command::Road(a) => crate::roads::road_command(a),
         Command::Drive(a) => drive(a),
+        Command::Simulate(a) => crate::simulate::simulate(a),
         Command::Params(a) => params(a),
         Command::Rainflow(a) => rainflow(a),
         Command::Fatigue(a) => fatigue(a),
@@ -222,7 +223,7 @@ impl ModelArgs {
 
     /// The parameter set of a command that takes S_d0 from --road and v from --speed(s): says
     /// so on stderr when the vehicle file holds other values (they stay the FMU's start values).
-    fn params_for(&self, cmd: &str) -> Result<Vehicle, String> {
+    pub(crate) fn params_for(&self, cmd: &str) -> Result<Vehicle, String> {
         let v = self.vehicle()?;
         let base = v.base.params();
         for (key, flag, mine, theirs) in [
@@ -726,8 +727,9 @@ fn drive(o: &DriveArgs) -> Result<String, String> {
     }
     let profile = crate::roads::load_profile(&o.profile, o.resample, o.track_offset, o.track_width)
         .map_err(|e| format!("drive: {e}"))?;
-    let run = kingpin::road::drive::drive(&profile, &vehicle.params, o.speed, o.dt)
-        .map_err(|e| format!("drive: --profile {}: {e}", o.profile.display()))?;
+    let run =
+        kingpin::road::drive::drive_nonlinear(&profile, &vehicle.params, &vehicle.nonlinear, o.speed, o.dt)
+            .map_err(|e| format!("drive: --profile {}: {e}", o.profile.display()))?;
     let n = run.rows.len();
     if format == DriveFormat::Rpc3 {
         let wopts = WriteOptions {

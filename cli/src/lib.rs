@@ -9,6 +9,7 @@ pub mod commands;
 pub mod mission;
 pub mod plot;
 pub mod roads;
+pub mod simulate;
 pub mod ssv;
 pub mod vehicle;
 
@@ -52,6 +53,7 @@ pub enum Command {
     Realize(RealizeArgs),
     Road(RoadCmdArgs),
     Drive(DriveArgs),
+    Simulate(SimulateArgs),
     Params(ParamsArgs),
     Rainflow(RainflowArgs),
     Fatigue(FatigueArgs),
@@ -400,6 +402,61 @@ pub struct DriveArgs {
     /// RPC III with DATA_TYPE FLOATING_POINT instead of 16-bit integers
     #[arg(long = "rpc-float")]
     pub rpc_float: bool,
+}
+
+/// Time-domain integration of a seeded generated road: linear and nonlinear side by side
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "The road is the FMU's non-repeating generated road (road_source 3) for the seed, \
+                  integrated through the FMU's integrator (docs/sim.md), with the nonlinear options \
+                  of the vehicle file's [nonlinear] table (docs/nonlinear.md) and --tire-liftoff. \
+                  CSV header: t,zeta_1,F,F_total,N_1,N_2,N_3,N_4,N_5,N_6 (the nonlinear run; N_i the \
+                  total tire forces). stderr: sigma_F, min/max F_total, the share of time each tire is \
+                  off the ground (linear: N_i <= 0), bump-stop contacts and the rainflow DEL of F, \
+                  linear and nonlinear side by side."
+)]
+pub struct SimulateArgs {
+    /// ISO 8608 road class A..H (or --psd)
+    #[arg(long, value_name = "CLASS", value_parser = parse_one_road, required_unless_present = "psd")]
+    pub road: Option<IsoClass>,
+    /// Road PSD of eq. (63): S_d0 in m^3/rad at Omega_0 = 1 rad/m and the exponent w, instead of
+    /// a class (the band stays [L_min, L_max])
+    #[arg(long, value_name = "S_d0,w", value_parser = roads::parse_psd, conflicts_with = "road", allow_hyphen_values = true)]
+    pub psd: Option<roads::PsdSpec>,
+    /// Speed in m/s
+    #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Seed of the random phases (an integer 0..2^64-1)
+    #[arg(long, value_name = "N", value_parser = parse_seed, allow_negative_numbers = true)]
+    pub seed: u64,
+    /// Length of the run in s
+    #[arg(long, value_name = "S", default_value_t = 60.0, allow_negative_numbers = true)]
+    pub duration: f64,
+    /// Time step in s (the communication step; the road is followed in substeps of at most
+    /// 1/(50 f_top))
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 0.001,
+        allow_negative_numbers = true
+    )]
+    pub dt: f64,
+    /// Highest road frequency in Hz [default: 20, or the vehicle file's road.f_max]
+    #[arg(long = "f-max", value_name = "HZ", allow_negative_numbers = true)]
+    pub f_max: Option<f64>,
+    /// The periodic road of `kingpin realize` (one line spectrum, period 1/df) instead of the
+    /// road that never repeats: for a linear set F is then realize's F
+    #[arg(long)]
+    pub periodic: bool,
+    /// Tires may lift off (as [nonlinear] tire_liftoff = true in the vehicle file)
+    #[arg(long = "tire-liftoff")]
+    pub tire_liftoff: bool,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// The CSV file to write (via FILE.partial, renamed when complete)
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    pub output: PathBuf,
 }
 
 /// The file format of a drive file.

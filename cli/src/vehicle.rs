@@ -13,6 +13,7 @@
 //! Rust's shortest round-trip form, so its output loads back bit for bit.
 #![allow(non_snake_case)]
 
+use kingpin::model::nonlinear::{self as nonlin, Nonlinear};
 use kingpin::model::params::Field;
 use kingpin::model::{ParamError, Params, Preset};
 use std::fmt;
@@ -21,6 +22,9 @@ use toml::Spanned;
 
 /// The name of the table of the road and band keys.
 pub const ROAD_TABLE: &str = "road";
+/// The table of the nonlinear options of issue 12 (docs/nonlinear.md): tire_liftoff (a
+/// Boolean), v_fr, gap_c_i, gap_r_i, k_bs_i, c_reb_i, F_fr_i.
+pub const NONLINEAR_TABLE: &str = "nonlinear";
 
 /// `Params` fields that live in the `[road]` table (with [`F_MAX`]); all others are top-level.
 pub const ROAD_KEYS: [&str; 6] = ["S_d0", "Omega_0", "w", "L_min", "L_max", "l_op"];
@@ -44,6 +48,8 @@ pub struct Vehicle {
     pub f_max: f64,
     /// Qualified keys (`m_T`, `road.S_d0`) that the file set, in file order.
     pub set: Vec<String>,
+    /// The nonlinear options (`[nonlinear]`); the default is the linear model.
+    pub nonlinear: Nonlinear,
 }
 
 /// An error in a vehicle file: `file:line:column: message`.
@@ -99,6 +105,7 @@ pub fn known_keys() -> Vec<String> {
     keys.extend(top_fields().map(|f| f.name.to_string()));
     keys.extend(road_fields().map(|f| format!("{ROAD_TABLE}.{}", f.name)));
     keys.push(format!("{ROAD_TABLE}.{F_MAX}"));
+    keys.extend(Nonlinear::names().map(|n| format!("{NONLINEAR_TABLE}.{n}")));
     keys
 }
 
@@ -234,6 +241,7 @@ impl Vehicle {
             params: base.params(),
             f_max: F_MAX_DEFAULT,
             set: Vec::new(),
+            nonlinear: Nonlinear::default(),
         }
     }
 
@@ -272,6 +280,7 @@ impl Vehicle {
         let mut vehicle = Vehicle::from_preset(base);
         // Offsets of the values the file set, for the validation errors.
         let mut places: Vec<(String, usize)> = Vec::new();
+        let mut nl_places: Vec<(String, usize)> = Vec::new();
 
         let mut apply = |vehicle: &mut Vehicle,
                          target: Target,
@@ -309,10 +318,53 @@ impl Vehicle {
                 }
                 continue;
             }
+            if name == NONLINEAR_TABLE {
+                let DeValue::Table(table) = value.get_ref() else {
+                    return Err(r.err(
+                        Some(value.span().start),
+                        format!(
+                            "{NONLINEAR_TABLE} must be a table ([{NONLINEAR_TABLE}]), not {}",
+                            describe(value.get_ref())
+                        ),
+                    ));
+                };
+                for (nk, nv) in table.iter() {
+                    let key: &str = nk.get_ref();
+                    let qualified = format!("{NONLINEAR_TABLE}.{key}");
+                    if Nonlinear::field(key).is_none() {
+                        return Err(r.unknown(nk, Some(NONLINEAR_TABLE)));
+                    }
+                    let at = Some(nv.span().start);
+                    let x = if key == "tire_liftoff" {
+                        match nv.get_ref() {
+                            DeValue::Boolean(b) => *b as u8 as f64,
+                            other => {
+                                return Err(r.err(
+                                    at,
+                                    format!(
+                                        "{qualified} must be a boolean (true or false), not {}",
+                                        describe(other)
+                                    ),
+                                ))
+                            }
+                        }
+                    } else {
+                        r.number(&qualified, nv)?
+                    };
+                    vehicle
+                        .nonlinear
+                        .set(key, x)
+                        .map_err(|e| r.err(at, format!("{qualified}: {e}")))?;
+                    nl_places.push((qualified.clone(), nv.span().start));
+                    vehicle.set.push(qualified);
+                }
+                continue;
+            }
             let target = top_target(name).ok_or_else(|| r.unknown(key, None))?;
             apply(&mut vehicle, target, name.to_string(), value)?;
         }
 
+        places.extend(nl_places);
         // The model's own rules, at the place of the offending key.
         let place = |names: &[&str]| {
             places
@@ -336,6 +388,15 @@ impl Vehicle {
                 ParamError::UnknownParameter(n) => (vec![], n.clone()),
             };
             return Err(r.err(place(&names), format!("{key}: {e}")));
+        }
+        if let Err(e) = vehicle.nonlinear.validate() {
+            let name = match &e {
+                ParamError::NotFinite { name, .. }
+                | ParamError::NotPositive { name, .. }
+                | ParamError::Negative { name, .. } => *name,
+                _ => "",
+            };
+            return Err(r.err(place(&[name]), format!("{NONLINEAR_TABLE}.{name}: {e}")));
         }
         if !(vehicle.f_max.is_finite() && vehicle.f_max > 0.0) {
             return Err(r.err(
@@ -380,6 +441,54 @@ impl Vehicle {
             line(&mut s, f.name, (f.get)(&self.params), f.unit, f.description);
         }
         line(&mut s, F_MAX, self.f_max, F_MAX_UNIT, F_MAX_DESCRIPTION);
+        s.push_str(&self.nonlinear_toml());
+        s
+    }
+
+    /// The `[nonlinear]` table with the options that differ from their defaults (none: the
+    /// linear model, and no table).
+    pub fn nonlinear_toml(&self) -> String {
+        let nl = &self.nonlinear;
+        let d = Nonlinear::default();
+        let mut keys: Vec<(String, String)> = Vec::new();
+        if nl.tire_liftoff {
+            keys.push(("tire_liftoff".into(), "true".into()));
+        }
+        if nl.v_fr != d.v_fr {
+            keys.push(("v_fr".into(), format!("{:?}", nl.v_fr)));
+        }
+        let toml_num = |x: f64| {
+            if x == f64::INFINITY {
+                "inf".to_string()
+            } else {
+                format!("{x:?}")
+            }
+        };
+        for i in 0..kingpin::model::NZETA {
+            for (names, value, default) in [
+                (&nonlin::GAP_C, nl.gap_c[i], d.gap_c[i]),
+                (&nonlin::GAP_R, nl.gap_r[i], d.gap_r[i]),
+                (&nonlin::K_BS, nl.k_bs[i], d.k_bs[i]),
+                (&nonlin::F_FR, nl.F_fr[i], d.F_fr[i]),
+            ] {
+                if value != default {
+                    keys.push((names[i].into(), toml_num(value)));
+                }
+            }
+            if let Some(c) = nl.c_reb[i] {
+                keys.push((nonlin::C_REB[i].into(), toml_num(c)));
+            }
+        }
+        if keys.is_empty() {
+            return String::new();
+        }
+        let mut s =
+            format!("\n[{NONLINEAR_TABLE}]  # nonlinear options (docs/nonlinear.md); unset keys are off\n");
+        for (k, v) in keys {
+            let kv = format!("{k} = {v}");
+            let f = Nonlinear::field(&k).expect("a nonlinear name");
+            s.push_str(&format!("{kv:<22}  # [{}] {}\n", f.unit, f.description));
+        }
         s
     }
 }

@@ -16,7 +16,7 @@
 #![allow(non_snake_case)]
 
 use super::profile::Profile;
-use crate::model::{Model, Params, F_INDEX, NZETA};
+use crate::model::{Model, Nonlinear, Params, F_INDEX, NZETA};
 use crate::sim::{RoadSource, Simulator};
 
 /// Length of the raised-cosine ramp at the start of the profile [m].
@@ -115,6 +115,18 @@ pub struct ProfileDrive {
 /// Runs the profile at speed v [m/s] with time step dt [s] (see the module documentation).
 /// Err names the offending quantity (`v`, `dt`, the profile's length) or the model's error.
 pub fn drive(profile: &Profile, params: &Params, v: f64, dt: f64) -> Result<ProfileDrive, String> {
+    drive_nonlinear(profile, params, &Nonlinear::default(), v, dt)
+}
+
+/// As [`drive`], with the nonlinear options of issue 12 (docs/nonlinear.md): the same
+/// integrator as the FMU and `kingpin simulate`; all options off is exactly [`drive`].
+pub fn drive_nonlinear(
+    profile: &Profile,
+    params: &Params,
+    nl: &Nonlinear,
+    v: f64,
+    dt: f64,
+) -> Result<ProfileDrive, String> {
     if !(v.is_finite() && v > 0.0) {
         return Err(format!("v = {v}: must be a speed > 0 in m/s"));
     }
@@ -139,7 +151,8 @@ pub fn drive(profile: &Profile, params: &Params, v: f64, dt: f64) -> Result<Prof
         return Err(format!("dt = {dt}: {n} rows over {t_end} s: too many"));
     }
     let zeta_at = |t: f64| -> [f64; NZETA] { std::array::from_fn(|k| f.zeta(f.x_start + v * t - a[k])) };
-    let mut sim = Simulator::new(&model, RoadSource::SixInputs, None, 0.0).map_err(|e| e.to_string())?;
+    let mut sim =
+        Simulator::new_nonlinear(&model, RoadSource::SixInputs, None, 0.0, nl).map_err(|e| e.to_string())?;
     let F_stat = model.statics.F_stat;
     let mut rows = Vec::with_capacity(n);
     let mut z_now = zeta_at(0.0);
