@@ -324,3 +324,56 @@ fn drive_profile_honours_the_nonlinear_options() {
     assert_eq!(linear, idle, "options at their defaults are the linear model");
     assert_ne!(linear, lifted, "lift-off must change the drive on a 15 cm bump");
 }
+
+/// `extremes --lift-off` predicts the share of time the linear tire force is negative; the
+/// linear column of `simulate` measures it on the road that never repeats (600 s of road D at
+/// 25 m/s). Rare, clustered events: the estimate over 600 s scatters by some 10 %, so the
+/// axles with P > 0.5 % must agree within 30 %. The CLI warns on that road.
+#[test]
+fn extremes_lift_off_predicts_the_linear_share_off_the_ground() {
+    let (code, csv, err) = kingpin(&["extremes", "--road", "D", "--speeds", "25", "--lift-off", "--csv"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("kingpin: warning: road D at 25 m/s") && err.contains("lift off"),
+        "{err}"
+    );
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some("road,v,axle,N0,sigma_T,p_liftoff,liftoffs_per_h,liftoffs_in_duration")
+    );
+    let p: Vec<f64> = lines
+        .map(|l| l.split(',').nth(5).unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(p.len(), 6);
+    let out = tmp("lift600.csv");
+    let (code, _, err) = kingpin(&[
+        "simulate",
+        "--road",
+        "D",
+        "--speed",
+        "25",
+        "--seed",
+        "4",
+        "--duration",
+        "600",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    for (i, &pi) in p.iter().enumerate() {
+        let (lin, _) = summary_value(&err, &format!("tire {} off the ground", i + 1));
+        let share = lin / 100.0;
+        println!(
+            "axle {}: spectral P = {pi:.3e}, simulated linear share {share:.3e}",
+            i + 1
+        );
+        if pi > 5e-3 {
+            assert!((share / pi - 1.0).abs() < 0.3, "axle {}: {share} vs {pi}", i + 1);
+        }
+    }
+    // Road B at 10 m/s: no lift-off, no warning.
+    let (code, _, err) = kingpin(&["extremes", "--road", "B", "--speeds", "10", "--lift-off"]);
+    assert_eq!(code, 0);
+    assert!(!err.contains("warning"), "{err}");
+}

@@ -432,6 +432,9 @@ fn extremes(o: &ExtremesArgs) -> Result<String, String> {
     let F_stat = spectral.model.statics.F_stat;
     let roads = o.road.roads(&params.road)?;
     let csv = o.csv;
+    if o.lift_off {
+        return lift_off(&spectral, &roads, speeds, duration, csv);
+    }
     let mut s = String::from(if csv {
         "road,v,sigma_F,nu_0,nu_p,alpha_2,upcrossings_3sigma_per_h,duration,expected_max_F,max_F_1pct,F_total_max,F_total_min\n"
     } else {
@@ -478,6 +481,64 @@ fn extremes(o: &ExtremesArgs) -> Result<String, String> {
                 eprintln!(
                     "kingpin: warning: road {letter} at {v} m/s: the expected largest dynamic force over {duration} s \
                      ({e_max:.0} N) exceeds F_stat = {F_stat:.0} N: the kingpin would lift off, where the linear model is not valid"
+                );
+            }
+        }
+    }
+    Ok(s)
+}
+
+/// `extremes --lift-off`: per road, speed and axle the linear model's lift-off check.
+fn lift_off(
+    spectral: &Spectral,
+    roads: &[roads::NamedRoad],
+    speeds: &[f64],
+    duration: f64,
+    csv: bool,
+) -> Result<String, String> {
+    let mut s = String::from(if csv {
+        "road,v,axle,N0,sigma_T,p_liftoff,liftoffs_per_h,liftoffs_in_duration\n"
+    } else {
+        "road  v [m/s]  axle  N0 [N]    sigma_T [N]  P(N < 0)   lift-offs/h  in duration\n"
+    });
+    for road in roads {
+        for &v in speeds {
+            let checks = spectral.tire_liftoff_psd(&road.psd, v).map_err(spectral_error)?;
+            let label = if csv {
+                csv_field(&road.label)
+            } else {
+                road.label.clone()
+            };
+            let mut worst: Option<(usize, f64)> = None;
+            for (i, c) in checks.iter().enumerate() {
+                let (per_h, n) = (c.rate * 3600.0, c.rate * duration);
+                if csv {
+                    s.push_str(&format!(
+                        "{label},{v},{},{:.6},{:.6},{:.6e},{per_h:.6},{n:.6}\n",
+                        i + 1,
+                        c.N0,
+                        c.moments.sigma(),
+                        c.probability
+                    ));
+                } else {
+                    s.push_str(&format!(
+                        "{label:<4}  {v:>7}  {:>4}  {:>8.1}  {:>11.1}  {:>9.3e}  {per_h:>11.1}  {n:>11.2}\n",
+                        i + 1,
+                        c.N0,
+                        c.moments.sigma(),
+                        c.probability
+                    ));
+                }
+                if n >= 1.0 && worst.is_none_or(|(_, m)| n > m) {
+                    worst = Some((i, n));
+                }
+            }
+            if let Some((i, n)) = worst {
+                eprintln!(
+                    "kingpin: warning: road {label} at {v} m/s: the linear tire force of axle {} falls below zero about {n:.0} times in {duration} s \
+                     (P = {:.2e}): the wheels lift off, where the linear model is not valid; use `kingpin simulate --tire-liftoff`",
+                    i + 1,
+                    checks[i].probability
                 );
             }
         }

@@ -177,6 +177,11 @@ pub struct ExtremesArgs {
     /// Print CSV instead of the text table
     #[arg(long)]
     pub csv: bool,
+    /// Per axle instead: the probability that the linear dynamic tire force exceeds the static
+    /// load (the wheel would lift off) and the Rice rate of those events per hour; warns where
+    /// the linear model is not valid
+    #[arg(long = "lift-off")]
+    pub lift_off: bool,
 }
 
 /// Writes a drive file for the rig: road and kingpin force over time

@@ -166,6 +166,47 @@ impl Spectral {
         Self::make_transfer(&self.model, self.modal.as_ref(), output)
     }
 
+    /// Transfer of any physical output row (e.g. a tire force, which is no table output).
+    pub fn transfer_of_row(&self, row: &crate::model::OutputRow) -> Transfer {
+        let out = self.model.ss.output(row);
+        Transfer::new(self.modal.as_ref(), &self.model.ss.A, &self.model.ss.B, &out)
+    }
+
+    /// The six-input transmittance h(iω_n) of `transfer` on the grid at speed v (what
+    /// [`Self::h_F_grid`] is for F, evaluated point by point).
+    pub fn h_grid_of(&self, transfer: &Transfer, v: f64) -> Vec<C64> {
+        let theta = self.delays(v);
+        self.omega
+            .iter()
+            .map(|&w| six_input(&transfer.eval(w), w, &theta))
+            .collect()
+    }
+
+    /// m_0, m_2, m_4 of an output with transmittance `h_grid` for any road PSD, by the
+    /// quadrature of σ_F.
+    pub(crate) fn even_moments_of_grid(
+        &self,
+        psd: &RoadPsd,
+        v: f64,
+        h_grid: &[C64],
+    ) -> Result<[f64; 3], SpectralError> {
+        check_speed(v)?;
+        match psd {
+            RoadPsd::Formula(road) => self.moments_from_grid::<3>(road, v, h_grid),
+            RoadPsd::Tabulated(t) => {
+                let l_op = self.model.params.l_op;
+                let (lo, hi) = t.band();
+                self.weighted_with::<3>(
+                    |w| tabulated_S_df(t, l_op, v, w),
+                    (lo * v, hi * v),
+                    v,
+                    h_grid,
+                    even_powers::<3>,
+                )
+            }
+        }
+    }
+
     pub fn transfer_F(&self) -> &Transfer {
         &self.transfer_F
     }
