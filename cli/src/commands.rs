@@ -529,7 +529,7 @@ fn lift_off(
                         c.probability
                     ));
                 }
-                if n >= 1.0 && worst.is_none_or(|(_, m)| n > m) {
+                if n >= 1.0 && worst.map_or(true, |(_, m)| n > m) {
                     worst = Some((i, n));
                 }
             }

@@ -33,13 +33,14 @@ pub mod delay;
 pub mod discretize;
 pub mod nonlinear;
 
-use crate::model::nonlinear::{Nonlinear, CHANNELS};
+use crate::model::nonlinear::Nonlinear;
 use crate::model::{Model, F_INDEX, NQ, NX, NZETA};
 use basis::Basis;
 use delay::DelayLine;
 use discretize::{StepCache, NW};
 use nalgebra::SMatrix;
-use nonlinear::{Contact, NlCore, NlStats};
+pub use nonlinear::NlStats;
+use nonlinear::{Contact, NlCore};
 
 /// Where the six road heights under the axles come from (FMU parameter `road_source`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -405,9 +406,7 @@ impl Simulator {
     /// Σ_j d_F[j]·w_j: what the residual forces add to F at the current state.
     fn nonlinear_f(&self) -> f64 {
         let Some(core) = &self.nl else { return 0.0 };
-        let c = core.contact();
-        let w = c.residuals(&self.z, &self.zeta, &self.zeta_dot);
-        (0..CHANNELS).map(|j| c.d_F[j] * w[j].value).sum()
+        core.f_term(&self.z, &self.zeta, &self.zeta_dot)
     }
 
     pub fn model(&self) -> &Model {

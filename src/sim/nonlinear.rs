@@ -141,7 +141,7 @@ impl Contact {
     }
 }
 
-#[inline]
+#[inline(always)]
 fn dot_row(r: &[f64; NW], z: &[f64; NX], zeta: &[f64; NZETA], zd: &[f64; NZETA]) -> f64 {
     let mut acc = [0.0; NZETA];
     for c in 0..NX / NZETA {
@@ -184,6 +184,13 @@ pub struct NlCore {
     zeta_end: [f64; NZETA],
     s_end: [f64; NZETA],
     y_valid: bool,
+    /// Compacted monitored rows that a used channel reads (a suspension with bump stops only
+    /// needs u, one with friction or rebound damping only u̇); the others stay 0.
+    need: [bool; MONITORED],
+    /// The nonzero road coefficients of the needed rows: (row, axle, coefficient of ζ_axle),
+    /// and of ζ̇_axle, for updating y when only the road changed.
+    d_terms: Vec<(usize, usize, f64)>,
+    dv_terms: Vec<(usize, usize, f64)>,
     pub stats: NlStats,
 }
 
@@ -238,7 +245,40 @@ impl NlCore {
             q: [[0.0; MONITORED]; CHANNELS],
         };
         let scale = contact.ch.N0.iter().cloned().fold(1.0, f64::max);
+        let mut need = [false; MONITORED];
+        let (mut d_terms, mut dv_terms) = (Vec::new(), Vec::new());
+        for k in 0..n {
+            let j = chans[k];
+            let ch = &contact.ch;
+            let (a, b) = if j < NZETA {
+                (
+                    ch.gap_c[j] != f64::INFINITY || ch.gap_r[j] != f64::INFINITY,
+                    ch.dc_reb[j] != 0.0 || ch.F_fr[j] != 0.0,
+                )
+            } else {
+                (true, true)
+            };
+            need[2 * k] = a;
+            need[2 * k + 1] = b;
+            for r in 0..2 {
+                if !need[2 * k + r] {
+                    continue;
+                }
+                let row = &contact.rows[2 * j + r];
+                for l in 0..NZETA {
+                    if row[NX + l] != 0.0 {
+                        d_terms.push((2 * k + r, l, row[NX + l]));
+                    }
+                    if row[NX + NZETA + l] != 0.0 {
+                        dv_terms.push((2 * k + r, l, row[NX + NZETA + l]));
+                    }
+                }
+            }
+        }
         NlCore {
+            need,
+            d_terms,
+            dv_terms,
             contact,
             chans,
             n,
@@ -306,9 +346,36 @@ impl NlCore {
     fn monitor(&self, z: &[f64; NX], zeta: &[f64; NZETA], zd: &[f64; NZETA], y: &mut [f64; MONITORED]) {
         for k in 0..self.n {
             let j = self.chans[k];
-            y[2 * k] = self.contact.row(2 * j, z, zeta, zd);
-            y[2 * k + 1] = self.contact.row(2 * j + 1, z, zeta, zd);
+            for r in 0..2 {
+                y[2 * k + r] = if self.need[2 * k + r] {
+                    dot_row(&self.contact.rows[2 * j + r], z, zeta, zd)
+                } else {
+                    0.0
+                };
+            }
         }
+    }
+
+    /// The residual forces w (compacted) at the simulator's current state (z, ζ, ζ̇), from the
+    /// end of the last step when it is valid (only the road terms are updated), else afresh.
+    pub fn residuals_now(&self, z: &[f64; NX], zeta: &[f64; NZETA], zd: &[f64; NZETA]) -> [f64; CHANNELS] {
+        let mut y = [0.0; MONITORED];
+        self.start_monitor(z, zeta, zd, &mut y);
+        let mut w = [0.0; CHANNELS];
+        for k in 0..self.n {
+            w[k] = self
+                .contact
+                .ch
+                .channel(self.chans[k], y[2 * k], y[2 * k + 1])
+                .value;
+        }
+        w
+    }
+
+    /// F's direct term in w: Σ_k d_F[chans[k]]·w_k at the current state.
+    pub fn f_term(&self, z: &[f64; NX], zeta: &[f64; NZETA], zd: &[f64; NZETA]) -> f64 {
+        let w = self.residuals_now(z, zeta, zd);
+        (0..self.n).map(|k| self.contact.d_F[self.chans[k]] * w[k]).sum()
     }
 
     /// The monitored values at the start of a step: the end values of the last step updated
@@ -318,17 +385,14 @@ impl NlCore {
             return self.monitor(z, zeta, s, y);
         }
         *y = self.y_end;
-        for l in 0..NZETA {
-            let (dz, ds) = (zeta[l] - self.zeta_end[l], s[l] - self.s_end[l]);
-            if dz == 0.0 && ds == 0.0 {
-                continue;
+        if *zeta != self.zeta_end {
+            for &(r, l, c) in &self.d_terms {
+                y[r] += c * (zeta[l] - self.zeta_end[l]);
             }
-            for k in 0..self.n {
-                let j = self.chans[k];
-                for r in 0..2 {
-                    let row = &self.contact.rows[2 * j + r];
-                    y[2 * k + r] += row[NX + l] * dz + row[NX + NZETA + l] * ds;
-                }
+        }
+        if *s != self.s_end {
+            for &(r, l, c) in &self.dv_terms {
+                y[r] += c * (s[l] - self.s_end[l]);
             }
         }
     }
@@ -349,7 +413,26 @@ impl NlCore {
         t: f64,
     ) -> Result<(), SimError> {
         self.stats.steps += 1;
-        self.step_rec(cache, ss, basis, h, z, zeta0, s, t, 0, false)
+        self.step_rec(cache, ss, basis, h, z, zeta0, s, None, t, 0, false)
+    }
+
+    /// As `step`, with the road value at the end of the step given (road source 3: the
+    /// profile's sample, of which ζ0 + s·h is the rounded chord).
+    #[allow(clippy::too_many_arguments)]
+    pub fn step_to(
+        &mut self,
+        cache: &mut StepCache,
+        ss: &StateSpace,
+        basis: Option<&Basis>,
+        h: f64,
+        z: &mut [f64; NX],
+        zeta0: &[f64; NZETA],
+        s: &[f64; NZETA],
+        zeta1: &[f64; NZETA],
+        t: f64,
+    ) -> Result<(), SimError> {
+        self.stats.steps += 1;
+        self.step_rec(cache, ss, basis, h, z, zeta0, s, Some(zeta1), t, 0, false)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -362,13 +445,14 @@ impl NlCore {
         z: &mut [f64; NX],
         zeta0: &[f64; NZETA],
         s: &[f64; NZETA],
+        zeta1: Option<&[f64; NZETA]>,
         t: f64,
         halvings: u32,
         in_event: bool,
     ) -> Result<(), SimError> {
         let saved = (*z, self.y_end, self.zeta_end, self.s_end, self.y_valid);
         let last_try = halvings >= MAX_HALVINGS;
-        let outcome = self.try_step(cache, ss, basis, h, z, zeta0, s, last_try, t)?;
+        let outcome = self.try_step(cache, ss, basis, h, z, zeta0, s, zeta1, last_try, t)?;
         let parts = match outcome {
             Outcome::Smooth => return Ok(()),
             Outcome::Switched if in_event || EVENT_SUBSTEPS <= 1 => return Ok(()),
@@ -390,7 +474,8 @@ impl NlCore {
         for p in 0..parts {
             let zeta_p: [f64; NZETA] = std::array::from_fn(|l| zeta0[l] + s[l] * (p as f64 * dt));
             let t_p = t + p as f64 * dt;
-            self.step_rec(cache, ss, basis, dt, z, &zeta_p, s, t_p, next_halvings, true)?;
+            let end = if p + 1 == parts { zeta1 } else { None };
+            self.step_rec(cache, ss, basis, dt, z, &zeta_p, s, end, t_p, next_halvings, true)?;
         }
         Ok(())
     }
@@ -406,6 +491,7 @@ impl NlCore {
         z: &mut [f64; NX],
         zeta0: &[f64; NZETA],
         s: &[f64; NZETA],
+        zeta_end: Option<&[f64; NZETA]>,
         accept_unconverged: bool,
         t: f64,
     ) -> Result<Outcome, SimError> {
@@ -444,7 +530,10 @@ impl NlCore {
                 }
             }
         }
-        let zeta1: [f64; NZETA] = std::array::from_fn(|l| zeta0[l] + s[l] * h);
+        let zeta1: [f64; NZETA] = match zeta_end {
+            Some(z1) => *z1,
+            None => std::array::from_fn(|l| zeta0[l] + s[l] * h),
+        };
         let mut yb = [0.0; MONITORED];
         self.monitor(z, &zeta1, s, &mut yb);
         // Newton on g(w) = w − φ(y_base + Q·(w − w_n)).

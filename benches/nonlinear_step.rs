@@ -1,0 +1,131 @@
+//! ns per step of the nonlinear integrator (issue 12) against the linear one at h = 1 ms, both
+//! on the generated road that never repeats (road_source 3, the FMU's mode 1 road), in the same
+//! run with the repeats interleaved: `Simulator::do_step` + `output(F)`, what fmi2DoStep and
+//! fmi2GetReal(F) call (the FMU does not expose the options yet: the FMI edge is being
+//! redesigned).
+//!
+//! Cases: road C at 20 m/s and road D at 25 m/s, the nonlinear set being tire lift-off and
+//! bump stops 4 cm in compression / 5 cm in rebound on every axle (the set of the README).
+//!
+//! usage: nonlinear_step REPEATS [STEPS [CASE]]   (prints JSON; CASE one of lin-C, nl-C, lin-D,
+//! nl-D runs only that one, for instruction counts: benches/nonlinear_step_instructions.sh).
+//! Arguments starting with `--` (cargo bench appends --bench) are ignored.
+use kingpin::model::nonlinear::Nonlinear;
+use kingpin::model::{Model, Params, F_INDEX, NZETA};
+use kingpin::realize::stream::StreamingRoad;
+use kingpin::realize::RealizeOptions;
+use kingpin::road::IsoClass;
+use kingpin::sim::{NlStats, RoadSource, Simulator};
+use std::hint::black_box;
+use std::time::Instant;
+
+const H: f64 = 1e-3;
+/// Steps per repeat: 20 s of road, short enough that most repeats stay inside one scheduler
+/// time slice on a shared machine.
+const N: usize = 20_000;
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// The README's nonlinear set: lift-off and bump stops at 4 cm / 5 cm.
+pub fn nonlinear_set() -> Nonlinear {
+    Nonlinear {
+        tire_liftoff: true,
+        gap_c: [0.04; NZETA],
+        gap_r: [0.05; NZETA],
+        ..Nonlinear::default()
+    }
+}
+
+fn simulator(class: &str, v: f64, nl: &Nonlinear) -> Simulator {
+    let params = Params {
+        v,
+        road: IsoClass::from_letter(class).unwrap().road(),
+        ..Params::default()
+    };
+    let model = Model::new(&params).unwrap();
+    let road = StreamingRoad::new(
+        &params,
+        &RealizeOptions {
+            seed: 7,
+            ..RealizeOptions::default()
+        },
+    )
+    .unwrap();
+    Simulator::new_nonlinear(&model, RoadSource::Generated, Some(Box::new(road)), 0.0, nl).unwrap()
+}
+
+/// ns per step over n steps (after the same number of warm-up steps), and the nonlinear
+/// counters of the timed steps.
+fn run(class: &str, v: f64, nl: &Nonlinear, n: usize) -> (f64, NlStats) {
+    let mut sim = simulator(class, v, nl);
+    let mut sink = 0.0;
+    for _ in 0..n.min(2000) {
+        sim.do_step(H).unwrap();
+    }
+    let before = sim.nonlinear_stats();
+    let t0 = Instant::now();
+    for _ in 0..n {
+        sim.do_step(black_box(H)).unwrap();
+        sink += sim.output(F_INDEX);
+    }
+    let ns = t0.elapsed().as_secs_f64() / n.max(1) as f64 * 1e9;
+    black_box(sink);
+    let after = sim.nonlinear_stats();
+    let stats = NlStats {
+        steps: after.steps - before.steps,
+        newton_iterations: after.newton_iterations - before.newton_iterations,
+        event_steps: after.event_steps - before.event_steps,
+        halvings: after.halvings - before.halvings,
+        unconverged: after.unconverged - before.unconverged,
+    };
+    (ns, stats)
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with("--"))
+        .collect();
+    let repeats: usize = args.first().and_then(|s| s.parse().ok()).unwrap_or(101);
+    let steps: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(N);
+    let (lin, nl) = (Nonlinear::default(), nonlinear_set());
+    let cases = [("C", 20.0), ("D", 25.0)];
+    if let Some(case) = args.get(2) {
+        let (kind, class) = case.split_once('-').expect("CASE is lin-C, nl-C, lin-D or nl-D");
+        let &(class, v) = cases.iter().find(|c| c.0 == class).expect("road C or D");
+        let set = if kind == "nl" { &nl } else { &lin };
+        let (ns, _) = run(class, v, set, steps);
+        println!("{{\"case\": \"{case}\", \"steps\": {steps}, \"ns\": {ns:.1}}}");
+        return;
+    }
+    let mut out = Vec::new();
+    for (class, v) in cases {
+        let (mut l, mut n, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+        let mut stats = NlStats::default();
+        for _ in 0..repeats {
+            let (a, _) = run(class, v, &lin, steps);
+            let (b, s) = run(class, v, &nl, steps);
+            l.push(a);
+            n.push(b);
+            ratios.push(b / a);
+            stats = s;
+        }
+        out.push(format!(
+            "\"{class}\": {{\"v\": {v}, \"linear_ns\": {:.1}, \"linear_min_ns\": {:.1}, \"nonlinear_ns\": {:.1}, \"nonlinear_min_ns\": {:.1}, \"ratio\": {:.3}, \"event_steps\": {}, \"newton_per_step\": {:.3}}}",
+            median(l.clone()),
+            l.iter().cloned().fold(f64::INFINITY, f64::min),
+            median(n.clone()),
+            n.iter().cloned().fold(f64::INFINITY, f64::min),
+            median(ratios),
+            stats.event_steps,
+            stats.newton_iterations as f64 / stats.steps.max(1) as f64
+        ));
+    }
+    println!(
+        "{{{}, \"repeats\": {repeats}, \"steps\": {steps}, \"h\": {H}}}",
+        out.join(", ")
+    );
+}
