@@ -57,12 +57,16 @@ fn simulator(class: &str, v: f64, nl: &Nonlinear) -> Simulator {
     Simulator::new_nonlinear(&model, RoadSource::Generated, Some(Box::new(road)), 0.0, nl).unwrap()
 }
 
-/// ns per step over n steps (after the same number of warm-up steps), and the nonlinear
-/// counters of the timed steps.
+/// Untimed steps before the timed ones (fixed, so that instruction counts of n and 0 steps
+/// differ by exactly n steps).
+const WARM_UP: usize = 2000;
+
+/// ns per step over n steps (after [`WARM_UP`] steps), and the nonlinear counters of the timed
+/// steps.
 fn run(class: &str, v: f64, nl: &Nonlinear, n: usize) -> (f64, NlStats) {
     let mut sim = simulator(class, v, nl);
     let mut sink = 0.0;
-    for _ in 0..n.min(2000) {
+    for _ in 0..WARM_UP {
         sim.do_step(H).unwrap();
     }
     let before = sim.nonlinear_stats();

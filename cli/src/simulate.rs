@@ -25,6 +25,8 @@ struct Stats {
     sum2: f64,
     min_total: f64,
     max_total: f64,
+    /// Rows with F_total < 0 (the kingpin pulled down).
+    negative: u64,
     off: [u64; NZETA],
     bump_contacts: u64,
     in_bump: [bool; NZETA],
@@ -39,6 +41,7 @@ impl Stats {
             sum2: 0.0,
             min_total: f64::INFINITY,
             max_total: f64::NEG_INFINITY,
+            negative: 0,
             off: [0; NZETA],
             bump_contacts: 0,
             in_bump: [false; NZETA],
@@ -53,6 +56,7 @@ impl Stats {
         self.sum2 += F * F;
         self.min_total = self.min_total.min(F + F_stat);
         self.max_total = self.max_total.max(F + F_stat);
+        self.negative += (F + F_stat < 0.0) as u64;
         for i in 0..NZETA {
             if c.N[i] <= 0.0 {
                 self.off[i] += 1;
@@ -217,6 +221,12 @@ pub fn simulate(o: &SimulateArgs) -> Result<String, String> {
         "F_total max [N]",
         format!("{:.1}", s_lin.max_total),
         format!("{:.1}", s_nl.max_total),
+    );
+    let pct = |n: u64, s: &Stats| format!("{:.3}", 100.0 * n as f64 / s.n as f64);
+    row(
+        "F_total < 0 [% of time]",
+        pct(s_lin.negative, &s_lin),
+        pct(s_nl.negative, &s_nl),
     );
     for i in 0..NZETA {
         let share = |s: &Stats| format!("{:.2}", 100.0 * s.off[i] as f64 / s.n as f64);
