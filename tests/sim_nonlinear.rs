@@ -272,7 +272,7 @@ fn road_d_with_liftoff_and_bump_stops_matches_the_reference() {
     check_against_reference(&model, &nl, &road, 1e-3, "road D 25 m/s, lift-off + bump stops");
 }
 
-/// Every option at once, with friction that is stiff at h = 1 ms (F_fr/v_fr·h/m_axle ≈ 3).
+/// Every option at once, with friction F_fr/v_fr = 5e5 N·s/m (h·F_fr/(v_fr·m_axle) ≈ 0.8–1.2).
 #[test]
 fn road_d_with_every_option_matches_the_reference() {
     let model = Model::new(&Params {
@@ -294,6 +294,38 @@ fn road_d_with_every_option_matches_the_reference() {
         nl.F_fr[i] = 1000.0;
     }
     check_against_reference(&model, &nl, &road, 1e-3, "road D 25 m/s, every option");
+}
+
+/// Friction that is stiff at h = 1 ms: F_fr/v_fr = 2e7 N·s/m, h·F_fr/(v_fr·m_axle) ≈ 33–47 (an
+/// explicit treatment of the residual is unstable beyond 2). The issue sets no accuracy here,
+/// only stability: no error, no NaN, and far closer to the reference than the linear model.
+/// (Measured: NRMS 3.8e-3; the trapezoid is A- but not L-stable, so the stiff friction mode
+/// rings; docs/nonlinear.md.)
+#[test]
+fn stiff_friction_is_stable() {
+    let model = Model::new(&Params {
+        v: 25.0,
+        ..Params::default()
+    })
+    .unwrap();
+    let road = Sampled::generated("D", 25.0, 5.0);
+    let nl = Nonlinear {
+        tire_liftoff: true,
+        F_fr: [2000.0; NZETA],
+        v_fr: 1e-4,
+        ..Nonlinear::default()
+    };
+    let reference = Reference::new(&model, &nl);
+    let f_ref = reference.run(&model, &road, 64);
+    let (f, _, sim) = run_sim(&model, &nl, &road);
+    let (f_lin, _, _) = run_sim(&model, &Nonlinear::default(), &road);
+    let (e, e_lin) = (nrms(&f, &f_ref), nrms(&f_lin, &f_ref));
+    println!(
+        "stiff friction: NRMS(F) = {e:.3e}, linear model {e_lin:.3e}; {:?}",
+        sim.nonlinear_stats()
+    );
+    assert!(f.iter().all(|v| v.is_finite()));
+    assert!(e < 0.05 * e_lin, "{e:e} vs the linear model's {e_lin:e}");
 }
 
 /// A single 12 cm bump at 20 m/s that throws the semitrailer wheels off the ground: < 0.5 %.
