@@ -20,4 +20,5 @@ mod psd_cli;
 mod readme_cli;
 mod realize_cli;
 mod road_profile;
+mod simulate_cli;
 mod vehicle_cli;

@@ -26,6 +26,7 @@ mod realize_stream;
 mod realize_time_domain;
 mod rpc3;
 mod sim_exact;
+mod sim_nonlinear;
 mod sim_sine;
 mod spectral;
 mod value_references;
