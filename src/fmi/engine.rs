@@ -64,7 +64,7 @@ impl Engine {
     fn past_period(&self) -> bool {
         let t = self.time();
         self.period
-            .is_some_and(|p| t - self.t_start > p + super::instance::time_tolerance(t))
+            .is_some_and(|p| t - self.t_start > p + super::slave::time_tolerance(t))
     }
 
     /// True exactly once: on the first call after the time passed t_start + period.

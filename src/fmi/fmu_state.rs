@@ -1,11 +1,12 @@
-//! Byte format of a serialized FMU state (fmi2SerializeFMUstate), little-endian:
+//! Byte format of a serialized FMU state (fmi2SerializeFMUstate, fmi3SerializeFMUState),
+//! little-endian:
 //!
 //! | field | type |
 //! |---|---|
 //! | magic `KPFMUST\0` | 8 bytes |
 //! | format version | u32 (= [`FORMAT_VERSION`]) |
 //! | hash of the GUID | u64 (FNV-1a): states of another model description are refused |
-//! | state-machine state, last fmi2DoStep status | u32, i32 |
+//! | state-machine state (the edition's own code), last step status | u32, i32 |
 //! | parameters: count, then each value in variable-table order | u32, f64 × n |
 //! | zeta, dzeta/dt, startTime, time | f64 × 6, f64 × 6, f64, f64 |
 //! | stopTime: defined flag, value (0 when undefined) | u8, f64 |
@@ -15,9 +16,8 @@
 //! Reading checks every field; truncated, corrupted or foreign data is an error, never a
 //! partly restored instance.
 
-use super::instance::{Config, Snapshot, Status};
 use super::model_description::{fnv1a64, guid};
-use super::state_machine::State;
+use super::slave::{Config, Snapshot, Status};
 use super::variables::{self, Causality, VarType};
 use crate::model::NZETA;
 
@@ -36,7 +36,7 @@ pub fn serialize(s: &Snapshot) -> Vec<u8> {
     b.extend_from_slice(MAGIC);
     b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     b.extend_from_slice(&fnv1a64(guid().as_bytes(), FNV_BASIS).to_le_bytes());
-    b.extend_from_slice(&s.state.bit().to_le_bytes());
+    b.extend_from_slice(&s.state.to_le_bytes());
     b.extend_from_slice(&(s.last_step as i32).to_le_bytes());
     let params: Vec<f64> = param_vars()
         .map(|v| match v.ty {
@@ -122,7 +122,9 @@ fn finite(what: &str, x: f64) -> Result<f64, String> {
     }
 }
 
-pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
+/// `valid_state`: whether a state code is one of the reading edition's states (a state of
+/// another edition is refused).
+pub fn deserialize(bytes: &[u8], valid_state: fn(u32) -> bool) -> Result<Snapshot, String> {
     if bytes.len() < MAGIC.len() + 12 || &bytes[..8] != MAGIC {
         return Err("data is not a serialized state of this FMU (bad magic number or too short)".into());
     }
@@ -143,9 +145,10 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
             guid()
         ));
     }
-    let bit = r.u32("state")?;
-    let state = State::from_bit(bit)
-        .ok_or_else(|| format!("serialized FMU state has an invalid state code {bit}"))?;
+    let state = r.u32("state")?;
+    if !valid_state(state) {
+        return Err(format!("serialized FMU state has an invalid state code {state}"));
+    }
     let code = r.u32("status")? as i32;
     let last_step = Status::from_i32(code)
         .ok_or_else(|| format!("serialized FMU state has an invalid status code {code}"))?;
@@ -161,7 +164,7 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
     for v in vars {
         let x = r.f64(&v.name)?;
         cfg.set(v, x)
-            .map_err(|e| format!("serialized FMU state: {}", e.0))?;
+            .map_err(|e| format!("serialized FMU state: {}", e.message))?;
     }
     let mut zeta = [0.0; NZETA];
     let mut zeta_dot = [0.0; NZETA];
@@ -225,6 +228,11 @@ pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi::fmi2::state_machine::State;
+
+    fn deserialize(b: &[u8]) -> Result<Snapshot, String> {
+        super::deserialize(b, |s| State::from_bit(s).is_some())
+    }
 
     fn sample() -> Snapshot {
         let mut cfg = Config {
@@ -233,7 +241,7 @@ mod tests {
         };
         cfg.params.v = 13.5;
         Snapshot {
-            state: State::StepComplete,
+            state: State::StepComplete.bit(),
             cfg,
             zeta: [0.01, 0.0, 0.0, 0.0, 0.0, -0.02],
             zeta_dot: [0.1; NZETA],

@@ -1,23 +1,25 @@
-//! The FMI 2.0 Co-Simulation edge: the only module with `unsafe` code.
+//! The FMI edge: the only module with `unsafe` code.
 //!
-//! Call flow: importer → `exports` (C ABI: pointer checks, panic guard, state check) →
-//! [`instance::Instance`] (safe: parameters, inputs, state machine, logging) →
-//! [`crate::sim::Simulator`] (time-domain integration) and [`crate::spectral`] (calculated
-//! parameters). [`variables`] is the one table all of it, `modelDescription.xml`
-//! ([`model_description`]), the C header ([`vr`]) and the documentation ([`doc_html`]) derive
-//! from.
+//! Layers: importer → an edition adapter ([`fmi2`]: C ABI with pointer checks, panic guard,
+//! the standard's state machine and function names) → [`slave::Slave`] (version-neutral, safe:
+//! parameters, inputs, the prepared model, calculated values, snapshot, logging) →
+//! [`engine::Engine`] ([`crate::sim::Simulator`] or [`crate::realize::Playback`]) and
+//! [`crate::spectral`] (calculated parameters). [`variables`] is the one table all of it,
+//! `modelDescription.xml` ([`model_description`]), the C header ([`vr`]) and the documentation
+//! ([`doc_html`]) derive from.
 
 pub mod codegen;
 pub mod doc_html;
 pub mod engine;
-#[allow(unsafe_code)]
-pub mod exports;
+pub mod fmi2;
 pub mod fmu_state;
-pub mod instance;
 pub mod model_description;
-pub mod state_machine;
+pub mod slave;
 // Generated (fmu-gen): kept exactly as written so the drift test can compare it.
 #[rustfmt::skip]
 pub mod table_gen;
 pub mod variables;
 pub mod vr;
+
+/// The FMI 2 paths of before the edition split (`kingpin::fmi::exports::fmi2DoStep`, ...).
+pub use fmi2::{exports, instance, state_machine};

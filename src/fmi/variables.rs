@@ -9,7 +9,6 @@
 //! only ever grow at the end. The committed XML and header make any change visible in review.
 #![allow(non_snake_case, non_camel_case_types)]
 
-use crate::model::params::Kind;
 use crate::model::{Model, Params, NQ, NZETA};
 use std::borrow::Cow;
 
@@ -254,15 +253,6 @@ fn computed(
     }
 }
 
-/// Lower bound a parameter of this kind must respect (the core's `validate` has the same rule).
-fn kind_min(kind: Kind) -> Option<f64> {
-    match kind {
-        Kind::Damping => Some(0.0),
-        Kind::Inertia | Kind::Stiffness | Kind::Positive => Some(0.0),
-        Kind::Length | Kind::Finite => None,
-    }
-}
-
 /// Builds the table from the core's parameter and output tables.
 pub fn build(model: &Model) -> Vec<Variable> {
     let p = &model.params;
@@ -371,7 +361,7 @@ pub fn build(model: &Model) -> Vec<Variable> {
                 vr,
                 f.unit,
                 (f.get)(p),
-                kind_min(f.kind),
+                f.kind.min(),
                 f.description.into(),
                 Binding::Param(i),
             ));

@@ -24,6 +24,33 @@ pub enum Kind {
     Finite,
 }
 
+impl Kind {
+    /// The lower bound of this kind, as FMI's `min` attribute: `Some(0.0)` for the kinds that
+    /// must be > 0 or >= 0 (the strictness is in [`Kind::check`]), `None` for any finite value.
+    pub fn min(self) -> Option<f64> {
+        match self {
+            Kind::Inertia | Kind::Stiffness | Kind::Positive | Kind::Damping => Some(0.0),
+            Kind::Length | Kind::Finite => None,
+        }
+    }
+
+    /// The one validation rule of a value of this kind (used by [`Params::validate`], the FMU's
+    /// parameter setters and, through [`Kind::min`], the variable table); the error names the
+    /// parameter.
+    pub fn check(self, name: &'static str, value: f64) -> Result<(), ParamError> {
+        if !value.is_finite() {
+            return Err(ParamError::NotFinite { name, value });
+        }
+        match self {
+            Kind::Inertia | Kind::Stiffness | Kind::Positive if value <= 0.0 => {
+                Err(ParamError::NotPositive { name, value })
+            }
+            Kind::Damping if value < 0.0 => Err(ParamError::Negative { name, value }),
+            _ => Ok(()),
+        }
+    }
+}
+
 /// One row of the parameter table.
 #[derive(Clone, Copy)]
 pub struct Field {
@@ -324,18 +351,7 @@ impl Params {
     /// Checks every parameter; the error names the first offending one.
     pub fn validate(&self) -> Result<(), ParamError> {
         for f in Self::FIELDS {
-            let x = (f.get)(self);
-            let name = f.name;
-            if !x.is_finite() {
-                return Err(ParamError::NotFinite { name, value: x });
-            }
-            match f.kind {
-                Kind::Inertia | Kind::Stiffness | Kind::Positive if x <= 0.0 => {
-                    return Err(ParamError::NotPositive { name, value: x })
-                }
-                Kind::Damping if x < 0.0 => return Err(ParamError::Negative { name, value: x }),
-                _ => {}
-            }
+            f.kind.check(f.name, (f.get)(self))?;
         }
         // The kinematics (3)–(5) divide by L_12 and L_BT. A length below a micrometre is no
         // vehicle geometry and would make M and K numerically singular.

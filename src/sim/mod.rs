@@ -102,6 +102,28 @@ impl std::fmt::Display for SimError {
 }
 impl std::error::Error for SimError {}
 
+/// Why a step of h from t is refused. The one set of step checks: the simulator and the FMU
+/// edges (which word their own messages) ask this function.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepCheck {
+    /// h is not a finite number > 0.
+    NotPositive,
+    /// t + h == t: the step would not advance time.
+    BelowResolution,
+}
+
+/// Checks a step of h from t (h first, then the time resolution).
+#[inline]
+pub fn check_step(t: f64, h: f64) -> Result<(), StepCheck> {
+    if !(h.is_finite() && h > 0.0) {
+        Err(StepCheck::NotPositive)
+    } else if t + h == t {
+        Err(StepCheck::BelowResolution)
+    } else {
+        Ok(())
+    }
+}
+
 /// Coordinates of the step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum StepKernel {
@@ -387,7 +409,7 @@ impl Simulator {
     /// Advances by h > 0 (any h, may change every step). Never allocates. On error nothing
     /// changes.
     pub fn do_step(&mut self, h: f64) -> Result<(), SimError> {
-        if !(h.is_finite() && h > 0.0) {
+        if check_step(self.t, h) == Err(StepCheck::NotPositive) {
             return Err(SimError::BadArgument(format!(
                 "communicationStepSize h = {h} must be a finite number > 0"
             )));
@@ -399,7 +421,7 @@ impl Simulator {
             )));
         }
         let t_next = self.t + h;
-        if t_next == self.t {
+        if check_step(self.t, h) == Err(StepCheck::BelowResolution) {
             return Err(SimError::BadArgument(format!(
                 "communicationStepSize h = {h} is below the time resolution at t = {}",
                 self.t

@@ -1,4 +1,6 @@
 //! The FMI 2.0 C ABI: every common and Co-Simulation function, `#[no_mangle] extern "C"`.
+//! Only the ABI lives here: pointers, panic guard, state check, names; everything else is the
+//! version-neutral slave (`crate::fmi::slave`) behind [`Instance`].
 //!
 //! Each body checks its pointers, runs inside `catch_unwind` (no panic crosses into C) and
 //! delegates to the safe [`Instance`]. Errors are logged through the importer's callback with
@@ -10,10 +12,11 @@
     clippy::missing_safety_doc
 )]
 
-use super::fmu_state;
-use super::instance::{Instance, LogSink, PreparedMessage, Snapshot, Status};
-use super::model_description::guid;
+use super::instance::Instance;
 use super::state_machine::{mask, State};
+use crate::fmi::fmu_state;
+use crate::fmi::model_description::guid;
+use crate::fmi::slave::{Error, LogSink, PreparedMessage, Result, Snapshot, Status};
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
@@ -137,7 +140,7 @@ unsafe fn guarded(
     c: fmi2Component,
     func: &'static str,
     allowed: u32,
-    f: impl FnOnce(&mut Instance) -> super::instance::Result<()>,
+    f: impl FnOnce(&mut Instance) -> Result<()>,
 ) -> fmi2Status {
     guarded_status(c, func, allowed, |i| f(i).map(|()| fmi2OK))
 }
@@ -147,7 +150,7 @@ unsafe fn guarded_status(
     c: fmi2Component,
     func: &'static str,
     allowed: u32,
-    f: impl FnOnce(&mut Instance) -> super::instance::Result<fmi2Status>,
+    f: impl FnOnce(&mut Instance) -> Result<fmi2Status>,
 ) -> fmi2Status {
     if c.is_null() {
         return fmi2Error;
@@ -160,18 +163,13 @@ unsafe fn guarded_status(
         if inst.log_calls() {
             inst.log(Status::Ok, "logCalls", func);
         }
-        inst.check_state(func, allowed)?;
+        inst.check_state(allowed)?;
         f(inst)
     }));
     match r {
         Ok(Ok(status)) => status,
         Ok(Err(e)) => {
-            let msg = if e.0.starts_with("fmi2") {
-                e.0
-            } else {
-                format!("{func}: {}", e.0)
-            };
-            inst.log_error(&msg);
+            inst.log_error(&e.render(func));
             fmi2Error
         }
         Err(p) => {
@@ -192,7 +190,7 @@ unsafe fn guarded_status(
 macro_rules! need {
     ($p:expr, $n:expr, $what:literal) => {
         if $n > 0 && $p.is_null() {
-            return Err(super::instance::FmiError(format!("{} is NULL", $what)));
+            return Err(Error::new(format!("{} is NULL", $what)));
         }
     };
 }
@@ -391,10 +389,10 @@ pub unsafe extern "C" fn fmi2GetInteger(
     })
 }
 
-fn no_variables_of_type(func: &str, ty: &str, vrs: &[u32]) -> super::instance::Result<()> {
+fn no_variables_of_type(func: &str, ty: &str, vrs: &[u32]) -> Result<()> {
     match vrs.first() {
         None => Ok(()),
-        Some(vr) => Err(super::instance::FmiError(format!(
+        Some(vr) => Err(Error::new(format!(
             "{func}: unknown value reference {vr}: this FMU has no {ty} variables"
         ))),
     }
@@ -487,15 +485,15 @@ pub unsafe extern "C" fn fmi2SetString(
 /// Index in `i.fmu_states` of the state behind `s`. The pointer is only compared with the
 /// addresses this instance handed out, never dereferenced: a freed, foreign or garbage
 /// pointer is an error, not a crash.
-fn own_state(i: &Instance, s: fmi2FMUstate) -> super::instance::Result<usize> {
+fn own_state(i: &Instance, s: fmi2FMUstate) -> Result<usize> {
     if s.is_null() {
-        return Err(super::instance::FmiError("FMUstate is NULL".into()));
+        return Err(Error::new("FMUstate is NULL"));
     }
     i.fmu_states
         .iter()
         .position(|b| ptr::eq(&**b, s as *const Snapshot))
         .ok_or_else(|| {
-            super::instance::FmiError(format!(
+            Error::new(format!(
                 "FMUstate {s:p} was not handed out by this instance (already freed, from another instance, or not an FMU state)"
             ))
         })
@@ -578,7 +576,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
         let bytes = fmu_state::serialize(&i.fmu_states[k]);
         need!(serializedState, 1, "serializedState");
         if size != bytes.len() {
-            return Err(super::instance::FmiError(format!(
+            return Err(Error::new(format!(
                 "size = {size}, but the state needs {} bytes (fmi2SerializedFMUstateSize)",
                 bytes.len()
             )));
@@ -604,8 +602,10 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         } else {
             Some(own_state(i, *FMUstate)?)
         };
-        let snapshot = fmu_state::deserialize(slice(serializedState as *const u8, size))
-            .map_err(super::instance::FmiError)?;
+        let snapshot = fmu_state::deserialize(slice(serializedState as *const u8, size), |b| {
+            State::from_bit(b).is_some()
+        })
+        .map_err(Error::new)?;
         match reuse {
             None => *FMUstate = keep_state(i, snapshot),
             Some(k) => *i.fmu_states[k] = snapshot,
@@ -630,8 +630,8 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
         "fmi2GetDirectionalDerivative",
         mask::GET_DIRECTIONAL_DERIVATIVE,
         |_| {
-            Err(super::instance::FmiError(
-                "not supported (providesDirectionalDerivative = false)".into(),
+            Err(Error::new(
+                "not supported (providesDirectionalDerivative = false)",
             ))
         },
     )
@@ -675,9 +675,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
             if nvr == 0 {
                 return Ok(());
             }
-            Err(super::instance::FmiError(
-                "not supported (maxOutputDerivativeOrder = 0)".into(),
-            ))
+            Err(Error::new("not supported (maxOutputDerivativeOrder = 0)"))
         },
     )
 }
@@ -708,14 +706,9 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
 /// A status the slave cannot provide: fmi2Discard (FMI 2.0 §4.2.3: "If a status is required
 /// which cannot be retrieved by the slave it returns fmi2Discard"); a value that is no
 /// fmi2StatusKind at all is a bad argument: fmi2Error.
-fn unsupported_kind(
-    i: &Instance,
-    func: &str,
-    kind: fmi2StatusKind,
-    what: &str,
-) -> super::instance::Result<fmi2Status> {
+fn unsupported_kind(i: &Instance, func: &str, kind: fmi2StatusKind, what: &str) -> Result<fmi2Status> {
     if !(fmi2DoStepStatus..=fmi2Terminated).contains(&kind) {
-        return Err(super::instance::FmiError(format!(
+        return Err(Error::new(format!(
             "status kind {kind} is not an fmi2StatusKind (0..=3)"
         )));
     }

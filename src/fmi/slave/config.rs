@@ -1,0 +1,324 @@
+//! Every parameter value as the user set it, what is built from it (the engine of the
+//! configured mode and road source) and the calculated parameters. Version-neutral: the
+//! messages name parameters, never an FMI function.
+#![allow(non_snake_case)]
+
+use super::log::{err, Error as FmiError, PreparedMessage, Result};
+use crate::fatigue::{SnOptions, SpectralDel};
+use crate::fmi::engine::Engine;
+use crate::fmi::variables::{defaults, Binding, Calculated, VarType, Variable};
+use crate::model::params::Kind;
+use crate::model::{Model, Params, NQ, NZETA};
+use crate::realize::{
+    Amplitudes, GeneratedRoad, Playback, RealizeError, RealizeOptions, StreamingRoad, SAMPLES_PER_CYCLE,
+};
+use crate::road::IsoClass;
+use crate::sim::{RoadProfile, RoadSource, Simulator};
+use crate::spectral::{Spectral, SpectralOptions, C64};
+
+/// Every parameter value as the user set it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Config {
+    /// `road.S_d0` holds the FMU setting: 0 means "from road_class".
+    pub params: Params,
+    pub f_max: f64,
+    pub df: f64,
+    /// S-N exponent, reference cycle count and duration of DEL_dirlik.
+    pub k_SN: f64,
+    pub N_ref: f64,
+    pub T_DEL: f64,
+    pub road_source: i32,
+    pub road_class: i32,
+    pub seed: i32,
+    pub mode: i32,
+    pub road_generator: i32,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        let mut params = Params::default();
+        params.road.S_d0 = 0.0;
+        Config {
+            params,
+            f_max: defaults::F_MAX,
+            df: defaults::DF,
+            k_SN: defaults::K_SN,
+            N_ref: defaults::N_REF,
+            T_DEL: defaults::T_DEL,
+            road_source: defaults::ROAD_SOURCE,
+            road_class: defaults::ROAD_CLASS,
+            seed: defaults::SEED,
+            mode: defaults::MODE,
+            road_generator: defaults::ROAD_GENERATOR,
+        }
+    }
+}
+
+impl Config {
+    /// The model parameters with S_d0 resolved; the error names the offending parameter.
+    pub fn effective_params(&self) -> Result<Params> {
+        let mut p = self.params;
+        if p.road.S_d0 == 0.0 {
+            let class = IsoClass::from_index(self.road_class as i64).ok_or_else(|| {
+                FmiError::new(format!(
+                    "parameter road_class = {} must be 1..8 (A..H)",
+                    self.road_class
+                ))
+            })?;
+            p.road.S_d0 = class.S_d0();
+        }
+        p.validate().map_err(|e| FmiError::new(e.to_string()))?;
+        Ok(p)
+    }
+
+    pub fn real(&self, b: Binding) -> Option<f64> {
+        Some(match b {
+            Binding::Param(i) => (Params::FIELDS[i].get)(&self.params),
+            Binding::S_d0 => self.params.road.S_d0,
+            Binding::f_max => self.f_max,
+            Binding::df => self.df,
+            Binding::k_SN => self.k_SN,
+            Binding::N_ref => self.N_ref,
+            Binding::T_DEL => self.T_DEL,
+            _ => return None,
+        })
+    }
+
+    pub fn integer(&self, b: Binding) -> Option<i32> {
+        Some(match b {
+            Binding::RoadSource => self.road_source,
+            Binding::RoadClass => self.road_class,
+            Binding::Seed => self.seed,
+            Binding::Mode => self.mode,
+            Binding::RoadGenerator => self.road_generator,
+            _ => return None,
+        })
+    }
+
+    /// Sets a parameter after checking the value on its own (cross-checks run at
+    /// ExitInitializationMode); the error names the parameter.
+    pub fn set(&mut self, v: &'static Variable, x: f64) -> Result<()> {
+        let name: &'static str = &v.name;
+        if !x.is_finite() {
+            return err(format!("parameter {name} = {x} is not a finite number"));
+        }
+        if v.ty == VarType::Integer {
+            let lo = v.min.unwrap_or(f64::NEG_INFINITY);
+            let hi = v.max.unwrap_or(f64::INFINITY);
+            if x < lo || x > hi || x.fract() != 0.0 {
+                return err(match v.max {
+                    Some(_) => format!("parameter {name} = {x} must be an integer in {lo}..={hi}"),
+                    None => format!("parameter {name} = {x} must be an integer >= {lo}"),
+                });
+            }
+        }
+        let kind = |k: Kind| k.check(name, x).map_err(|e| FmiError::new(e.to_string()));
+        match v.binding {
+            Binding::Param(i) => {
+                let f = &Params::FIELDS[i];
+                kind(f.kind)?;
+                (f.set)(&mut self.params, x);
+            }
+            Binding::S_d0 if x < 0.0 => {
+                return err(format!(
+                    "parameter S_d0 = {x} must be >= 0 (0 = take it from road_class)"
+                ))
+            }
+            Binding::S_d0 => self.params.road.S_d0 = x,
+            // The FMU's own Real parameters are all of kind Positive (declared min 0).
+            Binding::f_max => self.f_max = kind(Kind::Positive).map(|()| x)?,
+            Binding::df => self.df = kind(Kind::Positive).map(|()| x)?,
+            Binding::k_SN => self.k_SN = kind(Kind::Positive).map(|()| x)?,
+            Binding::N_ref => self.N_ref = kind(Kind::Positive).map(|()| x)?,
+            Binding::T_DEL => self.T_DEL = kind(Kind::Positive).map(|()| x)?,
+            Binding::RoadSource => self.road_source = x as i32,
+            Binding::RoadClass => self.road_class = x as i32,
+            Binding::Seed => self.seed = x as i32,
+            Binding::Mode => self.mode = x as i32,
+            Binding::RoadGenerator => self.road_generator = x as i32,
+            _ => return err(format!("{name} is not a parameter")),
+        }
+        Ok(())
+    }
+}
+
+/// Largest memory a periodic realization may take (mode 2, road_generator 2): beyond it a run
+/// that must not repeat belongs to the streaming road of mode 1.
+pub const MAX_PERIODIC_BYTES: f64 = 1024.0 * 1024.0 * 1024.0;
+
+/// The experiment's start and stop times (fmi2SetupExperiment, fmi3EnterInitializationMode).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Experiment {
+    pub t_start: f64,
+    pub t_stop: Option<f64>,
+}
+
+/// The realization options of the generator (road_source 3): one seeded set of lines serves
+/// the road under every axle and every played-back output. A periodic realization takes the
+/// line spacing df = 1/(stopTime − startTime) when the run is longer than 1/df, so that it
+/// does not repeat within the run.
+pub fn realize_options(cfg: &Config, exp: &Experiment) -> RealizeOptions {
+    let df = match exp.t_stop {
+        Some(stop) if (stop - exp.t_start) * cfg.df > 1.0 => 1.0 / (stop - exp.t_start),
+        _ => cfg.df,
+    };
+    RealizeOptions {
+        f_max: cfg.f_max,
+        df,
+        // `seed` is declared with min 0, so the cast keeps its value.
+        seed: cfg.seed.max(0) as u64,
+        amplitudes: Amplitudes::Deterministic,
+    }
+}
+
+/// Refuses a periodic realization of `signals` grids that would not fit in memory, naming
+/// what sets its size.
+fn check_periodic_memory(what: &str, signals: usize, opts: &RealizeOptions, exp: &Experiment) -> Result<()> {
+    let lines = opts
+        .line_count()
+        .map_err(|e| FmiError::new(format!("road generator: {e}")))?;
+    let n = (SAMPLES_PER_CYCLE * lines).max(64).next_power_of_two();
+    let bytes = (signals * n * std::mem::size_of::<C64>()) as f64;
+    if bytes > MAX_PERIODIC_BYTES {
+        let span = exp.t_stop.map_or(String::new(), |stop| {
+            format!(" over stopTime - startTime = {} s", stop - exp.t_start)
+        });
+        return err(format!(
+            "{what}: a periodic realization{span} with df = {} Hz needs {:.0} MB ({signals} signals x {n} samples), more than the {:.0} MB allowed; use mode = 1 with road_generator = 1 (streaming road, never repeats, bounded memory)",
+            opts.df,
+            bytes / 1e6,
+            MAX_PERIODIC_BYTES / 1e6
+        ));
+    }
+    Ok(())
+}
+
+/// The internal ISO 8608 road of road_source 3 in mode 1, and its period if it repeats.
+pub fn road_profile(
+    cfg: &Config,
+    model: &Model,
+    exp: &Experiment,
+) -> Result<(Box<dyn RoadProfile>, Option<f64>)> {
+    let opts = realize_options(cfg, exp);
+    let gen = |e: RealizeError| FmiError::new(format!("road generator: {e}"));
+    match cfg.road_generator {
+        1 => Ok((
+            Box::new(StreamingRoad::new(&model.params, &opts).map_err(gen)?),
+            None,
+        )),
+        2 => {
+            check_periodic_memory("road_generator = 2", NZETA, &opts, exp)?;
+            let road = GeneratedRoad::new(&model.params, &opts).map_err(gen)?;
+            let period = road.period();
+            Ok((Box::new(road), Some(period)))
+        }
+        other => err(format!("parameter road_generator = {other} must be 1 or 2")),
+    }
+}
+
+/// Builds the engine for the configured mode and road source.
+pub fn build_engine(cfg: &Config, model: &Model, exp: &Experiment) -> Result<Engine> {
+    match cfg.mode {
+        1 => {}
+        2 => {
+            // The spectral realization is of the generated road: an external road has no
+            // spectrum to play back.
+            if cfg.road_source != 3 {
+                return err(format!(
+                    "parameter mode = 2 (spectral IDFT playback) needs road_source = 3 (internal generator), not {}",
+                    cfg.road_source
+                ));
+            }
+            let opts = realize_options(cfg, exp);
+            check_periodic_memory("mode = 2", model.outputs.len(), &opts, exp)?;
+            let playback = Playback::new(&model.params, &opts)
+                .map_err(|e| FmiError::new(format!("road generator: {e}")))?;
+            return Ok(Engine::spectral(playback, exp.t_start));
+        }
+        other => return err(format!("parameter mode = {other} must be 1 or 2")),
+    }
+    let (source, profile, period) = match cfg.road_source {
+        1 => (RoadSource::SixInputs, None, None),
+        2 => (RoadSource::FrontAxleDelayed, None, None),
+        3 => {
+            let (profile, period) = road_profile(cfg, model, exp)?;
+            (RoadSource::Generated, Some(profile), period)
+        }
+        other => return err(format!("parameter road_source = {other} must be 1, 2 or 3")),
+    };
+    Simulator::new(model, source, profile, exp.t_start)
+        .map(|sim| Engine::time_domain(sim, period))
+        .map_err(|e| FmiError::new(e.to_string()))
+}
+
+/// The warning logged once when a periodic road starts to repeat.
+pub fn wrap_warning(engine: &Engine, cfg: &Config) -> Option<PreparedMessage> {
+    let period = engine.period()?;
+    let what = if cfg.mode == 2 {
+        "mode 2 (spectral playback)"
+    } else {
+        "road_generator 2 (periodic road)"
+    };
+    Some(PreparedMessage::new(
+        "logStatusWarning",
+        format!(
+            "{what}: the time passed startTime + 1/df = startTime + {period} s; from here the road and every output repeat. Define stopTime (df is then refined to 1/(stopTime - startTime)) or use mode = 1 with road_generator = 1 (never repeats)"
+        ),
+    ))
+}
+
+/// Calculated parameters from the core.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CalcValues {
+    pub f: [f64; NQ],
+    pub F_stat: f64,
+    pub sigma_F: f64,
+    pub DEL_dirlik: f64,
+}
+
+impl CalcValues {
+    pub fn compute(cfg: &Config, model: &Model) -> Result<CalcValues> {
+        let p = &model.params;
+        let opts = SpectralOptions {
+            f_max: cfg.f_max,
+            ..SpectralOptions::default()
+        };
+        let spectral = Spectral::new(p, opts).map_err(|e| FmiError::new(e.to_string()))?;
+        let sigma_F = spectral
+            .sigma_F(&p.road, p.v)
+            .map_err(|e| FmiError::new(e.to_string()))?;
+        let DEL_dirlik = Self::del_dirlik(cfg, &spectral);
+        Ok(CalcValues {
+            f: model.natural_frequencies(),
+            F_stat: model.statics.F_stat,
+            sigma_F,
+            DEL_dirlik,
+        })
+    }
+
+    /// Dirlik's DEL of F for the model's road and speed over T_DEL (`crate::fatigue`). NaN
+    /// when it is out of the floating-point range (a huge k_SN): reading DEL_dirlik is then an
+    /// error, but initialization, which does not need it, still succeeds.
+    fn del_dirlik(cfg: &Config, spectral: &Spectral) -> f64 {
+        let p = &spectral.model.params;
+        let sn = SnOptions {
+            k: cfg.k_SN,
+            n_ref: cfg.N_ref,
+        };
+        spectral
+            .fatigue_moments(&p.road, p.v)
+            .and_then(|m| SpectralDel::new(&m, sn, cfg.T_DEL))
+            .map_or(f64::NAN, |d| d.del_dirlik())
+    }
+
+    pub fn get(&self, c: Calculated) -> f64 {
+        match c {
+            Calculated::NaturalFrequency(i) => self.f[i],
+            Calculated::F_stat => self.F_stat,
+            Calculated::sigma_F => self.sigma_F,
+            Calculated::F_max => self.F_stat + 3.0 * self.sigma_F,
+            Calculated::F_min => self.F_stat - 3.0 * self.sigma_F,
+            Calculated::DEL_dirlik => self.DEL_dirlik,
+        }
+    }
+}

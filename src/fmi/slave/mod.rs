@@ -1,0 +1,604 @@
+//! The version-neutral slave: one FMU instance's parameters, inputs, the prepared model and
+//! engine, the calculated values, the snapshot and logging. Safe code, no FMI function names:
+//! the edition adapters (`fmi2/`, `fmi3/`) hold the C ABI, their standard's state machine and
+//! the names in messages, and call these methods. Errors are structured ([`Error`]: the
+//! variable, the message, whether the instance can go on); the adapter puts its function name
+//! in front.
+#![allow(non_snake_case)]
+
+pub mod config;
+pub mod log;
+
+pub use config::{build_engine, road_profile, CalcValues, Config, Experiment, MAX_PERIODIC_BYTES};
+pub use log::{Error, Log, LogSink, PreparedMessage, Result, Status};
+
+use super::engine::Engine;
+use super::variables::{self, Binding, Causality, VarType, Variable};
+use crate::model::{Model, F_INDEX, NZETA};
+use crate::sim::{check_step, StepCheck};
+use config::wrap_warning;
+use log::err;
+
+/// What an edition calls the things the slave's messages mention.
+#[derive(Debug)]
+pub struct Edition {
+    /// "fmi2ExitInitializationMode" / "fmi3ExitInitializationMode".
+    pub exit_initialization_mode: &'static str,
+    /// The standard's name of a variable type: "Real" / "Float64", "Integer" / "Int32".
+    pub type_name: fn(VarType) -> &'static str,
+    /// Whether the edition has input derivatives (FMI 2: first-order hold; FMI 3: none, inputs
+    /// are held constant over a step).
+    pub input_derivatives: bool,
+}
+
+/// What depends on the parameters only: built on demand, dropped when a parameter changes.
+struct Prepared {
+    model: Box<Model>,
+    calc: Option<CalcValues>,
+    engine: Option<Box<Engine>>,
+    /// Logged by the step when a periodic road starts to repeat.
+    wrap_warning: Option<PreparedMessage>,
+}
+
+/// A copy of the complete instance state (GetFMUState).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Snapshot {
+    /// The adapter's state-machine state (its own bit code; editions use disjoint codes, so a
+    /// state of one edition is refused by the other).
+    pub state: u32,
+    pub cfg: Config,
+    pub zeta: [f64; NZETA],
+    pub zeta_dot: [f64; NZETA],
+    pub t_start: f64,
+    /// The stop time, if defined (it sets a periodic road's df).
+    pub t_stop: Option<f64>,
+    pub time: f64,
+    pub last_step: Status,
+    /// `Engine::write_state`, when the engine exists.
+    pub sim: Option<Vec<f64>>,
+}
+
+/// Tolerance for matching currentCommunicationPoint with the FMU's time: masters accumulate
+/// t += h with rounding noise.
+pub fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
+pub struct Slave {
+    edition: &'static Edition,
+    vars: variables::Lookup,
+    pub log: Log,
+    cfg: Config,
+    /// The input values as set (the engine holds the road it applies).
+    zeta: [f64; NZETA],
+    zeta_dot: [f64; NZETA],
+    t_start: f64,
+    t_stop: Option<f64>,
+    time: f64,
+    last_step: Status,
+    prepared: Option<Prepared>,
+}
+
+impl Slave {
+    pub fn new(edition: &'static Edition, log: Log) -> Slave {
+        Slave {
+            edition,
+            vars: variables::Lookup::get(),
+            log,
+            cfg: Config::default(),
+            zeta: [0.0; NZETA],
+            zeta_dot: [0.0; NZETA],
+            t_start: 0.0,
+            t_stop: None,
+            time: 0.0,
+            last_step: Status::Ok,
+            prepared: None,
+        }
+    }
+
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
+        if !start_time.is_finite() {
+            return err(format!("startTime = {start_time} is not a finite number"));
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return err(format!(
+                    "stopTime = {stop} must be a finite number >= startTime = {start_time}"
+                ));
+            }
+        }
+        self.t_start = start_time;
+        self.t_stop = stop_time;
+        self.time = start_time;
+        Ok(())
+    }
+
+    /// Builds the model, the calculated parameters and the engine; on error nothing is
+    /// entered, so that the adapter can stay in Initialization Mode and the parameter can be
+    /// corrected.
+    pub fn exit_initialization_mode(&mut self) -> Result<()> {
+        self.calc()?;
+        self.engine()?;
+        self.time = self.t_start;
+        Ok(())
+    }
+
+    /// Back to the state after instantiation (parameters at their defaults).
+    pub fn reset(&mut self) {
+        self.cfg = Config::default();
+        self.zeta = [0.0; NZETA];
+        self.zeta_dot = [0.0; NZETA];
+        self.t_start = 0.0;
+        self.t_stop = None;
+        self.time = 0.0;
+        self.last_step = Status::Ok;
+        self.prepared = None;
+    }
+
+    // The builders are out of line and cold: Model and Simulator are large, and inlined into
+    // the accessors their stack frames (tens of KB, probed page by page) would be paid on
+    // every get.
+    fn prepared(&mut self) -> Result<&mut Prepared> {
+        if self.prepared.is_none() {
+            self.build_prepared()?;
+        }
+        Ok(self.prepared.as_mut().expect("built above"))
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn build_prepared(&mut self) -> Result<()> {
+        let model = Model::new(&self.cfg.effective_params()?).map_err(|e| Error::new(e.to_string()))?;
+        self.prepared = Some(Prepared {
+            model: Box::new(model),
+            calc: None,
+            engine: None,
+            wrap_warning: None,
+        });
+        Ok(())
+    }
+
+    fn calc(&mut self) -> Result<CalcValues> {
+        if let Some(c) = self.prepared.as_ref().and_then(|p| p.calc) {
+            return Ok(c);
+        }
+        self.build_calc()
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn build_calc(&mut self) -> Result<CalcValues> {
+        self.prepared()?;
+        let p = self.prepared.as_mut().expect("prepared above");
+        let c = CalcValues::compute(&self.cfg, &p.model)?;
+        p.calc = Some(c);
+        Ok(c)
+    }
+
+    /// The engine (integrator or playback), built on first use.
+    fn engine(&mut self) -> Result<&mut Engine> {
+        if self.prepared.as_ref().map_or(true, |p| p.engine.is_none()) {
+            self.build_engine()?;
+        }
+        Ok(self
+            .prepared
+            .as_mut()
+            .and_then(|p| p.engine.as_deref_mut())
+            .expect("built above"))
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn build_engine(&mut self) -> Result<()> {
+        self.prepared()?;
+        let exp = self.experiment();
+        let p = self.prepared.as_mut().expect("prepared above");
+        let mut sim = build_engine(&self.cfg, &p.model, &exp)?;
+        sim.set_inputs(&self.zeta)
+            .map_err(|e| Error::new(e.to_string()))?;
+        sim.set_input_derivatives(&self.zeta_dot)
+            .map_err(|e| Error::new(e.to_string()))?;
+        p.wrap_warning = wrap_warning(&sim, &self.cfg);
+        p.engine = Some(Box::new(sim));
+        Ok(())
+    }
+
+    fn experiment(&self) -> Experiment {
+        Experiment {
+            t_start: self.t_start,
+            t_stop: self.t_stop,
+        }
+    }
+
+    fn lookup(&self, ty: VarType, vr: u32) -> Result<&'static Variable> {
+        self.vars.find(ty, vr).ok_or_else(|| {
+            let other = variables::table().iter().find(|v| v.vr == vr);
+            let name = self.edition.type_name;
+            Error::new(match other {
+                Some(v) => format!(
+                    "value reference {vr} is {} of type {}, not {}",
+                    v.name,
+                    name(v.ty),
+                    name(ty)
+                ),
+                None => format!("unknown value reference {vr}"),
+            })
+        })
+    }
+
+    /// The value of `v`; never NaN or infinite (an error names the reason instead).
+    fn value(&mut self, v: &Variable) -> Result<f64> {
+        let x = self.raw_value(v)?;
+        if !x.is_finite() {
+            return err(format!(
+                "{} = {x} is not finite: the parameters are numerically out of range",
+                v.name
+            ));
+        }
+        Ok(x)
+    }
+
+    fn raw_value(&mut self, v: &Variable) -> Result<f64> {
+        Ok(match v.binding {
+            Binding::Input(k) => self.zeta[k],
+            Binding::Output(i) => self.engine()?.output(i),
+            Binding::F_total => {
+                let F = self.engine()?.output(F_INDEX);
+                self.prepared()?.model.statics.F_stat + F
+            }
+            Binding::Calculated(c) => self.calc()?.get(c),
+            b => match v.ty {
+                VarType::Real => self.cfg.real(b).expect("a Real parameter binding"),
+                VarType::Integer => self.cfg.integer(b).expect("an Integer parameter binding") as f64,
+            },
+        })
+    }
+
+    /// Real (Float64) values; an error names the variable it failed on.
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let v = self.lookup(VarType::Real, *vr)?;
+            *o = self.value(v).map_err(|e| Error {
+                variable: Some(&v.name),
+                ..e
+            })?;
+        }
+        Ok(())
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let v = self.lookup(VarType::Integer, *vr)?;
+            *o = self.value(v)? as i32;
+        }
+        Ok(())
+    }
+
+    /// `locked`: None while fixed parameters may be set, else the adapter's state name.
+    fn set_value(&mut self, v: &'static Variable, x: f64, locked: Option<&str>) -> Result<()> {
+        match v.causality {
+            Causality::Input => {
+                let Binding::Input(k) = v.binding else {
+                    unreachable!("inputs bind to Input")
+                };
+                if !x.is_finite() {
+                    return err(format!("input {} = {x} is not a finite number", v.name));
+                }
+                // The engine gets the inputs once per set call.
+                self.zeta[k] = x;
+                Ok(())
+            }
+            Causality::Parameter => {
+                if let Some(state) = locked {
+                    return err(format!(
+                        "parameter {} has variability fixed: it can only be set before {} (state is {state})",
+                        v.name, self.edition.exit_initialization_mode
+                    ));
+                }
+                self.cfg.set(v, x)?;
+                self.prepared = None;
+                Ok(())
+            }
+            c => err(format!(
+                "{} has causality {} and cannot be set",
+                v.name,
+                c.as_str()
+            )),
+        }
+    }
+
+    /// Sets Real (Float64) values in order; on error the values before it stay set.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64], locked: Option<&str>) -> Result<()> {
+        let mut inputs = false;
+        let mut r = Ok(());
+        for (vr, x) in vrs.iter().zip(values) {
+            r = self.lookup(VarType::Real, *vr).and_then(|v| {
+                inputs |= v.causality == Causality::Input;
+                self.set_value(v, *x, locked)
+            });
+            if r.is_err() {
+                break;
+            }
+        }
+        if inputs {
+            if let Some(sim) = self.prepared.as_mut().and_then(|p| p.engine.as_mut()) {
+                sim.set_inputs(&self.zeta)
+                    .map_err(|e| Error::new(e.to_string()))?;
+            }
+        }
+        r
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32], locked: Option<&str>) -> Result<()> {
+        for (vr, x) in vrs.iter().zip(values) {
+            let v = self.lookup(VarType::Integer, *vr)?;
+            self.set_value(v, *x as f64, locked)?;
+        }
+        Ok(())
+    }
+
+    /// First-order hold: dζ/dt of inputs for the next communication step (order 1 only).
+    pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<()> {
+        for ((vr, order), x) in vrs.iter().zip(orders).zip(values) {
+            let v = self.lookup(VarType::Real, *vr)?;
+            let Binding::Input(k) = v.binding else {
+                return err(format!(
+                    "{} has causality {}; only inputs take derivatives",
+                    v.name,
+                    v.causality.as_str()
+                ));
+            };
+            if *order != 1 {
+                return err(format!(
+                    "order {order} for {}: only first derivatives (order 1) are supported",
+                    v.name
+                ));
+            }
+            if !x.is_finite() {
+                return err(format!("derivative of {} = {x} is not a finite number", v.name));
+            }
+            self.zeta_dot[k] = *x;
+        }
+        if let Some(sim) = self.prepared.as_mut().and_then(|p| p.engine.as_mut()) {
+            sim.set_input_derivatives(&self.zeta_dot)
+                .map_err(|e| Error::new(e.to_string()))?;
+        }
+        Ok(())
+    }
+
+    /// The step from t_c over h. Allocates nothing on success. Warning: a periodic road
+    /// started to repeat in this step (logged once). An error with `failed` set means the
+    /// integration failed and the instance cannot go on.
+    pub fn do_step(&mut self, t_c: f64, h: f64) -> Result<Status> {
+        let step = check_step(t_c, h);
+        if step == Err(StepCheck::NotPositive) {
+            return err(format!("communicationStepSize = {h} must be a finite number > 0"));
+        }
+        let tol = time_tolerance(self.time);
+        if !t_c.is_finite() || (t_c - self.time).abs() > tol {
+            return err(format!(
+                "currentCommunicationPoint = {t_c} does not match the FMU time {} (tolerance {tol:e} s)",
+                self.time
+            ));
+        }
+        if step == Err(StepCheck::BelowResolution) {
+            // The step would not advance time: a master would loop at a constant time.
+            return err(format!(
+                "communicationStepSize = {h} is below the resolution of the time {t_c} (t + h == t)"
+            ));
+        }
+        // The hold must not run the inputs out of range (a huge slope times the step).
+        for k in 0..NZETA {
+            let end = self.zeta[k] + self.zeta_dot[k] * h;
+            if !end.is_finite() {
+                return err(format!(
+                    "input zeta_{} would reach {end} at the end of the step (derivative {} m/s over h = {h} s)",
+                    k + 1,
+                    self.zeta_dot[k]
+                ));
+            }
+        }
+        let Some(p) = self.prepared.as_mut() else {
+            return err("no integrator (internal error)".into());
+        };
+        let Some(sim) = p.engine.as_mut() else {
+            return err("no integrator (internal error)".into());
+        };
+        if let Err(e) = sim.do_step(h) {
+            self.last_step = Status::Error;
+            return Err(Error::failed(e.to_string()));
+        }
+        // A diverged integration (numerically absurd parameters or step size) ends the run
+        // here instead of returning NaN outputs later. One output evaluation, no allocation.
+        let F = sim.output(F_INDEX);
+        if !F.is_finite() {
+            self.last_step = Status::Error;
+            return Err(Error::failed(format!(
+                "the integration from t = {t_c} over h = {h} s gave F = {F}: the parameters or the step size are numerically out of range"
+            )));
+        }
+        // The hold ends at the new communication point: the inputs take their end values
+        // (the integrator advanced its own copy the same way) and the slopes expire until the
+        // master sets new ones (FMI 2.0: derivatives are for the next communication step).
+        let held = self.zeta_dot.iter().any(|&d| d != 0.0);
+        for k in 0..NZETA {
+            self.zeta[k] += self.zeta_dot[k] * h;
+            self.zeta_dot[k] = 0.0;
+        }
+        if held {
+            if let Err(e) = sim.set_input_derivatives(&self.zeta_dot) {
+                return Err(Error::failed(e.to_string()));
+            }
+        }
+        let mut status = Status::Ok;
+        if sim.take_wrap() {
+            status = Status::Warning;
+            if let Some(m) = p.wrap_warning.as_ref() {
+                self.log.warning_prepared(m);
+            }
+        }
+        self.time = t_c + h;
+        self.last_step = status;
+        Ok(status)
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn last_step_status(&self) -> Status {
+        self.last_step
+    }
+
+    /// Writes the snapshot (with the adapter's `state`) into `into`, reusing its buffers, or
+    /// returns a new one.
+    pub fn snapshot(&self, state: u32, into: Option<&mut Snapshot>) -> Option<Snapshot> {
+        let sim = self.prepared.as_ref().and_then(|p| p.engine.as_ref());
+        match into {
+            Some(s) => {
+                s.state = state;
+                s.cfg = self.cfg.clone();
+                s.zeta = self.zeta;
+                s.zeta_dot = self.zeta_dot;
+                s.t_start = self.t_start;
+                s.t_stop = self.t_stop;
+                s.time = self.time;
+                s.last_step = self.last_step;
+                match (sim, &mut s.sim) {
+                    (Some(sim), Some(buf)) => {
+                        buf.resize(sim.state_len(), 0.0);
+                        sim.write_state(buf);
+                    }
+                    (Some(sim), none) => {
+                        let mut buf = vec![0.0; sim.state_len()];
+                        sim.write_state(&mut buf);
+                        *none = Some(buf);
+                    }
+                    (None, buf) => *buf = None,
+                }
+                None
+            }
+            None => Some(Snapshot {
+                state,
+                cfg: self.cfg.clone(),
+                zeta: self.zeta,
+                zeta_dot: self.zeta_dot,
+                t_start: self.t_start,
+                t_stop: self.t_stop,
+                time: self.time,
+                last_step: self.last_step,
+                sim: sim.map(|sim| {
+                    let mut buf = vec![0.0; sim.state_len()];
+                    sim.write_state(&mut buf);
+                    buf
+                }),
+            }),
+        }
+    }
+
+    /// SetFMUState: the instance continues exactly where the snapshot was taken (the adapter
+    /// takes `s.state` on success). Whatever can fail is checked or built on the side first:
+    /// a refused snapshot leaves the instance as it was, never partly restored (an error with
+    /// `failed` set is the one unreachable exception).
+    pub fn restore(&mut self, s: &Snapshot) -> Result<()> {
+        let misfit = |e: String| Error::new(format!("FMU state does not fit this configuration: {e}"));
+        let fits = |sim: &Engine, x: &[f64]| {
+            if x.len() == sim.state_len() {
+                Ok(())
+            } else {
+                Err(misfit(format!(
+                    "integrator state has {} values, the integrator needs {}",
+                    x.len(),
+                    sim.state_len()
+                )))
+            }
+        };
+        let same_cfg = s.cfg == self.cfg && s.t_start == self.t_start && s.t_stop == self.t_stop;
+        match &s.sim {
+            Some(x) => {
+                let reuse = same_cfg && self.prepared.as_ref().is_some_and(|p| p.engine.is_some());
+                if reuse {
+                    let sim = self
+                        .prepared
+                        .as_mut()
+                        .and_then(|p| p.engine.as_mut())
+                        .expect("checked");
+                    fits(sim, x)?;
+                    // read_state checks everything first and changes nothing on error.
+                    sim.read_state(x).map_err(|e| misfit(e.to_string()))?;
+                    let r = sim
+                        .set_inputs(&s.zeta)
+                        .and_then(|_| sim.set_input_derivatives(&s.zeta_dot));
+                    if let Err(e) = r {
+                        // Not reachable (the inputs were checked when set or deserialized); the
+                        // integrator is half restored, so the instance must not go on.
+                        return Err(Error {
+                            failed: true,
+                            ..misfit(e.to_string())
+                        });
+                    }
+                } else {
+                    let (model, calc) = match self.prepared.take() {
+                        Some(p) if same_cfg => (p.model, p.calc),
+                        other => {
+                            self.prepared = other;
+                            let p = s.cfg.effective_params()?;
+                            (
+                                Box::new(Model::new(&p).map_err(|e| Error::new(e.to_string()))?),
+                                None,
+                            )
+                        }
+                    };
+                    let exp = Experiment {
+                        t_start: s.t_start,
+                        t_stop: s.t_stop,
+                    };
+                    let built = build_engine(&s.cfg, &model, &exp).and_then(|mut sim| {
+                        fits(&sim, x)?;
+                        sim.read_state(x)
+                            .and_then(|_| sim.set_inputs(&s.zeta))
+                            .and_then(|_| sim.set_input_derivatives(&s.zeta_dot))
+                            .map_err(|e| misfit(e.to_string()))?;
+                        Ok(sim)
+                    });
+                    match built {
+                        Ok(sim) => {
+                            self.prepared = Some(Prepared {
+                                model,
+                                calc,
+                                wrap_warning: wrap_warning(&sim, &s.cfg),
+                                engine: Some(Box::new(sim)),
+                            })
+                        }
+                        Err(e) => {
+                            if same_cfg && self.prepared.is_none() {
+                                // Put the prepared model back (it was taken above).
+                                self.prepared = Some(Prepared {
+                                    model,
+                                    calc,
+                                    engine: None,
+                                    wrap_warning: None,
+                                });
+                            }
+                            return Err(e);
+                        }
+                    }
+                }
+            }
+            None if same_cfg => {
+                if let Some(p) = self.prepared.as_mut() {
+                    p.engine = None;
+                }
+            }
+            None => self.prepared = None,
+        }
+        self.cfg = s.cfg.clone();
+        self.t_start = s.t_start;
+        self.t_stop = s.t_stop;
+        self.zeta = s.zeta;
+        self.zeta_dot = s.zeta_dot;
+        self.time = s.time;
+        self.last_step = s.last_step;
+        Ok(())
+    }
+}
