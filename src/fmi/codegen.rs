@@ -7,6 +7,8 @@ use super::model_description;
 use super::variables::{self, c_name, Binding, Calculated, Variable};
 
 pub const XML_PATH: &str = "modelDescription/modelDescription.xml";
+/// The FMI 3.0 description (same table, same value references; `model_description3.rs`).
+pub const XML3_PATH: &str = "modelDescription/fmi3/modelDescription.xml";
 pub const VR_PATH: &str = "src/fmi/vr.rs";
 pub const TABLE_PATH: &str = "src/fmi/table_gen.rs";
 pub const HEADER_PATH: &str = "include/kingpin_fmu.h";
@@ -125,6 +127,7 @@ pub fn expected() -> Vec<(&'static str, String)> {
     let table = variables::build_default();
     let (guid, xml) = model_description::generate(&table);
     vec![
+        (XML3_PATH, super::model_description3::generate(&table, &guid)),
         (XML_PATH, xml),
         (TABLE_PATH, table_source(&table, &guid)),
         (VR_PATH, vr_source(&table)),

@@ -12,8 +12,10 @@ pub mod codegen;
 pub mod doc_html;
 pub mod engine;
 pub mod fmi2;
+pub mod fmi3;
 pub mod fmu_state;
 pub mod model_description;
+pub mod model_description3;
 pub mod slave;
 // Generated (fmu-gen): kept exactly as written so the drift test can compare it.
 #[rustfmt::skip]

@@ -24,14 +24,14 @@ pub const LOG_CATEGORIES: [(&str, &str); 3] = [
 ];
 
 /// A unit: name, SI base-unit exponents, optional display unit (name, factor).
-type UnitDef = (
+pub(crate) type UnitDef = (
     &'static str,
     &'static [(&'static str, i32)],
     Option<(&'static str, f64)>,
 );
 
 /// Units used by the variables.
-const UNITS: &[UnitDef] = &[
+pub(crate) const UNITS: &[UnitDef] = &[
     ("1", &[], None),
     ("Hz", &[("s", -1)], None),
     ("N", &[("kg", 1), ("m", 1), ("s", -2)], None),
@@ -66,7 +66,7 @@ pub fn input_dependencies(model: &Model, binding: Binding) -> [bool; NZETA] {
 }
 
 /// Which parameters a calculated parameter depends on.
-fn calculated_depends_on(c: Calculated, v: &Variable) -> bool {
+pub(crate) fn calculated_depends_on(c: Calculated, v: &Variable) -> bool {
     let kind = |i: usize| Params::FIELDS[i].kind;
     let body = |b: Binding| match b {
         Binding::Param(i) => matches!(kind(i), Kind::Inertia | Kind::Stiffness | Kind::Length),
@@ -103,7 +103,7 @@ fn calculated_depends_on(c: Calculated, v: &Variable) -> bool {
     }
 }
 
-fn fmt_num(x: f64) -> String {
+pub(crate) fn fmt_num(x: f64) -> String {
     // Rust's shortest round-trip representation: stable and exact.
     format!("{x}")
 }

@@ -107,7 +107,10 @@ pub struct PreparedMessage {
     pub category: String,
     pub text: String,
     pub c_category: std::ffi::CString,
+    /// '%' escaped, for FMI 2's printf-style logger.
     pub c_text: std::ffi::CString,
+    /// As is, for FMI 3's logger (which takes the message verbatim).
+    pub c_plain: std::ffi::CString,
 }
 
 impl PreparedMessage {
@@ -117,6 +120,7 @@ impl PreparedMessage {
             category: category.to_string(),
             c_category: c(category),
             c_text: c(&text.replace('%', "%%")),
+            c_plain: c(&text),
             text,
         }
     }
@@ -133,10 +137,12 @@ struct Flags {
 pub struct Log {
     sink: Box<dyn LogSink>,
     flags: Flags,
+    /// FMI 3's rule for warnings (see [`Log::strict`]).
+    strict: bool,
 }
 
 impl Log {
-    /// Errors and warnings are on; the debug category `logCalls` follows `logging_on`.
+    /// Errors and warnings are on; the debug category `logCalls` follows `logging_on` (FMI 2).
     pub fn new(sink: Box<dyn LogSink>, logging_on: bool) -> Log {
         Log {
             sink,
@@ -145,6 +151,22 @@ impl Log {
                 warnings: true,
                 calls: logging_on,
             },
+            strict: false,
+        }
+    }
+
+    /// FMI 3.0 (§2.3.1, loggingOn): with logging off, the logger is called for errors only, so
+    /// warnings follow `logging_on` like the debug category, and switching all categories off
+    /// switches warnings off too.
+    pub fn strict(sink: Box<dyn LogSink>, logging_on: bool) -> Log {
+        Log {
+            flags: Flags {
+                errors: true,
+                warnings: logging_on,
+                calls: logging_on,
+            },
+            strict: true,
+            ..Log::new(sink, logging_on)
         }
     }
 
@@ -183,6 +205,8 @@ impl Log {
             if on {
                 self.flags.errors = true;
                 self.flags.warnings = true;
+            } else if self.strict {
+                self.flags.warnings = false;
             }
             return Ok(());
         }

@@ -339,6 +339,9 @@ impl Slave {
 
     /// First-order hold: dζ/dt of inputs for the next communication step (order 1 only).
     pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<()> {
+        if !self.edition.input_derivatives {
+            return err("this FMI edition has no input derivatives (inputs are held over a step)".into());
+        }
         for ((vr, order), x) in vrs.iter().zip(orders).zip(values) {
             let v = self.lookup(VarType::Real, *vr)?;
             let Binding::Input(k) = v.binding else {
@@ -444,6 +447,11 @@ impl Slave {
 
     pub fn time(&self) -> f64 {
         self.time
+    }
+
+    /// The stop time of the experiment, if defined.
+    pub fn stop_time(&self) -> Option<f64> {
+        self.t_stop
     }
 
     pub fn last_step_status(&self) -> Status {

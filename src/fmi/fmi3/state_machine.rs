@@ -1,0 +1,146 @@
+//! The FMI 3.0 Co-Simulation state machine (FMI 3.0 §2.3 "State Machine and Semantics" and
+//! §4.2 "State Machine for Co-Simulation"): each state is one bit, each function has the mask
+//! of the states the standard's "Allowed Function Calls" lists name it in.
+//!
+//! The bits are disjoint from FMI 2's (`fmi2::state_machine`), so a serialized FMU state of one
+//! edition is refused by the other. This FMU has no event mode, no clocks, no structural
+//! parameters and no intermediate update: it enters only Instantiated, InitializationMode,
+//! StepMode and Terminated; the other states are named so that the masks read like the
+//! standard. Per §2.3.1 ("If any function called in super state FMU State Settable returns
+//! fmi3Error, the FMU enters state Terminated"), every error moves to Terminated.
+
+/// One state of the instance; the discriminant is its bit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(u32)]
+pub enum State {
+    Instantiated = 1 << 16,
+    InitializationMode = 1 << 17,
+    StepMode = 1 << 18,
+    Terminated = 1 << 19,
+    /// Never entered (no structural parameters).
+    ConfigurationMode = 1 << 20,
+    /// Never entered (no structural parameters).
+    ReconfigurationMode = 1 << 21,
+    /// Never entered (hasEventMode = false).
+    EventMode = 1 << 22,
+    /// Never entered (providesIntermediateUpdate = false).
+    IntermediateUpdateMode = 1 << 23,
+    /// Never entered (fmi3DoStep does not return fmi3Discard).
+    StepDiscarded = 1 << 24,
+}
+
+const ALL: [State; 9] = [
+    State::Instantiated,
+    State::InitializationMode,
+    State::StepMode,
+    State::Terminated,
+    State::ConfigurationMode,
+    State::ReconfigurationMode,
+    State::EventMode,
+    State::IntermediateUpdateMode,
+    State::StepDiscarded,
+];
+
+impl State {
+    pub fn name(self) -> &'static str {
+        match self {
+            State::Instantiated => "Instantiated",
+            State::InitializationMode => "InitializationMode",
+            State::StepMode => "StepMode",
+            State::Terminated => "Terminated",
+            State::ConfigurationMode => "ConfigurationMode",
+            State::ReconfigurationMode => "ReconfigurationMode",
+            State::EventMode => "EventMode",
+            State::IntermediateUpdateMode => "IntermediateUpdateMode",
+            State::StepDiscarded => "StepDiscarded",
+        }
+    }
+    pub fn bit(self) -> u32 {
+        self as u32
+    }
+    pub fn from_bit(bit: u32) -> Option<State> {
+        ALL.iter().copied().find(|s| s.bit() == bit)
+    }
+}
+
+/// Names of the states in a mask, for messages.
+pub fn describe(mask: u32) -> String {
+    ALL.iter()
+        .filter(|s| mask & s.bit() != 0)
+        .map(|s| s.name())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Allowed-state masks, one per function.
+pub mod mask {
+    use super::State::*;
+    const fn m(states: &[super::State]) -> u32 {
+        let mut bits = 0;
+        let mut i = 0;
+        while i < states.len() {
+            bits |= states[i] as u32;
+            i += 1;
+        }
+        bits
+    }
+    /// Super state "FMU State Settable": every state of an instance (SetDebugLogging, Reset,
+    /// FreeInstance and the FMU-state functions).
+    pub const ANY: u32 = m(&[
+        Instantiated,
+        InitializationMode,
+        StepMode,
+        Terminated,
+        ConfigurationMode,
+        ReconfigurationMode,
+        EventMode,
+        IntermediateUpdateMode,
+        StepDiscarded,
+    ]);
+    pub const SET_DEBUG_LOGGING: u32 = ANY;
+    pub const RESET: u32 = ANY;
+    pub const FMU_STATE: u32 = ANY;
+    pub const ENTER_INITIALIZATION_MODE: u32 = m(&[Instantiated]);
+    pub const EXIT_INITIALIZATION_MODE: u32 = m(&[InitializationMode]);
+    /// Super state "Initialized" (the CS states of it).
+    pub const TERMINATE: u32 = m(&[StepMode, EventMode, StepDiscarded]);
+    /// Get{VariableType}: Instantiated, Initialization, Event, Step, Intermediate Update,
+    /// Terminated.
+    pub const GET: u32 = m(&[
+        Instantiated,
+        InitializationMode,
+        EventMode,
+        StepMode,
+        IntermediateUpdateMode,
+        Terminated,
+    ]);
+    /// Set{VariableType}: Instantiated, Initialization, Configuration, Reconfiguration, Event,
+    /// Step, Intermediate Update (not Terminated).
+    pub const SET: u32 = m(&[
+        Instantiated,
+        InitializationMode,
+        ConfigurationMode,
+        ReconfigurationMode,
+        EventMode,
+        StepMode,
+        IntermediateUpdateMode,
+    ]);
+    pub const VARIABLE_DEPENDENCIES: u32 = m(&[
+        Instantiated,
+        InitializationMode,
+        EventMode,
+        StepMode,
+        IntermediateUpdateMode,
+        Terminated,
+    ]);
+    pub const DIRECTIONAL_DERIVATIVE: u32 = m(&[InitializationMode, EventMode, StepMode, Terminated]);
+    pub const ENTER_CONFIGURATION_MODE: u32 = m(&[Instantiated, StepMode, EventMode]);
+    pub const EXIT_CONFIGURATION_MODE: u32 = m(&[ConfigurationMode, ReconfigurationMode]);
+    pub const ENTER_EVENT_MODE: u32 = m(&[StepMode]);
+    pub const ENTER_STEP_MODE: u32 = m(&[EventMode]);
+    pub const DISCRETE_STATES: u32 = m(&[EventMode]);
+    /// Clocks, intervals and shifts (Initialization and Event Mode; this FMU has no clocks).
+    pub const CLOCKS: u32 = m(&[InitializationMode, EventMode]);
+    pub const GET_OUTPUT_DERIVATIVES: u32 = m(&[StepMode, IntermediateUpdateMode, StepDiscarded, Terminated]);
+    pub const DO_STEP: u32 = m(&[StepMode]);
+}
