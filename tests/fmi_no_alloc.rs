@@ -168,6 +168,50 @@ fn do_step_and_the_rig_loop_do_not_allocate() {
     }
 }
 
+/// The FMI 3 rig step (fmi3SetFloat64(6) + fmi3DoStep + fmi3GetFloat64(4)), every road source
+/// and mode, varying h: no allocation either.
+#[test]
+fn the_fmi3_rig_loop_does_not_allocate() {
+    use kingpin::fmi::fmi3::exports::*;
+    for (road_source, mode) in [(1, 1), (2, 1), (3, 1), (3, 2)] {
+        let c = fmi_common::initialized3(
+            "noalloc3",
+            &[
+                (vr::KINGPIN_VR_road_source, road_source),
+                (vr::KINGPIN_VR_mode, mode),
+            ],
+            &[],
+        );
+        let inputs = [1u32, 2, 3, 4, 5, 6];
+        let outputs = [vr::KINGPIN_VR_F, vr::KINGPIN_VR_F_total, vr::KINGPIN_VR_z_T, 0];
+        let mut y = [0.0; 4];
+        let (mut ev, mut term, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
+        let mut t = 0.0;
+        let before = allocations();
+        for n in 0..2000 {
+            let z: [f64; 6] = std::array::from_fn(|k| 0.01 * (7.0 * t + k as f64).sin());
+            let hn = if n % 3 == 0 { 1e-3 } else { 0.5e-3 };
+            unsafe {
+                assert_eq!(fmi3SetFloat64(c, inputs.as_ptr(), 6, z.as_ptr(), 6), fmi3OK);
+                assert_eq!(
+                    fmi3DoStep(c, t, hn, 1, &mut ev, &mut term, &mut early, &mut last),
+                    fmi3OK
+                );
+                assert_eq!(fmi3GetFloat64(c, outputs.as_ptr(), 4, y.as_mut_ptr(), 4), fmi3OK);
+            }
+            t += hn;
+        }
+        let counted = allocations() - before;
+        assert!(y.iter().all(|v| v.is_finite()));
+        assert_eq!(y[3], t, "time (value reference 0)");
+        assert_eq!(
+            counted, 0,
+            "road_source {road_source}, mode {mode}: {counted} allocations in 2000 FMI 3 rig steps"
+        );
+        unsafe { fmi3FreeInstance(c) };
+    }
+}
+
 #[test]
 fn the_counter_sees_allocations() {
     // Guards against a counter that cannot fail.

@@ -45,3 +45,41 @@ pub fn initialized(
         c
     }
 }
+
+/// The same through FMI 3.0: fmi3InstantiateCoSimulation (no logger), fmi3EnterInitializationMode
+/// at startTime 0 without stopTime, the parameters, fmi3ExitInitializationMode (Step Mode).
+pub fn initialized3(
+    name: &str,
+    integers: &[(u32, i32)],
+    reals: &[(u32, f64)],
+) -> kingpin::fmi::fmi3::exports::fmi3Instance {
+    use kingpin::fmi::fmi3::exports::*;
+    let name = CString::new(name).unwrap();
+    let token = CString::new(model_description::guid()).unwrap();
+    unsafe {
+        let c = fmi3InstantiateCoSimulation(
+            name.as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+            0,
+            0,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            None,
+            None,
+        );
+        assert!(!c.is_null());
+        assert_eq!(fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0), fmi3OK);
+        for (vr, x) in integers {
+            assert_eq!(fmi3SetInt32(c, vr, 1, x, 1), fmi3OK);
+        }
+        for (vr, x) in reals {
+            assert_eq!(fmi3SetFloat64(c, vr, 1, x, 1), fmi3OK);
+        }
+        assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
+        c
+    }
+}

@@ -25,11 +25,9 @@ pub enum State {
     EventMode = 1 << 22,
     /// Never entered (providesIntermediateUpdate = false).
     IntermediateUpdateMode = 1 << 23,
-    /// Never entered (fmi3DoStep does not return fmi3Discard).
-    StepDiscarded = 1 << 24,
 }
 
-const ALL: [State; 9] = [
+const ALL: [State; 8] = [
     State::Instantiated,
     State::InitializationMode,
     State::StepMode,
@@ -38,7 +36,6 @@ const ALL: [State; 9] = [
     State::ReconfigurationMode,
     State::EventMode,
     State::IntermediateUpdateMode,
-    State::StepDiscarded,
 ];
 
 impl State {
@@ -52,7 +49,6 @@ impl State {
             State::ReconfigurationMode => "ReconfigurationMode",
             State::EventMode => "EventMode",
             State::IntermediateUpdateMode => "IntermediateUpdateMode",
-            State::StepDiscarded => "StepDiscarded",
         }
     }
     pub fn bit(self) -> u32 {
@@ -95,15 +91,14 @@ pub mod mask {
         ReconfigurationMode,
         EventMode,
         IntermediateUpdateMode,
-        StepDiscarded,
     ]);
     pub const SET_DEBUG_LOGGING: u32 = ANY;
     pub const RESET: u32 = ANY;
     pub const FMU_STATE: u32 = ANY;
     pub const ENTER_INITIALIZATION_MODE: u32 = m(&[Instantiated]);
     pub const EXIT_INITIALIZATION_MODE: u32 = m(&[InitializationMode]);
-    /// Super state "Initialized" (the CS states of it).
-    pub const TERMINATE: u32 = m(&[StepMode, EventMode, StepDiscarded]);
+    /// Super state "Initialized" (its CS states, as the Reference-FMUs mask).
+    pub const TERMINATE: u32 = m(&[StepMode, EventMode, ReconfigurationMode]);
     /// Get{VariableType}: Instantiated, Initialization, Event, Step, Intermediate Update,
     /// Terminated.
     pub const GET: u32 = m(&[
@@ -141,6 +136,6 @@ pub mod mask {
     pub const DISCRETE_STATES: u32 = m(&[EventMode]);
     /// Clocks, intervals and shifts (Initialization and Event Mode; this FMU has no clocks).
     pub const CLOCKS: u32 = m(&[InitializationMode, EventMode]);
-    pub const GET_OUTPUT_DERIVATIVES: u32 = m(&[StepMode, IntermediateUpdateMode, StepDiscarded, Terminated]);
+    pub const GET_OUTPUT_DERIVATIVES: u32 = m(&[StepMode, IntermediateUpdateMode, Terminated]);
     pub const DO_STEP: u32 = m(&[StepMode]);
 }

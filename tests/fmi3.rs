@@ -1,0 +1,13 @@
+//! The FMI 3.0 Co-Simulation edge, driven through its exported C functions (issue 13): the
+//! state machine of the standard, equality with FMI 2 in every road source and mode, the error
+//! of FMI 3's held inputs, bad input, FMU state, panics and threads.
+
+#[path = "fmi3/support.rs"]
+mod support;
+
+#[path = "fmi3/equivalence.rs"]
+mod equivalence;
+#[path = "fmi3/robust.rs"]
+mod robust;
+#[path = "fmi3/state_table.rs"]
+mod state_table;
