@@ -83,6 +83,58 @@ fn main() {
         step_only.push(t0.elapsed().as_secs_f64() / N as f64);
         unsafe { fmi2FreeInstance(c) };
     }
+    // The FMI 3 rig step (no input derivatives in FMI 3: SetFloat64(6) + DoStep + GetFloat64(F))
+    // and fmi3DoStep alone, same inputs.
+    let (mut full3, mut step3) = (Vec::new(), Vec::new());
+    {
+        use kingpin::fmi::fmi3::exports::*;
+        type DoStep3 = unsafe extern "C" fn(
+            fmi3Instance,
+            f64,
+            f64,
+            fmi3Boolean,
+            *mut fmi3Boolean,
+            *mut fmi3Boolean,
+            *mut fmi3Boolean,
+            *mut f64,
+        ) -> fmi3Status;
+        type SetF64 = unsafe extern "C" fn(fmi3Instance, *const u32, usize, *const f64, usize) -> fmi3Status;
+        type GetF64 = unsafe extern "C" fn(fmi3Instance, *const u32, usize, *mut f64, usize) -> fmi3Status;
+        let do_step3: DoStep3 = black_box(fmi3DoStep);
+        let set3: SetF64 = black_box(fmi3SetFloat64);
+        let get3: GetF64 = black_box(fmi3GetFloat64);
+        let (mut ev, mut term, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
+        let mut y = 0.0;
+        for _ in 0..repeats {
+            for rig in [true, false] {
+                let c = fmi_common::initialized3("bench3", &[], &[]);
+                let t0 = Instant::now();
+                unsafe {
+                    for (n, un) in u.iter().take(N).enumerate() {
+                        if rig {
+                            set3(c, inputs.as_ptr(), 6, un.as_ptr(), 6);
+                        }
+                        if do_step3(c, n as f64 * H, H, 1, &mut ev, &mut term, &mut early, &mut last)
+                            != fmi3OK
+                        {
+                            panic!("fmi3DoStep failed at step {n}");
+                        }
+                        if rig {
+                            get3(c, f_vr.as_ptr(), 1, &mut y, 1);
+                        }
+                    }
+                }
+                let dt = t0.elapsed().as_secs_f64() / N as f64;
+                if rig {
+                    full3.push(dt)
+                } else {
+                    step3.push(dt)
+                }
+                black_box(y);
+                unsafe { fmi3FreeInstance(c) };
+            }
+        }
+    }
     // Each call of the rig step on its own (diagnostics), on an instance past its first step.
     let c = new_instance();
     unsafe { assert_eq!(do_step(c, 0.0, H, 1), fmi2OK) };
@@ -115,9 +167,11 @@ fn main() {
     );
     write_system(&out_dir.join("system.json"));
     println!(
-        "{{\"do_step_ns\": {:.1}, \"rig_step_ns\": {:.1}, \"repeats\": {repeats}, \"steps\": {N}, \"h\": {H}}}",
+        "{{\"do_step_ns\": {:.1}, \"rig_step_ns\": {:.1}, \"fmi3_do_step_ns\": {:.1}, \"fmi3_rig_step_ns\": {:.1}, \"repeats\": {repeats}, \"steps\": {N}, \"h\": {H}}}",
         median(step_only) * 1e9,
-        median(full) * 1e9
+        median(full) * 1e9,
+        median(step3) * 1e9,
+        median(full3) * 1e9
     );
 }
 

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Builds the release library and packages target/fmu/TractorSemitrailer.fmu:
+# Builds the release library and packages target/fmu/TractorSemitrailer.fmu (FMI 2.0):
 #   modelDescription.xml, binaries/<platform>/TractorSemitrailer.<ext>, documentation/index.html
 #   (with Figs. 10 and 11 of `kingpin plot` inline as SVG)
+# and target/fmu/TractorSemitrailer_fmi3.fmu (FMI 3.0): modelDescription/fmi3/modelDescription.xml,
+#   the same binaries (one library exports both editions) under the FMI 3 platform names
+#   x86_64-linux / x86_64-windows, the same documentation.
 # Platforms: KINGPIN_PLATFORMS (space-separated, default "linux64 win64"); add one by writing a
 # build_<platform> function that puts the binary into "$stage/binaries/<platform>/".
 set -euo pipefail
@@ -44,10 +47,10 @@ for p in $platforms; do
   fi
   "build_$p"
 done
-fmu="$out_dir/$model_identifier.fmu"
-rm -f "$fmu"
 # Deterministic zip (sorted entries, fixed timestamps) using Python's zipfile: no zip tool needed.
-python3 - "$stage" "$fmu" <<'PY'
+pack() {
+  rm -f "$2"
+  python3 - "$1" "$2" <<'PY'
 import os, sys, zipfile
 stage, fmu = sys.argv[1], sys.argv[2]
 with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as z:
@@ -61,4 +64,22 @@ with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as z:
             with open(path, "rb") as f:
                 z.writestr(info, f.read())
 PY
+}
+fmu="$out_dir/$model_identifier.fmu"
+pack "$stage" "$fmu"
 echo "wrote $fmu"
+# The FMI 3.0 archive: FMI 3 names its platform directories <arch>-<os> (FMI 3.0 §2.5.1.4).
+stage3="$out_dir/stage3"
+rm -rf "$stage3"
+mkdir -p "$stage3"
+cp modelDescription/fmi3/modelDescription.xml "$stage3/modelDescription.xml"
+cp -r "$stage/documentation" "$stage3/documentation"
+for pair in linux64:x86_64-linux win64:x86_64-windows; do
+  if [ -d "$stage/binaries/${pair%%:*}" ]; then
+    mkdir -p "$stage3/binaries"
+    cp -r "$stage/binaries/${pair%%:*}" "$stage3/binaries/${pair##*:}"
+  fi
+done
+fmu3="$out_dir/${model_identifier}_fmi3.fmu"
+pack "$stage3" "$fmu3"
+echo "wrote $fmu3"
