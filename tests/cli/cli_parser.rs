@@ -1,6 +1,6 @@
 //! The clap front end: `--flag=value` and `--flag value` are the same, and every error (clap's
 //! usage errors and our own validation) goes to stderr, names the flag, and exits with 2.
-mod cli_support;
+use crate::cli_support;
 use cli_support::kingpin;
 
 /// Runs `args` in both spellings: `--flag value` as given, and `--flag=value` for every flag
@@ -108,6 +108,21 @@ fn every_error_exits_2_on_stderr_and_names_the_flag() {
         (
             &[
                 "realize", "--road", "C", "--speed", "20", "--seed", "1.5", "-o", "x.csv",
+            ],
+            "--seed",
+        ),
+        // 2^31: beyond the FMU's seed range (an FMI Integer), so beyond the CLI's.
+        (
+            &[
+                "realize",
+                "--road",
+                "C",
+                "--speed",
+                "20",
+                "--seed",
+                "2147483648",
+                "-o",
+                "x.csv",
             ],
             "--seed",
         ),
