@@ -9,6 +9,7 @@
 pub mod fatigue;
 pub mod fmi;
 pub mod model;
+pub mod prepared;
 pub mod realize;
 pub mod road;
 pub mod rpc3;

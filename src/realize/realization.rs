@@ -35,6 +35,20 @@ impl Realization {
         })
     }
 
+    /// As [`Realization::new`], on a prepared model (its modal form is reused).
+    pub fn from_prepared(
+        prepared: &crate::prepared::PreparedModel,
+        opts: &RealizeOptions,
+    ) -> Result<Realization, RealizeError> {
+        let params = &prepared.model.params;
+        Ok(Realization {
+            lines: RoadLines::new(params, opts)?,
+            model: prepared.model.clone(),
+            modal: prepared.modal.clone(),
+            theta: params.delays(),
+        })
+    }
+
     pub fn model(&self) -> &Model {
         &self.model
     }

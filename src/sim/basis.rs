@@ -29,6 +29,17 @@ pub struct Basis {
 impl Basis {
     /// None when A has no well-conditioned real block-diagonal form.
     pub fn new(a: &MatA) -> Option<Basis> {
+        if !(a.norm().is_finite() && a.norm() > 0.0) {
+            return None;
+        }
+        // Bounded: nalgebra's default iterates forever when the QR iteration cannot converge.
+        let schur = nalgebra::Schur::try_new(*a, f64::EPSILON, crate::model::MAX_EIGEN_ITERATIONS)?;
+        let poles: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
+        Self::from_poles(a, &poles)
+    }
+
+    /// As [`Basis::new`], from A's eigenvalues computed elsewhere (`crate::prepared`).
+    pub fn from_poles(a: &MatA, poles: &[C64]) -> Option<Basis> {
         let scale = a.norm();
         if !(scale.is_finite() && scale > 0.0) {
             return None;
@@ -37,9 +48,7 @@ impl Basis {
         let mut t = MatA::zeros();
         let mut col = 0;
         let mut real_vectors: Vec<SVector<f64, NX>> = Vec::new();
-        // Bounded: nalgebra's default iterates forever when the QR iteration cannot converge.
-        let schur = nalgebra::Schur::try_new(*a, f64::EPSILON, crate::model::MAX_EIGEN_ITERATIONS)?;
-        for &lambda in schur.complex_eigenvalues().iter() {
+        for &lambda in poles.iter() {
             if lambda.im < 0.0 {
                 continue; // the conjugate of a pole already handled
             }

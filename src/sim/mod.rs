@@ -245,6 +245,20 @@ impl Simulator {
         Self::new_with_kernel(model, source, profile, t_start, StepKernel::Auto)
     }
 
+    /// As `new`, on a prepared model: the modal basis starts from its Schur eigenvalues.
+    pub fn new_prepared(
+        prepared: &crate::prepared::PreparedModel,
+        source: RoadSource,
+        profile: Option<Box<dyn RoadProfile>>,
+        t_start: f64,
+    ) -> Result<Simulator, SimError> {
+        let basis = prepared
+            .poles
+            .as_deref()
+            .and_then(|p| Basis::from_poles(&prepared.model.ss.A, p));
+        Self::build(&prepared.model, source, profile, t_start, basis)
+    }
+
     /// As `new`, with the choice of step coordinates.
     pub fn new_with_kernel(
         model: &Model,
@@ -252,6 +266,20 @@ impl Simulator {
         profile: Option<Box<dyn RoadProfile>>,
         t_start: f64,
         kernel: StepKernel,
+    ) -> Result<Simulator, SimError> {
+        let basis = match kernel {
+            StepKernel::Auto => Basis::new(&model.ss.A),
+            StepKernel::Dense => None,
+        };
+        Self::build(model, source, profile, t_start, basis)
+    }
+
+    fn build(
+        model: &Model,
+        source: RoadSource,
+        profile: Option<Box<dyn RoadProfile>>,
+        t_start: f64,
+        basis: Option<Basis>,
     ) -> Result<Simulator, SimError> {
         if !t_start.is_finite() {
             return Err(not_finite("start time t_start", t_start));
@@ -266,10 +294,6 @@ impl Simulator {
                     "stiffness matrix K is not positive definite: no static equilibrium".into(),
                 )
             })?;
-        let basis = match kernel {
-            StepKernel::Auto => Basis::new(&model.ss.A),
-            StepKernel::Dense => None,
-        };
         let out_rows = model
             .outputs
             .iter()

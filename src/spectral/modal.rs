@@ -79,6 +79,12 @@ impl Modal {
     pub fn new(a: &MatA, b: &MatB) -> Option<Modal> {
         let schur = nalgebra::Schur::try_new(*a, f64::EPSILON, crate::model::MAX_EIGEN_ITERATIONS)?;
         let poles: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
+        Self::from_poles(a, b, &poles)
+    }
+
+    /// As [`Modal::new`], from A's eigenvalues computed elsewhere (`crate::prepared`).
+    pub fn from_poles(a: &MatA, b: &MatB, poles: &[C64]) -> Option<Modal> {
+        let poles: Vec<C64> = poles.to_vec();
         let ac = complexify(a);
         let scale = a.norm().max(1.0);
         let mut v = DMatrix::<C64>::zeros(NX, NX);

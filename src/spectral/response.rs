@@ -138,18 +138,26 @@ pub struct Spectral {
 impl Spectral {
     pub fn new(params: &Params, opts: SpectralOptions) -> Result<Spectral, SpectralError> {
         opts.validate()?;
-        let model = Model::new(params)?;
+        Self::from_prepared(&crate::prepared::PreparedModel::new(params)?, opts)
+    }
+
+    /// As [`Spectral::new`], on a prepared model (its Schur eigenvalues and modal form are
+    /// reused, not computed again).
+    pub fn from_prepared(
+        prepared: &crate::prepared::PreparedModel,
+        opts: SpectralOptions,
+    ) -> Result<Spectral, SpectralError> {
+        opts.validate()?;
+        let model = prepared.model.clone();
         // An undamped mode makes σ² = ∫|H|²S dω diverge at its frequency: refuse, don't return
         // a huge or NaN σ.
-        let schur = nalgebra::Schur::try_new(model.ss.A, f64::EPSILON, crate::model::MAX_EIGEN_ITERATIONS)
+        let poles = prepared
+            .poles
+            .as_ref()
             .ok_or(SpectralError::Model(ModelError::NoConvergence(
                 "the state matrix A",
             )))?;
-        if let Some(l) = schur
-            .complex_eigenvalues()
-            .iter()
-            .find(|l| l.re >= -1e-12 * l.norm())
-        {
+        if let Some(l) = poles.iter().find(|l| l.re >= -1e-12 * l.norm()) {
             return Err(SpectralError::Unbounded {
                 output: format!(
                     "every output (the mode at {:.4} Hz has no damping)",
@@ -157,7 +165,7 @@ impl Spectral {
                 ),
             });
         }
-        let modal = Modal::new(&model.ss.A, &model.ss.B);
+        let modal = prepared.modal.clone();
         let transfer_F = Self::make_transfer(&model, modal.as_ref(), F_INDEX);
         let d_omega = opts.omega_max() / (opts.n_points - 1) as f64;
         let omega: Vec<f64> = (0..opts.n_points).map(|n| n as f64 * d_omega).collect();

@@ -8,9 +8,11 @@ use crate::fatigue::{SnOptions, SpectralDel};
 use crate::fmi::engine::Engine;
 use crate::fmi::variables::{defaults, Binding, Calculated, VarType, Variable};
 use crate::model::params::Kind;
-use crate::model::{Model, Params, NQ, NZETA};
+use crate::model::{Params, NQ, NZETA};
+use crate::prepared::PreparedModel;
 use crate::realize::{
-    Amplitudes, GeneratedRoad, Playback, RealizeError, RealizeOptions, StreamingRoad, SAMPLES_PER_CYCLE,
+    Amplitudes, GeneratedRoad, Playback, Realization, RealizeError, RealizeOptions, StreamingRoad,
+    SAMPLES_PER_CYCLE,
 };
 use crate::road::IsoClass;
 use crate::sim::{RoadProfile, RoadSource, Simulator};
@@ -196,9 +198,10 @@ fn check_periodic_memory(what: &str, signals: usize, opts: &RealizeOptions, exp:
 /// The internal ISO 8608 road of road_source 3 in mode 1, and its period if it repeats.
 pub fn road_profile(
     cfg: &Config,
-    model: &Model,
+    prepared: &PreparedModel,
     exp: &Experiment,
 ) -> Result<(Box<dyn RoadProfile>, Option<f64>)> {
+    let model = &prepared.model;
     let opts = realize_options(cfg, exp);
     let gen = |e: RealizeError| FmiError::new(format!("road generator: {e}"));
     match cfg.road_generator {
@@ -208,7 +211,9 @@ pub fn road_profile(
         )),
         2 => {
             check_periodic_memory("road_generator = 2", NZETA, &opts, exp)?;
-            let road = GeneratedRoad::new(&model.params, &opts).map_err(gen)?;
+            let road = Realization::from_prepared(prepared, &opts)
+                .and_then(|r| GeneratedRoad::from_realization(&r))
+                .map_err(gen)?;
             let period = road.period();
             Ok((Box::new(road), Some(period)))
         }
@@ -217,7 +222,8 @@ pub fn road_profile(
 }
 
 /// Builds the engine for the configured mode and road source.
-pub fn build_engine(cfg: &Config, model: &Model, exp: &Experiment) -> Result<Engine> {
+pub fn build_engine(cfg: &Config, prepared: &PreparedModel, exp: &Experiment) -> Result<Engine> {
+    let model = &prepared.model;
     match cfg.mode {
         1 => {}
         2 => {
@@ -231,7 +237,8 @@ pub fn build_engine(cfg: &Config, model: &Model, exp: &Experiment) -> Result<Eng
             }
             let opts = realize_options(cfg, exp);
             check_periodic_memory("mode = 2", model.outputs.len(), &opts, exp)?;
-            let playback = Playback::new(&model.params, &opts)
+            let playback = Realization::from_prepared(prepared, &opts)
+                .and_then(|r| Playback::from_realization(&r))
                 .map_err(|e| FmiError::new(format!("road generator: {e}")))?;
             return Ok(Engine::spectral(playback, exp.t_start));
         }
@@ -241,12 +248,12 @@ pub fn build_engine(cfg: &Config, model: &Model, exp: &Experiment) -> Result<Eng
         1 => (RoadSource::SixInputs, None, None),
         2 => (RoadSource::FrontAxleDelayed, None, None),
         3 => {
-            let (profile, period) = road_profile(cfg, model, exp)?;
+            let (profile, period) = road_profile(cfg, prepared, exp)?;
             (RoadSource::Generated, Some(profile), period)
         }
         other => return err(format!("parameter road_source = {other} must be 1, 2 or 3")),
     };
-    Simulator::new(model, source, profile, exp.t_start)
+    Simulator::new_prepared(prepared, source, profile, exp.t_start)
         .map(|sim| Engine::time_domain(sim, period))
         .map_err(|e| FmiError::new(e.to_string()))
 }
@@ -277,13 +284,14 @@ pub struct CalcValues {
 }
 
 impl CalcValues {
-    pub fn compute(cfg: &Config, model: &Model) -> Result<CalcValues> {
+    pub fn compute(cfg: &Config, prepared: &PreparedModel) -> Result<CalcValues> {
+        let model = &prepared.model;
         let p = &model.params;
         let opts = SpectralOptions {
             f_max: cfg.f_max,
             ..SpectralOptions::default()
         };
-        let spectral = Spectral::new(p, opts).map_err(|e| FmiError::new(e.to_string()))?;
+        let spectral = Spectral::from_prepared(prepared, opts).map_err(|e| FmiError::new(e.to_string()))?;
         let sigma_F = spectral
             .sigma_F(&p.road, p.v)
             .map_err(|e| FmiError::new(e.to_string()))?;

@@ -14,7 +14,8 @@ pub use log::{Error, Log, LogSink, PreparedMessage, Result, Status};
 
 use super::engine::Engine;
 use super::variables::{self, Binding, Causality, VarType, Variable};
-use crate::model::{Model, F_INDEX, NZETA};
+use crate::model::{F_INDEX, NZETA};
+use crate::prepared::PreparedModel;
 use crate::sim::{check_step, StepCheck};
 use config::wrap_warning;
 use log::err;
@@ -33,7 +34,9 @@ pub struct Edition {
 
 /// What depends on the parameters only: built on demand, dropped when a parameter changes.
 struct Prepared {
-    model: Box<Model>,
+    /// The model with its one Schur decomposition and modal form, shared by the calculated
+    /// values, the generated road and the engine (`crate::prepared`).
+    model: Box<PreparedModel>,
     calc: Option<CalcValues>,
     engine: Option<Box<Engine>>,
     /// Logged by the step when a periodic road starts to repeat.
@@ -148,7 +151,8 @@ impl Slave {
     #[cold]
     #[inline(never)]
     fn build_prepared(&mut self) -> Result<()> {
-        let model = Model::new(&self.cfg.effective_params()?).map_err(|e| Error::new(e.to_string()))?;
+        let model =
+            PreparedModel::new(&self.cfg.effective_params()?).map_err(|e| Error::new(e.to_string()))?;
         self.prepared = Some(Prepared {
             model: Box::new(model),
             calc: None,
@@ -244,7 +248,7 @@ impl Slave {
             Binding::Output(i) => self.engine()?.output(i),
             Binding::F_total => {
                 let F = self.engine()?.output(F_INDEX);
-                self.prepared()?.model.statics.F_stat + F
+                self.prepared()?.model.model.statics.F_stat + F
             }
             Binding::Calculated(c) => self.calc()?.get(c),
             b => match v.ty {
@@ -552,7 +556,7 @@ impl Slave {
                             self.prepared = other;
                             let p = s.cfg.effective_params()?;
                             (
-                                Box::new(Model::new(&p).map_err(|e| Error::new(e.to_string()))?),
+                                Box::new(PreparedModel::new(&p).map_err(|e| Error::new(e.to_string()))?),
                                 None,
                             )
                         }
