@@ -106,6 +106,28 @@ impl std::fmt::Display for SimError {
 }
 impl std::error::Error for SimError {}
 
+/// Why a step of h from t is refused. The one set of step checks: the simulator and the FMU
+/// edges (which word their own messages) ask this function.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepCheck {
+    /// h is not a finite number > 0.
+    NotPositive,
+    /// t + h == t: the step would not advance time.
+    BelowResolution,
+}
+
+/// Checks a step of h from t (h first, then the time resolution).
+#[inline]
+pub fn check_step(t: f64, h: f64) -> Result<(), StepCheck> {
+    if !(h.is_finite() && h > 0.0) {
+        Err(StepCheck::NotPositive)
+    } else if t + h == t {
+        Err(StepCheck::BelowResolution)
+    } else {
+        Ok(())
+    }
+}
+
 /// Coordinates of the step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum StepKernel {
@@ -243,6 +265,20 @@ impl Simulator {
         Self::new_with_kernel(model, source, profile, t_start, StepKernel::Auto)
     }
 
+    /// As `new`, on a prepared model: the modal basis starts from its Schur eigenvalues.
+    pub fn new_prepared(
+        prepared: &crate::prepared::PreparedModel,
+        source: RoadSource,
+        profile: Option<Box<dyn RoadProfile>>,
+        t_start: f64,
+    ) -> Result<Simulator, SimError> {
+        let basis = prepared
+            .poles
+            .as_deref()
+            .and_then(|p| Basis::from_poles(&prepared.model.ss.A, p));
+        Self::build(&prepared.model, source, profile, t_start, basis)
+    }
+
     /// As `new`, with the choice of step coordinates.
     pub fn new_with_kernel(
         model: &Model,
@@ -250,6 +286,20 @@ impl Simulator {
         profile: Option<Box<dyn RoadProfile>>,
         t_start: f64,
         kernel: StepKernel,
+    ) -> Result<Simulator, SimError> {
+        let basis = match kernel {
+            StepKernel::Auto => Basis::new(&model.ss.A),
+            StepKernel::Dense => None,
+        };
+        Self::build(model, source, profile, t_start, basis)
+    }
+
+    fn build(
+        model: &Model,
+        source: RoadSource,
+        profile: Option<Box<dyn RoadProfile>>,
+        t_start: f64,
+        basis: Option<Basis>,
     ) -> Result<Simulator, SimError> {
         if !t_start.is_finite() {
             return Err(not_finite("start time t_start", t_start));
@@ -264,10 +314,6 @@ impl Simulator {
                     "stiffness matrix K is not positive definite: no static equilibrium".into(),
                 )
             })?;
-        let basis = match kernel {
-            StepKernel::Auto => Basis::new(&model.ss.A),
-            StepKernel::Dense => None,
-        };
         let out_rows = model
             .outputs
             .iter()
@@ -523,7 +569,7 @@ impl Simulator {
     /// Advances by h > 0 (any h, may change every step). Never allocates. On error nothing
     /// changes.
     pub fn do_step(&mut self, h: f64) -> Result<(), SimError> {
-        if !(h.is_finite() && h > 0.0) {
+        if check_step(self.t, h) == Err(StepCheck::NotPositive) {
             return Err(SimError::BadArgument(format!(
                 "communicationStepSize h = {h} must be a finite number > 0"
             )));
@@ -535,7 +581,7 @@ impl Simulator {
             )));
         }
         let t_next = self.t + h;
-        if t_next == self.t {
+        if check_step(self.t, h) == Err(StepCheck::BelowResolution) {
             return Err(SimError::BadArgument(format!(
                 "communicationStepSize h = {h} is below the time resolution at t = {}",
                 self.t

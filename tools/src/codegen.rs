@@ -9,7 +9,7 @@
 //!
 //! An FMI 3.0 model description is one more writer over the same [`Generated::table`].
 
-use crate::{fmi2_xml, frozen, header, rust_source, table};
+use crate::{fmi2_xml, fmi3_xml, frozen, header, rust_source, table};
 use kingpin::fmi::variables::{self, Variable};
 use std::path::{Path, PathBuf};
 
@@ -48,6 +48,7 @@ pub fn generate(root: &Path, append: bool) -> Result<Generated, String> {
     let (guid, xml) = fmi2_xml::generate(&table, &model);
     let files = vec![
         (fmi2_xml::PATH, xml),
+        (fmi3_xml::PATH, fmi3_xml::generate(&table, &model, &guid)),
         (header::PATH, header::header(&table, &guid)),
         (rust_source::TABLE_PATH, rust_source::table_source(&table, &guid)),
         (rust_source::VR_PATH, rust_source::vr_source(&table)),

@@ -11,6 +11,7 @@ pub mod codegen;
 pub mod description;
 pub mod doc_html;
 pub mod fmi2_xml;
+pub mod fmi3_xml;
 pub mod frozen;
 pub mod header;
 pub mod rust_source;

@@ -8,7 +8,6 @@
 use kingpin::fmi::variables::{
     defaults, Binding, Calculated, Causality, Initial, VarType, Variability, Variable,
 };
-use kingpin::model::params::Kind;
 use kingpin::model::{Model, Params, NQ, NZETA};
 use std::borrow::Cow;
 
@@ -172,24 +171,12 @@ fn computed(
     }
 }
 
-/// The declared `min` of a parameter that must be > 0.
+/// The declared `min` of a parameter that must be > 0 (the core's `Kind::min` rule).
 ///
-/// The FMU refuses x <= 0 for these (`Params::validate`, the instance's setter), and FMI's
-/// `min` is inclusive (value >= min): `min="0"` would declare the refused 0 legal. FMI 2 has no
-/// exclusive bound, so the smallest positive normal double is declared: every value it admits
-/// is accepted. It leaves out only the subnormal values (below 2.2e-308, which no speed, mass
-/// or length is), and unlike the smallest subnormal it is a number every XML reader parses
-/// (C's strtod reports ERANGE for a subnormal result).
-pub const POSITIVE_MIN: f64 = f64::MIN_POSITIVE;
-
-/// The declared lower bound of a parameter of this kind (the core's `validate` has the rule).
-fn kind_min(kind: Kind) -> Option<f64> {
-    match kind {
-        Kind::Damping => Some(0.0),
-        Kind::Inertia | Kind::Stiffness | Kind::Positive => Some(POSITIVE_MIN),
-        Kind::Length | Kind::Finite => None,
-    }
-}
+/// The FMU refuses x <= 0 for these (`Kind::check`), and FMI's `min` is inclusive
+/// (value >= min): `min="0"` would declare the refused 0 legal. FMI has no exclusive bound, so
+/// the smallest positive normal double is declared: every value it admits is accepted.
+pub use kingpin::model::params::POSITIVE_MIN;
 
 /// Builds the table, without value references, from the core's parameter and output tables
 /// (in their order; [`crate::frozen`] gives every variable its VR).
@@ -302,7 +289,7 @@ pub fn build(model: &Model) -> Vec<Draft> {
                 group::PARAM,
                 f.unit,
                 (f.get)(p),
-                kind_min(f.kind),
+                f.kind.min(),
                 f.description.into(),
                 Binding::Param(i),
             );
