@@ -24,7 +24,7 @@ callgrind_annotate --tree=caller --inclusive=yes "$out/cg" 2> /dev/null | python
 import re, sys
 lines = sys.stdin.read().splitlines()
 want = ["fmi2DoStep", "fmi2SetReal", "fmi2SetRealInputDerivatives", "fmi2GetReal",
-        "kingpin::sim::Simulator::do_step"]
+        "kingpin::sim::Simulator::do_step", "fmi3DoStep", "fmi3SetFloat64", "fmi3GetFloat64"]
 found = {}
 for i, line in enumerate(lines):
     m = re.match(r"\s*([\d,]+) \([^)]*\)\s+\*\s+\?\?\?:(\S+) ", line)
@@ -40,7 +40,7 @@ for i, line in enumerate(lines):
 missing = [w for w in want if w not in found]
 if missing:
     sys.exit("fmu_step_instructions: no callgrind data for " + ", ".join(missing))
-print("instructions per call (callgrind, fmu_step bench, h = 1 ms, road_source 1):")
+print("instructions per call (callgrind, fmu_step bench, h = 1 ms, road_source 1; FMI 3: held inputs):")
 for w in want:
     ir, calls = found[w]
     print(f"  {w:36s} {ir / calls:8.1f}   ({calls} calls)")

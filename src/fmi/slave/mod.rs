@@ -313,6 +313,9 @@ impl Slave {
 
     /// Sets Real (Float64) values in order; on error the values before it stay set.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64], locked: Option<&str>) -> Result<()> {
+        if self.set_inputs_batch(vrs, values) {
+            return self.push_inputs();
+        }
         let mut inputs = false;
         let mut r = Ok(());
         for (vr, x) in vrs.iter().zip(values) {
@@ -325,12 +328,40 @@ impl Slave {
             }
         }
         if inputs {
-            if let Some(sim) = self.prepared.as_mut().and_then(|p| p.engine.as_mut()) {
-                sim.set_inputs(&self.zeta)
-                    .map_err(|e| Error::new(e.to_string()))?;
-            }
+            self.push_inputs()?;
         }
         r
+    }
+
+    /// The rig step's set: when every value reference is an input (zeta_k = INPUT + k - 1)
+    /// and every value finite, checked once for the batch without a branch per value, the
+    /// values are stored in one pass (true). Otherwise nothing is stored (false) and the
+    /// general path, which names what is wrong, runs instead: the same checks, the same result.
+    #[inline]
+    fn set_inputs_batch(&mut self, vrs: &[u32], values: &[f64]) -> bool {
+        let n = vrs.len().min(values.len());
+        let (vrs, values) = (&vrs[..n], &values[..n]);
+        let mut ok = n > 0;
+        for (vr, x) in vrs.iter().zip(values) {
+            ok &= (vr.wrapping_sub(variables::vr_base::INPUT) as usize) < NZETA;
+            ok &= x.is_finite();
+        }
+        if !ok {
+            return false;
+        }
+        for (vr, x) in vrs.iter().zip(values) {
+            self.zeta[(vr - variables::vr_base::INPUT) as usize] = *x;
+        }
+        true
+    }
+
+    /// The engine gets the inputs once per set call.
+    fn push_inputs(&mut self) -> Result<()> {
+        if let Some(sim) = self.prepared.as_mut().and_then(|p| p.engine.as_mut()) {
+            sim.set_inputs(&self.zeta)
+                .map_err(|e| Error::new(e.to_string()))?;
+        }
+        Ok(())
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32], locked: Option<&str>) -> Result<()> {
@@ -612,5 +643,21 @@ impl Slave {
         self.time = s.time;
         self.last_step = s.last_step;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_input_batch_maps_value_references_as_the_table_does() {
+        for v in variables::table() {
+            let batch = (v.vr.wrapping_sub(variables::vr_base::INPUT) as usize) < NZETA;
+            assert_eq!(batch, v.causality == Causality::Input, "{}", v.name);
+            if let Binding::Input(k) = v.binding {
+                assert_eq!((v.vr - variables::vr_base::INPUT) as usize, k, "{}", v.name);
+            }
+        }
     }
 }
