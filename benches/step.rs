@@ -56,7 +56,7 @@ fn time_it(
     mut body: impl FnMut(&mut Simulator, usize) -> f64,
 ) -> (f64, f64) {
     let mut s0 = vec![0.0; sim.state_len()];
-    sim.write_state(&mut s0);
+    sim.write_state(&mut s0).unwrap();
     let mut ns = Vec::with_capacity(repeats);
     for _ in 0..repeats {
         sim.read_state(&s0).unwrap();

@@ -109,8 +109,8 @@ fn per_step_calls_never_allocate() {
             for _ in 0..20000 {
                 importer_step(&mut sim, theta_max / 8184.0 / 2.5, &mut sink);
             }
-            sim.write_state(&mut state);
-            sim.try_write_state(&mut state).unwrap();
+            sim.write_state(&mut state).unwrap();
+            sim.write_state(&mut state).unwrap();
             importer_step(&mut sim, 2e-3, &mut sink);
             sim.read_state(&state).unwrap();
             importer_step(&mut sim, 2e-3, &mut sink);
@@ -190,7 +190,7 @@ fn nonlinear_per_step_calls_never_allocate() {
                 rough_step(&mut sim, 1e-3, &mut sink);
                 rough_step(&mut sim, 1e-3 + (i % 7) as f64 * 1e-4, &mut sink);
             }
-            sim.write_state(&mut state);
+            sim.write_state(&mut state).unwrap();
             rough_step(&mut sim, 2e-3, &mut sink);
             sim.read_state(&state).unwrap();
             rough_step(&mut sim, 2e-3, &mut sink);

@@ -117,10 +117,14 @@ impl Engine {
         }
     }
 
-    pub fn write_state(&self, out: &mut [f64]) {
+    /// The engine's state into `out` of `state_len()` values (an error names a wrong length).
+    pub fn write_state(&self, out: &mut [f64]) -> Result<(), crate::sim::SimError> {
         match &self.kind {
             Kind::TimeDomain(sim) => sim.write_state(out),
-            Kind::Spectral { t, .. } => out[0] = *t,
+            Kind::Spectral { t, .. } => {
+                out[0] = *t;
+                Ok(())
+            }
         }
     }
 

@@ -794,14 +794,9 @@ impl Simulator {
         HEADER + self.delay.as_ref().map_or(0, |d| d.state_len())
     }
 
-    /// Writes the complete mutable state; `out.len() == state_len()` (otherwise nothing is
-    /// written: `try_write_state` reports the mismatch as an error).
-    pub fn write_state(&self, out: &mut [f64]) {
-        let _ = self.try_write_state(out);
-    }
-
-    /// As `write_state`, with an error naming the expected length.
-    pub fn try_write_state(&self, out: &mut [f64]) -> Result<(), SimError> {
+    /// Writes the complete mutable state into `out`, which must hold `state_len()` values;
+    /// otherwise nothing is written and the error names the expected length.
+    pub fn write_state(&self, out: &mut [f64]) -> Result<(), SimError> {
         if out.len() != self.state_len() {
             return Err(self.length_error(out.len()));
         }

@@ -432,7 +432,7 @@ fn state_restore_continues_bit_for_bit() {
         let mut sim = Simulator::new(model, source, profile(), 0.0).unwrap();
         drive(&mut sim, 0, n0, &h);
         let mut saved = vec![0.0; sim.state_len()];
-        sim.write_state(&mut saved);
+        sim.write_state(&mut saved).unwrap();
         let first = drive(&mut sim, n0, 700, &h);
         // Into the same instance, and into a fresh one built with the same configuration.
         sim.read_state(&saved).unwrap();
@@ -458,7 +458,7 @@ fn bad_state_is_rejected_and_changes_nothing() {
     let mut sim = Simulator::new(&model, RoadSource::FrontAxleDelayed, None, 0.0).unwrap();
     drive(&mut sim, 0, 100, |_| 1e-3);
     let mut s = vec![0.0; sim.state_len()];
-    sim.write_state(&mut s);
+    sim.write_state(&mut s).unwrap();
     let before = sim.state();
     bad(sim.read_state(&s[1..]).unwrap_err(), "expected");
     let mut corrupt = s.clone();
@@ -477,10 +477,10 @@ fn bad_state_is_rejected_and_changes_nothing() {
     bad(sim2.read_state(&s).unwrap_err(), "other parameters");
     let six = Simulator::new(&model, RoadSource::SixInputs, None, 0.0).unwrap();
     let mut s6 = vec![0.0; six.state_len()];
-    six.write_state(&mut s6);
+    six.write_state(&mut s6).unwrap();
     bad(sim.read_state(&s6).unwrap_err(), "expected");
     assert_eq!(sim.state(), before);
-    assert!(sim.try_write_state(&mut s6).is_err());
+    assert!(sim.write_state(&mut s6).is_err());
 }
 
 #[test]

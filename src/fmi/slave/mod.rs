@@ -82,6 +82,13 @@ pub struct Slave {
     prepared: Option<Prepared>,
 }
 
+/// The value reference of zeta_1; zeta_1..zeta_6 are the consecutive VRs from it (frozen,
+/// and tested below against the table).
+const INPUT_VR0: u32 = super::vr::KINGPIN_VR_zeta_1;
+
+/// The invariant of [`Slave::snapshot`]'s engine buffers.
+const SIZED: &str = "the engine state buffer has state_len() values";
+
 impl Slave {
     pub fn new(edition: &'static Edition, log: Log) -> Slave {
         Slave {
@@ -343,14 +350,14 @@ impl Slave {
         let (vrs, values) = (&vrs[..n], &values[..n]);
         let mut ok = n > 0;
         for (vr, x) in vrs.iter().zip(values) {
-            ok &= (vr.wrapping_sub(variables::vr_base::INPUT) as usize) < NZETA;
+            ok &= (vr.wrapping_sub(INPUT_VR0) as usize) < NZETA;
             ok &= x.is_finite();
         }
         if !ok {
             return false;
         }
         for (vr, x) in vrs.iter().zip(values) {
-            self.zeta[(vr - variables::vr_base::INPUT) as usize] = *x;
+            self.zeta[(vr - INPUT_VR0) as usize] = *x;
         }
         true
     }
@@ -494,7 +501,9 @@ impl Slave {
     }
 
     /// Writes the snapshot (with the adapter's `state`) into `into`, reusing its buffers, or
-    /// returns a new one.
+    /// returns a new one. The engine's buffer is sized by its `state_len()` first, so its
+    /// `write_state` cannot fail; if it ever did, the panic reaches the adapter's guard and the
+    /// call returns an error (never a silently empty state).
     pub fn snapshot(&self, state: u32, into: Option<&mut Snapshot>) -> Option<Snapshot> {
         let sim = self.prepared.as_ref().and_then(|p| p.engine.as_ref());
         match into {
@@ -510,11 +519,11 @@ impl Slave {
                 match (sim, &mut s.sim) {
                     (Some(sim), Some(buf)) => {
                         buf.resize(sim.state_len(), 0.0);
-                        sim.write_state(buf);
+                        sim.write_state(buf).expect(SIZED);
                     }
                     (Some(sim), none) => {
                         let mut buf = vec![0.0; sim.state_len()];
-                        sim.write_state(&mut buf);
+                        sim.write_state(&mut buf).expect(SIZED);
                         *none = Some(buf);
                     }
                     (None, buf) => *buf = None,
@@ -532,7 +541,7 @@ impl Slave {
                 last_step: self.last_step,
                 sim: sim.map(|sim| {
                     let mut buf = vec![0.0; sim.state_len()];
-                    sim.write_state(&mut buf);
+                    sim.write_state(&mut buf).expect(SIZED);
                     buf
                 }),
             }),
@@ -653,10 +662,10 @@ mod tests {
     #[test]
     fn the_input_batch_maps_value_references_as_the_table_does() {
         for v in variables::table() {
-            let batch = (v.vr.wrapping_sub(variables::vr_base::INPUT) as usize) < NZETA;
+            let batch = (v.vr.wrapping_sub(INPUT_VR0) as usize) < NZETA;
             assert_eq!(batch, v.causality == Causality::Input, "{}", v.name);
             if let Binding::Input(k) = v.binding {
-                assert_eq!((v.vr - variables::vr_base::INPUT) as usize, k, "{}", v.name);
+                assert_eq!((v.vr - INPUT_VR0) as usize, k, "{}", v.name);
             }
         }
     }
