@@ -5,7 +5,7 @@ use super::periodic::PeriodicSignal;
 use super::realization::Realization;
 use super::RealizeError;
 use crate::model::Params;
-use crate::sim::RoadProfile;
+use crate::road::RoadProfile;
 
 /// ζ_i(t) = ζ_1(t − θ_i) and dζ_i/dt for the six axles, each on its own grid generated with the
 /// exact phase delay e^{−iω_kθ_i}. Built once; `sample` never allocates.

@@ -34,7 +34,7 @@ use super::prng::{SplitMix64, Xoshiro256StarStar};
 use super::{RealizeError, SAMPLES_PER_CYCLE};
 use crate::model::{Params, NZETA};
 use crate::road::Excitation;
-use crate::sim::RoadProfile;
+use crate::road::RoadProfile;
 use crate::spectral::C64;
 use std::f64::consts::PI;
 

@@ -15,9 +15,27 @@
 pub mod crg;
 pub mod drive;
 pub mod profile;
+pub mod sampled;
 
-use crate::model::params::Road;
 use std::f64::consts::PI;
+
+pub use sampled::RoadProfile;
+
+/// Road description of eq. (63): S_d(Ω) = S_d0·(Ω/Ω_0)^(−w) over the wavelength band
+/// [L_min, L_max]. One-sided PSD in angular spatial frequency Ω [rad/m].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Road {
+    /// S_d(Ω_0) [m³/rad].
+    pub S_d0: f64,
+    /// Reference angular spatial frequency Ω_0 [rad/m].
+    pub Omega_0: f64,
+    /// Waviness exponent w [-].
+    pub w: f64,
+    /// Shortest wavelength [m].
+    pub L_min: f64,
+    /// Longest wavelength [m].
+    pub L_max: f64,
+}
 
 /// ISO 8608 road class A..H.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -10,9 +10,9 @@
 
 use crate::model::state_space::MatA;
 use crate::model::NX;
-use nalgebra::{Complex, SMatrix, SVector};
+use nalgebra::{SMatrix, SVector};
 
-type C64 = Complex<f64>;
+use crate::C64;
 
 /// Off-block residual of T⁻¹·A·T relative to ‖A‖ accepted as block diagonal.
 const MAX_OFF_BLOCK: f64 = 1e-13;

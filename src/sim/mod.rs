@@ -64,25 +64,8 @@ impl RoadSource {
     }
 }
 
-/// A road profile that the integrator samples itself (road_source 3).
-pub trait RoadProfile: Send {
-    /// ζ_i(t) and dζ_i/dt(t) for axle i = 0..5. Must not allocate.
-    fn sample(&self, axle: usize, t: f64) -> (f64, f64);
-
-    /// Called before `sample` at times up to t, in increasing order: a streaming profile
-    /// synthesizes ahead here. Must not allocate.
-    fn advance(&mut self, _t: f64) {}
-
-    /// Repositions at t (start, FMU-state restore): `sample` must then give at t what a
-    /// profile that advanced there gives. Must not allocate.
-    fn seek(&mut self, _t: f64) {}
-
-    /// The highest frequency in the profile [Hz]: it sets the integrator's substeps. None:
-    /// no substeps (a communication step is one step).
-    fn top_frequency(&self) -> Option<f64> {
-        None
-    }
-}
+/// The road the integrator samples itself (road_source 3); defined in `road/`.
+pub use crate::road::RoadProfile;
 
 /// Substeps per period of the profile's highest frequency, at least (road source 3). The
 /// chord of a sine over 1/50 of its period deviates from it by (2π/50)²/8 ≈ 0.2 % of its

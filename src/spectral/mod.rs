@@ -11,4 +11,4 @@ pub mod response;
 pub use extremes::SpectralMoments;
 pub use response::{six_input, AnalysisRow, Spectral, SpectralError, SpectralOptions};
 
-pub type C64 = num_complex::Complex<f64>;
+pub use crate::C64;
