@@ -7,7 +7,7 @@
 
 /* The modelIdentifier (binary name) and the GUID that fmi2Instantiate expects. */
 #define KINGPIN_MODEL_IDENTIFIER "TractorSemitrailer"
-#define KINGPIN_GUID "{65ec513e-46c4-7e3d-aef7-22c74e5b9c90}"
+#define KINGPIN_GUID "{b3373ce2-df03-195d-f665-4aeb7053f542}"
 
 /* zeta_1 (input, Real) [m]: Road height under axle 1, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only) */
 #define KINGPIN_VR_zeta_1 1
@@ -164,6 +164,60 @@
 
 /* F_total (output, Real) [N]: Total vertical force of the fifth wheel on the semitrailer, F_stat + F, positive up */
 #define KINGPIN_VR_F_total 200
+
+/* N_1 (output, Real) [N]: Total tire contact force of axle 1 (static load N0 + dynamic part), >= 0 with tire_liftoff; the linear tire may give < 0 */
+#define KINGPIN_VR_N_1 201
+
+/* N_2 (output, Real) [N]: Total tire contact force of axle 2 (static load N0 + dynamic part), >= 0 with tire_liftoff; the linear tire may give < 0 */
+#define KINGPIN_VR_N_2 202
+
+/* N_3 (output, Real) [N]: Total tire contact force of axle 3 (static load N0 + dynamic part), >= 0 with tire_liftoff; the linear tire may give < 0 */
+#define KINGPIN_VR_N_3 203
+
+/* N_4 (output, Real) [N]: Total tire contact force of axle 4 (static load N0 + dynamic part), >= 0 with tire_liftoff; the linear tire may give < 0 */
+#define KINGPIN_VR_N_4 204
+
+/* N_5 (output, Real) [N]: Total tire contact force of axle 5 (static load N0 + dynamic part), >= 0 with tire_liftoff; the linear tire may give < 0 */
+#define KINGPIN_VR_N_5 205
+
+/* N_6 (output, Real) [N]: Total tire contact force of axle 6 (static load N0 + dynamic part), >= 0 with tire_liftoff; the linear tire may give < 0 */
+#define KINGPIN_VR_N_6 206
+
+/* B_1 (output, Real) [N]: Bump-stop force of suspension 1 (compression > 0; 0 between the gaps gap_r_1 and gap_c_1) */
+#define KINGPIN_VR_B_1 207
+
+/* B_2 (output, Real) [N]: Bump-stop force of suspension 2 (compression > 0; 0 between the gaps gap_r_2 and gap_c_2) */
+#define KINGPIN_VR_B_2 208
+
+/* B_3 (output, Real) [N]: Bump-stop force of suspension 3 (compression > 0; 0 between the gaps gap_r_3 and gap_c_3) */
+#define KINGPIN_VR_B_3 209
+
+/* B_4 (output, Real) [N]: Bump-stop force of suspension 4 (compression > 0; 0 between the gaps gap_r_4 and gap_c_4) */
+#define KINGPIN_VR_B_4 210
+
+/* B_5 (output, Real) [N]: Bump-stop force of suspension 5 (compression > 0; 0 between the gaps gap_r_5 and gap_c_5) */
+#define KINGPIN_VR_B_5 211
+
+/* B_6 (output, Real) [N]: Bump-stop force of suspension 6 (compression > 0; 0 between the gaps gap_r_6 and gap_c_6) */
+#define KINGPIN_VR_B_6 212
+
+/* contact_1 (output, Boolean): Tire 1 is on the ground (N_1 > 0); always true without tire_liftoff (the linear tire cannot lift off) */
+#define KINGPIN_VR_contact_1 213
+
+/* contact_2 (output, Boolean): Tire 2 is on the ground (N_2 > 0); always true without tire_liftoff (the linear tire cannot lift off) */
+#define KINGPIN_VR_contact_2 214
+
+/* contact_3 (output, Boolean): Tire 3 is on the ground (N_3 > 0); always true without tire_liftoff (the linear tire cannot lift off) */
+#define KINGPIN_VR_contact_3 215
+
+/* contact_4 (output, Boolean): Tire 4 is on the ground (N_4 > 0); always true without tire_liftoff (the linear tire cannot lift off) */
+#define KINGPIN_VR_contact_4 216
+
+/* contact_5 (output, Boolean): Tire 5 is on the ground (N_5 > 0); always true without tire_liftoff (the linear tire cannot lift off) */
+#define KINGPIN_VR_contact_5 217
+
+/* contact_6 (output, Boolean): Tire 6 is on the ground (N_6 > 0); always true without tire_liftoff (the linear tire cannot lift off) */
+#define KINGPIN_VR_contact_6 218
 
 /* f_1 (calculatedParameter, Real) [Hz]: Undamped natural frequency number 1 (ascending), eqs. (71)-(73) */
 #define KINGPIN_VR_f_1 301
@@ -372,6 +426,99 @@
 /* T_DEL (parameter, Real) [s]: Duration whose cycles DEL_dirlik counts */
 #define KINGPIN_VR_T_DEL 1104
 
+/* gap_c_1 (parameter, Real) [m]: Compression gap to the bump stop from the static position (INF, the default: none), suspension 1 */
+#define KINGPIN_VR_gap_c_1 1105
+
+/* gap_c_2 (parameter, Real) [m]: Compression gap to the bump stop from the static position (INF, the default: none), suspension 2 */
+#define KINGPIN_VR_gap_c_2 1106
+
+/* gap_c_3 (parameter, Real) [m]: Compression gap to the bump stop from the static position (INF, the default: none), suspension 3 */
+#define KINGPIN_VR_gap_c_3 1107
+
+/* gap_c_4 (parameter, Real) [m]: Compression gap to the bump stop from the static position (INF, the default: none), suspension 4 */
+#define KINGPIN_VR_gap_c_4 1108
+
+/* gap_c_5 (parameter, Real) [m]: Compression gap to the bump stop from the static position (INF, the default: none), suspension 5 */
+#define KINGPIN_VR_gap_c_5 1109
+
+/* gap_c_6 (parameter, Real) [m]: Compression gap to the bump stop from the static position (INF, the default: none), suspension 6 */
+#define KINGPIN_VR_gap_c_6 1110
+
+/* gap_r_1 (parameter, Real) [m]: Rebound gap to the rebound stop from the static position (INF, the default: none), suspension 1 */
+#define KINGPIN_VR_gap_r_1 1111
+
+/* gap_r_2 (parameter, Real) [m]: Rebound gap to the rebound stop from the static position (INF, the default: none), suspension 2 */
+#define KINGPIN_VR_gap_r_2 1112
+
+/* gap_r_3 (parameter, Real) [m]: Rebound gap to the rebound stop from the static position (INF, the default: none), suspension 3 */
+#define KINGPIN_VR_gap_r_3 1113
+
+/* gap_r_4 (parameter, Real) [m]: Rebound gap to the rebound stop from the static position (INF, the default: none), suspension 4 */
+#define KINGPIN_VR_gap_r_4 1114
+
+/* gap_r_5 (parameter, Real) [m]: Rebound gap to the rebound stop from the static position (INF, the default: none), suspension 5 */
+#define KINGPIN_VR_gap_r_5 1115
+
+/* gap_r_6 (parameter, Real) [m]: Rebound gap to the rebound stop from the static position (INF, the default: none), suspension 6 */
+#define KINGPIN_VR_gap_r_6 1116
+
+/* k_bs_1 (parameter, Real) [N/m]: Bump-stop stiffness, suspension 1 */
+#define KINGPIN_VR_k_bs_1 1117
+
+/* k_bs_2 (parameter, Real) [N/m]: Bump-stop stiffness, suspension 2 */
+#define KINGPIN_VR_k_bs_2 1118
+
+/* k_bs_3 (parameter, Real) [N/m]: Bump-stop stiffness, suspension 3 */
+#define KINGPIN_VR_k_bs_3 1119
+
+/* k_bs_4 (parameter, Real) [N/m]: Bump-stop stiffness, suspension 4 */
+#define KINGPIN_VR_k_bs_4 1120
+
+/* k_bs_5 (parameter, Real) [N/m]: Bump-stop stiffness, suspension 5 */
+#define KINGPIN_VR_k_bs_5 1121
+
+/* k_bs_6 (parameter, Real) [N/m]: Bump-stop stiffness, suspension 6 */
+#define KINGPIN_VR_k_bs_6 1122
+
+/* c_reb_1 (parameter, Real) [N.s/m]: Rebound damping (du_1/dt < 0) of suspension 1; not set, it is c_1 (and follows a change of c_1); set, it is kept */
+#define KINGPIN_VR_c_reb_1 1123
+
+/* c_reb_2 (parameter, Real) [N.s/m]: Rebound damping (du_2/dt < 0) of suspension 2; not set, it is c_2 (and follows a change of c_2); set, it is kept */
+#define KINGPIN_VR_c_reb_2 1124
+
+/* c_reb_3 (parameter, Real) [N.s/m]: Rebound damping (du_3/dt < 0) of suspension 3; not set, it is c_3 (and follows a change of c_3); set, it is kept */
+#define KINGPIN_VR_c_reb_3 1125
+
+/* c_reb_4 (parameter, Real) [N.s/m]: Rebound damping (du_4/dt < 0) of suspension 4; not set, it is c_4 (and follows a change of c_4); set, it is kept */
+#define KINGPIN_VR_c_reb_4 1126
+
+/* c_reb_5 (parameter, Real) [N.s/m]: Rebound damping (du_5/dt < 0) of suspension 5; not set, it is c_5 (and follows a change of c_5); set, it is kept */
+#define KINGPIN_VR_c_reb_5 1127
+
+/* c_reb_6 (parameter, Real) [N.s/m]: Rebound damping (du_6/dt < 0) of suspension 6; not set, it is c_6 (and follows a change of c_6); set, it is kept */
+#define KINGPIN_VR_c_reb_6 1128
+
+/* F_fr_1 (parameter, Real) [N]: Dry friction force amplitude of the suspension, suspension 1 */
+#define KINGPIN_VR_F_fr_1 1129
+
+/* F_fr_2 (parameter, Real) [N]: Dry friction force amplitude of the suspension, suspension 2 */
+#define KINGPIN_VR_F_fr_2 1130
+
+/* F_fr_3 (parameter, Real) [N]: Dry friction force amplitude of the suspension, suspension 3 */
+#define KINGPIN_VR_F_fr_3 1131
+
+/* F_fr_4 (parameter, Real) [N]: Dry friction force amplitude of the suspension, suspension 4 */
+#define KINGPIN_VR_F_fr_4 1132
+
+/* F_fr_5 (parameter, Real) [N]: Dry friction force amplitude of the suspension, suspension 5 */
+#define KINGPIN_VR_F_fr_5 1133
+
+/* F_fr_6 (parameter, Real) [N]: Dry friction force amplitude of the suspension, suspension 6 */
+#define KINGPIN_VR_F_fr_6 1134
+
+/* v_fr (parameter, Real) [m/s]: Dry-friction regularization velocity: R_i = F_fr_i tanh(du_i/dt / v_fr) */
+#define KINGPIN_VR_v_fr 1135
+
 /* road_source (parameter, Integer): 1 = six inputs zeta_1..zeta_6; 2 = zeta_1 only, delayed to axles 2-6 by eqs. (26)-(30); 3 = internal seeded ISO 8608 generator */
 #define KINGPIN_VR_road_source 2000
 
@@ -386,5 +533,8 @@
 
 /* road_generator (parameter, Integer): Generated road of mode 1 (road_source 3): 1 = streaming overlap-add of independent seeded blocks, never repeats; 2 = the periodic line spectrum of mode 2 (period 1/df) */
 #define KINGPIN_VR_road_generator 2004
+
+/* tire_liftoff (parameter, Boolean): Tires may lift off: N_i = max(0, N0_i + k_1i u_1i + c_1i du_1i/dt) while in contact (docs/nonlinear.md); false = linear tires */
+#define KINGPIN_VR_tire_liftoff 3000
 
 #endif /* KINGPIN_FMU_H */

@@ -168,6 +168,74 @@ fn do_step_and_the_rig_loop_do_not_allocate() {
     }
 }
 
+/// The nonlinear path (issue 12): lift-off and bump stops that are hit, road D at 25 m/s on
+/// the internal road and a rig loop with six inputs, h varying, reading F, N_1..N_6, B_1..B_6
+/// and contact_1..contact_6 every step: no allocation (contact switches and event substeps
+/// included).
+#[test]
+fn the_nonlinear_do_step_loop_does_not_allocate() {
+    let gaps: Vec<(u32, f64)> = (0..6)
+        .flat_map(|k| {
+            [
+                (vr::KINGPIN_VR_gap_c_1 + k, 0.02),
+                (vr::KINGPIN_VR_gap_r_1 + k, 0.02),
+            ]
+        })
+        .chain([(vr::KINGPIN_VR_v, 25.0), (vr::KINGPIN_VR_F_fr_1, 400.0)])
+        .collect();
+    for road_source in [3, 1] {
+        let c = fmi_common::initialized_with_booleans(
+            "noalloc-nonlinear",
+            None,
+            &[
+                (vr::KINGPIN_VR_road_source, road_source),
+                (vr::KINGPIN_VR_road_class, 4),
+            ],
+            &gaps,
+            &[(vr::KINGPIN_VR_tire_liftoff, true)],
+        );
+        let inputs = [1u32, 2, 3, 4, 5, 6];
+        let reals: [u32; 13] = std::array::from_fn(|i| match i {
+            0 => vr::KINGPIN_VR_F,
+            1..=6 => vr::KINGPIN_VR_N_1 + i as u32 - 1,
+            _ => vr::KINGPIN_VR_B_1 + i as u32 - 7,
+        });
+        let contact: [u32; 6] = std::array::from_fn(|i| vr::KINGPIN_VR_contact_1 + i as u32);
+        let mut y = [0.0; 13];
+        let mut flags = [0 as fmi2Boolean; 6];
+        let (mut off, mut bump) = (0usize, 0usize);
+        let mut t = 0.0;
+        let before = allocations();
+        for n in 0..4000 {
+            let hn = if n % 3 == 0 { 1e-3 } else { 0.5e-3 };
+            unsafe {
+                if road_source == 1 {
+                    // A 5 cm, 11 Hz road: wheel hop, lift-off and the stops.
+                    let z: [f64; 6] = std::array::from_fn(|k| 0.05 * (69.0 * t + k as f64).sin());
+                    assert_eq!(fmi2SetReal(c, inputs.as_ptr(), 6, z.as_ptr()), fmi2OK);
+                }
+                assert_eq!(fmi2DoStep(c, t, hn, 1), fmi2OK);
+                assert_eq!(fmi2GetReal(c, reals.as_ptr(), 13, y.as_mut_ptr()), fmi2OK);
+                assert_eq!(fmi2GetBoolean(c, contact.as_ptr(), 6, flags.as_mut_ptr()), fmi2OK);
+            }
+            off += flags.iter().filter(|&&f| f == 0).count();
+            bump += y[7..].iter().filter(|&&b| b != 0.0).count();
+            t += hn;
+        }
+        let counted = allocations() - before;
+        assert!(y.iter().all(|v| v.is_finite()));
+        assert!(
+            off > 0 && bump > 0,
+            "road_source {road_source}: lift-off {off}, bump-stop {bump} samples"
+        );
+        assert_eq!(
+            counted, 0,
+            "road_source {road_source}: {counted} allocations in 4000 nonlinear steps"
+        );
+        unsafe { fmi2FreeInstance(c) };
+    }
+}
+
 /// The FMI 3 rig step (fmi3SetFloat64(6) + fmi3DoStep + fmi3GetFloat64(4)), every road source
 /// and mode, varying h: no allocation either.
 #[test]

@@ -1,10 +1,39 @@
 //! What advances an instance in time: the time-domain integrator (`mode` 1) or the playback of
 //! the spectral realizations (`mode` 2). Both answer the same calls, so the instance does not
 //! care which one it holds.
+#![allow(non_snake_case)]
 
-use crate::model::NZETA;
+use crate::model::{Model, NZETA};
 use crate::realize::Playback;
-use crate::sim::{SimError, Simulator};
+use crate::sim::{ContactForces, SimError, Simulator};
+
+/// What mode 2 needs for the tire forces of the linear model: N_i = N0_i + k_1i·u_1i +
+/// c_1i·u̇_1i from the played-back tire deflection u_1i and its slope.
+pub struct LinearTires {
+    /// Index of u_1i in `Model::outputs`.
+    u1: [usize; NZETA],
+    N0: [f64; NZETA],
+    k: [f64; NZETA],
+    c: [f64; NZETA],
+}
+
+impl LinearTires {
+    pub fn new(model: &Model) -> LinearTires {
+        LinearTires {
+            u1: std::array::from_fn(|i| {
+                let name = format!("u_1{}", i + 1);
+                model
+                    .outputs
+                    .iter()
+                    .position(|o| o.name == name)
+                    .expect("the core has the tire deflections")
+            }),
+            N0: crate::sim::nonlinear::static_tire_loads(model),
+            k: model.params.k_tire(),
+            c: model.params.c_tire(),
+        }
+    }
+}
 
 // The instance boxes its engine once (`Prepared::engine`), so the size difference of the
 // variants costs nothing per step.
@@ -14,7 +43,11 @@ pub enum Kind {
     TimeDomain(Simulator),
     /// mode 2: every output is the IDFT realization of its transmittance times the generated
     /// road's lines, evaluated at the current time (periodic with 1/df).
-    Spectral { playback: Playback, t: f64 },
+    Spectral {
+        playback: Playback,
+        t: f64,
+        tires: LinearTires,
+    },
 }
 
 pub struct Engine {
@@ -38,10 +71,14 @@ impl Engine {
         }
     }
 
-    pub fn spectral(playback: Playback, t_start: f64) -> Engine {
+    pub fn spectral(playback: Playback, model: &Model, t_start: f64) -> Engine {
         Engine {
             period: Some(playback.period()),
-            kind: Kind::Spectral { playback, t: t_start },
+            kind: Kind::Spectral {
+                playback,
+                t: t_start,
+                tires: LinearTires::new(model),
+            },
             t_start,
             wrap_reported: false,
         }
@@ -106,7 +143,31 @@ impl Engine {
     pub fn output(&self, index: usize) -> f64 {
         match &self.kind {
             Kind::TimeDomain(sim) => sim.output(index),
-            Kind::Spectral { playback, t } => playback.output(index, *t),
+            Kind::Spectral { playback, t, .. } => playback.output(index, *t),
+        }
+    }
+
+    /// Tire forces N_i, bump-stop forces B_i and contact flags at the current time. A tire
+    /// without lift-off is bilateral (linear): its contact flag is always true, and N_i < 0
+    /// shows where the linear model pulls the wheel to the road. Mode 2 is the linear model
+    /// (no nonlinear option): B_i = 0. Allocation-free.
+    pub fn contact_forces(&self) -> ContactForces {
+        match &self.kind {
+            Kind::TimeDomain(sim) => {
+                let mut c = sim.contact_forces();
+                if !sim.tire_liftoff() {
+                    c.contact = [true; NZETA];
+                }
+                c
+            }
+            Kind::Spectral { playback, t, tires } => ContactForces {
+                N: std::array::from_fn(|i| {
+                    let (u, ud) = playback.output_with_slope(tires.u1[i], *t);
+                    tires.N0[i] + tires.k[i] * u + tires.c[i] * ud
+                }),
+                B: [0.0; NZETA],
+                contact: [true; NZETA],
+            },
         }
     }
 

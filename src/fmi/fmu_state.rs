@@ -7,7 +7,7 @@
 //! | format version | u32 (= [`FORMAT_VERSION`]) |
 //! | hash of the GUID | u64 (FNV-1a): states of another model description are refused |
 //! | state-machine state (the edition's own code), last step status | u32, i32 |
-//! | parameters: count, then each value in variable-table order | u32, f64 × n |
+//! | parameters: count, then each value in variable-table order (Booleans 0/1; a c_reb_i that was never set, and so follows c_i, is NaN) | u32, f64 × n |
 //! | zeta, dzeta/dt, startTime, time | f64 × 6, f64 × 6, f64, f64 |
 //! | stopTime: defined flag, value (0 when undefined) | u8, f64 |
 //! | integrator state: present flag, length, `Simulator::write_state` | u8, u32, f64 × n |
@@ -18,11 +18,12 @@
 
 use super::model_description::{fnv1a64, guid};
 use super::slave::{Config, Snapshot, Status};
-use super::variables::{self, Causality, VarType};
+use super::variables::{self, Binding, Causality};
 use crate::model::NZETA;
 
 pub const MAGIC: &[u8; 8] = b"KPFMUST\0";
-pub const FORMAT_VERSION: u32 = 2;
+/// 3: the nonlinear options of issue 12 (tire_liftoff, gaps, k_bs, c_reb, F_fr, v_fr).
+pub const FORMAT_VERSION: u32 = 3;
 const FNV_BASIS: u64 = 0xcbf2_9ce4_8422_2325;
 
 fn param_vars() -> impl Iterator<Item = &'static variables::Variable> {
@@ -39,9 +40,9 @@ pub fn serialize(s: &Snapshot) -> Vec<u8> {
     b.extend_from_slice(&s.state.to_le_bytes());
     b.extend_from_slice(&(s.last_step as i32).to_le_bytes());
     let params: Vec<f64> = param_vars()
-        .map(|v| match v.ty {
-            VarType::Real => s.cfg.real(v.binding).expect("Real parameter"),
-            VarType::Integer => s.cfg.integer(v.binding).expect("Integer parameter") as f64,
+        .map(|v| match c_reb_index(v.binding) {
+            Some(i) if s.cfg.nl.c_reb[i].is_none() => f64::NAN,
+            _ => s.cfg.value(v).expect("a parameter of its type"),
         })
         .collect();
     b.extend_from_slice(&(params.len() as u32).to_le_bytes());
@@ -71,6 +72,14 @@ pub fn serialize(s: &Snapshot) -> Vec<u8> {
     let sum = fnv1a64(&b, FNV_BASIS);
     b.extend_from_slice(&sum.to_le_bytes());
     b
+}
+
+/// The suspension index of a c_reb_i parameter.
+fn c_reb_index(b: Binding) -> Option<usize> {
+    match b {
+        Binding::Nonlinear(n) => crate::model::nonlinear::C_REB.iter().position(|c| *c == n),
+        _ => None,
+    }
 }
 
 struct Reader<'a> {
@@ -163,6 +172,10 @@ pub fn deserialize(bytes: &[u8], valid_state: fn(u32) -> bool) -> Result<Snapsho
     let mut cfg = Config::default();
     for v in vars {
         let x = r.f64(&v.name)?;
+        if x.is_nan() && c_reb_index(v.binding).is_some() {
+            // Never set: it follows c_i (the default).
+            continue;
+        }
         cfg.set(v, x)
             .map_err(|e| format!("serialized FMU state: {}", e.message))?;
     }
@@ -240,6 +253,10 @@ mod tests {
             ..Config::default()
         };
         cfg.params.v = 13.5;
+        cfg.nl.tire_liftoff = true;
+        cfg.nl.gap_c[2] = 0.03;
+        cfg.nl.c_reb[4] = Some(2.5e4);
+        cfg.nl.v_fr = 0.02;
         Snapshot {
             state: State::StepComplete.bit(),
             cfg,
@@ -257,6 +274,17 @@ mod tests {
     fn round_trip_is_exact() {
         let s = sample();
         assert_eq!(deserialize(&serialize(&s)).unwrap(), s);
+    }
+
+    #[test]
+    fn an_unset_c_reb_stays_unset_and_a_set_one_set() {
+        let s = sample();
+        let back = deserialize(&serialize(&s)).unwrap();
+        assert_eq!(back.cfg.nl.c_reb[0], None);
+        assert_eq!(back.cfg.nl.c_reb[4], Some(2.5e4));
+        assert_eq!(back.cfg.nl.gap_c[0], f64::INFINITY);
+        assert_eq!(back.cfg.nl.gap_c[2], 0.03);
+        assert!(back.cfg.nl.tire_liftoff);
     }
 
     #[test]

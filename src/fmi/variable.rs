@@ -10,6 +10,8 @@ use std::borrow::Cow;
 pub enum VarType {
     Real,
     Integer,
+    /// Stored as 0.0 / 1.0 in the f64 fields (`start`).
+    Boolean,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -34,6 +36,9 @@ impl Causality {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Variability {
     Fixed,
+    /// Changes at communication points only: FMI allows `continuous` for Real (Float)
+    /// variables alone, so a Boolean output is `discrete`.
+    Discrete,
     Continuous,
 }
 
@@ -41,6 +46,7 @@ impl Variability {
     pub fn as_str(self) -> &'static str {
         match self {
             Variability::Fixed => "fixed",
+            Variability::Discrete => "discrete",
             Variability::Continuous => "continuous",
         }
     }
@@ -98,12 +104,21 @@ pub enum Binding {
     Mode,
     /// Mode 1's generated road: 1 streaming (never repeats), 2 periodic (period 1/df).
     RoadGenerator,
+    /// A nonlinear option of issue 12 (`model::Nonlinear`), by its name there (tire_liftoff,
+    /// gap_c_i, gap_r_i, k_bs_i, c_reb_i, F_fr_i, v_fr).
+    Nonlinear(&'static str),
     /// Road input zeta_{k+1}.
     Input(usize),
     /// `Model::outputs[i]`.
     Output(usize),
     /// F_total = F_stat + F.
     F_total,
+    /// Total tire contact force N_{k+1} [N] (`sim::ContactForces::N`).
+    TireForce(usize),
+    /// Bump-stop force B_{k+1} [N] (`sim::ContactForces::B`).
+    BumpForce(usize),
+    /// Tire k+1 on the ground (Boolean; always true without tire_liftoff).
+    Contact(usize),
     Calculated(Calculated),
 }
 

@@ -416,13 +416,32 @@ impl Simulator {
         kernel: StepKernel,
     ) -> Result<Simulator, SimError> {
         nl.validate().map_err(|e| SimError::BadArgument(e.to_string()))?;
-        let mut sim = Self::new_with_kernel(model, source, profile, t_start, kernel)?;
+        let sim = Self::new_with_kernel(model, source, profile, t_start, kernel)?;
+        Ok(sim.with_nonlinear(model, nl))
+    }
+
+    /// As `new_prepared`, with the nonlinear options (the FMU's mode 1): options that are all
+    /// off give exactly `new_prepared`'s simulator.
+    pub fn new_prepared_nonlinear(
+        prepared: &crate::prepared::PreparedModel,
+        source: RoadSource,
+        profile: Option<Box<dyn RoadProfile>>,
+        t_start: f64,
+        nl: &Nonlinear,
+    ) -> Result<Simulator, SimError> {
+        nl.validate().map_err(|e| SimError::BadArgument(e.to_string()))?;
+        let sim = Self::new_prepared(prepared, source, profile, t_start)?;
+        Ok(sim.with_nonlinear(&prepared.model, nl))
+    }
+
+    /// Attaches the nonlinear step unless every option is off.
+    fn with_nonlinear(mut self, model: &Model, nl: &Nonlinear) -> Simulator {
         if !nl.is_linear(&model.params) {
-            sim.nl = Some(Box::new(NlCore::new(model, nl, sim.basis.as_ref())));
-            sim.contact_lin = None;
-            sim.fingerprint = sim.compute_fingerprint();
+            self.nl = Some(Box::new(NlCore::new(model, nl, self.basis.as_ref())));
+            self.contact_lin = None;
+            self.fingerprint = self.compute_fingerprint();
         }
-        Ok(sim)
+        self
     }
 
     /// True when the nonlinear step is used (some option of issue 12 is on).
@@ -441,6 +460,11 @@ impl Simulator {
             (None, Some(c)) => c,
             (None, None) => unreachable!("every simulator has its contact rows"),
         }
+    }
+
+    /// Whether the tires may lift off (the nonlinear option `tire_liftoff`).
+    pub fn tire_liftoff(&self) -> bool {
+        self.nl.as_ref().is_some_and(|c| c.contact().ch.tire_liftoff)
     }
 
     /// Static tire loads N0_1..N0_6 [N] (sum: the total weight).

@@ -37,6 +37,7 @@ fn type_name(ty: VarType) -> &'static str {
     match ty {
         VarType::Real => "Real",
         VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
     }
 }
 

@@ -155,8 +155,8 @@ fn bad_arguments_are_refused_with_the_function_and_the_reason() {
             Box::new(|f: &Fmu3| f.set_i32("road_source", 2)),
         ),
         (
-            "fmi3GetBoolean: unknown value reference 1",
-            "no Boolean variables",
+            "fmi3GetBoolean: value reference 1 is zeta_1 of type Float64, not Boolean",
+            "",
             Box::new(|f: &Fmu3| unsafe {
                 let mut b = 0u8;
                 fmi3GetBoolean(f.c, &1, 1, &mut b, 1)

@@ -13,6 +13,17 @@ pub fn initialized(
     integers: &[(u32, i32)],
     reals: &[(u32, f64)],
 ) -> fmi2Component {
+    initialized_with_booleans(name, logger, integers, reals, &[])
+}
+
+/// As [`initialized`], with Boolean parameters too (tire_liftoff).
+pub fn initialized_with_booleans(
+    name: &str,
+    logger: Option<fmi2CallbackLogger>,
+    integers: &[(u32, i32)],
+    reals: &[(u32, f64)],
+    booleans: &[(u32, bool)],
+) -> fmi2Component {
     let name = CString::new(name).unwrap();
     let guid = CString::new(model_description::guid()).unwrap();
     let cb = fmi2CallbackFunctions {
@@ -40,6 +51,10 @@ pub fn initialized(
         }
         for (vr, x) in reals {
             assert_eq!(fmi2SetReal(c, vr, 1, x), fmi2OK);
+        }
+        for (vr, x) in booleans {
+            let b = *x as fmi2Boolean;
+            assert_eq!(fmi2SetBoolean(c, vr, 1, &b), fmi2OK);
         }
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
         c

@@ -279,7 +279,21 @@ fn unknown_and_mistyped_value_references_are_named() {
     let mut b = [0 as fmi2Boolean; 1];
     let mut s = [ptr::null::<c_char>(); 1];
     unsafe {
-        for bad in [0u32, 7, 99, 315, 999, 1099, 1105, 1999, 2005, 123_456, u32::MAX] {
+        for bad in [
+            0u32,
+            7,
+            99,
+            219,
+            315,
+            999,
+            1099,
+            1136,
+            1999,
+            2005,
+            3001,
+            123_456,
+            u32::MAX,
+        ] {
             assert_error_names(
                 &fmu,
                 fmi2GetReal(c, [bad].as_ptr(), 1, y.as_mut_ptr()),

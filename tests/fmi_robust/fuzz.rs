@@ -173,7 +173,8 @@ impl Fuzzer {
                 let r = self.rng.unit();
                 let (own, other) = match ty {
                     VarType::Real => (&self.real_vrs, &self.int_vrs),
-                    VarType::Integer => (&self.int_vrs, &self.real_vrs),
+                    // (Booleans are not fuzzed: fmi_nonlinear covers their get/set.)
+                    VarType::Integer | VarType::Boolean => (&self.int_vrs, &self.real_vrs),
                 };
                 if r < 0.75 {
                     own[(self.rng.next() % own.len() as u64) as usize]
@@ -625,7 +626,12 @@ impl Fuzzer {
                         out.as_mut_ptr()
                     };
                     let s = fmi2GetReal(c, self.maybe_null(&v), v.len(), p);
-                    if s == OK && !out.iter().all(|x| x.is_finite()) {
+                    // Every value is finite, except a bump-stop gap's +inf ("no stop").
+                    let fine = |(vr, x): (&u32, &f64)| {
+                        x.is_finite()
+                            || (*x == f64::INFINITY && name_of(*vr).is_some_and(|n| n.starts_with("gap_")))
+                    };
+                    if s == OK && !v.iter().zip(&out).all(fine) {
                         let f = &self.slots[slot].fmu;
                         let names: Vec<&str> = table()
                             .iter()
@@ -1093,4 +1099,9 @@ fn sanitizer_control_double_free() {
         fmi2FreeInstance(fmu.c);
     }
     std::mem::forget(fmu);
+}
+
+/// The name of the variable with value reference `vr`.
+fn name_of(vr: u32) -> Option<&'static str> {
+    table().iter().find(|v| v.vr == vr).map(|v| &*v.name)
 }

@@ -210,12 +210,14 @@ impl Drop for Fmu {
     }
 }
 
-/// Every output, every calculated parameter, by name (in table order).
+/// Every Real output, every calculated parameter, by name (in table order; the Boolean
+/// contact_i are read with fmi2GetBoolean).
 pub fn output_names() -> Vec<&'static str> {
-    use kingpin::fmi::variables::Causality;
+    use kingpin::fmi::variables::{Causality, VarType};
     variables::table()
         .iter()
         .filter(|v| matches!(v.causality, Causality::Output | Causality::CalculatedParameter))
+        .filter(|v| v.ty == VarType::Real)
         .map(|v| &*v.name)
         .collect()
 }

@@ -48,6 +48,17 @@ pub fn input_dependencies(model: &Model, binding: Binding) -> [bool; NZETA] {
     let index = match binding {
         Binding::Output(i) => i,
         Binding::F_total => kingpin::model::F_INDEX,
+        // N_k (and contact_k, a function of it) has the direct terms of the tire deflection
+        // u_1k and its rate: the row of u_1k (zeta_k, plus zeta_1 below).
+        Binding::TireForce(k) | Binding::Contact(k) => {
+            let name = format!("u_1{}", k + 1);
+            model
+                .outputs
+                .iter()
+                .position(|o| o.name == name)
+                .expect("the core has the tire deflections")
+        }
+        // B_k is a function of the suspension deflection u_k, a position: no direct term.
         _ => return [false; NZETA],
     };
     let so = model.ss.output(&model.outputs[index].row);
@@ -99,11 +110,26 @@ pub fn calculated_depends_on(c: Calculated, v: &Variable) -> bool {
 /// A number as an attribute value: Rust's shortest round-trip representation (stable and
 /// exact), in exponent form below 1e-6 (so the smallest positive normal double is
 /// `2.2250738585072014e-308`, not 300 zeros).
+///
+/// +inf is written `INF`, the XML Schema `xs:double` spelling that FMI's `start` attribute
+/// (type xs:double) admits: a gap's start value, "no bump stop" (docs/fmu.md).
 pub fn fmt_num(x: f64) -> String {
-    if x != 0.0 && x.abs() < 1e-6 {
+    if x == f64::INFINITY {
+        "INF".into()
+    } else if x == f64::NEG_INFINITY {
+        "-INF".into()
+    } else if x != 0.0 && x.abs() < 1e-6 {
         format!("{x:e}")
     } else {
         format!("{x}")
+    }
+}
+
+/// A start value as the XML writes it: `true`/`false` for a Boolean, else [`fmt_num`].
+pub fn start_text(ty: kingpin::fmi::variables::VarType, x: f64) -> String {
+    match ty {
+        kingpin::fmi::variables::VarType::Boolean => (if x != 0.0 { "true" } else { "false" }).into(),
+        _ => fmt_num(x),
     }
 }
 

@@ -55,7 +55,11 @@ pub fn index_html_with_figures(figures: &[Figure]) -> String {
     }
     let mut rows = String::new();
     for v in variables::table() {
-        let start = v.start.map(|s| format!("{s}")).unwrap_or_else(|| "-".into());
+        let start = match (v.ty, v.start) {
+            (VarType::Boolean, Some(s)) => (if s != 0.0 { "true" } else { "false" }).into(),
+            (_, Some(s)) => crate::description::fmt_num(s),
+            (_, None) => "-".into(),
+        };
         let unit = match (v.unit, v.display_unit) {
             (Some(u), Some(d)) => format!("{u} (display {d})"),
             (Some(u), None) => u.to_string(),
@@ -66,7 +70,7 @@ pub fn index_html_with_figures(figures: &[Figure]) -> String {
             esc(&v.name),
             v.vr,
             c_name(&v.name),
-            if v.ty == VarType::Real { "Real" } else { "Integer" },
+            crate::rust_source::type_name(v.ty),
             v.causality.as_str(),
             esc(&unit),
             esc(&start),

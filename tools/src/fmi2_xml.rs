@@ -5,7 +5,8 @@
 //! exactly when the description changes and regeneration is reproducible.
 
 use crate::description::{
-    calculated_depends_on, fmt_num, guid_of, input_dependencies, join, units_used, GUID_PLACEHOLDER,
+    calculated_depends_on, fmt_num, guid_of, input_dependencies, join, start_text, units_used,
+    GUID_PLACEHOLDER,
 };
 use kingpin::fmi::model_description::{LOG_CATEGORIES, MODEL_IDENTIFIER, VERSION};
 use kingpin::fmi::variables::{Binding, Causality, VarType, Variable};
@@ -114,7 +115,7 @@ pub fn write(table: &[Variable], model: &Model, guid: &str) -> io::Result<String
                             attrs.push(("displayUnit", d.into()));
                         }
                         if let Some(s) = v.start {
-                            attrs.push(("start", fmt_num(s)));
+                            attrs.push(("start", start_text(v.ty, s)));
                         }
                         if let Some(m) = v.min {
                             attrs.push(("min", fmt_num(m)));
@@ -125,6 +126,7 @@ pub fn write(table: &[Variable], model: &Model, guid: &str) -> io::Result<String
                         let tag = match v.ty {
                             VarType::Real => "Real",
                             VarType::Integer => "Integer",
+                            VarType::Boolean => "Boolean",
                         };
                         w.create_element(tag).with_attributes(attrs.iter().map(|(a, b)| (*a, b.as_str()))).write_empty()?;
                         Ok(())

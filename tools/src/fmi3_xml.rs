@@ -133,7 +133,7 @@ fn write(table: &[Variable], model: &Model, token: &str) -> io::Result<String> {
                         attrs.push(("displayUnit", d.into()));
                     }
                     if let Some(s) = v.start {
-                        attrs.push(("start", fmt_num(s)));
+                        attrs.push(("start", crate::description::start_text(v.ty, s)));
                     }
                     if let Some(m) = v.min {
                         attrs.push(("min", fmt_num(m)));

@@ -37,6 +37,7 @@ fn type_name(ty: VarType) -> &'static str {
     match ty {
         VarType::Real => "Real",
         VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
     }
 }
 
@@ -64,7 +65,8 @@ impl List {
             let ty = match ty {
                 "Real" => VarType::Real,
                 "Integer" => VarType::Integer,
-                _ => return Err(format!("{}: type {ty:?} is neither Real nor Integer", at())),
+                "Boolean" => VarType::Boolean,
+                _ => return Err(format!("{}: type {ty:?} is not Real, Integer or Boolean", at())),
             };
             let vr: u32 = vr
                 .parse()
@@ -285,7 +287,7 @@ mod tests {
     fn bad_lists_are_refused_with_the_line() {
         for (text, want) in [
             ("a Real\n", "expected `name type vr`"),
-            ("a Bool 3\n", "neither Real nor Integer"),
+            ("a Bool 3\n", "not Real, Integer or Boolean"),
             ("a Real x\n", "not a number"),
             ("a Real 1\na Integer 2\n", "listed twice"),
             ("a Real 1\nb Integer 1\n", "already a's"),

@@ -37,6 +37,7 @@ pub fn type_name(ty: VarType) -> &'static str {
     match ty {
         VarType::Real => "Real",
         VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
     }
 }
 
@@ -91,6 +92,10 @@ fn binding_expr(b: Binding) -> String {
         Binding::Input(i) => format!("Binding::Input({i})"),
         Binding::Output(i) => format!("Binding::Output({i})"),
         Binding::F_total => "Binding::F_total".into(),
+        Binding::Nonlinear(n) => format!("Binding::Nonlinear({n:?})"),
+        Binding::TireForce(i) => format!("Binding::TireForce({i})"),
+        Binding::BumpForce(i) => format!("Binding::BumpForce({i})"),
+        Binding::Contact(i) => format!("Binding::Contact({i})"),
         Binding::Calculated(c) => format!("Binding::Calculated({})", calc(c)),
     }
 }
@@ -103,6 +108,16 @@ pub fn index_of(table: &[Variable]) -> Vec<u16> {
         ix[v.vr as usize] = u16::try_from(i).expect("fewer than 65535 variables");
     }
     ix
+}
+
+/// An `Option<f64>` as a Rust literal: Debug formatting, except for the infinities (a gap's
+/// start value +inf = "no bump stop"), which Debug writes as `inf`.
+fn opt_f64(x: Option<f64>) -> String {
+    match x {
+        Some(x) if x == f64::INFINITY => "Some(f64::INFINITY)".into(),
+        Some(x) if x == f64::NEG_INFINITY => "Some(f64::NEG_INFINITY)".into(),
+        other => format!("{other:?}"),
+    }
 }
 
 /// `src/fmi/table_gen.rs`: the table as static data. Debug formatting of strings and f64 gives
@@ -123,8 +138,8 @@ pub fn table_source(table: &[Variable], guid: &str) -> String {
     for v in table {
         s.push_str(&format!(
             "    Variable {{ name: Cow::Borrowed({:?}), vr: {}, ty: VarType::{:?}, causality: Causality::{:?}, \
-             variability: Variability::{:?}, initial: {}, unit: {:?}, display_unit: {:?}, start: {:?}, min: {:?}, \
-             max: {:?}, description: Cow::Borrowed({:?}), binding: {} }},\n",
+             variability: Variability::{:?}, initial: {}, unit: {:?}, display_unit: {:?}, start: {}, min: {}, \
+             max: {}, description: Cow::Borrowed({:?}), binding: {} }},\n",
             &*v.name,
             v.vr,
             v.ty,
@@ -133,9 +148,9 @@ pub fn table_source(table: &[Variable], guid: &str) -> String {
             v.initial.map_or("None".into(), |i| format!("Some(Initial::{i:?})")),
             v.unit,
             v.display_unit,
-            v.start,
-            v.min,
-            v.max,
+            opt_f64(v.start),
+            opt_f64(v.min),
+            opt_f64(v.max),
             &*v.description,
             binding_expr(v.binding),
         ));

@@ -8,6 +8,7 @@
 use kingpin::fmi::variables::{
     defaults, Binding, Calculated, Causality, Initial, VarType, Variability, Variable,
 };
+use kingpin::model::nonlinear::{Nonlinear, C_REB, F_FR, GAP_C, GAP_R, K_BS};
 use kingpin::model::{Model, Params, NQ, NZETA};
 use std::borrow::Cow;
 
@@ -39,7 +40,8 @@ pub mod group {
         first: 100,
         end: 200,
     };
-    /// Outputs the FMU adds: F_total = 200.
+    /// Outputs the FMU adds: F_total = 200; N_1..N_6 = 201..206, B_1..B_6 = 207..212 (Real),
+    /// contact_1..contact_6 = 213..218 (Boolean).
     pub const FMU_OUTPUT: Group = Group {
         name: "outputs of the FMU",
         first: 200,
@@ -58,7 +60,9 @@ pub mod group {
         first: 1000,
         end: 1100,
     };
-    /// Real parameters the FMU adds: f_max = 1100, df = 1101, k_SN, N_ref, T_DEL = 1102..1104.
+    /// Real parameters the FMU adds: f_max = 1100, df = 1101, k_SN, N_ref, T_DEL = 1102..1104;
+    /// the nonlinear options gap_c_1..6, gap_r_1..6, k_bs_1..6, c_reb_1..6, F_fr_1..6 =
+    /// 1105..1134, v_fr = 1135.
     pub const FMU_PARAM: Group = Group {
         name: "FMU Real parameters",
         first: 1100,
@@ -70,8 +74,16 @@ pub mod group {
         first: 2000,
         end: 3000,
     };
+    /// Boolean parameters: tire_liftoff = 3000.
+    pub const BOOLEAN: Group = Group {
+        name: "Boolean parameters",
+        first: 3000,
+        end: 4000,
+    };
     /// Every group, in VR order.
-    pub const ALL: [Group; 7] = [INPUT, OUTPUT, FMU_OUTPUT, CALCULATED, PARAM, FMU_PARAM, INTEGER];
+    pub const ALL: [Group; 8] = [
+        INPUT, OUTPUT, FMU_OUTPUT, CALCULATED, PARAM, FMU_PARAM, INTEGER, BOOLEAN,
+    ];
 }
 
 /// A variable of the table and the group a new VR would come from.
@@ -225,6 +237,55 @@ pub fn build(model: &Model) -> Vec<Draft> {
         "Total vertical force of the fifth wheel on the semitrailer, F_stat + F, positive up".into(),
         Binding::F_total,
     ));
+    for k in 0..NZETA {
+        v.push(computed(
+            format!("N_{}", k + 1).into(),
+            group::FMU_OUTPUT,
+            Causality::Output,
+            "N",
+            format!(
+                "Total tire contact force of axle {} (static load N0 + dynamic part), >= 0 with tire_liftoff; the linear tire may give < 0",
+                k + 1
+            )
+            .into(),
+            Binding::TireForce(k),
+        ));
+    }
+    for k in 0..NZETA {
+        v.push(computed(
+            format!("B_{}", k + 1).into(),
+            group::FMU_OUTPUT,
+            Causality::Output,
+            "N",
+            format!(
+                "Bump-stop force of suspension {} (compression > 0; 0 between the gaps gap_r_{} and gap_c_{})",
+                k + 1,
+                k + 1,
+                k + 1
+            )
+            .into(),
+            Binding::BumpForce(k),
+        ));
+    }
+    for k in 0..NZETA {
+        let mut d = computed(
+            format!("contact_{}", k + 1).into(),
+            group::FMU_OUTPUT,
+            Causality::Output,
+            "1",
+            format!(
+                "Tire {} is on the ground (N_{} > 0); always true without tire_liftoff (the linear tire cannot lift off)",
+                k + 1,
+                k + 1
+            )
+            .into(),
+            Binding::Contact(k),
+        );
+        d.var.ty = VarType::Boolean;
+        d.var.unit = None;
+        d.var.variability = Variability::Discrete;
+        v.push(d);
+    }
     for i in 0..NQ {
         v.push(computed(
             format!("f_{}", i + 1).into(),
@@ -346,6 +407,7 @@ pub fn build(model: &Model) -> Vec<Draft> {
         "Duration whose cycles DEL_dirlik counts".into(),
         Binding::T_DEL,
     ));
+    nonlinear_params(p, &mut v);
     v.push(int_param(
         "road_source",
         group::INTEGER,
@@ -392,5 +454,80 @@ pub fn build(model: &Model) -> Vec<Draft> {
         "Generated road of mode 1 (road_source 3): 1 = streaming overlap-add of independent seeded blocks, never repeats; 2 = the periodic line spectrum of mode 2 (period 1/df)",
         Binding::RoadGenerator,
     ));
+    let field = Nonlinear::field("tire_liftoff").expect("a nonlinear option");
+    v.push(Draft {
+        group: group::BOOLEAN,
+        var: Variable {
+            name: Cow::Borrowed(field.name),
+            vr: UNASSIGNED,
+            ty: VarType::Boolean,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            unit: None,
+            display_unit: None,
+            start: Some(0.0),
+            min: None,
+            max: None,
+            description: Cow::Borrowed(
+                "Tires may lift off: N_i = max(0, N0_i + k_1i u_1i + c_1i du_1i/dt) while in contact (docs/nonlinear.md); false = linear tires",
+            ),
+            binding: Binding::Nonlinear(field.name),
+        },
+    });
     v
+}
+
+/// The Real nonlinear options of issue 12 (docs/nonlinear.md), in the issue's order: gap_c_i,
+/// gap_r_i, k_bs_i, c_reb_i, F_fr_i, then v_fr; names, units and descriptions from the core's
+/// `Nonlinear::field`. A gap's start is +inf ("no bump stop", written `INF`); c_reb_i starts at
+/// the default c_i and, until it is set, follows c_i (docs/fmu.md).
+fn nonlinear_params(p: &Params, v: &mut Vec<Draft>) {
+    let c = p.c_susp();
+    let families: [(&[&'static str; NZETA], Option<f64>); 5] = [
+        (&GAP_C, Some(0.0)),
+        (&GAP_R, Some(0.0)),
+        (&K_BS, Some(POSITIVE_MIN)),
+        (&C_REB, Some(0.0)),
+        (&F_FR, Some(0.0)),
+    ];
+    let defaults = Nonlinear::default();
+    for (names, min) in families {
+        for (i, name) in names.iter().enumerate() {
+            let f = Nonlinear::field(name).expect("a nonlinear option");
+            let (start, description): (f64, Cow<'static, str>) = if names == &C_REB {
+                (
+                    c[i],
+                    format!(
+                        "Rebound damping (du_{n}/dt < 0) of suspension {n}; not set, it is c_{n} (and follows a change of c_{n}); set, it is kept",
+                        n = i + 1
+                    )
+                    .into(),
+                )
+            } else {
+                let x = defaults.get(name, p).expect("a nonlinear option");
+                let d = f.description.replace("(inf: none)", "(INF, the default: none)");
+                (x, format!("{d}, suspension {}", i + 1).into())
+            };
+            v.push(param(
+                f.name.into(),
+                group::FMU_PARAM,
+                f.unit,
+                start,
+                min,
+                description,
+                Binding::Nonlinear(f.name),
+            ));
+        }
+    }
+    let f = Nonlinear::field("v_fr").expect("a nonlinear option");
+    v.push(param(
+        f.name.into(),
+        group::FMU_PARAM,
+        f.unit,
+        defaults.v_fr,
+        Some(POSITIVE_MIN),
+        f.description.into(),
+        Binding::Nonlinear(f.name),
+    ));
 }

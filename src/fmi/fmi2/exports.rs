@@ -28,6 +28,8 @@ pub type fmi2ValueReference = u32;
 pub type fmi2Real = f64;
 pub type fmi2Integer = c_int;
 pub type fmi2Boolean = c_int;
+pub const FMI2_TRUE: fmi2Boolean = 1;
+pub const FMI2_FALSE: fmi2Boolean = 0;
 pub type fmi2String = *const c_char;
 pub type fmi2Byte = c_char;
 /// fmi2Status as returned through the C ABI (an enum of int size).
@@ -405,10 +407,13 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    let _ = value;
-    guarded(c, "fmi2GetBoolean", mask::GET, |_| {
+    guarded(c, "fmi2GetBoolean", mask::GET, |i| {
         need!(vr, nvr, "vr[]");
-        no_variables_of_type("fmi2GetBoolean", "Boolean", slice(vr, nvr))
+        need!(value, nvr, "value[]");
+        for (r, out) in slice(vr, nvr).iter().zip(slice_mut(value, nvr)) {
+            *out = if i.get_boolean(*r)? { FMI2_TRUE } else { FMI2_FALSE };
+        }
+        Ok(())
     })
 }
 
@@ -461,10 +466,14 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    let _ = value;
-    guarded(c, "fmi2SetBoolean", mask::SET_OTHER, |_| {
+    guarded(c, "fmi2SetBoolean", mask::SET_INTEGER, |i| {
         need!(vr, nvr, "vr[]");
-        no_variables_of_type("fmi2SetBoolean", "Boolean", slice(vr, nvr))
+        need!(value, nvr, "value[]");
+        // fmi2False is 0; any other value is true (C's convention; fmi2True is 1).
+        for (r, x) in slice(vr, nvr).iter().zip(slice(value, nvr)) {
+            i.set_boolean(*r, *x != FMI2_FALSE)?;
+        }
+        Ok(())
     })
 }
 

@@ -15,6 +15,7 @@ pub const FMI2: Edition = Edition {
     type_name: |t| match t {
         VarType::Real => "Real",
         VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
     },
     input_derivatives: true,
 };
@@ -130,6 +131,18 @@ impl Instance {
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
         let locked = self.locked();
         self.slave.set_real(vrs, values, locked)
+    }
+
+    /// One Boolean (the C types differ per edition: the adapter converts value by value).
+    pub fn get_boolean(&mut self, vr: u32) -> Result<bool> {
+        let mut b = [false];
+        self.slave.get_boolean(&[vr], &mut b)?;
+        Ok(b[0])
+    }
+
+    pub fn set_boolean(&mut self, vr: u32, value: bool) -> Result<()> {
+        let locked = self.locked();
+        self.slave.set_boolean(&[vr], &[value], locked)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {

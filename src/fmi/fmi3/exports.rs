@@ -509,8 +509,8 @@ fn no_variables_of_type(ty: &str, vrs: &[u32]) -> Result<()> {
     }
 }
 
-/// Get and set of the types this FMU has no variables of (Boolean included: the table has
-/// Float64 and Int32 variables only): an empty call succeeds, any value reference is unknown.
+/// Get and set of the types this FMU has no variables of (the table has Float64, Int32 and
+/// Boolean variables only): an empty call succeeds, any value reference is unknown.
 macro_rules! no_variables {
     ($get:ident, $set:ident, $t:ty, $name:literal) => {
         #[no_mangle]
@@ -555,7 +555,47 @@ no_variables!(fmi3GetUInt16, fmi3SetUInt16, fmi3UInt16, "UInt16");
 no_variables!(fmi3GetUInt32, fmi3SetUInt32, fmi3UInt32, "UInt32");
 no_variables!(fmi3GetInt64, fmi3SetInt64, fmi3Int64, "Int64");
 no_variables!(fmi3GetUInt64, fmi3SetUInt64, fmi3UInt64, "UInt64");
-no_variables!(fmi3GetBoolean, fmi3SetBoolean, fmi3Boolean, "Boolean");
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetBoolean(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    guarded_ok(instance, "fmi3GetBoolean", mask::GET, |i| {
+        need!(valueReferences, nValueReferences, "valueReferences[]");
+        need!(values, nValues, "values[]");
+        scalars(nValueReferences, nValues)?;
+        let vrs = slice(valueReferences, nValueReferences);
+        for (r, out) in vrs.iter().zip(slice_mut(values, nValues)) {
+            *out = i.get_boolean(*r)? as fmi3Boolean;
+        }
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetBoolean(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    guarded_ok(instance, "fmi3SetBoolean", mask::SET, |i| {
+        need!(valueReferences, nValueReferences, "valueReferences[]");
+        need!(values, nValues, "values[]");
+        scalars(nValueReferences, nValues)?;
+        let vrs = slice(valueReferences, nValueReferences);
+        // fmi3False is 0 (C's false); any other value is true.
+        for (r, x) in vrs.iter().zip(slice(values, nValues)) {
+            i.set_boolean(*r, *x != 0)?;
+        }
+        Ok(())
+    })
+}
 no_variables!(fmi3GetString, fmi3SetString, fmi3String, "String");
 
 #[no_mangle]

@@ -135,6 +135,18 @@ impl Instance {
         self.slave.set_real(vrs, values, locked)
     }
 
+    /// One Boolean (the C types differ per edition: the adapter converts value by value).
+    pub fn get_boolean(&mut self, vr: u32) -> Result<bool> {
+        let mut b = [false];
+        self.slave.get_boolean(&[vr], &mut b)?;
+        Ok(b[0])
+    }
+
+    pub fn set_boolean(&mut self, vr: u32, value: bool) -> Result<()> {
+        let locked = self.locked();
+        self.slave.set_boolean(&[vr], &[value], locked)
+    }
+
     pub fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
         let locked = self.locked();
         self.slave.set_integer(vrs, values, locked)

@@ -19,5 +19,6 @@ pub fn type_name(ty: VarType) -> &'static str {
     match ty {
         VarType::Real => "Float64",
         VarType::Integer => "Int32",
+        VarType::Boolean => "Boolean",
     }
 }

@@ -8,7 +8,7 @@ use crate::fatigue::{SnOptions, SpectralDel};
 use crate::fmi::engine::Engine;
 use crate::fmi::variables::{defaults, Binding, Calculated, VarType, Variable};
 use crate::model::params::Kind;
-use crate::model::{Params, NQ, NZETA};
+use crate::model::{Nonlinear, Params, NQ, NZETA};
 use crate::prepared::PreparedModel;
 use crate::realize::{
     Amplitudes, GeneratedRoad, Playback, Realization, RealizeError, RealizeOptions, StreamingRoad,
@@ -34,6 +34,8 @@ pub struct Config {
     pub seed: i32,
     pub mode: i32,
     pub road_generator: i32,
+    /// The nonlinear options of issue 12 (`c_reb` None: not set, it is c_i).
+    pub nl: Nonlinear,
 }
 
 impl Default for Config {
@@ -52,6 +54,7 @@ impl Default for Config {
             seed: defaults::SEED,
             mode: defaults::MODE,
             road_generator: defaults::ROAD_GENERATOR,
+            nl: Nonlinear::default(),
         }
     }
 }
@@ -82,8 +85,45 @@ impl Config {
             Binding::k_SN => self.k_SN,
             Binding::N_ref => self.N_ref,
             Binding::T_DEL => self.T_DEL,
+            Binding::Nonlinear(n) if n != "tire_liftoff" => self.nl.get(n, &self.params).ok()?,
             _ => return None,
         })
+    }
+
+    pub fn boolean(&self, b: Binding) -> Option<bool> {
+        match b {
+            Binding::Nonlinear("tire_liftoff") => Some(self.nl.tire_liftoff),
+            _ => None,
+        }
+    }
+
+    /// The value of a parameter of any type as f64 (Booleans 0/1, Integers exact).
+    pub fn value(&self, v: &Variable) -> Option<f64> {
+        match v.ty {
+            VarType::Real => self.real(v.binding),
+            VarType::Integer => self.integer(v.binding).map(f64::from),
+            VarType::Boolean => self.boolean(v.binding).map(|b| b as u8 as f64),
+        }
+    }
+
+    /// Sets a nonlinear option after checking it (`Nonlinear::validate`, which names it: the
+    /// other options were checked when they were set). A gap takes +inf ("no bump stop", its
+    /// start value), never NaN; every other option must be finite.
+    fn set_nonlinear(&mut self, name: &'static str, x: f64) -> Result<()> {
+        let is_gap = name.starts_with("gap_");
+        if !(x.is_finite() || (is_gap && x == f64::INFINITY)) {
+            return err(if is_gap {
+                format!("parameter {name} = {x} must be a number >= 0 (INF = no bump stop)")
+            } else {
+                format!("parameter {name} = {x} is not a finite number")
+            });
+        }
+        let mut nl = self.nl;
+        nl.set(name, x)
+            .and_then(|()| nl.validate())
+            .map_err(|e| FmiError::new(e.to_string()))?;
+        self.nl = nl;
+        Ok(())
     }
 
     pub fn integer(&self, b: Binding) -> Option<i32> {
@@ -101,6 +141,12 @@ impl Config {
     /// ExitInitializationMode); the error names the parameter.
     pub fn set(&mut self, v: &'static Variable, x: f64) -> Result<()> {
         let name: &'static str = &v.name;
+        if let Binding::Nonlinear(n) = v.binding {
+            if v.ty == VarType::Boolean && x != 0.0 && x != 1.0 {
+                return err(format!("parameter {name} = {x} must be a Boolean (0 or 1)"));
+            }
+            return self.set_nonlinear(n, x);
+        }
         if !x.is_finite() {
             return err(format!("parameter {name} = {x} is not a finite number"));
         }
@@ -227,6 +273,15 @@ pub fn build_engine(cfg: &Config, prepared: &PreparedModel, exp: &Experiment) ->
     match cfg.mode {
         1 => {}
         2 => {
+            // The playback is the linear model's: a nonlinear option cannot be played back.
+            let active = cfg.nl.active_options(&model.params);
+            if !active.is_empty() {
+                return err(format!(
+                    "parameter mode = 2 (spectral IDFT playback) is the linear model and refuses the nonlinear option{} {} (use mode = 1, which integrates the nonlinear model, or switch the option off)",
+                    if active.len() > 1 { "s" } else { "" },
+                    active.join(", ")
+                ));
+            }
             // The spectral realization is of the generated road: an external road has no
             // spectrum to play back.
             if cfg.road_source != 3 {
@@ -240,7 +295,7 @@ pub fn build_engine(cfg: &Config, prepared: &PreparedModel, exp: &Experiment) ->
             let playback = Realization::from_prepared(prepared, &opts)
                 .and_then(|r| Playback::from_realization(&r))
                 .map_err(|e| FmiError::new(format!("road generator: {e}")))?;
-            return Ok(Engine::spectral(playback, exp.t_start));
+            return Ok(Engine::spectral(playback, model, exp.t_start));
         }
         other => return err(format!("parameter mode = {other} must be 1 or 2")),
     }
@@ -253,7 +308,7 @@ pub fn build_engine(cfg: &Config, prepared: &PreparedModel, exp: &Experiment) ->
         }
         other => return err(format!("parameter road_source = {other} must be 1, 2 or 3")),
     };
-    Simulator::new_prepared(prepared, source, profile, exp.t_start)
+    Simulator::new_prepared_nonlinear(prepared, source, profile, exp.t_start, &cfg.nl)
         .map(|sim| Engine::time_domain(sim, period))
         .map_err(|e| FmiError::new(e.to_string()))
 }

@@ -234,10 +234,12 @@ impl Slave {
         })
     }
 
-    /// The value of `v`; never NaN or infinite (an error names the reason instead).
+    /// The value of `v`; never NaN or infinite (an error names the reason instead), except a
+    /// bump-stop gap, whose +inf is its value "no stop" (the start value `INF`).
     fn value(&mut self, v: &Variable) -> Result<f64> {
         let x = self.raw_value(v)?;
-        if !x.is_finite() {
+        let gap = matches!(v.binding, Binding::Nonlinear(n) if n.starts_with("gap_"));
+        if !(x.is_finite() || (gap && x == f64::INFINITY)) {
             return err(format!(
                 "{} = {x} is not finite: the parameters are numerically out of range",
                 v.name
@@ -255,11 +257,32 @@ impl Slave {
                 self.prepared()?.model.model.statics.F_stat + F
             }
             Binding::Calculated(c) => self.calc()?.get(c),
-            b => match v.ty {
-                VarType::Real => self.cfg.real(b).expect("a Real parameter binding"),
-                VarType::Integer => self.cfg.integer(b).expect("an Integer parameter binding") as f64,
-            },
+            Binding::TireForce(k) => self.engine()?.contact_forces().N[k],
+            Binding::BumpForce(k) => self.engine()?.contact_forces().B[k],
+            Binding::Contact(k) => self.engine()?.contact_forces().contact[k] as u8 as f64,
+            _ => self.cfg.value(v).expect("a parameter binding of its type"),
         })
+    }
+
+    /// Boolean values; an error names the variable it failed on.
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let v = self.lookup(VarType::Boolean, *vr)?;
+            *o = self.value(v).map_err(|e| Error {
+                variable: Some(&v.name),
+                ..e
+            })? != 0.0;
+        }
+        Ok(())
+    }
+
+    /// Sets Boolean values in order; on error the values before it stay set.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool], locked: Option<&str>) -> Result<()> {
+        for (vr, x) in vrs.iter().zip(values) {
+            let v = self.lookup(VarType::Boolean, *vr)?;
+            self.set_value(v, *x as u8 as f64, locked)?;
+        }
+        Ok(())
     }
 
     /// Real (Float64) values; an error names the variable it failed on.
