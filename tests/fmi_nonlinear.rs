@@ -482,6 +482,30 @@ fn fmi3_booleans_and_the_same_nonlinear_run() {
             }
         }
         assert!(off > 0, "some wheel lifts off");
+        // FMI 3 FMU state on the nonlinear path: set back, the run continues bit for bit.
+        let mut state: fmi3FMUState = std::ptr::null_mut();
+        assert_eq!(fmi3GetFMUState(c, &mut state), fmi3OK);
+        let n_vrs: Vec<u32> = names("N_").iter().map(|n| vr(n)).collect();
+        let run = || -> Vec<u64> {
+            let mut bits = Vec::new();
+            for j in 3000..3500 {
+                let (mut ev, mut term, mut early, mut last) = (0, 0, 0, 0.0);
+                let s = fmi3DoStep(c, j as f64 * H, H, 0, &mut ev, &mut term, &mut early, &mut last);
+                assert_eq!(s, fmi3OK);
+                let mut y = [f64::NAN; 7];
+                assert_eq!(fmi3GetFloat64(c, &f, 1, &mut y[0], 1), fmi3OK);
+                assert_eq!(
+                    fmi3GetFloat64(c, n_vrs.as_ptr(), 6, y[1..].as_mut_ptr(), 6),
+                    fmi3OK
+                );
+                bits.extend(y.iter().map(|x| x.to_bits()));
+            }
+            bits
+        };
+        let first = run();
+        assert_eq!(fmi3SetFMUState(c, state), fmi3OK);
+        assert_eq!(run(), first, "FMI 3 set FMU state: not the same continuation");
+        assert_eq!(fmi3FreeFMUState(c, &mut state), fmi3OK);
         fmi3FreeInstance(c);
     }
 }

@@ -55,7 +55,7 @@ def test_same_variables_units_and_references_as_fmi2():
     md2 = read_model_description(fmu_path())
     md3 = read_model_description(fmu3_path())
     assert md3.fmiVersion == "3.0" and md3.instantiationToken == md2.guid
-    types = {"Real": "Float64", "Integer": "Int32"}
+    types = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}
     v3 = {v.name: v for v in md3.modelVariables}
     assert v3["time"].causality == "independent" and v3["time"].valueReference == 0
     for v in md2.modelVariables:
@@ -76,6 +76,7 @@ def test_same_variables_units_and_references_as_fmi2():
     {"road_source": 3},
     {"road_source": 3, "road_generator": 2},
     {"road_source": 3, "mode": 2},
+    {"road_source": 3, "road_class": 4, "v": 25.0, "tire_liftoff": True, "gap_c_2": 0.03},
 ])
 def test_fmpy_simulates_the_fmi3_fmu_like_the_fmi2_fmu(start):
     """Without inputs fmpy drives both editions identically: the same F at every point."""

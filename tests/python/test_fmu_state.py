@@ -7,7 +7,7 @@ from fmpy.fmi1 import FMICallException
 from fmu_support import initialized, model_description, vr
 
 H = 1e-3
-OUTPUTS = [v.name for v in model_description().modelVariables if v.causality == "output"]
+OUTPUTS = [v.name for v in model_description().modelVariables if v.causality == "output" and v.type == "Real"]
 
 
 def drive(fmu, source, n0, n):

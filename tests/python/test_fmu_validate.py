@@ -64,7 +64,7 @@ def test_capabilities_and_units():
     assert [x.name for x in md.modelVariables if x.displayUnit] == ["v"]
     assert next(x for x in md.modelVariables if x.name == "der(z_1)").unit == "m/s"
     assert 0 < float(v.min) < 1e-300
-    assert all(x.description and (x.type == "Integer" or x.unit) for x in md.modelVariables)
+    assert all(x.description and (x.type in ("Integer", "Boolean") or x.unit) for x in md.modelVariables)
 
 
 def _raw_instantiate(fmu_type, guid, resource):

@@ -121,7 +121,12 @@ theta_k = (distance of axle k behind axle 1)/v, eqs. (26)-(30).</li>
 communication step h (any h &gt; 0, variable). With <code>fmi2SetRealInputDerivatives</code> (order 1)
 the inputs are held first-order over the step, otherwise zero-order; after the step the inputs take
 their held end values and the slopes expire.</li>
-<li><code>mode = 2</code>: spectral IDFT playback.</li>
+<li><code>mode = 2</code>: spectral IDFT playback (the linear model: it refuses the nonlinear options).</li>
+<li>Nonlinear model (issue 12, mode 1): <code>tire_liftoff</code> (Boolean), bump stops
+<code>gap_c_i</code>/<code>gap_r_i</code> (start INF = no stop) with <code>k_bs_i</code>, rebound damping
+<code>c_reb_i</code> (start c_i; while not set it follows c_i), dry friction <code>F_fr_i</code> with
+<code>v_fr</code>. Outputs <code>N_i</code> (total tire forces), <code>B_i</code> (bump-stop forces) and the
+Boolean <code>contact_i</code>; with every option off the model is the linear one, bit for bit.</li>
 </ul>
 <p>Parameters have variability fixed: set them before <code>fmi2ExitInitializationMode</code>. Bad values are
 refused with a logged error naming the parameter.</p>
@@ -130,7 +135,7 @@ refused with a logged error naming the parameter.</p>
 <p>Frozen (a shipped value reference never changes or is reused; the FMU's source keeps them in
 the append-only list <code>modelDescription/value_references.txt</code>), grouped: inputs from {i}, outputs of the core from {o} (F = {o}), F_total = {fo},
 calculated parameters from {c}, model parameters from {p}, further Real parameters from {fp},
-Integer parameters from {ip}. C/C++: <code>#include "kingpin_fmu.h"</code> defines
+Integer parameters from {ip}, the Boolean parameter tire_liftoff at 3000. C/C++: <code>#include "kingpin_fmu.h"</code> defines
 <code>KINGPIN_VR_&lt;name&gt;</code> for each (characters other than letters, digits and _ dropped,
 e.g. <code>KINGPIN_VR_der_z_1</code>), <code>KINGPIN_GUID</code> and <code>KINGPIN_MODEL_IDENTIFIER</code>.</p>
 
