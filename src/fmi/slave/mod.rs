@@ -20,6 +20,10 @@ use crate::sim::{check_step, StepCheck};
 use config::wrap_warning;
 use log::err;
 
+/// The value reference of zeta_1; zeta_k is INPUT_VR + k - 1 (frozen value references; the
+/// test below checks the mapping against the table).
+const INPUT_VR: u32 = super::vr::KINGPIN_VR_zeta_1;
+
 /// What an edition calls the things the slave's messages mention.
 #[derive(Debug)]
 pub struct Edition {
@@ -81,10 +85,6 @@ pub struct Slave {
     last_step: Status,
     prepared: Option<Prepared>,
 }
-
-/// The value reference of zeta_1; zeta_1..zeta_6 are the consecutive VRs from it (frozen,
-/// and tested below against the table).
-const INPUT_VR0: u32 = super::vr::KINGPIN_VR_zeta_1;
 
 /// The invariant of [`Slave::snapshot`]'s engine buffers.
 const SIZED: &str = "the engine state buffer has state_len() values";
@@ -237,10 +237,12 @@ impl Slave {
         })
     }
 
-    /// The value of `v`; never NaN or infinite (an error names the reason instead).
+    /// The value of `v`; never NaN or infinite (an error names the reason instead), except a
+    /// bump-stop gap, whose +inf is its value "no stop" (the start value `INF`).
     fn value(&mut self, v: &Variable) -> Result<f64> {
         let x = self.raw_value(v)?;
-        if !x.is_finite() {
+        let gap = matches!(v.binding, Binding::Nonlinear(n) if n.starts_with("gap_"));
+        if !(x.is_finite() || (gap && x == f64::INFINITY)) {
             return err(format!(
                 "{} = {x} is not finite: the parameters are numerically out of range",
                 v.name
@@ -258,11 +260,32 @@ impl Slave {
                 self.prepared()?.model.model.statics.F_stat + F
             }
             Binding::Calculated(c) => self.calc()?.get(c),
-            b => match v.ty {
-                VarType::Real => self.cfg.real(b).expect("a Real parameter binding"),
-                VarType::Integer => self.cfg.integer(b).expect("an Integer parameter binding") as f64,
-            },
+            Binding::TireForce(k) => self.engine()?.contact_forces().N[k],
+            Binding::BumpForce(k) => self.engine()?.contact_forces().B[k],
+            Binding::Contact(k) => self.engine()?.contact_forces().contact[k] as u8 as f64,
+            _ => self.cfg.value(v).expect("a parameter binding of its type"),
         })
+    }
+
+    /// Boolean values; an error names the variable it failed on.
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let v = self.lookup(VarType::Boolean, *vr)?;
+            *o = self.value(v).map_err(|e| Error {
+                variable: Some(&v.name),
+                ..e
+            })? != 0.0;
+        }
+        Ok(())
+    }
+
+    /// Sets Boolean values in order; on error the values before it stay set.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool], locked: Option<&str>) -> Result<()> {
+        for (vr, x) in vrs.iter().zip(values) {
+            let v = self.lookup(VarType::Boolean, *vr)?;
+            self.set_value(v, *x as u8 as f64, locked)?;
+        }
+        Ok(())
     }
 
     /// Real (Float64) values; an error names the variable it failed on.
@@ -350,14 +373,14 @@ impl Slave {
         let (vrs, values) = (&vrs[..n], &values[..n]);
         let mut ok = n > 0;
         for (vr, x) in vrs.iter().zip(values) {
-            ok &= (vr.wrapping_sub(INPUT_VR0) as usize) < NZETA;
+            ok &= (vr.wrapping_sub(INPUT_VR) as usize) < NZETA;
             ok &= x.is_finite();
         }
         if !ok {
             return false;
         }
         for (vr, x) in vrs.iter().zip(values) {
-            self.zeta[(vr - INPUT_VR0) as usize] = *x;
+            self.zeta[(vr - INPUT_VR) as usize] = *x;
         }
         true
     }
@@ -662,10 +685,10 @@ mod tests {
     #[test]
     fn the_input_batch_maps_value_references_as_the_table_does() {
         for v in variables::table() {
-            let batch = (v.vr.wrapping_sub(INPUT_VR0) as usize) < NZETA;
+            let batch = (v.vr.wrapping_sub(INPUT_VR) as usize) < NZETA;
             assert_eq!(batch, v.causality == Causality::Input, "{}", v.name);
             if let Binding::Input(k) = v.binding {
-                assert_eq!((v.vr - INPUT_VR0) as usize, k, "{}", v.name);
+                assert_eq!((v.vr - INPUT_VR) as usize, k, "{}", v.name);
             }
         }
     }
