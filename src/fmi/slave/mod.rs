@@ -20,6 +20,10 @@ use crate::sim::{check_step, StepCheck};
 use config::wrap_warning;
 use log::err;
 
+/// The value reference of zeta_1; zeta_k is INPUT_VR + k - 1 (frozen value references; the
+/// test below checks the mapping against the table).
+const INPUT_VR: u32 = super::vr::KINGPIN_VR_zeta_1;
+
 /// What an edition calls the things the slave's messages mention.
 #[derive(Debug)]
 pub struct Edition {
@@ -343,14 +347,14 @@ impl Slave {
         let (vrs, values) = (&vrs[..n], &values[..n]);
         let mut ok = n > 0;
         for (vr, x) in vrs.iter().zip(values) {
-            ok &= (vr.wrapping_sub(variables::vr_base::INPUT) as usize) < NZETA;
+            ok &= (vr.wrapping_sub(INPUT_VR) as usize) < NZETA;
             ok &= x.is_finite();
         }
         if !ok {
             return false;
         }
         for (vr, x) in vrs.iter().zip(values) {
-            self.zeta[(vr - variables::vr_base::INPUT) as usize] = *x;
+            self.zeta[(vr - INPUT_VR) as usize] = *x;
         }
         true
     }
@@ -653,10 +657,10 @@ mod tests {
     #[test]
     fn the_input_batch_maps_value_references_as_the_table_does() {
         for v in variables::table() {
-            let batch = (v.vr.wrapping_sub(variables::vr_base::INPUT) as usize) < NZETA;
+            let batch = (v.vr.wrapping_sub(INPUT_VR) as usize) < NZETA;
             assert_eq!(batch, v.causality == Causality::Input, "{}", v.name);
             if let Binding::Input(k) = v.binding {
-                assert_eq!((v.vr - variables::vr_base::INPUT) as usize, k, "{}", v.name);
+                assert_eq!((v.vr - INPUT_VR) as usize, k, "{}", v.name);
             }
         }
     }
