@@ -91,6 +91,23 @@ impl Engine {
         }
     }
 
+    /// [`Engine::set_inputs`] for values the slave has checked finite where they were set
+    /// (`Simulator::set_finite_inputs`): the rig step checks each value once.
+    #[inline]
+    pub fn set_finite_inputs(&mut self, zeta: &[f64; NZETA]) {
+        if let Kind::TimeDomain(sim) = &mut self.kind {
+            sim.set_finite_inputs(zeta)
+        }
+    }
+
+    /// [`Engine::set_input_derivatives`] for slopes the slave has checked finite.
+    #[inline]
+    pub fn set_finite_input_derivatives(&mut self, zeta_dot: &[f64; NZETA]) {
+        if let Kind::TimeDomain(sim) = &mut self.kind {
+            sim.set_finite_input_derivatives(zeta_dot)
+        }
+    }
+
     /// Allocation-free in both modes.
     pub fn do_step(&mut self, h: f64) -> Result<(), SimError> {
         match &mut self.kind {

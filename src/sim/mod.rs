@@ -389,7 +389,7 @@ impl Simulator {
             sim.zeta = z;
             sim.zeta_dot = zd;
         }
-        sim.rest_if_not_started();
+        sim.rest_on_current_road(); // not started yet
         Ok(sim)
     }
 
@@ -503,37 +503,61 @@ impl Simulator {
     /// Generated: the external inputs are not used and ignored.
     pub fn set_inputs(&mut self, zeta: &[f64; NZETA]) -> Result<(), SimError> {
         match self.source {
-            RoadSource::SixInputs => {
-                check_finite(zeta, "input zeta")?;
-                self.zeta = *zeta;
-            }
+            RoadSource::SixInputs => check_finite(zeta, "input zeta")?,
+            RoadSource::FrontAxleDelayed => check_finite(&zeta[..1], "input zeta")?,
+            RoadSource::Generated => return Ok(()),
+        }
+        self.set_finite_inputs(zeta);
+        Ok(())
+    }
+
+    /// [`Simulator::set_inputs`] for values the caller has already checked finite: the FMU
+    /// slave checks every value once, where it is set, and hands the simulator the checked
+    /// inputs (the rig step's `fmi2SetReal`), so that the six values are not checked twice.
+    #[inline]
+    pub fn set_finite_inputs(&mut self, zeta: &[f64; NZETA]) {
+        debug_assert!(zeta.iter().all(|v| v.is_finite()), "set_finite_inputs: {zeta:?}");
+        match self.source {
+            RoadSource::SixInputs => self.zeta = *zeta,
             RoadSource::FrontAxleDelayed => {
-                check_finite(&zeta[..1], "input zeta")?;
                 self.zeta[0] = zeta[0];
                 self.refresh_delayed();
             }
-            RoadSource::Generated => return Ok(()),
+            RoadSource::Generated => return,
         }
-        self.rest_if_not_started();
-        Ok(())
+        if !self.started {
+            self.rest_on_current_road();
+        }
     }
 
     /// First-order-hold slopes dζ_i/dt [m/s] valid from the current time until the next step.
     /// They stay in force for later steps until set again (set zeros for a zero-order hold).
     pub fn set_input_derivatives(&mut self, zeta_dot: &[f64; NZETA]) -> Result<(), SimError> {
         match self.source {
-            RoadSource::SixInputs => {
-                check_finite(zeta_dot, "derivative of input zeta")?;
-                self.zeta_dot = *zeta_dot;
-            }
+            RoadSource::SixInputs => check_finite(zeta_dot, "derivative of input zeta")?,
+            RoadSource::FrontAxleDelayed => check_finite(&zeta_dot[..1], "derivative of input zeta")?,
+            RoadSource::Generated => {}
+        }
+        self.set_finite_input_derivatives(zeta_dot);
+        Ok(())
+    }
+
+    /// [`Simulator::set_input_derivatives`] for slopes the caller has already checked finite
+    /// (as [`Simulator::set_finite_inputs`]).
+    #[inline]
+    pub fn set_finite_input_derivatives(&mut self, zeta_dot: &[f64; NZETA]) {
+        debug_assert!(
+            zeta_dot.iter().all(|v| v.is_finite()),
+            "set_finite_input_derivatives: {zeta_dot:?}"
+        );
+        match self.source {
+            RoadSource::SixInputs => self.zeta_dot = *zeta_dot,
             RoadSource::FrontAxleDelayed => {
-                check_finite(&zeta_dot[..1], "derivative of input zeta")?;
                 self.zeta_dot[0] = zeta_dot[0];
                 self.refresh_delayed();
             }
             RoadSource::Generated => {}
         }
-        Ok(())
     }
 
     /// Road source 2: axle 1's current input into the line, and the axles whose interpolation
@@ -545,10 +569,11 @@ impl Simulator {
         }
     }
 
-    fn rest_if_not_started(&mut self) {
-        if self.started {
-            return;
-        }
+    /// Before the first step x follows the rest position on the current road (out of line:
+    /// the rig's sets run after the first step).
+    #[cold]
+    #[inline(never)]
+    fn rest_on_current_road(&mut self) {
         let n = &self.model.ss.N;
         let mut x = [0.0; NX];
         for i in 0..NQ {

@@ -146,6 +146,11 @@ unsafe fn guarded(
 }
 
 /// As [`guarded`], for functions that may succeed with another status than fmi2OK.
+///
+/// The success path is all that is inlined into each export: the NULL check, the panic
+/// guard, the state bit test and the call. Logging a call, the "Illegal call sequence"
+/// message, logging an error and reporting a panic are out of line and only run when needed.
+#[inline(always)]
 unsafe fn guarded_status(
     c: fmi2Component,
     func: &'static str,
@@ -157,42 +162,62 @@ unsafe fn guarded_status(
     }
     let inst = &mut *(c as *mut Instance);
     let r = catch_unwind(AssertUnwindSafe(|| {
-        if inst.panic_in == Some(func) {
+        if inst.panic_in.is_some() && inst.panic_in == Some(func) {
             panic!("injected panic in {func}");
         }
         if inst.log_calls() {
-            inst.log(Status::Ok, "logCalls", func);
+            log_call(inst, func);
         }
         inst.check_state(allowed)?;
         f(inst)
     }));
     match r {
         Ok(Ok(status)) => status,
-        Ok(Err(e)) => {
-            inst.log_error(&e.render(func));
-            fmi2Error
-        }
-        Err(p) => {
-            let msg = format!(
-                "{func}: internal error (panic: {}); the instance is unusable",
-                panic_text(p.as_ref())
-            );
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                inst.set_state(State::Error);
-                inst.log_error(&msg);
-            }));
-            fmi2Error
-        }
+        Ok(Err(e)) => report_error(inst, func, e),
+        Err(p) => report_panic(inst, func, p),
     }
+}
+
+#[cold]
+#[inline(never)]
+fn log_call(inst: &Instance, func: &str) {
+    inst.log(Status::Ok, "logCalls", func);
+}
+
+#[cold]
+#[inline(never)]
+fn report_error(inst: &Instance, func: &str, e: Error) -> fmi2Status {
+    inst.log_error(&e.render(func));
+    fmi2Error
+}
+
+#[cold]
+#[inline(never)]
+fn report_panic(inst: &mut Instance, func: &str, p: Box<dyn std::any::Any + Send>) -> fmi2Status {
+    let msg = format!(
+        "{func}: internal error (panic: {}); the instance is unusable",
+        panic_text(p.as_ref())
+    );
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        inst.set_state(State::Error);
+        inst.log_error(&msg);
+    }));
+    fmi2Error
 }
 
 /// Returns fmi2Error from the enclosing closure when a pointer is NULL but needed.
 macro_rules! need {
     ($p:expr, $n:expr, $what:literal) => {
         if $n > 0 && $p.is_null() {
-            return Err(Error::new(format!("{} is NULL", $what)));
+            return Err(null_pointer(concat!($what, " is NULL")));
         }
     };
+}
+
+#[cold]
+#[inline(never)]
+fn null_pointer(message: &'static str) -> Error {
+    Error::new(message)
 }
 
 #[no_mangle]

@@ -68,15 +68,22 @@ impl Instance {
     }
 
     /// `Illegal call sequence` unless the current state is in `allowed`.
+    #[inline]
     pub fn check_state(&self, allowed: u32) -> Result<()> {
         if self.state.bit() & allowed != 0 {
             return Ok(());
         }
-        Err(Error::new(format!(
+        Err(self.illegal_call(allowed))
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn illegal_call(&self, allowed: u32) -> Error {
+        Error::new(format!(
             "Illegal call sequence: called in state {}, allowed in {}",
             self.state.name(),
             describe(allowed)
-        )))
+        ))
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[Option<&str>]) -> Result<()> {
@@ -127,7 +134,12 @@ impl Instance {
         self.slave.get_integer(vrs, out)
     }
 
+    #[inline]
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        // The rig's set of inputs, in any state the state machine let through.
+        if self.slave.set_input_batch(vrs, values) {
+            return Ok(());
+        }
         let locked = self.locked();
         self.slave.set_real(vrs, values, locked)
     }

@@ -144,6 +144,7 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
 /// Runs `f` on the instance behind `c` after the state check, inside a panic guard. Any error
 /// (also an illegal call) is logged with the function name and moves the instance to
 /// Terminated (FMI 3.0 §2.3.1).
+#[inline(always)]
 unsafe fn guarded(
     c: fmi3Instance,
     func: &'static str,
@@ -155,34 +156,48 @@ unsafe fn guarded(
     }
     let inst = &mut *(c as *mut Instance);
     let r = catch_unwind(AssertUnwindSafe(|| {
-        if inst.panic_in == Some(func) {
+        if inst.panic_in.is_some() && inst.panic_in == Some(func) {
             panic!("injected panic in {func}");
         }
         if inst.log_calls() {
-            inst.log(Status::Ok, "logCalls", func);
+            log_call(inst, func);
         }
         inst.check_state(allowed)?;
         f(inst)
     }));
     match r {
         Ok(Ok(status)) => status,
-        Ok(Err(e)) => {
-            inst.set_state(State::Terminated);
-            inst.log_error(&e.render(func));
-            fmi3Error
-        }
-        Err(p) => {
-            let msg = format!(
-                "{func}: internal error (panic: {}); the instance is Terminated (fmi3Reset or fmi3SetFMUState to continue)",
-                panic_text(p.as_ref())
-            );
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                inst.set_state(State::Terminated);
-                inst.log_error(&msg);
-            }));
-            fmi3Error
-        }
+        Ok(Err(e)) => report_error(inst, func, e),
+        Err(p) => report_panic(inst, func, p),
     }
+}
+
+#[cold]
+#[inline(never)]
+fn log_call(inst: &Instance, func: &str) {
+    inst.log(Status::Ok, "logCalls", func);
+}
+
+#[cold]
+#[inline(never)]
+fn report_error(inst: &mut Instance, func: &str, e: Error) -> fmi3Status {
+    inst.set_state(State::Terminated);
+    inst.log_error(&e.render(func));
+    fmi3Error
+}
+
+#[cold]
+#[inline(never)]
+fn report_panic(inst: &mut Instance, func: &str, p: Box<dyn std::any::Any + Send>) -> fmi3Status {
+    let msg = format!(
+        "{func}: internal error (panic: {}); the instance is Terminated (fmi3Reset or fmi3SetFMUState to continue)",
+        panic_text(p.as_ref())
+    );
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        inst.set_state(State::Terminated);
+        inst.log_error(&msg);
+    }));
+    fmi3Error
 }
 
 unsafe fn guarded_ok(
@@ -198,19 +213,32 @@ unsafe fn guarded_ok(
 macro_rules! need {
     ($p:expr, $n:expr, $what:literal) => {
         if $n > 0 && $p.is_null() {
-            return Err(Error::new(concat!($what, " is NULL")));
+            return Err(null_pointer(concat!($what, " is NULL")));
         }
     };
 }
 
+#[cold]
+#[inline(never)]
+fn null_pointer(message: &'static str) -> Error {
+    Error::new(message)
+}
+
 /// Scalar variables only: nValues must equal nValueReferences.
+#[inline]
 fn scalars(nvr: usize, n_values: usize) -> Result<()> {
     if nvr == n_values {
         return Ok(());
     }
-    Err(Error::new(format!(
+    Err(not_scalars(nvr, n_values))
+}
+
+#[cold]
+#[inline(never)]
+fn not_scalars(nvr: usize, n_values: usize) -> Error {
+    Error::new(format!(
         "nValues = {n_values}, but the {nvr} value references are scalars and take {nvr} values"
-    )))
+    ))
 }
 
 #[no_mangle]

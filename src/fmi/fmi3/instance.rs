@@ -5,6 +5,7 @@
 use super::state_machine::{describe, State};
 use crate::fmi::fmi3::{type_name, TIME_VR};
 use crate::fmi::slave::{time_tolerance, Edition, Error, Log, LogSink, Result, Slave, Snapshot, Status};
+use crate::fmi::vr;
 
 /// FMI 3's names for what the slave's messages mention. No input derivatives: FMI 3.0 has no
 /// call to set them, so the inputs are held constant over a step.
@@ -58,15 +59,22 @@ impl Instance {
     }
 
     /// `Illegal call sequence` unless the current state is in `allowed`.
+    #[inline]
     pub fn check_state(&self, allowed: u32) -> Result<()> {
         if self.state.bit() & allowed != 0 {
             return Ok(());
         }
-        Err(Error::new(format!(
+        Err(self.illegal_call(allowed))
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn illegal_call(&self, allowed: u32) -> Error {
+        Error::new(format!(
             "Illegal call sequence: called in state {}, allowed in {}",
             self.state.name(),
             describe(allowed)
-        )))
+        ))
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[Option<&str>]) -> Result<()> {
@@ -125,7 +133,13 @@ impl Instance {
         self.slave.get_integer(vrs, out)
     }
 
+    #[inline]
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        // The rig's set of inputs (time is no input, so the batch refuses it too).
+        const _: () = assert!(TIME_VR < vr::KINGPIN_VR_zeta_1 || TIME_VR > vr::KINGPIN_VR_zeta_6);
+        if self.slave.set_input_batch(vrs, values) {
+            return Ok(());
+        }
         if vrs.contains(&TIME_VR) {
             return Err(Error::new(format!(
                 "value reference {TIME_VR} is time, the independent variable: it cannot be set"

@@ -23,6 +23,29 @@ use log::err;
 /// The value reference of zeta_1; zeta_k is INPUT_VR + k - 1 (frozen value references; the
 /// test below checks the mapping against the table).
 const INPUT_VR: u32 = super::vr::KINGPIN_VR_zeta_1;
+/// zeta_1..zeta_6 in order: the rig's contiguous run of input value references.
+const ALL_INPUT_VRS: [u32; NZETA] = {
+    let mut v = [0; NZETA];
+    let mut k = 0;
+    while k < NZETA {
+        v[k] = INPUT_VR + k as u32;
+        k += 1;
+    }
+    v
+};
+
+/// Every value reference is an input's (no branch per value).
+#[inline]
+fn input_slots_ok(vrs: &[u32; NZETA]) -> bool {
+    vrs.iter()
+        .fold(true, |ok, vr| ok & ((vr.wrapping_sub(INPUT_VR) as usize) < NZETA))
+}
+
+/// Every value is finite (no branch per value).
+#[inline]
+fn all_finite(x: &[f64; NZETA]) -> bool {
+    x.iter().fold(true, |ok, x| ok & x.is_finite())
+}
 
 /// What an edition calls the things the slave's messages mention.
 #[derive(Debug)]
@@ -317,9 +340,15 @@ impl Slave {
 
     /// Sets Real (Float64) values in order; on error the values before it stay set.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64], locked: Option<&str>) -> Result<()> {
-        if self.set_inputs_batch(vrs, values) {
-            return self.push_inputs();
+        if self.set_input_batch(vrs, values) {
+            return Ok(());
         }
+        self.set_real_each(vrs, values, locked)
+    }
+
+    /// The general path of [`Slave::set_real`]: one value at a time, each error named.
+    #[inline(never)]
+    fn set_real_each(&mut self, vrs: &[u32], values: &[f64], locked: Option<&str>) -> Result<()> {
         let mut inputs = false;
         let mut r = Ok(());
         for (vr, x) in vrs.iter().zip(values) {
@@ -337,24 +366,44 @@ impl Slave {
         r
     }
 
-    /// The rig step's set: when every value reference is an input (zeta_k = INPUT + k - 1)
+    /// The rig step's set: when every value reference is an input (zeta_k = INPUT_VR + k - 1)
     /// and every value finite, checked once for the batch without a branch per value, the
-    /// values are stored in one pass (true). Otherwise nothing is stored (false) and the
-    /// general path, which names what is wrong, runs instead: the same checks, the same result.
+    /// values are stored in one pass and handed to the engine as checked values (true): the
+    /// one check of each value. Otherwise nothing is stored (false) and the general path,
+    /// which names what is wrong, runs instead: the same checks, the same result. Any state
+    /// may set inputs, so the adapter can try this before it works out its `locked` state.
     #[inline]
-    fn set_inputs_batch(&mut self, vrs: &[u32], values: &[f64]) -> bool {
-        let n = vrs.len().min(values.len());
-        let (vrs, values) = (&vrs[..n], &values[..n]);
-        let mut ok = n > 0;
-        for (vr, x) in vrs.iter().zip(values) {
-            ok &= (vr.wrapping_sub(INPUT_VR) as usize) < NZETA;
-            ok &= x.is_finite();
+    pub fn set_input_batch(&mut self, vrs: &[u32], values: &[f64]) -> bool {
+        if let (Ok(v), Ok(x)) = (<&[u32; NZETA]>::try_from(vrs), <&[f64; NZETA]>::try_from(values)) {
+            // The rig's call: all six, usually the contiguous run zeta_1..zeta_6.
+            if !(input_slots_ok(v) & all_finite(x)) {
+                return false;
+            }
+            if *v == ALL_INPUT_VRS {
+                self.zeta = *x;
+            } else {
+                for (vr, x) in v.iter().zip(x) {
+                    self.zeta[(vr - INPUT_VR) as usize] = *x;
+                }
+            }
+        } else {
+            let n = vrs.len().min(values.len());
+            let (vrs, values) = (&vrs[..n], &values[..n]);
+            let mut ok = n > 0;
+            for (vr, x) in vrs.iter().zip(values) {
+                ok &= (vr.wrapping_sub(INPUT_VR) as usize) < NZETA;
+                ok &= x.is_finite();
+            }
+            if !ok {
+                return false;
+            }
+            for (vr, x) in vrs.iter().zip(values) {
+                self.zeta[(vr - INPUT_VR) as usize] = *x;
+            }
         }
-        if !ok {
-            return false;
-        }
-        for (vr, x) in vrs.iter().zip(values) {
-            self.zeta[(vr - INPUT_VR) as usize] = *x;
+        // Every entry of zeta is finite: these were just checked, the others when they were set.
+        if let Some(sim) = self.prepared.as_mut().and_then(|p| p.engine.as_deref_mut()) {
+            sim.set_finite_inputs(&self.zeta);
         }
         true
     }
@@ -378,6 +427,42 @@ impl Slave {
 
     /// First-order hold: dζ/dt of inputs for the next communication step (order 1 only).
     pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<()> {
+        if self.edition.input_derivatives && self.set_input_derivative_batch(vrs, orders, values) {
+            return Ok(());
+        }
+        self.set_real_input_derivatives_each(vrs, orders, values)
+    }
+
+    /// The rig step's derivatives: all six inputs, order 1, finite, checked once for the batch
+    /// and handed to the engine as checked values (true); otherwise nothing is stored (false)
+    /// and the general path names what is wrong.
+    #[inline]
+    fn set_input_derivative_batch(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> bool {
+        let (Ok(v), Ok(o), Ok(x)) = (
+            <&[u32; NZETA]>::try_from(vrs),
+            <&[i32; NZETA]>::try_from(orders),
+            <&[f64; NZETA]>::try_from(values),
+        ) else {
+            return false;
+        };
+        if !(input_slots_ok(v) & (*o == [1; NZETA]) & all_finite(x)) {
+            return false;
+        }
+        if *v == ALL_INPUT_VRS {
+            self.zeta_dot = *x;
+        } else {
+            for (vr, x) in v.iter().zip(x) {
+                self.zeta_dot[(vr - INPUT_VR) as usize] = *x;
+            }
+        }
+        if let Some(sim) = self.prepared.as_mut().and_then(|p| p.engine.as_deref_mut()) {
+            sim.set_finite_input_derivatives(&self.zeta_dot);
+        }
+        true
+    }
+
+    #[inline(never)]
+    fn set_real_input_derivatives_each(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<()> {
         if !self.edition.input_derivatives {
             return err("this FMI edition has no input derivatives (inputs are held over a step)".into());
         }
@@ -430,15 +515,15 @@ impl Slave {
             ));
         }
         // The hold must not run the inputs out of range (a huge slope times the step).
-        for k in 0..NZETA {
-            let end = self.zeta[k] + self.zeta_dot[k] * h;
-            if !end.is_finite() {
-                return err(format!(
-                    "input zeta_{} would reach {end} at the end of the step (derivative {} m/s over h = {h} s)",
-                    k + 1,
-                    self.zeta_dot[k]
-                ));
-            }
+        let ends: [f64; NZETA] = std::array::from_fn(|k| self.zeta[k] + self.zeta_dot[k] * h);
+        if !all_finite(&ends) {
+            let k = ends.iter().position(|e| !e.is_finite()).unwrap_or(0);
+            return err(format!(
+                "input zeta_{} would reach {} at the end of the step (derivative {} m/s over h = {h} s)",
+                k + 1,
+                ends[k],
+                self.zeta_dot[k]
+            ));
         }
         let Some(p) = self.prepared.as_mut() else {
             return err("no integrator (internal error)".into());
@@ -463,14 +548,10 @@ impl Slave {
         // (the integrator advanced its own copy the same way) and the slopes expire until the
         // master sets new ones (FMI 2.0: derivatives are for the next communication step).
         let held = self.zeta_dot.iter().any(|&d| d != 0.0);
-        for k in 0..NZETA {
-            self.zeta[k] += self.zeta_dot[k] * h;
-            self.zeta_dot[k] = 0.0;
-        }
+        self.zeta = ends;
+        self.zeta_dot = [0.0; NZETA];
         if held {
-            if let Err(e) = sim.set_input_derivatives(&self.zeta_dot) {
-                return Err(Error::failed(e.to_string()));
-            }
+            sim.set_finite_input_derivatives(&self.zeta_dot);
         }
         let mut status = Status::Ok;
         if sim.take_wrap() {
