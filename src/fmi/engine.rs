@@ -109,6 +109,7 @@ impl Engine {
     }
 
     /// Allocation-free in both modes.
+    #[inline]
     pub fn do_step(&mut self, h: f64) -> Result<(), SimError> {
         match &mut self.kind {
             Kind::TimeDomain(sim) => sim.do_step(h),
@@ -120,6 +121,7 @@ impl Engine {
     }
 
     /// Output `index` of `Model::outputs` at the current time.
+    #[inline]
     pub fn output(&self, index: usize) -> f64 {
         match &self.kind {
             Kind::TimeDomain(sim) => sim.output(index),

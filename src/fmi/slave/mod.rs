@@ -41,10 +41,14 @@ fn input_slots_ok(vrs: &[u32; NZETA]) -> bool {
         .fold(true, |ok, vr| ok & ((vr.wrapping_sub(INPUT_VR) as usize) < NZETA))
 }
 
-/// Every value is finite (no branch per value).
+/// Every value is finite (no branch per value): x·0 is ±0 for a finite x and NaN for ±∞ and
+/// NaN, and a sum of ±0 is ±0 while a NaN stays NaN, so the sums are 0 exactly when all six
+/// values are finite (the same answer as `is_finite` for each; the test below checks the
+/// special values). Packed: two lanes of three products each.
 #[inline]
 fn all_finite(x: &[f64; NZETA]) -> bool {
-    x.iter().fold(true, |ok, x| ok & x.is_finite())
+    let lane = |j: usize| x[j] * 0.0 + x[j + 2] * 0.0 + x[j + 4] * 0.0;
+    lane(0) + lane(1) == 0.0
 }
 
 /// What an edition calls the things the slave's messages mention.
@@ -241,8 +245,19 @@ impl Slave {
         }
     }
 
+    #[inline]
     fn lookup(&self, ty: VarType, vr: u32) -> Result<&'static Variable> {
-        self.vars.find(ty, vr).ok_or_else(|| {
+        match self.vars.find(ty, vr) {
+            Some(v) => Ok(v),
+            None => Err(self.not_found(ty, vr)),
+        }
+    }
+
+    /// The message of a failed [`Slave::lookup`] (out of line: the getters' path stays short).
+    #[cold]
+    #[inline(never)]
+    fn not_found(&self, ty: VarType, vr: u32) -> Error {
+        {
             let other = variables::table().iter().find(|v| v.vr == vr);
             let name = self.edition.type_name;
             Error::new(match other {
@@ -254,7 +269,7 @@ impl Slave {
                 ),
                 None => format!("unknown value reference {vr}"),
             })
-        })
+        }
     }
 
     /// The value of `v`; never NaN or infinite (an error names the reason instead).
@@ -734,6 +749,36 @@ impl Slave {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn all_finite_is_is_finite_for_every_value() {
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.5e-300,
+            f64::MIN_POSITIVE,
+            5e-324,
+            f64::MAX,
+            f64::MIN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ];
+        for a in specials {
+            for k in 0..NZETA {
+                for b in specials {
+                    let mut x = [a; NZETA];
+                    x[k] = b;
+                    let want = x.iter().all(|v| v.is_finite());
+                    assert_eq!(all_finite(&x), want, "{x:?}");
+                }
+            }
+        }
+        // Finite values whose sum would overflow are still finite.
+        assert!(all_finite(&[f64::MAX; NZETA]));
+    }
 
     #[test]
     fn the_input_batch_maps_value_references_as_the_table_does() {
