@@ -136,7 +136,7 @@ impl Instance {
     #[inline]
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
         // The rig's set of inputs (time is no input, so the batch refuses it too).
-        const _: () = assert!(TIME_VR < vr::KINGPIN_VR_zeta_1 || TIME_VR > vr::KINGPIN_VR_zeta_6);
+        const _: () = assert!(TIME_VR.wrapping_sub(vr::KINGPIN_VR_zeta_1) as usize >= crate::model::NZETA);
         if self.slave.set_input_batch(vrs, values) {
             return Ok(());
         }
