@@ -387,7 +387,7 @@ impl Slave {
     /// one check of each value. Otherwise nothing is stored (false) and the general path,
     /// which names what is wrong, runs instead: the same checks, the same result. Any state
     /// may set inputs, so the adapter can try this before it works out its `locked` state.
-    #[inline]
+    #[inline(always)]
     pub fn set_input_batch(&mut self, vrs: &[u32], values: &[f64]) -> bool {
         if let (Ok(v), Ok(x)) = (<&[u32; NZETA]>::try_from(vrs), <&[f64; NZETA]>::try_from(values)) {
             // The rig's call: all six, usually the contiguous run zeta_1..zeta_6.
@@ -441,6 +441,7 @@ impl Slave {
     }
 
     /// First-order hold: dζ/dt of inputs for the next communication step (order 1 only).
+    #[inline]
     pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<()> {
         if self.edition.input_derivatives && self.set_input_derivative_batch(vrs, orders, values) {
             return Ok(());
