@@ -549,6 +549,61 @@ fn step_size_and_communication_point_are_checked() {
         .all(|x| x.is_finite()));
 }
 
+/// The rig's six-value sets take the batch path (issue 13 §3): a bad value anywhere in the six,
+/// a bad order or a non-input among them is still refused by name, with the result of setting
+/// one value at a time (the values before the bad one stay set, the bad one and those after it
+/// are not stored); a permuted batch stores each value under its own input.
+#[test]
+fn six_value_batches_are_checked_like_single_values() {
+    let fmu = Fmu::new("batch");
+    fmu.initialize(1, 20.0);
+    drive(&fmu, 1, 0, 5, 1e-3);
+    let names = ["zeta_1", "zeta_2", "zeta_3", "zeta_4", "zeta_5", "zeta_6"];
+    let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+    let base: Vec<f64> = (0..6).map(|j| 5e-4 * (j + 1) as f64).collect();
+    for k in 0..6 {
+        for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            assert_eq!(fmu.set_reals(&names, &base), fmi2OK);
+            let mut v = [0.002; 6];
+            v[k] = x;
+            assert_error_names(&fmu, fmu.set_reals(&names, &v), &["fmi2SetReal", names[k]]);
+            let want: Vec<f64> = (0..6).map(|j| if j < k { 0.002 } else { base[j] }).collect();
+            assert_eq!(fmu.get_reals(&names).unwrap(), want, "bad value at {k}");
+            unsafe {
+                assert_error_names(
+                    &fmu,
+                    fmi2SetRealInputDerivatives(fmu.c, vrs.as_ptr(), 6, [1; 6].as_ptr(), v.as_ptr()),
+                    &["fmi2SetRealInputDerivatives", names[k]],
+                );
+            }
+        }
+        let mut order = [1; 6];
+        order[k] = 2;
+        unsafe {
+            assert_error_names(
+                &fmu,
+                fmi2SetRealInputDerivatives(fmu.c, vrs.as_ptr(), 6, order.as_ptr(), [0.1; 6].as_ptr()),
+                &["fmi2SetRealInputDerivatives", names[k]],
+            );
+        }
+    }
+    // A parameter among six value references takes the general path and is refused by name.
+    assert_eq!(fmu.set_reals(&names, &base), fmi2OK);
+    let mut mixed = names;
+    mixed[4] = "m_S";
+    assert_error_names(&fmu, fmu.set_reals(&mixed, &[0.001; 6]), &["fmi2SetReal", "m_S"]);
+    let want: Vec<f64> = (0..6).map(|j| if j < 4 { 0.001 } else { base[j] }).collect();
+    assert_eq!(fmu.get_reals(&names).unwrap(), want);
+    // A permuted batch stores each value under its own input.
+    let perm = ["zeta_6", "zeta_2", "zeta_4", "zeta_1", "zeta_5", "zeta_3"];
+    let vals = [0.006, 0.002, 0.004, 0.001, 0.005, 0.003];
+    assert_eq!(fmu.set_reals(&perm, &vals), fmi2OK);
+    assert_eq!(
+        fmu.get_reals(&names).unwrap(),
+        vec![0.001, 0.002, 0.003, 0.004, 0.005, 0.006]
+    );
+}
+
 #[test]
 fn non_finite_inputs_are_refused_by_name_and_not_stored() {
     let fmu = Fmu::new("inputs");
