@@ -925,3 +925,33 @@ fn a_step_below_the_time_resolution_is_refused() {
     assert_eq!(fmu.do_step(1e20, 1e5), OK, "{:?}", fmu.log.errors());
     assert_eq!(fmu.time(), 1e20 + 1e5);
 }
+
+/// A SetRealInputDerivatives call refused at its second value keeps the first, as SetReal does
+/// with values, and the integrator applies exactly what the instance then reports: the run
+/// equals one where only the first derivative was set (it once kept the slope in the instance
+/// but not in the integrator, so the inputs reported and the road applied drifted apart).
+#[test]
+fn a_partly_refused_derivative_call_keeps_instance_and_integrator_consistent() {
+    let run = |bad: bool| -> (Vec<f64>, fmi2Status) {
+        let fmu = Fmu::new(if bad { "partial" } else { "whole" });
+        fmu.initialize(1, 20.0);
+        let vrs = [vr("zeta_1"), vr("zeta_2")];
+        let ord = [1, 1];
+        let vals = [0.05, if bad { f64::NAN } else { 0.0 }];
+        let n = if bad { 2 } else { 1 };
+        let status =
+            unsafe { fmi2SetRealInputDerivatives(fmu.c, vrs.as_ptr(), n, ord.as_ptr(), vals.as_ptr()) };
+        assert_eq!(fmu.do_step(0.0, 1e-2), OK);
+        (fmu.get_reals(&["F", "zeta_1", "zeta_2", "z_1"]).unwrap(), status)
+    };
+    let (partial, status) = run(true);
+    let (whole, ok) = run(false);
+    assert_eq!((status, ok), (ERROR, OK));
+    // zeta_1 = 0.05 m/s · 0.01 s at the end of the step in both.
+    assert!((partial[1] - 5e-4).abs() < 1e-15, "{partial:?}");
+    assert_eq!(
+        partial, whole,
+        "F, zeta_1, zeta_2, z_1: partly refused call against the first value alone"
+    );
+    assert_ne!(whole[0], 0.0, "the slope moves F");
+}

@@ -508,30 +508,42 @@ impl Slave {
         if !self.edition.input_derivatives {
             return err("this FMI edition has no input derivatives (inputs are held over a step)".into());
         }
+        // As set_real: on error the derivatives before it stay set, and the engine gets what
+        // the slave holds either way (the inputs it reports are the road it applies).
+        let mut r = Ok(());
         for ((vr, order), x) in vrs.iter().zip(orders).zip(values) {
-            let v = self.lookup(VarType::Real, *vr)?;
-            let Binding::Input(k) = v.binding else {
-                return err(format!(
-                    "{} has causality {}; only inputs take derivatives",
-                    v.name,
-                    v.causality.as_str()
-                ));
-            };
-            if *order != 1 {
-                return err(format!(
-                    "order {order} for {}: only first derivatives (order 1) are supported",
-                    v.name
-                ));
+            r = self.set_derivative(*vr, *order, *x);
+            if r.is_err() {
+                break;
             }
-            if !x.is_finite() {
-                return err(format!("derivative of {} = {x} is not a finite number", v.name));
-            }
-            self.zeta_dot[k] = *x;
         }
         if let Some(sim) = self.prepared.as_mut().and_then(|p| p.engine.as_mut()) {
             sim.set_input_derivatives(&self.zeta_dot)
                 .map_err(|e| Error::new(e.to_string()))?;
         }
+        r
+    }
+
+    /// One derivative of [`Slave::set_real_input_derivatives`], checked and stored.
+    fn set_derivative(&mut self, vr: u32, order: i32, x: f64) -> Result<()> {
+        let v = self.lookup(VarType::Real, vr)?;
+        let Binding::Input(k) = v.binding else {
+            return err(format!(
+                "{} has causality {}; only inputs take derivatives",
+                v.name,
+                v.causality.as_str()
+            ));
+        };
+        if order != 1 {
+            return err(format!(
+                "order {order} for {}: only first derivatives (order 1) are supported",
+                v.name
+            ));
+        }
+        if !x.is_finite() {
+            return err(format!("derivative of {} = {x} is not a finite number", v.name));
+        }
+        self.zeta_dot[k] = x;
         Ok(())
     }
 
