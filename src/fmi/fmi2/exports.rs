@@ -1,10 +1,11 @@
 //! The FMI 2.0 C ABI: every common and Co-Simulation function, `#[no_mangle] extern "C"`.
-//! Only the ABI lives here: pointers, panic guard, state check, names; everything else is the
-//! version-neutral slave (`crate::fmi::slave`) behind [`Instance`].
+//! Only the ABI lives here: the C signatures and types, the logger, pointers, names; the panic
+//! guard, the C conversions and the FMU-state functions are shared with FMI 3
+//! (`crate::fmi::adapter`), everything else is the version-neutral slave behind [`Instance`].
 //!
-//! Each body checks its pointers, runs inside `catch_unwind` (no panic crosses into C) and
-//! delegates to the safe [`Instance`]. Errors are logged through the importer's callback with
-//! the function name and returned as fmi2Error.
+//! Each body checks its pointers, runs inside the guard (`catch_unwind`: no panic crosses into
+//! C; the state check) and delegates to the safe [`Instance`]. Errors are logged through the
+//! importer's callback with the function name and returned as fmi2Error.
 #![allow(
     non_snake_case,
     non_camel_case_types,
@@ -14,10 +15,10 @@
 
 use super::instance::Instance;
 use super::state_machine::{mask, State};
-use crate::fmi::fmu_state;
-use crate::fmi::model_description::guid;
-use crate::fmi::slave::{Error, LogSink, PreparedMessage, Result, Snapshot, Status};
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use crate::fmi::adapter::ffi::{c_text, check_guid, cstr, lossy, need, slice, slice_mut};
+use crate::fmi::adapter::fmu_states;
+use crate::fmi::slave::{Error, LogSink, PreparedMessage, Result, Status};
+use std::ffi::{c_char, c_int, c_void, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
@@ -67,10 +68,6 @@ struct CLogger {
     name: CString,
 }
 
-fn c_text(s: &str) -> CString {
-    CString::new(s.replace('\0', "\\0")).expect("NULs removed")
-}
-
 impl LogSink for CLogger {
     fn emit(&self, status: Status, category: &str, message: &str) {
         let Some(logger) = self.logger else { return };
@@ -105,123 +102,6 @@ impl LogSink for CLogger {
     }
 }
 
-unsafe fn cstr<'a>(p: *const c_char) -> Option<&'a str> {
-    if p.is_null() {
-        None
-    } else {
-        CStr::from_ptr(p).to_str().ok()
-    }
-}
-
-/// A slice from a C array, empty when n == 0 (the pointer may then be NULL).
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> &'a [T] {
-    if n == 0 {
-        &[]
-    } else {
-        std::slice::from_raw_parts(p, n)
-    }
-}
-
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> &'a mut [T] {
-    if n == 0 {
-        &mut []
-    } else {
-        std::slice::from_raw_parts_mut(p, n)
-    }
-}
-
-fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
-    p.downcast_ref::<&str>()
-        .copied()
-        .or_else(|| p.downcast_ref::<String>().map(|s| s.as_str()))
-        .unwrap_or("(no message)")
-}
-
-/// Runs `f` on the instance behind `c` after the state check, inside a panic guard.
-unsafe fn guarded(
-    c: fmi2Component,
-    func: &'static str,
-    allowed: u32,
-    f: impl FnOnce(&mut Instance) -> Result<()>,
-) -> fmi2Status {
-    guarded_status(c, func, allowed, |i| f(i).map(|()| fmi2OK))
-}
-
-/// As [`guarded`], for functions that may succeed with another status than fmi2OK.
-///
-/// The success path is all that is inlined into each export: the NULL check, the panic
-/// guard, the state bit test and the call. Logging a call, the "Illegal call sequence"
-/// message, logging an error and reporting a panic are out of line and only run when needed.
-#[inline(always)]
-unsafe fn guarded_status(
-    c: fmi2Component,
-    func: &'static str,
-    allowed: u32,
-    f: impl FnOnce(&mut Instance) -> Result<fmi2Status>,
-) -> fmi2Status {
-    if c.is_null() {
-        return fmi2Error;
-    }
-    let inst = &mut *(c as *mut Instance);
-    let r = catch_unwind(AssertUnwindSafe(|| {
-        if inst.panic_in.is_some() && inst.panic_in == Some(func) {
-            panic!("injected panic in {func}");
-        }
-        if inst.log_calls() {
-            log_call(inst, func);
-        }
-        inst.check_state(allowed)?;
-        f(inst)
-    }));
-    match r {
-        Ok(Ok(status)) => status,
-        Ok(Err(e)) => report_error(inst, func, e),
-        Err(p) => report_panic(inst, func, p),
-    }
-}
-
-#[cold]
-#[inline(never)]
-fn log_call(inst: &Instance, func: &str) {
-    inst.log(Status::Ok, "logCalls", func);
-}
-
-#[cold]
-#[inline(never)]
-fn report_error(inst: &Instance, func: &str, e: Error) -> fmi2Status {
-    inst.log_error(&e.render(func));
-    fmi2Error
-}
-
-#[cold]
-#[inline(never)]
-fn report_panic(inst: &mut Instance, func: &str, p: Box<dyn std::any::Any + Send>) -> fmi2Status {
-    let msg = format!(
-        "{func}: internal error (panic: {}); the instance is unusable",
-        panic_text(p.as_ref())
-    );
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        inst.set_state(State::Error);
-        inst.log_error(&msg);
-    }));
-    fmi2Error
-}
-
-/// Returns fmi2Error from the enclosing closure when a pointer is NULL but needed.
-macro_rules! need {
-    ($p:expr, $n:expr, $what:literal) => {
-        if $n > 0 && $p.is_null() {
-            return Err(null_pointer(concat!($what, " is NULL")));
-        }
-    };
-}
-
-#[cold]
-#[inline(never)]
-fn null_pointer(message: &'static str) -> Error {
-    Error::new(message)
-}
-
 #[no_mangle]
 pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
@@ -249,12 +129,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
             None => (None, ptr::null_mut()),
         };
         // A name that is not UTF-8 is kept (lossily), not mistaken for a missing one.
-        let name = if instanceName.is_null() {
-            String::new()
-        } else {
-            CStr::from_ptr(instanceName).to_string_lossy().into_owned()
-        };
-        let name = name.as_str();
+        let name = lossy(instanceName).unwrap_or_default();
+        let name = name.as_ref();
         let sink = CLogger {
             logger,
             env,
@@ -284,48 +160,19 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 ))
             }
         }
-        match cstr(fmuGUID) {
-            Some(g) if g == guid() => {}
-            g => {
-                return fail(format!(
-                    "fmuGUID = {:?} does not match the GUID {} of this binary (modelDescription.xml and binary from different builds?)",
-                    g.unwrap_or("NULL"),
-                    guid()
-                ))
-            }
+        if let Err(msg) = check_guid(fmuGUID, "fmuGUID", "GUID") {
+            return fail(msg);
         }
-        if inst.log_calls() {
-            // The resource location is not needed (no resources); it may be NULL or any URI.
-            let loc = if fmuResourceLocation.is_null() {
-                "NULL".into()
-            } else {
-                CStr::from_ptr(fmuResourceLocation).to_string_lossy()
-            };
-            inst.log(
-                Status::Ok,
-                "logCalls",
-                &format!("fmi2Instantiate: {name}, resources at {loc}"),
-            );
-        }
-        Box::into_raw(Box::new(inst)) as fmi2Component
+        // The resource location is not needed (no resources); it may be NULL or any URI.
+        inst.log_instantiated("fmi2Instantiate", fmuResourceLocation);
+        inst.into_handle()
     }));
     r.unwrap_or(ptr::null_mut())
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if c.is_null() {
-        return;
-    }
-    // The FMU states still held are freed with the instance (FMI 2.0: fmi2FreeInstance frees
-    // all memory the instance allocated).
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        let inst = Box::from_raw(c as *mut Instance);
-        if inst.panic_in == Some("fmi2FreeInstance") {
-            panic!("injected panic in fmi2FreeInstance"); // unwinding drops `inst`
-        }
-        drop(inst)
-    }));
+    Instance::free(c, "fmi2FreeInstance")
 }
 
 #[no_mangle]
@@ -335,7 +182,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetDebugLogging", mask::SET_DEBUG_LOGGING, |i| {
+    Instance::guarded(c, "fmi2SetDebugLogging", mask::SET_DEBUG_LOGGING, |i| {
         need!(categories, nCategories, "categories");
         let cats: Vec<Option<&str>> = slice(categories, nCategories).iter().map(|&p| cstr(p)).collect();
         i.set_debug_logging(loggingOn != 0, &cats)
@@ -353,14 +200,14 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 ) -> fmi2Status {
     // The discretization is exact: a tolerance has nothing to control.
     let _ = (toleranceDefined, tolerance);
-    guarded(c, "fmi2SetupExperiment", mask::SETUP_EXPERIMENT, |i| {
+    Instance::guarded(c, "fmi2SetupExperiment", mask::SETUP_EXPERIMENT, |i| {
         i.setup_experiment(startTime, (stopTimeDefined != 0).then_some(stopTime))
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    guarded(
+    Instance::guarded(
         c,
         "fmi2EnterInitializationMode",
         mask::ENTER_INITIALIZATION_MODE,
@@ -370,7 +217,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    guarded(
+    Instance::guarded(
         c,
         "fmi2ExitInitializationMode",
         mask::EXIT_INITIALIZATION_MODE,
@@ -380,12 +227,12 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    guarded(c, "fmi2Terminate", mask::TERMINATE, |i| i.terminate())
+    Instance::guarded(c, "fmi2Terminate", mask::TERMINATE, |i| i.terminate())
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    guarded(c, "fmi2Reset", mask::RESET, |i| i.reset())
+    Instance::guarded(c, "fmi2Reset", mask::RESET, |i| i.reset())
 }
 
 #[no_mangle]
@@ -395,7 +242,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetReal", mask::GET, |i| {
+    Instance::guarded(c, "fmi2GetReal", mask::GET, |i| {
         need!(vr, nvr, "vr[]");
         need!(value, nvr, "value[]");
         i.get_real(slice(vr, nvr), slice_mut(value, nvr))
@@ -409,7 +256,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetInteger", mask::GET, |i| {
+    Instance::guarded(c, "fmi2GetInteger", mask::GET, |i| {
         need!(vr, nvr, "vr[]");
         need!(value, nvr, "value[]");
         i.get_integer(slice(vr, nvr), slice_mut(value, nvr))
@@ -432,7 +279,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    guarded(c, "fmi2GetBoolean", mask::GET, |i| {
+    Instance::guarded(c, "fmi2GetBoolean", mask::GET, |i| {
         need!(vr, nvr, "vr[]");
         need!(value, nvr, "value[]");
         for (r, out) in slice(vr, nvr).iter().zip(slice_mut(value, nvr)) {
@@ -450,7 +297,7 @@ pub unsafe extern "C" fn fmi2GetString(
     value: *mut fmi2String,
 ) -> fmi2Status {
     let _ = value;
-    guarded(c, "fmi2GetString", mask::GET, |_| {
+    Instance::guarded(c, "fmi2GetString", mask::GET, |_| {
         need!(vr, nvr, "vr[]");
         no_variables_of_type("fmi2GetString", "String", slice(vr, nvr))
     })
@@ -463,7 +310,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetReal", mask::SET_REAL, |i| {
+    Instance::guarded(c, "fmi2SetReal", mask::SET_REAL, |i| {
         need!(vr, nvr, "vr[]");
         need!(value, nvr, "value[]");
         i.set_real(slice(vr, nvr), slice(value, nvr))
@@ -477,7 +324,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetInteger", mask::SET_INTEGER, |i| {
+    Instance::guarded(c, "fmi2SetInteger", mask::SET_INTEGER, |i| {
         need!(vr, nvr, "vr[]");
         need!(value, nvr, "value[]");
         i.set_integer(slice(vr, nvr), slice(value, nvr))
@@ -491,7 +338,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    guarded(c, "fmi2SetBoolean", mask::SET_INTEGER, |i| {
+    Instance::guarded(c, "fmi2SetBoolean", mask::SET_INTEGER, |i| {
         need!(vr, nvr, "vr[]");
         need!(value, nvr, "value[]");
         // fmi2False is 0; any other value is true (C's convention; fmi2True is 1).
@@ -510,77 +357,30 @@ pub unsafe extern "C" fn fmi2SetString(
     value: *const fmi2String,
 ) -> fmi2Status {
     let _ = value;
-    guarded(c, "fmi2SetString", mask::SET_OTHER, |_| {
+    Instance::guarded(c, "fmi2SetString", mask::SET_OTHER, |_| {
         need!(vr, nvr, "vr[]");
         no_variables_of_type("fmi2SetString", "String", slice(vr, nvr))
     })
 }
 
-/// Index in `i.fmu_states` of the state behind `s`. The pointer is only compared with the
-/// addresses this instance handed out, never dereferenced: a freed, foreign or garbage
-/// pointer is an error, not a crash.
-fn own_state(i: &Instance, s: fmi2FMUstate) -> Result<usize> {
-    if s.is_null() {
-        return Err(Error::new("FMUstate is NULL"));
-    }
-    i.fmu_states
-        .iter()
-        .position(|b| ptr::eq(&**b, s as *const Snapshot))
-        .ok_or_else(|| {
-            Error::new(format!(
-                "FMUstate {s:p} was not handed out by this instance (already freed, from another instance, or not an FMU state)"
-            ))
-        })
-}
-
-/// Hands out a new FMU state: the box stays in the instance, the importer gets its address.
-fn keep_state(i: &mut Instance, snapshot: Snapshot) -> fmi2FMUstate {
-    let b = Box::new(snapshot);
-    let handle = &*b as *const Snapshot as fmi2FMUstate;
-    i.fmu_states.push(b);
-    handle
-}
-
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    guarded(c, "fmi2GetFMUstate", mask::FMU_STATE, |i| {
-        need!(FMUstate, 1, "FMUstate");
-        if (*FMUstate).is_null() {
-            let snapshot = i.snapshot(None).expect("a new snapshot");
-            *FMUstate = keep_state(i, snapshot);
-        } else {
-            // A state from an earlier call is overwritten in place (FMI 2.0 §2.1.8); it is taken
-            // out while the instance writes into it and put back (no allocation).
-            let k = own_state(i, *FMUstate)?;
-            let mut b = i.fmu_states.swap_remove(k);
-            i.snapshot(Some(&mut b));
-            i.fmu_states.push(b);
-        }
-        Ok(())
+    Instance::guarded(c, "fmi2GetFMUstate", mask::FMU_STATE, |i| {
+        fmu_states::get(i, FMUstate)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    guarded(c, "fmi2SetFMUstate", mask::FMU_STATE, |i| {
-        let k = own_state(i, FMUstate)?;
-        let b = i.fmu_states.swap_remove(k);
-        let r = i.restore(&b);
-        i.fmu_states.push(b);
-        r
+    Instance::guarded(c, "fmi2SetFMUstate", mask::FMU_STATE, |i| {
+        fmu_states::set(i, FMUstate)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    guarded(c, "fmi2FreeFMUstate", mask::FMU_STATE, |i| {
-        if FMUstate.is_null() || (*FMUstate).is_null() {
-            return Ok(());
-        }
-        let k = own_state(i, *FMUstate)?;
-        drop(i.fmu_states.swap_remove(k));
-        *FMUstate = ptr::null_mut();
-        Ok(())
+    Instance::guarded(c, "fmi2FreeFMUstate", mask::FMU_STATE, |i| {
+        fmu_states::free(i, FMUstate)
     })
 }
 
@@ -590,11 +390,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guarded(c, "fmi2SerializedFMUstateSize", mask::FMU_STATE, |i| {
-        need!(size, 1, "size");
-        let k = own_state(i, FMUstate)?;
-        *size = fmu_state::serialize(&i.fmu_states[k]).len();
-        Ok(())
+    Instance::guarded(c, "fmi2SerializedFMUstateSize", mask::FMU_STATE, |i| {
+        fmu_states::serialized_size(i, FMUstate, size)
     })
 }
 
@@ -605,18 +402,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guarded(c, "fmi2SerializeFMUstate", mask::FMU_STATE, |i| {
-        let k = own_state(i, FMUstate)?;
-        let bytes = fmu_state::serialize(&i.fmu_states[k]);
-        need!(serializedState, 1, "serializedState");
-        if size != bytes.len() {
-            return Err(Error::new(format!(
-                "size = {size}, but the state needs {} bytes (fmi2SerializedFMUstateSize)",
-                bytes.len()
-            )));
-        }
-        ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState as *mut u8, size);
-        Ok(())
+    Instance::guarded(c, "fmi2SerializeFMUstate", mask::FMU_STATE, |i| {
+        fmu_states::serialize(i, FMUstate, serializedState as *mut u8, size)
     })
 }
 
@@ -627,24 +414,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guarded(c, "fmi2DeSerializeFMUstate", mask::FMU_STATE, |i| {
-        need!(FMUstate, 1, "FMUstate");
-        need!(serializedState, 1, "serializedState");
-        // An earlier state passed in must be this instance's (checked before reading the data).
-        let reuse = if (*FMUstate).is_null() {
-            None
-        } else {
-            Some(own_state(i, *FMUstate)?)
-        };
-        let snapshot = fmu_state::deserialize(slice(serializedState as *const u8, size), |b| {
-            State::from_bit(b).is_some()
-        })
-        .map_err(Error::new)?;
-        match reuse {
-            None => *FMUstate = keep_state(i, snapshot),
-            Some(k) => *i.fmu_states[k] = snapshot,
-        }
-        Ok(())
+    Instance::guarded(c, "fmi2DeSerializeFMUstate", mask::FMU_STATE, |i| {
+        fmu_states::deserialize(i, serializedState as *const u8, size, FMUstate)
     })
 }
 
@@ -659,7 +430,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
     let _ = (vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown);
-    guarded(
+    Instance::guarded(
         c,
         "fmi2GetDirectionalDerivative",
         mask::GET_DIRECTIONAL_DERIVATIVE,
@@ -679,7 +450,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    guarded(
+    Instance::guarded(
         c,
         "fmi2SetRealInputDerivatives",
         mask::SET_REAL_INPUT_DERIVATIVES,
@@ -701,7 +472,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     let _ = (vr, order, value);
-    guarded(
+    Instance::guarded(
         c,
         "fmi2GetRealOutputDerivatives",
         mask::GET_REAL_OUTPUT_DERIVATIVES,
@@ -722,7 +493,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     let _ = noSetFMUStatePriorToCurrentPoint;
-    guarded_status(c, "fmi2DoStep", mask::DO_STEP, |i| {
+    Instance::guarded_status(c, "fmi2DoStep", mask::DO_STEP, |i| {
         i.do_step(currentCommunicationPoint, communicationStepSize)
             .map(|s| s as fmi2Status)
     })
@@ -731,7 +502,7 @@ pub unsafe extern "C" fn fmi2DoStep(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     // fmi2DoStep never returns fmi2Pending, so the state check always refuses this call.
-    guarded(c, "fmi2CancelStep", mask::CANCEL_STEP, |i| {
+    Instance::guarded(c, "fmi2CancelStep", mask::CANCEL_STEP, |i| {
         i.set_state(State::StepCanceled);
         Ok(())
     })
@@ -761,7 +532,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
     value: *mut fmi2Status,
 ) -> fmi2Status {
     const F: &str = "fmi2GetStatus";
-    guarded_status(c, F, mask::GET_STATUS, |i| {
+    Instance::guarded_status(c, F, mask::GET_STATUS, |i| {
         need!(value, 1, "value");
         match s {
             // Steps complete synchronously: this is the status the last fmi2DoStep returned.
@@ -781,7 +552,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     const F: &str = "fmi2GetRealStatus";
-    guarded_status(c, F, mask::GET_STATUS, |i| {
+    Instance::guarded_status(c, F, mask::GET_STATUS, |i| {
         need!(value, 1, "value");
         match s {
             fmi2LastSuccessfulTime => {
@@ -801,7 +572,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
 ) -> fmi2Status {
     const F: &str = "fmi2GetIntegerStatus";
     let _ = value;
-    guarded_status(c, F, mask::GET_STATUS, |i| {
+    Instance::guarded_status(c, F, mask::GET_STATUS, |i| {
         unsupported_kind(i, F, s, "FMI 2.0 defines no Integer status")
     })
 }
@@ -813,7 +584,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     const F: &str = "fmi2GetBooleanStatus";
-    guarded_status(c, F, mask::GET_STATUS, |i| {
+    Instance::guarded_status(c, F, mask::GET_STATUS, |i| {
         need!(value, 1, "value");
         match s {
             // The FMU never asks to end the simulation.
@@ -834,7 +605,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 ) -> fmi2Status {
     const F: &str = "fmi2GetStringStatus";
     let _ = value;
-    guarded_status(c, F, mask::GET_STATUS, |i| {
+    Instance::guarded_status(c, F, mask::GET_STATUS, |i| {
         unsupported_kind(
             i,
             F,

@@ -1,10 +1,13 @@
-//! One FMI 2.0 instance: the version-neutral [`Slave`] plus what is FMI 2's own: the state
-//! machine of §4.2.4, the FMU states handed out, the names in messages. Safe code; the C ABI
-//! in `exports.rs` only converts pointers and calls these methods.
+//! FMI 2.0's own part of an instance: the [`Standard`] rules and names (§4.2.4: a failed
+//! integration or restore enters Error; a refused call changes nothing), fmi2SetupExperiment,
+//! the input derivatives and the status of the last step. Everything else is the shared
+//! [`adapter::instance::Instance`]. Safe code; the C ABI in `exports.rs` only converts
+//! pointers and calls these methods.
 #![allow(non_snake_case)]
 
-use super::state_machine::{describe, State};
-use crate::fmi::slave::{Edition, Error, Log, LogSink, Slave, Snapshot, Status};
+use super::state_machine::State;
+use crate::fmi::adapter::{self, Standard};
+use crate::fmi::slave::{Edition, Log, LogSink, Status};
 use crate::fmi::variables::VarType;
 
 pub use crate::fmi::slave::Result;
@@ -20,146 +23,35 @@ pub const FMI2: Edition = Edition {
     input_derivatives: true,
 };
 
-pub struct Instance {
-    pub name: String,
-    state: State,
-    pub slave: Slave,
-    /// The FMU states this instance handed out (fmi2GetFMUstate, fmi2DeSerializeFMUstate) and
-    /// that were not freed yet. `exports.rs` hands out the boxes' addresses and accepts a
-    /// pointer only if it is one of them, so freed, foreign or garbage pointers are refused
-    /// without being dereferenced; fmi2FreeInstance frees whatever is left.
-    pub fmu_states: Vec<Box<Snapshot>>,
-    /// Test hook: the export of this name panics inside its guard, so that tests can show that
-    /// a panic becomes fmi2Error and never unwinds into C. Only Rust code holding the instance
-    /// can set it; through the C API it is always `None`, and then it costs one comparison per
-    /// call (docs/robustness.md).
-    #[doc(hidden)]
-    pub panic_in: Option<&'static str>,
+/// FMI 2.0 Co-Simulation.
+pub struct Fmi2;
+
+impl Standard for Fmi2 {
+    type State = State;
+    const NAMES: &'static Edition = &FMI2;
+    const NEW_LOG: fn(Box<dyn LogSink>, bool) -> Log = Log::new;
+    const INSTANTIATED: State = State::Instantiated;
+    const INITIALIZATION_MODE: State = State::InitializationMode;
+    const STEPPING: State = State::StepComplete;
+    const TERMINATED: State = State::Terminated;
+    const AFTER_ERROR: Option<State> = None;
+    const AFTER_FAILURE: Option<State> = Some(State::Error);
+    const AFTER_PANIC: State = State::Error;
+    const AFTER_PANIC_TEXT: &'static str = "the instance is unusable";
+    const FMU_STATE: &'static str = "FMUstate";
+    const SERIALIZED_SIZE_FUNCTION: &'static str = "fmi2SerializedFMUstateSize";
 }
 
+pub type Instance = adapter::instance::Instance<Fmi2>;
+
 impl Instance {
-    pub fn new(name: &str, sink: Box<dyn LogSink>, logging_on: bool) -> Instance {
-        Instance {
-            name: name.to_string(),
-            state: State::Instantiated,
-            slave: Slave::new(&FMI2, Log::new(sink, logging_on)),
-            fmu_states: Vec::new(),
-            panic_in: None,
-        }
-    }
-
-    pub fn state(&self) -> State {
-        self.state
-    }
-
-    pub fn set_state(&mut self, s: State) {
-        self.state = s;
-    }
-
-    pub fn log_calls(&self) -> bool {
-        self.slave.log.calls()
-    }
-
-    pub fn log(&self, status: Status, category: &str, message: &str) {
-        self.slave.log.log(status, category, message)
-    }
-
-    pub fn log_error(&self, message: &str) {
-        self.slave.log.error(message)
-    }
-
-    /// `Illegal call sequence` unless the current state is in `allowed`.
-    #[inline]
-    pub fn check_state(&self, allowed: u32) -> Result<()> {
-        if self.state.bit() & allowed != 0 {
-            return Ok(());
-        }
-        Err(self.illegal_call(allowed))
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn illegal_call(&self, allowed: u32) -> Error {
-        Error::new(format!(
-            "Illegal call sequence: called in state {}, allowed in {}",
-            self.state.name(),
-            describe(allowed)
-        ))
-    }
-
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[Option<&str>]) -> Result<()> {
-        self.slave.log.set_debug_logging(on, categories)
-    }
-
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<()> {
         self.slave.setup_experiment(start_time, stop_time)
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<()> {
-        self.state = State::InitializationMode;
+        self.set_state(State::InitializationMode);
         Ok(())
-    }
-
-    /// Stays in InitializationMode on error so that the parameter can be corrected.
-    pub fn exit_initialization_mode(&mut self) -> Result<()> {
-        self.slave.exit_initialization_mode()?;
-        self.state = State::StepComplete;
-        Ok(())
-    }
-
-    pub fn terminate(&mut self) -> Result<()> {
-        self.state = State::Terminated;
-        Ok(())
-    }
-
-    pub fn reset(&mut self) -> Result<()> {
-        self.state = State::Instantiated;
-        self.slave.reset();
-        Ok(())
-    }
-
-    /// None while fixed parameters may be set (before fmi2ExitInitializationMode), else the
-    /// state's name for the message.
-    fn locked(&self) -> Option<&'static str> {
-        match self.state {
-            State::Instantiated | State::InitializationMode => None,
-            s => Some(s.name()),
-        }
-    }
-
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
-        self.slave.get_real(vrs, out)
-    }
-
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
-        self.slave.get_integer(vrs, out)
-    }
-
-    #[inline]
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
-        // The rig's set of inputs, in any state the state machine let through.
-        if self.slave.set_input_batch(vrs, values) {
-            return Ok(());
-        }
-        let locked = self.locked();
-        self.slave.set_real(vrs, values, locked)
-    }
-
-    /// One Boolean (the C types differ per edition: the adapter converts value by value).
-    pub fn get_boolean(&mut self, vr: u32) -> Result<bool> {
-        let mut b = [false];
-        self.slave.get_boolean(&[vr], &mut b)?;
-        Ok(b[0])
-    }
-
-    pub fn set_boolean(&mut self, vr: u32, value: bool) -> Result<()> {
-        let locked = self.locked();
-        self.slave.set_boolean(&[vr], &[value], locked)
-    }
-
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
-        let locked = self.locked();
-        self.slave.set_integer(vrs, values, locked)
     }
 
     pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<()> {
@@ -169,44 +61,14 @@ impl Instance {
     /// fmi2DoStep; a failed integration enters the Error state.
     pub fn do_step(&mut self, t_c: f64, h: f64) -> Result<Status> {
         let r = self.slave.do_step(t_c, h);
-        if matches!(&r, Err(e) if e.failed) {
-            self.state = State::Error;
+        if let Err(e) = &r {
+            self.note_failure(e);
         }
         r
     }
 
-    pub fn time(&self) -> f64 {
-        self.slave.time()
-    }
-
     pub fn last_step_status(&self) -> Status {
         self.slave.last_step_status()
-    }
-
-    pub fn snapshot(&self, into: Option<&mut Snapshot>) -> Option<Snapshot> {
-        self.slave.snapshot(self.state.bit(), into)
-    }
-
-    /// fmi2SetFMUstate; a refused snapshot leaves the instance as it was.
-    pub fn restore(&mut self, s: &Snapshot) -> Result<()> {
-        let state = State::from_bit(s.state).ok_or_else(|| {
-            Error::new(format!(
-                "FMU state has the state code {} of another FMI edition",
-                s.state
-            ))
-        })?;
-        match self.slave.restore(s) {
-            Ok(()) => {
-                self.state = state;
-                Ok(())
-            }
-            Err(e) => {
-                if e.failed {
-                    self.state = State::Error;
-                }
-                Err(e)
-            }
-        }
     }
 }
 

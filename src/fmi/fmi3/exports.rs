@@ -1,7 +1,8 @@
 //! The FMI 3.0 C ABI: every function of `fmi3Functions.h`, `#[no_mangle] extern "C"`, in the
-//! same binary as FMI 2's (the names do not clash). Only the ABI lives here: pointers, panic
-//! guard, state check, names; everything else is the version-neutral slave behind
-//! [`Instance`].
+//! same binary as FMI 2's (the names do not clash). Only the ABI lives here: the C signatures
+//! and types, the logger, pointers, names; the panic guard, the C conversions and the
+//! FMU-state functions are shared with FMI 2 (`crate::fmi::adapter`), everything else is the
+//! version-neutral slave behind [`Instance`].
 //!
 //! Co-Simulation without event mode is implemented. The functions of Model Exchange, Scheduled
 //! Execution, event mode, clocks and configuration mode exist so that an importer that
@@ -17,11 +18,11 @@
 )]
 
 use super::instance::Instance;
-use super::state_machine::{mask, State};
-use crate::fmi::fmu_state;
-use crate::fmi::model_description::guid;
-use crate::fmi::slave::{Error, LogSink, PreparedMessage, Result, Snapshot, Status};
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use super::state_machine::mask;
+use crate::fmi::adapter::ffi::{c_text, check_guid, cstr, lossy, need, slice, slice_mut};
+use crate::fmi::adapter::fmu_states;
+use crate::fmi::slave::{Error, LogSink, PreparedMessage, Result, Status};
+use std::ffi::{c_char, c_int, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
@@ -81,10 +82,6 @@ struct CLogger {
     env: fmi3InstanceEnvironment,
 }
 
-fn c_text(s: &str) -> CString {
-    CString::new(s.replace('\0', "\\0")).expect("NULs removed")
-}
-
 impl LogSink for CLogger {
     fn emit(&self, status: Status, category: &str, message: &str) {
         let Some(logger) = self.logger else { return };
@@ -107,121 +104,6 @@ impl LogSink for CLogger {
             )
         }
     }
-}
-
-unsafe fn cstr<'a>(p: *const c_char) -> Option<&'a str> {
-    if p.is_null() {
-        None
-    } else {
-        CStr::from_ptr(p).to_str().ok()
-    }
-}
-
-/// A slice from a C array, empty when n == 0 (the pointer may then be NULL).
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> &'a [T] {
-    if n == 0 {
-        &[]
-    } else {
-        std::slice::from_raw_parts(p, n)
-    }
-}
-
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> &'a mut [T] {
-    if n == 0 {
-        &mut []
-    } else {
-        std::slice::from_raw_parts_mut(p, n)
-    }
-}
-
-fn panic_text(p: &(dyn std::any::Any + Send)) -> &str {
-    p.downcast_ref::<&str>()
-        .copied()
-        .or_else(|| p.downcast_ref::<String>().map(|s| s.as_str()))
-        .unwrap_or("(no message)")
-}
-
-/// Runs `f` on the instance behind `c` after the state check, inside a panic guard. Any error
-/// (also an illegal call) is logged with the function name and moves the instance to
-/// Terminated (FMI 3.0 §2.3.1).
-#[inline(always)]
-unsafe fn guarded(
-    c: fmi3Instance,
-    func: &'static str,
-    allowed: u32,
-    f: impl FnOnce(&mut Instance) -> Result<fmi3Status>,
-) -> fmi3Status {
-    if c.is_null() {
-        return fmi3Error;
-    }
-    let inst = &mut *(c as *mut Instance);
-    let r = catch_unwind(AssertUnwindSafe(|| {
-        if inst.panic_in.is_some() && inst.panic_in == Some(func) {
-            panic!("injected panic in {func}");
-        }
-        if inst.log_calls() {
-            log_call(inst, func);
-        }
-        inst.check_state(allowed)?;
-        f(inst)
-    }));
-    match r {
-        Ok(Ok(status)) => status,
-        Ok(Err(e)) => report_error(inst, func, e),
-        Err(p) => report_panic(inst, func, p),
-    }
-}
-
-#[cold]
-#[inline(never)]
-fn log_call(inst: &Instance, func: &str) {
-    inst.log(Status::Ok, "logCalls", func);
-}
-
-#[cold]
-#[inline(never)]
-fn report_error(inst: &mut Instance, func: &str, e: Error) -> fmi3Status {
-    inst.set_state(State::Terminated);
-    inst.log_error(&e.render(func));
-    fmi3Error
-}
-
-#[cold]
-#[inline(never)]
-fn report_panic(inst: &mut Instance, func: &str, p: Box<dyn std::any::Any + Send>) -> fmi3Status {
-    let msg = format!(
-        "{func}: internal error (panic: {}); the instance is Terminated (fmi3Reset or fmi3SetFMUState to continue)",
-        panic_text(p.as_ref())
-    );
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        inst.set_state(State::Terminated);
-        inst.log_error(&msg);
-    }));
-    fmi3Error
-}
-
-unsafe fn guarded_ok(
-    c: fmi3Instance,
-    func: &'static str,
-    allowed: u32,
-    f: impl FnOnce(&mut Instance) -> Result<()>,
-) -> fmi3Status {
-    guarded(c, func, allowed, |i| f(i).map(|()| fmi3OK))
-}
-
-/// Returns the error from the enclosing closure when a pointer is NULL but needed.
-macro_rules! need {
-    ($p:expr, $n:expr, $what:literal) => {
-        if $n > 0 && $p.is_null() {
-            return Err(null_pointer(concat!($what, " is NULL")));
-        }
-    };
-}
-
-#[cold]
-#[inline(never)]
-fn null_pointer(message: &'static str) -> Error {
-    Error::new(message)
 }
 
 /// Scalar variables only: nValues must equal nValueReferences.
@@ -253,7 +135,7 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     nCategories: usize,
     categories: *const fmi3String,
 ) -> fmi3Status {
-    guarded_ok(instance, "fmi3SetDebugLogging", mask::SET_DEBUG_LOGGING, |i| {
+    Instance::guarded(instance, "fmi3SetDebugLogging", mask::SET_DEBUG_LOGGING, |i| {
         need!(categories, nCategories, "categories");
         let cats: Vec<Option<&str>> = slice(categories, nCategories).iter().map(|&p| cstr(p)).collect();
         i.set_debug_logging(loggingOn != 0, &cats)
@@ -349,11 +231,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         intermediateUpdate,
     );
     let r = catch_unwind(AssertUnwindSafe(|| {
-        let name = if instanceName.is_null() {
-            String::new()
-        } else {
-            CStr::from_ptr(instanceName).to_string_lossy().into_owned()
-        };
+        let name = lossy(instanceName).unwrap_or_default();
         let sink = CLogger {
             logger: logMessage,
             env: instanceEnvironment,
@@ -371,45 +249,18 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
                 "eventModeUsed = fmi3True, but this FMU has no event mode (hasEventMode = false)".into(),
             );
         }
-        match cstr(instantiationToken) {
-            Some(g) if g == guid() => {}
-            g => {
-                return fail(format!(
-                    "instantiationToken = {:?} does not match the token {} of this binary (modelDescription.xml and binary from different builds?)",
-                    g.unwrap_or("NULL"),
-                    guid()
-                ))
-            }
+        if let Err(msg) = check_guid(instantiationToken, "instantiationToken", "token") {
+            return fail(msg);
         }
-        if inst.log_calls() {
-            let loc = if resourcePath.is_null() {
-                "NULL".into()
-            } else {
-                CStr::from_ptr(resourcePath).to_string_lossy()
-            };
-            inst.log(
-                Status::Ok,
-                "logCalls",
-                &format!("fmi3InstantiateCoSimulation: {name}, resources at {loc}"),
-            );
-        }
-        Box::into_raw(Box::new(inst)) as fmi3Instance
+        inst.log_instantiated("fmi3InstantiateCoSimulation", resourcePath);
+        inst.into_handle()
     }));
     r.unwrap_or(ptr::null_mut())
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-    if instance.is_null() {
-        return;
-    }
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        let inst = Box::from_raw(instance as *mut Instance);
-        if inst.panic_in == Some("fmi3FreeInstance") {
-            panic!("injected panic in fmi3FreeInstance"); // unwinding drops `inst`
-        }
-        drop(inst)
-    }));
+    Instance::free(instance, "fmi3FreeInstance")
 }
 
 #[no_mangle]
@@ -423,7 +274,7 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
 ) -> fmi3Status {
     // The discretization is exact: a tolerance has nothing to control.
     let _ = (toleranceDefined, tolerance);
-    guarded_ok(
+    Instance::guarded(
         instance,
         "fmi3EnterInitializationMode",
         mask::ENTER_INITIALIZATION_MODE,
@@ -433,7 +284,7 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
-    guarded_ok(
+    Instance::guarded(
         instance,
         "fmi3ExitInitializationMode",
         mask::EXIT_INITIALIZATION_MODE,
@@ -442,20 +293,13 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> f
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
-    guarded_ok(instance, "fmi3EnterEventMode", mask::ENTER_EVENT_MODE, |_| {
-        Err(Error::new("this FMU has no event mode (hasEventMode = false)"))
-    })
-}
-
-#[no_mangle]
 pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
-    guarded_ok(instance, "fmi3Terminate", mask::TERMINATE, |i| i.terminate())
+    Instance::guarded(instance, "fmi3Terminate", mask::TERMINATE, |i| i.terminate())
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
-    guarded_ok(instance, "fmi3Reset", mask::RESET, |i| i.reset())
+    Instance::guarded(instance, "fmi3Reset", mask::RESET, |i| i.reset())
 }
 
 #[no_mangle]
@@ -466,7 +310,7 @@ pub unsafe extern "C" fn fmi3GetFloat64(
     values: *mut fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    guarded_ok(instance, "fmi3GetFloat64", mask::GET, |i| {
+    Instance::guarded(instance, "fmi3GetFloat64", mask::GET, |i| {
         need!(valueReferences, nValueReferences, "valueReferences[]");
         need!(values, nValues, "values[]");
         scalars(nValueReferences, nValues)?;
@@ -485,11 +329,11 @@ pub unsafe extern "C" fn fmi3GetInt32(
     values: *mut fmi3Int32,
     nValues: usize,
 ) -> fmi3Status {
-    guarded_ok(instance, "fmi3GetInt32", mask::GET, |i| {
+    Instance::guarded(instance, "fmi3GetInt32", mask::GET, |i| {
         need!(valueReferences, nValueReferences, "valueReferences[]");
         need!(values, nValues, "values[]");
         scalars(nValueReferences, nValues)?;
-        i.get_int32(
+        i.get_integer(
             slice(valueReferences, nValueReferences),
             slice_mut(values, nValues),
         )
@@ -504,7 +348,7 @@ pub unsafe extern "C" fn fmi3SetFloat64(
     values: *const fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    guarded_ok(instance, "fmi3SetFloat64", mask::SET, |i| {
+    Instance::guarded(instance, "fmi3SetFloat64", mask::SET, |i| {
         need!(valueReferences, nValueReferences, "valueReferences[]");
         need!(values, nValues, "values[]");
         scalars(nValueReferences, nValues)?;
@@ -520,11 +364,11 @@ pub unsafe extern "C" fn fmi3SetInt32(
     values: *const fmi3Int32,
     nValues: usize,
 ) -> fmi3Status {
-    guarded_ok(instance, "fmi3SetInt32", mask::SET, |i| {
+    Instance::guarded(instance, "fmi3SetInt32", mask::SET, |i| {
         need!(valueReferences, nValueReferences, "valueReferences[]");
         need!(values, nValues, "values[]");
         scalars(nValueReferences, nValues)?;
-        i.set_int32(slice(valueReferences, nValueReferences), slice(values, nValues))
+        i.set_integer(slice(valueReferences, nValueReferences), slice(values, nValues))
     })
 }
 
@@ -550,7 +394,7 @@ macro_rules! no_variables {
             nValues: usize,
         ) -> fmi3Status {
             let _ = values;
-            guarded_ok(instance, stringify!($get), mask::GET, |_| {
+            Instance::guarded(instance, stringify!($get), mask::GET, |_| {
                 need!(valueReferences, nValueReferences, "valueReferences[]");
                 scalars(nValueReferences, nValues)?;
                 no_variables_of_type($name, slice(valueReferences, nValueReferences))
@@ -566,7 +410,7 @@ macro_rules! no_variables {
             nValues: usize,
         ) -> fmi3Status {
             let _ = values;
-            guarded_ok(instance, stringify!($set), mask::SET, |_| {
+            Instance::guarded(instance, stringify!($set), mask::SET, |_| {
                 need!(valueReferences, nValueReferences, "valueReferences[]");
                 scalars(nValueReferences, nValues)?;
                 no_variables_of_type($name, slice(valueReferences, nValueReferences))
@@ -592,7 +436,7 @@ pub unsafe extern "C" fn fmi3GetBoolean(
     values: *mut fmi3Boolean,
     nValues: usize,
 ) -> fmi3Status {
-    guarded_ok(instance, "fmi3GetBoolean", mask::GET, |i| {
+    Instance::guarded(instance, "fmi3GetBoolean", mask::GET, |i| {
         need!(valueReferences, nValueReferences, "valueReferences[]");
         need!(values, nValues, "values[]");
         scalars(nValueReferences, nValues)?;
@@ -612,7 +456,7 @@ pub unsafe extern "C" fn fmi3SetBoolean(
     values: *const fmi3Boolean,
     nValues: usize,
 ) -> fmi3Status {
-    guarded_ok(instance, "fmi3SetBoolean", mask::SET, |i| {
+    Instance::guarded(instance, "fmi3SetBoolean", mask::SET, |i| {
         need!(valueReferences, nValueReferences, "valueReferences[]");
         need!(values, nValues, "values[]");
         scalars(nValueReferences, nValues)?;
@@ -636,7 +480,7 @@ pub unsafe extern "C" fn fmi3GetBinary(
     nValues: usize,
 ) -> fmi3Status {
     let _ = (valueSizes, values);
-    guarded_ok(instance, "fmi3GetBinary", mask::GET, |_| {
+    Instance::guarded(instance, "fmi3GetBinary", mask::GET, |_| {
         need!(valueReferences, nValueReferences, "valueReferences[]");
         scalars(nValueReferences, nValues)?;
         no_variables_of_type("Binary", slice(valueReferences, nValueReferences))
@@ -653,152 +497,31 @@ pub unsafe extern "C" fn fmi3SetBinary(
     nValues: usize,
 ) -> fmi3Status {
     let _ = (valueSizes, values);
-    guarded_ok(instance, "fmi3SetBinary", mask::SET, |_| {
+    Instance::guarded(instance, "fmi3SetBinary", mask::SET, |_| {
         need!(valueReferences, nValueReferences, "valueReferences[]");
         scalars(nValueReferences, nValues)?;
         no_variables_of_type("Binary", slice(valueReferences, nValueReferences))
     })
 }
 
-/// A function for something this FMU does not have: fmi3Error with the reason, after the
-/// state check of the standard.
-unsafe fn not_supported(
-    instance: fmi3Instance,
-    func: &'static str,
-    allowed: u32,
-    why: &'static str,
-) -> fmi3Status {
-    guarded_ok(instance, func, allowed, |_| Err(Error::new(why)))
-}
-
-const NO_CLOCKS: &str = "this FMU has no clocks";
-const CS_ONLY: &str = "a Model Exchange function; this FMU supports Co-Simulation only";
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetClock(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *mut fmi3Clock,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values);
-    not_supported(instance, "fmi3GetClock", mask::CLOCKS, NO_CLOCKS)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetClock(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *const fmi3Clock,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values);
-    not_supported(instance, "fmi3SetClock", mask::CLOCKS, NO_CLOCKS)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
-    instance: fmi3Instance,
-    valueReference: fmi3ValueReference,
-    nDependencies: *mut usize,
-) -> fmi3Status {
-    let _ = (valueReference, nDependencies);
-    not_supported(
-        instance,
-        "fmi3GetNumberOfVariableDependencies",
-        mask::VARIABLE_DEPENDENCIES,
-        "not supported: the dependencies are in modelDescription.xml (ModelStructure)",
-    )
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetVariableDependencies(
-    instance: fmi3Instance,
-    dependent: fmi3ValueReference,
-    elementIndicesOfDependent: *mut usize,
-    independents: *mut fmi3ValueReference,
-    elementIndicesOfIndependents: *mut usize,
-    dependencyKinds: *mut fmi3DependencyKind,
-    nDependencies: usize,
-) -> fmi3Status {
-    let _ = (
-        dependent,
-        elementIndicesOfDependent,
-        independents,
-        elementIndicesOfIndependents,
-        dependencyKinds,
-        nDependencies,
-    );
-    not_supported(
-        instance,
-        "fmi3GetVariableDependencies",
-        mask::VARIABLE_DEPENDENCIES,
-        "not supported: the dependencies are in modelDescription.xml (ModelStructure)",
-    )
-}
-
-/// Index in `i.fmu_states` of the state behind `s`; the pointer is compared, never
-/// dereferenced.
-fn own_state(i: &Instance, s: fmi3FMUState) -> Result<usize> {
-    if s.is_null() {
-        return Err(Error::new("FMUState is NULL"));
-    }
-    i.fmu_states
-        .iter()
-        .position(|b| ptr::eq(&**b, s as *const Snapshot))
-        .ok_or_else(|| {
-            Error::new(format!(
-                "FMUState {s:p} was not handed out by this instance (already freed, from another instance, or not an FMU state)"
-            ))
-        })
-}
-
-fn keep_state(i: &mut Instance, snapshot: Snapshot) -> fmi3FMUState {
-    let b = Box::new(snapshot);
-    let handle = &*b as *const Snapshot as fmi3FMUState;
-    i.fmu_states.push(b);
-    handle
-}
-
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
-    guarded_ok(instance, "fmi3GetFMUState", mask::FMU_STATE, |i| {
-        need!(FMUState, 1, "FMUState");
-        if (*FMUState).is_null() {
-            let snapshot = i.snapshot(None).expect("a new snapshot");
-            *FMUState = keep_state(i, snapshot);
-        } else {
-            // An earlier state is overwritten in place (no allocation).
-            let k = own_state(i, *FMUState)?;
-            let mut b = i.fmu_states.swap_remove(k);
-            i.snapshot(Some(&mut b));
-            i.fmu_states.push(b);
-        }
-        Ok(())
+    Instance::guarded(instance, "fmi3GetFMUState", mask::FMU_STATE, |i| {
+        fmu_states::get(i, FMUState)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
-    guarded_ok(instance, "fmi3SetFMUState", mask::FMU_STATE, |i| {
-        let k = own_state(i, FMUState)?;
-        let b = i.fmu_states.swap_remove(k);
-        let r = i.restore(&b);
-        i.fmu_states.push(b);
-        r
+    Instance::guarded(instance, "fmi3SetFMUState", mask::FMU_STATE, |i| {
+        fmu_states::set(i, FMUState)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
-    guarded_ok(instance, "fmi3FreeFMUState", mask::FMU_STATE, |i| {
-        if FMUState.is_null() || (*FMUState).is_null() {
-            return Ok(());
-        }
-        let k = own_state(i, *FMUState)?;
-        drop(i.fmu_states.swap_remove(k));
-        *FMUState = ptr::null_mut();
-        Ok(())
+    Instance::guarded(instance, "fmi3FreeFMUState", mask::FMU_STATE, |i| {
+        fmu_states::free(i, FMUState)
     })
 }
 
@@ -808,11 +531,8 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     FMUState: fmi3FMUState,
     size: *mut usize,
 ) -> fmi3Status {
-    guarded_ok(instance, "fmi3SerializedFMUStateSize", mask::FMU_STATE, |i| {
-        need!(size, 1, "size");
-        let k = own_state(i, FMUState)?;
-        *size = fmu_state::serialize(&i.fmu_states[k]).len();
-        Ok(())
+    Instance::guarded(instance, "fmi3SerializedFMUStateSize", mask::FMU_STATE, |i| {
+        fmu_states::serialized_size(i, FMUState, size)
     })
 }
 
@@ -823,18 +543,8 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     serializedState: *mut fmi3Byte,
     size: usize,
 ) -> fmi3Status {
-    guarded_ok(instance, "fmi3SerializeFMUState", mask::FMU_STATE, |i| {
-        let k = own_state(i, FMUState)?;
-        let bytes = fmu_state::serialize(&i.fmu_states[k]);
-        need!(serializedState, 1, "serializedState");
-        if size != bytes.len() {
-            return Err(Error::new(format!(
-                "size = {size}, but the state needs {} bytes (fmi3SerializedFMUStateSize)",
-                bytes.len()
-            )));
-        }
-        ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState, size);
-        Ok(())
+    Instance::guarded(instance, "fmi3SerializeFMUState", mask::FMU_STATE, |i| {
+        fmu_states::serialize(i, FMUState, serializedState, size)
     })
 }
 
@@ -845,327 +555,9 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     size: usize,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    guarded_ok(instance, "fmi3DeserializeFMUState", mask::FMU_STATE, |i| {
-        need!(FMUState, 1, "FMUState");
-        need!(serializedState, 1, "serializedState");
-        let reuse = if (*FMUState).is_null() {
-            None
-        } else {
-            Some(own_state(i, *FMUState)?)
-        };
-        let snapshot = fmu_state::deserialize(slice(serializedState, size), |b| State::from_bit(b).is_some())
-            .map_err(Error::new)?;
-        match reuse {
-            None => *FMUState = keep_state(i, snapshot),
-            Some(k) => *i.fmu_states[k] = snapshot,
-        }
-        Ok(())
+    Instance::guarded(instance, "fmi3DeserializeFMUState", mask::FMU_STATE, |i| {
+        fmu_states::deserialize(i, serializedState, size, FMUState)
     })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-    instance: fmi3Instance,
-    unknowns: *const fmi3ValueReference,
-    nUnknowns: usize,
-    knowns: *const fmi3ValueReference,
-    nKnowns: usize,
-    seed: *const fmi3Float64,
-    nSeed: usize,
-    sensitivity: *mut fmi3Float64,
-    nSensitivity: usize,
-) -> fmi3Status {
-    let _ = (
-        unknowns,
-        nUnknowns,
-        knowns,
-        nKnowns,
-        seed,
-        nSeed,
-        sensitivity,
-        nSensitivity,
-    );
-    not_supported(
-        instance,
-        "fmi3GetDirectionalDerivative",
-        mask::DIRECTIONAL_DERIVATIVE,
-        "not supported (providesDirectionalDerivatives = false)",
-    )
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-    instance: fmi3Instance,
-    unknowns: *const fmi3ValueReference,
-    nUnknowns: usize,
-    knowns: *const fmi3ValueReference,
-    nKnowns: usize,
-    seed: *const fmi3Float64,
-    nSeed: usize,
-    sensitivity: *mut fmi3Float64,
-    nSensitivity: usize,
-) -> fmi3Status {
-    let _ = (
-        unknowns,
-        nUnknowns,
-        knowns,
-        nKnowns,
-        seed,
-        nSeed,
-        sensitivity,
-        nSensitivity,
-    );
-    not_supported(
-        instance,
-        "fmi3GetAdjointDerivative",
-        mask::DIRECTIONAL_DERIVATIVE,
-        "not supported (providesAdjointDerivatives = false)",
-    )
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
-    not_supported(
-        instance,
-        "fmi3EnterConfigurationMode",
-        mask::ENTER_CONFIGURATION_MODE,
-        "this FMU has no structural parameters",
-    )
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
-    not_supported(
-        instance,
-        "fmi3ExitConfigurationMode",
-        mask::EXIT_CONFIGURATION_MODE,
-        "this FMU has no structural parameters",
-    )
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetIntervalDecimal(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    intervals: *mut fmi3Float64,
-    qualifiers: *mut fmi3IntervalQualifier,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, intervals, qualifiers);
-    not_supported(instance, "fmi3GetIntervalDecimal", mask::CLOCKS, NO_CLOCKS)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetIntervalFraction(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    counters: *mut fmi3UInt64,
-    resolutions: *mut fmi3UInt64,
-    qualifiers: *mut fmi3IntervalQualifier,
-) -> fmi3Status {
-    let _ = (
-        valueReferences,
-        nValueReferences,
-        counters,
-        resolutions,
-        qualifiers,
-    );
-    not_supported(instance, "fmi3GetIntervalFraction", mask::CLOCKS, NO_CLOCKS)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetShiftDecimal(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    shifts: *mut fmi3Float64,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, shifts);
-    not_supported(instance, "fmi3GetShiftDecimal", mask::CLOCKS, NO_CLOCKS)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetShiftFraction(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    counters: *mut fmi3UInt64,
-    resolutions: *mut fmi3UInt64,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, counters, resolutions);
-    not_supported(instance, "fmi3GetShiftFraction", mask::CLOCKS, NO_CLOCKS)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetIntervalDecimal(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    intervals: *const fmi3Float64,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, intervals);
-    not_supported(instance, "fmi3SetIntervalDecimal", mask::CLOCKS, NO_CLOCKS)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetIntervalFraction(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    counters: *const fmi3UInt64,
-    resolutions: *const fmi3UInt64,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, counters, resolutions);
-    not_supported(instance, "fmi3SetIntervalFraction", mask::CLOCKS, NO_CLOCKS)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetShiftDecimal(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    shifts: *const fmi3Float64,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, shifts);
-    not_supported(instance, "fmi3SetShiftDecimal", mask::CLOCKS, NO_CLOCKS)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetShiftFraction(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    counters: *const fmi3UInt64,
-    resolutions: *const fmi3UInt64,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, counters, resolutions);
-    not_supported(instance, "fmi3SetShiftFraction", mask::CLOCKS, NO_CLOCKS)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status {
-    not_supported(
-        instance,
-        "fmi3EvaluateDiscreteStates",
-        mask::DISCRETE_STATES,
-        "this FMU has no event mode (providesEvaluateDiscreteStates = false)",
-    )
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
-    instance: fmi3Instance,
-    discreteStatesNeedUpdate: *mut fmi3Boolean,
-    terminateSimulation: *mut fmi3Boolean,
-    nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
-    valuesOfContinuousStatesChanged: *mut fmi3Boolean,
-    nextEventTimeDefined: *mut fmi3Boolean,
-    nextEventTime: *mut fmi3Float64,
-) -> fmi3Status {
-    let _ = (
-        discreteStatesNeedUpdate,
-        terminateSimulation,
-        nominalsOfContinuousStatesChanged,
-        valuesOfContinuousStatesChanged,
-        nextEventTimeDefined,
-        nextEventTime,
-    );
-    not_supported(
-        instance,
-        "fmi3UpdateDiscreteStates",
-        mask::DISCRETE_STATES,
-        "this FMU has no event mode (hasEventMode = false)",
-    )
-}
-
-// Model Exchange only: refused in every state (the instance is a Co-Simulation one).
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
-    not_supported(instance, "fmi3EnterContinuousTimeMode", mask::ANY, CS_ONLY)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
-    instance: fmi3Instance,
-    noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
-    enterEventMode: *mut fmi3Boolean,
-    terminateSimulation: *mut fmi3Boolean,
-) -> fmi3Status {
-    let _ = (
-        noSetFMUStatePriorToCurrentPoint,
-        enterEventMode,
-        terminateSimulation,
-    );
-    not_supported(instance, "fmi3CompletedIntegratorStep", mask::ANY, CS_ONLY)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
-    let _ = time;
-    not_supported(instance, "fmi3SetTime", mask::ANY, CS_ONLY)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetContinuousStates(
-    instance: fmi3Instance,
-    continuousStates: *const fmi3Float64,
-    nContinuousStates: usize,
-) -> fmi3Status {
-    let _ = (continuousStates, nContinuousStates);
-    not_supported(instance, "fmi3SetContinuousStates", mask::ANY, CS_ONLY)
-}
-
-macro_rules! me_array_function {
-    ($name:ident) => {
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(
-            instance: fmi3Instance,
-            values: *mut fmi3Float64,
-            n: usize,
-        ) -> fmi3Status {
-            let _ = (values, n);
-            not_supported(instance, stringify!($name), mask::ANY, CS_ONLY)
-        }
-    };
-}
-
-me_array_function!(fmi3GetContinuousStateDerivatives);
-me_array_function!(fmi3GetEventIndicators);
-me_array_function!(fmi3GetContinuousStates);
-me_array_function!(fmi3GetNominalsOfContinuousStates);
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
-    instance: fmi3Instance,
-    nEventIndicators: *mut usize,
-) -> fmi3Status {
-    let _ = nEventIndicators;
-    not_supported(instance, "fmi3GetNumberOfEventIndicators", mask::ANY, CS_ONLY)
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
-    instance: fmi3Instance,
-    nContinuousStates: *mut usize,
-) -> fmi3Status {
-    let _ = nContinuousStates;
-    not_supported(instance, "fmi3GetNumberOfContinuousStates", mask::ANY, CS_ONLY)
-}
-
-// Co-Simulation.
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
-    // Only from Event Mode, which this FMU never enters: fmi3ExitInitializationMode goes to
-    // Step Mode directly.
-    not_supported(
-        instance,
-        "fmi3EnterStepMode",
-        mask::ENTER_STEP_MODE,
-        "this FMU has no event mode (hasEventMode = false)",
-    )
 }
 
 #[no_mangle]
@@ -1178,7 +570,7 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives(
     nValues: usize,
 ) -> fmi3Status {
     let _ = (valueReferences, orders, values, nValues);
-    guarded_ok(
+    Instance::guarded(
         instance,
         "fmi3GetOutputDerivatives",
         mask::GET_OUTPUT_DERIVATIVES,
@@ -1203,7 +595,7 @@ pub unsafe extern "C" fn fmi3DoStep(
     lastSuccessfulTime: *mut fmi3Float64,
 ) -> fmi3Status {
     let _ = noSetFMUStatePriorToCurrentPoint;
-    guarded(instance, "fmi3DoStep", mask::DO_STEP, |i| {
+    Instance::guarded_status(instance, "fmi3DoStep", mask::DO_STEP, |i| {
         need!(eventHandlingNeeded, 1, "eventHandlingNeeded");
         need!(terminateSimulation, 1, "terminateSimulation");
         need!(earlyReturn, 1, "earlyReturn");
@@ -1218,17 +610,171 @@ pub unsafe extern "C" fn fmi3DoStep(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi3ActivateModelPartition(
-    instance: fmi3Instance,
-    clockReference: fmi3ValueReference,
-    activationTime: fmi3Float64,
-) -> fmi3Status {
-    let _ = (clockReference, activationTime);
-    not_supported(
-        instance,
-        "fmi3ActivateModelPartition",
-        mask::ANY,
-        "a Scheduled Execution function; this FMU supports Co-Simulation only",
-    )
+// ---- What this FMU does not have: refused after the state check, with the reason ----------
+
+/// Exports each `fn` (its arguments after `instance`) as a function that checks the state
+/// against `allowed`, then returns fmi3Error with "`<function>`: `why`".
+macro_rules! refused {
+    ($allowed:expr, $why:expr; $( fn $name:ident($($arg:ident: $ty:ty),* $(,)?); )+) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $name(instance: fmi3Instance, $($arg: $ty),*) -> fmi3Status {
+                let _ = ($($arg,)*);
+                Instance::guarded(instance, stringify!($name), $allowed, |_| Err(Error::new($why)))
+            }
+        )+
+    };
+}
+
+const NO_EVENT_MODE: &str = "this FMU has no event mode (hasEventMode = false)";
+const NO_STRUCTURAL_PARAMETERS: &str = "this FMU has no structural parameters";
+const NO_CLOCKS: &str = "this FMU has no clocks";
+const CS_ONLY: &str = "a Model Exchange function; this FMU supports Co-Simulation only";
+const NO_DEPENDENCIES: &str = "not supported: the dependencies are in modelDescription.xml (ModelStructure)";
+
+refused! { mask::ENTER_EVENT_MODE, NO_EVENT_MODE;
+    fn fmi3EnterEventMode();
+}
+// Only from Event Mode, which this FMU never enters: fmi3ExitInitializationMode goes to Step
+// Mode directly.
+refused! { mask::ENTER_STEP_MODE, NO_EVENT_MODE;
+    fn fmi3EnterStepMode();
+}
+refused! { mask::DISCRETE_STATES, "this FMU has no event mode (providesEvaluateDiscreteStates = false)";
+    fn fmi3EvaluateDiscreteStates();
+}
+refused! { mask::DISCRETE_STATES, NO_EVENT_MODE;
+    fn fmi3UpdateDiscreteStates(
+        discreteStatesNeedUpdate: *mut fmi3Boolean,
+        terminateSimulation: *mut fmi3Boolean,
+        nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+        valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+        nextEventTimeDefined: *mut fmi3Boolean,
+        nextEventTime: *mut fmi3Float64,
+    );
+}
+
+refused! { mask::ENTER_CONFIGURATION_MODE, NO_STRUCTURAL_PARAMETERS;
+    fn fmi3EnterConfigurationMode();
+}
+refused! { mask::EXIT_CONFIGURATION_MODE, NO_STRUCTURAL_PARAMETERS;
+    fn fmi3ExitConfigurationMode();
+}
+
+refused! { mask::CLOCKS, NO_CLOCKS;
+    fn fmi3GetClock(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        values: *mut fmi3Clock,
+    );
+    fn fmi3SetClock(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        values: *const fmi3Clock,
+    );
+    fn fmi3GetIntervalDecimal(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        intervals: *mut fmi3Float64,
+        qualifiers: *mut fmi3IntervalQualifier,
+    );
+    fn fmi3GetIntervalFraction(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        counters: *mut fmi3UInt64,
+        resolutions: *mut fmi3UInt64,
+        qualifiers: *mut fmi3IntervalQualifier,
+    );
+    fn fmi3GetShiftDecimal(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        shifts: *mut fmi3Float64,
+    );
+    fn fmi3GetShiftFraction(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        counters: *mut fmi3UInt64,
+        resolutions: *mut fmi3UInt64,
+    );
+    fn fmi3SetIntervalDecimal(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        intervals: *const fmi3Float64,
+    );
+    fn fmi3SetIntervalFraction(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        counters: *const fmi3UInt64,
+        resolutions: *const fmi3UInt64,
+    );
+    fn fmi3SetShiftDecimal(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        shifts: *const fmi3Float64,
+    );
+    fn fmi3SetShiftFraction(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        counters: *const fmi3UInt64,
+        resolutions: *const fmi3UInt64,
+    );
+}
+
+refused! { mask::VARIABLE_DEPENDENCIES, NO_DEPENDENCIES;
+    fn fmi3GetNumberOfVariableDependencies(valueReference: fmi3ValueReference, nDependencies: *mut usize);
+    fn fmi3GetVariableDependencies(
+        dependent: fmi3ValueReference,
+        elementIndicesOfDependent: *mut usize,
+        independents: *mut fmi3ValueReference,
+        elementIndicesOfIndependents: *mut usize,
+        dependencyKinds: *mut fmi3DependencyKind,
+        nDependencies: usize,
+    );
+}
+
+refused! { mask::DIRECTIONAL_DERIVATIVE, "not supported (providesDirectionalDerivatives = false)";
+    fn fmi3GetDirectionalDerivative(
+        unknowns: *const fmi3ValueReference,
+        nUnknowns: usize,
+        knowns: *const fmi3ValueReference,
+        nKnowns: usize,
+        seed: *const fmi3Float64,
+        nSeed: usize,
+        sensitivity: *mut fmi3Float64,
+        nSensitivity: usize,
+    );
+}
+refused! { mask::DIRECTIONAL_DERIVATIVE, "not supported (providesAdjointDerivatives = false)";
+    fn fmi3GetAdjointDerivative(
+        unknowns: *const fmi3ValueReference,
+        nUnknowns: usize,
+        knowns: *const fmi3ValueReference,
+        nKnowns: usize,
+        seed: *const fmi3Float64,
+        nSeed: usize,
+        sensitivity: *mut fmi3Float64,
+        nSensitivity: usize,
+    );
+}
+
+// Model Exchange only: refused in every state (the instance is a Co-Simulation one).
+refused! { mask::ANY, CS_ONLY;
+    fn fmi3EnterContinuousTimeMode();
+    fn fmi3CompletedIntegratorStep(
+        noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+        enterEventMode: *mut fmi3Boolean,
+        terminateSimulation: *mut fmi3Boolean,
+    );
+    fn fmi3SetTime(time: fmi3Float64);
+    fn fmi3SetContinuousStates(continuousStates: *const fmi3Float64, nContinuousStates: usize);
+    fn fmi3GetContinuousStateDerivatives(values: *mut fmi3Float64, n: usize);
+    fn fmi3GetEventIndicators(values: *mut fmi3Float64, n: usize);
+    fn fmi3GetContinuousStates(values: *mut fmi3Float64, n: usize);
+    fn fmi3GetNominalsOfContinuousStates(values: *mut fmi3Float64, n: usize);
+    fn fmi3GetNumberOfEventIndicators(nEventIndicators: *mut usize);
+    fn fmi3GetNumberOfContinuousStates(nContinuousStates: *mut usize);
+}
+
+refused! { mask::ANY, "a Scheduled Execution function; this FMU supports Co-Simulation only";
+    fn fmi3ActivateModelPartition(clockReference: fmi3ValueReference, activationTime: fmi3Float64);
 }

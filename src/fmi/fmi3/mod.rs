@@ -1,7 +1,8 @@
 //! The FMI 3.0 Co-Simulation adapter (no event mode): the C ABI ([`exports`]), the state
-//! machine of FMI 3.0 §2.3/§4.2 ([`state_machine`]) and the names in messages
-//! ([`instance::FMI3`]). Everything else is the version-neutral slave (`crate::fmi::slave`),
-//! shared with `fmi2/`.
+//! machine of FMI 3.0 §2.3/§4.2 ([`state_machine`]) and its rules and names in messages
+//! ([`instance::Fmi3`], [`instance::FMI3`]). The instance, guard and FMU-state handling are
+//! shared with `fmi2/` (`crate::fmi::adapter`); everything else is the version-neutral slave
+//! (`crate::fmi::slave`).
 
 #[allow(unsafe_code)]
 pub mod exports;

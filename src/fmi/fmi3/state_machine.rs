@@ -9,80 +9,32 @@
 //! standard. Per §2.3.1 ("If any function called in super state FMU State Settable returns
 //! fmi3Error, the FMU enters state Terminated"), every error moves to Terminated.
 
-/// One state of the instance; the discriminant is its bit.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[repr(u32)]
-pub enum State {
-    Instantiated = 1 << 16,
-    InitializationMode = 1 << 17,
-    StepMode = 1 << 18,
-    Terminated = 1 << 19,
-    /// Never entered (no structural parameters).
-    ConfigurationMode = 1 << 20,
-    /// Never entered (no structural parameters).
-    ReconfigurationMode = 1 << 21,
-    /// Never entered (hasEventMode = false).
-    EventMode = 1 << 22,
-    /// Never entered (providesIntermediateUpdate = false).
-    IntermediateUpdateMode = 1 << 23,
-}
+use crate::fmi::adapter::states::edition_states;
 
-const ALL: [State; 8] = [
-    State::Instantiated,
-    State::InitializationMode,
-    State::StepMode,
-    State::Terminated,
-    State::ConfigurationMode,
-    State::ReconfigurationMode,
-    State::EventMode,
-    State::IntermediateUpdateMode,
-];
-
-impl State {
-    pub fn name(self) -> &'static str {
-        match self {
-            State::Instantiated => "Instantiated",
-            State::InitializationMode => "InitializationMode",
-            State::StepMode => "StepMode",
-            State::Terminated => "Terminated",
-            State::ConfigurationMode => "ConfigurationMode",
-            State::ReconfigurationMode => "ReconfigurationMode",
-            State::EventMode => "EventMode",
-            State::IntermediateUpdateMode => "IntermediateUpdateMode",
-        }
+edition_states! {
+    /// One state of the instance; the discriminant is its bit.
+    pub enum State {
+        Instantiated = 1 << 16,
+        InitializationMode = 1 << 17,
+        StepMode = 1 << 18,
+        Terminated = 1 << 19,
+        /// Never entered (no structural parameters).
+        ConfigurationMode = 1 << 20,
+        /// Never entered (no structural parameters).
+        ReconfigurationMode = 1 << 21,
+        /// Never entered (hasEventMode = false).
+        EventMode = 1 << 22,
+        /// Never entered (providesIntermediateUpdate = false).
+        IntermediateUpdateMode = 1 << 23,
     }
-    pub fn bit(self) -> u32 {
-        self as u32
-    }
-    pub fn from_bit(bit: u32) -> Option<State> {
-        ALL.iter().copied().find(|s| s.bit() == bit)
-    }
-}
-
-/// Names of the states in a mask, for messages.
-pub fn describe(mask: u32) -> String {
-    ALL.iter()
-        .filter(|s| mask & s.bit() != 0)
-        .map(|s| s.name())
-        .collect::<Vec<_>>()
-        .join(", ")
 }
 
 /// Allowed-state masks, one per function.
 pub mod mask {
-    use super::State::*;
-    const fn m(states: &[super::State]) -> u32 {
-        let mut bits = 0;
-        let mut i = 0;
-        while i < states.len() {
-            bits |= states[i] as u32;
-            i += 1;
-        }
-        bits
-    }
+    use super::State::{self, *};
     /// Super state "FMU State Settable": every state of an instance (SetDebugLogging, Reset,
     /// FreeInstance and the FMU-state functions).
-    pub const ANY: u32 = m(&[
+    pub const ANY: u32 = State::mask(&[
         Instantiated,
         InitializationMode,
         StepMode,
@@ -95,13 +47,13 @@ pub mod mask {
     pub const SET_DEBUG_LOGGING: u32 = ANY;
     pub const RESET: u32 = ANY;
     pub const FMU_STATE: u32 = ANY;
-    pub const ENTER_INITIALIZATION_MODE: u32 = m(&[Instantiated]);
-    pub const EXIT_INITIALIZATION_MODE: u32 = m(&[InitializationMode]);
+    pub const ENTER_INITIALIZATION_MODE: u32 = State::mask(&[Instantiated]);
+    pub const EXIT_INITIALIZATION_MODE: u32 = State::mask(&[InitializationMode]);
     /// Super state "Initialized" (its CS states, as the Reference-FMUs mask).
-    pub const TERMINATE: u32 = m(&[StepMode, EventMode, ReconfigurationMode]);
+    pub const TERMINATE: u32 = State::mask(&[StepMode, EventMode, ReconfigurationMode]);
     /// Get{VariableType}: Instantiated, Initialization, Event, Step, Intermediate Update,
     /// Terminated.
-    pub const GET: u32 = m(&[
+    pub const GET: u32 = State::mask(&[
         Instantiated,
         InitializationMode,
         EventMode,
@@ -111,7 +63,7 @@ pub mod mask {
     ]);
     /// Set{VariableType}: Instantiated, Initialization, Configuration, Reconfiguration, Event,
     /// Step, Intermediate Update (not Terminated).
-    pub const SET: u32 = m(&[
+    pub const SET: u32 = State::mask(&[
         Instantiated,
         InitializationMode,
         ConfigurationMode,
@@ -120,22 +72,17 @@ pub mod mask {
         StepMode,
         IntermediateUpdateMode,
     ]);
-    pub const VARIABLE_DEPENDENCIES: u32 = m(&[
-        Instantiated,
-        InitializationMode,
-        EventMode,
-        StepMode,
-        IntermediateUpdateMode,
-        Terminated,
-    ]);
-    pub const DIRECTIONAL_DERIVATIVE: u32 = m(&[InitializationMode, EventMode, StepMode, Terminated]);
-    pub const ENTER_CONFIGURATION_MODE: u32 = m(&[Instantiated, StepMode, EventMode]);
-    pub const EXIT_CONFIGURATION_MODE: u32 = m(&[ConfigurationMode, ReconfigurationMode]);
-    pub const ENTER_EVENT_MODE: u32 = m(&[StepMode]);
-    pub const ENTER_STEP_MODE: u32 = m(&[EventMode]);
-    pub const DISCRETE_STATES: u32 = m(&[EventMode]);
+    /// GetNumberOfVariableDependencies, GetVariableDependencies: the states of Get.
+    pub const VARIABLE_DEPENDENCIES: u32 = GET;
+    pub const DIRECTIONAL_DERIVATIVE: u32 =
+        State::mask(&[InitializationMode, EventMode, StepMode, Terminated]);
+    pub const ENTER_CONFIGURATION_MODE: u32 = State::mask(&[Instantiated, StepMode, EventMode]);
+    pub const EXIT_CONFIGURATION_MODE: u32 = State::mask(&[ConfigurationMode, ReconfigurationMode]);
+    pub const ENTER_EVENT_MODE: u32 = State::mask(&[StepMode]);
+    pub const ENTER_STEP_MODE: u32 = State::mask(&[EventMode]);
+    pub const DISCRETE_STATES: u32 = State::mask(&[EventMode]);
     /// Clocks, intervals and shifts (Initialization and Event Mode; this FMU has no clocks).
-    pub const CLOCKS: u32 = m(&[InitializationMode, EventMode]);
-    pub const GET_OUTPUT_DERIVATIVES: u32 = m(&[StepMode, IntermediateUpdateMode, Terminated]);
-    pub const DO_STEP: u32 = m(&[StepMode]);
+    pub const CLOCKS: u32 = State::mask(&[InitializationMode, EventMode]);
+    pub const GET_OUTPUT_DERIVATIVES: u32 = State::mask(&[StepMode, IntermediateUpdateMode, Terminated]);
+    pub const DO_STEP: u32 = State::mask(&[StepMode]);
 }
