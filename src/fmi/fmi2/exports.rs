@@ -235,6 +235,33 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     Instance::guarded(c, "fmi2Reset", mask::RESET, |i| i.reset())
 }
 
+/// Runs `f` on the arrays of a get, `nvr` value references and as many values, after their
+/// NULL checks.
+#[inline(always)]
+unsafe fn get_arrays<T>(
+    vr: *const u32,
+    nvr: usize,
+    value: *mut T,
+    f: impl FnOnce(&[u32], &mut [T]) -> Result<()>,
+) -> Result<()> {
+    need!(vr, nvr, "vr[]");
+    need!(value, nvr, "value[]");
+    f(slice(vr, nvr), slice_mut(value, nvr))
+}
+
+/// As [`get_arrays`], for a set.
+#[inline(always)]
+unsafe fn set_arrays<T>(
+    vr: *const u32,
+    nvr: usize,
+    value: *const T,
+    f: impl FnOnce(&[u32], &[T]) -> Result<()>,
+) -> Result<()> {
+    need!(vr, nvr, "vr[]");
+    need!(value, nvr, "value[]");
+    f(slice(vr, nvr), slice(value, nvr))
+}
+
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetReal(
     c: fmi2Component,
@@ -243,9 +270,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     Instance::guarded(c, "fmi2GetReal", mask::GET, |i| {
-        need!(vr, nvr, "vr[]");
-        need!(value, nvr, "value[]");
-        i.get_real(slice(vr, nvr), slice_mut(value, nvr))
+        get_arrays(vr, nvr, value, |vrs, out| i.get_real(vrs, out))
     })
 }
 
@@ -257,9 +282,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     Instance::guarded(c, "fmi2GetInteger", mask::GET, |i| {
-        need!(vr, nvr, "vr[]");
-        need!(value, nvr, "value[]");
-        i.get_integer(slice(vr, nvr), slice_mut(value, nvr))
+        get_arrays(vr, nvr, value, |vrs, out| i.get_integer(vrs, out))
     })
 }
 
@@ -280,12 +303,12 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     Instance::guarded(c, "fmi2GetBoolean", mask::GET, |i| {
-        need!(vr, nvr, "vr[]");
-        need!(value, nvr, "value[]");
-        for (r, out) in slice(vr, nvr).iter().zip(slice_mut(value, nvr)) {
-            *out = if i.get_boolean(*r)? { FMI2_TRUE } else { FMI2_FALSE };
-        }
-        Ok(())
+        get_arrays(vr, nvr, value, |vrs, out| {
+            for (r, out) in vrs.iter().zip(out) {
+                *out = if i.get_boolean(*r)? { FMI2_TRUE } else { FMI2_FALSE };
+            }
+            Ok(())
+        })
     })
 }
 
@@ -311,9 +334,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     value: *const fmi2Real,
 ) -> fmi2Status {
     Instance::guarded(c, "fmi2SetReal", mask::SET_REAL, |i| {
-        need!(vr, nvr, "vr[]");
-        need!(value, nvr, "value[]");
-        i.set_real(slice(vr, nvr), slice(value, nvr))
+        set_arrays(vr, nvr, value, |vrs, values| i.set_real(vrs, values))
     })
 }
 
@@ -325,9 +346,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     value: *const fmi2Integer,
 ) -> fmi2Status {
     Instance::guarded(c, "fmi2SetInteger", mask::SET_INTEGER, |i| {
-        need!(vr, nvr, "vr[]");
-        need!(value, nvr, "value[]");
-        i.set_integer(slice(vr, nvr), slice(value, nvr))
+        set_arrays(vr, nvr, value, |vrs, values| i.set_integer(vrs, values))
     })
 }
 
@@ -339,13 +358,13 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     value: *const fmi2Boolean,
 ) -> fmi2Status {
     Instance::guarded(c, "fmi2SetBoolean", mask::SET_INTEGER, |i| {
-        need!(vr, nvr, "vr[]");
-        need!(value, nvr, "value[]");
-        // fmi2False is 0; any other value is true (C's convention; fmi2True is 1).
-        for (r, x) in slice(vr, nvr).iter().zip(slice(value, nvr)) {
-            i.set_boolean(*r, *x != FMI2_FALSE)?;
-        }
-        Ok(())
+        set_arrays(vr, nvr, value, |vrs, values| {
+            // fmi2False is 0; any other value is true (C's convention; fmi2True is 1).
+            for (r, x) in vrs.iter().zip(values) {
+                i.set_boolean(*r, *x != FMI2_FALSE)?;
+            }
+            Ok(())
+        })
     })
 }
 

@@ -123,6 +123,37 @@ fn not_scalars(nvr: usize, n_values: usize) -> Error {
     ))
 }
 
+/// Runs `f` on the arrays of a Get{Type}, value references and as many values (scalars only),
+/// after their NULL checks.
+#[inline(always)]
+unsafe fn get_arrays<T>(
+    vrs: *const u32,
+    nvr: usize,
+    values: *mut T,
+    n_values: usize,
+    f: impl FnOnce(&[u32], &mut [T]) -> Result<()>,
+) -> Result<()> {
+    need!(vrs, nvr, "valueReferences[]");
+    need!(values, n_values, "values[]");
+    scalars(nvr, n_values)?;
+    f(slice(vrs, nvr), slice_mut(values, n_values))
+}
+
+/// As [`get_arrays`], for a Set{Type}.
+#[inline(always)]
+unsafe fn set_arrays<T>(
+    vrs: *const u32,
+    nvr: usize,
+    values: *const T,
+    n_values: usize,
+    f: impl FnOnce(&[u32], &[T]) -> Result<()>,
+) -> Result<()> {
+    need!(vrs, nvr, "valueReferences[]");
+    need!(values, n_values, "values[]");
+    scalars(nvr, n_values)?;
+    f(slice(vrs, nvr), slice(values, n_values))
+}
+
 #[no_mangle]
 pub extern "C" fn fmi3GetVersion() -> *const c_char {
     c"3.0".as_ptr()
@@ -311,13 +342,9 @@ pub unsafe extern "C" fn fmi3GetFloat64(
     nValues: usize,
 ) -> fmi3Status {
     Instance::guarded(instance, "fmi3GetFloat64", mask::GET, |i| {
-        need!(valueReferences, nValueReferences, "valueReferences[]");
-        need!(values, nValues, "values[]");
-        scalars(nValueReferences, nValues)?;
-        i.get_float64(
-            slice(valueReferences, nValueReferences),
-            slice_mut(values, nValues),
-        )
+        get_arrays(valueReferences, nValueReferences, values, nValues, |vrs, out| {
+            i.get_float64(vrs, out)
+        })
     })
 }
 
@@ -330,13 +357,9 @@ pub unsafe extern "C" fn fmi3GetInt32(
     nValues: usize,
 ) -> fmi3Status {
     Instance::guarded(instance, "fmi3GetInt32", mask::GET, |i| {
-        need!(valueReferences, nValueReferences, "valueReferences[]");
-        need!(values, nValues, "values[]");
-        scalars(nValueReferences, nValues)?;
-        i.get_integer(
-            slice(valueReferences, nValueReferences),
-            slice_mut(values, nValues),
-        )
+        get_arrays(valueReferences, nValueReferences, values, nValues, |vrs, out| {
+            i.get_integer(vrs, out)
+        })
     })
 }
 
@@ -349,10 +372,13 @@ pub unsafe extern "C" fn fmi3SetFloat64(
     nValues: usize,
 ) -> fmi3Status {
     Instance::guarded(instance, "fmi3SetFloat64", mask::SET, |i| {
-        need!(valueReferences, nValueReferences, "valueReferences[]");
-        need!(values, nValues, "values[]");
-        scalars(nValueReferences, nValues)?;
-        i.set_float64(slice(valueReferences, nValueReferences), slice(values, nValues))
+        set_arrays(
+            valueReferences,
+            nValueReferences,
+            values,
+            nValues,
+            |vrs, values| i.set_float64(vrs, values),
+        )
     })
 }
 
@@ -365,10 +391,13 @@ pub unsafe extern "C" fn fmi3SetInt32(
     nValues: usize,
 ) -> fmi3Status {
     Instance::guarded(instance, "fmi3SetInt32", mask::SET, |i| {
-        need!(valueReferences, nValueReferences, "valueReferences[]");
-        need!(values, nValues, "values[]");
-        scalars(nValueReferences, nValues)?;
-        i.set_integer(slice(valueReferences, nValueReferences), slice(values, nValues))
+        set_arrays(
+            valueReferences,
+            nValueReferences,
+            values,
+            nValues,
+            |vrs, values| i.set_integer(vrs, values),
+        )
     })
 }
 
@@ -437,14 +466,12 @@ pub unsafe extern "C" fn fmi3GetBoolean(
     nValues: usize,
 ) -> fmi3Status {
     Instance::guarded(instance, "fmi3GetBoolean", mask::GET, |i| {
-        need!(valueReferences, nValueReferences, "valueReferences[]");
-        need!(values, nValues, "values[]");
-        scalars(nValueReferences, nValues)?;
-        let vrs = slice(valueReferences, nValueReferences);
-        for (r, out) in vrs.iter().zip(slice_mut(values, nValues)) {
-            *out = i.get_boolean(*r)? as fmi3Boolean;
-        }
-        Ok(())
+        get_arrays(valueReferences, nValueReferences, values, nValues, |vrs, out| {
+            for (r, out) in vrs.iter().zip(out) {
+                *out = i.get_boolean(*r)? as fmi3Boolean;
+            }
+            Ok(())
+        })
     })
 }
 
@@ -457,15 +484,19 @@ pub unsafe extern "C" fn fmi3SetBoolean(
     nValues: usize,
 ) -> fmi3Status {
     Instance::guarded(instance, "fmi3SetBoolean", mask::SET, |i| {
-        need!(valueReferences, nValueReferences, "valueReferences[]");
-        need!(values, nValues, "values[]");
-        scalars(nValueReferences, nValues)?;
-        let vrs = slice(valueReferences, nValueReferences);
-        // fmi3False is 0 (C's false); any other value is true.
-        for (r, x) in vrs.iter().zip(slice(values, nValues)) {
-            i.set_boolean(*r, *x != 0)?;
-        }
-        Ok(())
+        set_arrays(
+            valueReferences,
+            nValueReferences,
+            values,
+            nValues,
+            |vrs, values| {
+                // fmi3False is 0 (C's false); any other value is true.
+                for (r, x) in vrs.iter().zip(values) {
+                    i.set_boolean(*r, *x != 0)?;
+                }
+                Ok(())
+            },
+        )
     })
 }
 no_variables!(fmi3GetString, fmi3SetString, fmi3String, "String");
