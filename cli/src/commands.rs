@@ -5,8 +5,8 @@
 use crate::roads::{self, csv_field};
 use crate::vehicle::{self, Vehicle};
 use crate::{
-    AnalyzeArgs, Command, DriveArgs, DriveFormat, ExtremesArgs, FatigueArgs, FrequenciesArgs, GridArgs,
-    ModelArgs, ParamsArgs, PlotArgs, RainflowArgs, RealizeArgs, SnArgs, SpectraArgs,
+    AnalyzeArgs, Command, DriveArgs, DriveFileArgs, DriveFormat, ExtremesArgs, FatigueArgs, FrequenciesArgs,
+    GridArgs, ModelArgs, ParamsArgs, PlotArgs, RainflowArgs, RealizeArgs, SnArgs, SpectraArgs,
 };
 use kingpin::fatigue::spectral::{fatigue_table_psd, FatigueOptions, FatigueRow};
 use kingpin::fatigue::{FatigueError, RainflowOptions, SnOptions};
@@ -369,10 +369,10 @@ fn frequencies(o: &FrequenciesArgs) -> Result<String, String> {
     let model = Model::new(&o.model.params()?).map_err(|e| e.to_string())?;
     let f = model.natural_frequencies();
     let mut s = String::new();
-    if o.csv {
+    if o.output.csv {
         s.push_str("mode,f_hz\n");
         for (i, fi) in f.iter().enumerate() {
-            if o.full_precision {
+            if o.output.full_precision {
                 s.push_str(&format!("{},{fi:?}\n", i + 1));
             } else {
                 s.push_str(&format!("{},{fi:.6}\n", i + 1));
@@ -416,7 +416,7 @@ fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
             rows
         }
     };
-    let csv = o.csv;
+    let csv = o.output.csv;
     let mut s = String::new();
     if csv {
         s.push_str("road,v,sigma_F,three_sigma_F,F_stat,F_max,F_min\n");
@@ -426,7 +426,7 @@ fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
     for (i, r) in rows.iter().enumerate() {
         let label = &roads[i / speeds.len()].label;
         let road = if csv { csv_field(label) } else { label.clone() };
-        if o.full_precision {
+        if o.output.full_precision {
             s.push_str(&format!(
                 "{road},{:?},{:?},{:?},{:?},{:?},{:?}\n",
                 r.v,
@@ -627,17 +627,40 @@ fn realize_error(e: RealizeError) -> String {
     }
 }
 
+impl DriveFileArgs {
+    /// --format, else the one FILE's extension says; --rpc-float only with RPC III.
+    fn format(&self, cmd: &str) -> Result<DriveFormat, String> {
+        let format = self.format.unwrap_or(if rpc3::is_rpc3_path(&self.output) {
+            DriveFormat::Rpc3
+        } else {
+            DriveFormat::Csv
+        });
+        if self.rpc_float && format == DriveFormat::Csv {
+            return Err(format!(
+                "{cmd}: --rpc-float: only for RPC III output (--format rpc3, or a FILE ending in .rsp, .tim or .drv), not the CSV file {}",
+                self.output.display()
+            ));
+        }
+        Ok(format)
+    }
+
+    /// The RPC III data type of --rpc-float.
+    fn data_type(&self) -> DataType {
+        if self.rpc_float {
+            DataType::FloatingPoint
+        } else {
+            DataType::ShortInteger
+        }
+    }
+}
+
 /// The drive file as RPC III (zeta_1..zeta_6, F, F_total), written atomically.
 fn realize_rpc3(o: &RealizeArgs, params: &Params, opts: &RealizeOptions) -> Result<String, String> {
-    let path = &o.output;
+    let path = &o.file.output;
     let file = DriveRpc3::new(params, opts, o.duration, o.dt).map_err(realize_error)?;
     let rows = file.rows();
     let long = rows >= 1 << 20;
-    let data_type = if o.rpc_float {
-        DataType::FloatingPoint
-    } else {
-        DataType::ShortInteger
-    };
+    let data_type = o.file.data_type();
     let wopts = WriteOptions {
         data_type,
         time_type: rpc3::time_type_for_path(path),
@@ -668,40 +691,21 @@ fn realize_rpc3(o: &RealizeArgs, params: &Params, opts: &RealizeOptions) -> Resu
 }
 
 fn realize(o: &RealizeArgs) -> Result<String, String> {
-    let (road, v, path) = (o.road, o.speed, o.output.clone());
+    let path = o.file.output.clone();
     let vehicle = o.model.params_for("realize")?;
     let d = RealizeOptions::default();
     let opts = RealizeOptions {
         f_max: o.f_max.unwrap_or(vehicle.f_max),
         df: o.df.unwrap_or(d.df),
-        seed: o.seed,
+        seed: o.road.seed,
         amplitudes: o.amplitudes,
     };
     let duration = o.duration;
     let dt = o.dt;
     let mut params = vehicle.params;
-    match (road, o.psd) {
-        (_, Some(p)) => {
-            params.road.S_d0 = p.S_d0;
-            params.road.w = p.w;
-            params.road.Omega_0 = 1.0;
-        }
-        (Some(c), None) => params.road.S_d0 = c.S_d0(),
-        (None, None) => return Err("realize: --road: one of --road CLASS or --psd S_d0,w is required".into()),
-    }
-    params.v = v;
+    o.road.apply(&mut params, "realize")?;
 
-    let format = o.format.unwrap_or(if rpc3::is_rpc3_path(&path) {
-        DriveFormat::Rpc3
-    } else {
-        DriveFormat::Csv
-    });
-    if o.rpc_float && format == DriveFormat::Csv {
-        return Err(format!(
-            "realize: --rpc-float: only for RPC III output (--format rpc3, or a FILE ending in .rsp, .tim or .drv), not the CSV file {}",
-            path.display()
-        ));
-    }
+    let format = o.file.format("realize")?;
     if format == DriveFormat::Rpc3 {
         return realize_rpc3(o, &params, &opts);
     }
@@ -821,35 +825,20 @@ fn plot(o: &PlotArgs) -> Result<String, String> {
 
 /// `kingpin drive`: the profile through the time-domain model, CSV or RPC III, atomically.
 fn drive(o: &DriveArgs) -> Result<String, String> {
-    let path = &o.output;
+    let path = &o.file.output;
     let vehicle = o.model.params_for("drive")?;
-    let format = o.format.unwrap_or(if rpc3::is_rpc3_path(path) {
-        DriveFormat::Rpc3
-    } else {
-        DriveFormat::Csv
-    });
-    if o.rpc_float && format == DriveFormat::Csv {
-        return Err(format!(
-            "drive: --rpc-float: only for RPC III output (--format rpc3, or a FILE ending in .rsp, .tim or .drv), not the CSV file {}",
-            path.display()
-        ));
-    }
+    let format = o.file.format("drive")?;
     if !(o.dt.is_finite() && o.dt > 0.0) {
         return Err(format!("drive: --dt: {} is not a time step > 0 in s", o.dt));
     }
-    let profile = crate::roads::load_profile(&o.profile, o.resample, o.track_offset, o.track_width)
-        .map_err(|e| format!("drive: {e}"))?;
+    let profile = o.measured.load(&o.track).map_err(|e| format!("drive: {e}"))?;
     let run =
         kingpin::road::drive::drive_nonlinear(&profile, &vehicle.params, &vehicle.nonlinear, o.speed, o.dt)
-            .map_err(|e| format!("drive: --profile {}: {e}", o.profile.display()))?;
+            .map_err(|e| format!("drive: --profile {}: {e}", o.measured.profile.display()))?;
     let n = run.rows.len();
     if format == DriveFormat::Rpc3 {
         let wopts = WriteOptions {
-            data_type: if o.rpc_float {
-                DataType::FloatingPoint
-            } else {
-                DataType::ShortInteger
-            },
+            data_type: o.file.data_type(),
             time_type: rpc3::time_type_for_path(path),
             ..WriteOptions::default()
         };

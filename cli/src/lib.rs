@@ -85,18 +85,25 @@ pub struct GridArgs {
     pub points: Option<usize>,
 }
 
-/// Natural frequencies of the undamped model, eqs. (71)-(74)
-#[derive(Debug, Args)]
-#[command(long_about = None, after_help = "CSV header: mode,f_hz")]
-pub struct FrequenciesArgs {
-    #[command(flatten)]
-    pub model: ModelArgs,
+/// `--csv` and its number format, for the tables that can be read back exactly.
+#[derive(Debug, Args, Clone)]
+pub struct CsvArgs {
     /// Print CSV instead of the text table
     #[arg(long)]
     pub csv: bool,
     /// CSV numbers in the shortest form that reads back to the same double, instead of 6 decimals
     #[arg(long, requires = "csv")]
     pub full_precision: bool,
+}
+
+/// Natural frequencies of the undamped model, eqs. (71)-(74)
+#[derive(Debug, Args)]
+#[command(long_about = None, after_help = "CSV header: mode,f_hz")]
+pub struct FrequenciesArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub output: CsvArgs,
 }
 
 /// sigma_F and F_stat +- 3 sigma_F, eqs. (67)-(70), for every road x speed
@@ -115,12 +122,8 @@ pub struct AnalyzeArgs {
     pub model: ModelArgs,
     #[command(flatten)]
     pub grid: GridArgs,
-    /// Print CSV instead of the text table
-    #[arg(long)]
-    pub csv: bool,
-    /// CSV numbers in the shortest form that reads back to the same double, instead of 6 decimals
-    #[arg(long, requires = "csv")]
-    pub full_precision: bool,
+    #[command(flatten)]
+    pub output: CsvArgs,
 }
 
 /// The spectra of Figs. 9-11 for one road and speed
@@ -195,19 +198,8 @@ pub struct ExtremesArgs {
                   1/df = 51.25 s sets df = 1/duration, so the load never repeats."
 )]
 pub struct RealizeArgs {
-    /// ISO 8608 road class A..H (or --psd)
-    #[arg(long, value_name = "CLASS", value_parser = parse_one_road, required_unless_present = "psd")]
-    pub road: Option<IsoClass>,
-    /// Road PSD of eq. (63): S_d0 in m^3/rad at Omega_0 = 1 rad/m and the exponent w, instead of
-    /// a class (the band stays [L_min, L_max])
-    #[arg(long, value_name = "S_d0,w", value_parser = roads::parse_psd, conflicts_with = "road", allow_hyphen_values = true)]
-    pub psd: Option<roads::PsdSpec>,
-    /// Speed in m/s
-    #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
-    pub speed: f64,
-    /// Seed of the random phases (an integer 0..2147483647, as the FMU's seed)
-    #[arg(long, value_name = "N", value_parser = parse_seed, allow_negative_numbers = true)]
-    pub seed: u64,
+    #[command(flatten)]
+    pub road: GeneratedRoadArgs,
     /// Length of the file in s [default: 1/df]
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub duration: Option<f64>,
@@ -230,15 +222,27 @@ pub struct RealizeArgs {
     pub amplitudes: kingpin::realize::Amplitudes,
     #[command(flatten)]
     pub model: ModelArgs,
-    /// The drive file to write (via FILE.partial, renamed when complete)
-    #[arg(short = 'o', long = "output", value_name = "FILE")]
-    pub output: PathBuf,
-    /// Output format [default: rpc3 for .rsp/.tim/.drv, else csv]
-    #[arg(long, value_name = "FORMAT", value_parser = parse_format)]
-    pub format: Option<DriveFormat>,
-    /// RPC III with DATA_TYPE FLOATING_POINT instead of 16-bit integers
-    #[arg(long = "rpc-float")]
-    pub rpc_float: bool,
+    #[command(flatten)]
+    pub file: DriveFileArgs,
+}
+
+/// The seeded generated road of realize and simulate: a class or a formula PSD, the speed and
+/// the seed of the random phases.
+#[derive(Debug, Args, Clone)]
+pub struct GeneratedRoadArgs {
+    /// ISO 8608 road class A..H (or --psd)
+    #[arg(long, value_name = "CLASS", value_parser = parse_one_road, required_unless_present = "psd")]
+    pub road: Option<IsoClass>,
+    /// Road PSD of eq. (63): S_d0 in m^3/rad at Omega_0 = 1 rad/m and the exponent w, instead of
+    /// a class (the band stays [L_min, L_max])
+    #[arg(long, value_name = "S_d0,w", value_parser = roads::parse_psd, conflicts_with = "road", allow_hyphen_values = true)]
+    pub psd: Option<roads::PsdSpec>,
+    /// Speed in m/s
+    #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Seed of the random phases (an integer 0..2147483647, as the FMU's seed)
+    #[arg(long, value_name = "N", value_parser = parse_seed, allow_negative_numbers = true)]
+    pub seed: u64,
 }
 
 /// The road of analyze and extremes: classes, a formula PSD or a measured profile.
@@ -302,29 +306,20 @@ pub struct ProfileArgs {
     pub track_width: Option<f64>,
 }
 
-/// One-sided PSD of a measured profile (Welch), its fit S_d0, w and ISO 8608 class
-#[derive(Debug, Args)]
-#[command(
-    long_about = None,
-    after_help = "Welch: periodic Hann window, 50 % overlap, each segment's mean removed (as \
-                  scipy.signal.welch); S_d(Omega) = G(n)/(2 pi) in m^3/rad over Omega = 2 pi n \
-                  [rad/m], one-sided. The fit is least squares of log S_d = log S_d0 - w \
-                  log(Omega/Omega_0), Omega_0 = 1 rad/m, each bin weighted 1/Omega, over the band \
-                  the profile resolves (bin 4 .. 0.8 Nyquist) within [L_min, L_max] of the \
-                  vehicle. ISO class k spans S_d0 in [4^(k-1.5), 4^(k-0.5)] 1e-6. CSV header: \
-                  S_d0,w,iso_class,length_m,dx_m; with --psd: Omega,S_d,S_d_fit"
-)]
-pub struct RoadCmdArgs {
+/// The measured profile that `road` and `drive` read.
+#[derive(Debug, Args, Clone)]
+pub struct MeasuredProfileArgs {
     /// Measured road profile: CSV with the header x,z [m], x uniformly spaced, or OpenCRG (.crg)
     #[arg(long, value_name = "FILE")]
     pub profile: PathBuf,
     /// Interpolate the profile linearly onto a uniform grid of DX m (else x must be uniform)
     #[arg(long, value_name = "DX", allow_negative_numbers = true)]
     pub resample: Option<f64>,
-    /// Welch segment length in m [default: 4096 samples, or the largest power of two the
-    /// profile holds]
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
-    pub segment: Option<f64>,
+}
+
+/// The track of an OpenCRG profile that `road` and `drive` read.
+#[derive(Debug, Args, Clone)]
+pub struct CrgTrackArgs {
     /// OpenCRG (.crg) only: the lateral offset of the track from the reference line in m
     /// (positive to the left) [default: 0]
     #[arg(long = "track-offset", value_name = "V", allow_negative_numbers = true)]
@@ -338,6 +333,29 @@ pub struct RoadCmdArgs {
         allow_negative_numbers = true
     )]
     pub track_width: Option<f64>,
+}
+
+/// One-sided PSD of a measured profile (Welch), its fit S_d0, w and ISO 8608 class
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "Welch: periodic Hann window, 50 % overlap, each segment's mean removed (as \
+                  scipy.signal.welch); S_d(Omega) = G(n)/(2 pi) in m^3/rad over Omega = 2 pi n \
+                  [rad/m], one-sided. The fit is least squares of log S_d = log S_d0 - w \
+                  log(Omega/Omega_0), Omega_0 = 1 rad/m, each bin weighted 1/Omega, over the band \
+                  the profile resolves (bin 4 .. 0.8 Nyquist) within [L_min, L_max] of the \
+                  vehicle. ISO class k spans S_d0 in [4^(k-1.5), 4^(k-0.5)] 1e-6. CSV header: \
+                  S_d0,w,iso_class,length_m,dx_m; with --psd: Omega,S_d,S_d_fit"
+)]
+pub struct RoadCmdArgs {
+    #[command(flatten)]
+    pub measured: MeasuredProfileArgs,
+    /// Welch segment length in m [default: 4096 samples, or the largest power of two the
+    /// profile holds]
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub segment: Option<f64>,
+    #[command(flatten)]
+    pub track: CrgTrackArgs,
     /// Print the estimate and the fitted line per Welch bin (with --csv)
     #[arg(long, requires = "csv")]
     pub psd: bool,
@@ -366,25 +384,10 @@ pub struct RoadCmdArgs {
                   channels zeta_1..zeta_6, F, F_total."
 )]
 pub struct DriveArgs {
-    /// Measured road profile: CSV with the header x,z [m], x uniformly spaced, or OpenCRG (.crg)
-    #[arg(long, value_name = "FILE")]
-    pub profile: PathBuf,
-    /// Interpolate the profile linearly onto a uniform grid of DX m (else x must be uniform)
-    #[arg(long, value_name = "DX", allow_negative_numbers = true)]
-    pub resample: Option<f64>,
-    /// OpenCRG (.crg) only: the lateral offset of the track from the reference line in m
-    /// (positive to the left) [default: 0]
-    #[arg(long = "track-offset", value_name = "V", allow_negative_numbers = true)]
-    pub track_offset: Option<f64>,
-    /// OpenCRG (.crg) only: the mean of the two wheel tracks at +-W/2 m (what a pitch-plane
-    /// model sees), instead of one track
-    #[arg(
-        long = "track-width",
-        value_name = "W",
-        conflicts_with = "track_offset",
-        allow_negative_numbers = true
-    )]
-    pub track_width: Option<f64>,
+    #[command(flatten)]
+    pub measured: MeasuredProfileArgs,
+    #[command(flatten)]
+    pub track: CrgTrackArgs,
     /// Speed in m/s
     #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
     pub speed: f64,
@@ -398,15 +401,8 @@ pub struct DriveArgs {
     pub dt: f64,
     #[command(flatten)]
     pub model: ModelArgs,
-    /// The drive file to write (via FILE.partial, renamed when complete)
-    #[arg(short = 'o', long = "output", value_name = "FILE")]
-    pub output: PathBuf,
-    /// Output format [default: rpc3 for .rsp/.tim/.drv, else csv]
-    #[arg(long, value_name = "FORMAT", value_parser = parse_format)]
-    pub format: Option<DriveFormat>,
-    /// RPC III with DATA_TYPE FLOATING_POINT instead of 16-bit integers
-    #[arg(long = "rpc-float")]
-    pub rpc_float: bool,
+    #[command(flatten)]
+    pub file: DriveFileArgs,
 }
 
 /// Time-domain integration of a seeded generated road: linear and nonlinear side by side
@@ -422,19 +418,8 @@ pub struct DriveArgs {
                   linear and nonlinear side by side."
 )]
 pub struct SimulateArgs {
-    /// ISO 8608 road class A..H (or --psd)
-    #[arg(long, value_name = "CLASS", value_parser = parse_one_road, required_unless_present = "psd")]
-    pub road: Option<IsoClass>,
-    /// Road PSD of eq. (63): S_d0 in m^3/rad at Omega_0 = 1 rad/m and the exponent w, instead of
-    /// a class (the band stays [L_min, L_max])
-    #[arg(long, value_name = "S_d0,w", value_parser = roads::parse_psd, conflicts_with = "road", allow_hyphen_values = true)]
-    pub psd: Option<roads::PsdSpec>,
-    /// Speed in m/s
-    #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
-    pub speed: f64,
-    /// Seed of the random phases (an integer 0..2147483647, as the FMU's seed)
-    #[arg(long, value_name = "N", value_parser = parse_seed, allow_negative_numbers = true)]
-    pub seed: u64,
+    #[command(flatten)]
+    pub road: GeneratedRoadArgs,
     /// Length of the run in s
     #[arg(long, value_name = "S", default_value_t = 60.0, allow_negative_numbers = true)]
     pub duration: f64,
@@ -462,6 +447,20 @@ pub struct SimulateArgs {
     /// The CSV file to write (via FILE.partial, renamed when complete)
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     pub output: PathBuf,
+}
+
+/// The drive file that `realize` and `drive` write.
+#[derive(Debug, Args, Clone)]
+pub struct DriveFileArgs {
+    /// The drive file to write (via FILE.partial, renamed when complete)
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    pub output: PathBuf,
+    /// Output format [default: rpc3 for .rsp/.tim/.drv, else csv]
+    #[arg(long, value_name = "FORMAT", value_parser = parse_format)]
+    pub format: Option<DriveFormat>,
+    /// RPC III with DATA_TYPE FLOATING_POINT instead of 16-bit integers
+    #[arg(long = "rpc-float")]
+    pub rpc_float: bool,
 }
 
 /// The file format of a drive file.

@@ -3,8 +3,8 @@
 //! and the `road` command that estimates and fits the PSD of a profile (docs/roads.md).
 #![allow(non_snake_case)]
 
-use crate::{PsdProfileArgs, RoadArgs};
-use kingpin::model::Road;
+use crate::{CrgTrackArgs, GeneratedRoadArgs, MeasuredProfileArgs, PsdProfileArgs, RoadArgs};
+use kingpin::model::{Params, Road};
 use kingpin::road::profile::{self, Profile, PsdEstimate, PsdFit};
 use kingpin::road::{IsoClass, RoadPsd, TabulatedPsd};
 use std::path::Path;
@@ -209,6 +209,44 @@ impl ProfileAnalysis {
     }
 }
 
+impl MeasuredProfileArgs {
+    /// The profile, at the OpenCRG track of `track`.
+    pub fn load(&self, track: &CrgTrackArgs) -> Result<Profile, String> {
+        load_profile(
+            &self.profile,
+            self.resample,
+            track.track_offset,
+            track.track_width,
+        )
+    }
+}
+
+impl GeneratedRoadArgs {
+    /// Sets the road (a class's S_d0, or S_d0 and w of --psd at Omega_0 = 1 rad/m) and the
+    /// speed of `params`; the road's label.
+    pub fn apply(&self, params: &mut Params, cmd: &str) -> Result<String, String> {
+        let label = match (self.road, self.psd) {
+            (_, Some(p)) => {
+                params.road.S_d0 = p.S_d0;
+                params.road.w = p.w;
+                params.road.Omega_0 = 1.0;
+                p.label()
+            }
+            (Some(c), None) => {
+                params.road.S_d0 = c.S_d0();
+                c.letter().to_string()
+            }
+            (None, None) => {
+                return Err(format!(
+                    "{cmd}: --road: one of --road CLASS or --psd S_d0,w is required"
+                ))
+            }
+        };
+        params.v = self.speed;
+        Ok(label)
+    }
+}
+
 impl RoadArgs {
     /// The roads of analyze and extremes (default: classes B, C, D).
     pub fn roads(&self, base: &Road) -> Result<Vec<NamedRoad>, String> {
@@ -269,7 +307,7 @@ pub fn resolve(
 pub fn road_command(o: &crate::RoadCmdArgs) -> Result<String, String> {
     let vehicle = o.model.vehicle()?;
     let road = vehicle.params.road;
-    let p = load_profile(&o.profile, o.resample, o.track_offset, o.track_width)?;
+    let p = o.measured.load(&o.track)?;
     if o.print_profile {
         let mut s = String::from("x,z\n");
         for (i, z) in p.z.iter().enumerate() {
@@ -277,7 +315,7 @@ pub fn road_command(o: &crate::RoadCmdArgs) -> Result<String, String> {
         }
         return Ok(s);
     }
-    let a = analyze_profile(&o.profile, p, o.segment, &road)?;
+    let a = analyze_profile(&o.measured.profile, p, o.segment, &road)?;
     let (class, inside) = a.fit.iso_class();
     if !inside {
         eprintln!(

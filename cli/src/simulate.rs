@@ -110,26 +110,11 @@ pub fn simulate(o: &SimulateArgs) -> Result<String, String> {
     }
     let steps = steps as u64;
     let mut params = vehicle.params;
-    let label = match (o.road, o.psd) {
-        (_, Some(p)) => {
-            params.road.S_d0 = p.S_d0;
-            params.road.w = p.w;
-            params.road.Omega_0 = 1.0;
-            p.label()
-        }
-        (Some(c), None) => {
-            params.road.S_d0 = c.S_d0();
-            c.letter().to_string()
-        }
-        (None, None) => {
-            return Err("simulate: --road: one of --road CLASS or --psd S_d0,w is required".into())
-        }
-    };
-    params.v = o.speed;
+    let label = o.road.apply(&mut params, "simulate")?;
     let model = Model::new(&params).map_err(|e| format!("simulate: {e}"))?;
     let opts = RealizeOptions {
         f_max: o.f_max.unwrap_or(vehicle.f_max),
-        seed: o.seed,
+        seed: o.road.seed,
         ..RealizeOptions::default()
     };
     let make = |nl: &Nonlinear| -> Result<Simulator, String> {
@@ -194,8 +179,8 @@ pub fn simulate(o: &SimulateArgs) -> Result<String, String> {
     let mut e = String::new();
     e.push_str(&format!(
         "kingpin: simulate: road {label} at {} m/s, seed {}, {} s every {dt} s ({}), F_stat = {F_stat:.1} N; nonlinear options: {}\n",
-        o.speed,
-        o.seed,
+        o.road.speed,
+        o.road.seed,
         steps as f64 * dt,
         if o.periodic { "periodic road of realize" } else { "generated road, never repeats" },
         if options.is_empty() { "none (both columns are the linear model)".to_string() } else { options.join(", ") }
