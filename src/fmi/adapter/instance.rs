@@ -152,8 +152,9 @@ impl<E: Standard> Instance<E> {
     /// Enters [`Standard::AFTER_FAILURE`] when the slave says it cannot go on.
     #[inline]
     pub(crate) fn note_failure(&mut self, e: &Error) {
-        if let (true, Some(s)) = (e.failed, E::AFTER_FAILURE) {
-            self.state = s;
+        match E::AFTER_FAILURE {
+            Some(s) if e.failed => self.state = s,
+            _ => {}
         }
     }
 
