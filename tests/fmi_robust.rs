@@ -10,6 +10,8 @@ mod support;
 mod bad_input;
 #[path = "fmi_robust/fuzz.rs"]
 mod fuzz;
+#[path = "fmi_robust/inputs.rs"]
+mod inputs;
 #[path = "fmi_robust/panic.rs"]
 mod panic;
 #[path = "fmi_robust/state_restore.rs"]

@@ -3,9 +3,10 @@
 //! care which one it holds.
 #![allow(non_snake_case)]
 
+use crate::model::F_INDEX;
 use crate::model::{Model, NZETA};
 use crate::realize::Playback;
-use crate::sim::{ContactForces, SimError, Simulator};
+use crate::sim::{step_refusal, ContactForces, Hold, SimError, Simulator};
 
 /// What mode 2 needs for the tire forces of the linear model: N_i = N0_i + k_1i·u_1i +
 /// c_1i·u̇_1i from the played-back tire deflection u_1i and its slope.
@@ -47,6 +48,8 @@ pub enum Kind {
         playback: Playback,
         t: f64,
         tires: LinearTires,
+        /// The inputs as set: the playback has its own road and does not use them.
+        inputs: Hold,
     },
 }
 
@@ -58,6 +61,9 @@ pub struct Engine {
     t_start: f64,
     /// The repetition was reported (once per run).
     wrap_reported: bool,
+    /// F at the current time, evaluated once by `do_step` (its divergence check) for the
+    /// master's get that follows; every other change of state or inputs clears it.
+    F_now: Option<f64>,
 }
 
 impl Engine {
@@ -68,6 +74,7 @@ impl Engine {
             period,
             t_start,
             wrap_reported: false,
+            F_now: None,
         }
     }
 
@@ -78,9 +85,11 @@ impl Engine {
                 playback,
                 t: t_start,
                 tires: LinearTires::new(model),
+                inputs: Hold::default(),
             },
             t_start,
             wrap_reported: false,
+            F_now: None,
         }
     }
 
@@ -113,18 +122,37 @@ impl Engine {
         true
     }
 
-    /// Inputs are checked by the instance; mode 2 has no external road and ignores them.
+    /// The inputs as set, held to the current time (mode 2 keeps them without using them).
+    #[inline]
+    pub fn inputs(&self) -> Hold {
+        match &self.kind {
+            Kind::TimeDomain(sim) => sim.inputs(),
+            Kind::Spectral { inputs, .. } => *inputs,
+        }
+    }
+
+    /// A non-finite value is refused with the input's name (`Simulator::set_inputs`).
     pub fn set_inputs(&mut self, zeta: &[f64; NZETA]) -> Result<(), SimError> {
+        self.F_now = None;
         match &mut self.kind {
             Kind::TimeDomain(sim) => sim.set_inputs(zeta),
-            Kind::Spectral { .. } => Ok(()),
+            Kind::Spectral { inputs, .. } => {
+                Simulator::check_inputs(zeta, "input zeta")?;
+                inputs.zeta = *zeta;
+                Ok(())
+            }
         }
     }
 
     pub fn set_input_derivatives(&mut self, zeta_dot: &[f64; NZETA]) -> Result<(), SimError> {
+        self.F_now = None;
         match &mut self.kind {
             Kind::TimeDomain(sim) => sim.set_input_derivatives(zeta_dot),
-            Kind::Spectral { .. } => Ok(()),
+            Kind::Spectral { inputs, .. } => {
+                Simulator::check_inputs(zeta_dot, "derivative of input zeta")?;
+                inputs.zeta_dot = *zeta_dot;
+                Ok(())
+            }
         }
     }
 
@@ -132,34 +160,57 @@ impl Engine {
     /// (`Simulator::set_finite_inputs`): the rig step checks each value once.
     #[inline]
     pub fn set_finite_inputs(&mut self, zeta: &[f64; NZETA]) {
-        if let Kind::TimeDomain(sim) = &mut self.kind {
-            sim.set_finite_inputs(zeta)
+        self.F_now = None;
+        match &mut self.kind {
+            Kind::TimeDomain(sim) => sim.set_finite_inputs(zeta),
+            Kind::Spectral { inputs, .. } => inputs.zeta = *zeta,
         }
     }
 
     /// [`Engine::set_input_derivatives`] for slopes the slave has checked finite.
     #[inline]
     pub fn set_finite_input_derivatives(&mut self, zeta_dot: &[f64; NZETA]) {
-        if let Kind::TimeDomain(sim) = &mut self.kind {
-            sim.set_finite_input_derivatives(zeta_dot)
+        self.F_now = None;
+        match &mut self.kind {
+            Kind::TimeDomain(sim) => sim.set_finite_input_derivatives(zeta_dot),
+            Kind::Spectral { inputs, .. } => inputs.zeta_dot = *zeta_dot,
         }
     }
 
-    /// Allocation-free in both modes.
+    /// One communication step of h; allocation-free in both modes. On error nothing changed;
+    /// `SimError::BadStep` is the caller's to correct, any other error ends the run. The
+    /// inputs move along their hold to the new time and their slopes expire (FMI: input
+    /// derivatives are for one communication step).
     #[inline]
     pub fn do_step(&mut self, h: f64) -> Result<(), SimError> {
+        self.F_now = None;
         match &mut self.kind {
-            Kind::TimeDomain(sim) => sim.do_step(h),
-            Kind::Spectral { t, .. } => {
+            Kind::TimeDomain(sim) => {
+                sim.do_step(h)?;
+                sim.expire_slopes();
+            }
+            Kind::Spectral { t, inputs, .. } => {
+                step_refusal(*t, h)?;
+                inputs.zeta = inputs.ends(h)?;
+                inputs.zeta_dot = [0.0; NZETA];
                 *t += h;
-                Ok(())
             }
         }
+        self.F_now = Some(self.evaluate(F_INDEX));
+        Ok(())
     }
 
     /// Output `index` of `Model::outputs` at the current time.
     #[inline]
     pub fn output(&self, index: usize) -> f64 {
+        match self.F_now {
+            Some(F) if index == F_INDEX => F,
+            _ => self.evaluate(index),
+        }
+    }
+
+    #[inline]
+    fn evaluate(&self, index: usize) -> f64 {
         match &self.kind {
             Kind::TimeDomain(sim) => sim.output(index),
             Kind::Spectral { playback, t, .. } => playback.output(index, *t),
@@ -179,7 +230,9 @@ impl Engine {
                 }
                 c
             }
-            Kind::Spectral { playback, t, tires } => ContactForces {
+            Kind::Spectral {
+                playback, t, tires, ..
+            } => ContactForces {
                 N: std::array::from_fn(|i| {
                     let (u, ud) = playback.output_with_slope(tires.u1[i], *t);
                     tires.N0[i] + tires.k[i] * u + tires.c[i] * ud
@@ -210,6 +263,7 @@ impl Engine {
 
     /// Restores the time and state; a restored time past the period counts as reported.
     pub fn read_state(&mut self, state: &[f64]) -> Result<(), SimError> {
+        self.F_now = None;
         match &mut self.kind {
             Kind::TimeDomain(sim) => sim.read_state(state)?,
             Kind::Spectral { t, .. } => match state {

@@ -31,6 +31,7 @@
 pub mod basis;
 pub mod delay;
 pub mod discretize;
+pub mod hold;
 pub mod nonlinear;
 
 use crate::model::nonlinear::Nonlinear;
@@ -38,6 +39,7 @@ use crate::model::{Model, F_INDEX, NQ, NX, NZETA};
 use basis::Basis;
 use delay::DelayLine;
 use discretize::{StepCache, NW};
+pub use hold::Hold;
 use nalgebra::SMatrix;
 pub use nonlinear::NlStats;
 use nonlinear::{Contact, NlCore};
@@ -78,21 +80,23 @@ pub enum SimError {
     BadArgument(String),
     /// Something that cannot work with this configuration (e.g. a delay buffer too small).
     Unsupported(String),
+    /// A step refused before anything changed, the caller's to correct: h not > 0 or below
+    /// the time resolution, or an input whose hold would not stay finite over the step.
+    BadStep(String),
 }
 
 impl std::fmt::Display for SimError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            SimError::BadArgument(s) | SimError::Unsupported(s) => f.write_str(s),
+            SimError::BadArgument(s) | SimError::Unsupported(s) | SimError::BadStep(s) => f.write_str(s),
         }
     }
 }
 impl std::error::Error for SimError {}
 
-/// Why a step of h from t is refused. The one set of step checks: the simulator and the FMU
-/// edges (which word their own messages) ask this function.
+/// Why a step of h from t is refused.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum StepCheck {
+enum StepCheck {
     /// h is not a finite number > 0.
     NotPositive,
     /// t + h == t: the step would not advance time.
@@ -101,7 +105,7 @@ pub enum StepCheck {
 
 /// Checks a step of h from t (h first, then the time resolution).
 #[inline]
-pub fn check_step(t: f64, h: f64) -> Result<(), StepCheck> {
+fn check_step(t: f64, h: f64) -> Result<(), StepCheck> {
     if !(h.is_finite() && h > 0.0) {
         Err(StepCheck::NotPositive)
     } else if t + h == t {
@@ -109,6 +113,28 @@ pub fn check_step(t: f64, h: f64) -> Result<(), StepCheck> {
     } else {
         Ok(())
     }
+}
+
+/// The one set of step checks, with their one wording ([`SimError::BadStep`]): the simulator
+/// and the FMU's playback engine ask it; the FMU edges add only their own time check.
+#[inline]
+pub fn step_refusal(t: f64, h: f64) -> Result<(), SimError> {
+    match check_step(t, h) {
+        Ok(()) => Ok(()),
+        Err(why) => Err(refusal(why, t, h)),
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn refusal(why: StepCheck, t: f64, h: f64) -> SimError {
+    SimError::BadStep(match why {
+        StepCheck::NotPositive => format!("communicationStepSize = {h} must be a finite number > 0"),
+        // The step would not advance time: a caller would loop at a constant time.
+        StepCheck::BelowResolution => {
+            format!("communicationStepSize = {h} is below the resolution of the time {t} (t + h == t)")
+        }
+    })
 }
 
 /// Coordinates of the step.
@@ -166,12 +192,16 @@ pub struct Simulator {
     z: [f64; NX],
     basis: Option<Basis>,
     /// Road heights applied under the axles at t, and their slopes (the hold slopes; for
-    /// road source 3 the profile's slope at t).
+    /// road source 3 the profile's slope at t). Where the road source applies an input (1:
+    /// all six, 2: ζ_1) this is that input as set: its one copy.
     zeta: [f64; NZETA],
     zeta_dot: [f64; NZETA],
+    /// The inputs set that the road source does not apply (2: ζ_2..ζ_6; 3: all six), kept
+    /// and held like the others so that they read back as set ([`Simulator::inputs`]).
+    unapplied: Hold,
     cache: StepCache,
     /// Per output: [c·T; d; d_v], y = c·x + d·ζ + d_v·ζ̇ = (c·T)·z + d·ζ + d_v·ζ̇.
-    out_rows: Vec<[f64; NW]>,
+    out_rows: Vec<OutRow>,
     /// K⁻¹·Kζ: static deflection per unit road height.
     rest_q: SMatrix<f64, NQ, NZETA>,
     delay: Option<DelayLine>,
@@ -184,6 +214,14 @@ pub struct Simulator {
     nl: Option<Box<NlCore>>,
     /// Monitored rows and static tire loads of a linear simulator (for its tire forces).
     contact_lin: Option<Box<Contact>>,
+}
+
+/// One output's row of [`Simulator::output`].
+struct OutRow {
+    /// [c·T; d; d_v] (c alone in dense coordinates).
+    w: [f64; NW],
+    /// d or d_v has a nonzero entry: the road enters the output directly.
+    direct: bool,
 }
 
 /// Tire and bump-stop forces at the current time ([`Simulator::contact_forces`]).
@@ -306,11 +344,14 @@ impl Simulator {
                     Some(b) => (so.c.transpose() * b.T).transpose(),
                     None => so.c,
                 };
-                let mut r = [0.0; NW];
-                r[..NX].copy_from_slice(c.as_slice());
-                r[NX..NX + NZETA].copy_from_slice(so.d.as_slice());
-                r[NX + NZETA..].copy_from_slice(so.d_v.as_slice());
-                r
+                let mut w = [0.0; NW];
+                w[..NX].copy_from_slice(c.as_slice());
+                w[NX..NX + NZETA].copy_from_slice(so.d.as_slice());
+                w[NX + NZETA..].copy_from_slice(so.d_v.as_slice());
+                OutRow {
+                    direct: w[NX..].iter().any(|&d| d != 0.0),
+                    w,
+                }
             })
             .collect();
         let theta = model.params.delays();
@@ -337,6 +378,7 @@ impl Simulator {
             basis,
             zeta: [0.0; NZETA],
             zeta_dot: [0.0; NZETA],
+            unapplied: Hold::default(),
             cache: StepCache::default(),
             out_rows,
             rest_q,
@@ -505,15 +547,12 @@ impl Simulator {
         self.basis.is_some()
     }
 
-    /// External road heights [m] at the current time (SixInputs: all six; FrontAxleDelayed: only
-    /// index 0 is used). Non-finite values are rejected with the name of the input.
-    /// Generated: the external inputs are not used and ignored.
+    /// External road heights [m] at the current time. Every road source keeps all six as
+    /// set ([`Simulator::inputs`]) and applies those it uses: SixInputs all six,
+    /// FrontAxleDelayed ζ_1, Generated none. A non-finite value is rejected with the name of
+    /// the input, used or not.
     pub fn set_inputs(&mut self, zeta: &[f64; NZETA]) -> Result<(), SimError> {
-        match self.source {
-            RoadSource::SixInputs => check_finite(zeta, "input zeta")?,
-            RoadSource::FrontAxleDelayed => check_finite(&zeta[..1], "input zeta")?,
-            RoadSource::Generated => return Ok(()),
-        }
+        check_finite(zeta, "input zeta")?;
         self.set_finite_inputs(zeta);
         Ok(())
     }
@@ -528,9 +567,13 @@ impl Simulator {
             RoadSource::SixInputs => self.zeta = *zeta,
             RoadSource::FrontAxleDelayed => {
                 self.zeta[0] = zeta[0];
+                self.unapplied.zeta[1..].copy_from_slice(&zeta[1..]);
                 self.refresh_delayed();
             }
-            RoadSource::Generated => return,
+            RoadSource::Generated => {
+                self.unapplied.zeta = *zeta;
+                return;
+            }
         }
         if !self.started {
             self.rest_on_current_road();
@@ -538,13 +581,10 @@ impl Simulator {
     }
 
     /// First-order-hold slopes dζ_i/dt [m/s] valid from the current time until the next step.
-    /// They stay in force for later steps until set again (set zeros for a zero-order hold).
+    /// They stay in force for later steps until set again (set zeros for a zero-order hold;
+    /// [`Simulator::expire_slopes`]). Kept and applied as the inputs are.
     pub fn set_input_derivatives(&mut self, zeta_dot: &[f64; NZETA]) -> Result<(), SimError> {
-        match self.source {
-            RoadSource::SixInputs => check_finite(zeta_dot, "derivative of input zeta")?,
-            RoadSource::FrontAxleDelayed => check_finite(&zeta_dot[..1], "derivative of input zeta")?,
-            RoadSource::Generated => {}
-        }
+        check_finite(zeta_dot, "derivative of input zeta")?;
         self.set_finite_input_derivatives(zeta_dot);
         Ok(())
     }
@@ -561,9 +601,43 @@ impl Simulator {
             RoadSource::SixInputs => self.zeta_dot = *zeta_dot,
             RoadSource::FrontAxleDelayed => {
                 self.zeta_dot[0] = zeta_dot[0];
+                self.unapplied.zeta_dot[1..].copy_from_slice(&zeta_dot[1..]);
                 self.refresh_delayed();
             }
-            RoadSource::Generated => {}
+            RoadSource::Generated => self.unapplied.zeta_dot = *zeta_dot,
+        }
+    }
+
+    /// Refuses a non-finite value, naming `{what}_{k}` (the check of [`Simulator::set_inputs`]).
+    pub fn check_inputs(values: &[f64; NZETA], what: &str) -> Result<(), SimError> {
+        check_finite(values, what)
+    }
+
+    /// The inputs and slopes as set (held to the current time), whether the road source
+    /// applies them or not.
+    #[inline]
+    pub fn inputs(&self) -> Hold {
+        match self.source {
+            RoadSource::SixInputs => Hold {
+                zeta: self.zeta,
+                zeta_dot: self.zeta_dot,
+            },
+            RoadSource::FrontAxleDelayed => {
+                let mut h = self.unapplied;
+                h.zeta[0] = self.zeta[0];
+                h.zeta_dot[0] = self.zeta_dot[0];
+                h
+            }
+            RoadSource::Generated => self.unapplied,
+        }
+    }
+
+    /// The slopes end (FMI: input derivatives are for the next communication step only): a
+    /// zero-order hold until new slopes are set.
+    #[inline]
+    pub fn expire_slopes(&mut self) {
+        if self.inputs().has_slopes() {
+            self.set_finite_input_derivatives(&[0.0; NZETA]);
         }
     }
 
@@ -599,13 +673,9 @@ impl Simulator {
     }
 
     /// Advances by h > 0 (any h, may change every step). Never allocates. On error nothing
-    /// changes.
+    /// changes. The inputs as set move along their hold, ζ ← ζ + ζ̇·h, used or not.
     pub fn do_step(&mut self, h: f64) -> Result<(), SimError> {
-        if check_step(self.t, h) == Err(StepCheck::NotPositive) {
-            return Err(SimError::BadArgument(format!(
-                "communicationStepSize h = {h} must be a finite number > 0"
-            )));
-        }
+        step_refusal(self.t, h)?;
         if h * self.a_norm > MAX_NORM_H {
             return Err(SimError::BadArgument(format!(
                 "communicationStepSize h = {h} is too large for an exact step (at most {:e} s)",
@@ -613,17 +683,18 @@ impl Simulator {
             )));
         }
         let t_next = self.t + h;
-        if check_step(self.t, h) == Err(StepCheck::BelowResolution) {
-            return Err(SimError::BadArgument(format!(
-                "communicationStepSize h = {h} is below the time resolution at t = {}",
-                self.t
-            )));
-        }
+        let ends = match self.source {
+            // The rig's case without copies: the applied road is the inputs' one copy.
+            RoadSource::SixInputs => hold::ends(&self.zeta, &self.zeta_dot, h)?,
+            _ => self.inputs().ends(h)?,
+        };
         if let Some(d) = &self.delay {
             d.check()?;
         }
         if self.source == RoadSource::Generated {
-            return self.step_generated(h, t_next);
+            self.step_generated(h, t_next)?;
+            self.unapplied.zeta = ends;
+            return Ok(());
         }
         // The hold over [t, t + h]: value and slope per axle (the inputs' own hold).
         let slope = self.zeta_dot;
@@ -653,13 +724,13 @@ impl Simulator {
         }
         self.t = t_next;
         self.started = true;
-        for (z, s) in self.zeta.iter_mut().zip(slope) {
-            *z += s * h;
-        }
+        // ζ + ζ̇·h (road source 2: axle 1's; the others are filled from the delay line next).
+        self.zeta = ends;
         if let Some(d) = &mut self.delay {
             // Axle 1 continues its held polynomial; axles 2..6 get the road at t_next − θ_k.
             d.advance(h, t_next, self.zeta[0], self.zeta_dot[0]);
             d.fill(&mut self.zeta, &mut self.zeta_dot, false);
+            self.unapplied.zeta[1..].copy_from_slice(&ends[1..]);
         }
         Ok(())
     }
@@ -791,9 +862,10 @@ impl Simulator {
     }
 
     /// c·z + d·ζ + d_v·ζ̇ with six independent partial sums: a single running sum would be a
-    /// 30-long chain of dependent additions, latency-bound at ~4× the cost.
+    /// 30-long chain of dependent additions, latency-bound at ~4× the cost. The road terms are
+    /// skipped where d and d_v are zero (F and the body outputs: no direct feedthrough).
     #[inline]
-    fn eval_row(&self, r: &[f64; NW]) -> f64 {
+    fn eval_row(&self, r: &OutRow) -> f64 {
         let mut acc = [0.0; NZETA];
         let mut add = |coef: &[f64], vals: &[f64]| {
             for (l, a) in acc.iter_mut().enumerate() {
@@ -801,10 +873,12 @@ impl Simulator {
             }
         };
         for c in 0..NX / NZETA {
-            add(&r[NZETA * c..], &self.z[NZETA * c..]);
+            add(&r.w[NZETA * c..], &self.z[NZETA * c..]);
         }
-        add(&r[NX..], &self.zeta);
-        add(&r[NX + NZETA..], &self.zeta_dot);
+        if r.direct {
+            add(&r.w[NX..], &self.zeta);
+            add(&r.w[NX + NZETA..], &self.zeta_dot);
+        }
         (acc[0] + acc[1]) + (acc[2] + acc[3]) + (acc[4] + acc[5])
     }
 

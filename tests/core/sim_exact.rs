@@ -491,7 +491,7 @@ fn bad_arguments_are_rejected_with_their_names() {
     sim.do_step(1e-3).unwrap();
     let (x, t) = (sim.state(), sim.time());
     for h in [0.0, -1e-3, f64::NAN, f64::INFINITY, 1e-300] {
-        bad(sim.do_step(h).unwrap_err(), "communicationStepSize h");
+        bad(sim.do_step(h).unwrap_err(), "communicationStepSize = ");
     }
     bad(sim.do_step(1e300).unwrap_err(), "too large");
     bad(
@@ -519,8 +519,13 @@ fn bad_arguments_are_rejected_with_their_names() {
             .unwrap_err(),
         "input zeta_1",
     );
-    // Only ζ_1 is an input in road source 2: the others are ignored.
-    delayed.set_inputs(&[0.0, f64::NAN, 0.0, 0.0, 0.0, 0.0]).unwrap();
+    // Road source 2 applies only ζ_1, but an input is a number whether it is used or not.
+    bad(
+        delayed
+            .set_inputs(&[0.0, f64::NAN, 0.0, 0.0, 0.0, 0.0])
+            .unwrap_err(),
+        "input zeta_2",
+    );
 
     bad(
         Simulator::new(&model, RoadSource::Generated, None, 0.0)

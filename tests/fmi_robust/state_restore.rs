@@ -128,10 +128,17 @@ fn get_and_set_continue_bit_for_bit() {
         fmu.initialize(source, 18.0);
         drive(&fmu, source, 0, 300, H);
         let mut st = get_state(&fmu);
+        let at_save = fmu.get_reals(&output_names()).unwrap();
         let first = drive(&fmu, source, 300, 200, H);
         for _ in 0..2 {
             assert_eq!(set_state(&fmu, st), OK, "{:?}", fmu.log.errors());
             assert_eq!(fmu.time(), 300.0 * H);
+            // Read before any other call: nothing evaluated before the restore may show.
+            assert_eq!(
+                fmu.get_reals(&output_names()).unwrap(),
+                at_save,
+                "road_source {source}"
+            );
             assert_eq!(drive(&fmu, source, 300, 200, H), first);
         }
         // fmi2GetFMUstate into an existing state overwrites it in place.

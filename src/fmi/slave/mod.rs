@@ -16,7 +16,8 @@ use super::engine::Engine;
 use super::variables::{self, Binding, Causality, VarType, Variable};
 use crate::model::{F_INDEX, NZETA};
 use crate::prepared::PreparedModel;
-use crate::sim::{check_step, StepCheck};
+use crate::sim::hold::all_finite;
+use crate::sim::{Hold, SimError};
 use config::wrap_warning;
 use log::err;
 
@@ -39,16 +40,6 @@ const ALL_INPUT_VRS: [u32; NZETA] = {
 fn input_slots_ok(vrs: &[u32; NZETA]) -> bool {
     vrs.iter()
         .fold(true, |ok, vr| ok & ((vr.wrapping_sub(INPUT_VR) as usize) < NZETA))
-}
-
-/// Every value is finite (no branch per value): x·0 is ±0 for a finite x and NaN for ±∞ and
-/// NaN, and a sum of ±0 is ±0 while a NaN stays NaN, so the sums are 0 exactly when all six
-/// values are finite (the same answer as `is_finite` for each; the test below checks the
-/// special values). Packed: two lanes of three products each.
-#[inline]
-fn all_finite(x: &[f64; NZETA]) -> bool {
-    let lane = |j: usize| x[j] * 0.0 + x[j + 2] * 0.0 + x[j + 4] * 0.0;
-    lane(0) + lane(1) == 0.0
 }
 
 /// What an edition calls the things the slave's messages mention.
@@ -103,9 +94,9 @@ pub struct Slave {
     vars: variables::Lookup,
     pub log: Log,
     cfg: Config,
-    /// The input values as set (the engine holds the road it applies).
-    zeta: [f64; NZETA],
-    zeta_dot: [f64; NZETA],
+    /// The inputs as set while there is no engine; the engine holds them once it is built
+    /// (their one copy, [`Slave::inputs`]) and hands them back here when it is dropped.
+    pending: Hold,
     t_start: f64,
     t_stop: Option<f64>,
     time: f64,
@@ -123,8 +114,7 @@ impl Slave {
             vars: variables::Lookup::get(),
             log,
             cfg: Config::default(),
-            zeta: [0.0; NZETA],
-            zeta_dot: [0.0; NZETA],
+            pending: Hold::default(),
             t_start: 0.0,
             t_stop: None,
             time: 0.0,
@@ -163,8 +153,7 @@ impl Slave {
     /// Back to the state after instantiation (parameters at their defaults).
     pub fn reset(&mut self) {
         self.cfg = Config::default();
-        self.zeta = [0.0; NZETA];
-        self.zeta_dot = [0.0; NZETA];
+        self.pending = Hold::default();
         self.t_start = 0.0;
         self.t_stop = None;
         self.time = 0.0;
@@ -232,13 +221,56 @@ impl Slave {
         let exp = self.experiment();
         let p = self.prepared.as_mut().expect("prepared above");
         let mut sim = build_engine(&self.cfg, &p.model, &exp)?;
-        sim.set_inputs(&self.zeta)
+        sim.set_inputs(&self.pending.zeta)
             .map_err(|e| Error::new(e.to_string()))?;
-        sim.set_input_derivatives(&self.zeta_dot)
+        sim.set_input_derivatives(&self.pending.zeta_dot)
             .map_err(|e| Error::new(e.to_string()))?;
         p.wrap_warning = wrap_warning(&sim, &self.cfg);
         p.engine = Some(Box::new(sim));
         Ok(())
+    }
+
+    /// The engine if it is built (no build: the rig's sets must not build one).
+    #[inline]
+    fn built_engine(&mut self) -> Option<&mut Engine> {
+        self.prepared.as_mut().and_then(|p| p.engine.as_deref_mut())
+    }
+
+    #[inline]
+    fn engine_if_built(&self) -> Option<&Engine> {
+        self.prepared.as_ref().and_then(|p| p.engine.as_deref())
+    }
+
+    /// The inputs as set: the engine's, or the pending ones before it is built.
+    #[inline]
+    fn inputs(&self) -> Hold {
+        match self.engine_if_built() {
+            Some(e) => e.inputs(),
+            None => self.pending,
+        }
+    }
+
+    /// Checked inputs (and slopes) into their one copy.
+    #[inline]
+    fn store_inputs(&mut self, zeta: &[f64; NZETA]) {
+        match self.built_engine() {
+            Some(e) => e.set_finite_inputs(zeta),
+            None => self.pending.zeta = *zeta,
+        }
+    }
+
+    #[inline]
+    fn store_input_derivatives(&mut self, zeta_dot: &[f64; NZETA]) {
+        match self.built_engine() {
+            Some(e) => e.set_finite_input_derivatives(zeta_dot),
+            None => self.pending.zeta_dot = *zeta_dot,
+        }
+    }
+
+    /// Drops what depends on the parameters; the inputs stay as set.
+    fn drop_prepared(&mut self) {
+        self.pending = self.inputs();
+        self.prepared = None;
     }
 
     fn experiment(&self) -> Experiment {
@@ -291,7 +323,7 @@ impl Slave {
 
     fn raw_value(&mut self, v: &Variable) -> Result<f64> {
         Ok(match v.binding {
-            Binding::Input(k) => self.zeta[k],
+            Binding::Input(k) => self.inputs().zeta[k],
             Binding::Output(i) => self.engine()?.output(i),
             Binding::F_total => {
                 let F = self.engine()?.output(F_INDEX);
@@ -330,6 +362,15 @@ impl Slave {
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             let v = self.lookup(VarType::Real, *vr)?;
+            // The rig's get: an output of a built engine, finite. Anything else (a build, an
+            // error to name) takes the general path.
+            if let (Binding::Output(i), Some(e)) = (v.binding, self.engine_if_built()) {
+                let x = e.output(i);
+                if x.is_finite() {
+                    *o = x;
+                    continue;
+                }
+            }
             *o = self.value(v).map_err(|e| Error {
                 variable: Some(&v.name),
                 ..e
@@ -356,8 +397,9 @@ impl Slave {
                 if !x.is_finite() {
                     return err(format!("input {} = {x} is not a finite number", v.name));
                 }
-                // The engine gets the inputs once per set call.
-                self.zeta[k] = x;
+                let mut zeta = self.inputs().zeta;
+                zeta[k] = x;
+                self.store_inputs(&zeta);
                 Ok(())
             }
             Causality::Parameter => {
@@ -368,7 +410,7 @@ impl Slave {
                     ));
                 }
                 self.cfg.set(v, x)?;
-                self.prepared = None;
+                self.drop_prepared();
                 Ok(())
             }
             c => err(format!(
@@ -390,21 +432,11 @@ impl Slave {
     /// The general path of [`Slave::set_real`]: one value at a time, each error named.
     #[inline(never)]
     fn set_real_each(&mut self, vrs: &[u32], values: &[f64], locked: Option<&str>) -> Result<()> {
-        let mut inputs = false;
-        let mut r = Ok(());
         for (vr, x) in vrs.iter().zip(values) {
-            r = self.lookup(VarType::Real, *vr).and_then(|v| {
-                inputs |= v.causality == Causality::Input;
-                self.set_value(v, *x, locked)
-            });
-            if r.is_err() {
-                break;
-            }
+            let v = self.lookup(VarType::Real, *vr)?;
+            self.set_value(v, *x, locked)?;
         }
-        if inputs {
-            self.push_inputs()?;
-        }
-        r
+        Ok(())
     }
 
     /// The rig step's set: when every value reference is an input (zeta_k = INPUT_VR + k - 1)
@@ -421,11 +453,13 @@ impl Slave {
                 return false;
             }
             if *v == ALL_INPUT_VRS {
-                self.zeta = *x;
+                self.store_inputs(x);
             } else {
+                let mut zeta = self.inputs().zeta;
                 for (vr, x) in v.iter().zip(x) {
-                    self.zeta[(vr - INPUT_VR) as usize] = *x;
+                    zeta[(vr - INPUT_VR) as usize] = *x;
                 }
+                self.store_inputs(&zeta);
             }
         } else {
             let n = vrs.len().min(values.len());
@@ -438,24 +472,13 @@ impl Slave {
             if !ok {
                 return false;
             }
+            let mut zeta = self.inputs().zeta;
             for (vr, x) in vrs.iter().zip(values) {
-                self.zeta[(vr - INPUT_VR) as usize] = *x;
+                zeta[(vr - INPUT_VR) as usize] = *x;
             }
-        }
-        // Every entry of zeta is finite: these were just checked, the others when they were set.
-        if let Some(sim) = self.prepared.as_mut().and_then(|p| p.engine.as_deref_mut()) {
-            sim.set_finite_inputs(&self.zeta);
+            self.store_inputs(&zeta);
         }
         true
-    }
-
-    /// The engine gets the inputs once per set call.
-    fn push_inputs(&mut self) -> Result<()> {
-        if let Some(sim) = self.prepared.as_mut().and_then(|p| p.engine.as_mut()) {
-            sim.set_inputs(&self.zeta)
-                .map_err(|e| Error::new(e.to_string()))?;
-        }
-        Ok(())
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32], locked: Option<&str>) -> Result<()> {
@@ -491,14 +514,13 @@ impl Slave {
             return false;
         }
         if *v == ALL_INPUT_VRS {
-            self.zeta_dot = *x;
+            self.store_input_derivatives(x);
         } else {
+            let mut zeta_dot = self.inputs().zeta_dot;
             for (vr, x) in v.iter().zip(x) {
-                self.zeta_dot[(vr - INPUT_VR) as usize] = *x;
+                zeta_dot[(vr - INPUT_VR) as usize] = *x;
             }
-        }
-        if let Some(sim) = self.prepared.as_mut().and_then(|p| p.engine.as_deref_mut()) {
-            sim.set_finite_input_derivatives(&self.zeta_dot);
+            self.store_input_derivatives(&zeta_dot);
         }
         true
     }
@@ -508,20 +530,11 @@ impl Slave {
         if !self.edition.input_derivatives {
             return err("this FMI edition has no input derivatives (inputs are held over a step)".into());
         }
-        // As set_real: on error the derivatives before it stay set, and the engine gets what
-        // the slave holds either way (the inputs it reports are the road it applies).
-        let mut r = Ok(());
+        // As set_real: on error the derivatives before it stay set.
         for ((vr, order), x) in vrs.iter().zip(orders).zip(values) {
-            r = self.set_derivative(*vr, *order, *x);
-            if r.is_err() {
-                break;
-            }
+            self.set_derivative(*vr, *order, *x)?;
         }
-        if let Some(sim) = self.prepared.as_mut().and_then(|p| p.engine.as_mut()) {
-            sim.set_input_derivatives(&self.zeta_dot)
-                .map_err(|e| Error::new(e.to_string()))?;
-        }
-        r
+        Ok(())
     }
 
     /// One derivative of [`Slave::set_real_input_derivatives`], checked and stored.
@@ -543,7 +556,9 @@ impl Slave {
         if !x.is_finite() {
             return err(format!("derivative of {} = {x} is not a finite number", v.name));
         }
-        self.zeta_dot[k] = x;
+        let mut zeta_dot = self.inputs().zeta_dot;
+        zeta_dot[k] = x;
+        self.store_input_derivatives(&zeta_dot);
         Ok(())
     }
 
@@ -551,32 +566,11 @@ impl Slave {
     /// started to repeat in this step (logged once). An error with `failed` set means the
     /// integration failed and the instance cannot go on.
     pub fn do_step(&mut self, t_c: f64, h: f64) -> Result<Status> {
-        let step = check_step(t_c, h);
-        if step == Err(StepCheck::NotPositive) {
-            return err(format!("communicationStepSize = {h} must be a finite number > 0"));
-        }
         let tol = time_tolerance(self.time);
         if !t_c.is_finite() || (t_c - self.time).abs() > tol {
             return err(format!(
                 "currentCommunicationPoint = {t_c} does not match the FMU time {} (tolerance {tol:e} s)",
                 self.time
-            ));
-        }
-        if step == Err(StepCheck::BelowResolution) {
-            // The step would not advance time: a master would loop at a constant time.
-            return err(format!(
-                "communicationStepSize = {h} is below the resolution of the time {t_c} (t + h == t)"
-            ));
-        }
-        // The hold must not run the inputs out of range (a huge slope times the step).
-        let ends: [f64; NZETA] = std::array::from_fn(|k| self.zeta[k] + self.zeta_dot[k] * h);
-        if !all_finite(&ends) {
-            let k = ends.iter().position(|e| !e.is_finite()).unwrap_or(0);
-            return err(format!(
-                "input zeta_{} would reach {} at the end of the step (derivative {} m/s over h = {h} s)",
-                k + 1,
-                ends[k],
-                self.zeta_dot[k]
             ));
         }
         let Some(p) = self.prepared.as_mut() else {
@@ -585,9 +579,15 @@ impl Slave {
         let Some(sim) = p.engine.as_mut() else {
             return err("no integrator (internal error)".into());
         };
-        if let Err(e) = sim.do_step(h) {
-            self.last_step = Status::Error;
-            return Err(Error::failed(e.to_string()));
+        // The engine checks h and the inputs' hold, steps, holds the inputs to the new time
+        // and lets their slopes expire (FMI 2.0: derivatives are for the next step only).
+        match sim.do_step(h) {
+            Ok(()) => {}
+            Err(SimError::BadStep(m)) => return err(m),
+            Err(e) => {
+                self.last_step = Status::Error;
+                return Err(Error::failed(e.to_string()));
+            }
         }
         // A diverged integration (numerically absurd parameters or step size) ends the run
         // here instead of returning NaN outputs later. One output evaluation, no allocation.
@@ -597,15 +597,6 @@ impl Slave {
             return Err(Error::failed(format!(
                 "the integration from t = {t_c} over h = {h} s gave F = {F}: the parameters or the step size are numerically out of range"
             )));
-        }
-        // The hold ends at the new communication point: the inputs take their end values
-        // (the integrator advanced its own copy the same way) and the slopes expire until the
-        // master sets new ones (FMI 2.0: derivatives are for the next communication step).
-        let held = self.zeta_dot.iter().any(|&d| d != 0.0);
-        self.zeta = ends;
-        self.zeta_dot = [0.0; NZETA];
-        if held {
-            sim.set_finite_input_derivatives(&self.zeta_dot);
         }
         let mut status = Status::Ok;
         if sim.take_wrap() {
@@ -642,8 +633,9 @@ impl Slave {
             Some(s) => {
                 s.state = state;
                 s.cfg = self.cfg.clone();
-                s.zeta = self.zeta;
-                s.zeta_dot = self.zeta_dot;
+                let inputs = self.inputs();
+                s.zeta = inputs.zeta;
+                s.zeta_dot = inputs.zeta_dot;
                 s.t_start = self.t_start;
                 s.t_stop = self.t_stop;
                 s.time = self.time;
@@ -665,8 +657,8 @@ impl Slave {
             None => Some(Snapshot {
                 state,
                 cfg: self.cfg.clone(),
-                zeta: self.zeta,
-                zeta_dot: self.zeta_dot,
+                zeta: self.inputs().zeta,
+                zeta_dot: self.inputs().zeta_dot,
                 t_start: self.t_start,
                 t_stop: self.t_stop,
                 time: self.time,
@@ -722,6 +714,8 @@ impl Slave {
                         });
                     }
                 } else {
+                    // The engine may go with the prepared model: its inputs stay as set.
+                    self.pending = self.inputs();
                     let (model, calc) = match self.prepared.take() {
                         Some(p) if same_cfg => (p.model, p.calc),
                         other => {
@@ -779,8 +773,11 @@ impl Slave {
         self.cfg = s.cfg.clone();
         self.t_start = s.t_start;
         self.t_stop = s.t_stop;
-        self.zeta = s.zeta;
-        self.zeta_dot = s.zeta_dot;
+        // A restored engine was given s's inputs above; without one they wait here.
+        self.pending = Hold {
+            zeta: s.zeta,
+            zeta_dot: s.zeta_dot,
+        };
         self.time = s.time;
         self.last_step = s.last_step;
         Ok(())
@@ -790,36 +787,6 @@ impl Slave {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn all_finite_is_is_finite_for_every_value() {
-        let specials = [
-            0.0,
-            -0.0,
-            1.0,
-            -1.5e-300,
-            f64::MIN_POSITIVE,
-            5e-324,
-            f64::MAX,
-            f64::MIN,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NAN,
-            -f64::NAN,
-        ];
-        for a in specials {
-            for k in 0..NZETA {
-                for b in specials {
-                    let mut x = [a; NZETA];
-                    x[k] = b;
-                    let want = x.iter().all(|v| v.is_finite());
-                    assert_eq!(all_finite(&x), want, "{x:?}");
-                }
-            }
-        }
-        // Finite values whose sum would overflow are still finite.
-        assert!(all_finite(&[f64::MAX; NZETA]));
-    }
 
     #[test]
     fn the_input_batch_maps_value_references_as_the_table_does() {
