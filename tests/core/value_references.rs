@@ -129,3 +129,18 @@ fn the_list_only_ever_grew() {
         }
     }
 }
+
+/// FMI 3 declares the independent variable `time` at its own VR, outside the table: it is
+/// listed, so that no variable is ever given that VR.
+#[test]
+fn the_fmi3_time_vr_is_frozen() {
+    let listed: Vec<_> = committed()
+        .into_iter()
+        .filter(|(_, name, _, _)| name == "time")
+        .collect();
+    assert_eq!(listed.len(), 1, "{LIST} lists `time` once: {listed:?}");
+    assert_eq!(listed[0].3, kingpin::fmi::fmi3::TIME_VR, "{LIST}:{}", listed[0].0);
+    assert!(!variables::table()
+        .iter()
+        .any(|v| v.vr == kingpin::fmi::fmi3::TIME_VR));
+}
