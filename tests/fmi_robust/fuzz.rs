@@ -15,37 +15,13 @@
 
 use super::state_table::allowed;
 use super::support::*;
+use crate::fuzz_support::fmi::*;
+use crate::fuzz_support::Rng;
 use kingpin::fmi::exports::*;
 use kingpin::fmi::state_machine::State;
 use kingpin::fmi::variables::{table, Causality, VarType};
-use std::collections::{BTreeMap, BTreeSet};
 use std::ffi::{c_char, CString};
 use std::ptr;
-
-/// SplitMix64: small, fast, deterministic for a seed.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-    fn chance(&mut self, p: f64) -> bool {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64 <= p
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn pick<T: Copy>(&mut self, xs: &[T]) -> T {
-        xs[self.below(xs.len())]
-    }
-}
 
 const FUNCS: [&str; 30] = [
     "fmi2SetDebugLogging",
@@ -96,70 +72,33 @@ struct Slot {
     fmu: Fmu,
     /// FMU states handed out by this instance, with the state-machine state they hold.
     states: Vec<(fmi2FMUstate, State)>,
-    /// The last calls on this instance with their arguments and statuses.
-    history: Vec<String>,
+    history: History,
     /// Whether error messages are expected (None after a refused fmi2SetDebugLogging, which
     /// may have applied some categories).
     errors_logged: Option<bool>,
-}
-
-#[derive(Default)]
-pub struct Stats {
-    pub calls: u64,
-    pub by_status: [u64; 6],
-    pub instances: u64,
-    pub refused_instantiations: u64,
-    pub panics: u64,
-    pub forced: u64,
-    pub covered: BTreeSet<(&'static str, &'static str)>,
-    pub ok_by_func: BTreeMap<&'static str, u64>,
-    pub max_time: f64,
 }
 
 struct Fuzzer {
     rng: Rng,
     slots: Vec<Slot>,
     /// Serialized states seen, with the state they hold.
-    blobs: Vec<(Vec<u8>, State)>,
+    blobs: Blobs<State>,
     stats: Stats,
-    real_vrs: Vec<u32>,
-    int_vrs: Vec<u32>,
+    vrs: ValueRefs,
     junk: Box<[u64; 16]>,
     next_name: u64,
     /// Arguments of the current call, for the history printed when a check fails.
     note: String,
 }
 
-fn start_of(vr: u32) -> Option<(f64, Causality)> {
-    table()
-        .iter()
-        .find(|v| v.vr == vr)
-        .map(|v| (v.start.unwrap_or(0.0), v.causality))
-}
-
-fn state_label(s: State) -> &'static str {
-    s.name()
-}
-
 impl Fuzzer {
     fn new(seed: u64) -> Fuzzer {
-        let real_vrs = table()
-            .iter()
-            .filter(|v| v.ty == VarType::Real)
-            .map(|v| v.vr)
-            .collect();
-        let int_vrs = table()
-            .iter()
-            .filter(|v| v.ty == VarType::Integer)
-            .map(|v| v.vr)
-            .collect();
         Fuzzer {
-            rng: Rng(seed),
+            rng: Rng::new(seed),
             slots: Vec::new(),
-            blobs: Vec::new(),
+            blobs: Blobs::new(),
             stats: Stats::default(),
-            real_vrs,
-            int_vrs,
+            vrs: ValueRefs::from_table(&[]),
             junk: Box::new([0u64; 16]),
             next_name: 0,
             note: String::new(),
@@ -167,132 +106,33 @@ impl Fuzzer {
     }
 
     fn vrs(&mut self, ty: VarType) -> Vec<u32> {
-        let n = self.rng.pick(&[0usize, 1, 1, 1, 2, 3, 6, 12]);
-        (0..n)
-            .map(|_| {
-                let r = self.rng.unit();
-                let (own, other) = match ty {
-                    VarType::Real => (&self.real_vrs, &self.int_vrs),
-                    // (Booleans are not fuzzed: fmi_nonlinear covers their get/set.)
-                    VarType::Integer | VarType::Boolean => (&self.int_vrs, &self.real_vrs),
-                };
-                if r < 0.75 {
-                    own[(self.rng.next() % own.len() as u64) as usize]
-                } else if r < 0.85 {
-                    other[(self.rng.next() % other.len() as u64) as usize]
-                } else if r < 0.95 {
-                    self.rng.below(2100) as u32
-                } else {
-                    self.rng.next() as u32
-                }
-            })
-            .collect()
+        let v = &self.vrs;
+        match ty {
+            VarType::Real => value_refs(&mut self.rng, &v.real, &v.integer),
+            // (Booleans are not fuzzed: fmi_nonlinear covers their get/set.)
+            VarType::Integer | VarType::Boolean => value_refs(&mut self.rng, &v.integer, &v.real),
+        }
     }
 
     fn real_for(&mut self, vr: u32) -> f64 {
-        let r = self.rng.unit();
-        match start_of(vr) {
-            Some((_, Causality::Input)) if r < 0.8 => 0.05 * (2.0 * self.rng.unit() - 1.0),
-            Some((s, _)) if r < 0.7 => s * (0.5 + 1.5 * self.rng.unit()),
-            _ => {
-                let random = f64::from_bits(self.rng.next());
-                self.rng.pick(&[
-                    0.0,
-                    -0.0,
-                    1.0,
-                    -1.0,
-                    2.0,
-                    1e-300,
-                    -1e-300,
-                    1e300,
-                    f64::MIN_POSITIVE,
-                    f64::NAN,
-                    f64::INFINITY,
-                    f64::NEG_INFINITY,
-                    random,
-                ])
-            }
-        }
-    }
-
-    fn int_for(&mut self) -> i32 {
-        if self.rng.chance(0.8) {
-            self.rng.pick(&[1, 1, 2, 2, 3, 4, 0, 8])
-        } else {
-            let random = self.rng.next() as i32;
-            self.rng.pick(&[-1, 9, i32::MIN, i32::MAX, random])
-        }
-    }
-
-    /// A pointer or NULL (3 %) for an array argument.
-    fn maybe_null<T>(&mut self, v: &[T]) -> *const T {
-        if self.rng.chance(0.03) {
-            ptr::null()
-        } else {
-            v.as_ptr()
-        }
+        real_for(&mut self.rng, vr)
     }
 
     /// A state pointer for `slot`: its own (mostly), NULL, another instance's, or junk.
     fn state_arg(&mut self, slot: usize) -> (fmi2FMUstate, bool) {
-        let own = &self.slots[slot].states;
-        let r = self.rng.unit();
-        if r < 0.8 && !own.is_empty() {
-            (own[self.rng.below(own.len())].0, true)
-        } else if r < 0.87 {
-            (ptr::null_mut(), false)
-        } else if r < 0.94 {
-            let others: Vec<fmi2FMUstate> = self
-                .slots
-                .iter()
-                .enumerate()
-                .filter(|(i, _)| *i != slot)
-                .flat_map(|(_, s)| s.states.iter().map(|x| x.0))
-                .collect();
-            if others.is_empty() {
-                (ptr::null_mut(), false)
-            } else {
-                (others[self.rng.below(others.len())], false)
-            }
-        } else if r < 0.97 {
-            (self.junk.as_mut_ptr() as fmi2FMUstate, false)
-        } else {
-            ((16 + 8 * self.rng.below(1 << 20)) as fmi2FMUstate, false)
-        }
+        let others: Vec<fmi2FMUstate> = self
+            .slots
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| *i != slot)
+            .flat_map(|(_, s)| s.states.iter().map(|x| x.0))
+            .collect();
+        let junk = self.junk.as_mut_ptr() as fmi2FMUstate;
+        state_arg(&mut self.rng, &self.slots[slot].states, &others, junk)
     }
 
-    fn blob(&mut self) -> (Vec<u8>, Option<State>) {
-        if self.blobs.is_empty() || self.rng.chance(0.05) {
-            let n = self.rng.below(700);
-            return ((0..n).map(|_| self.rng.next() as u8).collect(), None);
-        }
-        let (mut b, st) = self.blobs[self.rng.below(self.blobs.len())].clone();
-        match self.rng.below(6) {
-            0 | 1 => (b, Some(st)),
-            2 => {
-                let n = self.rng.below(b.len());
-                b.truncate(n);
-                (b, None)
-            }
-            3 => {
-                for _ in 0..1 + self.rng.below(4) {
-                    let i = self.rng.below(b.len());
-                    b[i] ^= 1 << self.rng.below(8);
-                }
-                (b, None)
-            }
-            4 => {
-                for _ in 0..1 + self.rng.below(16) {
-                    b.push(self.rng.next() as u8);
-                }
-                (b, None)
-            }
-            _ => {
-                let i = self.rng.below(b.len());
-                b[i] = self.rng.next() as u8;
-                (b, None)
-            }
-        }
+    fn maybe_null<T>(&mut self, v: &[T]) -> *const T {
+        maybe_null(&mut self.rng, v)
     }
 
     fn instantiate(&mut self) {
@@ -359,7 +199,7 @@ impl Fuzzer {
         self.slots.push(Slot {
             fmu,
             states: Vec::new(),
-            history: Vec::new(),
+            history: History::default(),
             errors_logged: Some(true),
         });
     }
@@ -428,24 +268,13 @@ impl Fuzzer {
         self.note.clear();
         let (s, next) = self.call(func, slot, false);
         let sl = &mut self.slots[slot];
-        if sl.history.len() >= 400 {
-            sl.history.drain(..200);
-        }
         sl.history
             .push(format!("{func}({}) in {before:?} -> {s}", self.note));
         let history = &sl.history;
         let after = sl.fmu.state();
         let log = sl.fmu.log.take();
-        self.stats.calls += 1;
-        self.stats.by_status[s.clamp(0, 5) as usize] += 1;
-        self.stats.covered.insert((func, state_label(before)));
-        let ctx = || {
-            let from = history.len().saturating_sub(40);
-            format!(
-                "{func} in {before:?} -> {s}, now {after:?}; log {log:?}\nlast calls on this instance:\n  {}",
-                history[from..].join("\n  ")
-            )
-        };
+        self.stats.count(func, before.name(), s);
+        let ctx = || context(func, &before, s, &after, &log, history);
         assert!((0..=3).contains(&s), "invalid status: {}", ctx());
         let name = sl.fmu.name.to_str().unwrap();
         assert!(
@@ -493,7 +322,6 @@ impl Fuzzer {
         }
         match s {
             OK => {
-                *self.stats.ok_by_func.entry(func).or_default() += 1;
                 let expected = next.unwrap_or(before);
                 assert_eq!(after, expected, "wrong transition: {}", ctx());
             }
@@ -626,12 +454,7 @@ impl Fuzzer {
                         out.as_mut_ptr()
                     };
                     let s = fmi2GetReal(c, self.maybe_null(&v), v.len(), p);
-                    // Every value is finite, except a bump-stop gap's +inf ("no stop").
-                    let fine = |(vr, x): (&u32, &f64)| {
-                        x.is_finite()
-                            || (*x == f64::INFINITY && name_of(*vr).is_some_and(|n| n.starts_with("gap_")))
-                    };
-                    if s == OK && !v.iter().zip(&out).all(fine) {
+                    if s == OK && !v.iter().zip(&out).all(|(&r, &x)| valid_real_output(r, x)) {
                         let f = &self.slots[slot].fmu;
                         let names: Vec<&str> = table()
                             .iter()
@@ -655,7 +478,7 @@ impl Fuzzer {
                         panic!(
                             "fmi2GetReal returned {out:?} for {v:?} in {:?}; parameters {params:?} {ints:?}; last calls on this instance:\n  {}",
                             f.state(),
-                            h[h.len().saturating_sub(60)..].join("\n  ")
+                            h.last(60)
                         );
                     }
                     (s, None)
@@ -697,7 +520,7 @@ impl Fuzzer {
                 }
                 "fmi2SetInteger" => {
                     let v = self.vrs(VarType::Integer);
-                    let x: Vec<i32> = v.iter().map(|_| self.int_for()).collect();
+                    let x: Vec<i32> = v.iter().map(|_| int_for(&mut self.rng)).collect();
                     self.note = format!("{v:?}, {x:?}");
                     (
                         fmi2SetInteger(c, self.maybe_null(&v), v.len(), self.maybe_null(&x)),
@@ -799,18 +622,13 @@ impl Fuzzer {
                     let s = fmi2SerializeFMUstate(c, st, p, n);
                     if s == OK {
                         let b: Vec<u8> = buf.iter().map(|&x| x as u8).collect();
-                        let entry = (b, target.expect("serialized a state the instance handed out"));
-                        if self.blobs.len() < 8 {
-                            self.blobs.push(entry);
-                        } else {
-                            let i = self.rng.below(8);
-                            self.blobs[i] = entry;
-                        }
+                        let holds = target.expect("serialized a state the instance handed out");
+                        self.blobs.keep(&mut self.rng, b, holds);
                     }
                     (s, None)
                 }
                 "fmi2DeSerializeFMUstate" => {
-                    let (b, holds) = self.blob();
+                    let (b, holds) = self.blobs.pick(&mut self.rng);
                     let (mut st, _) = if self.rng.chance(0.6) {
                         (ptr::null_mut(), false)
                     } else {
@@ -826,9 +644,7 @@ impl Fuzzer {
                     let sl = &mut self.slots[slot];
                     if s == OK {
                         // A mutated blob that still passes every check holds what its header says.
-                        let held = holds.unwrap_or_else(|| {
-                            State::from_bit(u32::from_le_bytes(b[20..24].try_into().unwrap())).unwrap()
-                        });
+                        let held = holds.unwrap_or_else(|| State::from_bit(state_code(&b)).unwrap());
                         match sl.states.iter_mut().find(|x| x.0 == st) {
                             Some(x) => x.1 = held,
                             None => {
@@ -965,59 +781,23 @@ impl Fuzzer {
     }
 }
 
-/// Longest a single call may take before the fuzzer calls it a hang (a hang in the host
-/// process is as bad as a crash; the eigenvalue solvers once looped forever).
-const HANG_SECONDS: u64 = 60;
-
 pub fn run(seed: u64, calls: u64) -> Stats {
-    use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-    use std::sync::Arc;
     quiet_injected_panics();
-    let progress = Arc::new(AtomicU64::new(0));
-    let done = Arc::new(AtomicBool::new(false));
-    let watchdog = {
-        let (progress, done) = (progress.clone(), done.clone());
-        std::thread::spawn(move || {
-            let (mut last, mut still) = (u64::MAX, 0);
-            while !done.load(Ordering::Relaxed) {
-                std::thread::sleep(std::time::Duration::from_millis(200));
-                let now = progress.load(Ordering::Relaxed);
-                still = if now == last { still + 1 } else { 0 };
-                last = now;
-                if still * 200 > HANG_SECONDS * 1000 {
-                    eprintln!("fuzz seed {seed}: call {now} has not returned for {HANG_SECONDS} s: hang");
-                    std::process::abort();
-                }
-            }
-        })
-    };
-    let mut f = Fuzzer::new(seed);
-    while f.stats.calls < calls {
-        f.step();
-        progress.store(f.stats.calls, Ordering::Relaxed);
-    }
-    let stats = f.finish();
-    done.store(true, Ordering::Relaxed);
-    watchdog.join().unwrap();
-    stats
+    watched(&format!("fmi2 fuzz seed {seed}"), |progress| {
+        let mut f = Fuzzer::new(seed);
+        while f.stats.calls < calls {
+            f.step();
+            progress(f.stats.calls);
+        }
+        f.finish()
+    })
 }
 
+/// Every (function, state) pair of the table.
+const PAIRS: usize = FUNCS.len() * 8;
+
 fn report(seed: u64, s: &Stats) {
-    eprintln!(
-        "fuzz seed {seed}: {} calls, {} instances ({} refused instantiations), {} injected panics, {} forced states; \
-         status OK {} / Warning {} / Discard {} / Error {}; {} (function, state) pairs covered; max FMU time {:.3e} s",
-        s.calls,
-        s.instances,
-        s.refused_instantiations,
-        s.panics,
-        s.forced,
-        s.by_status[0],
-        s.by_status[1],
-        s.by_status[2],
-        s.by_status[3],
-        s.covered.len(),
-        s.max_time
-    );
+    eprintln!("{}", s.summary("fmi2 fuzz", seed, PAIRS));
 }
 
 #[test]
@@ -1034,10 +814,7 @@ fn fuzz_short() {
                     | "fmi2GetStringStatus"
                     | "fmi2CancelStep"
             ) {
-                assert!(
-                    s.ok_by_func.get(f).copied().unwrap_or(0) > 0,
-                    "seed {seed}: {f} never succeeded"
-                );
+                assert!(s.ok(f) > 0, "seed {seed}: {f} never succeeded");
             }
         }
         for st in [
@@ -1063,17 +840,11 @@ fn fuzz_short() {
 #[test]
 #[ignore]
 fn fuzz_long() {
-    let calls = std::env::var("KINGPIN_FUZZ_CALLS")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(1_000_000);
-    let seed = std::env::var("KINGPIN_FUZZ_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(1);
+    let (calls, seed) = long_run_size();
     let t0 = std::time::Instant::now();
     let s = run(seed, calls);
     report(seed, &s);
+    eprintln!("{}", s.per_function());
     eprintln!(
         "fuzz_long: {} calls in {:.1} s, 0 crashes",
         s.calls,
@@ -1099,9 +870,4 @@ fn sanitizer_control_double_free() {
         fmi2FreeInstance(fmu.c);
     }
     std::mem::forget(fmu);
-}
-
-/// The name of the variable with value reference `vr`.
-fn name_of(vr: u32) -> Option<&'static str> {
-    table().iter().find(|v| v.vr == vr).map(|v| &*v.name)
 }

@@ -266,25 +266,7 @@ pub fn drive(fmu: &Fmu, source: i32, n0: usize, n: usize, h: f64) -> Vec<u64> {
     bits
 }
 
-/// Silences the default panic message for panics injected on purpose (payload starting with
-/// "injected panic"); every other panic is reported as usual.
-pub fn quiet_injected_panics() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        let default = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
-            let p = info.payload();
-            let msg = p
-                .downcast_ref::<&str>()
-                .copied()
-                .or_else(|| p.downcast_ref::<String>().map(|s| s.as_str()))
-                .unwrap_or("");
-            if !msg.starts_with("injected panic") {
-                default(info);
-            }
-        }));
-    });
-}
+pub use crate::fuzz_support::fmi::quiet_injected_panics;
 
 /// fmi2GetFMUstate that must succeed and hand out a state.
 pub fn get_state(fmu: &Fmu) -> fmi2FMUstate {

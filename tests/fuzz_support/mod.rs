@@ -1,7 +1,10 @@
-//! What the fuzz tests share: the crate's own SplitMix64 as a cheap deterministic stream, and the
-//! environment knobs of the long runs (case count and seed).
+//! What the fuzz tests share: the crate's own SplitMix64 as a cheap deterministic stream, the
+//! environment knobs of the long runs (case count and seed) and, in [`fmi`], the edition-neutral
+//! parts of the FMI 2 and FMI 3 state-machine fuzzers.
 #![allow(dead_code)]
 use kingpin::realize::prng::SplitMix64;
+
+pub mod fmi;
 
 pub struct Rng(SplitMix64);
 
@@ -16,7 +19,15 @@ impl Rng {
     pub fn below(&mut self, n: usize) -> usize {
         (self.next() % n.max(1) as u64) as usize
     }
-    pub fn pick<'a>(&mut self, xs: &[&'a str]) -> &'a str {
+    /// Uniform in [0, 1): the top 53 bits.
+    pub fn unit(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    /// True with probability `p` (about: u <= p).
+    pub fn chance(&mut self, p: f64) -> bool {
+        self.unit() <= p
+    }
+    pub fn pick<T: Copy>(&mut self, xs: &[T]) -> T {
         xs[self.below(xs.len())]
     }
 }

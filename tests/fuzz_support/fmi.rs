@@ -1,0 +1,385 @@
+//! The edition-neutral parts of the FMI state-machine fuzzers (`tests/fmi_robust/fuzz.rs` for
+//! FMI 2, `tests/fmi3/fuzz.rs` for FMI 3). Both editions are one binary over one variable table
+//! and one serialized-state format, so the random arguments, the FMU-state handles and blobs,
+//! the coverage counters, the call history shown by a failing check, the hang watchdog and the
+//! quiet hook for injected panics are the same; the calls, the state table and the transitions
+//! stay with each edition.
+
+use super::Rng;
+use kingpin::fmi::variables::{table, Causality, VarType};
+use std::collections::{BTreeMap, BTreeSet};
+use std::ffi::c_void;
+use std::fmt::Debug;
+use std::ptr;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::Arc;
+
+/// An FMU-state pointer of either edition (`fmi2FMUstate` and `fmi3FMUState` are `void*`).
+pub type Handle = *mut c_void;
+
+/// KINGPIN_FUZZ_CALLS (default 1e6) and KINGPIN_FUZZ_SEED (default 1) of the long runs.
+pub fn long_run_size() -> (u64, u64) {
+    (
+        super::env_u64("KINGPIN_FUZZ_CALLS", 1_000_000),
+        super::env_u64("KINGPIN_FUZZ_SEED", 1),
+    )
+}
+
+// Arguments.
+
+/// The value references of each type in the variable table, plus an edition's own extra Real
+/// ones (FMI 3's `time`).
+pub struct ValueRefs {
+    pub real: Vec<u32>,
+    pub integer: Vec<u32>,
+    pub boolean: Vec<u32>,
+}
+
+impl ValueRefs {
+    pub fn from_table(extra_real: &[u32]) -> ValueRefs {
+        let of = |ty: VarType| -> Vec<u32> { table().iter().filter(|v| v.ty == ty).map(|v| v.vr).collect() };
+        let mut real = extra_real.to_vec();
+        real.extend(of(VarType::Real));
+        ValueRefs {
+            real,
+            integer: of(VarType::Integer),
+            boolean: of(VarType::Boolean),
+        }
+    }
+}
+
+/// 0 to 12 value references: mostly from `own`, some from `other` (a type mismatch), some
+/// small numbers (mostly unknown) and some random ones.
+pub fn value_refs(rng: &mut Rng, own: &[u32], other: &[u32]) -> Vec<u32> {
+    let n = rng.pick(&[0usize, 1, 1, 1, 2, 3, 6, 12]);
+    (0..n)
+        .map(|_| {
+            let r = rng.unit();
+            if r < 0.75 {
+                own[(rng.next() % own.len() as u64) as usize]
+            } else if r < 0.85 {
+                other[(rng.next() % other.len() as u64) as usize]
+            } else if r < 0.95 {
+                rng.below(2100) as u32
+            } else {
+                rng.next() as u32
+            }
+        })
+        .collect()
+}
+
+fn start_of(vr: u32) -> Option<(f64, Causality)> {
+    table()
+        .iter()
+        .find(|v| v.vr == vr)
+        .map(|v| (v.start.unwrap_or(0.0), v.causality))
+}
+
+/// The name of the variable with value reference `vr`.
+pub fn name_of(vr: u32) -> Option<&'static str> {
+    table().iter().find(|v| v.vr == vr).map(|v| &*v.name)
+}
+
+/// A value to set `vr` to: mostly a small input or a scaled start value, else a special one
+/// (signed zeros, ±1, 2, tiny, huge, NaN, ±Inf, random bits).
+pub fn real_for(rng: &mut Rng, vr: u32) -> f64 {
+    let r = rng.unit();
+    match start_of(vr) {
+        Some((_, Causality::Input)) if r < 0.8 => 0.05 * (2.0 * rng.unit() - 1.0),
+        Some((s, _)) if r < 0.7 => s * (0.5 + 1.5 * rng.unit()),
+        _ => {
+            let random = f64::from_bits(rng.next());
+            rng.pick(&[
+                0.0,
+                -0.0,
+                1.0,
+                -1.0,
+                2.0,
+                1e-300,
+                -1e-300,
+                1e300,
+                f64::MIN_POSITIVE,
+                f64::NAN,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                random,
+            ])
+        }
+    }
+}
+
+/// An Integer value: mostly a valid choice of the FMU's enumerations, else out of range.
+pub fn int_for(rng: &mut Rng) -> i32 {
+    if rng.chance(0.8) {
+        rng.pick(&[1, 1, 2, 2, 3, 4, 0, 8])
+    } else {
+        let random = rng.next() as i32;
+        rng.pick(&[-1, 9, i32::MIN, i32::MAX, random])
+    }
+}
+
+/// The array or (3 %) NULL, for an input array argument.
+pub fn maybe_null<T>(rng: &mut Rng, v: &[T]) -> *const T {
+    if rng.chance(0.03) {
+        ptr::null()
+    } else {
+        v.as_ptr()
+    }
+}
+
+/// The array or (3 %) NULL, for an output argument.
+pub fn out_or_null<T>(rng: &mut Rng, v: &mut [T]) -> *mut T {
+    if rng.chance(0.03) {
+        ptr::null_mut()
+    } else {
+        v.as_mut_ptr()
+    }
+}
+
+/// What a successful get of a Real may return: a finite number, or +inf for a bump-stop gap
+/// (its "no stop" value).
+pub fn valid_real_output(vr: u32, x: f64) -> bool {
+    x.is_finite() || (x == f64::INFINITY && name_of(vr).is_some_and(|n| n.starts_with("gap_")))
+}
+
+// FMU states.
+
+/// An FMU-state argument for an instance that handed out `own` (each with what it holds):
+/// mostly one of its own, else NULL, another instance's (`others`), the junk buffer `junk` or a
+/// wild address. Returns the pointer and whether it is the instance's own.
+pub fn state_arg<T>(rng: &mut Rng, own: &[(Handle, T)], others: &[Handle], junk: Handle) -> (Handle, bool) {
+    let r = rng.unit();
+    if r < 0.8 && !own.is_empty() {
+        (own[rng.below(own.len())].0, true)
+    } else if r < 0.87 {
+        (ptr::null_mut(), false)
+    } else if r < 0.94 {
+        if others.is_empty() {
+            (ptr::null_mut(), false)
+        } else {
+            (others[rng.below(others.len())], false)
+        }
+    } else if r < 0.97 {
+        (junk, false)
+    } else {
+        ((16 + 8 * rng.below(1 << 20)) as Handle, false)
+    }
+}
+
+/// What `h` holds, if `own` has it.
+pub fn held<T: Copy>(own: &[(Handle, T)], h: Handle) -> Option<T> {
+    own.iter().find(|x| x.0 == h).map(|x| x.1)
+}
+
+/// Serialized states seen (at most 8), with what each holds.
+pub struct Blobs<T>(Vec<(Vec<u8>, T)>);
+
+impl<T: Clone> Blobs<T> {
+    pub fn new() -> Blobs<T> {
+        Blobs(Vec::new())
+    }
+
+    pub fn keep(&mut self, rng: &mut Rng, bytes: Vec<u8>, holds: T) {
+        if self.0.len() < 8 {
+            self.0.push((bytes, holds));
+        } else {
+            let i = rng.below(8);
+            self.0[i] = (bytes, holds);
+        }
+    }
+
+    /// Bytes to deserialize and what they hold: a blob seen as it is, or mutated (truncated, bits
+    /// flipped, bytes appended or replaced) or random bytes, which hold nothing known.
+    pub fn pick(&self, rng: &mut Rng) -> (Vec<u8>, Option<T>) {
+        if self.0.is_empty() || rng.chance(0.05) {
+            let n = rng.below(700);
+            return ((0..n).map(|_| rng.next() as u8).collect(), None);
+        }
+        let (mut b, holds) = self.0[rng.below(self.0.len())].clone();
+        match rng.below(6) {
+            0 | 1 => return (b, Some(holds)),
+            2 => {
+                let n = rng.below(b.len());
+                b.truncate(n);
+            }
+            3 => {
+                for _ in 0..1 + rng.below(4) {
+                    let i = rng.below(b.len());
+                    b[i] ^= 1 << rng.below(8);
+                }
+            }
+            4 => {
+                for _ in 0..1 + rng.below(16) {
+                    b.push(rng.next() as u8);
+                }
+            }
+            _ => {
+                let i = rng.below(b.len());
+                b[i] = rng.next() as u8;
+            }
+        }
+        (b, None)
+    }
+}
+
+/// The state-machine code in the header of a serialized state (bytes 20..24, see
+/// `src/fmi/fmu_state.rs`), for a mutated blob the FMU accepted.
+pub fn state_code(blob: &[u8]) -> u32 {
+    u32::from_le_bytes(blob[20..24].try_into().expect("a header"))
+}
+
+// Checks and coverage.
+
+/// The last calls on one instance with their arguments and statuses, shown when a check fails.
+#[derive(Default)]
+pub struct History(Vec<String>);
+
+impl History {
+    pub fn push(&mut self, line: String) {
+        if self.0.len() >= 400 {
+            self.0.drain(..200);
+        }
+        self.0.push(line);
+    }
+
+    pub fn last(&self, n: usize) -> String {
+        self.0[self.0.len().saturating_sub(n)..].join("\n  ")
+    }
+}
+
+/// What a failing check prints: the call, the states around it, the log and the history.
+pub fn context(
+    func: &str,
+    before: &dyn Debug,
+    status: i32,
+    after: &dyn Debug,
+    log: &dyn Debug,
+    history: &History,
+) -> String {
+    format!(
+        "{func} in {before:?} -> {status}, now {after:?}; log {log:?}\nlast calls on this instance:\n  {}",
+        history.last(40)
+    )
+}
+
+#[derive(Default)]
+pub struct Stats {
+    pub calls: u64,
+    pub by_status: [u64; 6],
+    pub instances: u64,
+    pub refused_instantiations: u64,
+    pub panics: u64,
+    pub forced: u64,
+    /// The (function, state) pairs called.
+    pub covered: BTreeSet<(&'static str, &'static str)>,
+    /// Per function, the calls by status (index = status).
+    pub by_func: BTreeMap<&'static str, [u64; 6]>,
+    pub max_time: f64,
+}
+
+impl Stats {
+    /// One call of `func` in `state` that returned `status`.
+    pub fn count(&mut self, func: &'static str, state: &'static str, status: i32) {
+        let k = status.clamp(0, 5) as usize;
+        self.calls += 1;
+        self.by_status[k] += 1;
+        self.covered.insert((func, state));
+        self.by_func.entry(func).or_default()[k] += 1;
+    }
+
+    /// How often `func` returned OK.
+    pub fn ok(&self, func: &str) -> u64 {
+        self.by_func.get(func).map_or(0, |s| s[0])
+    }
+
+    /// One line: instances, panics, forced states, statuses, coverage.
+    pub fn summary(&self, label: &str, seed: u64, pairs: usize) -> String {
+        let other = self.by_status[4] + self.by_status[5];
+        format!(
+            "{label} seed {seed}: {} calls, {} instances ({} refused instantiations), {} injected panics, {} forced states; \
+             status OK {} / Warning {} / Discard {} / Error {}{}; {} of {pairs} (function, state) pairs covered; max FMU time {:.3e} s",
+            self.calls,
+            self.instances,
+            self.refused_instantiations,
+            self.panics,
+            self.forced,
+            self.by_status[0],
+            self.by_status[1],
+            self.by_status[2],
+            self.by_status[3],
+            if other > 0 { format!(" / other {other}") } else { String::new() },
+            self.covered.len(),
+            self.max_time
+        )
+    }
+
+    /// One line per function: its calls, statuses and the states it was called in.
+    pub fn per_function(&self) -> String {
+        self.by_func
+            .iter()
+            .map(|(f, s)| {
+                let states = self.covered.iter().filter(|(g, _)| g == f).count();
+                format!(
+                    "  {f:<38} {:>8} calls: OK {} / Warning {} / Discard {} / Error {}; in {states} states",
+                    s.iter().sum::<u64>(),
+                    s[0],
+                    s[1],
+                    s[2],
+                    s[3]
+                )
+            })
+            .collect::<Vec<_>>()
+            .join("\n")
+    }
+}
+
+/// Longest a single call may take before the fuzzer calls it a hang (a hang in the host
+/// process is as bad as a crash; the eigenvalue solvers once looped forever).
+pub const HANG_SECONDS: u64 = 60;
+
+/// Runs `body`, which reports how many calls it has made through its argument; aborts the
+/// process when that count stands still for [`HANG_SECONDS`].
+pub fn watched<R>(label: &str, body: impl FnOnce(&dyn Fn(u64)) -> R) -> R {
+    let progress = Arc::new(AtomicU64::new(0));
+    let done = Arc::new(AtomicBool::new(false));
+    let watchdog = {
+        let (progress, done, label) = (progress.clone(), done.clone(), label.to_string());
+        std::thread::spawn(move || {
+            let (mut last, mut still) = (u64::MAX, 0);
+            while !done.load(Ordering::Relaxed) {
+                std::thread::sleep(std::time::Duration::from_millis(200));
+                let now = progress.load(Ordering::Relaxed);
+                still = if now == last { still + 1 } else { 0 };
+                last = now;
+                if still * 200 > HANG_SECONDS * 1000 {
+                    eprintln!("{label}: call {now} has not returned for {HANG_SECONDS} s: hang");
+                    std::process::abort();
+                }
+            }
+        })
+    };
+    let r = body(&|n| progress.store(n, Ordering::Relaxed));
+    done.store(true, Ordering::Relaxed);
+    watchdog.join().unwrap();
+    r
+}
+
+/// Silences the default panic message for panics injected on purpose (payload starting with
+/// "injected panic"); every other panic is reported as usual.
+pub fn quiet_injected_panics() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let default = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            let p = info.payload();
+            let msg = p
+                .downcast_ref::<&str>()
+                .copied()
+                .or_else(|| p.downcast_ref::<String>().map(|s| s.as_str()))
+                .unwrap_or("");
+            if !msg.starts_with("injected panic") {
+                default(info);
+            }
+        }));
+    });
+}
