@@ -5,6 +5,8 @@
 #[path = "fmi3/support.rs"]
 mod support;
 
+#[path = "fmi3/calls.rs"]
+mod calls;
 #[path = "fmi3/equivalence.rs"]
 mod equivalence;
 #[path = "fmi3/robust.rs"]

@@ -14,15 +14,21 @@
 //! derivatives, dependencies) are allowed by the table and then fail with their reason, not
 //! with "Illegal call sequence".
 //!
+//! The other functions are covered too: the standard's rows for fmi3Get{VariableType} and
+//! fmi3Set{VariableType} hold for every variable type ([`SAME_ROW`]); the Model Exchange and
+//! Scheduled Execution functions are never allowed in a Co-Simulation instance
+//! ([`OTHER_INTERFACE`]); the clock functions ([`CLOCKS`]) are refused in every state, as the FMU
+//! has no clocks. [`expect`] says what each call must do; the fuzzer (`fuzz.rs`) uses it too.
+//!
 //! ConfigurationMode, ReconfigurationMode, EventMode and IntermediateUpdateMode are never
 //! entered by this FMU; the test forces them on the instance so that their columns are checked.
 
+use super::calls::valid_call;
 use super::support::*;
 use kingpin::fmi::fmi3::exports::*;
 use kingpin::fmi::fmi3::state_machine::State;
-use std::ptr;
 
-const STATES: [State; 8] = [
+pub const STATES: [State; 8] = [
     State::Instantiated,
     State::InitializationMode,
     State::StepMode,
@@ -33,7 +39,8 @@ const STATES: [State; 8] = [
     State::IntermediateUpdateMode,
 ];
 
-fn state_name(s: State) -> &'static str {
+/// Name of a state as the test expects to see it in messages (independent of `State::name`).
+pub fn state_name(s: State) -> &'static str {
     match s {
         State::Instantiated => "Instantiated",
         State::InitializationMode => "InitializationMode",
@@ -78,22 +85,127 @@ const TABLE: [(&str, &str); 27] = [
     ("fmi3UpdateDiscreteStates", "- - - - - - x -"),
 ];
 
+/// Functions whose row is another's: §2.2.6.2 has one fmi3Get{VariableType} and one
+/// fmi3Set{VariableType} for all types, the adjoint derivative is allowed where the directional
+/// one is, and fmi3GetVariableDependencies where fmi3GetNumberOfVariableDependencies is.
+pub const SAME_ROW: [(&str, &str); 22] = [
+    ("fmi3GetFloat32", "fmi3GetFloat64"),
+    ("fmi3GetInt8", "fmi3GetFloat64"),
+    ("fmi3GetUInt8", "fmi3GetFloat64"),
+    ("fmi3GetInt16", "fmi3GetFloat64"),
+    ("fmi3GetUInt16", "fmi3GetFloat64"),
+    ("fmi3GetUInt32", "fmi3GetFloat64"),
+    ("fmi3GetInt64", "fmi3GetFloat64"),
+    ("fmi3GetUInt64", "fmi3GetFloat64"),
+    ("fmi3GetString", "fmi3GetFloat64"),
+    ("fmi3GetBinary", "fmi3GetFloat64"),
+    ("fmi3SetFloat32", "fmi3SetFloat64"),
+    ("fmi3SetInt8", "fmi3SetFloat64"),
+    ("fmi3SetUInt8", "fmi3SetFloat64"),
+    ("fmi3SetInt16", "fmi3SetFloat64"),
+    ("fmi3SetUInt16", "fmi3SetFloat64"),
+    ("fmi3SetUInt32", "fmi3SetFloat64"),
+    ("fmi3SetInt64", "fmi3SetFloat64"),
+    ("fmi3SetUInt64", "fmi3SetFloat64"),
+    ("fmi3SetString", "fmi3SetFloat64"),
+    ("fmi3SetBinary", "fmi3SetFloat64"),
+    ("fmi3GetAdjointDerivative", "fmi3GetDirectionalDerivative"),
+    (
+        "fmi3GetVariableDependencies",
+        "fmi3GetNumberOfVariableDependencies",
+    ),
+];
+
+/// Functions of Model Exchange ("This function can only be called in Model Exchange") and of
+/// Scheduled Execution: never allowed in a Co-Simulation instance.
+pub const OTHER_INTERFACE: [&str; 11] = [
+    "fmi3EnterContinuousTimeMode",
+    "fmi3CompletedIntegratorStep",
+    "fmi3SetTime",
+    "fmi3SetContinuousStates",
+    "fmi3GetContinuousStateDerivatives",
+    "fmi3GetEventIndicators",
+    "fmi3GetContinuousStates",
+    "fmi3GetNominalsOfContinuousStates",
+    "fmi3GetNumberOfEventIndicators",
+    "fmi3GetNumberOfContinuousStates",
+    "fmi3ActivateModelPartition",
+];
+
+/// The clock functions. The FMU has no clocks, so every call is refused; which of them the
+/// standard allows in Initialization or Event Mode depends on the clock type (§2.2, Clocks), so
+/// only the refusal is checked, not whether it says "Illegal call sequence".
+pub const CLOCKS: [&str; 10] = [
+    "fmi3GetClock",
+    "fmi3SetClock",
+    "fmi3GetIntervalDecimal",
+    "fmi3GetIntervalFraction",
+    "fmi3GetShiftDecimal",
+    "fmi3GetShiftFraction",
+    "fmi3SetIntervalDecimal",
+    "fmi3SetIntervalFraction",
+    "fmi3SetShiftDecimal",
+    "fmi3SetShiftFraction",
+];
+
 /// Allowed by the table, but this FMU does not have the feature: fmi3Error with the reason.
-const UNSUPPORTED: [&str; 8] = [
+const UNSUPPORTED: [&str; 10] = [
     "fmi3EnterConfigurationMode",
     "fmi3ExitConfigurationMode",
     "fmi3EnterEventMode",
     "fmi3EnterStepMode",
     "fmi3GetDirectionalDerivative",
+    "fmi3GetAdjointDerivative",
     "fmi3GetNumberOfVariableDependencies",
+    "fmi3GetVariableDependencies",
     "fmi3EvaluateDiscreteStates",
     "fmi3UpdateDiscreteStates",
 ];
 
-fn allowed(func: &str, s: State) -> bool {
+/// Every FMI 3 function that takes an instance (all but fmi3GetVersion, the three
+/// fmi3Instantiate* and fmi3FreeInstance).
+pub fn functions() -> Vec<&'static str> {
+    TABLE
+        .iter()
+        .map(|(f, _)| *f)
+        .chain(SAME_ROW.iter().map(|(f, _)| *f))
+        .chain(OTHER_INTERFACE)
+        .chain(CLOCKS)
+        .collect()
+}
+
+/// Whether the standard's table allows `func` (of [`TABLE`] or [`SAME_ROW`]) in `s`.
+pub fn allowed(func: &str, s: State) -> bool {
+    let func = SAME_ROW.iter().find(|(f, _)| *f == func).map_or(func, |(_, g)| g);
     let row = TABLE.iter().find(|(f, _)| *f == func).expect("in the table").1;
     let col = STATES.iter().position(|&x| x == s).expect("a column");
     row.split_whitespace().nth(col).expect("8 columns") == "x"
+}
+
+/// What a call of `func` in state `s` must do. Every fmi3Error moves to Terminated (§2.3.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Expect {
+    /// Allowed: with valid arguments it succeeds and moves as [`next_state`] says.
+    Allowed,
+    /// Forbidden by the table: fmi3Error, "`<function>`: Illegal call sequence".
+    Illegal,
+    /// Allowed, but the FMU does not have the feature: fmi3Error with the reason.
+    Unsupported,
+    /// A function of another interface type or a clock function: fmi3Error naming the
+    /// function, whatever the state.
+    Refused,
+}
+
+pub fn expect(func: &str, s: State) -> Expect {
+    if OTHER_INTERFACE.contains(&func) || CLOCKS.contains(&func) {
+        Expect::Refused
+    } else if !allowed(func, s) {
+        Expect::Illegal
+    } else if UNSUPPORTED.contains(&func) {
+        Expect::Unsupported
+    } else {
+        Expect::Allowed
+    }
 }
 
 /// An instance in state `s`: reachable states through the API, the others forced from Step
@@ -117,79 +229,8 @@ fn in_state(s: State) -> Fmu3 {
     f
 }
 
-/// Calls `func` with valid arguments; returns its status.
-unsafe fn call(f: &Fmu3, func: &str, handle: fmi3FMUState, blob: &[u8]) -> fmi3Status {
-    let c = f.c;
-    let zeta = vr("zeta_1");
-    let fv = vr("F");
-    let mut x = 0.0;
-    let mut i = 0i32;
-    let mut b = 0u8;
-    match func {
-        "fmi3SetDebugLogging" => fmi3SetDebugLogging(c, 1, 0, ptr::null()),
-        "fmi3Reset" => fmi3Reset(c),
-        "fmi3GetFMUState" => {
-            let mut h = handle;
-            fmi3GetFMUState(c, &mut h)
-        }
-        "fmi3SetFMUState" => fmi3SetFMUState(c, handle),
-        "fmi3FreeFMUState" => {
-            let mut h = handle;
-            fmi3FreeFMUState(c, &mut h)
-        }
-        "fmi3SerializedFMUStateSize" => {
-            let mut n = 0;
-            fmi3SerializedFMUStateSize(c, handle, &mut n)
-        }
-        "fmi3SerializeFMUState" => {
-            let mut out = vec![0u8; blob.len()];
-            fmi3SerializeFMUState(c, handle, out.as_mut_ptr(), out.len())
-        }
-        "fmi3DeserializeFMUState" => {
-            let mut h: fmi3FMUState = ptr::null_mut();
-            fmi3DeserializeFMUState(c, blob.as_ptr(), blob.len(), &mut h)
-        }
-        "fmi3EnterInitializationMode" => fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0),
-        "fmi3ExitInitializationMode" => fmi3ExitInitializationMode(c),
-        "fmi3Terminate" => fmi3Terminate(c),
-        "fmi3GetFloat64" => fmi3GetFloat64(c, &fv, 1, &mut x, 1),
-        "fmi3GetInt32" => fmi3GetInt32(c, &vr("road_source"), 1, &mut i, 1),
-        "fmi3GetBoolean" => fmi3GetBoolean(c, ptr::null(), 0, &mut b, 0),
-        "fmi3SetFloat64" => fmi3SetFloat64(c, &zeta, 1, &0.01, 1),
-        // Every Int32 variable is a fixed parameter: an empty call is the valid one in all states.
-        "fmi3SetInt32" => fmi3SetInt32(c, ptr::null(), 0, ptr::null(), 0),
-        "fmi3SetBoolean" => fmi3SetBoolean(c, ptr::null(), 0, ptr::null(), 0),
-        "fmi3EnterConfigurationMode" => fmi3EnterConfigurationMode(c),
-        "fmi3ExitConfigurationMode" => fmi3ExitConfigurationMode(c),
-        "fmi3EnterEventMode" => fmi3EnterEventMode(c),
-        "fmi3EnterStepMode" => fmi3EnterStepMode(c),
-        "fmi3DoStep" => {
-            let t = f.inst().time();
-            let (mut e, mut tm, mut er, mut last) = (0u8, 0u8, 0u8, 0.0);
-            fmi3DoStep(c, t, 1e-3, 1, &mut e, &mut tm, &mut er, &mut last)
-        }
-        "fmi3GetOutputDerivatives" => {
-            fmi3GetOutputDerivatives(c, ptr::null(), 0, ptr::null(), ptr::null_mut(), 0)
-        }
-        "fmi3GetDirectionalDerivative" => {
-            fmi3GetDirectionalDerivative(c, &fv, 1, &zeta, 1, &1.0, 1, &mut x, 1)
-        }
-        "fmi3GetNumberOfVariableDependencies" => {
-            let mut n = 0;
-            fmi3GetNumberOfVariableDependencies(c, fv, &mut n)
-        }
-        "fmi3EvaluateDiscreteStates" => fmi3EvaluateDiscreteStates(c),
-        "fmi3UpdateDiscreteStates" => {
-            let (mut a, mut bb, mut cc, mut d, mut e) = (0u8, 0u8, 0u8, 0u8, 0u8);
-            let mut t = 0.0;
-            fmi3UpdateDiscreteStates(c, &mut a, &mut bb, &mut cc, &mut d, &mut e, &mut t)
-        }
-        other => panic!("no call for {other}"),
-    }
-}
-
 /// Where an allowed, supported call leaves the instance.
-fn next_state(func: &str, s: State) -> State {
+pub fn next_state(func: &str, s: State) -> State {
     match func {
         "fmi3Reset" => State::Instantiated,
         "fmi3EnterInitializationMode" => State::InitializationMode,
@@ -203,25 +244,25 @@ fn next_state(func: &str, s: State) -> State {
 fn every_function_in_every_state_follows_the_standard() {
     let mut failures = Vec::new();
     let mut checked = 0;
-    for (func, _) in TABLE {
+    let funcs = functions();
+    assert_eq!(funcs.len(), 70);
+    for &func in &funcs {
         for s in STATES {
             let f = in_state(s);
             let handle = f.get_state();
             let blob = f.serialize(handle);
             f.log.take();
-            let status = unsafe { call(&f, func, handle, &blob) };
+            let status = unsafe { valid_call(f.c, f.inst().time(), func, handle, &blob) };
             let after = f.inst().state();
             let msg = f.log.last_error();
             let illegal = format!("{func}: Illegal call sequence: called in state {}", state_name(s));
-            let ok = if !allowed(func, s) {
-                status == ERROR && msg.starts_with(&illegal) && after == State::Terminated
-            } else if UNSUPPORTED.contains(&func) {
-                status == ERROR
-                    && msg.starts_with(&format!("{func}: "))
-                    && !msg.contains("Illegal call sequence")
-                    && after == State::Terminated
-            } else {
-                (status == OK || status == WARNING) && after == next_state(func, s)
+            let refused =
+                status == ERROR && msg.starts_with(&format!("{func}: ")) && after == State::Terminated;
+            let ok = match expect(func, s) {
+                Expect::Illegal => refused && msg.starts_with(&illegal),
+                Expect::Unsupported => refused && !msg.contains("Illegal call sequence"),
+                Expect::Refused => refused,
+                Expect::Allowed => (status == OK || status == WARNING) && after == next_state(func, s),
             };
             if !ok {
                 failures.push(format!(
@@ -233,7 +274,7 @@ fn every_function_in_every_state_follows_the_standard() {
             checked += 1;
         }
     }
-    assert_eq!(checked, TABLE.len() * STATES.len());
+    assert_eq!(checked, funcs.len() * STATES.len());
     assert!(
         failures.is_empty(),
         "{} of {checked} cases:\n{}",
