@@ -2,6 +2,8 @@
 //! state machine of the standard, equality with FMI 2 in every road source and mode, the error
 //! of FMI 3's held inputs, bad input, FMU state, panics and threads.
 
+#[path = "fuzz_support/mod.rs"]
+mod fuzz_support;
 #[path = "fmi3/support.rs"]
 mod support;
 
@@ -9,6 +11,10 @@ mod support;
 mod calls;
 #[path = "fmi3/equivalence.rs"]
 mod equivalence;
+#[path = "fmi3/fuzz.rs"]
+mod fuzz;
+#[path = "fmi3/fuzz_calls.rs"]
+mod fuzz_calls;
 #[path = "fmi3/robust.rs"]
 mod robust;
 #[path = "fmi3/state_table.rs"]

@@ -1,5 +1,5 @@
-//! Bad input, FMU state, panics, threads and a call-sequence fuzzer against the FMI 3 edge
-//! (the FMI 2 suite, tests/fmi_robust, for the other edition).
+//! Bad input, FMU state, panics, threads and logging against the FMI 3 edge (the FMI 2 suite,
+//! tests/fmi_robust, for the other edition; the fuzzer is `fuzz.rs`).
 use super::support::*;
 use kingpin::fmi::fmi3::exports::*;
 use kingpin::fmi::fmi3::state_machine::State;
@@ -433,81 +433,4 @@ fn logging_off_means_errors_only() {
     loud.log.take();
     assert_eq!(loud.set("m_S", 2e4), OK);
     assert!(loud.log.take().is_empty());
-}
-
-/// Random call sequences (SplitMix64): no crash, no NaN from a successful get, and every
-/// status is what the state machine allows.
-#[test]
-fn call_sequence_fuzzer() {
-    let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
-    let mut next = || {
-        x = x.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = x;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    };
-    let iterations: usize = std::env::var("KINGPIN_FUZZ_ITERATIONS")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(3000);
-    let mut f = Fmu3::new("fuzz");
-    let mut states: Vec<fmi3FMUState> = Vec::new();
-    for _ in 0..iterations {
-        let r = next();
-        let pick = |n: u64| (r >> 8) % n;
-        let before = f.inst().state();
-        let s = unsafe {
-            match r % 14 {
-                0 => f.enter_init(if pick(2) == 0 { None } else { Some(5.0) }),
-                1 => fmi3ExitInitializationMode(f.c),
-                2 => f.do_step(
-                    f.inst().time(),
-                    [1e-3, 1e-2, 0.0, -1.0, f64::NAN][pick(5) as usize],
-                ),
-                3 => f.set("zeta_1", [0.01, f64::NAN, -0.02][pick(3) as usize]),
-                4 => f.set_i32("road_source", (pick(5) as i32) - 1),
-                5 => fmi3Terminate(f.c),
-                6 => fmi3Reset(f.c),
-                7 => {
-                    let mut h: fmi3FMUState = ptr::null_mut();
-                    let s = fmi3GetFMUState(f.c, &mut h);
-                    if s == OK {
-                        states.push(h);
-                    }
-                    s
-                }
-                8 if !states.is_empty() => fmi3SetFMUState(f.c, states[pick(states.len() as u64) as usize]),
-                9 => {
-                    let mut v = 0.0;
-                    let s = fmi3GetFloat64(
-                        f.c,
-                        &vr(["F", "sigma_F", "time", "z_T"][pick(4) as usize]),
-                        1,
-                        &mut v,
-                        1,
-                    );
-                    assert!(s != OK || v.is_finite());
-                    s
-                }
-                10 => f.set("v", [10.0, -1.0, 30.0][pick(3) as usize]),
-                11 => f.set_i32("mode", pick(3) as i32),
-                12 => fmi3EnterEventMode(f.c),
-                _ => {
-                    // Now and then a fresh instance.
-                    if pick(20) == 0 {
-                        states.clear();
-                        f = Fmu3::new("fuzz");
-                    }
-                    OK
-                }
-            }
-        };
-        assert!(matches!(s, 0 | 1 | 3), "status {s}");
-        if s == ERROR {
-            assert_eq!(f.inst().state(), State::Terminated, "an error from {before:?}");
-            assert!(!f.log.last_error().is_empty());
-        }
-        f.log.take();
-    }
 }

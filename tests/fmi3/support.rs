@@ -13,6 +13,7 @@ use std::ptr;
 
 pub const OK: fmi3Status = 0;
 pub const WARNING: fmi3Status = 1;
+pub const DISCARD: fmi3Status = 2;
 pub const ERROR: fmi3Status = 3;
 
 #[derive(Debug, Clone)]
@@ -43,7 +44,8 @@ impl Log {
     }
 }
 
-unsafe extern "C" fn record(
+/// The logger: appends to the [`Log`] that `instanceEnvironment` points to.
+pub unsafe extern "C" fn record(
     env: *mut c_void,
     status: c_int,
     category: *const c_char,
