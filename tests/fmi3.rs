@@ -15,7 +15,11 @@ mod equivalence;
 mod fuzz;
 #[path = "fmi3/fuzz_calls.rs"]
 mod fuzz_calls;
+#[path = "fmi3/panic.rs"]
+mod panic;
 #[path = "fmi3/robust.rs"]
 mod robust;
 #[path = "fmi3/state_table.rs"]
 mod state_table;
+#[path = "fmi3/threads.rs"]
+mod threads;

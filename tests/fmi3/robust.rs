@@ -1,5 +1,5 @@
-//! Bad input, FMU state, panics, threads and logging against the FMI 3 edge (the FMI 2 suite,
-//! tests/fmi_robust, for the other edition; the fuzzer is `fuzz.rs`).
+//! Bad input, FMU state and logging against the FMI 3 edge (the FMI 2 suite, tests/fmi_robust,
+//! for the other edition; panics, threads and the fuzzer have modules of their own).
 use super::support::*;
 use kingpin::fmi::fmi3::exports::*;
 use kingpin::fmi::fmi3::state_machine::State;
@@ -340,69 +340,6 @@ fn fmu_state_round_trips_continue_bit_for_bit_and_fmi2_states_are_refused() {
         "{}",
         g.log.last_error()
     );
-}
-
-#[test]
-fn a_panic_in_any_export_becomes_fmi3_error_and_terminated() {
-    for func in [
-        "fmi3DoStep",
-        "fmi3GetFloat64",
-        "fmi3SetFloat64",
-        "fmi3GetFMUState",
-        "fmi3Reset",
-        "fmi3Terminate",
-    ] {
-        let f = Fmu3::initialized("panic", &[], &[], None);
-        f.inst().panic_in = Some(func);
-        let st = match func {
-            "fmi3DoStep" => f.do_step(0.0, 1e-3),
-            "fmi3GetFloat64" => unsafe {
-                let mut x = 0.0;
-                fmi3GetFloat64(f.c, &vr("F"), 1, &mut x, 1)
-            },
-            "fmi3SetFloat64" => f.set("zeta_1", 0.0),
-            "fmi3GetFMUState" => unsafe {
-                let mut h: fmi3FMUState = ptr::null_mut();
-                fmi3GetFMUState(f.c, &mut h)
-            },
-            "fmi3Reset" => unsafe { fmi3Reset(f.c) },
-            _ => unsafe { fmi3Terminate(f.c) },
-        };
-        assert_eq!(st, ERROR, "{func}");
-        assert!(
-            f.log
-                .last_error()
-                .contains(&format!("{func}: internal error (panic")),
-            "{}",
-            f.log.last_error()
-        );
-        assert_eq!(f.inst().state(), State::Terminated);
-        f.inst().panic_in = None;
-        assert_eq!(unsafe { fmi3Reset(f.c) }, OK);
-    }
-    let f = Fmu3::new("free");
-    f.inst().panic_in = Some("fmi3FreeInstance");
-    // Dropping frees it: the injected panic is caught inside fmi3FreeInstance.
-}
-
-#[test]
-fn instances_in_threads_are_independent_and_reproducible() {
-    let run = |seed: i32| {
-        let f = Fmu3::initialized("thread", &[("road_source", 3), ("seed", seed)], &[], None);
-        let mut t = 0.0;
-        let mut acc = Vec::new();
-        for _ in 0..500 {
-            assert_eq!(f.do_step(t, 2e-3), OK);
-            t += 2e-3;
-            acc.push(f.get("F").to_bits());
-        }
-        acc
-    };
-    let alone: Vec<_> = (1..=4).map(run).collect();
-    let threads: Vec<_> = (1..=4).map(|s| std::thread::spawn(move || run(s))).collect();
-    for (want, th) in alone.iter().zip(threads) {
-        assert_eq!(&th.join().unwrap(), want);
-    }
 }
 
 #[test]

@@ -256,3 +256,50 @@ impl Drop for Fmu2 {
         unsafe { f2::fmi2FreeInstance(self.0) }
     }
 }
+
+/// Every Real output and calculated parameter (the Boolean contact_i are read with
+/// fmi3GetBoolean).
+pub fn output_vrs() -> Vec<u32> {
+    use variables::{Causality, VarType};
+    variables::table()
+        .iter()
+        .filter(|v| matches!(v.causality, Causality::Output | Causality::CalculatedParameter))
+        .filter(|v| v.ty == VarType::Real)
+        .map(|v| v.vr)
+        .collect()
+}
+
+/// A deterministic two-tone road drive: `n` steps of `h` from step `n0` (all six inputs for
+/// road_source 1, zeta_1 otherwise), returning the bits of every output after each step. Used
+/// wherever two runs must agree bit for bit.
+pub fn drive(f: &Fmu3, source: i32, n0: usize, n: usize, h: f64) -> Vec<u64> {
+    let inputs: Vec<u32> = if source == 1 {
+        (1..=6).map(|k| vr(&format!("zeta_{k}"))).collect()
+    } else {
+        vec![vr("zeta_1")]
+    };
+    let outs = output_vrs();
+    let mut y = vec![f64::NAN; outs.len()];
+    let mut bits = Vec::with_capacity(n * outs.len());
+    for i in n0..n0 + n {
+        let t = i as f64 * h;
+        let z: Vec<f64> = (0..inputs.len())
+            .map(|k| 0.01 * (7.0 * t + k as f64).sin() + 0.004 * (61.0 * t).sin())
+            .collect();
+        unsafe {
+            assert_eq!(
+                fmi3SetFloat64(f.c, inputs.as_ptr(), inputs.len(), z.as_ptr(), z.len()),
+                OK
+            );
+        }
+        assert_eq!(f.do_step(t, h), OK, "{}", f.log.last_error());
+        let s = unsafe { fmi3GetFloat64(f.c, outs.as_ptr(), outs.len(), y.as_mut_ptr(), y.len()) };
+        assert_eq!(s, OK, "{}", f.log.last_error());
+        assert!(
+            y.iter().all(|x| x.is_finite()),
+            "non-finite output at step {i}: {y:?}"
+        );
+        bits.extend(y.iter().map(|x| x.to_bits()));
+    }
+    bits
+}
