@@ -19,6 +19,8 @@ mod fuzz_calls;
 mod panic;
 #[path = "fmi3/robust.rs"]
 mod robust;
+#[path = "fmi3/state_restore.rs"]
+mod state_restore;
 #[path = "fmi3/state_table.rs"]
 mod state_table;
 #[path = "fmi3/threads.rs"]

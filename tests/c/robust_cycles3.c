@@ -4,6 +4,8 @@
  * calls (each an fmi3Error that moves to Terminated, then fmi3Reset) -> free.
  *
  * usage: robust_cycles3 LIBRARY.so TOKEN CYCLES
+ * KINGPIN_KEEP_LOADED=1 skips the final dlclose; KINGPIN_LEAK_CONTROL=1 leaks the first instance
+ * (the negative control of the leak check).
  * Prints "cycles=N steps=N errors=N expected_errors=N" (errors counted by the logger).
  */
 #include <dlfcn.h>
@@ -140,7 +142,8 @@ int main(int argc, char **argv) {
             OK(ExitInitializationMode(inst));
             OK(Terminate(inst));
         }
-        FreeInstance(inst);
+        /* Negative control of the leak check: KINGPIN_LEAK_CONTROL=1 leaks the first instance. */
+        if (!(c == 0 && getenv("KINGPIN_LEAK_CONTROL"))) FreeInstance(inst);
     }
     if (!getenv("KINGPIN_KEEP_LOADED")) dlclose(lib);
     printf("cycles=%ld steps=%ld errors=%ld expected_errors=%ld\n", cycles, steps, errors, expected);

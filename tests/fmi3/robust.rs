@@ -371,3 +371,16 @@ fn logging_off_means_errors_only() {
     assert_eq!(loud.set("m_S", 2e4), OK);
     assert!(loud.log.take().is_empty());
 }
+
+/// A NULL instance: every function returns fmi3Error without a crash (there is nothing to log
+/// through), and fmi3FreeInstance(NULL) is ignored (§2.3.1).
+#[test]
+fn null_instance_is_refused_by_every_function() {
+    use super::calls::valid_call;
+    use super::state_table::functions;
+    for func in functions() {
+        let s = unsafe { valid_call(ptr::null_mut(), 0.0, func, ptr::null_mut(), &[]) };
+        assert_eq!(s, ERROR, "{func} with a NULL instance");
+    }
+    unsafe { fmi3FreeInstance(ptr::null_mut()) };
+}

@@ -305,3 +305,15 @@ fn an_error_moves_to_terminated_and_reset_or_set_fmu_state_continue() {
     assert_eq!(unsafe { fmi3Reset(f.c) }, OK);
     assert_eq!(f.inst().state(), State::Instantiated);
 }
+
+/// fmi3FreeInstance from every state, with FMU states left over: it frees them ("all the
+/// allocated memory", §2.3.1; the sanitizer and valgrind runs would see a leak).
+#[test]
+fn free_instance_is_safe_from_every_state_even_with_fmu_states_left() {
+    for s in STATES {
+        let f = in_state(s);
+        let _ = f.get_state();
+        let _ = f.get_state();
+        drop(f); // fmi3FreeInstance
+    }
+}

@@ -3,18 +3,16 @@
 (10,000 cycles) and its result are in docs/robustness.md; this is the short version."""
 import os
 import pathlib
-import re
-import shutil
 import subprocess
 
 import fmpy
 import pytest
 
 from fmu_support import ROOT, unzip_dir
+from valgrind_support import VALGRIND, memcheck, summary
 
 CODE = pathlib.Path(os.path.dirname(fmpy.__file__)) / "c-code"
 SO = pathlib.Path(unzip_dir()) / "binaries" / "linux64" / "TractorSemitrailer.so"
-VALGRIND = shutil.which("valgrind")
 # Under CI=true valgrind must be there (tests/setup_tools.sh installs it): a missing tool fails
 # the run instead of skipping the memory checks.
 if VALGRIND is None and os.environ.get("CI") == "true":
@@ -33,10 +31,6 @@ def harness(tmp_path_factory):
     return exe
 
 
-def summary(stdout):
-    return {k: float(v) for k, v in (kv.split("=") for kv in stdout.strip().splitlines()[-1].split())}
-
-
 def test_cycles_run_natively_with_exactly_the_expected_errors(harness):
     r = subprocess.run([str(harness), str(SO), "300"], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stdout + r.stderr
@@ -46,42 +40,13 @@ def test_cycles_run_natively_with_exactly_the_expected_errors(harness):
     assert s["errors"] == s["expected_errors"] == 300 // 5 + 5 * 300
 
 
-def memcheck(harness, cycles, keep_loaded, leak_control=False):
-    """(memory errors, bytes lost by kind) of a valgrind run; leaks are not counted as errors."""
-    env = dict(os.environ)
-    for k in ("KINGPIN_KEEP_LOADED", "KINGPIN_LEAK_CONTROL"):
-        env.pop(k, None)
-    if keep_loaded:
-        env["KINGPIN_KEEP_LOADED"] = "1"
-    if leak_control:
-        env["KINGPIN_LEAK_CONTROL"] = "1"
-    r = subprocess.run(
-        [VALGRIND, "--leak-check=full", "--show-leak-kinds=definite,indirect,possible", "--errors-for-leak-kinds=none",
-         "--error-exitcode=99",
-         str(harness), str(SO), str(cycles)],
-        capture_output=True, text=True, env=env, timeout=900)
-    log = r.stderr
-    assert r.returncode in (0, 99) and "ERROR SUMMARY:" in log, log[-3000:]
-    assert summary(r.stdout)["cycles"] == cycles, r.stdout
-    # Either a leak summary or valgrind's "no leaks are possible": a changed format must fail here
-    # rather than read as "nothing lost".
-    assert "LEAK SUMMARY:" in log or "no leaks are possible" in log, log[-3000:]
-    errors = int(re.search(r"ERROR SUMMARY: (\d+) errors", log).group(1))
-    lost = {kind: 0 for kind in ("definitely", "indirectly", "possibly")}
-    for kind in lost:
-        m = re.search(kind + r" lost: ([\d,]+) bytes", log)
-        if m:
-            lost[kind] = int(m.group(1).replace(",", ""))
-    return errors, lost, log
-
-
 @pytest.mark.skipif(VALGRIND is None, reason="valgrind is not installed")
 @pytest.mark.parametrize("keep_loaded,cycles", [(True, 40), (False, 20)], ids=["kept-loaded", "dlclose"])
 def test_valgrind_no_errors_and_no_leaks(harness, keep_loaded, cycles):
     # With dlclose too: the library keeps no heap memory of its own (the variable table and the
     # GUID are compiled in), so unloading it leaves nothing behind, however often a host
     # loads it.
-    errors, lost, log = memcheck(harness, cycles, keep_loaded=keep_loaded)
+    errors, lost, log = memcheck([harness, SO], cycles, keep_loaded=keep_loaded)
     assert errors == 0, log[-6000:]
     assert lost == {"definitely": 0, "indirectly": 0, "possibly": 0}, log[-6000:]
 
@@ -90,6 +55,6 @@ def test_valgrind_no_errors_and_no_leaks(harness, keep_loaded, cycles):
 def test_valgrind_leak_check_sees_a_leaked_instance(harness):
     # Negative control: the harness leaks its last instance (no fmi2FreeInstance), which the
     # same check must report, so the zero above is a measurement.
-    errors, lost, log = memcheck(harness, 2, keep_loaded=True, leak_control=True)
+    errors, lost, log = memcheck([harness, SO], 2, keep_loaded=True, leak_control=True)
     assert errors == 0, log[-6000:]
     assert lost["definitely"] + lost["indirectly"] + lost["possibly"] > 10_000, lost

@@ -3,8 +3,6 @@ whole FMI 3 life cycles (instantiate -> initialize -> steps -> FMU state round t
 calls -> reset -> free), the FMI 3 twin of test_robust_valgrind.py."""
 import os
 import pathlib
-import re
-import shutil
 import subprocess
 import zipfile
 
@@ -13,10 +11,10 @@ import pytest
 from fmpy import read_model_description
 
 from fmu_support import ROOT
+from valgrind_support import VALGRIND, memcheck, summary
 
 CODE = pathlib.Path(os.path.dirname(fmpy.__file__)) / "c-code"
 FMU3 = ROOT / "target" / "fmu" / "TractorSemitrailer_fmi3.fmu"
-VALGRIND = shutil.which("valgrind")
 
 
 @pytest.fixture(scope="module")
@@ -34,10 +32,6 @@ def setup(tmp_path_factory):
     return exe, so, read_model_description(str(FMU3)).instantiationToken
 
 
-def summary(stdout):
-    return {k: float(v) for k, v in (kv.split("=") for kv in stdout.strip().splitlines()[-1].split())}
-
-
 def test_cycles_run_natively_with_exactly_the_expected_errors(setup):
     exe, so, token = setup
     r = subprocess.run([str(exe), str(so), token, "200"], capture_output=True, text=True, timeout=300)
@@ -50,22 +44,25 @@ def test_cycles_run_natively_with_exactly_the_expected_errors(setup):
 
 @pytest.mark.parametrize("keep_loaded", [True, False], ids=["kept-loaded", "dlclose"])
 def test_valgrind_no_errors_and_no_leaks(setup, keep_loaded):
+    require_valgrind()
+    exe, so, token = setup
+    errors, lost, log = memcheck([exe, so, token], 20, keep_loaded=keep_loaded)
+    assert errors == 0, log[-6000:]
+    assert lost == {"definitely": 0, "indirectly": 0, "possibly": 0}, log[-6000:]
+
+
+def test_valgrind_leak_check_sees_a_leaked_instance(setup):
+    # Negative control: the harness leaks its first instance (no fmi3FreeInstance), which the
+    # same check must report, so the zero above is a measurement.
+    require_valgrind()
+    exe, so, token = setup
+    errors, lost, log = memcheck([exe, so, token], 2, keep_loaded=True, leak_control=True)
+    assert errors == 0, log[-6000:]
+    assert lost["definitely"] + lost["indirectly"] + lost["possibly"] > 10_000, lost
+
+
+def require_valgrind():
     if VALGRIND is None:
         if os.environ.get("CI") == "true":
             pytest.fail("valgrind is not installed (required under CI=true)")
         pytest.skip("valgrind is not installed")
-    exe, so, token = setup
-    env = dict(os.environ)
-    env.pop("KINGPIN_KEEP_LOADED", None)
-    if keep_loaded:
-        env["KINGPIN_KEEP_LOADED"] = "1"
-    r = subprocess.run([VALGRIND, "--leak-check=full", "--show-leak-kinds=definite,indirect,possible",
-                        "--errors-for-leak-kinds=none", "--error-exitcode=99", str(exe), str(so), token, "20"],
-                       capture_output=True, text=True, env=env, timeout=900)
-    log = r.stderr
-    assert r.returncode == 0 and "ERROR SUMMARY: 0 errors" in log, log[-6000:]
-    assert summary(r.stdout)["cycles"] == 20
-    assert "LEAK SUMMARY:" in log or "no leaks are possible" in log, log[-3000:]
-    for kind in ("definitely", "indirectly"):
-        m = re.search(kind + r" lost: ([\d,]+) bytes", log)
-        assert m is None or int(m.group(1).replace(",", "")) == 0, log[-3000:]
