@@ -279,6 +279,10 @@ impl Fuzzer {
         // §2.3.1: a name, the token of this binary; eventModeUsed needs hasEventMode.
         let valid = kind >= 2 && name_arg == name.as_ptr() && token_arg == token.as_ptr() && !event_mode;
         let entries = log.take();
+        assert!(
+            entries.iter().all(|e| !e.message.replace("##", "").contains('#')),
+            "an unescaped '#': {entries:?}"
+        );
         assert_eq!(
             !c.is_null(),
             valid,
@@ -427,6 +431,13 @@ impl Fuzzer {
             assert!(
                 known.contains(&e.category.as_str()),
                 "unknown category: {}",
+                ctx()
+            );
+            // "#" is the messages' escape character (§2.3.1); this FMU references no variable
+            // as "#<vr>#", so every "#" (from importer text) must come doubled.
+            assert!(
+                !e.message.replace("##", "").contains('#'),
+                "an unescaped '#': {}",
                 ctx()
             );
             let on = match e.category.as_str() {

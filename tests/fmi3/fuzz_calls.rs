@@ -601,6 +601,7 @@ impl Fuzzer {
                     c"logCalls".as_ptr(),
                     c"".as_ptr(),
                     c"logAll".as_ptr(),
+                    c"log#1#".as_ptr(),
                     bad.as_ptr(),
                     ptr::null(),
                 ])

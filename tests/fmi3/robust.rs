@@ -384,3 +384,28 @@ fn null_instance_is_refused_by_every_function() {
     }
     unsafe { fmi3FreeInstance(ptr::null_mut()) };
 }
+
+/// FMI 3.0 §2.3.1 (logMessage): "#" is the escape character of messages ("#<valueReference>#"
+/// names a variable, "##" is a "#"). Text from the importer (instance name, category, token)
+/// must therefore reach the logger with every "#" doubled, or an importer reads "#1#" in an
+/// instance name as variable 1.
+#[test]
+fn hash_signs_from_the_importer_are_escaped_in_messages() {
+    let f = Fmu3::with_logging("rig #1# #", true);
+    let calls = f.log.take();
+    assert!(
+        calls.iter().any(|e| e.message.contains("rig ##1## ##")),
+        "{calls:?}"
+    );
+    let bad = CString::new("log#2#").unwrap();
+    let p = [bad.as_ptr()];
+    assert_eq!(unsafe { fmi3SetDebugLogging(f.c, 1, 1, p.as_ptr()) }, ERROR);
+    assert!(
+        f.log.last_error().contains("\"log##2##\""),
+        "{}",
+        f.log.last_error()
+    );
+    for e in f.log.take() {
+        assert!(!e.message.replace("##", "").contains('#'), "{e:?}");
+    }
+}

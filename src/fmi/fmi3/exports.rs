@@ -75,7 +75,8 @@ pub type fmi3LockPreemptionCallback = unsafe extern "C" fn();
 pub type fmi3UnlockPreemptionCallback = unsafe extern "C" fn();
 
 /// The importer's logger; `instanceEnvironment` is passed back unchanged. FMI 3 loggers take
-/// the message verbatim (no printf), so nothing is escaped.
+/// the message without printf, but "#" is its escape character (FMI 3.0 §2.3.1: "#<vr>#" names
+/// a variable, "##" is a "#"), so the "#" of importer text in a message is doubled.
 struct CLogger {
     logger: Option<fmi3LogMessageCallback>,
     env: fmi3InstanceEnvironment,
@@ -89,7 +90,7 @@ impl LogSink for CLogger {
     fn emit(&self, status: Status, category: &str, message: &str) {
         let Some(logger) = self.logger else { return };
         let category = c_text(category);
-        let message = c_text(message);
+        let message = c_text(&message.replace('#', "##"));
         // SAFETY: the importer promised a valid logger for the instance's lifetime; the
         // strings are NUL-terminated and outlive the call.
         unsafe { logger(self.env, status as c_int, category.as_ptr(), message.as_ptr()) }
