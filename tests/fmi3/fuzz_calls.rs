@@ -793,7 +793,13 @@ impl Fuzzer {
                 time.to_bits(),
                 "lastSuccessfulTime is not the FMU's time"
             );
-            assert!(time > now, "fmi3DoStep did not advance time: {}", self.note);
+            // The step goes from the communication point t (within the FMU's tolerance of its
+            // time) to at most t + h, and forward: t + h == t is refused (below resolution).
+            assert!(
+                t < time && time <= t + h,
+                "fmi3DoStep ended at {time:e}: {}",
+                self.note
+            );
             // "If the environment tries to compute past stopTime, the FMU has to return fmi3Error."
             if let Some(Some(stop)) = sl.stop {
                 assert!(
