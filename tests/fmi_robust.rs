@@ -3,6 +3,8 @@
 //! What each part shows, and the long runs under AddressSanitizer and valgrind, are described
 //! in docs/robustness.md.
 
+#[path = "fmi_threads/mod.rs"]
+mod fmi_threads;
 #[path = "fuzz_support/mod.rs"]
 mod fuzz_support;
 #[path = "fmi_robust/support.rs"]

@@ -618,16 +618,7 @@ fn fuzz_short() {
 #[test]
 #[ignore]
 fn fuzz_long() {
-    let (calls, seed) = long_run_size();
-    let t0 = std::time::Instant::now();
-    let s = run(seed, calls);
-    eprintln!("{}", s.summary("fmi3 fuzz", seed, pairs()));
-    eprintln!("{}", s.per_function());
-    eprintln!(
-        "fuzz_long: {} calls in {:.1} s, 0 crashes",
-        s.calls,
-        t0.elapsed().as_secs_f64()
-    );
+    long_run("fmi3 fuzz", pairs(), run);
 }
 
 /// Negative control for the sanitizer run, as the FMI 2 one: frees an instance twice, which the
@@ -636,8 +627,7 @@ fn fuzz_long() {
 #[test]
 #[ignore]
 fn sanitizer_control_double_free() {
-    if std::env::var("KINGPIN_SANITIZER").as_deref() != Ok("1") {
-        eprintln!("sanitizer_control_double_free: KINGPIN_SANITIZER=1 not set: not run (undefined behaviour without a sanitizer)");
+    if !sanitizer_on("sanitizer_control_double_free") {
         return;
     }
     let fmu = Fmu3::new("control");

@@ -431,13 +431,8 @@ impl Fuzzer {
                 if !c.is_null() && !armed && (outer_null || was.is_null()) {
                     assert_eq!(s, OK, "fmi3FreeFMUState(NULL) was not ignored");
                 }
-                if s == OK && !outer_null && !was.is_null() {
-                    assert!(own, "fmi3FreeFMUState freed a state it did not hand out");
-                    assert!(st.is_null(), "fmi3FreeFMUState did not set *FMUState = NULL");
-                    self.slots[slot].states.retain(|x| x.0 != was);
-                } else if s != OK {
-                    assert_eq!(st, was, "a refused fmi3FreeFMUState changed the pointer");
-                }
+                let states = &mut self.slots[slot].states;
+                record_freed(states, func, s == OK, outer_null, (was, st, own));
                 Outcome::of(s)
             }
             "fmi3SerializedFMUStateSize" => {
@@ -662,23 +657,14 @@ impl Fuzzer {
         } else {
             fmi3GetFMUState(c, &mut st)
         };
+        assert!(
+            s != OK || was.is_null() || own,
+            "fmi3GetFMUState accepted a foreign state"
+        );
         let sl = &mut self.slots[slot];
-        if s == OK {
-            assert!(was.is_null() || own, "fmi3GetFMUState accepted a foreign state");
-            let h = Held {
-                state: before,
-                stop: sl.stop,
-            };
-            match sl.states.iter_mut().find(|x| x.0 == st) {
-                Some(x) => x.1 = h,
-                None => {
-                    assert!(was.is_null(), "fmi3GetFMUState moved an existing state");
-                    sl.states.push((st, h));
-                }
-            }
-        } else {
-            assert_eq!(st, was, "a refused fmi3GetFMUState changed the pointer");
-        }
+        let stop = sl.stop;
+        let holds = || Held { state: before, stop };
+        record_handed_out(&mut sl.states, "fmi3GetFMUState", s == OK, was, st, holds);
         Outcome::of(s)
     }
 
@@ -723,27 +709,19 @@ impl Fuzzer {
             b.as_ptr()
         };
         let s = fmi3DeserializeFMUState(c, p, b.len(), &mut st);
-        let sl = &mut self.slots[slot];
-        if s == OK {
-            assert!(!fmi2, "fmi3DeserializeFMUState accepted an FMI 2 state");
-            // A mutated blob that still passes every check holds what its header says.
-            let h = holds.unwrap_or_else(|| Held {
+        assert!(
+            s != OK || !fmi2,
+            "fmi3DeserializeFMUState accepted an FMI 2 state"
+        );
+        // A mutated blob that still passes every check holds what its header says.
+        let holds = || {
+            holds.unwrap_or_else(|| Held {
                 state: State::from_bit(state_code(&b)).expect("an FMI 3 state code"),
                 stop: None,
-            });
-            match sl.states.iter_mut().find(|x| x.0 == st) {
-                Some(x) => x.1 = h,
-                None => {
-                    assert!(
-                        was.is_null(),
-                        "fmi3DeserializeFMUState wrote into a foreign state"
-                    );
-                    sl.states.push((st, h));
-                }
-            }
-        } else {
-            assert_eq!(st, was, "a refused fmi3DeserializeFMUState changed the pointer");
-        }
+            })
+        };
+        let states = &mut self.slots[slot].states;
+        record_handed_out(states, "fmi3DeserializeFMUState", s == OK, was, st, holds);
         Outcome::of(s)
     }
 

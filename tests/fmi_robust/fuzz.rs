@@ -550,19 +550,11 @@ impl Fuzzer {
                     } else {
                         fmi2GetFMUstate(c, &mut st)
                     };
-                    let sl = &mut self.slots[slot];
-                    if s == OK {
-                        assert!(was.is_null() || own, "fmi2GetFMUstate accepted a foreign state");
-                        match sl.states.iter_mut().find(|x| x.0 == st) {
-                            Some(x) => x.1 = before,
-                            None => {
-                                assert!(was.is_null());
-                                sl.states.push((st, before));
-                            }
-                        }
-                    } else {
-                        assert_eq!(st, was, "a refused fmi2GetFMUstate changed the pointer");
-                    }
+                    assert!(
+                        s != OK || was.is_null() || own,
+                        "fmi2GetFMUstate accepted a foreign state"
+                    );
+                    record_handed_out(&mut self.slots[slot].states, func, s == OK, was, st, || before);
                     (s, None)
                 }
                 "fmi2SetFMUstate" => {
@@ -583,13 +575,13 @@ impl Fuzzer {
                     } else {
                         fmi2FreeFMUstate(c, &mut st)
                     };
-                    if s == OK && !outer_null && !was.is_null() {
-                        assert!(own, "fmi2FreeFMUstate freed a state it did not hand out");
-                        assert!(st.is_null(), "fmi2FreeFMUstate did not set *FMUstate = NULL");
-                        self.slots[slot].states.retain(|x| x.0 != was);
-                    } else if s != OK {
-                        assert_eq!(st, was, "a refused fmi2FreeFMUstate changed the pointer");
-                    }
+                    record_freed(
+                        &mut self.slots[slot].states,
+                        func,
+                        s == OK,
+                        outer_null,
+                        (was, st, own),
+                    );
                     (s, None)
                 }
                 "fmi2SerializedFMUstateSize" => {
@@ -641,23 +633,9 @@ impl Fuzzer {
                         b.as_ptr() as *const fmi2Byte
                     };
                     let s = fmi2DeSerializeFMUstate(c, p, b.len(), &mut st);
-                    let sl = &mut self.slots[slot];
-                    if s == OK {
-                        // A mutated blob that still passes every check holds what its header says.
-                        let held = holds.unwrap_or_else(|| State::from_bit(state_code(&b)).unwrap());
-                        match sl.states.iter_mut().find(|x| x.0 == st) {
-                            Some(x) => x.1 = held,
-                            None => {
-                                assert!(
-                                    was.is_null(),
-                                    "fmi2DeSerializeFMUstate wrote into a foreign state"
-                                );
-                                sl.states.push((st, held));
-                            }
-                        }
-                    } else {
-                        assert_eq!(st, was, "a refused fmi2DeSerializeFMUstate changed the pointer");
-                    }
+                    // A mutated blob that still passes every check holds what its header says.
+                    let holds = || holds.unwrap_or_else(|| State::from_bit(state_code(&b)).unwrap());
+                    record_handed_out(&mut self.slots[slot].states, func, s == OK, was, st, holds);
                     (s, None)
                 }
                 "fmi2GetDirectionalDerivative" => {
@@ -840,16 +818,7 @@ fn fuzz_short() {
 #[test]
 #[ignore]
 fn fuzz_long() {
-    let (calls, seed) = long_run_size();
-    let t0 = std::time::Instant::now();
-    let s = run(seed, calls);
-    report(seed, &s);
-    eprintln!("{}", s.per_function());
-    eprintln!(
-        "fuzz_long: {} calls in {:.1} s, 0 crashes",
-        s.calls,
-        t0.elapsed().as_secs_f64()
-    );
+    long_run("fmi2 fuzz", PAIRS, run);
 }
 
 /// Negative control for the sanitizer runs: frees an instance twice, a C programming error the
@@ -860,8 +829,7 @@ fn fuzz_long() {
 #[test]
 #[ignore]
 fn sanitizer_control_double_free() {
-    if std::env::var("KINGPIN_SANITIZER").as_deref() != Ok("1") {
-        eprintln!("sanitizer_control_double_free: KINGPIN_SANITIZER=1 not set: not run (undefined behaviour without a sanitizer)");
+    if !sanitizer_on("sanitizer_control_double_free") {
         return;
     }
     let fmu = Fmu::new("control");

@@ -2,10 +2,10 @@
 //! give bit-identical results to serial runs; the source has no global mutable state.
 
 use super::support::*;
+use crate::fmi_threads::{different_scenarios_match, same_scenario_is_bit_identical};
 use kingpin::fmi::exports::*;
-use std::sync::{Arc, Barrier};
+use std::sync::Barrier;
 
-const THREADS: usize = 8;
 const STEPS: usize = 1500;
 
 /// One scenario: parameters, initialization, a road drive, an FMU state round trip and the
@@ -36,48 +36,14 @@ fn scenario(source: i32, v: f64, barrier: Option<&Barrier>) -> Vec<u64> {
     bits
 }
 
-fn run_parallel(configs: &[(i32, f64)]) -> Vec<Vec<u64>> {
-    let barrier = Arc::new(Barrier::new(configs.len()));
-    let handles: Vec<_> = configs
-        .iter()
-        .map(|&(source, v)| {
-            let b = barrier.clone();
-            std::thread::spawn(move || scenario(source, v, Some(&b)))
-        })
-        .collect();
-    handles
-        .into_iter()
-        .map(|h| h.join().expect("thread panicked"))
-        .collect()
-}
-
 #[test]
 fn eight_threads_same_scenario_are_bit_identical_to_a_serial_run() {
-    let serial = scenario(2, 20.0, None);
-    let parallel = run_parallel(&[(2, 20.0); THREADS]);
-    for (k, p) in parallel.iter().enumerate() {
-        assert!(p == &serial, "thread {k} differs from the serial run");
-    }
+    same_scenario_is_bit_identical(scenario, (2, 20.0));
 }
 
-/// Different parameters per thread: cross-talk through shared state would show here even where
-/// identical scenarios would hide it.
 #[test]
 fn eight_threads_different_scenarios_match_their_serial_runs() {
-    let configs: Vec<(i32, f64)> = (0..THREADS)
-        .map(|k| (1 + (k % 2) as i32, 8.0 + 3.0 * k as f64))
-        .collect();
-    let parallel = run_parallel(&configs);
-    for (k, &(source, v)) in configs.iter().enumerate() {
-        assert!(
-            parallel[k] == scenario(source, v, None),
-            "thread {k} (road_source {source}, v {v}) differs"
-        );
-    }
-    assert!(
-        parallel[0] != parallel[2],
-        "different speeds gave the same results: the check is blind"
-    );
+    different_scenarios_match(scenario, 2);
 }
 
 /// Every `static` item under src/ must be immutable compiled-in data: no `static mut`, no

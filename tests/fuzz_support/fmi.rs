@@ -166,6 +166,51 @@ pub fn state_arg<T>(rng: &mut Rng, own: &[(Handle, T)], others: &[Handle], junk:
     }
 }
 
+/// After fmi?GetFMUState or fmi?DeserializeFMUState(&h), `h` being `was` on entry and `now`
+/// after: a success hands out `now`, holding `holds()`: a new handle (from NULL) or the one
+/// passed, overwritten in place, never one the instance did not hand out; a refusal leaves the
+/// pointer as it was.
+pub fn record_handed_out<T>(
+    own: &mut Vec<(Handle, T)>,
+    func: &str,
+    ok: bool,
+    was: Handle,
+    now: Handle,
+    holds: impl FnOnce() -> T,
+) {
+    if !ok {
+        assert_eq!(now, was, "a refused {func} changed the pointer");
+        return;
+    }
+    let holds = holds();
+    match own.iter_mut().find(|x| x.0 == now) {
+        Some(x) => x.1 = holds,
+        None => {
+            assert!(was.is_null(), "{func} wrote into a state it did not hand out");
+            own.push((now, holds));
+        }
+    }
+}
+
+/// After fmi?FreeFMUState(&h) (or with NULL, `outer_null`), `h` being `was` on entry and `now`
+/// after: a success on a handle frees one the instance handed out and sets it to NULL; a
+/// refusal leaves the pointer as it was.
+pub fn record_freed<T>(
+    own: &mut Vec<(Handle, T)>,
+    func: &str,
+    ok: bool,
+    outer_null: bool,
+    (was, now, is_own): (Handle, Handle, bool),
+) {
+    if ok && !outer_null && !was.is_null() {
+        assert!(is_own, "{func} freed a state it did not hand out");
+        assert!(now.is_null(), "{func} did not set *FMUState = NULL");
+        own.retain(|x| x.0 != was);
+    } else if !ok {
+        assert_eq!(now, was, "a refused {func} changed the pointer");
+    }
+}
+
 /// What `h` holds, if `own` has it.
 pub fn held<T: Copy>(own: &[(Handle, T)], h: Handle) -> Option<T> {
     own.iter().find(|x| x.0 == h).map(|x| x.1)
@@ -331,6 +376,31 @@ impl Stats {
             .collect::<Vec<_>>()
             .join("\n")
     }
+}
+
+/// The long run of a fuzzer: KINGPIN_FUZZ_CALLS calls from KINGPIN_FUZZ_SEED; prints the
+/// summary, the calls and statuses per function, and the time.
+pub fn long_run(label: &str, pairs: usize, run: impl FnOnce(u64, u64) -> Stats) {
+    let (calls, seed) = long_run_size();
+    let t0 = std::time::Instant::now();
+    let s = run(seed, calls);
+    eprintln!("{}", s.summary(label, seed, pairs));
+    eprintln!("{}", s.per_function());
+    eprintln!(
+        "fuzz_long: {} calls in {:.1} s, 0 crashes",
+        s.calls,
+        t0.elapsed().as_secs_f64()
+    );
+}
+
+/// Whether KINGPIN_SANITIZER=1 says the test binary is instrumented. The sanitizers' negative
+/// controls (a double free) are undefined behaviour without one, so they do nothing then.
+pub fn sanitizer_on(test: &str) -> bool {
+    let on = std::env::var("KINGPIN_SANITIZER").as_deref() == Ok("1");
+    if !on {
+        eprintln!("{test}: KINGPIN_SANITIZER=1 not set: not run (undefined behaviour without a sanitizer)");
+    }
+    on
 }
 
 /// Longest a single call may take before the fuzzer calls it a hang (a hang in the host
