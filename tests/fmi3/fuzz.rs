@@ -621,19 +621,11 @@ fn fuzz_long() {
     long_run("fmi3 fuzz", pairs(), run);
 }
 
-/// Negative control for the sanitizer run, as the FMI 2 one: frees an instance twice, which the
-/// FMU cannot detect. Under AddressSanitizer it must be reported; without one it is undefined
-/// behaviour, so it does nothing unless KINGPIN_SANITIZER=1.
+/// Negative control for the sanitizer run (see `free_twice`).
 #[test]
 #[ignore]
 fn sanitizer_control_double_free() {
-    if !sanitizer_on("sanitizer_control_double_free") {
-        return;
-    }
     let fmu = Fmu3::new("control");
-    unsafe {
-        fmi3FreeInstance(fmu.c);
-        fmi3FreeInstance(fmu.c);
-    }
+    unsafe { free_twice(fmu.c, fmi3FreeInstance) };
     std::mem::forget(fmu);
 }

@@ -821,21 +821,13 @@ fn fuzz_long() {
     long_run("fmi2 fuzz", PAIRS, run);
 }
 
-/// Negative control for the sanitizer runs: frees an instance twice, a C programming error the
-/// FMU cannot detect. Under AddressSanitizer this test must be reported ("attempting
-/// double-free"); it shows that the sanitizer sees the FMU's own allocations. Without a
-/// sanitizer it is undefined behaviour, so it does nothing unless KINGPIN_SANITIZER=1 says
-/// the binary is instrumented (`--include-ignored` alone does not run it).
+/// Negative control for the sanitizer runs (see `free_twice`): under AddressSanitizer with
+/// KINGPIN_SANITIZER=1 this test must be reported ("attempting double-free");
+/// `--include-ignored` alone frees the instance once.
 #[test]
 #[ignore]
 fn sanitizer_control_double_free() {
-    if !sanitizer_on("sanitizer_control_double_free") {
-        return;
-    }
     let fmu = Fmu::new("control");
-    unsafe {
-        fmi2FreeInstance(fmu.c);
-        fmi2FreeInstance(fmu.c);
-    }
+    unsafe { free_twice(fmu.c, fmi2FreeInstance) };
     std::mem::forget(fmu);
 }

@@ -393,14 +393,18 @@ pub fn long_run(label: &str, pairs: usize, run: impl FnOnce(u64, u64) -> Stats) 
     );
 }
 
-/// Whether KINGPIN_SANITIZER=1 says the test binary is instrumented. The sanitizers' negative
-/// controls (a double free) are undefined behaviour without one, so they do nothing then.
-pub fn sanitizer_on(test: &str) -> bool {
-    let on = std::env::var("KINGPIN_SANITIZER").as_deref() == Ok("1");
-    if !on {
-        eprintln!("{test}: KINGPIN_SANITIZER=1 not set: not run (undefined behaviour without a sanitizer)");
+/// The sanitizers' negative control: frees the instance `c` twice with `free`, a C programming
+/// error the FMU cannot detect, which AddressSanitizer must report ("attempting double-free");
+/// it shows that the sanitizer sees the FMU's own allocations. Without a sanitizer that is
+/// undefined behaviour, so unless KINGPIN_SANITIZER=1 says the binary is instrumented the
+/// instance is freed once.
+pub unsafe fn free_twice(c: Handle, free: unsafe extern "C" fn(Handle)) {
+    free(c);
+    if std::env::var("KINGPIN_SANITIZER").as_deref() == Ok("1") {
+        free(c);
+    } else {
+        eprintln!("sanitizer_control_double_free: KINGPIN_SANITIZER=1 not set: freed once (a double free is undefined behaviour without a sanitizer)");
     }
-    on
 }
 
 /// Longest a single call may take before the fuzzer calls it a hang (a hang in the host
