@@ -17,6 +17,8 @@ mod equivalence;
 mod fuzz;
 #[path = "fmi3/fuzz_calls.rs"]
 mod fuzz_calls;
+#[path = "fmi3/fuzz_fmu_state.rs"]
+mod fuzz_fmu_state;
 #[path = "fmi3/panic.rs"]
 mod panic;
 #[path = "fmi3/robust.rs"]

@@ -1,6 +1,6 @@
 //! State-machine fuzzer of the FMI 3.0 edge, the twin of the FMI 2 one
 //! (`tests/fmi_robust/fuzz.rs`): random sequences of all 70 functions that take an instance
-//! (`fuzz_calls.rs`), with random arguments (valid, wrong, NULL, NaN/Inf, unknown value
+//! (`fuzz_calls.rs`, `fuzz_fmu_state.rs`), with random arguments (valid, wrong, NULL, NaN/Inf, unknown value
 //! references, wrong nValues, mutated serialized states and FMI 2 ones, other instances' and junk
 //! FMU-state pointers), instantiation (also refused, and of the other interface types) and
 //! fmi3FreeInstance, on up to 4 instances, with injected panics and forced states.

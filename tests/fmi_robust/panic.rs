@@ -7,6 +7,7 @@
 //! importer's process it is always `None` (see docs/robustness.md).
 
 use super::support::*;
+use crate::fuzz_support::fmi::quiet_injected_panics;
 use kingpin::fmi::exports::*;
 use kingpin::fmi::state_machine::State;
 use std::ptr;

@@ -266,8 +266,6 @@ pub fn drive(fmu: &Fmu, source: i32, n0: usize, n: usize, h: f64) -> Vec<u64> {
     bits
 }
 
-pub use crate::fuzz_support::fmi::quiet_injected_panics;
-
 /// fmi2GetFMUstate that must succeed and hand out a state.
 pub fn get_state(fmu: &Fmu) -> fmi2FMUstate {
     let mut st: fmi2FMUstate = ptr::null_mut();
