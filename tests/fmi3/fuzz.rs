@@ -184,15 +184,13 @@ impl Fuzzer {
 
     /// A state pointer for `slot`: its own (mostly), NULL, another instance's, or junk.
     pub fn state_arg(&mut self, slot: usize) -> (fmi3FMUState, bool) {
-        let others: Vec<fmi3FMUState> = self
-            .slots
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| *i != slot)
-            .flat_map(|(_, s)| s.states.iter().map(|x| x.0))
-            .collect();
         let junk = self.junk.as_mut_ptr() as fmi3FMUState;
-        state_arg(&mut self.rng, &self.slots[slot].states, &others, junk)
+        state_arg(
+            &mut self.rng,
+            slot,
+            self.slots.iter().map(|s| s.states.as_slice()),
+            junk,
+        )
     }
 
     /// fmi3InstantiateCoSimulation with random arguments (now and then the other interface
@@ -351,15 +349,11 @@ impl Fuzzer {
     }
 
     fn step(&mut self) {
-        if self.slots.is_empty() || (self.slots.len() < 4 && self.rng.chance(0.004)) {
-            self.instantiate();
-            return;
-        }
-        let slot = self.rng.below(self.slots.len());
-        if self.rng.chance(0.002) {
-            self.free_instance(slot);
-            return;
-        }
+        let slot = match next(&mut self.rng, self.slots.len()) {
+            Next::Instantiate => return self.instantiate(),
+            Next::Free(k) => return self.free_instance(k),
+            Next::Call(k) => k,
+        };
         let all = functions();
         // A forced state is left by the first error, so any function is called in it at once.
         let forced = self.rng.chance(0.015);

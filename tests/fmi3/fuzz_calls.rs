@@ -10,7 +10,7 @@ use kingpin::fmi::fmi3::exports::*;
 use kingpin::fmi::fmi3::state_machine::State;
 use kingpin::fmi::fmi3::TIME_VR;
 use kingpin::fmi::variables::{find, Causality, VarType};
-use std::ffi::{c_char, CStr, CString};
+use std::ffi::CStr;
 use std::ptr;
 
 type GetFn<T> = unsafe extern "C" fn(fmi3Instance, *const u32, usize, *mut T, usize) -> fmi3Status;
@@ -545,23 +545,8 @@ impl Fuzzer {
     }
 
     unsafe fn set_debug_logging(&mut self, slot: usize, c: fmi3Instance) -> Outcome {
-        let n = self.rng.pick(&[0usize, 0, 1, 1, 2, 3]);
-        let bad = CString::new(vec![0xffu8, b'x']).unwrap();
-        let names: Vec<*const c_char> = (0..n)
-            .map(|_| {
-                self.rng.pick(&[
-                    c"logStatusError".as_ptr(),
-                    c"logStatusWarning".as_ptr(),
-                    c"logCalls".as_ptr(),
-                    c"logCalls".as_ptr(),
-                    c"".as_ptr(),
-                    c"logAll".as_ptr(),
-                    c"log#1#".as_ptr(),
-                    bad.as_ptr(),
-                    ptr::null(),
-                ])
-            })
-            .collect();
+        let names = categories(&mut self.rng, &[c"log#1#".as_ptr()]);
+        let n = names.len();
         let on = self.rng.chance(0.6);
         let p = if n == 0 && self.rng.chance(0.5) {
             ptr::null()
@@ -607,21 +592,7 @@ impl Fuzzer {
 
     unsafe fn do_step(&mut self, slot: usize, c: fmi3Instance) -> Outcome {
         let now = self.slots[slot].fmu.inst().time();
-        let r = self.rng.unit();
-        let t = if r < 0.85 {
-            now
-        } else if r < 0.92 {
-            now + now.abs().max(1.0) * 1e-12 * (2.0 * self.rng.unit() - 1.0)
-        } else {
-            real_for(&mut self.rng, u32::MAX)
-        };
-        let h = if self.rng.chance(0.85) {
-            self.rng.pick(&[1e-3, 1e-3, 2e-3, 1e-4, 1e-2, 0.1])
-        } else {
-            let random = real_for(&mut self.rng, u32::MAX);
-            self.rng
-                .pick(&[0.0, -1e-3, f64::NAN, f64::INFINITY, 1e-300, 10.0, random])
-        };
+        let (t, h) = step_args(&mut self.rng, now);
         self.note = format!("t {t:e} (FMU {now:e}), h {h:e}");
         let (mut event, mut terminate, mut early, mut last) = (7u8, 7u8, 7u8, f64::NAN);
         let pe = out_or_null(&mut self.rng, std::slice::from_mut(&mut event));

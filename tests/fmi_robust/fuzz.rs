@@ -20,7 +20,7 @@ use crate::fuzz_support::Rng;
 use kingpin::fmi::exports::*;
 use kingpin::fmi::state_machine::State;
 use kingpin::fmi::variables::{table, Causality, VarType};
-use std::ffi::{c_char, CString};
+use std::ffi::CString;
 use std::ptr;
 
 const FUNCS: [&str; 30] = [
@@ -120,15 +120,13 @@ impl Fuzzer {
 
     /// A state pointer for `slot`: its own (mostly), NULL, another instance's, or junk.
     fn state_arg(&mut self, slot: usize) -> (fmi2FMUstate, bool) {
-        let others: Vec<fmi2FMUstate> = self
-            .slots
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| *i != slot)
-            .flat_map(|(_, s)| s.states.iter().map(|x| x.0))
-            .collect();
         let junk = self.junk.as_mut_ptr() as fmi2FMUstate;
-        state_arg(&mut self.rng, &self.slots[slot].states, &others, junk)
+        state_arg(
+            &mut self.rng,
+            slot,
+            self.slots.iter().map(|s| s.states.as_slice()),
+            junk,
+        )
     }
 
     fn maybe_null<T>(&mut self, v: &[T]) -> *const T {
@@ -225,15 +223,11 @@ impl Fuzzer {
     }
 
     fn step(&mut self) {
-        if self.slots.is_empty() || (self.slots.len() < 4 && self.rng.chance(0.004)) {
-            self.instantiate();
-            return;
-        }
-        let slot = self.rng.below(self.slots.len());
-        if self.rng.chance(0.002) {
-            self.free_instance(slot);
-            return;
-        }
+        let slot = match next(&mut self.rng, self.slots.len()) {
+            Next::Instantiate => return self.instantiate(),
+            Next::Free(k) => return self.free_instance(k),
+            Next::Call(k) => k,
+        };
         if self.rng.chance(0.002) {
             let forced = self.rng.pick(&[
                 State::StepFailed,
@@ -356,22 +350,8 @@ impl Fuzzer {
         unsafe {
             match func {
                 "fmi2SetDebugLogging" => {
-                    let n = self.rng.pick(&[0usize, 0, 1, 1, 2, 3]);
-                    let bad = CString::new(vec![0xffu8, b'x']).unwrap();
-                    let names: Vec<*const c_char> = (0..n)
-                        .map(|_| {
-                            self.rng.pick(&[
-                                c"logStatusError".as_ptr(),
-                                c"logStatusWarning".as_ptr(),
-                                c"logCalls".as_ptr(),
-                                c"logCalls".as_ptr(),
-                                c"".as_ptr(),
-                                c"logAll".as_ptr(),
-                                bad.as_ptr(),
-                                ptr::null(),
-                            ])
-                        })
-                        .collect();
+                    let names = categories(&mut self.rng, &[]);
+                    let n = names.len();
                     let on = self.rng.chance(0.6);
                     let s = fmi2SetDebugLogging(c, on as i32, n, self.maybe_null(&names));
                     let sl = &mut self.slots[slot];
@@ -683,21 +663,7 @@ impl Fuzzer {
                 }
                 "fmi2DoStep" => {
                     let now = self.slots[slot].fmu.inst().time();
-                    let r = self.rng.unit();
-                    let t = if r < 0.85 {
-                        now
-                    } else if r < 0.92 {
-                        now + now.abs().max(1.0) * 1e-12 * (2.0 * self.rng.unit() - 1.0)
-                    } else {
-                        self.real_for(u32::MAX)
-                    };
-                    let h = if self.rng.chance(0.85) {
-                        self.rng.pick(&[1e-3, 1e-3, 2e-3, 1e-4, 1e-2, 0.1])
-                    } else {
-                        let random = self.real_for(u32::MAX);
-                        self.rng
-                            .pick(&[0.0, -1e-3, f64::NAN, f64::INFINITY, 1e-300, 10.0, random])
-                    };
+                    let (t, h) = step_args(&mut self.rng, now);
                     self.note = format!("t {t:e} (FMU {now:e}), h {h:e}");
                     (
                         fmi2DoStep(c, t, h, self.rng.chance(0.5) as i32),

@@ -8,7 +8,7 @@
 use super::Rng;
 use kingpin::fmi::variables::{table, Causality, VarType};
 use std::collections::{BTreeMap, BTreeSet};
-use std::ffi::c_void;
+use std::ffi::{c_char, c_void};
 use std::fmt::Debug;
 use std::ptr;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -108,6 +108,47 @@ pub fn real_for(rng: &mut Rng, vr: u32) -> f64 {
     }
 }
 
+/// currentCommunicationPoint and communicationStepSize of a step of an instance at time `now`:
+/// mostly `now` (else rounding noise or a random time) and a usual step (else zero, negative,
+/// NaN, Inf, tiny, huge or random).
+pub fn step_args(rng: &mut Rng, now: f64) -> (f64, f64) {
+    let r = rng.unit();
+    let t = if r < 0.85 {
+        now
+    } else if r < 0.92 {
+        now + now.abs().max(1.0) * 1e-12 * (2.0 * rng.unit() - 1.0)
+    } else {
+        real_for(rng, u32::MAX)
+    };
+    let h = if rng.chance(0.85) {
+        rng.pick(&[1e-3, 1e-3, 2e-3, 1e-4, 1e-2, 0.1])
+    } else {
+        let random = real_for(rng, u32::MAX);
+        rng.pick(&[0.0, -1e-3, f64::NAN, f64::INFINITY, 1e-300, 10.0, random])
+    };
+    (t, h)
+}
+
+/// What a fuzzer does next with its `n` instances (at most 4): instantiate one, free instance
+/// `k`, or call a function on instance `k`.
+pub enum Next {
+    Instantiate,
+    Free(usize),
+    Call(usize),
+}
+
+pub fn next(rng: &mut Rng, n: usize) -> Next {
+    if n == 0 || (n < 4 && rng.chance(0.004)) {
+        return Next::Instantiate;
+    }
+    let k = rng.below(n);
+    if rng.chance(0.002) {
+        Next::Free(k)
+    } else {
+        Next::Call(k)
+    }
+}
+
 /// An Integer value: mostly a valid choice of the FMU's enumerations, else out of range.
 pub fn int_for(rng: &mut Rng) -> i32 {
     if rng.chance(0.8) {
@@ -116,6 +157,23 @@ pub fn int_for(rng: &mut Rng) -> i32 {
         let random = rng.next() as i32;
         rng.pick(&[-1, 9, i32::MIN, i32::MAX, random])
     }
+}
+
+/// 0 to 3 category names for fmi?SetDebugLogging: the model description's (`logCalls` twice as
+/// often), empty, unknown, `extra`, not UTF-8 or NULL.
+pub fn categories(rng: &mut Rng, extra: &[*const c_char]) -> Vec<*const c_char> {
+    let n = rng.pick(&[0usize, 0, 1, 1, 2, 3]);
+    let mut names = vec![
+        c"logStatusError".as_ptr(),
+        c"logStatusWarning".as_ptr(),
+        c"logCalls".as_ptr(),
+        c"logCalls".as_ptr(),
+        c"".as_ptr(),
+        c"logAll".as_ptr(),
+    ];
+    names.extend(extra);
+    names.extend([c"\xffx".as_ptr(), ptr::null()]);
+    (0..n).map(|_| rng.pick(&names)).collect()
 }
 
 /// The array or (3 %) NULL, for an input array argument.
@@ -144,10 +202,21 @@ pub fn valid_real_output(vr: u32, x: f64) -> bool {
 
 // FMU states.
 
-/// An FMU-state argument for an instance that handed out `own` (each with what it holds):
-/// mostly one of its own, else NULL, another instance's (`others`), the junk buffer `junk` or a
-/// wild address. Returns the pointer and whether it is the instance's own.
-pub fn state_arg<T>(rng: &mut Rng, own: &[(Handle, T)], others: &[Handle], junk: Handle) -> (Handle, bool) {
+/// An FMU-state argument for instance `slot`, of the instances that handed out `states` (each
+/// with what it holds): mostly one of its own, else NULL, another instance's, the junk buffer
+/// `junk` or a wild address. Returns the pointer and whether it is the instance's own.
+pub fn state_arg<'a, T: 'a>(
+    rng: &mut Rng,
+    slot: usize,
+    states: impl Iterator<Item = &'a [(Handle, T)]> + Clone,
+    junk: Handle,
+) -> (Handle, bool) {
+    let own = states.clone().nth(slot).expect("the instance");
+    let others: Vec<Handle> = states
+        .enumerate()
+        .filter(|(i, _)| *i != slot)
+        .flat_map(|(_, s)| s.iter().map(|x| x.0))
+        .collect();
     let r = rng.unit();
     if r < 0.8 && !own.is_empty() {
         (own[rng.below(own.len())].0, true)
