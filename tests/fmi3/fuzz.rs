@@ -168,20 +168,6 @@ unsafe extern "C" fn never_called(
 }
 
 impl Fuzzer {
-    fn new(seed: u64) -> Fuzzer {
-        Fuzzer {
-            rng: Rng::new(seed),
-            slots: Vec::new(),
-            blobs: Blobs::new(),
-            fmi2_blob: fmi2_serialized_state(),
-            stats: Stats::default(),
-            vrs: ValueRefs::from_table(&[kingpin::fmi::fmi3::TIME_VR]),
-            junk: Box::new([0u64; 16]),
-            next_name: 0,
-            note: String::new(),
-        }
-    }
-
     /// A state pointer for `slot`: its own (mostly), NULL, another instance's, or junk.
     pub fn state_arg(&mut self, slot: usize) -> (fmi3FMUState, bool) {
         let junk = self.junk.as_mut_ptr() as fmi3FMUState;
@@ -348,45 +334,6 @@ impl Fuzzer {
         }
     }
 
-    fn step(&mut self) {
-        let slot = match next(&mut self.rng, self.slots.len()) {
-            Next::Instantiate => return self.instantiate(),
-            Next::Free(k) => return self.free_instance(k),
-            Next::Call(k) => k,
-        };
-        let all = functions();
-        // A forced state is left by the first error, so any function is called in it at once.
-        let forced = self.rng.chance(0.015);
-        if forced {
-            let state = self.rng.pick(&FORCED);
-            self.slots[slot].fmu.inst().set_state(state);
-            self.stats.forced += 1;
-        }
-        if self.rng.chance(0.002) {
-            let f = self.rng.pick(&all);
-            self.slots[slot].fmu.inst().panic_in = Some(f);
-            self.stats.panics += 1;
-        }
-        let before = self.slots[slot].fmu.inst().state();
-        let func = match self.rng.below(20) {
-            _ if forced => self.rng.pick(&all),
-            0..=6 => self.rng.pick(onward(before)),
-            7..=9 => self.rng.pick(&LIFECYCLE),
-            _ => self.rng.pick(&all),
-        };
-        if self.rng.chance(0.005) {
-            self.without_instance(func, slot);
-            return;
-        }
-        let armed = self.slots[slot].fmu.inst().panic_in == Some(func);
-        // The categories in force during the call (fmi3SetDebugLogging changes them after).
-        let logging = self.slots[slot].logging;
-        self.note.clear();
-        let c = self.slots[slot].fmu.c;
-        let out = self.call(func, slot, c);
-        self.check(func, slot, before, armed, logging, out);
-    }
-
     /// The oracle after a call of `func` on `slot` (see the module comment).
     fn check(
         &mut self,
@@ -511,13 +458,6 @@ impl Fuzzer {
         }
         self.stats.max_time = self.stats.max_time.max(sl.fmu.inst().time());
     }
-
-    fn finish(mut self) -> Stats {
-        while !self.slots.is_empty() {
-            self.free_instance(0);
-        }
-        self.stats
-    }
 }
 
 fn guid_token() -> CString {
@@ -544,16 +484,74 @@ fn pairs() -> usize {
     functions().len() * STATES.len()
 }
 
-pub fn run(seed: u64, calls: u64) -> Stats {
-    quiet_injected_panics();
-    watched(&format!("fmi3 fuzz seed {seed}"), |progress| {
-        let mut f = Fuzzer::new(seed);
-        while f.stats.calls < calls {
-            f.step();
-            progress(f.stats.calls);
+impl Fuzz for Fuzzer {
+    fn with_seed(seed: u64) -> Fuzzer {
+        Fuzzer {
+            rng: Rng::new(seed),
+            slots: Vec::new(),
+            blobs: Blobs::new(),
+            fmi2_blob: fmi2_serialized_state(),
+            stats: Stats::default(),
+            vrs: ValueRefs::from_table(&[kingpin::fmi::fmi3::TIME_VR]),
+            junk: Box::new([0u64; 16]),
+            next_name: 0,
+            note: String::new(),
         }
-        f.finish()
-    })
+    }
+
+    fn step(&mut self) {
+        let slot = match next(&mut self.rng, self.slots.len()) {
+            Next::Instantiate => return self.instantiate(),
+            Next::Free(k) => return self.free_instance(k),
+            Next::Call(k) => k,
+        };
+        let all = functions();
+        // A forced state is left by the first error, so any function is called in it at once.
+        let forced = self.rng.chance(0.015);
+        if forced {
+            let state = self.rng.pick(&FORCED);
+            self.slots[slot].fmu.inst().set_state(state);
+            self.stats.forced += 1;
+        }
+        if self.rng.chance(0.002) {
+            let f = self.rng.pick(&all);
+            self.slots[slot].fmu.inst().panic_in = Some(f);
+            self.stats.panics += 1;
+        }
+        let before = self.slots[slot].fmu.inst().state();
+        let func = match self.rng.below(20) {
+            _ if forced => self.rng.pick(&all),
+            0..=6 => self.rng.pick(onward(before)),
+            7..=9 => self.rng.pick(&LIFECYCLE),
+            _ => self.rng.pick(&all),
+        };
+        if self.rng.chance(0.005) {
+            self.without_instance(func, slot);
+            return;
+        }
+        let armed = self.slots[slot].fmu.inst().panic_in == Some(func);
+        // The categories in force during the call (fmi3SetDebugLogging changes them after).
+        let logging = self.slots[slot].logging;
+        self.note.clear();
+        let c = self.slots[slot].fmu.c;
+        let out = self.call(func, slot, c);
+        self.check(func, slot, before, armed, logging, out);
+    }
+
+    fn stats(&self) -> &Stats {
+        &self.stats
+    }
+
+    fn finish(mut self) -> Stats {
+        while !self.slots.is_empty() {
+            self.free_instance(0);
+        }
+        self.stats
+    }
+}
+
+pub fn run(seed: u64, calls: u64) -> Stats {
+    crate::fuzz_support::fmi::run::<Fuzzer>("fmi3 fuzz", seed, calls)
 }
 
 /// Functions that never succeed: those of things the FMU does not have.

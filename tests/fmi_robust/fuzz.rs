@@ -92,19 +92,6 @@ struct Fuzzer {
 }
 
 impl Fuzzer {
-    fn new(seed: u64) -> Fuzzer {
-        Fuzzer {
-            rng: Rng::new(seed),
-            slots: Vec::new(),
-            blobs: Blobs::new(),
-            stats: Stats::default(),
-            vrs: ValueRefs::from_table(&[]),
-            junk: Box::new([0u64; 16]),
-            next_name: 0,
-            note: String::new(),
-        }
-    }
-
     fn vrs(&mut self, ty: VarType) -> Vec<u32> {
         let v = &self.vrs;
         match ty {
@@ -220,123 +207,6 @@ impl Fuzzer {
         }
         self.stats.calls += 1;
         drop(s); // fmi2FreeInstance
-    }
-
-    fn step(&mut self) {
-        let slot = match next(&mut self.rng, self.slots.len()) {
-            Next::Instantiate => return self.instantiate(),
-            Next::Free(k) => return self.free_instance(k),
-            Next::Call(k) => k,
-        };
-        if self.rng.chance(0.002) {
-            let forced = self.rng.pick(&[
-                State::StepFailed,
-                State::StepCanceled,
-                State::StepInProgress,
-                State::Error,
-            ]);
-            self.slots[slot].fmu.inst().set_state(forced);
-            self.stats.forced += 1;
-            return;
-        }
-        if self.rng.chance(0.002) {
-            let f = self.rng.pick(&FUNCS);
-            self.slots[slot].fmu.inst().panic_in = Some(f);
-            self.stats.panics += 1;
-        }
-        let func = if self.rng.chance(0.5) {
-            self.rng.pick(&LIFECYCLE)
-        } else {
-            self.rng.pick(&FUNCS)
-        };
-        if self.rng.chance(0.005) {
-            // NULL instance: refused, and nothing to log through.
-            let (s, _) = self.call(func, slot, true);
-            self.slots[slot].fmu.log.take();
-            self.stats.calls += 1;
-            assert_eq!(s, ERROR, "{func} with a NULL instance");
-            return;
-        }
-        let before = self.slots[slot].fmu.state();
-        let armed = self.slots[slot].fmu.inst().panic_in == Some(func);
-        self.note.clear();
-        let (s, next) = self.call(func, slot, false);
-        let sl = &mut self.slots[slot];
-        sl.history
-            .push(format!("{func}({}) in {before:?} -> {s}", self.note));
-        let history = &sl.history;
-        let after = sl.fmu.state();
-        let log = sl.fmu.log.take();
-        self.stats.count(func, before.name(), s);
-        let ctx = || context(func, &before, s, &after, &log, history);
-        assert!((0..=3).contains(&s), "invalid status: {}", ctx());
-        let name = sl.fmu.name.to_str().unwrap();
-        assert!(
-            log.iter().all(|e| e.instance == name),
-            "wrong instance name: {}",
-            ctx()
-        );
-        assert!(
-            log.iter()
-                .all(|e| ["logStatusError", "logStatusWarning", "logCalls"].contains(&e.category.as_str())),
-            "unknown category: {}",
-            ctx()
-        );
-        let errors: Vec<&str> = log
-            .iter()
-            .filter(|e| e.status == ERROR)
-            .map(|e| e.message.as_str())
-            .collect();
-        if armed {
-            sl.fmu.inst().panic_in = None;
-            assert_eq!(s, ERROR, "injected panic: {}", ctx());
-            assert_eq!(after, State::Error, "injected panic: {}", ctx());
-            if sl.errors_logged == Some(true) {
-                assert!(
-                    errors.iter().any(|m| m.contains("panic")),
-                    "panic not logged: {}",
-                    ctx()
-                );
-            }
-            return;
-        }
-        if !allowed(func, before) {
-            assert_eq!(s, ERROR, "forbidden call accepted: {}", ctx());
-            assert_eq!(after, before, "forbidden call changed the state: {}", ctx());
-            if sl.errors_logged == Some(true) {
-                assert!(
-                    errors
-                        .iter()
-                        .any(|m| m.contains(func) && m.contains("Illegal call sequence")),
-                    "forbidden call not logged: {}",
-                    ctx()
-                );
-            }
-            return;
-        }
-        match s {
-            OK => {
-                let expected = next.unwrap_or(before);
-                assert_eq!(after, expected, "wrong transition: {}", ctx());
-            }
-            ERROR => {
-                // Only an internal failure of the integrator may end in Error.
-                assert!(
-                    after == before || (func == "fmi2DoStep" && after == State::Error),
-                    "refused call changed the state: {}",
-                    ctx()
-                );
-                if sl.errors_logged == Some(true) {
-                    assert!(
-                        errors.iter().any(|m| m.contains(func)),
-                        "fmi2Error without a message naming {func}: {}",
-                        ctx()
-                    );
-                }
-            }
-            _ => assert_eq!(after, before, "{}", ctx()),
-        }
-        self.stats.max_time = self.stats.max_time.max(sl.fmu.inst().time());
     }
 
     /// Performs `func` on `slot` with random arguments; returns the status and, for calls
@@ -716,6 +586,142 @@ impl Fuzzer {
             }
         }
     }
+}
+
+impl Fuzz for Fuzzer {
+    fn with_seed(seed: u64) -> Fuzzer {
+        Fuzzer {
+            rng: Rng::new(seed),
+            slots: Vec::new(),
+            blobs: Blobs::new(),
+            stats: Stats::default(),
+            vrs: ValueRefs::from_table(&[]),
+            junk: Box::new([0u64; 16]),
+            next_name: 0,
+            note: String::new(),
+        }
+    }
+
+    fn step(&mut self) {
+        let slot = match next(&mut self.rng, self.slots.len()) {
+            Next::Instantiate => return self.instantiate(),
+            Next::Free(k) => return self.free_instance(k),
+            Next::Call(k) => k,
+        };
+        if self.rng.chance(0.002) {
+            let forced = self.rng.pick(&[
+                State::StepFailed,
+                State::StepCanceled,
+                State::StepInProgress,
+                State::Error,
+            ]);
+            self.slots[slot].fmu.inst().set_state(forced);
+            self.stats.forced += 1;
+            return;
+        }
+        if self.rng.chance(0.002) {
+            let f = self.rng.pick(&FUNCS);
+            self.slots[slot].fmu.inst().panic_in = Some(f);
+            self.stats.panics += 1;
+        }
+        let func = if self.rng.chance(0.5) {
+            self.rng.pick(&LIFECYCLE)
+        } else {
+            self.rng.pick(&FUNCS)
+        };
+        if self.rng.chance(0.005) {
+            // NULL instance: refused, and nothing to log through.
+            let (s, _) = self.call(func, slot, true);
+            self.slots[slot].fmu.log.take();
+            self.stats.calls += 1;
+            assert_eq!(s, ERROR, "{func} with a NULL instance");
+            return;
+        }
+        let before = self.slots[slot].fmu.state();
+        let armed = self.slots[slot].fmu.inst().panic_in == Some(func);
+        self.note.clear();
+        let (s, next) = self.call(func, slot, false);
+        let sl = &mut self.slots[slot];
+        sl.history
+            .push(format!("{func}({}) in {before:?} -> {s}", self.note));
+        let history = &sl.history;
+        let after = sl.fmu.state();
+        let log = sl.fmu.log.take();
+        self.stats.count(func, before.name(), s);
+        let ctx = || context(func, &before, s, &after, &log, history);
+        assert!((0..=3).contains(&s), "invalid status: {}", ctx());
+        let name = sl.fmu.name.to_str().unwrap();
+        assert!(
+            log.iter().all(|e| e.instance == name),
+            "wrong instance name: {}",
+            ctx()
+        );
+        assert!(
+            log.iter()
+                .all(|e| ["logStatusError", "logStatusWarning", "logCalls"].contains(&e.category.as_str())),
+            "unknown category: {}",
+            ctx()
+        );
+        let errors: Vec<&str> = log
+            .iter()
+            .filter(|e| e.status == ERROR)
+            .map(|e| e.message.as_str())
+            .collect();
+        if armed {
+            sl.fmu.inst().panic_in = None;
+            assert_eq!(s, ERROR, "injected panic: {}", ctx());
+            assert_eq!(after, State::Error, "injected panic: {}", ctx());
+            if sl.errors_logged == Some(true) {
+                assert!(
+                    errors.iter().any(|m| m.contains("panic")),
+                    "panic not logged: {}",
+                    ctx()
+                );
+            }
+            return;
+        }
+        if !allowed(func, before) {
+            assert_eq!(s, ERROR, "forbidden call accepted: {}", ctx());
+            assert_eq!(after, before, "forbidden call changed the state: {}", ctx());
+            if sl.errors_logged == Some(true) {
+                assert!(
+                    errors
+                        .iter()
+                        .any(|m| m.contains(func) && m.contains("Illegal call sequence")),
+                    "forbidden call not logged: {}",
+                    ctx()
+                );
+            }
+            return;
+        }
+        match s {
+            OK => {
+                let expected = next.unwrap_or(before);
+                assert_eq!(after, expected, "wrong transition: {}", ctx());
+            }
+            ERROR => {
+                // Only an internal failure of the integrator may end in Error.
+                assert!(
+                    after == before || (func == "fmi2DoStep" && after == State::Error),
+                    "refused call changed the state: {}",
+                    ctx()
+                );
+                if sl.errors_logged == Some(true) {
+                    assert!(
+                        errors.iter().any(|m| m.contains(func)),
+                        "fmi2Error without a message naming {func}: {}",
+                        ctx()
+                    );
+                }
+            }
+            _ => assert_eq!(after, before, "{}", ctx()),
+        }
+        self.stats.max_time = self.stats.max_time.max(sl.fmu.inst().time());
+    }
+
+    fn stats(&self) -> &Stats {
+        &self.stats
+    }
 
     fn finish(mut self) -> Stats {
         while !self.slots.is_empty() {
@@ -726,15 +732,7 @@ impl Fuzzer {
 }
 
 pub fn run(seed: u64, calls: u64) -> Stats {
-    quiet_injected_panics();
-    watched(&format!("fmi2 fuzz seed {seed}"), |progress| {
-        let mut f = Fuzzer::new(seed);
-        while f.stats.calls < calls {
-            f.step();
-            progress(f.stats.calls);
-        }
-        f.finish()
-    })
+    crate::fuzz_support::fmi::run::<Fuzzer>("fmi2 fuzz", seed, calls)
 }
 
 /// Every (function, state) pair of the table.

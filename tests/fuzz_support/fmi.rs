@@ -447,6 +447,29 @@ impl Stats {
     }
 }
 
+/// The fuzzer of one edition, as [`run`] drives it.
+pub trait Fuzz {
+    fn with_seed(seed: u64) -> Self;
+    /// One call (or instantiation, or fmi?FreeInstance) and its checks.
+    fn step(&mut self);
+    fn stats(&self) -> &Stats;
+    /// Frees what is left; the counters.
+    fn finish(self) -> Stats;
+}
+
+/// `calls` calls of fuzzer `F` from `seed`, under the hang watchdog.
+pub fn run<F: Fuzz>(label: &str, seed: u64, calls: u64) -> Stats {
+    quiet_injected_panics();
+    watched(&format!("{label} seed {seed}"), |progress| {
+        let mut f = F::with_seed(seed);
+        while f.stats().calls < calls {
+            f.step();
+            progress(f.stats().calls);
+        }
+        f.finish()
+    })
+}
+
 /// The long run of a fuzzer: KINGPIN_FUZZ_CALLS calls from KINGPIN_FUZZ_SEED; prints the
 /// summary, the calls and statuses per function, and the time.
 pub fn long_run(label: &str, pairs: usize, run: impl FnOnce(u64, u64) -> Stats) {
