@@ -1,5 +1,5 @@
-//! Bad input, FMU state, panics, threads and a call-sequence fuzzer against the FMI 3 edge
-//! (the FMI 2 suite, tests/fmi_robust, for the other edition).
+//! Bad input, FMU state and logging against the FMI 3 edge (the FMI 2 suite, tests/fmi_robust,
+//! for the other edition; panics, threads and the fuzzer have modules of their own).
 use super::support::*;
 use kingpin::fmi::fmi3::exports::*;
 use kingpin::fmi::fmi3::state_machine::State;
@@ -343,69 +343,6 @@ fn fmu_state_round_trips_continue_bit_for_bit_and_fmi2_states_are_refused() {
 }
 
 #[test]
-fn a_panic_in_any_export_becomes_fmi3_error_and_terminated() {
-    for func in [
-        "fmi3DoStep",
-        "fmi3GetFloat64",
-        "fmi3SetFloat64",
-        "fmi3GetFMUState",
-        "fmi3Reset",
-        "fmi3Terminate",
-    ] {
-        let f = Fmu3::initialized("panic", &[], &[], None);
-        f.inst().panic_in = Some(func);
-        let st = match func {
-            "fmi3DoStep" => f.do_step(0.0, 1e-3),
-            "fmi3GetFloat64" => unsafe {
-                let mut x = 0.0;
-                fmi3GetFloat64(f.c, &vr("F"), 1, &mut x, 1)
-            },
-            "fmi3SetFloat64" => f.set("zeta_1", 0.0),
-            "fmi3GetFMUState" => unsafe {
-                let mut h: fmi3FMUState = ptr::null_mut();
-                fmi3GetFMUState(f.c, &mut h)
-            },
-            "fmi3Reset" => unsafe { fmi3Reset(f.c) },
-            _ => unsafe { fmi3Terminate(f.c) },
-        };
-        assert_eq!(st, ERROR, "{func}");
-        assert!(
-            f.log
-                .last_error()
-                .contains(&format!("{func}: internal error (panic")),
-            "{}",
-            f.log.last_error()
-        );
-        assert_eq!(f.inst().state(), State::Terminated);
-        f.inst().panic_in = None;
-        assert_eq!(unsafe { fmi3Reset(f.c) }, OK);
-    }
-    let f = Fmu3::new("free");
-    f.inst().panic_in = Some("fmi3FreeInstance");
-    // Dropping frees it: the injected panic is caught inside fmi3FreeInstance.
-}
-
-#[test]
-fn instances_in_threads_are_independent_and_reproducible() {
-    let run = |seed: i32| {
-        let f = Fmu3::initialized("thread", &[("road_source", 3), ("seed", seed)], &[], None);
-        let mut t = 0.0;
-        let mut acc = Vec::new();
-        for _ in 0..500 {
-            assert_eq!(f.do_step(t, 2e-3), OK);
-            t += 2e-3;
-            acc.push(f.get("F").to_bits());
-        }
-        acc
-    };
-    let alone: Vec<_> = (1..=4).map(run).collect();
-    let threads: Vec<_> = (1..=4).map(|s| std::thread::spawn(move || run(s))).collect();
-    for (want, th) in alone.iter().zip(threads) {
-        assert_eq!(&th.join().unwrap(), want);
-    }
-}
-
-#[test]
 fn logging_off_means_errors_only() {
     // A periodic road that wraps: with loggingOn = false the warning is not logged (FMI 3.0:
     // the logger is called for errors only), the status still says fmi3Warning.
@@ -435,79 +372,40 @@ fn logging_off_means_errors_only() {
     assert!(loud.log.take().is_empty());
 }
 
-/// Random call sequences (SplitMix64): no crash, no NaN from a successful get, and every
-/// status is what the state machine allows.
+/// A NULL instance: every function returns fmi3Error without a crash (there is nothing to log
+/// through), and fmi3FreeInstance(NULL) is ignored (§2.3.1).
 #[test]
-fn call_sequence_fuzzer() {
-    let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
-    let mut next = || {
-        x = x.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = x;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    };
-    let iterations: usize = std::env::var("KINGPIN_FUZZ_ITERATIONS")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(3000);
-    let mut f = Fmu3::new("fuzz");
-    let mut states: Vec<fmi3FMUState> = Vec::new();
-    for _ in 0..iterations {
-        let r = next();
-        let pick = |n: u64| (r >> 8) % n;
-        let before = f.inst().state();
-        let s = unsafe {
-            match r % 14 {
-                0 => f.enter_init(if pick(2) == 0 { None } else { Some(5.0) }),
-                1 => fmi3ExitInitializationMode(f.c),
-                2 => f.do_step(
-                    f.inst().time(),
-                    [1e-3, 1e-2, 0.0, -1.0, f64::NAN][pick(5) as usize],
-                ),
-                3 => f.set("zeta_1", [0.01, f64::NAN, -0.02][pick(3) as usize]),
-                4 => f.set_i32("road_source", (pick(5) as i32) - 1),
-                5 => fmi3Terminate(f.c),
-                6 => fmi3Reset(f.c),
-                7 => {
-                    let mut h: fmi3FMUState = ptr::null_mut();
-                    let s = fmi3GetFMUState(f.c, &mut h);
-                    if s == OK {
-                        states.push(h);
-                    }
-                    s
-                }
-                8 if !states.is_empty() => fmi3SetFMUState(f.c, states[pick(states.len() as u64) as usize]),
-                9 => {
-                    let mut v = 0.0;
-                    let s = fmi3GetFloat64(
-                        f.c,
-                        &vr(["F", "sigma_F", "time", "z_T"][pick(4) as usize]),
-                        1,
-                        &mut v,
-                        1,
-                    );
-                    assert!(s != OK || v.is_finite());
-                    s
-                }
-                10 => f.set("v", [10.0, -1.0, 30.0][pick(3) as usize]),
-                11 => f.set_i32("mode", pick(3) as i32),
-                12 => fmi3EnterEventMode(f.c),
-                _ => {
-                    // Now and then a fresh instance.
-                    if pick(20) == 0 {
-                        states.clear();
-                        f = Fmu3::new("fuzz");
-                    }
-                    OK
-                }
-            }
-        };
-        assert!(matches!(s, 0 | 1 | 3), "status {s}");
-        if s == ERROR {
-            assert_eq!(f.inst().state(), State::Terminated, "an error from {before:?}");
-            assert!(!f.log.last_error().is_empty());
-        }
-        f.log.take();
+fn null_instance_is_refused_by_every_function() {
+    use super::calls::valid_call;
+    use super::state_table::functions;
+    for func in functions() {
+        let s = unsafe { valid_call(ptr::null_mut(), 0.0, func, ptr::null_mut(), &[]) };
+        assert_eq!(s, ERROR, "{func} with a NULL instance");
+    }
+    unsafe { fmi3FreeInstance(ptr::null_mut()) };
+}
+
+/// FMI 3.0 §2.3.1 (logMessage): "#" is the escape character of messages ("#<valueReference>#"
+/// names a variable, "##" is a "#"). Text from the importer (instance name, category, token)
+/// must therefore reach the logger with every "#" doubled, or an importer reads "#1#" in an
+/// instance name as variable 1.
+#[test]
+fn hash_signs_from_the_importer_are_escaped_in_messages() {
+    let f = Fmu3::with_logging("rig #1# #", true);
+    let calls = f.log.take();
+    assert!(
+        calls.iter().any(|e| e.message.contains("rig ##1## ##")),
+        "{calls:?}"
+    );
+    let bad = CString::new("log#2#").unwrap();
+    let p = [bad.as_ptr()];
+    assert_eq!(unsafe { fmi3SetDebugLogging(f.c, 1, 1, p.as_ptr()) }, ERROR);
+    assert!(
+        f.log.last_error().contains("\"log##2##\""),
+        "{}",
+        f.log.last_error()
+    );
+    for e in f.log.take() {
+        assert!(!e.message.replace("##", "").contains('#'), "{e:?}");
     }
 }
