@@ -924,6 +924,19 @@ fn a_step_below_the_time_resolution_is_refused() {
     );
     assert_eq!(fmu.do_step(1e20, 1e5), OK, "{:?}", fmu.log.errors());
     assert_eq!(fmu.time(), 1e20 + 1e5);
+
+    // The master's communication point counts, not the integrator's time: at FMU time 0 a
+    // point of 3e-13 matches within the tolerance, and 3e-13 + 1e-300 == 3e-13 would not move
+    // the time although 0 + 1e-300 would (the FMI 3 fuzzer found the integrator's time used).
+    let at_zero = Fmu::new("resolution at 0");
+    at_zero.initialize(1, 20.0);
+    assert_error_names(
+        &at_zero,
+        at_zero.do_step(3e-13, 1e-300),
+        &["communicationStepSize", "resolution"],
+    );
+    assert_eq!(at_zero.time(), 0.0);
+    assert_eq!(at_zero.do_step(3e-13, 1e-3), OK, "{:?}", at_zero.log.errors());
 }
 
 /// A SetRealInputDerivatives call refused at its second value keeps the first, as SetReal does

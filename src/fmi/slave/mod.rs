@@ -17,7 +17,7 @@ use super::variables::{self, Binding, Causality, VarType, Variable};
 use crate::model::{F_INDEX, NZETA};
 use crate::prepared::PreparedModel;
 use crate::sim::hold::all_finite;
-use crate::sim::{Hold, SimError};
+use crate::sim::{step_refusal, Hold, SimError};
 use config::wrap_warning;
 use log::err;
 
@@ -573,14 +573,19 @@ impl Slave {
                 self.time
             ));
         }
+        // The step checks on the master's communication point: the FMU's time becomes t_c + h,
+        // which must move even where the integrator's own time (within the tolerance) would.
+        if let Err(e) = step_refusal(t_c, h) {
+            return err(e.to_string());
+        }
         let Some(p) = self.prepared.as_mut() else {
             return err("no integrator (internal error)".into());
         };
         let Some(sim) = p.engine.as_mut() else {
             return err("no integrator (internal error)".into());
         };
-        // The engine checks h and the inputs' hold, steps, holds the inputs to the new time
-        // and lets their slopes expire (FMI 2.0: derivatives are for the next step only).
+        // The engine checks h on its own time and the inputs' hold, steps, holds the inputs to
+        // the new time and lets their slopes expire (FMI 2.0: derivatives are for one step).
         match sim.do_step(h) {
             Ok(()) => {}
             Err(SimError::BadStep(m)) => return err(m),
