@@ -6,15 +6,9 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
-command -v valgrind > /dev/null || { echo "fmu_step_instructions: valgrind is not installed" >&2; exit 2; }
-cargo bench --bench fmu_step --no-run --quiet 2>/dev/null || cargo bench --bench fmu_step --no-run
-bin=$(cargo bench --bench fmu_step --no-run --message-format=json 2>/dev/null | python3 -c '
-import json, sys
-for line in sys.stdin:
-    m = json.loads(line)
-    if m.get("target", {}).get("name") == "fmu_step" and m.get("executable"):
-        print(m["executable"])
-')
+. benches/callgrind_lib.sh
+need_valgrind fmu_step_instructions
+bin=$(bench_binary fmu_step)
 [ -x "$bin" ] || { echo "fmu_step_instructions: the fmu_step bench binary was not found" >&2; exit 2; }
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT

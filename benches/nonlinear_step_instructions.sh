@@ -5,22 +5,14 @@
 # steps), so construction and warm-up cancel; STEPS = 100000 (100 s) by default.
 set -euo pipefail
 cd "$(cd "$(dirname "$0")/.." && pwd)"
-command -v valgrind > /dev/null || { echo "nonlinear_step_instructions: valgrind is not installed" >&2; exit 2; }
+. benches/callgrind_lib.sh
+need_valgrind nonlinear_step_instructions
 steps=${1:-100000}
-cargo bench --bench nonlinear_step --no-run --quiet 2>/dev/null || cargo bench --bench nonlinear_step --no-run
-bin=$(cargo bench --bench nonlinear_step --no-run --message-format=json 2>/dev/null | python3 -c '
-import json, sys
-for line in sys.stdin:
-    m = json.loads(line)
-    if m.get("target", {}).get("name") == "nonlinear_step" and m.get("executable"):
-        print(m["executable"])
-')
+bin=$(bench_binary nonlinear_step)
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 count() {  # case steps -> total instructions
-  valgrind --tool=callgrind --callgrind-out-file="$out/cg" "$bin" 1 "$2" "$1" > /dev/null 2> "$out/log" \
-    || { tail -20 "$out/log" >&2; exit 1; }
-  callgrind_annotate "$out/cg" 2> /dev/null | awk '/PROGRAM TOTALS/ { gsub(",", "", $1); print $1 }'
+  callgrind_total "$out" "$bin" 1 "$2" "$1"
 }
 echo "instructions per step over $steps steps (callgrind):"
 for road in C D; do
