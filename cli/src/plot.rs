@@ -281,87 +281,139 @@ fn road_of(params: &Params, class: IsoClass) -> Road {
 /// The figures for `input`, computed by the library (no drawing yet).
 pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
     let p = &input.params;
-    let road = road_of(p, input.road);
-    let letter = input.road.letter();
-    let (om_lo, om_hi) = p.road.omega_band();
-    let mut figs = Vec::new();
+    let omegas = omega_grid(p);
+    let mut figs = vec![iso_classes_figure(p, &omegas), footprint_figure(p, &omegas)];
+    figs.extend(spectra_figures(input)?);
+    let three_sigma = ThreeSigma::new(input)?;
+    figs.push(three_sigma_figure(input, &three_sigma));
+    let realizations = Realizations::new(input)?;
+    figs.push(realization_figure(input, &realizations));
+    figs.push(realization_check_figure(input, &three_sigma, &realizations));
+    figs.push(rainflow_figure(
+        &realizations.first_speed_F,
+        input,
+        input.road.letter(),
+        realizations.period,
+    )?);
+    if let Some(m) = &input.mission {
+        figs.push(mission_figure(m));
+    }
+    Ok(figs)
+}
 
-    // Fig. 7: ISO 8608 classes, S_d(Ω) over the wavelength band, log-log.
+/// 401 angular road frequencies, log-spaced over the wavelength band of Figs. 7-8.
+fn omega_grid(p: &Params) -> Vec<f64> {
+    let (om_lo, om_hi) = p.road.omega_band();
     let n = 400;
-    let omegas: Vec<f64> = (0..=n)
+    (0..=n)
         .map(|i| om_lo * (om_hi / om_lo).powf(i as f64 / n as f64))
-        .collect();
+        .collect()
+}
+
+impl Series {
+    /// A plain curve (no markers).
+    fn line(label: String, color: RGBColor, points: Vec<(f64, f64)>) -> Series {
+        Series {
+            label,
+            color,
+            points,
+            markers: false,
+            crosses: false,
+        }
+    }
+}
+
+impl Axis {
+    fn linear(label: &str, range: (f64, f64)) -> Axis {
+        Axis {
+            label: label.into(),
+            range,
+            log: false,
+        }
+    }
+
+    fn log(label: &str, range: (f64, f64)) -> Axis {
+        Axis {
+            label: label.into(),
+            range,
+            log: true,
+        }
+    }
+}
+
+impl Panel {
+    /// A panel of curves only (no note, heatmap or bars).
+    fn curves(x: Axis, y: Axis, series: Vec<Series>) -> Panel {
+        Panel {
+            x,
+            y,
+            series,
+            note: None,
+            heatmap: None,
+            bars: Vec::new(),
+        }
+    }
+}
+
+/// The y values of every point of `series`.
+fn all_ys(series: &[Series]) -> impl Iterator<Item = f64> + '_ {
+    series.iter().flat_map(|s| s.points.iter().map(|q| q.1))
+}
+
+/// Fig. 7: ISO 8608 classes, S_d(Ω) over the wavelength band, log-log.
+fn iso_classes_figure(p: &Params, omegas: &[f64]) -> Figure {
     let classes: Vec<Series> = (1..=8)
         .map(|k| {
             let c = IsoClass::from_index(k).unwrap();
             let r = road_of(p, c);
-            Series {
-                label: format!("class {}", c.letter()),
-                color: color(k as usize - 1),
-                points: omegas.iter().map(|&w| (w, r.S_d(w))).collect(),
-                markers: false,
-                crosses: false,
-            }
+            Series::line(
+                format!("class {}", c.letter()),
+                color(k as usize - 1),
+                omegas.iter().map(|&w| (w, r.S_d(w))).collect(),
+            )
         })
         .collect();
-    let y = decades(classes.iter().flat_map(|s| s.points.iter().map(|q| q.1)), 14.0);
-    figs.push(Figure {
+    let y = decades(all_ys(&classes), 14.0);
+    Figure {
         name: NAMES[0],
         title: format!(
             "Fig. 7: ISO 8608 road classes A-H, S_d(Ω) = S_d(Ω₀)·(Ω/Ω₀)^-{}, L = {}-{} m",
             p.road.w, p.road.L_min, p.road.L_max
         ),
-        panels: vec![Panel {
-            x: Axis {
-                label: "angular road frequency Ω = 2π/L [rad/m]".into(),
-                range: (om_lo, om_hi),
-                log: true,
-            },
-            y: Axis {
-                label: "road PSD S_d(Ω) [m³/rad]".into(),
-                range: y,
-                log: true,
-            },
-            series: classes,
-            note: None,
-            heatmap: None,
-            bars: Vec::new(),
-        }],
-    });
+        panels: vec![Panel::curves(
+            Axis::log("angular road frequency Ω = 2π/L [rad/m]", p.road.omega_band()),
+            Axis::log("road PSD S_d(Ω) [m³/rad]", y),
+            classes,
+        )],
+    }
+}
 
-    // Fig. 8: the footprint filter |H_op(Ω)|², log Ω.
-    let footprint = Series {
-        label: format!("l_op = {} m", p.l_op),
-        color: color(0),
-        points: omegas
+/// Fig. 8: the footprint filter |H_op(Ω)|², log Ω.
+fn footprint_figure(p: &Params, omegas: &[f64]) -> Figure {
+    let footprint = Series::line(
+        format!("l_op = {} m", p.l_op),
+        color(0),
+        omegas
             .iter()
             .map(|&w| (w, footprint_gain(w, p.l_op).powi(2)))
             .collect(),
-        markers: false,
-        crosses: false,
-    };
-    figs.push(Figure {
+    );
+    Figure {
         name: NAMES[1],
         title: "Fig. 8: fixed-footprint tire filter |H_op(Ω)|² = (sin(Ω·l_op)/(Ω·l_op))², eq. (64)".into(),
-        panels: vec![Panel {
-            x: Axis {
-                label: "angular road frequency Ω [rad/m]".into(),
-                range: (om_lo, om_hi),
-                log: true,
-            },
-            y: Axis {
-                label: "|H_op(Ω)|² [-]".into(),
-                range: (0.0, 1.05),
-                log: false,
-            },
-            series: vec![footprint],
-            note: None,
-            heatmap: None,
-            bars: Vec::new(),
-        }],
-    });
+        panels: vec![Panel::curves(
+            Axis::log("angular road frequency Ω [rad/m]", p.road.omega_band()),
+            Axis::linear("|H_op(Ω)|² [-]", (0.0, 1.05)),
+            vec![footprint],
+        )],
+    }
+}
 
-    // Figs. 9–11: S_df(ω), |H_F(iω)|, S_F(ω) against f = ω/2π for each speed.
+/// Figs. 9–11: S_df(ω), |H_F(iω)|, S_F(ω) against f = ω/2π for each speed.
+fn spectra_figures(input: &PlotInput) -> Result<[Figure; 3], String> {
+    let p = &input.params;
+    let road = road_of(p, input.road);
+    let letter = input.road.letter();
     let curves = Spectral::new(
         p,
         SpectralOptions {
@@ -375,12 +427,12 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
     let mut s_f = Vec::new();
     for (i, &v) in input.speeds.iter().enumerate() {
         let rows = curves.spectra(&road, v).map_err(|e| e.to_string())?;
-        let mk = |col: usize| Series {
-            label: speed_label(v),
-            color: color(i),
-            points: rows.iter().map(|r| (r[0] / (2.0 * PI), r[col])).collect(),
-            markers: false,
-            crosses: false,
+        let mk = |col: usize| {
+            Series::line(
+                speed_label(v),
+                color(i),
+                rows.iter().map(|r| (r[0] / (2.0 * PI), r[col])).collect(),
+            )
         };
         s_df.push(mk(1));
         let mut h = mk(2);
@@ -388,243 +440,221 @@ pub fn figures(input: &PlotInput) -> Result<Vec<Figure>, String> {
         h_f.push(h);
         s_f.push(mk(3));
     }
-    let f_axis = || Axis {
-        label: "frequency f = ω/2π [Hz]".into(),
-        range: (0.0, input.f_max),
-        log: false,
-    };
-    let ys = |s: &[Series]| {
-        s.iter()
-            .flat_map(|s| s.points.iter().map(|q| q.1))
-            .collect::<Vec<_>>()
-    };
-    let y9 = decades(ys(&s_df).into_iter(), 8.0);
-    figs.push(Figure {
-        name: NAMES[2],
-        title: format!("Fig. 9: road excitation S_df(ω) after the tire filter, road {letter}"),
-        panels: vec![Panel {
-            x: f_axis(),
-            y: Axis {
-                label: "S_df(ω) [m²·s/rad]".into(),
-                range: y9,
-                log: true,
-            },
-            series: s_df,
-            note: None,
-            heatmap: None,
-            bars: Vec::new(),
-        }],
-    });
-    let y10 = zero_to_round(ys(&h_f).into_iter());
-    figs.push(Figure {
-        name: NAMES[3],
-        title: "Fig. 10: kingpin force transmittance |H_F(iω)|, eq. (62)".into(),
-        panels: vec![Panel {
-            x: f_axis(),
-            y: Axis {
-                label: "|H_F(iω)| [MN/m]".into(),
-                range: y10,
-                log: false,
-            },
-            series: h_f,
-            note: None,
-            heatmap: None,
-            bars: Vec::new(),
-        }],
-    });
-    let y11 = decades(ys(&s_f).into_iter(), 8.0);
-    figs.push(Figure {
-        name: NAMES[4],
-        title: format!("Fig. 11: kingpin force PSD S_F(ω) = |H_F|²·S_df, eq. (67), road {letter}"),
-        panels: vec![Panel {
-            x: f_axis(),
-            y: Axis {
-                label: "S_F(ω) [N²·s/rad]".into(),
-                range: y11,
-                log: true,
-            },
-            series: s_f,
-            note: None,
-            heatmap: None,
-            bars: Vec::new(),
-        }],
-    });
-
-    // Fig. 12: 3σ_F against speed, roads B, C, D (and --road), on the default grid.
-    let spectral = Spectral::new(
-        p,
-        SpectralOptions {
-            f_max: input.f_max,
-            ..SpectralOptions::default()
+    let f_axis = || Axis::linear("frequency f = ω/2π [Hz]", (0.0, input.f_max));
+    let y9 = decades(all_ys(&s_df), 8.0);
+    let y10 = zero_to_round(all_ys(&h_f));
+    let y11 = decades(all_ys(&s_f), 8.0);
+    Ok([
+        Figure {
+            name: NAMES[2],
+            title: format!("Fig. 9: road excitation S_df(ω) after the tire filter, road {letter}"),
+            panels: vec![Panel::curves(f_axis(), Axis::log("S_df(ω) [m²·s/rad]", y9), s_df)],
         },
-    )
-    .map_err(|e| e.to_string())?;
-    let mut classes: Vec<IsoClass> = ["B", "C", "D"]
-        .iter()
-        .map(|l| IsoClass::from_letter(l).unwrap())
-        .collect();
-    if !classes.contains(&input.road) {
-        classes.push(input.road);
-        classes.sort_by_key(|c| c.index());
-    }
-    let roads: Vec<Road> = classes.iter().map(|&c| road_of(p, c)).collect();
-    let rows = spectral
-        .analyze(&roads, &input.speeds)
+        Figure {
+            name: NAMES[3],
+            title: "Fig. 10: kingpin force transmittance |H_F(iω)|, eq. (62)".into(),
+            panels: vec![Panel::curves(
+                f_axis(),
+                Axis::linear("|H_F(iω)| [MN/m]", y10),
+                h_f,
+            )],
+        },
+        Figure {
+            name: NAMES[4],
+            title: format!("Fig. 11: kingpin force PSD S_F(ω) = |H_F|²·S_df, eq. (67), road {letter}"),
+            panels: vec![Panel::curves(f_axis(), Axis::log("S_F(ω) [N²·s/rad]", y11), s_f)],
+        },
+    ])
+}
+
+/// σ_F of eq. (68) on the default grid for roads B, C, D (and --road) at every speed: Figs. 12, 14.
+struct ThreeSigma {
+    classes: Vec<IsoClass>,
+    /// One row per class and speed, classes outer.
+    rows: Vec<kingpin::spectral::AnalysisRow>,
+    F_stat: f64,
+}
+
+impl ThreeSigma {
+    fn new(input: &PlotInput) -> Result<ThreeSigma, String> {
+        let p = &input.params;
+        let spectral = Spectral::new(
+            p,
+            SpectralOptions {
+                f_max: input.f_max,
+                ..SpectralOptions::default()
+            },
+        )
         .map_err(|e| e.to_string())?;
+        let mut classes: Vec<IsoClass> = ["B", "C", "D"]
+            .iter()
+            .map(|l| IsoClass::from_letter(l).unwrap())
+            .collect();
+        if !classes.contains(&input.road) {
+            classes.push(input.road);
+            classes.sort_by_key(|c| c.index());
+        }
+        let roads: Vec<Road> = classes.iter().map(|&c| road_of(p, c)).collect();
+        let rows = spectral
+            .analyze(&roads, &input.speeds)
+            .map_err(|e| e.to_string())?;
+        Ok(ThreeSigma {
+            classes,
+            rows,
+            F_stat: spectral.model.statics.F_stat,
+        })
+    }
+
+    /// 3σ_F [kN] of `class` at each speed.
+    fn of(&self, class: IsoClass, ns: usize) -> Vec<(f64, f64)> {
+        let i = self.classes.iter().position(|&c| c == class).unwrap();
+        self.rows[i * ns..(i + 1) * ns]
+            .iter()
+            .map(|r| (r.v, r.three_sigma_F() / 1e3))
+            .collect()
+    }
+}
+
+/// The speed axis of Figs. 12 and 14.
+fn speed_axis(input: &PlotInput) -> Axis {
+    let v_max = input.speeds.iter().cloned().fold(0.0, f64::max);
+    Axis::linear("speed v [m/s]", zero_to_round(std::iter::once(v_max)))
+}
+
+/// Fig. 12: 3σ_F against speed, roads B, C, D (and --road), on the default grid.
+fn three_sigma_figure(input: &PlotInput, t: &ThreeSigma) -> Figure {
     let ns = input.speeds.len();
-    let three_sigma: Vec<Series> = classes
+    let three_sigma: Vec<Series> = t
+        .classes
         .iter()
         .enumerate()
-        .map(|(i, c)| Series {
-            label: format!("road {}", c.letter()),
-            color: color(i),
-            points: rows[i * ns..(i + 1) * ns]
-                .iter()
-                .map(|r| (r.v, r.three_sigma_F() / 1e3))
-                .collect(),
+        .map(|(i, &c)| Series {
             markers: true,
-            crosses: false,
+            ..Series::line(format!("road {}", c.letter()), color(i), t.of(c, ns))
         })
         .collect();
-    let v_max = input.speeds.iter().cloned().fold(0.0, f64::max);
-    let v_range = zero_to_round(std::iter::once(v_max));
-    figs.push(Figure {
+    let y = zero_to_round(all_ys(&three_sigma));
+    Figure {
         name: NAMES[5],
         title: format!(
             "Fig. 12: 3σ_F of the dynamic kingpin force against speed (F_stat = {:.1} kN)",
-            spectral.model.statics.F_stat / 1e3
+            t.F_stat / 1e3
         ),
-        panels: vec![Panel {
-            x: Axis {
-                label: "speed v [m/s]".into(),
-                range: v_range,
-                log: false,
-            },
-            y: Axis {
-                label: "3σ_F [kN]".into(),
-                range: zero_to_round(three_sigma.iter().flat_map(|s| s.points.iter().map(|q| q.1))),
-                log: false,
-            },
-            series: three_sigma,
-            note: None,
-            heatmap: None,
-            bars: Vec::new(),
-        }],
-    });
-
-    // Figs. 13–14: the IDFT realization of F (one period 1/df, on its FFT grid) per speed.
-    let opts = RealizeOptions {
-        f_max: input.f_max,
-        seed: input.seed,
-        ..RealizeOptions::default()
-    };
-    let mut panels = Vec::new();
-    let mut spectral_3s = Vec::new();
-    let mut realized_3s = Vec::new();
-    let road_row = classes.iter().position(|&c| c == input.road).unwrap();
-    let mut first_speed_F = Vec::new();
-    for (i, &v) in input.speeds.iter().enumerate() {
-        let mut pv = *p;
-        pv.v = v;
-        pv.road = road;
-        let r = Realization::new(&pv, &opts).map_err(|e| e.to_string())?;
-        let n = r.grid_size();
-        let values = r.output_values(F_INDEX, n).map_err(|e| e.to_string())?;
-        let dt = r.period() / n as f64;
-        if i == 0 {
-            first_speed_F = values.clone();
-        }
-        let mean = values.iter().sum::<f64>() / n as f64;
-        let sigma = (values.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64).sqrt();
-        realized_3s.push((v, 3.0 * sigma / 1e3));
-        spectral_3s.push((v, rows[road_row * ns + i].three_sigma_F() / 1e3));
-        let shown: Vec<(f64, f64)> = values
-            .iter()
-            .enumerate()
-            .map(|(j, &x)| (j as f64 * dt, x / 1e3))
-            .take_while(|q| q.0 <= REALIZATION_SECONDS)
-            .collect();
-        panels.push((v, i, shown, r.period()));
+        panels: vec![Panel::curves(
+            speed_axis(input),
+            Axis::linear("3σ_F [kN]", y),
+            three_sigma,
+        )],
     }
-    let f_range = symmetric_round(panels.iter().flat_map(|p| p.2.iter().map(|q| q.1)));
-    let period = panels.first().map_or(0.0, |p| p.3);
-    figs.push(Figure {
+}
+
+/// The IDFT realization of F (one period 1/df, on its FFT grid) per speed: Figs. 13-15.
+struct Realizations {
+    /// Per speed: the first REALIZATION_SECONDS of F [kN] against t [s].
+    shown: Vec<Vec<(f64, f64)>>,
+    /// Per speed: 3σ of the whole realization [kN].
+    three_sigma: Vec<(f64, f64)>,
+    /// The whole period of F [N] at the first speed (Fig. 15).
+    first_speed_F: Vec<f64>,
+    /// The period 1/df [s].
+    period: f64,
+}
+
+impl Realizations {
+    fn new(input: &PlotInput) -> Result<Realizations, String> {
+        let p = &input.params;
+        let opts = RealizeOptions {
+            f_max: input.f_max,
+            seed: input.seed,
+            ..RealizeOptions::default()
+        };
+        let mut out = Realizations {
+            shown: Vec::new(),
+            three_sigma: Vec::new(),
+            first_speed_F: Vec::new(),
+            period: 0.0,
+        };
+        for (i, &v) in input.speeds.iter().enumerate() {
+            let mut pv = *p;
+            pv.v = v;
+            pv.road = road_of(p, input.road);
+            let r = Realization::new(&pv, &opts).map_err(|e| e.to_string())?;
+            let n = r.grid_size();
+            let values = r.output_values(F_INDEX, n).map_err(|e| e.to_string())?;
+            let dt = r.period() / n as f64;
+            let mean = values.iter().sum::<f64>() / n as f64;
+            let sigma = (values.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64).sqrt();
+            out.three_sigma.push((v, 3.0 * sigma / 1e3));
+            out.shown.push(
+                values
+                    .iter()
+                    .enumerate()
+                    .map(|(j, &x)| (j as f64 * dt, x / 1e3))
+                    .take_while(|q| q.0 <= REALIZATION_SECONDS)
+                    .collect(),
+            );
+            if i == 0 {
+                out.period = r.period();
+                out.first_speed_F = values;
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// Fig. 13: the first seconds of F(t), one stacked panel per speed.
+fn realization_figure(input: &PlotInput, r: &Realizations) -> Figure {
+    let f_range = symmetric_round(r.shown.iter().flat_map(|s| s.iter().map(|q| q.1)));
+    Figure {
         name: NAMES[6],
         title: format!(
-            "Fig. 13: realization F(t), road {letter}, seed {}: first {REALIZATION_SECONDS} s of {period:.2} s",
-            input.seed
+            "Fig. 13: realization F(t), road {}, seed {}: first {REALIZATION_SECONDS} s of {:.2} s",
+            input.road.letter(),
+            input.seed,
+            r.period
         ),
-        panels: panels
-            .into_iter()
-            .map(|(v, i, shown, _)| Panel {
-                x: Axis {
-                    label: "time t [s]".into(),
-                    range: (0.0, REALIZATION_SECONDS),
-                    log: false,
-                },
-                y: Axis {
-                    label: "F [kN]".into(),
-                    range: f_range,
-                    log: false,
-                },
-                series: vec![Series {
-                    label: speed_label(v),
-                    color: color(i),
-                    points: shown,
-                    markers: false,
-                    crosses: false,
-                }],
+        panels: input
+            .speeds
+            .iter()
+            .zip(&r.shown)
+            .enumerate()
+            .map(|(i, (&v, shown))| Panel {
                 note: Some(speed_label(v)),
-                heatmap: None,
-                bars: Vec::new(),
+                ..Panel::curves(
+                    Axis::linear("time t [s]", (0.0, REALIZATION_SECONDS)),
+                    Axis::linear("F [kN]", f_range),
+                    vec![Series::line(speed_label(v), color(i), shown.clone())],
+                )
             })
             .collect(),
-    });
-    let y14 = zero_to_round(spectral_3s.iter().chain(&realized_3s).map(|q| q.1));
-    figs.push(Figure {
+    }
+}
+
+/// Fig. 14: 3σ_F spectral against that of the realization of Fig. 13.
+fn realization_check_figure(input: &PlotInput, t: &ThreeSigma, r: &Realizations) -> Figure {
+    let spectral_3s = t.of(input.road, input.speeds.len());
+    let y = zero_to_round(spectral_3s.iter().chain(&r.three_sigma).map(|q| q.1));
+    Figure {
         name: NAMES[7],
-        title: format!("Fig. 14: 3σ_F spectral (eq. 68) against the realization of Fig. 13, road {letter}"),
-        panels: vec![Panel {
-            x: Axis {
-                label: "speed v [m/s]".into(),
-                range: v_range,
-                log: false,
-            },
-            y: Axis {
-                label: "3σ_F [kN]".into(),
-                range: y14,
-                log: false,
-            },
-            series: vec![
+        title: format!(
+            "Fig. 14: 3σ_F spectral (eq. 68) against the realization of Fig. 13, road {}",
+            input.road.letter()
+        ),
+        panels: vec![Panel::curves(
+            speed_axis(input),
+            Axis::linear("3σ_F [kN]", y),
+            vec![
                 Series {
-                    label: "spectral".into(),
-                    color: color(0),
-                    points: spectral_3s,
                     markers: true,
-                    crosses: false,
+                    ..Series::line("spectral".into(), color(0), spectral_3s)
                 },
                 Series {
-                    label: "realization".into(),
-                    color: color(1),
-                    points: realized_3s,
-                    markers: false,
                     crosses: true,
+                    ..Series::line("realization".into(), color(1), r.three_sigma.clone())
                 },
             ],
-            note: None,
-            heatmap: None,
-            bars: Vec::new(),
-        }],
-    });
-
-    // Fig. 15: the rainflow range–mean matrix of the whole period of Fig. 13's first speed.
-    figs.push(rainflow_figure(&first_speed_F, input, letter, period)?);
-
-    // Fig. 16: the damage share of each mission segment.
-    if let Some(m) = &input.mission {
-        figs.push(mission_figure(m));
+        )],
     }
-    Ok(figs)
 }
 
 /// Fig. 15 from the samples of F [N] over one period.
@@ -822,6 +852,13 @@ fn draw_figure<DB: DrawingBackend>(
     Ok(areas)
 }
 
+/// The chart of a panel: linear coordinates (log10 of the value on a logarithmic axis).
+type Chart<'a, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
 /// One panel on `area` (whose top row is the panel's first plot row), with the x labels below
 /// it when `x_labels`, the legend right of it when `legend`.
 fn draw_panel<DB: DrawingBackend>(
@@ -831,6 +868,39 @@ fn draw_panel<DB: DrawingBackend>(
     legend: bool,
 ) -> DrawResult<DB, PixelArea> {
     let (w, _) = area.dim_in_pixel();
+    let mut chart = draw_axes(area, panel, x_labels)?;
+    let pixels = chart.plotting_area().get_pixel_range();
+    let heat = panel.heatmap.as_ref().map(|hm| (hm, heat_scale(hm)));
+    if let Some((hm, (lo, hi))) = heat {
+        draw_heatmap_cells(&mut chart, hm, lo, hi)?;
+    }
+    draw_bars(area, &mut chart, &panel.bars, x_labels, pixels.1.end)?;
+    draw_curves(&mut chart, panel)?;
+    let plot_right = w as i32 - PLOT_RIGHT as i32;
+    if let Some((hm, (lo, hi))) = heat {
+        draw_colour_bar(area, &hm.label, lo, hi, plot_right, pixels.1.end - pixels.1.start)?;
+    } else if let Some(note) = &panel.note {
+        let style = label_style(HPos::Left, VPos::Top);
+        area.draw_text(note, &style, (plot_right + 15, 8))?;
+    } else if legend {
+        draw_legend(area, &panel.series, plot_right + 15)?;
+    }
+    Ok(pixels)
+}
+
+/// The tick labels' text style, anchored at `h`, `v`.
+fn label_style(h: HPos, v: VPos) -> TextStyle<'static> {
+    TextStyle::from((FAMILY, 16).into_font())
+        .color(&BLACK)
+        .pos(Pos::new(h, v))
+}
+
+/// The panel's chart with its mesh, tick labels and axis descriptions drawn.
+fn draw_axes<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    panel: &Panel,
+    x_labels: bool,
+) -> DrawResult<DB, Chart<'a, DB>> {
     let (x, y) = (&panel.x, &panel.y);
     let xr = coord(x, x.range.0).unwrap()..coord(x, x.range.1).unwrap();
     let yr = coord(y, y.range.0).unwrap()..coord(y, y.range.1).unwrap();
@@ -841,7 +911,6 @@ fn draw_panel<DB: DrawingBackend>(
         .x_label_area_size(if x_labels { PLOT_BOTTOM - 10 } else { 0 })
         .y_label_area_size(PLOT_LEFT - 10)
         .build_cartesian_2d(xr, yr)?;
-    let label_font = (FAMILY, 16).into_font();
     // A bar chart labels its bars itself (below the axis), not the x ticks.
     let x_fmt = |c: &f64| {
         if panel.bars.is_empty() {
@@ -856,7 +925,7 @@ fn draw_panel<DB: DrawingBackend>(
         .y_labels(if panel.note.is_some() { 5 } else { n_labels(y) })
         .x_label_formatter(&x_fmt)
         .y_label_formatter(&y_fmt)
-        .label_style(label_font.clone())
+        .label_style((FAMILY, 16).into_font())
         .axis_desc_style((FAMILY, 17).into_font())
         .light_line_style(RGBColor(0xf0, 0xf0, 0xf0))
         .bold_line_style(RGBColor(0xd8, 0xd8, 0xd8))
@@ -865,32 +934,47 @@ fn draw_panel<DB: DrawingBackend>(
         mesh.x_desc(x.label.as_str());
     }
     mesh.draw()?;
-    let pixels = chart.plotting_area().get_pixel_range();
-    let heat = panel.heatmap.as_ref().map(heat_scale);
-    if let (Some(hm), Some((lo, hi))) = (&panel.heatmap, heat) {
-        let (dx, dy) = ((hm.x.1 - hm.x.0) / hm.nx as f64, (hm.y.1 - hm.y.0) / hm.ny as f64);
-        let cells = hm
-            .counts
-            .iter()
-            .enumerate()
-            .filter(|(_, &c)| c > 0.0)
-            .map(|(ij, &c)| {
-                let (i, j) = ((ij / hm.ny) as f64, (ij % hm.ny) as f64);
-                let (r, g, b) = heat_colour(heat_t(c, lo, hi));
-                Rectangle::new(
-                    [
-                        (hm.x.0 + i * dx, hm.y.0 + j * dy),
-                        (hm.x.0 + (i + 1.0) * dx, hm.y.0 + (j + 1.0) * dy),
-                    ],
-                    RGBColor(r, g, b).filled(),
-                )
-            });
-        chart.draw_series(cells)?;
-    }
-    let label_style = TextStyle::from(label_font.clone())
-        .color(&BLACK)
-        .pos(Pos::new(HPos::Center, VPos::Top));
-    for (i, bar) in panel.bars.iter().enumerate() {
+    Ok(chart)
+}
+
+/// The non-empty cells of a heatmap, coloured by count between log10 counts `lo` and `hi`.
+fn draw_heatmap_cells<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    hm: &Heatmap,
+    lo: f64,
+    hi: f64,
+) -> DrawResult<DB, ()> {
+    let (dx, dy) = ((hm.x.1 - hm.x.0) / hm.nx as f64, (hm.y.1 - hm.y.0) / hm.ny as f64);
+    let cells = hm
+        .counts
+        .iter()
+        .enumerate()
+        .filter(|(_, &c)| c > 0.0)
+        .map(|(ij, &c)| {
+            let (i, j) = ((ij / hm.ny) as f64, (ij % hm.ny) as f64);
+            let (r, g, b) = heat_colour(heat_t(c, lo, hi));
+            Rectangle::new(
+                [
+                    (hm.x.0 + i * dx, hm.y.0 + j * dy),
+                    (hm.x.0 + (i + 1.0) * dx, hm.y.0 + (j + 1.0) * dy),
+                ],
+                RGBColor(r, g, b).filled(),
+            )
+        });
+    chart.draw_series(cells)?;
+    Ok(())
+}
+
+/// The bars at x = 1, 2, .., each with its value above it and (with `x_labels`) its label
+/// below the plot area, whose last row is `plot_bottom` (absolute pixels).
+fn draw_bars<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &mut Chart<'_, DB>,
+    bars: &[Bar],
+    x_labels: bool,
+    plot_bottom: i32,
+) -> DrawResult<DB, ()> {
+    for (i, bar) in bars.iter().enumerate() {
         let c = (i + 1) as f64;
         chart.draw_series(std::iter::once(Rectangle::new(
             [(c - BAR_HALF_WIDTH, 0.0), (c + BAR_HALF_WIDTH, bar.value)],
@@ -899,17 +983,21 @@ fn draw_panel<DB: DrawingBackend>(
         // backend_coord and the plotting area are absolute pixels, text on `area` is relative.
         let (px, top) = chart.backend_coord(&(c, bar.value));
         let (bx, by) = area.get_base_pixel();
-        let above = TextStyle::from(label_font.clone())
-            .color(&BLACK)
-            .pos(Pos::new(HPos::Center, VPos::Bottom));
+        let above = label_style(HPos::Center, VPos::Bottom);
         area.draw_text(&format!("{:.2} %", bar.value), &above, (px - bx, top - by - 4))?;
         if x_labels {
-            area.draw_text(&bar.label, &label_style, (px - bx, pixels.1.end - by + 14))?;
+            let below = label_style(HPos::Center, VPos::Top);
+            area.draw_text(&bar.label, &below, (px - bx, plot_bottom - by + 14))?;
         }
     }
+    Ok(())
+}
+
+/// Every series of the panel: lines (with markers), or crosses only.
+fn draw_curves<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, panel: &Panel) -> DrawResult<DB, ()> {
     for s in &panel.series {
         let style = s.color.stroke_width(2);
-        for run in runs(&s.points, x, y) {
+        for run in runs(&s.points, &panel.x, &panel.y) {
             if s.crosses {
                 chart.draw_series(run.iter().map(|&q| Cross::new(q, 8, s.color.stroke_width(3))))?;
                 continue;
@@ -920,36 +1008,31 @@ fn draw_panel<DB: DrawingBackend>(
             chart.draw_series(LineSeries::new(run, style))?;
         }
     }
-    let plot_right = w as i32 - PLOT_RIGHT as i32;
-    if let (Some(hm), Some((lo, hi))) = (&panel.heatmap, heat) {
-        draw_colour_bar(area, &hm.label, lo, hi, plot_right, pixels.1.end - pixels.1.start)?;
-    } else if let Some(note) = &panel.note {
-        let style = TextStyle::from(label_font.clone())
-            .color(&BLACK)
-            .pos(Pos::new(HPos::Left, VPos::Top));
-        area.draw_text(note, &style, (plot_right + 15, 8))?;
-    } else if legend {
-        for (i, s) in panel.series.iter().enumerate() {
-            let yy = 20 + 26 * i as i32;
-            let x0 = plot_right + 15;
-            if s.crosses {
-                area.draw(&Cross::new((x0 + 15, yy), 8, s.color.stroke_width(3)))?;
-            } else {
-                area.draw(&PathElement::new(
-                    vec![(x0, yy), (x0 + 30, yy)],
-                    s.color.stroke_width(3),
-                ))?;
-            }
-            if s.markers {
-                area.draw(&Circle::new((x0 + 15, yy), 5, s.color.filled()))?;
-            }
-            let style = TextStyle::from(label_font.clone())
-                .color(&BLACK)
-                .pos(Pos::new(HPos::Left, VPos::Center));
-            area.draw_text(&s.label, &style, (x0 + 40, yy))?;
+    Ok(())
+}
+
+/// The legend from column `x0` of `area`: one row per series, its line (or cross) and label.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    series: &[Series],
+    x0: i32,
+) -> DrawResult<DB, ()> {
+    for (i, s) in series.iter().enumerate() {
+        let yy = 20 + 26 * i as i32;
+        if s.crosses {
+            area.draw(&Cross::new((x0 + 15, yy), 8, s.color.stroke_width(3)))?;
+        } else {
+            area.draw(&PathElement::new(
+                vec![(x0, yy), (x0 + 30, yy)],
+                s.color.stroke_width(3),
+            ))?;
         }
+        if s.markers {
+            area.draw(&Circle::new((x0 + 15, yy), 5, s.color.filled()))?;
+        }
+        area.draw_text(&s.label, &label_style(HPos::Left, VPos::Center), (x0 + 40, yy))?;
     }
-    Ok(pixels)
+    Ok(())
 }
 
 /// log10 of the smallest and the largest non-zero count of a heatmap ((0, 0) when all are empty).
