@@ -272,10 +272,27 @@ impl ModelArgs {
         Ok(self.vehicle()?.params)
     }
 
+    /// `message` about the parameter set, as the errors of the vehicle file say it.
+    fn vehicle_error(&self, message: &str) -> String {
+        match &self.vehicle {
+            Some(path) => format!("--vehicle: {}: {message}", path.display()),
+            None => message.to_string(),
+        }
+    }
+
+    /// For a command whose output does not depend on the damping: says on stderr when the set
+    /// breaks the stability rule, which the commands that compute a response enforce.
+    fn note_if_unstable(&self, cmd: &str, v: &Vehicle, why: &str) {
+        if let Err(e) = v.check_stable() {
+            eprintln!("kingpin {cmd}: note: {}; {why}", self.vehicle_error(&e));
+        }
+    }
+
     /// The parameter set of a command that takes S_d0 from --road and v from --speed(s): says
     /// so on stderr when the vehicle file holds other values (they stay the FMU's start values).
     pub(crate) fn params_for(&self, cmd: &str) -> Result<Vehicle, String> {
         let v = self.vehicle()?;
+        v.check_stable().map_err(|e| self.vehicle_error(&e))?;
         let base = v.base.params();
         for (key, flag, mine, theirs) in [
             ("v", "--speed(s)", v.params.v, base.v),
@@ -324,6 +341,11 @@ pub fn write_atomically(path: &Path, contents: &[u8]) -> Result<(), String> {
 
 fn params(o: &ParamsArgs) -> Result<String, String> {
     let v = o.model.vehicle()?;
+    o.model.note_if_unstable(
+        "params",
+        &v,
+        "the FMU refuses this set at initialization, and every command that computes a response refuses it",
+    );
     let Some(path) = &o.ssv else {
         return Ok(v.to_toml());
     };
@@ -366,7 +388,13 @@ fn spectral_error(e: SpectralError) -> String {
 }
 
 fn frequencies(o: &FrequenciesArgs) -> Result<String, String> {
-    let model = Model::new(&o.model.params()?).map_err(|e| e.to_string())?;
+    let v = o.model.vehicle()?;
+    o.model.note_if_unstable(
+        "frequencies",
+        &v,
+        "the natural frequencies of eqs. (71)-(73) are those of M and K alone, but every command that computes a response refuses this set",
+    );
+    let model = Model::new(&v.params).map_err(|e| e.to_string())?;
     let f = model.natural_frequencies();
     let mut s = String::new();
     if o.output.csv {

@@ -441,7 +441,12 @@ pub fn evaluate(
     for (i, s) in m.segments.iter().enumerate() {
         let n = i + 1;
         let veh = match &s.vehicle {
-            Some((_, path)) => vehicle::load(path).map_err(|e| format!("segment {n}: vehicle: {e}"))?,
+            Some((_, path)) => {
+                let v = vehicle::load(path).map_err(|e| format!("segment {n}: vehicle: {e}"))?;
+                v.check_stable()
+                    .map_err(|e| format!("segment {n}: vehicle: {}: {e}", path.display()))?;
+                v
+            }
             None => Vehicle::from_preset(kingpin::model::Preset::Corrected),
         };
         let mut params = veh.params;

@@ -16,6 +16,7 @@
 use kingpin::model::nonlinear::{self as nonlin, Nonlinear};
 use kingpin::model::params::Field;
 use kingpin::model::{ParamError, Params, Preset};
+use kingpin::prepared::PreparedModel;
 use std::fmt;
 use toml::de::{DeTable, DeValue};
 use toml::Spanned;
@@ -243,6 +244,16 @@ impl Vehicle {
             set: Vec::new(),
             nonlinear: Nonlinear::default(),
         }
+    }
+
+    /// The stability rule of the core (`kingpin::stability`: every pole of the model has
+    /// Re < 0), whose message names the parameters changed from the base preset. Every command
+    /// that computes a response checks it before it writes anything.
+    pub fn check_stable(&self) -> Result<(), String> {
+        let base = format!("the {} preset", preset_name(self.base));
+        PreparedModel::new(&self.params)
+            .and_then(|m| m.check_stable(Some((&self.base.params(), &base))))
+            .map_err(|e| e.to_string())
     }
 
     /// Reads a vehicle file's text; `file` names it in the errors.

@@ -26,6 +26,8 @@ pub enum ModelError {
     /// An eigenvalue iteration did not converge within [`MAX_EIGEN_ITERATIONS`]: the
     /// parameters are valid one by one but numerically absurd together.
     NoConvergence(&'static str),
+    /// A pole with Re >= 0: the stability rule of [`crate::stability`].
+    Unstable(crate::stability::Unstable),
 }
 
 /// Iteration cap for nalgebra's eigenvalue solvers. Their default (0) iterates forever when the
@@ -44,6 +46,7 @@ impl std::fmt::Display for ModelError {
             ModelError::NotPositiveDefinite(which) => {
                 write!(f, "matrix {which} is not positive definite for these parameters")
             }
+            ModelError::Unstable(e) => e.fmt(f),
         }
     }
 }

@@ -37,7 +37,8 @@ pub enum SpectralError {
         name: &'static str,
         message: String,
     },
-    /// The response variance is unbounded, e.g. an undamped mode inside the band.
+    /// The quadrature of a variance or moment overflowed (an undamped mode is refused before,
+    /// by the stability rule).
     Unbounded {
         output: String,
     },
@@ -50,7 +51,7 @@ impl std::fmt::Display for SpectralError {
             SpectralError::Option { name, message } => write!(f, "{name}: {message}"),
             SpectralError::Unbounded { output } => write!(
                 f,
-                "the variance of {output} is unbounded: a mode in the band has no damping"
+                "the variance of {output} is not a finite number (beyond the floating-point range: a parameter or the road many orders of magnitude off?)"
             ),
         }
     }
@@ -149,22 +150,9 @@ impl Spectral {
     ) -> Result<Spectral, SpectralError> {
         opts.validate()?;
         let model = prepared.model.clone();
-        // An undamped mode makes σ² = ∫|H|²S dω diverge at its frequency: refuse, don't return
-        // a huge or NaN σ.
-        let poles = prepared
-            .poles
-            .as_ref()
-            .ok_or(SpectralError::Model(ModelError::NoConvergence(
-                "the state matrix A",
-            )))?;
-        if let Some(l) = poles.iter().find(|l| l.re >= -1e-12 * l.norm()) {
-            return Err(SpectralError::Unbounded {
-                output: format!(
-                    "every output (the mode at {:.4} Hz has no damping)",
-                    l.im.abs() / (2.0 * PI)
-                ),
-            });
-        }
+        // An undamped mode makes σ² = ∫|H|²S dω diverge at its frequency: refuse by the one
+        // stability rule (the CLI and the FMU check it first, naming the changed parameters).
+        prepared.check_stable(None)?;
         let modal = prepared.modal.clone();
         let transfer_F = Self::make_transfer(&model, modal.as_ref(), F_INDEX);
         let d_omega = opts.omega_max() / (opts.n_points - 1) as f64;

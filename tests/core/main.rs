@@ -29,4 +29,5 @@ mod sim_exact;
 mod sim_nonlinear;
 mod sim_sine;
 mod spectral;
+mod stability;
 mod value_references;

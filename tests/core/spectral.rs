@@ -264,7 +264,10 @@ fn undamped_model_is_an_error_not_a_nan() {
     let err = Spectral::new(&p, SpectralOptions::default())
         .unwrap_err()
         .to_string();
-    assert!(err.contains("unbounded") && err.contains("no damping"), "{err}");
+    assert!(
+        err.starts_with("the model is unstable") && err.contains("undamped"),
+        "{err}"
+    );
     // Damping only in the suspensions (tires undamped) still damps every mode.
     let mut p = Params::default();
     for name in ["c_11", "c_12", "c_13", "c_14", "c_15", "c_16"] {

@@ -104,6 +104,18 @@ pub struct Slave {
     prepared: Option<Prepared>,
 }
 
+/// The model of `cfg`, built once per parameter set (ExitInitializationMode builds it, so
+/// that is where a set that breaks the stability rule of `crate::stability` is refused; the
+/// message names what changed from the FMU's default start values).
+fn prepare(cfg: &Config) -> Result<PreparedModel> {
+    let model = PreparedModel::new(&cfg.effective_params()?).map_err(|e| Error::new(e.to_string()))?;
+    let defaults = Config::default().params;
+    model
+        .check_stable(Some((&defaults, "the FMU's default start values")))
+        .map_err(|e| Error::new(e.to_string()))?;
+    Ok(model)
+}
+
 /// The invariant of [`Slave::snapshot`]'s engine buffers.
 const SIZED: &str = "the engine state buffer has state_len() values";
 
@@ -174,8 +186,7 @@ impl Slave {
     #[cold]
     #[inline(never)]
     fn build_prepared(&mut self) -> Result<()> {
-        let model =
-            PreparedModel::new(&self.cfg.effective_params()?).map_err(|e| Error::new(e.to_string()))?;
+        let model = prepare(&self.cfg)?;
         self.prepared = Some(Prepared {
             model: Box::new(model),
             calc: None,
@@ -725,11 +736,7 @@ impl Slave {
                         Some(p) if same_cfg => (p.model, p.calc),
                         other => {
                             self.prepared = other;
-                            let p = s.cfg.effective_params()?;
-                            (
-                                Box::new(PreparedModel::new(&p).map_err(|e| Error::new(e.to_string()))?),
-                                None,
-                            )
+                            (Box::new(prepare(&s.cfg)?), None)
                         }
                     };
                     let exp = Experiment {
