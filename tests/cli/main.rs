@@ -21,4 +21,5 @@ mod readme_cli;
 mod realize_cli;
 mod road_profile;
 mod simulate_cli;
+mod stability_cli;
 mod vehicle_cli;

@@ -277,6 +277,45 @@ fn stop_time_is_a_limit_and_the_parameters_are_checked_at_exit_initialization_mo
     );
 }
 
+/// The stability rule at fmi3ExitInitializationMode: every c_i = 0 is refused with the rule's
+/// message (the parameters changed from the default start values); the set with its
+/// suspension dampers (tires undamped) runs.
+#[test]
+fn an_undamped_vehicle_is_refused_at_exit_initialization() {
+    const DAMPERS: [&str; 12] = [
+        "c_1", "c_2", "c_3", "c_4", "c_5", "c_6", "c_11", "c_12", "c_13", "c_14", "c_15", "c_16",
+    ];
+    let f = Fmu3::new("undamped");
+    assert_eq!(f.enter_init(None), OK);
+    for n in DAMPERS {
+        assert_eq!(f.set(n, 0.0), OK);
+    }
+    assert_eq!(unsafe { fmi3ExitInitializationMode(f.c) }, ERROR);
+    assert_eq!(
+        f.log.last_error(),
+        "fmi3ExitInitializationMode: the model is unstable (poles with Re >= 0: the 1.28, 1.62, \
+         1.95, 11.01, 11.02, 11.04, 11.04, 11.05, 12.29 Hz modes are undamped, damping ratio < \
+         1e-9); changed from the FMU's default start values: c_1, c_2, c_3, c_4, c_5, c_6, c_11, \
+         c_12, c_13, c_14, c_15, c_16"
+    );
+    // FMI 3 ends every error in Terminated; fmi3Reset restores the default start values.
+    assert_eq!(f.inst().state(), State::Terminated);
+    assert_eq!(unsafe { fmi3Reset(f.c) }, OK);
+    assert_eq!(f.enter_init(None), OK);
+    for n in &DAMPERS[6..] {
+        assert_eq!(f.set(n, 0.0), OK);
+    }
+    assert_eq!(f.set_i32("road_source", 1), OK);
+    assert_eq!(
+        unsafe { fmi3ExitInitializationMode(f.c) },
+        OK,
+        "{}",
+        f.log.last_error()
+    );
+    drive(&f, 1, 0, 200, 1e-3);
+    assert!(f.get("F").is_finite() && f.get("F").abs() < f.get("F_stat"));
+}
+
 #[test]
 fn fmu_state_round_trips_continue_bit_for_bit_and_fmi2_states_are_refused() {
     for ints in [

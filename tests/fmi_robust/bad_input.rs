@@ -526,6 +526,52 @@ fn singular_geometry_and_empty_band_are_named_at_exit_initialization() {
     }
 }
 
+const DAMPERS: [&str; 12] = [
+    "c_1", "c_2", "c_3", "c_4", "c_5", "c_6", "c_11", "c_12", "c_13", "c_14", "c_15", "c_16",
+];
+
+/// What the stability rule says of every c_i = 0 (the paper's eq. (74) frequencies).
+const UNDAMPED: &str = "the model is unstable (poles with Re >= 0: the 1.28, 1.62, 1.95, 11.01, \
+     11.02, 11.04, 11.04, 11.05, 12.29 Hz modes are undamped, damping ratio < 1e-9); changed from \
+     the FMU's default start values: c_1, c_2, c_3, c_4, c_5, c_6, c_11, c_12, c_13, c_14, c_15, \
+     c_16";
+
+/// An undamped vehicle (every c_i = 0, each a legal value) breaks the stability rule: refused
+/// at fmi2ExitInitializationMode with the rule's message, which stays in InitializationMode; a
+/// calculated parameter says the same. With the suspension dampers back (tires undamped) it runs.
+#[test]
+fn an_undamped_vehicle_is_refused_at_exit_initialization() {
+    let fmu = Fmu::new("undamped");
+    fmu.setup_and_enter();
+    let good = fmu.get_reals(&DAMPERS).unwrap();
+    assert_eq!(fmu.set_reals(&DAMPERS, &[0.0; 12]), OK, "{:?}", fmu.log.errors());
+    assert_eq!(fmu.exit_init(), ERROR);
+    assert_eq!(
+        fmu.log.last_error(),
+        format!("fmi2ExitInitializationMode: {UNDAMPED}")
+    );
+    assert_eq!(fmu.state(), State::InitializationMode);
+    assert!(fmu.get_reals(&["sigma_F"]).is_err());
+    assert_eq!(fmu.log.last_error(), format!("fmi2GetReal(sigma_F): {UNDAMPED}"));
+    assert_eq!(fmu.set_reals(&DAMPERS[..6], &good[..6]), OK);
+    assert_eq!(fmu.set_ints(&["road_source"], &[1]), OK);
+    assert_eq!(fmu.exit_init(), OK, "{:?}", fmu.log.errors());
+    drive(&fmu, 1, 0, 200, 1e-3);
+    let f = fmu.get_reals(&["F", "F_stat"]).unwrap();
+    assert!(f[0].is_finite() && f[0].abs() < f[1], "{f:?}");
+}
+
+/// Lightly damped sets are stable and run: every c_i = 1 N.s/m (damping ratio 7.5e-6).
+#[test]
+fn a_lightly_damped_vehicle_runs() {
+    let fmu = Fmu::new("light");
+    fmu.setup_and_enter();
+    assert_eq!(fmu.set_reals(&DAMPERS, &[1.0; 12]), OK);
+    assert_eq!(fmu.set_ints(&["road_source"], &[1]), OK);
+    assert_eq!(fmu.exit_init(), OK, "{:?}", fmu.log.errors());
+    drive(&fmu, 1, 0, 20, 1e-3);
+}
+
 #[test]
 fn step_size_and_communication_point_are_checked() {
     let fmu = Fmu::new("steps");
