@@ -1,9 +1,11 @@
 //! A vehicle as an SSP 1.0 parameter-values file (`.ssv`, `ssv:ParameterSet`): every FMU
-//! parameter of the file with the FMU's variable name and unit, and the definitions of those
-//! units in SI base units (as in the FMU's modelDescription.xml). Masters that read SSP apply
-//! it to the FMU unchanged; `tests/python/test_vehicle_fmu.py` validates it against the
-//! standard's XSD.
-use crate::vehicle::{self, Vehicle, F_MAX, F_MAX_UNIT};
+//! parameter of the file with the FMU's variable name and unit, the nonlinear options the file
+//! sets (`[nonlinear]`: `ssv:Boolean` for tire_liftoff, `ssv:Real` with unit for the others,
+//! +∞ as `INF`), and the definitions of those units in SI base units (as in the FMU's
+//! modelDescription.xml). Masters that read SSP apply it to the FMU unchanged;
+//! `tests/python/test_vehicle_fmu.py` validates it against the standard's XSD.
+use crate::vehicle::{self, Vehicle, F_MAX, F_MAX_UNIT, NONLINEAR_TABLE};
+use kingpin::model::Nonlinear;
 
 pub const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
 pub const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
@@ -20,6 +22,7 @@ const UNITS: &[(&str, [i32; 4])] = &[
     ("m/s", [0, 1, -1, 0]),
     ("m/s2", [0, 1, -2, 0]),
     ("m3/rad", [0, 3, 0, -1]),
+    ("N", [1, 1, -2, 0]),
     ("rad/m", [0, -1, 0, 1]),
 ];
 
@@ -39,14 +42,59 @@ fn escape(s: &str) -> String {
     o
 }
 
-/// (name, value, unit) of every parameter, in the vehicle file's order.
-pub fn parameters(v: &Vehicle) -> Vec<(&'static str, f64, &'static str)> {
+/// The value of one parameter, typed as the FMU declares it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Value {
+    Real { value: f64, unit: &'static str },
+    Boolean(bool),
+}
+
+/// (name, value) of every parameter: the vehicle file's keys in its order, then the nonlinear
+/// options in [`Nonlinear::names`] order.
+pub fn parameters(v: &Vehicle) -> Vec<(&'static str, Value)> {
+    let real = |value, unit| Value::Real { value, unit };
     let mut p: Vec<_> = vehicle::top_fields()
         .chain(vehicle::road_fields())
-        .map(|f| (f.name, (f.get)(&v.params), f.unit))
+        .map(|f| (f.name, real((f.get)(&v.params), f.unit)))
         .collect();
-    p.push((F_MAX, v.f_max, F_MAX_UNIT));
+    p.push((F_MAX, real(v.f_max, F_MAX_UNIT)));
+    p.extend(nonlinear_parameters(v));
     p
+}
+
+/// The nonlinear options that the file sets or that differ from their defaults (none for a
+/// linear vehicle, whose .ssv is then the one of the linear keys alone).
+fn nonlinear_parameters(v: &Vehicle) -> Vec<(&'static str, Value)> {
+    let (nl, off) = (&v.nonlinear, Nonlinear::default());
+    let get = |n: &Nonlinear, name| n.get(name, &v.params).expect("a name of Nonlinear::names");
+    Nonlinear::names()
+        .filter(|name| {
+            v.set.iter().any(|k| k.strip_prefix(NONLINEAR_TABLE).and_then(|k| k.strip_prefix('.')) == Some(name))
+                || get(nl, name).to_bits() != get(&off, name).to_bits()
+        })
+        .map(|name| {
+            let value = if name == "tire_liftoff" {
+                Value::Boolean(nl.tire_liftoff)
+            } else {
+                let unit = Nonlinear::field(name).expect("a name of Nonlinear::names").unit;
+                Value::Real {
+                    value: get(nl, name),
+                    unit,
+                }
+            };
+            (name, value)
+        })
+        .collect()
+}
+
+/// An xs:double: Rust's shortest round-trip form, which reads back to the same f64, and INF
+/// for +∞ (a gap that is off).
+fn xs_double(x: f64) -> String {
+    if x == f64::INFINITY {
+        "INF".to_string()
+    } else {
+        format!("{x:?}")
+    }
 }
 
 /// The `.ssv` document; `name` is the parameter set's name.
@@ -61,15 +109,27 @@ pub fn to_ssv(v: &Vehicle, name: &str) -> String {
         env!("CARGO_PKG_VERSION")
     ));
     s.push_str("  <ssv:Parameters>\n");
-    for (n, x, unit) in &params {
-        // {:?} is the shortest form that reads back to the same f64 (a valid xs:double).
+    for (n, value) in &params {
+        let typed = match value {
+            Value::Real { value, unit } => format!(
+                "<ssv:Real value=\"{}\" unit=\"{}\"/>",
+                xs_double(*value),
+                escape(unit)
+            ),
+            Value::Boolean(b) => format!("<ssv:Boolean value=\"{b}\"/>"),
+        };
         s.push_str(&format!(
-            "    <ssv:Parameter name=\"{n}\">\n      <ssv:Real value=\"{x:?}\" unit=\"{}\"/>\n    </ssv:Parameter>\n",
-            escape(unit)
+            "    <ssv:Parameter name=\"{n}\">\n      {typed}\n    </ssv:Parameter>\n"
         ));
     }
     s.push_str("  </ssv:Parameters>\n  <ssv:Units>\n");
-    let mut used: Vec<&str> = params.iter().map(|p| p.2).collect();
+    let mut used: Vec<&str> = params
+        .iter()
+        .filter_map(|(_, v)| match v {
+            Value::Real { unit, .. } => Some(*unit),
+            Value::Boolean(_) => None,
+        })
+        .collect();
     used.sort_unstable();
     used.dedup();
     for unit in used {
@@ -99,8 +159,14 @@ mod tests {
     #[test]
     fn every_parameter_unit_has_a_definition() {
         let v = Vehicle::from_preset(kingpin::model::Preset::Corrected);
-        for (n, _, unit) in parameters(&v) {
-            assert!(UNITS.iter().any(|(u, _)| *u == unit), "{n}: {unit}");
+        let mut v = v;
+        for name in Nonlinear::names() {
+            v.set.push(format!("{NONLINEAR_TABLE}.{name}"));
+        }
+        for (n, value) in parameters(&v) {
+            if let Value::Real { unit, .. } = value {
+                assert!(UNITS.iter().any(|(u, _)| *u == unit), "{n}: {unit}");
+            }
         }
         assert!(to_ssv(&v, "a\"<b>").contains("name=\"a&quot;&lt;b&gt;\""));
     }

@@ -156,3 +156,101 @@ def test_fmu_started_from_the_ssv_equals_the_cli(files):
     flat = {k: x for k, x in full.items() if isinstance(x, float)} | full["road"]
     assert start == flat  # bit for bit, both text forms read back to the same doubles
     assert_equal_12(fmu_values(start), cli_values(vehicle))
+
+
+# A vehicle file with nonlinear options (docs/nonlinear.md) on road D at 25 m/s: the .ssv must
+# carry each with the FMU's name and type, and applied to the FMU they must change it as the
+# file changes `kingpin simulate`. gap_r_5 = inf is set explicitly (an xs:double INF).
+NONLINEAR = """\
+base = "corrected"
+v = 25.0
+
+[road]
+S_d0 = 6.4e-5
+
+[nonlinear]
+tire_liftoff = true
+gap_c_4 = 0.005
+gap_r_5 = inf
+k_bs_4 = 4e6
+c_reb_1 = 30000.0
+F_fr_2 = 200.0
+"""
+N = [f"N_{k}" for k in range(1, 7)]
+B = [f"B_{k}" for k in range(1, 7)]
+
+
+@pytest.fixture(scope="module")
+def nonlinear_files(tmp_path_factory):
+    d = tmp_path_factory.mktemp("nonlinear")
+    vehicle = d / "rough.toml"
+    vehicle.write_text(NONLINEAR)
+    ssv = d / "rough.ssv"
+    kingpin("params", "--vehicle", vehicle, "--ssv", ssv)
+    return vehicle, ssv
+
+
+def ssv_start_values(ssv):
+    """The .ssv as fmpy start values, read by fmpy's SSP reader (which validates it)."""
+    ps = fmpy.ssp.ssd.read_ssv(str(ssv))
+    return {p.name: (p.value == "true") if p.type == "Boolean" else float(p.value) for p in ps.parameters}
+
+
+def test_ssv_carries_the_nonlinear_options_with_their_fmu_names_and_types(nonlinear_files):
+    _, ssv = nonlinear_files
+    schema = etree.XMLSchema(etree.parse(str(SSV_XSD)))
+    assert schema.validate(etree.parse(str(ssv))), schema.error_log
+    ps = fmpy.ssp.ssd.read_ssv(str(ssv))
+    md = {v.name: v for v in model_description().modelVariables}
+    # Every parameter of the .ssv is an FMU parameter, with its type and unit.
+    for p in ps.parameters:
+        v = md[p.name]
+        assert v.causality == "parameter" and v.type == p.type, (p.name, v.type, p.type)
+        if p.type == "Real":
+            assert p.unit == v.unit, p.name
+    # Every option the file sets, with its value (Python's tomllib reads the file).
+    options = tomllib.loads(NONLINEAR)["nonlinear"]
+    start = ssv_start_values(ssv)
+    for k, x in options.items():
+        assert start[k] == x and type(start[k]) is type(x), (k, start[k], x)
+    assert md["tire_liftoff"].type == "Boolean"
+    # The other parameters are the linear keys, as for a vehicle without options.
+    full = tomllib.loads(kingpin("params", "--vehicle", nonlinear_files[0]))
+    linear = {k for k, x in full.items() if isinstance(x, float)} | set(full["road"])
+    assert {p.name for p in ps.parameters} == linear | set(options)
+
+
+def test_the_ssv_options_change_the_fmu_as_the_vehicle_file_changes_kingpin_simulate(
+        nonlinear_files, tmp_path):
+    vehicle, ssv = nonlinear_files
+    start = ssv_start_values(ssv)
+    options = set(tomllib.loads(NONLINEAR)["nonlinear"])
+    run = lambda s: fmpy.simulate_fmu(  # noqa: E731
+        fmu_path(), start_values={**s, "road_source": 3}, output=["F"] + N + B,
+        stop_time=2.0, step_size=1e-3, output_interval=1e-3)
+    fmu = run(start)
+    linear = run({k: x for k, x in start.items() if k not in options})
+    # `kingpin simulate` on the vehicle file: the same streaming road (seed 1, the FMU's default).
+    path = tmp_path / "sim.csv"
+    kingpin("simulate", "--vehicle", vehicle, "--road", "D", "--speed", "25", "--seed", "1",
+            "--duration", "2", "-o", path)
+    rows = {round(float(r["t"]), 9): r for r in csv_rows(path.read_text())}
+    scale = max(abs(float(r["F"])) for r in rows.values())
+    compared = 0
+    for i, t in enumerate(fmu["time"]):
+        r = rows.get(round(float(t), 9))
+        if r is None:
+            continue
+        compared += 1
+        assert abs(fmu["F"][i] - float(r["F"])) <= 1e-9 * scale, t
+        for n in N:
+            assert abs(fmu[n][i] - float(r[n])) <= 1e-9 * max(abs(float(r[n])), 1e4), (t, n)
+    assert compared > 1000
+    # And the options do change the FMU: lift-off (N_i >= 0 where the linear tire pulls), the
+    # bump stop of axle 4, and F itself.
+    n_nl = [min(fmu[n]) for n in N]
+    n_lin = [min(linear[n]) for n in N]
+    assert min(n_nl) >= 0.0 and min(n_lin) < 0.0, (n_nl, n_lin)
+    assert max(abs(x) for x in fmu["B_4"]) > 0.0 and max(abs(x) for x in linear["B_4"]) == 0.0
+    diff = max(abs(a - b) for a, b in zip(fmu["F"], linear["F"]))
+    assert diff > 0.05 * scale, (diff, scale)
