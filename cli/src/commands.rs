@@ -832,8 +832,12 @@ fn drive(o: &DriveArgs) -> Result<String, String> {
         return Err(format!("drive: --dt: {} is not a time step > 0 in s", o.dt));
     }
     let profile = o.measured.load(&o.track).map_err(|e| format!("drive: {e}"))?;
+    let opts = kingpin::road::drive::DriveOptions {
+        keep_trend: o.keep_trend,
+        ..kingpin::road::drive::DriveOptions::new(o.dt, vehicle.f_max)
+    };
     let run =
-        kingpin::road::drive::drive_nonlinear(&profile, &vehicle.params, &vehicle.nonlinear, o.speed, o.dt)
+        kingpin::road::drive::drive_nonlinear(&profile, &vehicle.params, &vehicle.nonlinear, o.speed, &opts)
             .map_err(|e| format!("drive: --profile {}: {e}", o.measured.profile.display()))?;
     let n = run.rows.len();
     if format == DriveFormat::Rpc3 {

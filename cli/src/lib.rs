@@ -270,7 +270,7 @@ pub struct PsdProfileArgs {
 #[derive(Debug, Args, Clone)]
 pub struct ProfileArgs {
     /// Measured road profile, CSV with the header x,z [m] or OpenCRG (.crg): its Welch PSD
-    /// estimate (as `kingpin road`) is the road, interpolated log-log between bins and 0 outside the band it resolves
+    /// estimate (as `kingpin road`, each segment's linear trend removed) is the road, interpolated log-log between bins and 0 outside the band it resolves
     /// within [L_min, L_max]; rows are labelled profile(NAME)
     #[arg(long, value_name = "FILE", conflicts_with_all = ["road", "psd"])]
     pub profile: Option<PathBuf>,
@@ -339,8 +339,9 @@ pub struct CrgTrackArgs {
 #[derive(Debug, Args)]
 #[command(
     long_about = None,
-    after_help = "Welch: periodic Hann window, 50 % overlap, each segment's mean removed (as \
-                  scipy.signal.welch); S_d(Omega) = G(n)/(2 pi) in m^3/rad over Omega = 2 pi n \
+    after_help = "Welch: periodic Hann window, 50 % overlap, each segment's least-squares line \
+                  removed (as scipy.signal.welch with detrend='linear': a constant grade does not \
+                  change the estimate); S_d(Omega) = G(n)/(2 pi) in m^3/rad over Omega = 2 pi n \
                   [rad/m], one-sided. The fit is least squares of log S_d = log S_d0 - w \
                   log(Omega/Omega_0), Omega_0 = 1 rad/m, each bin weighted 1/Omega, over the band \
                   the profile resolves (bin 4 .. 0.8 Nyquist) within [L_min, L_max] of the \
@@ -377,8 +378,11 @@ pub struct RoadCmdArgs {
                   26-30), averaged over the footprint 2 l_op (eqs. 64-65 in the space domain). The \
                   run starts at rest in static equilibrium with axle 1 at x_s = first x + l_op; \
                   the profile is ramped in by a raised cosine over its first 10 m and ends when \
-                  axle 1 reaches the last x - l_op. The time-domain model (first-order hold of the \
-                  six inputs) gives F. CSV header: \
+                  axle 1 reaches the last x - l_op. The profile's least-squares line (a grade) is \
+                  removed first unless --keep-trend; a profile whose spacing cannot resolve the \
+                  band [L_min, L_max] is refused (the rule of `kingpin road`). The time-domain \
+                  model follows the road in substeps of at most 1/(50 f_top), f_top = max(f_max, \
+                  20 Hz) (f_max of the vehicle file), so --dt only sets where F is written. CSV header: \
                   t,zeta_1,zeta_2,zeta_3,zeta_4,zeta_5,zeta_6,F,F_total (shortest round-trip \
                   numbers). RPC III (FILE ending in .rsp, .tim or .drv, or --format rpc3): \
                   channels zeta_1..zeta_6, F, F_total."
@@ -391,7 +395,7 @@ pub struct DriveArgs {
     /// Speed in m/s
     #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
     pub speed: f64,
-    /// Time step in s
+    /// Time step of the rows in s (the road is followed in substeps of at most 1/(50 f_top))
     #[arg(
         long,
         value_name = "S",
@@ -399,6 +403,9 @@ pub struct DriveArgs {
         allow_negative_numbers = true
     )]
     pub dt: f64,
+    /// Drive the profile with its least-squares line (grade) kept, as measured
+    #[arg(long = "keep-trend")]
+    pub keep_trend: bool,
     #[command(flatten)]
     pub model: ModelArgs,
     #[command(flatten)]

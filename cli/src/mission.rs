@@ -22,10 +22,14 @@
 //! seeded realization of the segment's road (an ISO class or psd; [`TimeDomain::hours`] long,
 //! one period of the line spectrum at df = 1/T, sampled at 1 kHz as `kingpin realize`), or, for a measured
 //! profile, the profile itself driven through the time-domain model at 1 kHz
-//! (`kingpin drive`). Its rainflow Σ n·ΔF^k per second, times the segment's seconds, is the
-//! segment's time-domain damage sum; shares, the life DEL and the rig hours follow as above.
+//! (`kingpin drive`), band-limited to what the Dirlik column integrates: the Ω its Welch
+//! estimate covers (the band it resolves ∩ [L_min, L_max]) up to Ω = 2π·f_max/v. Both columns
+//! then see one band, as a realization does. Its rainflow Σ n·ΔF^k per second, times the
+//! segment's seconds, is the segment's time-domain damage sum; shares, the life DEL and the
+//! rig hours follow as above.
 #![allow(non_snake_case)]
 
+use crate::roads::ProfileAnalysis;
 use crate::vehicle::{self, line_col, Vehicle};
 use kingpin::fatigue::rainflow::count;
 use kingpin::fatigue::spectral::{fatigue_table_psd, FatigueOptions};
@@ -33,6 +37,7 @@ use kingpin::fatigue::SnOptions;
 use kingpin::model::{Params, Road};
 use kingpin::realize::drive_file::DriveFile;
 use kingpin::realize::RealizeOptions;
+use kingpin::road::drive::DriveOptions;
 use kingpin::road::IsoClass;
 use kingpin::road::RoadPsd;
 use kingpin::spectral::{Spectral, SpectralOptions};
@@ -361,26 +366,32 @@ impl Reader<'_> {
     }
 }
 
-/// Rainflow Σ n·ΔF^k of F over the time-domain series of one segment, and its length [s].
+/// Rainflow Σ n·ΔF^k of F over the time-domain series of one segment (a measured profile's
+/// analysis, else a realization of the road of `params`), and its length [s].
 fn rainflow_series(
-    road: &SegmentRoad,
+    measured: Option<&ProfileAnalysis>,
     params: &Params,
     f_max: f64,
     td: &TimeDomain,
     n: usize,
     sn: SnOptions,
 ) -> Result<(f64, f64), String> {
-    let (f, seconds) = match road {
-        SegmentRoad::Profile(_, path) => {
+    let (f, seconds) = match measured {
+        Some(a) => {
             let dt = 1.0 / TIME_DOMAIN_RATE;
-            let profile = crate::roads::load_profile(path, None, None, None)?;
-            let run = kingpin::road::drive::drive(&profile, params, params.v, dt)
-                .map_err(|e| format!("{}: {e}", path.display()))?;
+            // The band of the Dirlik column: the estimate's, and ω ≤ 2π·f_max.
+            let (lo, hi) = a.fit.band;
+            let opts = DriveOptions {
+                band: Some((lo, hi.min(2.0 * std::f64::consts::PI * f_max / params.v))),
+                ..DriveOptions::new(dt, f_max)
+            };
+            let run = kingpin::road::drive::drive(&a.profile, params, params.v, &opts)
+                .map_err(|e| format!("{}: {e}", a.file))?;
             let f: Vec<f64> = run.rows.iter().map(|r| r[7]).collect();
             let seconds = f.len() as f64 * dt;
             (f, seconds)
         }
-        _ => {
+        None => {
             // Exactly the series `kingpin realize --df 1/T --duration T --dt 0.001` writes.
             let seconds = td.hours * 3600.0;
             let opts = RealizeOptions {
@@ -446,6 +457,7 @@ pub fn evaluate(
         };
         let mut params = veh.params;
         params.v = s.speed;
+        let mut measured = None;
         let (label, road) = match &s.road {
             SegmentRoad::Iso(c) => (
                 c.letter().to_string(),
@@ -467,11 +479,13 @@ pub fn evaluate(
                 let a = crate::roads::load_profile(path, None, None, None)
                     .and_then(|p| crate::roads::analyze_profile(path, p, None, &params.road))
                     .map_err(|e| format!("segment {n}: {e}"))?;
-                (
+                let road = (
                     a.label(false),
                     a.road_psd(&params.road, false)
                         .map_err(|e| format!("segment {n}: {e}"))?,
-                )
+                );
+                measured = Some(a);
+                road
             }
         };
         let opts: SpectralOptions = grid.spectral_options(&veh);
@@ -492,7 +506,7 @@ pub fn evaluate(
             .remove(0);
         let rainflow = match td {
             Some(td) => {
-                let (sum, seconds) = rainflow_series(&s.road, &road_params, opts.f_max, td, n, sn)
+                let (sum, seconds) = rainflow_series(measured.as_ref(), &road_params, opts.f_max, td, n, sn)
                     .map_err(|e| format!("segment {n}: --time-domain: {e}"))?;
                 let sum = sum / seconds * hours * 3600.0;
                 Some(RainflowResult {

@@ -67,9 +67,6 @@ pub struct ProfileAnalysis {
     pub fit: PsdFit,
 }
 
-/// The default Welch segment: 2^12 samples, or the largest power of two the profile holds.
-pub const DEFAULT_SEGMENT_SAMPLES: usize = 4096;
-
 /// Reads the profile, estimates its PSD and fits eq. (63) over the band it resolves ∩
 /// [L_min, L_max] of `road` (the vehicle's band). `segment` in m (None: the default).
 /// Reads a profile: OpenCRG for a `.crg` file (at the track of `track_offset`/`track_width`),
@@ -138,13 +135,7 @@ pub fn analyze_profile(
     {
         let n = profile.z.len();
         let nperseg = match segment {
-            None => {
-                let mut p = DEFAULT_SEGMENT_SAMPLES;
-                while p > n {
-                    p /= 2;
-                }
-                p
-            }
+            None => profile::default_segment(n),
             Some(m) => {
                 if !(m.is_finite() && m > 0.0) {
                     return Err(format!("--segment: {m} is not a length > 0 in m"));

@@ -1,5 +1,9 @@
 //! A measured profile through the time-domain model (`kingpin drive`, docs/roads.md).
 //!
+//! - The profile's least-squares line is removed first (a grade, a survey height; unless
+//!   [`DriveOptions::keep_trend`]), and a profile whose spacing cannot resolve the vehicle's
+//!   band is refused by the rule of `kingpin road` ([`profile::fit_bins`] with the default
+//!   segment). [`DriveOptions::band`] band-limits it (mission's time-domain column).
 //! - The footprint filter of eqs. (64)–(65) in the space domain: the tire sees the mean of the
 //!   profile over [x − l_op, x + l_op], computed exactly for the linearly interpolated profile
 //!   from its running integral (|H_op(Ω)| = |sin(Ωl_op)/(Ωl_op)| is this moving average).
@@ -10,14 +14,19 @@
 //!   [`RAMP_LENGTH`] = 10 m: ζ(x) = c(x)·(z_f(x) − z_f(x_s)), c = ½(1 − cos(π(x − x_s)/10 m))
 //!   on [x_s, x_s + 10 m], 1 beyond, 0 before (where the axles behind axle 1 start).
 //! - Axle k sees ζ(x_s + v·t − a_k), a_k = `Params::axle_offsets()` (eqs. 26–30 as lengths).
-//! - [`crate::sim::Simulator`] with [`RoadSource::SixInputs`] and a first-order hold: at each
-//!   t_n the six heights and the chord slopes (ζ(t_{n+1}) − ζ(t_n))/dt; the run ends when axle 1
-//!   reaches x_last − l_op.
+//! - [`crate::sim::Simulator`] follows that road itself ([`RoadSource::Generated`], as the FMU's
+//!   road_source 3): each output step dt is split into equal substeps of at most
+//!   1/(50·f_top), f_top = max(f_max, 20 Hz) ([`DriveOptions::new`]), each a chord of ζ, so dt only chooses where
+//!   F is written, not how finely the road is followed. The run ends when axle 1 reaches
+//!   x_last − l_op.
 #![allow(non_snake_case)]
 
-use super::profile::Profile;
+use super::profile::{self, Profile};
+use super::RoadProfile;
 use crate::model::{Model, Nonlinear, Params, F_INDEX, NZETA};
 use crate::sim::{RoadSource, Simulator};
+use num_complex::Complex;
+use std::f64::consts::PI;
 
 /// Length of the raised-cosine ramp at the start of the profile [m].
 pub const RAMP_LENGTH: f64 = 10.0;
@@ -27,10 +36,44 @@ pub const COLUMNS: [&str; 9] = [
     "t", "zeta_1", "zeta_2", "zeta_3", "zeta_4", "zeta_5", "zeta_6", "F", "F_total",
 ];
 
+/// How a profile is driven.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DriveOptions {
+    /// Output step [s]: a row every dt.
+    pub dt: f64,
+    /// The highest frequency of the road that matters [Hz]: the road is followed in substeps
+    /// of at most 1/(50·f_top) ([`crate::sim::SUBSTEPS_PER_CYCLE`]).
+    pub f_top: f64,
+    /// Drive the profile as measured, its least-squares line (grade) included.
+    pub keep_trend: bool,
+    /// Band-limit the (detrended) profile to Ω ∈ band [rad/m] before driving it
+    /// ([`band_limited`]).
+    pub band: Option<(f64, f64)>,
+}
+
+/// The lowest f_top of a drive [Hz]: a profile is not band-limited to the vehicle's f_max, and
+/// the chord error of F grows as (2π·f_n·δ)² with the wheel-hop modes f_n ≈ 11–12.3 Hz
+/// (docs/roads.md: 0.16 % of σ_F at δ = 1 ms, 0.6 % at 2 ms, 2.4 % at 4 ms), so a smaller
+/// analysis band must not coarsen the substeps beyond those of the default band (1 ms).
+pub const MIN_TOP_FREQUENCY: f64 = 20.0;
+
+impl DriveOptions {
+    /// A row every dt, substeps for f_top = max(f_max, [`MIN_TOP_FREQUENCY`]), the trend
+    /// removed, no band limit.
+    pub fn new(dt: f64, f_max: f64) -> DriveOptions {
+        DriveOptions {
+            dt,
+            f_top: f_max.max(MIN_TOP_FREQUENCY),
+            keep_trend: false,
+            band: None,
+        }
+    }
+}
+
 /// The footprint-filtered, ramped profile ζ(x) of [`drive`].
 #[derive(Debug, Clone)]
-pub struct FilteredProfile<'a> {
-    p: &'a Profile,
+pub struct FilteredProfile {
+    p: Profile,
     /// I[i] = ∫ z dx from x0 to x_i (trapezoid, exact for the linear interpolant).
     integral: Vec<f64>,
     l_op: f64,
@@ -39,8 +82,8 @@ pub struct FilteredProfile<'a> {
     pub level: f64,
 }
 
-impl<'a> FilteredProfile<'a> {
-    pub fn new(p: &'a Profile, l_op: f64) -> FilteredProfile<'a> {
+impl FilteredProfile {
+    pub fn new(p: Profile, l_op: f64) -> FilteredProfile {
         let mut integral = Vec::with_capacity(p.z.len());
         let mut acc = 0.0;
         integral.push(0.0);
@@ -48,11 +91,12 @@ impl<'a> FilteredProfile<'a> {
             acc += 0.5 * (w[0] + w[1]) * p.dx;
             integral.push(acc);
         }
+        let x_start = p.x0 + l_op;
         let mut f = FilteredProfile {
             p,
             integral,
             l_op,
-            x_start: p.x0 + l_op,
+            x_start,
             level: 0.0,
         };
         f.level = f.filtered(f.x_start);
@@ -88,18 +132,94 @@ impl<'a> FilteredProfile<'a> {
         (self.integral_at(x + self.l_op) - self.integral_at(x - self.l_op)) / (2.0 * self.l_op)
     }
 
-    /// ζ(x) = c(x)·(z_f(x) − z_f(x_start)) with the raised-cosine ramp c from x_start.
-    pub fn zeta(&self, x: f64) -> f64 {
+    /// dz_f/dx: (z(x + l_op) − z(x − l_op))/(2 l_op), or the segment's slope for l_op = 0.
+    fn filtered_slope(&self, x: f64) -> f64 {
+        if self.l_op == 0.0 {
+            let (i, _) = self.locate(x);
+            return (self.p.z[i + 1] - self.p.z[i]) / self.p.dx;
+        }
+        (self.z(x + self.l_op) - self.z(x - self.l_op)) / (2.0 * self.l_op)
+    }
+
+    /// The ramp c(x) from x_start and its derivative dc/dx.
+    fn ramp(&self, x: f64) -> (f64, f64) {
         let s = x - self.x_start;
         if s <= 0.0 {
+            (0.0, 0.0)
+        } else if s >= RAMP_LENGTH {
+            (1.0, 0.0)
+        } else {
+            let a = PI * s / RAMP_LENGTH;
+            (0.5 * (1.0 - a.cos()), 0.5 * PI / RAMP_LENGTH * a.sin())
+        }
+    }
+
+    /// ζ(x) = c(x)·(z_f(x) − z_f(x_start)) with the raised-cosine ramp c from x_start.
+    pub fn zeta(&self, x: f64) -> f64 {
+        let (c, _) = self.ramp(x);
+        if c == 0.0 {
             return 0.0;
         }
-        let c = if s >= RAMP_LENGTH {
-            1.0
-        } else {
-            0.5 * (1.0 - (std::f64::consts::PI * s / RAMP_LENGTH).cos())
-        };
         c * (self.filtered(x) - self.level)
+    }
+
+    /// dζ/dx.
+    pub fn zeta_slope(&self, x: f64) -> f64 {
+        let (c, dc) = self.ramp(x);
+        if c == 0.0 {
+            return 0.0;
+        }
+        dc * (self.filtered(x) - self.level) + c * self.filtered_slope(x)
+    }
+}
+
+/// The six axles' road as the integrator samples it: ζ(x_s + v·t − a_k).
+struct AxleRoad {
+    f: FilteredProfile,
+    v: f64,
+    a: [f64; NZETA],
+    f_top: f64,
+}
+
+impl RoadProfile for AxleRoad {
+    fn sample(&self, axle: usize, t: f64) -> (f64, f64) {
+        let x = self.f.x_start + self.v * t - self.a[axle];
+        (self.f.zeta(x), self.v * self.f.zeta_slope(x))
+    }
+
+    fn top_frequency(&self) -> Option<f64> {
+        Some(self.f_top)
+    }
+}
+
+/// The profile band-limited to Ω ∈ band [rad/m] by an ideal filter: the Fourier lines of its
+/// even extension z_0 … z_{n−1}, z_{n−2} … z_1 outside the band are set to 0. The even
+/// extension is continuous where a periodic one would jump from z_{n−1} to z_0, so the ends
+/// do not ring.
+pub fn band_limited(p: &Profile, band: (f64, f64)) -> Profile {
+    let n = p.z.len();
+    if n < 2 {
+        return p.clone();
+    }
+    let m = 2 * (n - 1);
+    let mut buf: Vec<Complex<f64>> =
+        p.z.iter()
+            .chain(p.z[1..n - 1].iter().rev())
+            .map(|&z| Complex::new(z, 0.0))
+            .collect();
+    let mut planner = rustfft::FftPlanner::<f64>::new();
+    planner.plan_fft_forward(m).process(&mut buf);
+    for (k, c) in buf.iter_mut().enumerate() {
+        let omega = 2.0 * PI * k.min(m - k) as f64 / (m as f64 * p.dx);
+        if !(band.0..=band.1).contains(&omega) {
+            *c = Complex::new(0.0, 0.0);
+        }
+    }
+    planner.plan_fft_inverse(m).process(&mut buf);
+    Profile {
+        x0: p.x0,
+        dx: p.dx,
+        z: buf[..n].iter().map(|c| c.re / m as f64).collect(),
     }
 }
 
@@ -112,31 +232,60 @@ pub struct ProfileDrive {
     pub rows: Vec<[f64; 9]>,
 }
 
-/// Runs the profile at speed v [m/s] with time step dt [s] (see the module documentation).
-/// Err names the offending quantity (`v`, `dt`, the profile's length) or the model's error.
-pub fn drive(profile: &Profile, params: &Params, v: f64, dt: f64) -> Result<ProfileDrive, String> {
-    drive_nonlinear(profile, params, &Nonlinear::default(), v, dt)
+/// Runs the profile at speed v [m/s] (see the module documentation). Err names the offending
+/// quantity (`v`, `dt`, `f_top`, the profile's length or spacing) or the model's error.
+pub fn drive(
+    profile: &Profile,
+    params: &Params,
+    v: f64,
+    opts: &DriveOptions,
+) -> Result<ProfileDrive, String> {
+    drive_nonlinear(profile, params, &Nonlinear::default(), v, opts)
 }
 
-/// As [`drive`], with the nonlinear options of issue 12 (docs/nonlinear.md): the same
+/// The profile as driven: detrended unless `keep_trend`, band-limited with `band`.
+fn prepared(profile: &Profile, opts: &DriveOptions) -> Profile {
+    let p = if opts.keep_trend {
+        profile.clone()
+    } else {
+        profile.without_trend()
+    };
+    match opts.band {
+        Some(band) => band_limited(&p, band),
+        None => p,
+    }
+}
+
+/// As [`drive`], with the nonlinear options (docs/nonlinear.md): the same
 /// integrator as the FMU and `kingpin simulate`; all options off is exactly [`drive`].
 pub fn drive_nonlinear(
     profile: &Profile,
     params: &Params,
     nl: &Nonlinear,
     v: f64,
-    dt: f64,
+    opts: &DriveOptions,
 ) -> Result<ProfileDrive, String> {
+    let dt = opts.dt;
     if !(v.is_finite() && v > 0.0) {
         return Err(format!("v = {v}: must be a speed > 0 in m/s"));
     }
     if !(dt.is_finite() && dt > 0.0) {
         return Err(format!("dt = {dt}: must be a time step > 0 in s"));
     }
+    if !(opts.f_top.is_finite() && opts.f_top > 0.0) {
+        return Err(format!("f_top = {}: must be a frequency > 0 in Hz", opts.f_top));
+    }
     let params = Params { v, ..*params };
+    let nperseg = profile::default_segment(profile.z.len());
+    profile::fit_bins(nperseg, profile.dx, params.road.omega_band()).map_err(|e| {
+        format!(
+            "its spacing dx = {} m cannot resolve the vehicle's band (the rule of `kingpin road`): {e} \
+             (is x in metres?)",
+            profile.dx
+        )
+    })?;
     let model = Model::new(&params).map_err(|e| e.to_string())?;
     let a = params.axle_offsets();
-    let f = FilteredProfile::new(profile, params.l_op);
     let x_end = profile.x0 + profile.length() - params.l_op;
     let needed = 2.0 * params.l_op + a[NZETA - 1] + RAMP_LENGTH;
     if profile.length() <= needed {
@@ -145,43 +294,36 @@ pub fn drive_nonlinear(
             profile.length()
         ));
     }
+    let f = FilteredProfile::new(prepared(profile, opts), params.l_op);
     let t_end = (x_end - f.x_start) / v;
     let n = (t_end / dt * (1.0 + 1e-12)).floor() as usize + 1;
     if n > 1 << 28 {
         return Err(format!("dt = {dt}: {n} rows over {t_end} s: too many"));
     }
-    let zeta_at = |t: f64| -> [f64; NZETA] { std::array::from_fn(|k| f.zeta(f.x_start + v * t - a[k])) };
-    let mut sim =
-        Simulator::new_nonlinear(&model, RoadSource::SixInputs, None, 0.0, nl).map_err(|e| e.to_string())?;
+    let road = AxleRoad {
+        f,
+        v,
+        a,
+        f_top: opts.f_top,
+    };
+    let mut sim = Simulator::new_nonlinear(&model, RoadSource::Generated, Some(Box::new(road)), 0.0, nl)
+        .map_err(|e| e.to_string())?;
     let F_stat = model.statics.F_stat;
     let mut rows = Vec::with_capacity(n);
-    let mut z_now = zeta_at(0.0);
-    let mut slope = [0.0; NZETA];
     for j in 0..n {
         let t = j as f64 * dt;
-        sim.set_inputs(&z_now).map_err(|e| e.to_string())?;
-        let z_next = if j + 1 < n {
-            Some(zeta_at((j + 1) as f64 * dt))
-        } else {
-            None
-        };
-        if let Some(zn) = &z_next {
-            slope = std::array::from_fn(|k| (zn[k] - z_now[k]) / dt);
-        }
-        sim.set_input_derivatives(&slope).map_err(|e| e.to_string())?;
         let F = sim.output(F_INDEX);
-        let mut row = [0.0; 9];
-        row[0] = t;
-        row[1..7].copy_from_slice(&z_now);
-        row[7] = F;
-        row[8] = F_stat + F;
         if !F.is_finite() {
             return Err(format!("F is not finite at t = {t} s"));
         }
+        let mut row = [0.0; 9];
+        row[0] = t;
+        row[1..7].copy_from_slice(&sim.applied_road());
+        row[7] = F;
+        row[8] = F_stat + F;
         rows.push(row);
-        if let Some(zn) = z_next {
+        if j + 1 < n {
             sim.do_step(dt).map_err(|e| e.to_string())?;
-            z_now = zn;
         }
     }
     Ok(ProfileDrive { dt, v, F_stat, rows })

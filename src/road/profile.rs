@@ -2,9 +2,10 @@
 //! resampled onto one), the one-sided PSD estimate of a profile by Welch's method, and the
 //! least-squares fit of eq. (63) to it (docs/roads.md).
 //!
-//! The estimate follows `scipy.signal.welch` exactly (periodic Hann window, 50 % overlap, the
-//! mean of each segment removed, density scaling, one-sided; the tail that does not fill a
-//! segment is dropped), then converts from the cyclic spatial frequency n [cycle/m] to the
+//! The estimate follows `scipy.signal.welch(detrend='linear')` exactly (periodic Hann window,
+//! 50 % overlap, the least-squares line of each segment removed, so that a constant grade does
+//! not enter, density scaling, one-sided; the tail that does not fill a segment is dropped),
+//! then converts from the cyclic spatial frequency n [cycle/m] to the
 //! angular one Ω = 2πn [rad/m]: S_d(Ω) = G(n)/(2π), so ∫ S_d dΩ = ∫ G dn = σ_z².
 #![allow(non_snake_case)]
 
@@ -232,9 +233,47 @@ pub struct PsdEstimate {
     pub dx: f64,
 }
 
+/// The least-squares line of `z` over its index: (its value at the centre (n − 1)/2, i.e. the
+/// mean, and its slope per sample). `z[i] − mean − slope·(i − (n − 1)/2)` is `z` detrended as
+/// `scipy.signal.detrend(type='linear')` does.
+pub fn linear_trend(z: &[f64]) -> (f64, f64) {
+    let n = z.len() as f64;
+    let mean = z.iter().sum::<f64>() / n;
+    if z.len() < 2 {
+        return (mean, 0.0);
+    }
+    let centre = 0.5 * (n - 1.0);
+    let moment: f64 = z
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| (i as f64 - centre) * (v - mean))
+        .sum();
+    // Σ (i − centre)² = n(n² − 1)/12.
+    (mean, moment / (n * (n * n - 1.0) / 12.0))
+}
+
+impl Profile {
+    /// The profile with its least-squares line removed (a constant grade, a survey height).
+    pub fn without_trend(&self) -> Profile {
+        let (mean, slope) = linear_trend(&self.z);
+        let centre = 0.5 * (self.z.len() as f64 - 1.0);
+        let z = self
+            .z
+            .iter()
+            .enumerate()
+            .map(|(i, &v)| v - mean - slope * (i as f64 - centre))
+            .collect();
+        Profile {
+            x0: self.x0,
+            dx: self.dx,
+            z,
+        }
+    }
+}
+
 /// Welch's one-sided PSD of `z` sampled every `dx` [m], in m³/rad over Ω [rad/m]: periodic
-/// Hann window of `nperseg` samples (even, ≥ 8), 50 % overlap, each segment's mean removed.
-/// None if `z` is shorter than one segment or nperseg is odd or < 8.
+/// Hann window of `nperseg` samples (even, ≥ 8), 50 % overlap, each segment's least-squares
+/// line removed. None if `z` is shorter than one segment or nperseg is odd or < 8.
 pub fn welch(z: &[f64], dx: f64, nperseg: usize) -> Option<PsdEstimate> {
     if nperseg < 8 || nperseg % 2 != 0 || z.len() < nperseg || dx.is_nan() || dx <= 0.0 {
         return None;
@@ -251,23 +290,26 @@ pub fn welch(z: &[f64], dx: f64, nperseg: usize) -> Option<PsdEstimate> {
     let fft = planner.plan_fft_forward(nperseg);
     let mut buf = vec![Complex::new(0.0, 0.0); nperseg];
     let mut scratch = vec![Complex::new(0.0, 0.0); fft.get_inplace_scratch_len()];
-    // Two real segments a, b per complex FFT of a + i·b: with X = FFT(a + i·b),
-    // |A_k|² + |B_k|² = (|X_k|² + |X_{N−k}|²)/2 exactly (an odd last segment goes with b = 0).
+    let centre = 0.5 * (nperseg as f64 - 1.0);
+    let win = &win;
+    // Segment s detrended and windowed, sample i.
     let detrended = |s: usize| {
         let seg = &z[s * step..s * step + nperseg];
-        let mean = seg.iter().sum::<f64>() / nperseg as f64;
-        (seg, mean)
+        let (mean, slope) = linear_trend(seg);
+        move |i: usize| (seg[i] - mean - slope * (i as f64 - centre)) * win[i]
     };
+    // Two real segments a, b per complex FFT of a + i·b: with X = FFT(a + i·b),
+    // |A_k|² + |B_k|² = (|X_k|² + |X_{N−k}|²)/2 exactly (an odd last segment goes with b = 0).
     for pair in (0..segments).step_by(2) {
-        let (sa, ma) = detrended(pair);
+        let a = detrended(pair);
         if pair + 1 < segments {
-            let (sb, mb) = detrended(pair + 1);
-            for (((c, &a), &b), &w) in buf.iter_mut().zip(sa).zip(sb).zip(&win) {
-                *c = Complex::new((a - ma) * w, (b - mb) * w);
+            let b = detrended(pair + 1);
+            for (i, c) in buf.iter_mut().enumerate() {
+                *c = Complex::new(a(i), b(i));
             }
         } else {
-            for ((c, &a), &w) in buf.iter_mut().zip(sa).zip(&win) {
-                *c = Complex::new((a - ma) * w, 0.0);
+            for (i, c) in buf.iter_mut().enumerate() {
+                *c = Complex::new(a(i), 0.0);
             }
         }
         fft.process_with_scratch(&mut buf, &mut scratch);
@@ -285,9 +327,7 @@ pub fn welch(z: &[f64], dx: f64, nperseg: usize) -> Option<PsdEstimate> {
             a * scale * one_sided
         })
         .collect();
-    let omega = (0..nf)
-        .map(|k| 2.0 * PI * k as f64 / (nperseg as f64 * dx))
-        .collect();
+    let omega = (0..nf).map(|k| bin_omega(k, nperseg, dx)).collect();
     Some(PsdEstimate {
         omega,
         s,
@@ -295,6 +335,24 @@ pub fn welch(z: &[f64], dx: f64, nperseg: usize) -> Option<PsdEstimate> {
         segments,
         dx,
     })
+}
+
+/// Ω of Welch bin k of a segment of `nperseg` samples every `dx` [rad/m].
+fn bin_omega(k: usize, nperseg: usize, dx: f64) -> f64 {
+    2.0 * PI * k as f64 / (nperseg as f64 * dx)
+}
+
+/// The default Welch segment: 2^12 samples, or the largest power of two a profile of `n`
+/// samples holds.
+pub const DEFAULT_SEGMENT_SAMPLES: usize = 4096;
+
+/// The samples per Welch segment by default for a profile of `n` samples.
+pub fn default_segment(n: usize) -> usize {
+    let mut p = DEFAULT_SEGMENT_SAMPLES;
+    while p > n {
+        p /= 2;
+    }
+    p
 }
 
 /// The lowest Welch bin taken as resolved: below it the Hann window's main lobe (±2 bins)
@@ -308,8 +366,59 @@ pub const NYQUIST_FRACTION: f64 = 0.8;
 impl PsdEstimate {
     /// [Ω_lo, Ω_hi] the estimate resolves: bin 4 up to 0.8 of the Nyquist Ω [rad/m].
     pub fn resolved_band(&self) -> (f64, f64) {
-        (self.omega[FIRST_RESOLVED_BIN], NYQUIST_FRACTION * PI / self.dx)
+        resolved_band(self.nperseg, self.dx)
     }
+}
+
+/// [Ω_lo, Ω_hi] a Welch segment of `nperseg` samples every `dx` resolves: bin 4 up to 0.8 of
+/// the Nyquist Ω [rad/m].
+pub fn resolved_band(nperseg: usize, dx: f64) -> (f64, f64) {
+    (
+        bin_omega(FIRST_RESOLVED_BIN, nperseg, dx),
+        NYQUIST_FRACTION * PI / dx,
+    )
+}
+
+/// The Welch bins a fit of eq. (63) takes: those a segment resolves inside a band.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FitBins {
+    /// The resolved band ∩ the band asked for [rad/m].
+    pub band: (f64, f64),
+    /// The first bin in it.
+    pub first: usize,
+    /// How many bins, from `first` on.
+    pub count: usize,
+}
+
+/// The one rule of what a profile resolves (`kingpin road`, every `--profile` user and
+/// `kingpin drive`): a Welch segment of `nperseg` samples every `dx` resolves the bins of
+/// [`resolved_band`]; inside `band` (the vehicle's [2π/L_max, 2π/L_min]) at least
+/// [`MIN_FIT_BINS`] of them must remain. Err says what the profile resolves and what is left.
+pub fn fit_bins(nperseg: usize, dx: f64, band: (f64, f64)) -> Result<FitBins, String> {
+    let (r_lo, r_hi) = resolved_band(nperseg, dx);
+    let (lo, hi) = (band.0.max(r_lo), band.1.min(r_hi));
+    let inside = |k: &usize| {
+        let o = bin_omega(*k, nperseg, dx);
+        o >= lo && o <= hi
+    };
+    let first = (0..=nperseg / 2).find(inside).unwrap_or(0);
+    let count = (first..=nperseg / 2).take_while(inside).count();
+    if count < MIN_FIT_BINS {
+        return Err(format!(
+            "the profile resolves Omega in [{r_lo:.4}, {r_hi:.4}] rad/m (wavelengths {:.3} .. {:.3} m with {nperseg} samples per \
+             segment), which leaves {count} Welch bins in the band [{:.4}, {:.4}] rad/m of L_min, L_max; a fit needs {MIN_FIT_BINS}: \
+             the profile is too short or too coarse for the band",
+            2.0 * PI / r_hi,
+            2.0 * PI / r_lo,
+            band.0,
+            band.1
+        ));
+    }
+    Ok(FitBins {
+        band: (lo, hi),
+        first,
+        count,
+    })
 }
 
 /// Least-squares fit of eq. (63), log S_d = log S_d0 − w·log(Ω/Ω_0), to an estimate.
@@ -352,14 +461,13 @@ pub const MIN_FIT_BINS: usize = 5;
 /// each bin weighted by 1/Ω (equal weight per octave, as the ISO 8608 octave bands have):
 /// Err(message) when fewer than 5 bins remain or a bin is not positive.
 pub fn fit(est: &PsdEstimate, band: (f64, f64)) -> Result<PsdFit, String> {
-    let (r_lo, r_hi) = est.resolved_band();
-    let (lo, hi) = (band.0.max(r_lo), band.1.min(r_hi));
+    let FitBins {
+        band: (lo, hi),
+        first,
+        count: bins,
+    } = fit_bins(est.nperseg, est.dx, band).map_err(|e| e + " (a longer profile or --segment)")?;
     let (mut sw, mut sx, mut sy, mut sxx, mut sxy) = (0.0, 0.0, 0.0, 0.0, 0.0);
-    let mut bins = 0;
-    for (&o, &s) in est.omega.iter().zip(&est.s) {
-        if o < lo || o > hi {
-            continue;
-        }
+    for (&o, &s) in est.omega.iter().zip(&est.s).skip(first).take(bins) {
         if s.is_nan() || s <= 0.0 {
             return Err(format!(
                 "the PSD estimate is {s} at Omega = {o} rad/m: a log-log fit needs S_d > 0"
@@ -371,19 +479,6 @@ pub fn fit(est: &PsdEstimate, band: (f64, f64)) -> Result<PsdFit, String> {
         sy += wt * y;
         sxx += wt * x * x;
         sxy += wt * x * y;
-        bins += 1;
-    }
-    if bins < MIN_FIT_BINS {
-        return Err(format!(
-            "the profile resolves Omega in [{r_lo:.4}, {r_hi:.4}] rad/m (wavelengths {:.3} .. {:.3} m with {} samples per \
-             segment), which leaves {bins} Welch bins in the band [{:.4}, {:.4}] rad/m of L_min, L_max; a fit needs {MIN_FIT_BINS}: \
-             the profile is too short or too coarse for the band (a longer profile or --segment)",
-            2.0 * PI / r_hi,
-            2.0 * PI / r_lo,
-            est.nperseg,
-            band.0,
-            band.1
-        ));
     }
     let (mx, my) = (sx / sw, sy / sw);
     let slope = (sxy / sw - mx * my) / (sxx / sw - mx * mx);

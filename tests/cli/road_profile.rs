@@ -293,3 +293,74 @@ fn analyze_with_the_profile_gives_sigma_f_of_its_psd() {
         "default segment {short} vs class C {class_c}"
     );
 }
+
+/// A constant grade is a line in every Welch segment, and each segment's least-squares line is
+/// removed (as `scipy.signal.welch(detrend='linear')`): 1 % and 3 % added to 4 km of class B
+/// leave the class, S_d0 (within 5 %) and σ_F of analyze, and the DELs of fatigue, with
+/// `--profile` (within 1 %) as they were. (With each segment's mean removed only, 1 % added
+/// 27 % to S_d0, 3 % made it class C and σ_F 6.6 % larger.)
+#[test]
+fn a_constant_grade_changes_neither_the_class_nor_s_d0_nor_sigma_f() {
+    let (n, dx) = (80_000, 0.05);
+    let z = synthesize(4e-6, 2.0, n, dx, 77);
+    let graded = |g: f64| -> Vec<f64> {
+        z.iter()
+            .enumerate()
+            .map(|(i, zi)| zi + g * i as f64 * dx)
+            .collect()
+    };
+    let cell = |args: &[&str], column: &str| -> f64 {
+        let (code, out, err) = kingpin(args);
+        assert_eq!(code, 0, "{args:?}: {err}");
+        let mut lines = out.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let row: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let k = header
+            .iter()
+            .position(|h| *h == column)
+            .unwrap_or_else(|| panic!("{header:?}"));
+        row[k].parse().unwrap()
+    };
+    let sigma = |p: &str| {
+        cell(
+            &[
+                "analyze",
+                "--profile",
+                p,
+                "--speeds",
+                "20",
+                "--csv",
+                "--full-precision",
+            ],
+            "sigma_F",
+        )
+    };
+    let del = |p: &str| {
+        cell(
+            &["fatigue", "--profile", p, "--speeds", "20", "--csv"],
+            "DEL_dirlik",
+        )
+    };
+    let flat = write_profile("grade0.csv", &graded(0.0), dx);
+    let (s0, w0, class0, _, _) = road_csv(&flat, &[]);
+    assert_eq!(class0, "B", "S_d0 = {s0:e}");
+    let (sigma0, del0) = (sigma(flat.to_str().unwrap()), del(flat.to_str().unwrap()));
+    for g in [0.01, 0.03] {
+        let path = write_profile(&format!("grade{g}.csv"), &graded(g), dx);
+        let p = path.to_str().unwrap();
+        let (s, w, class, _, _) = road_csv(&path, &[]);
+        eprintln!("grade {g}: S_d0 = {s:e} (flat {s0:e}), w = {w} (flat {w0})");
+        assert_eq!(class, "B", "grade {g}: S_d0 = {s:e}");
+        assert!(
+            (s / s0 - 1.0).abs() < 0.05,
+            "grade {g}: S_d0 = {s:e}, flat {s0:e}"
+        );
+        let sg = sigma(p);
+        assert!(
+            (sg / sigma0 - 1.0).abs() < 0.01,
+            "grade {g}: sigma_F = {sg}, flat {sigma0}"
+        );
+        let d = del(p);
+        assert!((d / del0 - 1.0).abs() < 0.01, "grade {g}: DEL = {d}, flat {del0}");
+    }
+}

@@ -98,9 +98,14 @@ fn fuzz_the_profile_reader_never_panics_and_what_it_accepts_is_consistent() {
                         );
                     }
                 }
-                let fp = FilteredProfile::new(&p, 0.1);
-                for x in [p.x0 - 1.0, p.x0, p.x0 + p.length() * 0.5, p.x0 + p.length() + 1.0] {
-                    assert!(fp.zeta(x).is_finite(), "case {case}: zeta({x}) {text:?}");
+                for fp in [
+                    FilteredProfile::new(p.clone(), 0.1),
+                    FilteredProfile::new(p.without_trend(), 0.1),
+                ] {
+                    for x in [p.x0 - 1.0, p.x0, p.x0 + p.length() * 0.5, p.x0 + p.length() + 1.0] {
+                        assert!(fp.zeta(x).is_finite(), "case {case}: zeta({x}) {text:?}");
+                        assert!(fp.zeta_slope(x).is_finite(), "case {case}: zeta'({x}) {text:?}");
+                    }
                 }
             }
         }
