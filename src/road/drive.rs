@@ -328,3 +328,59 @@ pub fn drive_nonlinear(
     }
     Ok(ProfileDrive { dt, v, F_stat, rows })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// cos(π·j·i/(n − 1)) is line j of the even extension (Ω_j = π·j/((n − 1)·dx)): the lines
+    /// inside the band stay as they were, the others go, to rounding.
+    #[test]
+    fn band_limited_keeps_the_lines_inside_the_band_and_only_those() {
+        let (n, dx) = (1001, 0.05);
+        let line = |j: f64, i: usize| (PI * j * i as f64 / (n - 1) as f64).cos();
+        let omega = |j: f64| PI * j / ((n - 1) as f64 * dx);
+        let (inside, outside) = (
+            [(7.0, 0.01), (40.0, 2e-3)],
+            [(0.0, 0.5), (2.0, 0.05), (300.0, 1e-3)],
+        );
+        let z: Vec<f64> = (0..n)
+            .map(|i| inside.iter().chain(&outside).map(|&(j, a)| a * line(j, i)).sum())
+            .collect();
+        let p = Profile { x0: 3.0, dx, z };
+        let band = (omega(5.0), omega(100.0));
+        let f = band_limited(&p, band);
+        assert_eq!((f.x0, f.dx, f.z.len()), (3.0, dx, n));
+        for (i, &zi) in f.z.iter().enumerate() {
+            let want: f64 = inside.iter().map(|&(j, a)| a * line(j, i)).sum();
+            assert!((zi - want).abs() < 1e-14, "i {i}: {zi} against {want}");
+        }
+    }
+
+    /// The least-squares line goes: a line becomes 0, and a line plus a cosine the cosine
+    /// less its own (small) least-squares line.
+    #[test]
+    fn without_trend_removes_the_least_squares_line() {
+        let p = Profile {
+            x0: 0.0,
+            dx: 0.1,
+            z: (0..500).map(|i| 300.0 + 0.03 * i as f64 * 0.1).collect(),
+        };
+        assert!(p.without_trend().z.iter().all(|z| z.abs() < 1e-12));
+        let q = Profile {
+            z: p.z
+                .iter()
+                .enumerate()
+                .map(|(i, z)| z + (0.7 * i as f64).cos())
+                .collect(),
+            ..p
+        };
+        let d = q.without_trend();
+        let cosine: Vec<f64> = (0..500).map(|i| (0.7 * i as f64).cos()).collect();
+        let (mc, sc) = profile::linear_trend(&cosine);
+        for (i, (z, c)) in d.z.iter().zip(&cosine).enumerate() {
+            let want = c - mc - sc * (i as f64 - 249.5);
+            assert!((z - want).abs() < 1e-11, "i {i}: {z} against {want}");
+        }
+    }
+}

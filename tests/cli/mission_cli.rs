@@ -348,12 +348,45 @@ fn time_domain_column_is_realize_then_rainflow_and_adds_over_segments() {
     );
 }
 
+/// `z` with its least-squares line removed and band-limited to Ω ∈ [lo, hi] by an ideal filter
+/// on its even extension (written here, with rustfft, after the definition in docs/roads.md).
+fn detrended_band(z: &[f64], dx: f64, (lo, hi): (f64, f64)) -> Vec<f64> {
+    use rustfft::num_complex::Complex;
+    let n = z.len();
+    let c = (n as f64 - 1.0) / 2.0;
+    let mean = z.iter().sum::<f64>() / n as f64;
+    let slope = z.iter().enumerate().map(|(i, v)| (i as f64 - c) * v).sum::<f64>()
+        / (0..n).map(|i| (i as f64 - c).powi(2)).sum::<f64>();
+    let line: Vec<f64> = z
+        .iter()
+        .enumerate()
+        .map(|(i, v)| v - mean - slope * (i as f64 - c))
+        .collect();
+    let m = 2 * (n - 1);
+    let mut buf: Vec<Complex<f64>> = (0..m)
+        .map(|i| Complex::new(line[if i < n { i } else { m - i }], 0.0))
+        .collect();
+    let mut planner = rustfft::FftPlanner::<f64>::new();
+    planner.plan_fft_forward(m).process(&mut buf);
+    for (k, b) in buf.iter_mut().enumerate() {
+        let omega = 2.0 * std::f64::consts::PI * k.min(m - k) as f64 / (m as f64 * dx);
+        if omega < lo || omega > hi {
+            *b = Complex::new(0.0, 0.0);
+        }
+    }
+    planner.plan_fft_inverse(m).process(&mut buf);
+    buf[..n].iter().map(|b| b.re / m as f64).collect()
+}
+
 /// A measured profile's time-domain column is the profile driven at 1 kHz (`kingpin drive`),
-/// counted by `kingpin rainflow` and scaled to the segment's hours.
+/// band-limited to what the Dirlik column integrates: the band its Welch estimate covers
+/// (bin 4 of 4096 samples = 0.123 rad/m .. 2π/L_min, here up to 0.8 of Nyquist), and ω ≤
+/// 2π·f_max, i.e. Ω ≤ 2π·f_max/v. Counted by `kingpin rainflow` and scaled to the hours.
 #[test]
-fn time_domain_of_a_profile_segment_is_its_drive() {
-    let z = road_support::synthesize(16e-6, 2.0, 1 << 13, 0.05, 6);
-    let profile = road_support::write_profile("td_profile.csv", &z, 0.05);
+fn time_domain_of_a_profile_segment_is_its_drive_in_the_dirlik_band() {
+    let dx = 0.05;
+    let z = road_support::synthesize(16e-6, 2.0, 1 << 13, dx, 6);
+    let profile = road_support::write_profile("td_profile.csv", &z, dx);
     let path = temp(
         "td_profile_mission.toml",
         &format!(
@@ -361,39 +394,119 @@ fn time_domain_of_a_profile_segment_is_its_drive() {
             profile.to_str().unwrap()
         ),
     );
-    let (code, out, err) = kingpin(&[
-        "mission",
-        path.to_str().unwrap(),
-        "--csv",
-        "--time-domain",
-        "--k",
-        "3",
-    ]);
-    assert_eq!(code, 0, "{err}");
-    let row = &csv_rows(&out, TD_COLUMNS)[0];
-    let drive = std::env::temp_dir().join(format!("kingpin-td-drive-{}.csv", std::process::id()));
-    let (code, _, err) = kingpin(&[
-        "drive",
-        "--profile",
-        profile.to_str().unwrap(),
-        "--speed",
-        "20",
-        "--dt",
-        "0.001",
-        "-o",
-        drive.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
-    let rows = std::fs::read_to_string(&drive).unwrap().lines().count() - 1;
-    let seconds: f64 = row[9].parse().unwrap();
-    assert!(
-        (seconds - rows as f64 * 0.001).abs() < 1e-9,
-        "{seconds} s against {rows} rows"
+    for f_max in [15.0, 20.0] {
+        let (code, out, err) = kingpin(&[
+            "mission",
+            path.to_str().unwrap(),
+            "--csv",
+            "--time-domain",
+            "--k",
+            "3",
+            "--f-max",
+            &f_max.to_string(),
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let row = &csv_rows(&out, TD_COLUMNS)[0];
+        let two_pi = 2.0 * std::f64::consts::PI;
+        let band = (
+            two_pi * 4.0 / (4096.0 * dx),
+            (two_pi * f_max / 20.0).min(0.8 * std::f64::consts::PI / dx),
+        );
+        let limited = road_support::write_profile("td_band.csv", &detrended_band(&z, dx, band), dx);
+        let drive = std::env::temp_dir().join(format!("kingpin-td-drive-{}.csv", std::process::id()));
+        let (code, _, err) = kingpin(&[
+            "drive",
+            "--profile",
+            limited.to_str().unwrap(),
+            "--speed",
+            "20",
+            "--dt",
+            "0.001",
+            "--keep-trend",
+            "-o",
+            drive.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let rows = std::fs::read_to_string(&drive).unwrap().lines().count() - 1;
+        let seconds: f64 = row[9].parse().unwrap();
+        assert!(
+            (seconds - rows as f64 * 0.001).abs() < 1e-9,
+            "{seconds} s against {rows} rows"
+        );
+        let expected = rainflow_del_over(&drive, seconds, 500.0, 3.0);
+        let got: f64 = row[7].parse().unwrap();
+        // The same filter to rounding, then every value in full precision.
+        assert!(
+            (got / expected - 1.0).abs() < 1e-9,
+            "f_max {f_max}: {got} against {expected}"
+        );
+    }
+}
+
+/// With both columns in one band, Dirlik agrees with rainflow on a profile segment as on an
+/// ISO one (within 5 %, as `time_domain_column_is_realize_then_rainflow_and_adds_over_segments`):
+/// 10 km of class C at 20 m/s beside an ISO C segment, the rig on the profile, at f_max = 15 Hz
+/// and the default 20 Hz. Before, the drive held every frequency while Dirlik stopped at f_max:
+/// at 15 Hz Dirlik was 8.9 % below rainflow on such a profile and the rig hours 11.7 % apart.
+#[test]
+fn dirlik_agrees_with_rainflow_on_a_profile_segment_at_any_f_max() {
+    let dx = 0.05;
+    let band = (
+        2.0 * std::f64::consts::PI / 100.0,
+        2.0 * std::f64::consts::PI / 0.1,
     );
-    let expected = rainflow_del_over(&drive, seconds, 500.0, 3.0);
-    let got: f64 = row[7].parse().unwrap();
-    // drive writes every value in full (shortest round-trip) precision.
-    assert!((got / expected - 1.0).abs() < 1e-12, "{got} against {expected}");
+    let z = road_support::synthesize_band(16e-6, 2.0, 200_000, dx, 3, band);
+    let profile = road_support::write_profile("td_c10km.csv", &z, dx);
+    let path = temp(
+        "td_agree.toml",
+        &format!(
+            "life_km = 100000\n[[segment]]\nprofile = {:?}\nspeed = 20\nshare = 0.5\n\
+             [[segment]]\nroad = \"C\"\nspeed = 20\nshare = 0.5\n[rig]\nsegment = 1\n",
+            profile.to_str().unwrap()
+        ),
+    );
+    let summary = std::env::temp_dir().join(format!("kingpin-td-agree-{}.csv", std::process::id()));
+    for f_max in [Some("15"), None] {
+        let mut args = vec![
+            "mission",
+            path.to_str().unwrap(),
+            "--csv",
+            "--time-domain",
+            "--td-hours",
+            "0.1",
+            "--summary-csv",
+            summary.to_str().unwrap(),
+        ];
+        if let Some(f) = f_max {
+            args.extend(["--f-max", f]);
+        }
+        let (code, out, err) = kingpin(&args);
+        assert_eq!(code, 0, "{err}");
+        for row in csv_rows(&out, TD_COLUMNS) {
+            let (dirlik, rainflow): (f64, f64) = (row[5].parse().unwrap(), row[7].parse().unwrap());
+            eprintln!(
+                "f_max {f_max:?}: {}: Dirlik {dirlik}, rainflow {rainflow}",
+                row[1]
+            );
+            assert!(
+                (0.95..1.05).contains(&(dirlik / rainflow)),
+                "f_max {f_max:?}: {}: Dirlik {dirlik}, rainflow {rainflow}",
+                row[1]
+            );
+        }
+        let text = std::fs::read_to_string(&summary).unwrap();
+        let s = &csv_rows(
+            &text,
+            "life_km,DEL_life,rig_segment,rig_hours,DEL_life_rainflow,rig_hours_rainflow",
+        )[0];
+        let (rig, rig_rf): (f64, f64) = (s[3].parse().unwrap(), s[5].parse().unwrap());
+        eprintln!("f_max {f_max:?}: rig hours {rig}, from rainflow {rig_rf}");
+        // Both segments' Dirlik/rainflow ratios nearly cancel in the rig hours.
+        assert!(
+            (rig / rig_rf - 1.0).abs() < 0.1,
+            "f_max {f_max:?}: rig hours {rig} against {rig_rf}"
+        );
+    }
 }
 
 #[test]

@@ -1,6 +1,7 @@
 """`kingpin road --psd --csv` against scipy.signal.welch with the same segments (periodic Hann
-window, 50 % overlap, each segment's mean removed, density scaling, one-sided), converted to the
-README's convention: S_d(Omega) = G(n)/(2 pi) in m^3/rad over Omega = 2 pi n [rad/m]."""
+window, 50 % overlap, each segment's least-squares line removed: detrend='linear', density
+scaling, one-sided), converted to the README's convention: S_d(Omega) = G(n)/(2 pi) in m^3/rad
+over Omega = 2 pi n [rad/m]."""
 import math
 import pathlib
 import subprocess
@@ -21,9 +22,9 @@ def kingpin(*args):
 @pytest.mark.parametrize("n,dx,segment", [(40_000, 0.05, None), (12_345, 0.1, 51.2), (3000, 0.25, 100.0)])
 def test_welch_estimate_equals_scipy(tmp_path, n, dx, segment):
     rng = np.random.default_rng(n)
-    # A random walk (w = 2) plus white noise, with a mean and a trend: detrending per segment
-    # and the window both matter.
-    z = np.cumsum(rng.normal(0, 1e-3, n)) + rng.normal(0, 2e-4, n) + 0.3 + 1e-4 * np.arange(n)
+    # A random walk (w = 2) plus white noise, with a mean and a 3 % grade: detrending per
+    # segment and the window both matter.
+    z = np.cumsum(rng.normal(0, 1e-3, n)) + rng.normal(0, 2e-4, n) + 0.3 + 0.03 * dx * np.arange(n)
     path = tmp_path / "p.csv"
     with open(path, "w") as f:
         f.write("x,z\n")
@@ -41,7 +42,7 @@ def test_welch_estimate_equals_scipy(tmp_path, n, dx, segment):
     assert lines[0] == "Omega,S_d,S_d_fit"
     ours = np.array([[float(x) for x in l.split(",")] for l in lines[1:]])
     f, G = welch(z, fs=1.0 / dx, window="hann", nperseg=nperseg, noverlap=nperseg // 2,
-                 detrend="constant", scaling="density", return_onesided=True, average="mean")
+                 detrend="linear", scaling="density", return_onesided=True, average="mean")
     omega, S = 2 * math.pi * f[1:], G[1:] / (2 * math.pi)
     assert len(ours) == len(omega) == nperseg // 2
     np.testing.assert_allclose(ours[:, 0], omega, rtol=1e-12)
