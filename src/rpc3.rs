@@ -313,6 +313,7 @@ pub fn write<W: Write>(
         entries.push((format!("UPPER_LIMIT.CHAN_{n}"), format_real(hi[i])));
         entries.push((format!("MAP.CHAN_{n}"), n.to_string()));
     }
+    debug_assert_eq!(entries.len(), FIXED_ENTRIES + ENTRIES_PER_CHANNEL * c);
     let io = |e: std::io::Error| Rpc3Error {
         file: file.to_string(),
         message: format!("write failed: {e}"),
@@ -365,6 +366,28 @@ pub fn write<W: Write>(
     w.flush().map_err(io)?;
     progress(total, total);
     Ok(())
+}
+
+/// Header entries [`write`] writes besides the three leading ones, and per channel.
+const FIXED_ENTRIES: usize = 17;
+const ENTRIES_PER_CHANNEL: usize = 6;
+
+/// The exact size in bytes of the file [`write`] writes for `channels` channels of `n_points`
+/// points (the header records and every group, the last one padded); None on overflow or for
+/// options [`write`] refuses.
+pub fn file_size(channels: usize, n_points: u64, opts: &WriteOptions) -> Option<u64> {
+    if opts.pts_per_frame == 0 || opts.frames_per_group == 0 {
+        return None;
+    }
+    let entries = 3 + FIXED_ENTRIES + ENTRIES_PER_CHANNEL * channels;
+    let header = entries.div_ceil(4) as u64 * RECORD as u64;
+    let frames = n_points.div_ceil(opts.pts_per_frame as u64);
+    let groups = frames.div_ceil(opts.frames_per_group as u64);
+    let per_group = (opts.pts_per_frame as u64)
+        .checked_mul(opts.frames_per_group as u64)?
+        .checked_mul(channels as u64)?
+        .checked_mul(opts.data_type.size() as u64)?;
+    groups.checked_mul(per_group)?.checked_add(header)
 }
 
 /// File-name extensions that mean RPC III (case-insensitive): `.rsp` (response), `.tim` (time

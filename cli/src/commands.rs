@@ -2,12 +2,16 @@
 //! names the flag or parameter) for stderr.
 #![allow(non_snake_case)]
 
+use crate::messages::{note, warn};
+use crate::numbers::label_width;
+use crate::output::{self, Format as DriveFormat, Shape, TimeHistory};
 use crate::roads::{self, csv_field};
 use crate::vehicle::{self, Vehicle};
 use crate::{
-    AnalyzeArgs, Command, DriveArgs, DriveFileArgs, DriveFormat, ExtremesArgs, FatigueArgs, FrequenciesArgs,
-    GridArgs, ModelArgs, ParamsArgs, PlotArgs, RainflowArgs, RealizeArgs, SnArgs, SpectraArgs,
+    AnalyzeArgs, Command, DriveArgs, ExtremesArgs, FatigueArgs, FrequenciesArgs, GridArgs, ModelArgs,
+    ParamsArgs, PlotArgs, RainflowArgs, RealizeArgs, SnArgs, SpectraArgs,
 };
+use kingpin::fatigue::spectral::csv_number;
 use kingpin::fatigue::spectral::{fatigue_table_psd, FatigueOptions, FatigueRow};
 use kingpin::fatigue::{FatigueError, RainflowOptions, SnOptions};
 use kingpin::model::Preset;
@@ -16,7 +20,7 @@ use kingpin::realize::drive_file::DriveFile;
 use kingpin::realize::drive_rpc3::DriveRpc3;
 use kingpin::realize::{RealizeError, RealizeOptions};
 use kingpin::road::RoadPsd;
-use kingpin::rpc3::{self, DataType, WriteOptions};
+use kingpin::rpc3::ChannelInfo;
 use kingpin::spectral::{AnalysisRow, Spectral, SpectralError, SpectralOptions};
 use std::path::Path;
 
@@ -45,19 +49,22 @@ fn mission(o: &crate::MissionArgs) -> Result<String, String> {
         TIME_DOMAIN_SUMMARY_COLUMNS,
     };
     let sn = o.sn.options();
-    sn.validate().map_err(|e| fatigue_error("mission", e))?;
+    sn.validate().map_err(|e| fatigue_error(e, None))?;
+    if let Some(h) = o.td_hours.filter(|h| !(h.is_finite() && *h > 0.0)) {
+        return Err(format!("--td-hours: {h} is not a duration > 0 in h"));
+    }
     let td = o.time_domain.then_some(TimeDomain {
-        hours: o.td_hours,
+        // --td-hours, the old spelling in hours, stays for scripts.
+        seconds: o.td_hours.map_or(o.td_duration, |h| h * 3600.0),
         seed: o.seed,
     });
-    let m = Mission::load(&o.file).map_err(|e| format!("mission: {e}"))?;
-    let r =
-        evaluate(&m, sn, &o.grid, td.as_ref()).map_err(|e| format!("mission: {}: {e}", o.file.display()))?;
-    let opt = |x: Option<f64>| x.map_or(String::new(), |x| x.to_string());
+    let m = Mission::load(&o.file)?;
+    let r = evaluate(&m, sn, &o.grid, td.as_ref()).map_err(|e| format!("{}: {e}", o.file.display()))?;
+    let opt = |x: Option<f64>| x.map_or(String::new(), csv_number);
     if let Some(path) = &o.summary_csv {
-        let rig_text = r
-            .rig
-            .map_or(",".to_string(), |(seg, hours)| format!("{seg},{hours}"));
+        let rig_text = r.rig.map_or(",".to_string(), |(seg, hours)| {
+            format!("{seg},{}", csv_number(hours))
+        });
         let mut row = format!(
             "{SUMMARY_HEADER}{}\n{},{},{rig_text}",
             if td.is_some() {
@@ -65,14 +72,14 @@ fn mission(o: &crate::MissionArgs) -> Result<String, String> {
             } else {
                 String::new()
             },
-            m.life_km,
-            r.del_life,
+            csv_number(m.life_km),
+            csv_number(r.del_life),
         );
         if let Some((del, rig)) = r.rainflow {
-            row.push_str(&format!(",{del},{}", opt(rig)));
+            row.push_str(&format!(",{},{}", csv_number(del), opt(rig)));
         }
         row.push('\n');
-        write_atomically(path, row.as_bytes()).map_err(|e| format!("mission: --summary-csv: {e}"))?;
+        write_atomically(path, row.as_bytes()).map_err(|e| format!("--summary-csv: {e}"))?;
     }
     eprintln!(
         "kingpin mission: life {} km in {:.1} h: DEL_life = {:.1} N (Dirlik, k = {}, N_ref = {})",
@@ -116,26 +123,36 @@ fn mission(o: &crate::MissionArgs) -> Result<String, String> {
                 "{},{},{},{},{},{},{}",
                 i + 1,
                 crate::roads::csv_field(&g.label),
-                g.v,
+                csv_number(g.v),
                 crate::roads::csv_field(&g.vehicle),
-                g.hours,
-                g.del_dirlik,
-                g.damage_share
+                csv_number(g.hours),
+                csv_number(g.del_dirlik),
+                csv_number(g.damage_share)
             ));
             if let Some(x) = &g.rainflow {
-                s.push_str(&format!(",{},{},{}", x.del, x.damage_share, x.seconds));
+                s.push_str(&format!(
+                    ",{},{},{}",
+                    csv_number(x.del),
+                    csv_number(x.damage_share),
+                    csv_number(x.seconds)
+                ));
             }
             s.push('\n');
         }
     } else {
-        s.push_str("segment  road  v [m/s]  vehicle      hours  DEL_dirlik [N]  damage share");
+        let w = label_width("road", r.segments.iter().map(|g| g.label.as_str()));
+        let wv = label_width("vehicle   ", r.segments.iter().map(|g| g.vehicle.as_str()));
+        s.push_str(&format!(
+            "segment  {:<w$}  v [m/s]  {:<wv$}     hours  DEL_dirlik [N]  damage share",
+            "road", "vehicle"
+        ));
         if td.is_some() {
             s.push_str("  DEL_rainflow [N]  share (rainflow)");
         }
         s.push('\n');
         for (i, g) in r.segments.iter().enumerate() {
             s.push_str(&format!(
-                "{:>7}  {:<4}  {:>7}  {:<10}  {:>8.1}  {:>14.1}  {:>12.4}",
+                "{:>7}  {:<w$}  {:>7}  {:<wv$}  {:>8.1}  {:>14.1}  {:>12.4}",
                 i + 1,
                 g.label,
                 g.v,
@@ -162,21 +179,23 @@ impl SnArgs {
     }
 }
 
-/// A fatigue error with the flag it came from.
-fn fatigue_error(command: &str, e: FatigueError) -> String {
+/// A fatigue error with the flag it came from; `file` is the input a line number refers to.
+fn fatigue_error(e: FatigueError, file: Option<&Path>) -> String {
     let flag = |name: &str| match name {
         "k" => "--k".to_string(),
         "N_ref" | "n_ref" => "--n-ref".to_string(),
-        "C" => "--C".to_string(),
+        "C" | "c" => "--c".to_string(),
         other => format!("--{other}"),
     };
+    let file = file.map_or(String::new(), |f| f.display().to_string());
     match e {
         FatigueError::NotPositive { name, value } => {
-            format!("{command}: {}: {value} must be a finite number > 0", flag(name))
+            format!("{}: {value} must be a finite number > 0", flag(name))
         }
-        FatigueError::Invalid { name, message } => format!("{command}: {}: {message}", flag(name)),
-        FatigueError::MissingColumn { .. } => format!("{command}: --column: {e}"),
-        other => format!("{command}: {other}"),
+        FatigueError::Invalid { name, message } => format!("{}: {message}", flag(name)),
+        FatigueError::MissingColumn { .. } => format!("--column: {file}: {e}"),
+        FatigueError::Csv { line, message } => format!("{file}:{line}: {message}"),
+        other => other.to_string(),
     }
 }
 
@@ -190,12 +209,12 @@ fn rainflow(o: &RainflowArgs) -> Result<String, String> {
     let mut out = std::io::BufWriter::new(stdout.lock());
     let csv: Option<&mut dyn std::io::Write> = if o.csv { Some(&mut out) } else { None };
     let summary = kingpin::fatigue::csv::rainflow_file(&o.file, &o.column, &opts, csv)
-        .map_err(|e| fatigue_error("rainflow", e))?;
+        .map_err(|e| fatigue_error(e, Some(&o.file)))?;
     drop(out);
     eprintln!("kingpin rainflow: {}: {summary}", o.file.display());
     // The same numbers for scripts, in the shortest form that reads back to the same double.
     eprintln!(
-        "totals: sum_n_sk={} del={} cycles={} max_range={} max_residue={}",
+        "kingpin rainflow: totals: sum_n_sk={} del={} cycles={} max_range={} max_residue={}",
         summary.sum_n_sk,
         summary.del(),
         summary.cycles(),
@@ -221,8 +240,7 @@ fn fatigue(o: &FatigueArgs) -> Result<String, String> {
         duration: o.duration,
         c: o.c,
     };
-    let rows =
-        fatigue_table_psd(&spectral, &roads, &o.speeds, &opts).map_err(|e| fatigue_error("fatigue", e))?;
+    let rows = fatigue_table_psd(&spectral, &roads, &o.speeds, &opts).map_err(|e| fatigue_error(e, None))?;
     if o.csv {
         let mut s = FatigueRow::header(&opts);
         s.push('\n');
@@ -236,14 +254,15 @@ fn fatigue(o: &FatigueArgs) -> Result<String, String> {
         }
         return Ok(s);
     }
+    let w = label_width("road", rows.iter().map(|r| r.road.as_str()));
     let mut s = format!(
-        "road  v [m/s]  nu_p [Hz]  DEL_nb [N]  DEL_dirlik [N]  DEL_tb [N]   (k = {}, N_ref = {}, {} s)\n",
-        opts.sn.k, opts.sn.n_ref, opts.duration
+        "{:<w$}  v [m/s]  nu_p [Hz]  DEL_nb [N]  DEL_dirlik [N]  DEL_tb [N]   (k = {}, N_ref = {}, {} s)\n",
+        "road", opts.sn.k, opts.sn.n_ref, opts.duration
     );
     for r in &rows {
         let d = &r.del;
         s.push_str(&format!(
-            "{:<4}  {:>7}  {:>9.3}  {:>10.1}  {:>14.1}  {:>10.1}",
+            "{:<w$}  {:>7}  {:>9.3}  {:>10.1}  {:>14.1}  {:>10.1}",
             r.road,
             r.v,
             d.nu_p,
@@ -282,9 +301,13 @@ impl ModelArgs {
             ("road.S_d0", "--road", v.params.road.S_d0, base.road.S_d0),
         ] {
             if v.set.iter().any(|k| k == key) && mine.to_bits() != theirs.to_bits() {
-                eprintln!(
-                    "kingpin {cmd}: note: {key} = {mine:?} of {} is not used here: {cmd} takes it from {flag}",
-                    self.vehicle.as_deref().map_or(String::new(), |p| p.display().to_string())
+                let file = self
+                    .vehicle
+                    .as_deref()
+                    .map_or(String::new(), |p| p.display().to_string());
+                note(
+                    cmd,
+                    &format!("{key} = {mine:?} of {file} is not used here: {cmd} takes it from {flag}"),
                 );
             }
         }
@@ -318,7 +341,7 @@ pub fn write_atomically(path: &Path, contents: &[u8]) -> Result<(), String> {
     })();
     result.map_err(|e| {
         let _ = std::fs::remove_file(&partial);
-        format!("cannot write {}: {e}", path.display())
+        format!("{}: cannot write: {e}", path.display())
     })
 }
 
@@ -342,7 +365,7 @@ fn params(o: &ParamsArgs) -> Result<String, String> {
                 .to_string()
         });
     let doc = crate::ssv::to_ssv(&v, &name);
-    write_atomically(path, doc.as_bytes()).map_err(|e| format!("params: --ssv: {e}"))?;
+    write_atomically(path, doc.as_bytes()).map_err(|e| format!("--ssv: {e}"))?;
     Ok(format!(
         "wrote {}: SSP 1.0 parameter set {name:?}, {} parameters\n",
         path.display(),
@@ -350,17 +373,14 @@ fn params(o: &ParamsArgs) -> Result<String, String> {
     ))
 }
 
-/// The CLI flag of a spectral option named in a [`SpectralError`].
+/// A [`SpectralError`] with the CLI flag of the option it names, not the option's own name.
 fn spectral_error(e: SpectralError) -> String {
     match &e {
-        SpectralError::Option { name, .. } => {
-            let flag = match *name {
-                "f_max" => "--f-max",
-                "n_points" => "--points",
-                _ => return e.to_string(),
-            };
-            format!("{flag}: {e}")
-        }
+        SpectralError::Option { name, message } => match *name {
+            "f_max" => format!("--f-max: {message}"),
+            "n_points" => format!("--points: {message}"),
+            _ => e.to_string(),
+        },
         _ => e.to_string(),
     }
 }
@@ -417,11 +437,15 @@ fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
         }
     };
     let csv = o.output.csv;
+    let w = label_width("road", roads.iter().map(|r| r.label.as_str()));
     let mut s = String::new();
     if csv {
         s.push_str("road,v,sigma_F,three_sigma_F,F_stat,F_max,F_min\n");
     } else {
-        s.push_str("road  v [m/s]  sigma_F [N]  3sigma_F [N]  F_stat [N]  F_max [N]  F_min [N]\n");
+        s.push_str(&format!(
+            "{:<w$}  v [m/s]  sigma_F [N]  3sigma_F [N]  F_stat [N]  F_max [N]  F_min [N]\n",
+            "road"
+        ));
     }
     for (i, r) in rows.iter().enumerate() {
         let label = &roads[i / speeds.len()].label;
@@ -448,7 +472,7 @@ fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
             ));
         } else {
             s.push_str(&format!(
-                "{road:<4}  {:>7}  {:>11.1}  {:>12.1}  {:>10.1}  {:>9.1}  {:>9.1}\n",
+                "{road:<w$}  {:>7}  {:>11.1}  {:>12.1}  {:>10.1}  {:>9.1}  {:>9.1}\n",
                 r.v,
                 r.sigma_F,
                 r.three_sigma_F(),
@@ -459,12 +483,15 @@ fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
         }
     }
     for (i, r) in rows.iter().enumerate().filter(|(_, r)| r.F_min() < 0.0) {
-        eprintln!(
-            "kingpin: warning: road {} at {} m/s: F_min = F_stat - 3 sigma_F = {:.0} N < 0: the fifth wheel \
-             would have to pull the kingpin down, which it cannot; the linear model's extreme is not valid there",
-            roads[i / speeds.len()].label,
-            r.v,
-            r.F_min()
+        warn(
+            "analyze",
+            &format!(
+                "road {} at {} m/s: F_min = F_stat - 3 sigma_F = {:.0} N < 0: the fifth wheel \
+                 would have to pull the kingpin down, which it cannot; the linear model's extreme is not valid there",
+                roads[i / speeds.len()].label,
+                r.v,
+                r.F_min()
+            ),
         );
     }
     Ok(s)
@@ -482,15 +509,16 @@ fn extremes(o: &ExtremesArgs) -> Result<String, String> {
     let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
     let F_stat = spectral.model.statics.F_stat;
     let roads = o.road.roads(&params.road)?;
-    let csv = o.csv;
-    if o.lift_off {
-        return lift_off(&spectral, &roads, speeds, duration, csv);
+    if o.tire_liftoff {
+        return lift_off(&spectral, &roads, speeds, duration, &o.output);
     }
-    let mut s = String::from(if csv {
-        "road,v,sigma_F,nu_0,nu_p,alpha_2,upcrossings_3sigma_per_h,duration,expected_max_F,max_F_1pct,F_total_max,F_total_min\n"
+    let (csv, full) = (o.output.csv, o.output.full_precision);
+    let w = label_width("road", roads.iter().map(|r| r.label.as_str()));
+    let mut s = if csv {
+        "road,v,sigma_F,nu_0,nu_p,alpha_2,upcrossings_3sigma_per_h,duration,expected_max_F,max_F_1pct,F_total_max,F_total_min\n".to_string()
     } else {
-        "road  v [m/s]  sigma_F [N]  nu_0 [Hz]  nu_p [Hz]  alpha_2  3sigma up/h  E[max F] [N]  1% level [N]  F_total max/min [N]\n"
-    });
+        format!("{:<w$}  v [m/s]  sigma_F [N]  nu_0 [Hz]  nu_p [Hz]  alpha_2  3sigma up/h  E[max F] [N]  1% level [N]  F_total max/min [N]\n", "road")
+    };
     for road in &roads {
         for &v in speeds {
             let m = spectral.moments_psd(&road.psd, v).map_err(spectral_error)?;
@@ -511,7 +539,25 @@ fn extremes(o: &ExtremesArgs) -> Result<String, String> {
             } else {
                 road.label.clone()
             };
-            if csv {
+            if full {
+                let row = [
+                    m.sigma(),
+                    m.nu_0(),
+                    m.nu_p(),
+                    m.alpha_2(),
+                    per_h,
+                    duration,
+                    e_max,
+                    a_1pct,
+                    hi,
+                    lo,
+                ];
+                s.push_str(&format!("{letter},{v:?}"));
+                for x in row {
+                    s.push_str(&format!(",{x:?}"));
+                }
+                s.push('\n');
+            } else if csv {
                 s.push_str(&format!(
                     "{letter},{v},{:.6},{:.6},{:.6},{:.6},{per_h:.6},{duration},{e_max:.6},{a_1pct:.6},{hi:.6},{lo:.6}\n",
                     m.sigma(),
@@ -521,7 +567,7 @@ fn extremes(o: &ExtremesArgs) -> Result<String, String> {
                 ));
             } else {
                 s.push_str(&format!(
-                    "{letter:<4}  {v:>7}  {:>11.1}  {:>9.3}  {:>9.3}  {:>7.3}  {per_h:>11.1}  {e_max:>12.1}  {a_1pct:>12.1}  {hi:>9.1} / {lo:.1}\n",
+                    "{letter:<w$}  {v:>7}  {:>11.1}  {:>9.3}  {:>9.3}  {:>7.3}  {per_h:>11.1}  {e_max:>12.1}  {a_1pct:>12.1}  {hi:>9.1} / {lo:.1}\n",
                     m.sigma(),
                     m.nu_0(),
                     m.nu_p(),
@@ -529,9 +575,13 @@ fn extremes(o: &ExtremesArgs) -> Result<String, String> {
                 ));
             }
             if lo < 0.0 {
-                eprintln!(
-                    "kingpin: warning: road {letter} at {v} m/s: the expected largest dynamic force over {duration} s \
-                     ({e_max:.0} N) exceeds F_stat = {F_stat:.0} N: the kingpin would lift off, where the linear model is not valid"
+                warn(
+                    "extremes",
+                    &format!(
+                        "road {} at {v} m/s: the expected largest dynamic force over {duration} s \
+                         ({e_max:.0} N) exceeds F_stat = {F_stat:.0} N: the kingpin would lift off, where the linear model is not valid",
+                        road.label
+                    ),
                 );
             }
         }
@@ -539,19 +589,24 @@ fn extremes(o: &ExtremesArgs) -> Result<String, String> {
     Ok(s)
 }
 
-/// `extremes --lift-off`: per road, speed and axle the linear model's lift-off check.
+/// `extremes --tire-liftoff`: per road, speed and axle the linear model's lift-off check.
 fn lift_off(
     spectral: &Spectral,
     roads: &[roads::NamedRoad],
     speeds: &[f64],
     duration: f64,
-    csv: bool,
+    output: &crate::CsvArgs,
 ) -> Result<String, String> {
-    let mut s = String::from(if csv {
-        "road,v,axle,N0,sigma_T,p_liftoff,liftoffs_per_h,liftoffs_in_duration\n"
+    let (csv, full) = (output.csv, output.full_precision);
+    let w = label_width("road", roads.iter().map(|r| r.label.as_str()));
+    let mut s = if csv {
+        "road,v,axle,N0,sigma_T,p_liftoff,liftoffs_per_h,liftoffs_in_duration\n".to_string()
     } else {
-        "road  v [m/s]  axle  N0 [N]    sigma_T [N]  P(N < 0)   lift-offs/h  in duration\n"
-    });
+        format!(
+            "{:<w$}  v [m/s]  axle  N0 [N]    sigma_T [N]  P(N < 0)   lift-offs/h  in duration\n",
+            "road"
+        )
+    };
     for road in roads {
         for &v in speeds {
             let checks = spectral.tire_liftoff_psd(&road.psd, v).map_err(spectral_error)?;
@@ -563,7 +618,15 @@ fn lift_off(
             let mut worst: Option<(usize, f64)> = None;
             for (i, c) in checks.iter().enumerate() {
                 let (per_h, n) = (c.rate * 3600.0, c.rate * duration);
-                if csv {
+                if full {
+                    s.push_str(&format!(
+                        "{label},{v:?},{},{:?},{:?},{:?},{per_h:?},{n:?}\n",
+                        i + 1,
+                        c.N0,
+                        c.moments.sigma(),
+                        c.probability
+                    ));
+                } else if csv {
                     s.push_str(&format!(
                         "{label},{v},{},{:.6},{:.6},{:.6e},{per_h:.6},{n:.6}\n",
                         i + 1,
@@ -573,7 +636,7 @@ fn lift_off(
                     ));
                 } else {
                     s.push_str(&format!(
-                        "{label:<4}  {v:>7}  {:>4}  {:>8.1}  {:>11.1}  {:>9.3e}  {per_h:>11.1}  {n:>11.2}\n",
+                        "{label:<w$}  {v:>7}  {:>4}  {:>8.1}  {:>11.1}  {:>9.3e}  {per_h:>11.1}  {n:>11.2}\n",
                         i + 1,
                         c.N0,
                         c.moments.sigma(),
@@ -585,11 +648,15 @@ fn lift_off(
                 }
             }
             if let Some((i, n)) = worst {
-                eprintln!(
-                    "kingpin: warning: road {label} at {v} m/s: the linear tire force of axle {} falls below zero about {n:.0} times in {duration} s \
-                     (P = {:.2e}): the wheels lift off, where the linear model is not valid; use `kingpin simulate --tire-liftoff`",
-                    i + 1,
-                    checks[i].probability
+                warn(
+                    "extremes",
+                    &format!(
+                        "road {} at {v} m/s: the linear tire force of axle {} falls below zero about {n:.0} times in {duration} s \
+                         (P = {:.2e}): the wheels lift off, where the linear model is not valid; use `kingpin simulate --tire-liftoff`",
+                        road.label,
+                        i + 1,
+                        checks[i].probability
+                    ),
                 );
             }
         }
@@ -622,76 +689,80 @@ fn realize_flag(name: &str) -> String {
 
 fn realize_error(e: RealizeError) -> String {
     match e {
-        RealizeError::Option { name, message } => format!("realize: {}: {message}", realize_flag(name)),
-        other => format!("realize: {other}"),
+        RealizeError::Option { name, message } => format!("{}: {message}", realize_flag(name)),
+        other => other.to_string(),
     }
 }
 
-impl DriveFileArgs {
-    /// --format, else the one FILE's extension says; --rpc-float only with RPC III.
-    fn format(&self, cmd: &str) -> Result<DriveFormat, String> {
-        let format = self.format.unwrap_or(if rpc3::is_rpc3_path(&self.output) {
-            DriveFormat::Rpc3
-        } else {
-            DriveFormat::Csv
-        });
-        if self.rpc_float && format == DriveFormat::Csv {
-            return Err(format!(
-                "{cmd}: --rpc-float: only for RPC III output (--format rpc3, or a FILE ending in .rsp, .tim or .drv), not the CSV file {}",
-                self.output.display()
-            ));
-        }
-        Ok(format)
-    }
+/// `realize`'s CSV drive file: t, ζ_1, F, F_total in the format of [`DriveFile`].
+struct RealizeCsv {
+    file: DriveFile,
+    j: u64,
+}
 
-    /// The RPC III data type of --rpc-float.
-    fn data_type(&self) -> DataType {
-        if self.rpc_float {
-            DataType::FloatingPoint
-        } else {
-            DataType::ShortInteger
-        }
+impl TimeHistory for RealizeCsv {
+    fn channels(&self) -> Vec<ChannelInfo> {
+        realize_csv_channels()
+    }
+    fn dt(&self) -> f64 {
+        self.file.dt
+    }
+    fn rows(&self) -> u64 {
+        self.file.rows()
+    }
+    fn rewind(&mut self) -> Result<(), String> {
+        self.j = 0;
+        Ok(())
+    }
+    fn next_row(&mut self, row: &mut [f64]) -> Result<(), String> {
+        row.copy_from_slice(&self.file.row(self.j)[1..]);
+        self.j += 1;
+        Ok(())
+    }
+    fn csv_row_bytes(&self) -> u64 {
+        DriveFile::csv_row_bytes(self.file.duration)
+    }
+    fn write_csv_row(&self, w: &mut dyn std::io::Write, j: u64, _row: &[f64]) -> std::io::Result<()> {
+        self.file.write_csv_row(w, j)
     }
 }
 
-/// The drive file as RPC III (zeta_1..zeta_6, F, F_total), written atomically.
-fn realize_rpc3(o: &RealizeArgs, params: &Params, opts: &RealizeOptions) -> Result<String, String> {
-    let path = &o.file.output;
-    let file = DriveRpc3::new(params, opts, o.duration, o.dt).map_err(realize_error)?;
-    let rows = file.rows();
-    let long = rows >= 1 << 20;
-    let data_type = o.file.data_type();
-    let wopts = WriteOptions {
-        data_type,
-        time_type: rpc3::time_type_for_path(path),
-        ..WriteOptions::default()
-    };
-    let mut last_pct = u64::MAX;
-    let result = file.write_file(path, &wopts, |done, total| {
-        let pct = 100 * done / total.max(1);
-        if long && pct != last_pct {
-            eprint!("\rkingpin realize: {pct:3}% ({done}/{total})");
-            last_pct = pct;
-        }
-    });
-    if long {
-        eprintln!();
+/// The CSV columns after t (`kingpin::realize::drive_file::HEADER`).
+fn realize_csv_channels() -> Vec<ChannelInfo> {
+    [("zeta_1", "m"), ("F", "N"), ("F_total", "N")]
+        .iter()
+        .map(|(n, u)| ChannelInfo::new(n, u))
+        .collect()
+}
+
+/// `realize`'s RPC III drive file: ζ_1..ζ_6, F, F_total.
+struct RealizeRpc3 {
+    file: DriveRpc3,
+    j: u64,
+}
+
+impl TimeHistory for RealizeRpc3 {
+    fn channels(&self) -> Vec<ChannelInfo> {
+        DriveRpc3::channel_info()
     }
-    result.map_err(|e| format!("realize: {e}"))?;
-    Ok(format!(
-        "wrote {} (RPC III, {}, channels zeta_1..zeta_6, F, F_total): {rows} points covering [0, {}) s every {} s, df = {:.9e} Hz (period {} s), F_stat = {:.1} N\n",
-        path.display(),
-        data_type.keyword(),
-        file.duration,
-        file.dt,
-        file.opts.df,
-        1.0 / file.opts.df,
-        file.F_stat
-    ))
+    fn dt(&self) -> f64 {
+        self.file.dt
+    }
+    fn rows(&self) -> u64 {
+        self.file.rows()
+    }
+    fn rewind(&mut self) -> Result<(), String> {
+        self.j = 0;
+        Ok(())
+    }
+    fn next_row(&mut self, row: &mut [f64]) -> Result<(), String> {
+        row.copy_from_slice(&self.file.row(self.j));
+        self.j += 1;
+        Ok(())
+    }
 }
 
 fn realize(o: &RealizeArgs) -> Result<String, String> {
-    let path = o.file.output.clone();
     let vehicle = o.model.params_for("realize")?;
     let d = RealizeOptions::default();
     let opts = RealizeOptions {
@@ -700,62 +771,46 @@ fn realize(o: &RealizeArgs) -> Result<String, String> {
         seed: o.road.seed,
         amplitudes: o.amplitudes,
     };
-    let duration = o.duration;
-    let dt = o.dt;
     let mut params = vehicle.params;
     o.road.apply(&mut params, "realize")?;
-
-    let format = o.file.format("realize")?;
-    if format == DriveFormat::Rpc3 {
-        return realize_rpc3(o, &params, &opts);
-    }
-    let started = std::time::Instant::now();
-    let file = DriveFile::new(&params, &opts, duration, dt).map_err(realize_error)?;
-    let rows = file.rows();
-    let long = rows >= 1 << 20;
-    if long {
-        eprintln!(
-            "kingpin realize: {} lines, df = {:.6e} Hz, generated in {:.1} s; writing {rows} rows",
-            (file.opts.f_max / file.opts.df).floor(),
-            file.opts.df,
-            started.elapsed().as_secs_f64()
-        );
-    }
-    // Write beside the target and rename on success: a failed run never leaves a truncated
-    // file under the requested name, nor destroys an earlier one.
-    let mut partial = path.clone().into_os_string();
-    partial.push(".partial");
-    let partial = std::path::PathBuf::from(partial);
-    let result = (|| -> std::io::Result<()> {
-        let f = std::fs::File::create(&partial)?;
-        let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
-        let mut last_pct = u64::MAX;
-        file.write_csv(&mut w, |done, total| {
-            let pct = 100 * done / total.max(1);
-            if long && pct != last_pct {
-                eprint!("\rkingpin realize: {pct:3}% ({done}/{total} rows)");
-                last_pct = pct;
-            }
-        })?;
-        let f = w.into_inner().map_err(|e| e.into_error())?;
-        f.sync_all()?;
-        std::fs::rename(&partial, &path)
-    })();
-    if long {
-        eprintln!();
-    }
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&partial);
-        return Err(format!("realize: cannot write {}: {e}", path.display()));
-    }
+    let format = o.file.format()?;
+    // The size is known from the flags: refuse a file over 1 GB before the lines are made.
+    let (checked, duration) = DriveFile::checked(&opts, o.duration, o.dt).map_err(realize_error)?;
+    let rows = DriveFile::row_count(duration, o.dt);
+    let (channels, csv_row_bytes) = match format {
+        DriveFormat::Csv => (realize_csv_channels(), DriveFile::csv_row_bytes(duration)),
+        DriveFormat::Rpc3 => (DriveRpc3::channel_info(), 0),
+    };
+    let set_by = match o.duration {
+        Some(_) => format!("--duration {duration} s and --dt {} s", o.dt),
+        None => format!("--dt {} s over one period 1/df = {duration} s", o.dt),
+    };
+    o.file.check_size(&Shape {
+        channels: &channels,
+        rows,
+        dt: o.dt,
+        csv_row_bytes,
+        set_by: set_by.clone(),
+    })?;
+    let (written, F_stat) = match format {
+        DriveFormat::Csv => {
+            let file = DriveFile::new(&params, &opts, o.duration, o.dt).map_err(realize_error)?;
+            let F_stat = file.F_stat;
+            let mut h = RealizeCsv { file, j: 0 };
+            (output::write("realize", &o.file, &mut h, &set_by)?, F_stat)
+        }
+        DriveFormat::Rpc3 => {
+            let file = DriveRpc3::new(&params, &opts, o.duration, o.dt).map_err(realize_error)?;
+            let F_stat = file.F_stat;
+            let mut h = RealizeRpc3 { file, j: 0 };
+            (output::write("realize", &o.file, &mut h, &set_by)?, F_stat)
+        }
+    };
     Ok(format!(
-        "wrote {}: {rows} rows covering [0, {}) s every {} s, df = {:.9e} Hz (period {} s), F_stat = {:.1} N\n",
-        path.display(),
-        file.duration,
-        file.dt,
-        file.opts.df,
-        1.0 / file.opts.df,
-        file.F_stat
+        "{}, df = {:.9e} Hz (period {} s), F_stat = {F_stat:.1} N\n",
+        written.summary(),
+        checked.df,
+        1.0 / checked.df,
     ))
 }
 
@@ -763,7 +818,7 @@ fn realize(o: &RealizeArgs) -> Result<String, String> {
 fn plot(o: &PlotArgs) -> Result<String, String> {
     if o.speeds.len() > crate::plot::MAX_SPEEDS {
         return Err(format!(
-            "plot: --speeds: {} speeds given, at most {} (one colour each)",
+            "--speeds: {} speeds given, at most {} (one colour each)",
             o.speeds.len(),
             crate::plot::MAX_SPEEDS
         ));
@@ -777,19 +832,19 @@ fn plot(o: &PlotArgs) -> Result<String, String> {
                 k: o.k,
                 n_ref: o.n_ref,
             };
-            sn.validate().map_err(|e| fatigue_error("plot", e))?;
+            sn.validate().map_err(|e| fatigue_error(e, None))?;
             let grid = crate::GridArgs {
                 f_max: None,
                 points: None,
             };
-            let m = Mission::load(path).map_err(|e| format!("plot: --mission: {e}"))?;
-            let r = evaluate(&m, sn, &grid, None)
-                .map_err(|e| format!("plot: --mission: {}: {e}", path.display()))?;
+            let m = Mission::load(path).map_err(|e| format!("--mission: {e}"))?;
+            let r =
+                evaluate(&m, sn, &grid, None).map_err(|e| format!("--mission: {}: {e}", path.display()))?;
             Some(crate::plot::MissionPlot::new(path, sn, &r))
         }
         None => None,
     };
-    let created = crate::plot::prepare_out_dir(&o.out).map_err(|e| format!("plot: {e}"))?;
+    let created = crate::plot::prepare_out_dir(&o.out)?;
     let input = crate::plot::PlotInput {
         params: vehicle.params,
         f_max: vehicle.f_max,
@@ -820,74 +875,79 @@ fn plot(o: &PlotArgs) -> Result<String, String> {
     if result.is_err() && created {
         let _ = std::fs::remove_dir(&o.out);
     }
-    result.map_err(|e: String| format!("plot: {e}"))
+    result
 }
 
 /// `kingpin drive`: the profile through the time-domain model, CSV or RPC III, atomically.
 fn drive(o: &DriveArgs) -> Result<String, String> {
-    let path = &o.file.output;
     let vehicle = o.model.params_for("drive")?;
-    let format = o.file.format("drive")?;
+    o.file.format()?;
     if !(o.dt.is_finite() && o.dt > 0.0) {
         return Err(format!("drive: --dt: {} is not a time step > 0 in s", o.dt));
     }
     let profile = o.measured.load(&o.track).map_err(|e| format!("drive: {e}"))?;
+    check_drive_size(o, &profile)?;
     let run =
         kingpin::road::drive::drive_nonlinear(&profile, &vehicle.params, &vehicle.nonlinear, o.speed, o.dt)
             .map_err(|e| format!("drive: --profile {}: {e}", o.measured.profile.display()))?;
-    let n = run.rows.len();
-    if format == DriveFormat::Rpc3 {
-        let wopts = WriteOptions {
-            data_type: o.file.data_type(),
-            time_type: rpc3::time_type_for_path(path),
-            ..WriteOptions::default()
-        };
-        rpc3::write_file(
-            path,
-            run.dt,
-            &DriveRpc3::channel_info(),
-            n as u64,
-            &wopts,
-            |j, row| row.copy_from_slice(&run.rows[j as usize][1..]),
-            |_, _| {},
-        )
-        .map_err(|e| format!("drive: {e}"))?;
-    } else {
-        let mut partial = path.clone().into_os_string();
-        partial.push(".partial");
-        let partial = std::path::PathBuf::from(partial);
-        let result = (|| -> std::io::Result<()> {
-            use std::io::Write;
-            let f = std::fs::File::create(&partial)?;
-            let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
-            writeln!(w, "{}", kingpin::road::drive::COLUMNS.join(","))?;
-            for r in &run.rows {
-                writeln!(
-                    w,
-                    "{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?}",
-                    r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]
-                )?;
-            }
-            let f = w.into_inner().map_err(|e| e.into_error())?;
-            f.sync_all()?;
-            std::fs::rename(&partial, path)
-        })();
-        if let Err(e) = result {
-            let _ = std::fs::remove_file(&partial);
-            return Err(format!("drive: cannot write {}: {e}", path.display()));
-        }
-    }
-    let last = run.rows.last().map_or(0.0, |r| r[0]);
+    let mut h = DriveHistory { run: &run, j: 0 };
+    let written = output::write("drive", &o.file, &mut h, &drive_set_by(o, &profile))?;
     Ok(format!(
-        "wrote {} ({}): {n} rows over [0, {last}] s every {} s at {} m/s, F_stat = {:.1} N\n",
-        path.display(),
-        if format == DriveFormat::Rpc3 {
-            "RPC III"
-        } else {
-            "CSV"
-        },
-        run.dt,
+        "{} at {} m/s, F_stat = {:.1} N\n",
+        written.summary(),
         run.v,
         run.F_stat
     ))
+}
+
+/// What sets the length of a drive file, for the size message.
+fn drive_set_by(o: &DriveArgs, profile: &kingpin::road::profile::Profile) -> String {
+    format!(
+        "the {} m of --profile at --speed {} m/s and --dt {} s",
+        profile.length(),
+        o.speed,
+        o.dt
+    )
+}
+
+/// Refuses a drive file over 1 GB before the profile is driven: the run has at most one row
+/// per dt over the profile's length at the speed.
+fn check_drive_size(o: &DriveArgs, profile: &kingpin::road::profile::Profile) -> Result<(), String> {
+    let rows = (profile.length() / o.speed / o.dt).ceil().min(u64::MAX as f64) as u64 + 1;
+    let channels = DriveRpc3::channel_info();
+    o.file.check_size(&Shape {
+        channels: &channels,
+        rows,
+        dt: o.dt,
+        csv_row_bytes: Shape::default_csv_row_bytes(channels.len(), rows, o.dt),
+        set_by: drive_set_by(o, profile),
+    })
+}
+
+/// The drive's rows as a time history: ζ_1..ζ_6, F, F_total (`kingpin::road::drive::COLUMNS`
+/// after t).
+struct DriveHistory<'a> {
+    run: &'a kingpin::road::drive::ProfileDrive,
+    j: usize,
+}
+
+impl TimeHistory for DriveHistory<'_> {
+    fn channels(&self) -> Vec<ChannelInfo> {
+        DriveRpc3::channel_info()
+    }
+    fn dt(&self) -> f64 {
+        self.run.dt
+    }
+    fn rows(&self) -> u64 {
+        self.run.rows.len() as u64
+    }
+    fn rewind(&mut self) -> Result<(), String> {
+        self.j = 0;
+        Ok(())
+    }
+    fn next_row(&mut self, row: &mut [f64]) -> Result<(), String> {
+        row.copy_from_slice(&self.run.rows[self.j][1..]);
+        self.j += 1;
+        Ok(())
+    }
 }

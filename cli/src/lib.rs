@@ -6,8 +6,12 @@
 #![allow(non_snake_case)]
 
 pub mod commands;
+pub mod messages;
 pub mod mission;
+pub mod numbers;
+pub mod output;
 pub mod plot;
+pub mod progress;
 pub mod roads;
 pub mod simulate;
 pub mod ssv;
@@ -26,6 +30,10 @@ pub type Speeds = Vec<f64>;
 
 /// Exit status of every usage or input error (clap's own usage errors use it too).
 pub const EXIT_USAGE: u8 = 2;
+
+/// The seed of every `--seed` left out: the FMU's default `seed` (its modelDescription.xml start
+/// value), so a run without one is reproduced by the FMU as it comes.
+pub const DEFAULT_SEED: u64 = 1;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -116,7 +124,7 @@ pub struct AnalyzeArgs {
     #[command(flatten)]
     pub road: RoadArgs,
     /// Speeds in m/s, comma-separated
-    #[arg(long, value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
+    #[arg(long, alias = "speed", value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
     pub speeds: Speeds,
     #[command(flatten)]
     pub model: ModelArgs,
@@ -140,14 +148,14 @@ pub struct SpectraArgs {
     #[command(flatten)]
     pub psd_profile: PsdProfileArgs,
     /// Speed in m/s
-    #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
+    #[arg(long, alias = "speeds", value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
     pub speed: f64,
     #[command(flatten)]
     pub model: ModelArgs,
     #[command(flatten)]
     pub grid: GridArgs,
-    /// Print CSV (the only output format of this command; required)
-    #[arg(long, required = true)]
+    /// Accepted for scripts: CSV is this command's only format
+    #[arg(long, hide = true)]
     pub csv: bool,
 }
 
@@ -163,7 +171,7 @@ pub struct ExtremesArgs {
     #[command(flatten)]
     pub road: RoadArgs,
     /// Speeds in m/s, comma-separated
-    #[arg(long, value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
+    #[arg(long, alias = "speed", value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
     pub speeds: Speeds,
     /// Duration of the test in s
     #[arg(
@@ -177,14 +185,13 @@ pub struct ExtremesArgs {
     pub model: ModelArgs,
     #[command(flatten)]
     pub grid: GridArgs,
-    /// Print CSV instead of the text table
-    #[arg(long)]
-    pub csv: bool,
+    #[command(flatten)]
+    pub output: CsvArgs,
     /// Per axle instead: the probability that the linear dynamic tire force exceeds the static
     /// load (the wheel would lift off) and the Rice rate of those events per hour; warns where
     /// the linear model is not valid
-    #[arg(long = "lift-off")]
-    pub lift_off: bool,
+    #[arg(long = "tire-liftoff", alias = "lift-off")]
+    pub tire_liftoff: bool,
 }
 
 /// Writes a drive file for the rig: road and kingpin force over time
@@ -238,10 +245,10 @@ pub struct GeneratedRoadArgs {
     #[arg(long, value_name = "S_d0,w", value_parser = roads::parse_psd, conflicts_with = "road", allow_hyphen_values = true)]
     pub psd: Option<roads::PsdSpec>,
     /// Speed in m/s
-    #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
+    #[arg(long, alias = "speeds", value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
     pub speed: f64,
     /// Seed of the random phases (an integer 0..2147483647, as the FMU's seed)
-    #[arg(long, value_name = "N", value_parser = parse_seed, allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_SEED, value_parser = parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
 }
 
@@ -281,15 +288,15 @@ pub struct ProfileArgs {
     /// Interpolate the profile linearly onto a uniform grid of DX m (else x must be uniform)
     #[arg(long, value_name = "DX", requires = "profile", allow_negative_numbers = true)]
     pub resample: Option<f64>,
-    /// Welch segment length in m [default: 4096 samples, or the largest power of two the
-    /// profile holds]
+    /// Welch segment length in m, rounded to an even number of samples [default: 4096 dx m
+    /// (204.8 m at dx = 0.05 m), or the profile's largest power of two of samples times dx]
     #[arg(long, value_name = "M", requires = "profile", allow_negative_numbers = true)]
     pub segment: Option<f64>,
     /// OpenCRG (.crg) only: the lateral offset of the track from the reference line in m
     /// (positive to the left) [default: 0]
     #[arg(
         long = "track-offset",
-        value_name = "V",
+        value_name = "M",
         requires = "profile",
         allow_negative_numbers = true
     )]
@@ -322,7 +329,7 @@ pub struct MeasuredProfileArgs {
 pub struct CrgTrackArgs {
     /// OpenCRG (.crg) only: the lateral offset of the track from the reference line in m
     /// (positive to the left) [default: 0]
-    #[arg(long = "track-offset", value_name = "V", allow_negative_numbers = true)]
+    #[arg(long = "track-offset", value_name = "M", allow_negative_numbers = true)]
     pub track_offset: Option<f64>,
     /// OpenCRG (.crg) only: the mean of the two wheel tracks at +-W/2 m (what a pitch-plane
     /// model sees), instead of one track
@@ -350,14 +357,14 @@ pub struct CrgTrackArgs {
 pub struct RoadCmdArgs {
     #[command(flatten)]
     pub measured: MeasuredProfileArgs,
-    /// Welch segment length in m [default: 4096 samples, or the largest power of two the
-    /// profile holds]
+    /// Welch segment length in m, rounded to an even number of samples [default: 4096 dx m
+    /// (204.8 m at dx = 0.05 m), or the profile's largest power of two of samples times dx]
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub segment: Option<f64>,
     #[command(flatten)]
     pub track: CrgTrackArgs,
-    /// Print the estimate and the fitted line per Welch bin (with --csv)
-    #[arg(long, requires = "csv")]
+    /// Print the estimate and the fitted line per Welch bin as CSV (Omega,S_d,S_d_fit)
+    #[arg(long)]
     pub psd: bool,
     /// Print the profile as read (CSV x,z; e.g. to convert a .crg) instead of its PSD
     #[arg(long = "print-profile", conflicts_with_all = ["psd", "csv"])]
@@ -389,7 +396,7 @@ pub struct DriveArgs {
     #[command(flatten)]
     pub track: CrgTrackArgs,
     /// Speed in m/s
-    #[arg(long, value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
+    #[arg(long, alias = "speeds", value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
     pub speed: f64,
     /// Time step in s
     #[arg(
@@ -444,39 +451,12 @@ pub struct SimulateArgs {
     pub tire_liftoff: bool,
     #[command(flatten)]
     pub model: ModelArgs,
-    /// The CSV file to write (via FILE.partial, renamed when complete)
-    #[arg(short = 'o', long = "output", value_name = "FILE")]
-    pub output: PathBuf,
+    #[command(flatten)]
+    pub file: DriveFileArgs,
 }
 
-/// The drive file that `realize` and `drive` write.
-#[derive(Debug, Args, Clone)]
-pub struct DriveFileArgs {
-    /// The drive file to write (via FILE.partial, renamed when complete)
-    #[arg(short = 'o', long = "output", value_name = "FILE")]
-    pub output: PathBuf,
-    /// Output format [default: rpc3 for .rsp/.tim/.drv, else csv]
-    #[arg(long, value_name = "FORMAT", value_parser = parse_format)]
-    pub format: Option<DriveFormat>,
-    /// RPC III with DATA_TYPE FLOATING_POINT instead of 16-bit integers
-    #[arg(long = "rpc-float")]
-    pub rpc_float: bool,
-}
-
-/// The file format of a drive file.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum DriveFormat {
-    Csv,
-    Rpc3,
-}
-
-fn parse_format(s: &str) -> Result<DriveFormat, String> {
-    match s {
-        "csv" => Ok(DriveFormat::Csv),
-        "rpc3" => Ok(DriveFormat::Rpc3),
-        other => Err(format!("{other:?} is not csv or rpc3")),
-    }
-}
+/// The time-history file of `realize`, `drive` and `simulate` (output.rs: one set of rules).
+pub type DriveFileArgs = output::TimeHistoryArgs;
 
 /// The S-N line N dF^k = C and the reference cycle count of the damage-equivalent load.
 #[derive(Debug, Args, Clone)]
@@ -529,21 +509,22 @@ pub struct FatigueArgs {
     #[command(flatten)]
     pub road: RoadArgs,
     /// Speeds in m/s, comma-separated
-    #[arg(long, value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
+    #[arg(long, alias = "speed", value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
     pub speeds: Speeds,
     #[command(flatten)]
     pub sn: SnArgs,
     /// Duration in s whose cycles the DEL and the damage count
     #[arg(long, value_name = "S", default_value_t = kingpin::fatigue::spectral::DEFAULT_DURATION, allow_negative_numbers = true)]
     pub duration: f64,
-    /// C of the S-N line N dF^k = C: adds the damage columns
-    #[arg(long = "C", value_name = "C", allow_negative_numbers = true)]
+    /// C of the S-N line N dF^k = C in N^k: adds the damage columns
+    #[arg(long = "c", alias = "C", value_name = "C", allow_negative_numbers = true)]
     pub c: Option<f64>,
     #[command(flatten)]
     pub model: ModelArgs,
     #[command(flatten)]
     pub grid: GridArgs,
-    /// Print CSV instead of the text table
+    /// Print CSV instead of the text table (numbers in the shortest form that reads back to
+    /// the same double)
     #[arg(long)]
     pub csv: bool,
 }
@@ -576,20 +557,30 @@ pub struct MissionArgs {
     #[arg(long = "summary-csv", value_name = "FILE")]
     pub summary_csv: Option<PathBuf>,
     /// Also count F by rainflow in the time domain: a seeded realization of each generated
-    /// road (--td-hours long), a measured profile driven through the model at 1 kHz
+    /// road (--td-duration long), a measured profile driven through the model at 1 kHz
     #[arg(long = "time-domain")]
     pub time_domain: bool,
-    /// Length of each generated road's realization for --time-domain [h]
+    /// Length of each generated road's realization for --time-domain in s
     #[arg(
-        long = "td-hours",
-        value_name = "H",
-        default_value_t = 1.0,
+        long = "td-duration",
+        value_name = "S",
+        default_value_t = 3600.0,
         allow_negative_numbers = true,
         requires = "time_domain"
     )]
-    pub td_hours: f64,
+    pub td_duration: f64,
+    /// The length of --td-duration in hours (the flag before durations were all in seconds)
+    #[arg(
+        long = "td-hours",
+        value_name = "H",
+        hide = true,
+        allow_negative_numbers = true,
+        requires = "time_domain",
+        conflicts_with = "td_duration"
+    )]
+    pub td_hours: Option<f64>,
     /// Seed of the realizations for --time-domain (segment n uses N + n - 1)
-    #[arg(long, value_name = "N", default_value_t = 1, value_parser = parse_seed, requires = "time_domain")]
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_SEED, value_parser = parse_seed, requires = "time_domain")]
     pub seed: u64,
 }
 
@@ -635,10 +626,10 @@ pub struct PlotArgs {
     #[arg(long, value_name = "CLASS", default_value = "C", value_parser = parse_one_road)]
     pub road: IsoClass,
     /// Speeds in m/s, comma-separated (at most 10)
-    #[arg(long, value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
+    #[arg(long, alias = "speed", value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
     pub speeds: Speeds,
     /// Seed of the realization of Figs. 13-14
-    #[arg(long, value_name = "N", default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_SEED, value_parser = parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
     /// Figure size in pixels, WIDTHxHEIGHT (600x400 .. 4000x4000)
     #[arg(long, value_name = "WxH", default_value = "1000x700", value_parser = parse_size)]
@@ -729,19 +720,27 @@ fn parse_amplitudes(s: &str) -> Result<kingpin::realize::Amplitudes, String> {
 }
 
 /// Parses `args` (program name first), runs the command, prints its output; the exit status.
+/// Every error is one line on stderr, `kingpin <command>: <what>: <why>` (messages.rs).
 pub fn main_with<I, T>(args: I) -> ExitCode
 where
     I: IntoIterator<Item = T>,
     T: Into<OsString> + Clone,
 {
-    let cli = match Cli::try_parse_from(args) {
+    let args: Vec<OsString> = args.into_iter().map(Into::into).collect();
+    let cli = match Cli::try_parse_from(&args) {
         Ok(cli) => cli,
-        Err(e) => {
-            // --help and --version print to stdout with status 0; usage errors to stderr, 2.
+        Err(e) if !e.use_stderr() => {
+            // --help and --version print to stdout with status 0.
             let _ = e.print();
-            return ExitCode::from(if e.use_stderr() { EXIT_USAGE } else { 0 });
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            let command = messages::command_of(&args);
+            eprintln!("{}", messages::clap_error_line(&e, command.as_deref()));
+            return ExitCode::from(EXIT_USAGE);
         }
     };
+    let name = cli.command.name();
     match commands::run(&cli.command) {
         Ok(text) => {
             // A closed pipe (`| head`) ends the output quietly, not in a panic.
@@ -750,8 +749,29 @@ where
             ExitCode::SUCCESS
         }
         Err(msg) => {
-            eprintln!("kingpin: {msg}");
+            eprintln!("{}", messages::error_line(name, &msg));
             ExitCode::from(EXIT_USAGE)
+        }
+    }
+}
+
+impl Command {
+    /// The command's name on the command line.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Command::Frequencies(_) => "frequencies",
+            Command::Analyze(_) => "analyze",
+            Command::Spectra(_) => "spectra",
+            Command::Extremes(_) => "extremes",
+            Command::Realize(_) => "realize",
+            Command::Road(_) => "road",
+            Command::Drive(_) => "drive",
+            Command::Simulate(_) => "simulate",
+            Command::Params(_) => "params",
+            Command::Rainflow(_) => "rainflow",
+            Command::Fatigue(_) => "fatigue",
+            Command::Mission(_) => "mission",
+            Command::Plot(_) => "plot",
         }
     }
 }

@@ -19,7 +19,7 @@
 //! rig, replaying segment r scaled by s, needs S / (s^k·S_r/h_r) hours.
 //!
 //! `--time-domain` adds the rainflow count of F in the time domain for every segment: a
-//! seeded realization of the segment's road (an ISO class or psd; [`TimeDomain::hours`] long,
+//! seeded realization of the segment's road (an ISO class or psd; [`TimeDomain::seconds`] long,
 //! one period of the line spectrum at df = 1/T, sampled at 1 kHz as `kingpin realize`), or, for a measured
 //! profile, the profile itself driven through the time-domain model at 1 kHz
 //! (`kingpin drive`). Its rainflow Σ n·ΔF^k per second, times the segment's seconds, is the
@@ -56,8 +56,8 @@ pub const TIME_DOMAIN_RATE: f64 = 1000.0;
 /// `--time-domain`: the realization length and seed of the generated roads.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TimeDomain {
-    /// Length of each generated road's realization [h] (one period: df = 1/(3600·hours)).
-    pub hours: f64,
+    /// Length of each generated road's realization [s] (one period: df = 1/seconds).
+    pub seconds: f64,
     /// Segment n's road is realized with seed + n − 1.
     pub seed: u64,
 }
@@ -382,7 +382,7 @@ fn rainflow_series(
         }
         _ => {
             // Exactly the series `kingpin realize --df 1/T --duration T --dt 0.001` writes.
-            let seconds = td.hours * 3600.0;
+            let seconds = td.seconds;
             let opts = RealizeOptions {
                 f_max,
                 df: 1.0 / seconds,
@@ -421,10 +421,10 @@ pub fn evaluate(
     td: Option<&TimeDomain>,
 ) -> Result<MissionResult, String> {
     if let Some(td) = td {
-        if !(td.hours.is_finite() && td.hours > 0.0) {
+        if !(td.seconds.is_finite() && td.seconds > 0.0) {
             return Err(format!(
-                "--td-hours = {}: must be a duration > 0 in hours",
-                td.hours
+                "--td-duration: {} is not a duration > 0 in s",
+                td.seconds
             ));
         }
         let last = td.seed + m.segments.len() as u64 - 1;

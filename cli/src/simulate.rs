@@ -6,14 +6,17 @@
 //! both.
 #![allow(non_snake_case)]
 
+use crate::messages::prefix;
+use crate::numbers::time_text;
+use crate::output::{self, Shape, TimeHistory};
 use crate::SimulateArgs;
 use kingpin::fatigue::rainflow::Rainflow;
 use kingpin::fatigue::SnOptions;
 use kingpin::model::{Model, Nonlinear, Params, F_INDEX, NZETA};
 use kingpin::realize::stream::StreamingRoad;
 use kingpin::realize::{GeneratedRoad, RealizeOptions};
+use kingpin::rpc3::ChannelInfo;
 use kingpin::sim::{RoadProfile, RoadSource, Simulator};
-use std::io::Write;
 
 /// The header of the CSV file.
 pub const COLUMNS: &str = "t,zeta_1,F,F_total,N_1,N_2,N_3,N_4,N_5,N_6";
@@ -79,12 +82,95 @@ impl Stats {
 }
 
 fn road(params: &Params, opts: &RealizeOptions, periodic: bool) -> Result<Box<dyn RoadProfile>, String> {
-    let e = |e: kingpin::realize::RealizeError| format!("simulate: {e}");
+    let e = |e: kingpin::realize::RealizeError| e.to_string();
     Ok(if periodic {
         Box::new(GeneratedRoad::new(params, opts).map_err(e)?)
     } else {
         Box::new(StreamingRoad::new(params, opts).map_err(e)?)
     })
+}
+
+/// The two runs on one road (two generators from the same seed), as a time history of the
+/// nonlinear one: ζ_1, F, F_total, N_1..N_6. Rewinding starts both again from t = 0 (the RPC
+/// III writer reads every row twice), so the statistics are those of one pass.
+struct Run<'a> {
+    model: &'a Model,
+    params: Params,
+    opts: RealizeOptions,
+    periodic: bool,
+    nl: Nonlinear,
+    steps: u64,
+    dt: f64,
+    nonlin: Simulator,
+    lin: Simulator,
+    s_lin: Stats,
+    s_nl: Stats,
+    j: u64,
+}
+
+/// A simulator at t = 0 on the generated road of `opts`.
+fn simulator(
+    model: &Model,
+    params: &Params,
+    opts: &RealizeOptions,
+    periodic: bool,
+    nl: &Nonlinear,
+) -> Result<Simulator, String> {
+    let road = road(params, opts, periodic)?;
+    Simulator::new_nonlinear(model, RoadSource::Generated, Some(road), 0.0, nl).map_err(|e| e.to_string())
+}
+
+impl Run<'_> {
+    fn simulator(&self, nl: &Nonlinear) -> Result<Simulator, String> {
+        simulator(self.model, &self.params, &self.opts, self.periodic, nl)
+    }
+}
+
+/// The channels of the file (after t): the CSV's columns, RPC III's channels.
+fn channels() -> Vec<ChannelInfo> {
+    COLUMNS
+        .split(',')
+        .skip(1)
+        .map(|name| ChannelInfo::new(name, if name == "zeta_1" { "m" } else { "N" }))
+        .collect()
+}
+
+impl TimeHistory for Run<'_> {
+    fn channels(&self) -> Vec<ChannelInfo> {
+        channels()
+    }
+    fn dt(&self) -> f64 {
+        self.dt
+    }
+    fn rows(&self) -> u64 {
+        self.steps + 1
+    }
+    fn rewind(&mut self) -> Result<(), String> {
+        self.nonlin = self.simulator(&self.nl)?;
+        self.lin = self.simulator(&Nonlinear::default())?;
+        (self.s_lin, self.s_nl, self.j) = (Stats::new(), Stats::new(), 0);
+        Ok(())
+    }
+    fn next_row(&mut self, row: &mut [f64]) -> Result<(), String> {
+        let at = || time_text(self.j.saturating_sub(1), self.dt);
+        if self.j > 0 {
+            for sim in [&mut self.nonlin, &mut self.lin] {
+                sim.do_step(self.dt)
+                    .map_err(|e| format!("at t = {} s: {e}", at()))?;
+            }
+        }
+        let (F, F_lin) = (self.nonlin.output(F_INDEX), self.lin.output(F_INDEX));
+        if !(F.is_finite() && F_lin.is_finite()) {
+            return Err(format!("F is not finite at t = {} s", time_text(self.j, self.dt)));
+        }
+        let F_stat = self.model.statics.F_stat;
+        let N = self.s_nl.add(&self.nonlin, F, F_stat)?;
+        self.s_lin.add(&self.lin, F_lin, F_stat)?;
+        row[..3].copy_from_slice(&[self.nonlin.applied_road()[0], F, F + F_stat]);
+        row[3..].copy_from_slice(&N);
+        self.j += 1;
+        Ok(())
+    }
 }
 
 pub fn simulate(o: &SimulateArgs) -> Result<String, String> {
@@ -95,102 +181,78 @@ pub fn simulate(o: &SimulateArgs) -> Result<String, String> {
     }
     let (duration, dt) = (o.duration, o.dt);
     if !(duration.is_finite() && duration > 0.0) {
-        return Err(format!(
-            "simulate: --duration: {duration} is not a duration > 0 in s"
-        ));
+        return Err(format!("--duration: {duration} is not a duration > 0 in s"));
     }
     if !(dt.is_finite() && dt > 0.0) {
-        return Err(format!("simulate: --dt: {dt} is not a time step > 0 in s"));
+        return Err(format!("--dt: {dt} is not a time step > 0 in s"));
     }
     let steps = (duration / dt * (1.0 + 1e-12)).floor();
     if steps < 1.0 || steps > (1u64 << 31) as f64 {
         return Err(format!(
-            "simulate: --duration {duration} / --dt {dt}: {steps} steps (1 to 2^31 are possible)"
+            "--duration {duration} / --dt {dt}: {steps} steps (1 to 2^31 are possible)"
         ));
     }
     let steps = steps as u64;
+    let set_by = format!("--duration {duration} s and --dt {dt} s");
+    let columns = channels();
+    o.file.check_size(&Shape {
+        channels: &columns,
+        rows: steps + 1,
+        dt,
+        csv_row_bytes: Shape::default_csv_row_bytes(columns.len(), steps + 1, dt),
+        set_by: set_by.clone(),
+    })?;
     let mut params = vehicle.params;
     let label = o.road.apply(&mut params, "simulate")?;
-    let model = Model::new(&params).map_err(|e| format!("simulate: {e}"))?;
+    let model = Model::new(&params).map_err(|e| e.to_string())?;
     let opts = RealizeOptions {
         f_max: o.f_max.unwrap_or(vehicle.f_max),
         seed: o.road.seed,
         ..RealizeOptions::default()
     };
-    let make = |nl: &Nonlinear| -> Result<Simulator, String> {
-        Simulator::new_nonlinear(
-            &model,
-            RoadSource::Generated,
-            Some(road(&params, &opts, o.periodic)?),
-            0.0,
-            nl,
-        )
-        .map_err(|e| format!("simulate: {e}"))
+    let mut run = Run {
+        model: &model,
+        params,
+        opts,
+        periodic: o.periodic,
+        nl,
+        steps,
+        dt,
+        nonlin: simulator(&model, &params, &opts, o.periodic, &nl)?,
+        lin: simulator(&model, &params, &opts, o.periodic, &Nonlinear::default())?,
+        s_lin: Stats::new(),
+        s_nl: Stats::new(),
+        j: 0,
     };
-    let mut nonlin = make(&nl)?;
-    let mut lin = make(&Nonlinear::default())?;
-    let F_stat = model.statics.F_stat;
-    let (mut s_lin, mut s_nl) = (Stats::new(), Stats::new());
+    let written = output::write("simulate", &o.file, &mut run, &set_by)?;
+    eprint!("{}", summary(o, &run, &label));
+    Ok(format!("{}\n", written.summary()))
+}
 
-    let path = &o.output;
-    let mut partial = path.clone().into_os_string();
-    partial.push(".partial");
-    let partial = std::path::PathBuf::from(partial);
-    let result = (|| -> Result<(), String> {
-        let io = |e: std::io::Error| format!("simulate: cannot write {}: {e}", path.display());
-        let f = std::fs::File::create(&partial).map_err(io)?;
-        let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
-        writeln!(w, "{COLUMNS}").map_err(io)?;
-        for j in 0..=steps {
-            if j > 0 {
-                let t = nonlin.time();
-                for sim in [&mut nonlin, &mut lin] {
-                    sim.do_step(dt)
-                        .map_err(|e| format!("simulate: at t = {t} s: {e}"))?;
-                }
-            }
-            let (F, F_lin) = (nonlin.output(F_INDEX), lin.output(F_INDEX));
-            if !(F.is_finite() && F_lin.is_finite()) {
-                return Err(format!("simulate: F is not finite at t = {} s", nonlin.time()));
-            }
-            let N = s_nl.add(&nonlin, F, F_stat)?;
-            s_lin.add(&lin, F_lin, F_stat)?;
-            let t = j as f64 * dt;
-            write!(w, "{t:?},{:?},{F:?},{:?}", nonlin.applied_road()[0], F + F_stat).map_err(io)?;
-            for n in N {
-                write!(w, ",{n:?}").map_err(io)?;
-            }
-            writeln!(w).map_err(io)?;
-        }
-        let f = w.into_inner().map_err(|e| io(e.into_error()))?;
-        f.sync_all().map_err(io)?;
-        std::fs::rename(&partial, path).map_err(io)
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&partial);
-        return Err(e);
-    }
-    let options = nl.active_options(&params);
+/// The stderr summary of both runs, side by side.
+fn summary(o: &SimulateArgs, run: &Run, label: &str) -> String {
+    let (s_lin, s_nl) = (&run.s_lin, &run.s_nl);
+    let F_stat = run.model.statics.F_stat;
+    let options = run.nl.active_options(&run.params);
     let (del_lin, del_nl) = (
         s_lin.rainflow.clone().finish(&mut |_| {}).0.del(),
         s_nl.rainflow.clone().finish(&mut |_| {}).0.del(),
     );
     let sn = SnOptions::default();
+    let p = prefix(Some("simulate"));
     let mut e = String::new();
     e.push_str(&format!(
-        "kingpin: simulate: road {label} at {} m/s, seed {}, {} s every {dt} s ({}), F_stat = {F_stat:.1} N; nonlinear options: {}\n",
+        "{p}road {label} at {} m/s, seed {}, {} s every {} s ({}), F_stat = {F_stat:.1} N; nonlinear options: {}\n",
         o.road.speed,
         o.road.seed,
-        steps as f64 * dt,
+        time_text(run.steps, run.dt),
+        run.dt,
         if o.periodic { "periodic road of realize" } else { "generated road, never repeats" },
         if options.is_empty() { "none (both columns are the linear model)".to_string() } else { options.join(", ") }
     ));
-    e.push_str(&format!(
-        "kingpin: {:<32} {:>12} {:>12}\n",
-        "", "linear", "nonlinear"
-    ));
+    e.push_str(&format!("{p}{:<32} {:>12} {:>12}\n", "", "linear", "nonlinear"));
     let mut row = |name: &str, a: String, b: String| {
-        e.push_str(&format!("kingpin: {name:<32} {a:>12} {b:>12}\n"));
+        e.push_str(&format!("{p}{name:<32} {a:>12} {b:>12}\n"));
     };
     row(
         "sigma_F [N]",
@@ -231,11 +293,5 @@ pub fn simulate(o: &SimulateArgs) -> Result<String, String> {
         format!("{del_lin:.1}"),
         format!("{del_nl:.1}"),
     );
-    eprint!("{e}");
-    Ok(format!(
-        "wrote {}: {} rows over [0, {}] s every {dt} s\n",
-        path.display(),
-        steps + 1,
-        steps as f64 * dt
-    ))
+    e
 }

@@ -265,12 +265,11 @@ impl FatigueRow {
         }
     }
 
-    /// One CSV row (shortest round-trip numbers).
+    /// One CSV row (shortest round-trip numbers, [`csv_number`]).
     pub fn csv_row(&self) -> String {
         let d = &self.del;
-        let mut s = format!(
-            "{},{},{},{},{},{},{},{},{}",
-            self.road,
+        let mut s = self.road.clone();
+        let mut numbers = vec![
             self.v,
             d.sn.k,
             d.sn.n_ref,
@@ -278,12 +277,25 @@ impl FatigueRow {
             d.nu_p,
             d.del_nb(),
             d.del_dirlik(),
-            d.del_tb()
-        );
-        if let Some([a, b, c]) = self.damage {
-            s.push_str(&format!(",{a},{b},{c}"));
+            d.del_tb(),
+        ];
+        numbers.extend(self.damage.into_iter().flatten());
+        for x in numbers {
+            s.push(',');
+            s.push_str(&csv_number(x));
         }
         s
+    }
+}
+
+/// A number as a CSV field in the shortest text that reads back to the same double: plain
+/// digits from 1e-4 to 1e16 (`20`, `23912.227370502154`), scientific notation outside
+/// (`2.7993048277122085e-12`), never a run of zeros such as `0.0000000000027993`.
+pub fn csv_number(x: f64) -> String {
+    let s = format!("{x:?}");
+    match s.strip_suffix(".0") {
+        Some(whole) => whole.to_string(),
+        None => s,
     }
 }
 

@@ -85,7 +85,7 @@ impl DriveFile {
         if dt > duration {
             return bad("dt", format!("{dt} s is longer than the duration {duration} s"));
         }
-        let rows = (duration / dt - 1e-9).ceil();
+        let rows = Self::row_count(duration, dt) as f64;
         if rows > MAX_ROWS as f64 {
             return bad(
                 "dt",
@@ -101,7 +101,27 @@ impl DriveFile {
 
     /// Rows t_j = j·dt < duration.
     pub fn rows(&self) -> u64 {
-        (self.duration / self.dt - 1e-9).ceil() as u64
+        Self::row_count(self.duration, self.dt)
+    }
+
+    /// The rows t_j = j·dt < duration of a file of `duration` and `dt` (checked ones).
+    pub fn row_count(duration: f64, dt: f64) -> u64 {
+        (duration / dt - 1e-9).ceil() as u64
+    }
+
+    /// The most bytes of a CSV row of a file of `duration` ([`Self::write_csv_row`]): t with
+    /// its integer digits and 9 decimals, three numbers of 10 significant digits in scientific
+    /// notation (at most `-1.234567890e-308`), the commas and the line end.
+    pub fn csv_row_bytes(duration: f64) -> u64 {
+        let int_digits = format!("{:.0}", duration.abs().ceil()).len() as u64;
+        int_digits + 10 + 3 * (1 + 17) + 1
+    }
+
+    /// Writes CSV row j: `t,zeta_1,F,F_total` (t to 9 decimals, the others to 10 significant
+    /// digits).
+    pub fn write_csv_row<W: Write + ?Sized>(&self, w: &mut W, j: u64) -> std::io::Result<()> {
+        let [t, zeta, F, F_total] = self.row(j);
+        writeln!(w, "{t:.9},{zeta:.9e},{F:.9e},{F_total:.9e}")
     }
 
     /// (t, ζ_1, F, F_total) of row j.
@@ -117,8 +137,7 @@ impl DriveFile {
         let total = self.rows();
         writeln!(w, "{HEADER}")?;
         for j in 0..total {
-            let [t, zeta, F, F_total] = self.row(j);
-            writeln!(w, "{t:.9},{zeta:.9e},{F:.9e},{F_total:.9e}")?;
+            self.write_csv_row(&mut w, j)?;
             if (j + 1) % (1 << 16) == 0 {
                 progress(j + 1, total);
             }

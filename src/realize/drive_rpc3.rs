@@ -62,7 +62,7 @@ impl DriveRpc3 {
 
     /// Rows t_j = j·dt < duration (as the CSV).
     pub fn rows(&self) -> u64 {
-        (self.duration / self.dt - 1e-9).ceil() as u64
+        DriveFile::row_count(self.duration, self.dt)
     }
 
     /// ζ_1..ζ_6, F, F_total of row j (the order of [`CHANNELS`]).

@@ -165,6 +165,8 @@ fn round_trip_both_data_types_any_channel_count_frame_and_group_size() {
                 frames_per_group: fpg,
             };
             let bytes = write_mem(channels, n, &opts);
+            // The size the CLI's 1 GB guard estimates is the size written, to the byte.
+            assert_eq!(rpc3::file_size(channels, n, &opts), Some(bytes.len() as u64));
             let f = rpc3::read_bytes(&bytes, "mem.rsp").unwrap();
             assert_eq!(f.data_type, data_type);
             assert_eq!((f.pts_per_frame, f.pts_per_group), (ppf, ppf * fpg));
