@@ -41,8 +41,12 @@ pub const DEFAULT_SEED: u64 = 1;
     version,
     about = "Dynamic kingpin (fifth-wheel) force of a tractor-semitrailer on a random road: \
              the 9-DOF model, spectral analysis and drive files of the paper",
-    after_help = "Units are SI (m, s, kg, N; speeds in m/s, frequencies in Hz). \
-                  Run `kingpin <COMMAND> --help` for the flags of a command.",
+    after_help = "Units are SI (m, s, kg, N; speeds in m/s, frequencies in Hz; every duration and \
+                  time step in s). --speed and --speeds are one flag: a command that takes a list \
+                  takes either, a command that takes one speed takes either with one value. \
+                  --seed is 1 where it is not given, as the FMU's seed. Errors are one line on \
+                  stderr, `kingpin <COMMAND>: <what>: <why>`, with exit status 2. Run `kingpin \
+                  <COMMAND> --help` for the flags of a command; the conventions are in docs/cli.md.",
     subcommand_required = true,
     term_width = 100,
     max_term_width = 100
@@ -420,7 +424,9 @@ pub struct DriveArgs {
                   integrated through the FMU's integrator (docs/sim.md), with the nonlinear options \
                   of the vehicle file's [nonlinear] table (docs/nonlinear.md) and --tire-liftoff. \
                   CSV header: t,zeta_1,F,F_total,N_1,N_2,N_3,N_4,N_5,N_6 (the nonlinear run; N_i the \
-                  total tire forces). stderr: sigma_F, min/max F_total, the share of time each tire is \
+                  total tire forces); RPC III (a FILE ending in .rsp, .tim or .drv, or --format rpc3): \
+                  the same channels, zeta_1 [m] and the forces [N] (the run is made twice: each \
+                  channel's peak sets its SHORT_INTEGER scale). stderr: sigma_F, min/max F_total, the share of time each tire is \
                   off the ground (linear: N_i <= 0), bump-stop contacts and the rainflow DEL of F, \
                   linear and nonlinear side by side."
 )]

@@ -161,9 +161,9 @@ mod tests {
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines.len(), 10, "{text}");
         assert!(
-            lines[4].starts_with("kingpin realize:  50 % (pass 1 of 2: "),
+            lines[3].starts_with("kingpin realize:  40 % (pass 1 of 2: "),
             "{}",
-            lines[4]
+            lines[3]
         );
         assert!(
             lines[5].starts_with("kingpin realize:  60 % (pass 2 of 2: "),

@@ -77,13 +77,12 @@ fn bad_arguments_fail_with_a_message_naming_them() {
         (vec!["analyze", "--speeds", "5,-3"], "--speeds"),
         (vec!["analyze", "--speeds", "nan"], "--speeds"),
         (vec!["analyze", "--preset", "nope"], "--preset"),
-        (vec!["analyze", "--points", "2"], "n_points"),
-        (vec!["analyze", "--f-max", "0"], "f_max"),
+        (vec!["analyze", "--points", "2"], "--points"),
+        (vec!["analyze", "--f-max", "0"], "--f-max"),
         (vec!["analyze", "--bogus"], "--bogus"),
         (vec!["spectra", "--road", "C", "--csv"], "--speed"),
-        (vec!["spectra", "--road", "C", "--speed", "20"], "--csv"),
         (vec!["frobnicate"], "frobnicate"),
-        (vec![], "Usage:"),
+        (vec![], "a command is required"),
     ] {
         let (code, out, err) = kingpin(&args);
         assert_ne!(code, 0, "{args:?} succeeded");

@@ -137,8 +137,10 @@ fn bad_input_exits_2_and_names_the_flag_line_or_column() {
     let good = temp("good.csv");
     std::fs::write(&good, "F\n1\n-1\n2\n").unwrap();
     let p = |x: &PathBuf| x.to_str().unwrap().to_string();
+    let at_line_3 = format!("{}:3: ", csv.display());
     let cases: Vec<(Vec<String>, &str)> = vec![
-        (vec!["rainflow".into(), p(&csv)], "line 3"),
+        // The file and the line, as every file error does.
+        (vec!["rainflow".into(), p(&csv)], &at_line_3),
         (
             vec!["rainflow".into(), p(&good), "--column".into(), "G".into()],
             "--column",
@@ -154,7 +156,8 @@ fn bad_input_exits_2_and_names_the_flag_line_or_column() {
             vec!["fatigue".into(), "--duration".into(), "0".into()],
             "--duration",
         ),
-        (vec!["fatigue".into(), "--C".into(), "nan".into()], "--C"),
+        (vec!["fatigue".into(), "--c".into(), "nan".into()], "--c"),
+        (vec!["fatigue".into(), "--C".into(), "nan".into()], "--c"),
     ];
     for (args, needle) in cases {
         let a: Vec<&str> = args.iter().map(|s| s.as_str()).collect();

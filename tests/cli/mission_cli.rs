@@ -242,7 +242,7 @@ fn rainflow_del_over(file: &std::path::Path, seconds: f64, hours: f64, k: f64) -
         &k.to_string(),
     ]);
     assert_eq!(code, 0, "{err}");
-    // The full-precision line "totals: sum_n_sk=... del=<x> ...".
+    // The full-precision line "kingpin rainflow: totals: sum_n_sk=... del=<x> ...".
     let del: f64 = err
         .split(" del=")
         .nth(1)
@@ -274,8 +274,8 @@ fn time_domain_column_is_realize_then_rainflow_and_adds_over_segments() {
         path.to_str().unwrap(),
         "--csv",
         "--time-domain",
-        "--td-hours",
-        "0.25",
+        "--td-duration",
+        "900",
         "--seed",
         "40",
         "--summary-csv",
@@ -402,9 +402,11 @@ fn time_domain_options_are_checked_by_name() {
         "td_bad.toml",
         "life_km = 1000\n[[segment]]\nroad = \"C\"\nspeed = 20\nshare = 1\n",
     );
-    let (code, _, err) = kingpin(&["mission", p.to_str().unwrap(), "--time-domain", "--td-hours", "0"]);
-    assert_eq!(code, 2);
-    assert!(err.contains("--td-hours"), "{err}");
+    for flag in ["--td-duration", "--td-hours"] {
+        let (code, _, err) = kingpin(&["mission", p.to_str().unwrap(), "--time-domain", flag, "0"]);
+        assert_eq!(code, 2);
+        assert!(err.starts_with(&format!("kingpin mission: {flag}: 0 ")), "{err}");
+    }
     let (code, _, err) = kingpin(&["mission", p.to_str().unwrap(), "--td-hours", "1"]);
     assert_eq!(code, 2);
     assert!(err.contains("--time-domain"), "{err}");

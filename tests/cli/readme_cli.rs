@@ -15,12 +15,15 @@ fn help(args: &[&str]) -> String {
     out
 }
 
-/// The commands of the `Commands:` section of `kingpin --help`, except `help`.
+/// The commands of the `Commands:` section of `kingpin --help`, except `help`: the lines
+/// indented by two spaces (a wrapped description continues further in, and its first word is
+/// no command).
 fn commands(top: &str) -> Vec<String> {
     top.lines()
         .skip_while(|l| *l != "Commands:")
         .skip(1)
         .take_while(|l| !l.is_empty())
+        .filter(|l| l.starts_with("  ") && !l.starts_with("   "))
         .filter_map(|l| l.split_whitespace().next())
         .filter(|c| *c != "help")
         .map(str::to_string)
@@ -31,6 +34,10 @@ fn expected_block() -> String {
     let top = help(&["--help"]);
     let cmds = commands(&top);
     assert!(cmds.len() >= 5, "{cmds:?}");
+    let mut unique = cmds.clone();
+    unique.sort();
+    unique.dedup();
+    assert_eq!(unique.len(), cmds.len(), "a command listed twice: {cmds:?}");
     // A `$ ` transcript (no blank line between one output and the next command), which
     // tests/python/test_readme.py also runs (`<!-- run -->`).
     let mut s = format!("{BEGIN}<!-- run -->\n```text\n$ kingpin --help\n{top}");

@@ -142,7 +142,14 @@ fn long_runs_report_progress_on_stderr() {
         path.to_str().unwrap(),
     ]);
     assert_eq!(code, 0, "{err}");
-    assert!(err.contains("100% (1100000/1100000 rows)"), "{err}");
+    // Not a terminal: one line per 10 %, counted in the file's rows, no carriage return.
+    assert!(!err.contains('\r'), "{err:?}");
+    let progress: Vec<&str> = err.lines().filter(|l| l.contains(" % (")).collect();
+    assert_eq!(progress.len(), 10, "{err}");
+    assert_eq!(
+        progress[9],
+        "kingpin realize: 100 % (1 100 000 of 1 100 000 rows)"
+    );
     let text = std::fs::read_to_string(&path).unwrap();
     assert_eq!(text.lines().count(), 1_100_001);
 }
@@ -197,10 +204,6 @@ fn bad_values_are_named_and_leave_no_file() {
         (
             vec!["realize", "--road", "C", "--speed", "0", "--seed", "1", "-o", out],
             "--speed",
-        ),
-        (
-            vec!["realize", "--road", "C", "--speed", "20", "-o", out],
-            "--seed",
         ),
         (
             vec!["realize", "--road", "C", "--speed", "20", "--seed", "1"],

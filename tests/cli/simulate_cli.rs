@@ -22,7 +22,10 @@ fn read(path: &std::path::Path, header: &str) -> Vec<Vec<f64>> {
 fn summary_value(stderr: &str, name: &str) -> (f64, f64) {
     let line = stderr
         .lines()
-        .find(|l| l.starts_with("kingpin: ") && l["kingpin: ".len()..].trim_start().starts_with(name))
+        .find(|l| {
+            l.starts_with("kingpin simulate: ")
+                && l["kingpin simulate: ".len()..].trim_start().starts_with(name)
+        })
         .unwrap_or_else(|| panic!("no {name:?} in\n{stderr}"));
     let v: Vec<f64> = line
         .split_whitespace()
@@ -325,16 +328,24 @@ fn drive_profile_honours_the_nonlinear_options() {
     assert_ne!(linear, lifted, "lift-off must change the drive on a 15 cm bump");
 }
 
-/// `extremes --lift-off` predicts the share of time the linear tire force is negative; the
+/// `extremes --tire-liftoff` predicts the share of time the linear tire force is negative; the
 /// linear column of `simulate` measures it on the road that never repeats (600 s of road D at
 /// 25 m/s). Rare, clustered events: the estimate over 600 s scatters by some 10 %, so the
 /// axles with P > 0.5 % must agree within 30 %. The CLI warns on that road.
 #[test]
 fn extremes_lift_off_predicts_the_linear_share_off_the_ground() {
-    let (code, csv, err) = kingpin(&["extremes", "--road", "D", "--speeds", "25", "--lift-off", "--csv"]);
+    let (code, csv, err) = kingpin(&[
+        "extremes",
+        "--road",
+        "D",
+        "--speeds",
+        "25",
+        "--tire-liftoff",
+        "--csv",
+    ]);
     assert_eq!(code, 0, "{err}");
     assert!(
-        err.contains("kingpin: warning: road D at 25 m/s") && err.contains("lift off"),
+        err.contains("kingpin extremes: warning: road D at 25 m/s") && err.contains("lift off"),
         "{err}"
     );
     let mut lines = csv.lines();

@@ -5,7 +5,8 @@ rot. The convention (also stated in the README's "How it is checked"):
   - `<!-- run -->`: the block is executed.
     - A block whose lines start with `$ ` is a transcript: each `$ ` line is a command (a trailing
       `# ...` comment is dropped), the lines up to the next `$ ` line are its expected output.
-      `kingpin: ...` lines are expected on stderr, all others on stdout, both in order and exactly
+      `kingpin: ...` and `kingpin <command>: ...` lines are expected on stderr (every stderr line
+      of the tool has that prefix, docs/cli.md), all others on stdout, both in order and exactly
       (trailing `# ...` annotation columns dropped); a line ending in `...` matches any line that
       starts with the text before it.
     - Any other block (```sh) is run as a bash script and must exit 0.
@@ -27,6 +28,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 README = ROOT / "README.md"
 MARKER = re.compile(r"^<!--\s*(run|not run:(.*?))\s*-->$")
 ANNOTATION = re.compile(r"\s+#.*$")
+STDERR = re.compile(r"^kingpin( [a-z]+)?: ")
 
 
 def blocks(text=None):
@@ -111,8 +113,8 @@ def check_transcript(n, lines, env, cwd):
     for cmd, expected in steps:
         r = subprocess.run(shlex.split(cmd), cwd=cwd, env=env, capture_output=True, text=True, timeout=600)
         assert r.returncode == 0, f"README.md:{n}: `{cmd}` exited {r.returncode}: {r.stderr}"
-        want_err = [x for x in expected if x.startswith("kingpin: ")]
-        want_out = [x for x in expected if not x.startswith("kingpin: ")]
+        want_err = [x for x in expected if STDERR.match(x)]
+        want_out = [x for x in expected if not STDERR.match(x)]
         compare(f"README.md:{n}: stdout of `{cmd}`", want_out, [x.rstrip() for x in r.stdout.splitlines()])
         compare(f"README.md:{n}: stderr of `{cmd}`", want_err, [x.rstrip() for x in r.stderr.splitlines()])
 
@@ -149,4 +151,6 @@ def test_markers_are_parsed_as_documented():
         ("kingpin x --csv", ["a,b", "kingpin: warning: ..."])
     ]
     assert matches("kingpin: warning: road D ...", "kingpin: warning: road D at 25 m/s")
+    assert STDERR.match("kingpin analyze: warning: road D") and STDERR.match("kingpin: x")
+    assert not STDERR.match("kingpin  frequencies") and not STDERR.match("road,v,sigma_F")
     assert not matches("1,1.28", "1,1.276762")
