@@ -53,6 +53,9 @@ fn mission(o: &crate::MissionArgs) -> Result<String, String> {
     if let Some(h) = o.td_hours.filter(|h| !(h.is_finite() && *h > 0.0)) {
         return Err(format!("--td-hours: {h} is not a duration > 0 in h"));
     }
+    if !(o.td_duration.is_finite() && o.td_duration > 0.0) {
+        return Err(format!("--td-duration: {} is not a duration > 0 in s", o.td_duration));
+    }
     let td = o.time_domain.then_some(TimeDomain {
         // --td-hours, the old spelling in hours, stays for scripts.
         seconds: o.td_hours.map_or(o.td_duration, |h| h * 3600.0),

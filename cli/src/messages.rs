@@ -70,13 +70,9 @@ fn flag_help(command: Option<&str>, flag: &str) -> Option<String> {
             .is_some_and(|v| v.iter().any(|n| n.as_str() == flag)),
     })?;
     let help = arg.get_help()?.to_string();
-    Some(
-        help.split(". ")
-            .next()
-            .unwrap_or(&help)
-            .trim_end_matches('.')
-            .to_string(),
-    )
+    // Its first clause: up to a sentence end, a colon or a parenthesis.
+    let end = [". ", ": ", " ("].iter().filter_map(|p| help.find(p)).min().unwrap_or(help.len());
+    Some(help[..end].trim_end_matches('.').to_string())
 }
 
 /// Why a value did not parse, in words (the standard parsers' errors are terse).
