@@ -258,6 +258,21 @@ fn prepared(profile: &Profile, opts: &DriveOptions) -> Profile {
 
 /// As [`drive`], with the nonlinear options (docs/nonlinear.md): the same
 /// integrator as the FMU and `kingpin simulate`; all options off is exactly [`drive`].
+/// Refuses a profile whose spacing cannot resolve the vehicle's band, by the rule of `kingpin
+/// road` ([`profile::fit_bins`] at the default segment): a profile in the wrong units would
+/// otherwise be driven into a huge, meaningless file.
+pub fn check_band(profile: &Profile, params: &Params) -> Result<(), String> {
+    let nperseg = profile::default_segment(profile.z.len());
+    profile::fit_bins(nperseg, profile.dx, params.road.omega_band()).map_err(|e| {
+        format!(
+            "its spacing dx = {} m cannot resolve the vehicle's band (the rule of `kingpin road`): {e} \
+             (is x in metres?)",
+            profile.dx
+        )
+    })
+    .map(|_| ())
+}
+
 pub fn drive_nonlinear(
     profile: &Profile,
     params: &Params,
@@ -276,14 +291,7 @@ pub fn drive_nonlinear(
         return Err(format!("f_top = {}: must be a frequency > 0 in Hz", opts.f_top));
     }
     let params = Params { v, ..*params };
-    let nperseg = profile::default_segment(profile.z.len());
-    profile::fit_bins(nperseg, profile.dx, params.road.omega_band()).map_err(|e| {
-        format!(
-            "its spacing dx = {} m cannot resolve the vehicle's band (the rule of `kingpin road`): {e} \
-             (is x in metres?)",
-            profile.dx
-        )
-    })?;
+    check_band(profile, &params)?;
     let model = Model::new(&params).map_err(|e| e.to_string())?;
     let a = params.axle_offsets();
     let x_end = profile.x0 + profile.length() - params.l_op;
