@@ -60,6 +60,8 @@ pub struct Unstable {
 }
 
 /// Checks the rule on the eigenvalues `poles` of a state matrix of Frobenius norm `a_norm`.
+// The negated comparisons are deliberate: a NaN pole must fail the rule, not pass it.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 pub fn check(poles: &[C64], a_norm: f64) -> Result<(), Unstable> {
     let floor = ROUNDING_FACTOR * f64::EPSILON * a_norm;
     let mut modes: Vec<UnstableMode> = poles

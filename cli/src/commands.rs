@@ -54,7 +54,10 @@ fn mission(o: &crate::MissionArgs) -> Result<String, String> {
         return Err(format!("--td-hours: {h} is not a duration > 0 in h"));
     }
     if !(o.td_duration.is_finite() && o.td_duration > 0.0) {
-        return Err(format!("--td-duration: {} is not a duration > 0 in s", o.td_duration));
+        return Err(format!(
+            "--td-duration: {} is not a duration > 0 in s",
+            o.td_duration
+        ));
     }
     let td = o.time_domain.then_some(TimeDomain {
         // --td-hours, the old spelling in hours, stays for scripts.

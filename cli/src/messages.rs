@@ -45,7 +45,7 @@ pub fn command_of(args: &[std::ffi::OsString]) -> Option<String> {
     found
 }
 
-fn context<'a>(e: &'a clap::Error, kind: ContextKind) -> Vec<&'a str> {
+fn context(e: &clap::Error, kind: ContextKind) -> Vec<&str> {
     match e.get(kind) {
         Some(ContextValue::String(s)) => vec![s.as_str()],
         Some(ContextValue::Strings(v)) => v.iter().map(String::as_str).collect(),
@@ -71,7 +71,11 @@ fn flag_help(command: Option<&str>, flag: &str) -> Option<String> {
     })?;
     let help = arg.get_help()?.to_string();
     // Its first clause: up to a sentence end, a colon or a parenthesis.
-    let end = [". ", ": ", " ("].iter().filter_map(|p| help.find(p)).min().unwrap_or(help.len());
+    let end = [". ", ": ", " ("]
+        .iter()
+        .filter_map(|p| help.find(p))
+        .min()
+        .unwrap_or(help.len());
     Some(help[..end].trim_end_matches('.').to_string())
 }
 

@@ -68,7 +68,7 @@ impl Progress {
                 b.set_message(text);
             }
             Sink::Lines(w) => {
-                let tenth = if total == 0 { 10 } else { 10 * done / total };
+                let tenth = (10 * done).checked_div(total).unwrap_or(10);
                 if tenth >= self.next_tenth {
                     let _ = writeln!(w, "kingpin {}: {:3} % ({text})", self.command, 10 * tenth);
                     self.next_tenth = tenth + 1;

@@ -272,15 +272,15 @@ fn summary(o: &SimulateArgs, run: &Run, label: &str) -> String {
     let pct = |n: u64, s: &Stats| format!("{:.3}", 100.0 * n as f64 / s.n as f64);
     row(
         "F_total < 0 [% of time]",
-        pct(s_lin.negative, &s_lin),
-        pct(s_nl.negative, &s_nl),
+        pct(s_lin.negative, s_lin),
+        pct(s_nl.negative, s_nl),
     );
     for i in 0..NZETA {
         let share = |s: &Stats| format!("{:.2}", 100.0 * s.off[i] as f64 / s.n as f64);
         row(
             &format!("tire {} off the ground [% of time]", i + 1),
-            share(&s_lin),
-            share(&s_nl),
+            share(s_lin),
+            share(s_nl),
         );
     }
     row(

@@ -69,7 +69,9 @@ fn nonlinear_parameters(v: &Vehicle) -> Vec<(&'static str, Value)> {
     let get = |n: &Nonlinear, name| n.get(name, &v.params).expect("a name of Nonlinear::names");
     Nonlinear::names()
         .filter(|name| {
-            v.set.iter().any(|k| k.strip_prefix(NONLINEAR_TABLE).and_then(|k| k.strip_prefix('.')) == Some(name))
+            v.set
+                .iter()
+                .any(|k| k.strip_prefix(NONLINEAR_TABLE).and_then(|k| k.strip_prefix('.')) == Some(name))
                 || get(nl, name).to_bits() != get(&off, name).to_bits()
         })
         .map(|name| {

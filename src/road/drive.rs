@@ -263,14 +263,15 @@ fn prepared(profile: &Profile, opts: &DriveOptions) -> Profile {
 /// otherwise be driven into a huge, meaningless file.
 pub fn check_band(profile: &Profile, params: &Params) -> Result<(), String> {
     let nperseg = profile::default_segment(profile.z.len());
-    profile::fit_bins(nperseg, profile.dx, params.road.omega_band()).map_err(|e| {
-        format!(
-            "its spacing dx = {} m cannot resolve the vehicle's band (the rule of `kingpin road`): {e} \
+    profile::fit_bins(nperseg, profile.dx, params.road.omega_band())
+        .map_err(|e| {
+            format!(
+                "its spacing dx = {} m cannot resolve the vehicle's band (the rule of `kingpin road`): {e} \
              (is x in metres?)",
-            profile.dx
-        )
-    })
-    .map(|_| ())
+                profile.dx
+            )
+        })
+        .map(|_| ())
 }
 
 pub fn drive_nonlinear(
