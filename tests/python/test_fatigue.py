@@ -33,8 +33,8 @@ def run(*args):
 
 
 def totals(stderr):
-    line = next(l for l in stderr.splitlines() if l.startswith("kingpin rainflow: totals: "))
-    return {k: float(v) for k, v in (kv.split("=") for kv in line[len("kingpin rainflow: totals: "):].split())}
+    line = next(l for l in stderr.splitlines() if l.startswith("totals: "))
+    return {k: float(v) for k, v in (kv.split("=") for kv in line[len("totals: "):].split())}
 
 
 def cycles_of(stdout):
