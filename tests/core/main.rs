@@ -12,6 +12,7 @@ mod close_support;
 mod fuzz_support;
 
 mod crg_fuzz;
+mod crg_reader;
 mod extremes;
 mod fatigue_spectral;
 mod model_paper;
