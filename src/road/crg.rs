@@ -3,16 +3,16 @@
 //!
 //! The reader gives the heights the OpenCRG C library gives (as pycrg 2.2.0 builds it: C API
 //! 2.0.1), in its order of steps:
-//! 1. [`load`]: the header lines of the file, and of the file it references (`$ROAD_CRG_FILE`):
+//! 1. `load`: the header lines of the file, and of the file it references (`$ROAD_CRG_FILE`):
 //!    the `$ROAD_CRG` keywords, the `$KD_DEFINITION` lines, the modifiers and options in force
 //!    (the C library's rules for which file's block counts), and the bytes after `$$$$`;
-//! 2. [`channels`]: the data form, the channels and the lateral positions of the long sections;
-//! 3. [`data`]: the records, in the form the file uses (LRFI, LDFI, KRBI, KDBI);
-//! 4. [`surface`]: the elevation grid, the reference line's slope and banking;
-//! 5. [`mods`]: the modifiers (OpenCRG's defaults when the file has no `$ROAD_CRG_MODS`: NaNs
+//! 2. `channels`: the data form, the channels and the lateral positions of the long sections;
+//! 3. `data`: the records, in the form the file uses (LRFI, LDFI, KRBI, KDBI);
+//! 4. `surface`: the elevation grid, the reference line's slope and banking;
+//! 5. `mods`: the modifiers (OpenCRG's defaults when the file has no `$ROAD_CRG_MODS`: NaNs
 //!    filled from the neighbouring long section, z = 0 at u_start, v = 0) and the options that
 //!    change z(u, v); what the reader cannot honour is refused with the file:line;
-//! 6. [`Surface::profile`]: z at the track for every cross section.
+//! 6. `Surface::profile`: z at the track for every cross section.
 //!
 //! Elevation at (u, v) = z_ref(u) + banking(u)·v + the grid interpolated linearly across the
 //! long sections, z_ref integrated from `reference_line_start_z` with the slope (record i's
