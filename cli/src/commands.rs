@@ -50,6 +50,7 @@ fn mission(o: &crate::MissionArgs) -> Result<String, String> {
     };
     let sn = o.sn.options();
     sn.validate().map_err(|e| fatigue_error(e, None))?;
+    o.grid.validate()?;
     if let Some(h) = o.td_hours.filter(|h| !(h.is_finite() && *h > 0.0)) {
         return Err(format!("--td-hours: {h} is not a duration > 0 in h"));
     }
@@ -339,6 +340,18 @@ impl ModelArgs {
 }
 
 impl GridArgs {
+    /// Refuses a bad --f-max or --points before any file is read (mission evaluates its
+    /// segments with the grid and would otherwise blame the segment).
+    pub fn validate(&self) -> Result<(), String> {
+        let d = SpectralOptions::default();
+        SpectralOptions {
+            f_max: self.f_max.unwrap_or(d.f_max),
+            n_points: self.points.unwrap_or(d.n_points),
+        }
+        .validate()
+        .map_err(spectral_error)
+    }
+
     /// The grid; f_max defaults to the vehicle file's road.f_max.
     pub fn spectral_options(&self, vehicle: &Vehicle) -> SpectralOptions {
         let d = SpectralOptions::default();
@@ -402,7 +415,7 @@ fn params(o: &ParamsArgs) -> Result<String, String> {
 }
 
 /// A [`SpectralError`] with the CLI flag of the option it names, not the option's own name.
-fn spectral_error(e: SpectralError) -> String {
+pub(crate) fn spectral_error(e: SpectralError) -> String {
     match &e {
         SpectralError::Option { name, message } => match *name {
             "f_max" => format!("--f-max: {message}"),
@@ -721,7 +734,7 @@ fn realize_flag(name: &str) -> String {
     }
 }
 
-fn realize_error(e: RealizeError) -> String {
+pub(crate) fn realize_error(e: RealizeError) -> String {
     match e {
         RealizeError::Option { name, message } => format!("{}: {message}", realize_flag(name)),
         other => other.to_string(),
@@ -944,7 +957,7 @@ fn drive(o: &DriveArgs) -> Result<String, String> {
 fn drive_set_by(o: &DriveArgs, profile: &kingpin::road::profile::Profile) -> String {
     format!(
         "the {} m of --profile at --speed {} m/s and --dt {} s",
-        profile.length(),
+        crate::numbers::time_text(profile.z.len().saturating_sub(1) as u64, profile.dx),
         o.speed,
         o.dt
     )

@@ -93,7 +93,7 @@ pub struct GridArgs {
     #[arg(long = "f-max", value_name = "HZ", allow_negative_numbers = true)]
     pub f_max: Option<f64>,
     /// Number of trapezoid nodes over 0..f-max [default: 20001]
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub points: Option<usize>,
 }
 
@@ -305,8 +305,8 @@ pub struct ProfileArgs {
         allow_negative_numbers = true
     )]
     pub track_offset: Option<f64>,
-    /// OpenCRG (.crg) only: the mean of the two wheel tracks at +-W/2 m (what a pitch-plane
-    /// model sees), instead of one track
+    /// OpenCRG (.crg) only: the mean of the two wheel tracks W m apart, at +-W/2 (what a
+    /// pitch-plane model sees), instead of one track
     #[arg(
         long = "track-width",
         value_name = "W",
@@ -335,8 +335,8 @@ pub struct CrgTrackArgs {
     /// (positive to the left) [default: 0]
     #[arg(long = "track-offset", value_name = "M", allow_negative_numbers = true)]
     pub track_offset: Option<f64>,
-    /// OpenCRG (.crg) only: the mean of the two wheel tracks at +-W/2 m (what a pitch-plane
-    /// model sees), instead of one track
+    /// OpenCRG (.crg) only: the mean of the two wheel tracks W m apart, at +-W/2 (what a
+    /// pitch-plane model sees), instead of one track
     #[arg(
         long = "track-width",
         value_name = "W",
@@ -502,7 +502,7 @@ pub struct RainflowArgs {
     #[command(flatten)]
     pub sn: SnArgs,
     /// Count into a B x B range-mean matrix instead of one row per cycle
-    #[arg(long, value_name = "B")]
+    #[arg(long, value_name = "B", allow_negative_numbers = true)]
     pub bins: Option<usize>,
     /// Print the cycles as CSV on stdout
     #[arg(long)]
@@ -515,7 +515,7 @@ pub struct RainflowArgs {
     long_about = None,
     after_help = "From the spectral moments m0, m1, m2, m4 of S_F (the band and quadrature of \
                   sigma_F); the cycles of --duration. CSV header: \
-                  road,v,k,n_ref,duration,nu_p,DEL_nb,DEL_dirlik,DEL_tb, and with --C the damage \
+                  road,v,k,n_ref,duration,nu_p,DEL_nb,DEL_dirlik,DEL_tb, and with --c the damage \
                   over the duration: D_nb,D_dirlik,D_tb."
 )]
 pub struct FatigueArgs {
@@ -593,7 +593,7 @@ pub struct MissionArgs {
     )]
     pub td_hours: Option<f64>,
     /// Seed of the realizations for --time-domain (segment n uses N + n - 1)
-    #[arg(long, value_name = "N", default_value_t = DEFAULT_SEED, value_parser = parse_seed, requires = "time_domain")]
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_SEED, value_parser = parse_seed, allow_negative_numbers = true, requires = "time_domain")]
     pub seed: u64,
 }
 
@@ -645,7 +645,7 @@ pub struct PlotArgs {
     #[arg(long, value_name = "N", default_value_t = DEFAULT_SEED, value_parser = parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
     /// Figure size in pixels, WIDTHxHEIGHT (600x400 .. 4000x4000)
-    #[arg(long, value_name = "WxH", default_value = "1000x700", value_parser = parse_size)]
+    #[arg(long, value_name = "WxH", default_value = "1000x700", value_parser = parse_size, allow_negative_numbers = true)]
     pub size: (u32, u32),
     /// Mission profile (as kingpin mission) whose damage shares Fig. 16 shows; without it Fig. 16
     /// is not written

@@ -269,7 +269,8 @@ impl Mission {
 
     /// Reads and parses a mission file.
     pub fn load(path: &Path) -> Result<Mission, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let text =
+            std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
         Mission::parse(&text, path)
     }
 }
@@ -400,8 +401,17 @@ fn rainflow_series(
                 seed: td.seed + n as u64 - 1,
                 ..Default::default()
             };
-            let file = DriveFile::new(params, &opts, Some(seconds), 1.0 / TIME_DOMAIN_RATE)
-                .map_err(|e| e.to_string())?;
+            // The realization's df and duration are set by --td-duration.
+            let file =
+                DriveFile::new(params, &opts, Some(seconds), 1.0 / TIME_DOMAIN_RATE).map_err(
+                    |e| match e {
+                        kingpin::realize::RealizeError::Option {
+                            name: "df" | "duration",
+                            message,
+                        } => format!("--td-duration: {seconds} s sets df = 1/duration: {message}"),
+                        other => crate::commands::realize_error(other),
+                    },
+                )?;
             let f: Vec<f64> = (0..file.rows()).map(|j| file.row(j)[2]).collect();
             (f, seconds)
         }

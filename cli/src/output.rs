@@ -273,7 +273,7 @@ pub fn write(
     let path = &args.output;
     let partial = rpc3::partial_path(path);
     let result = match format {
-        Format::Csv => write_csv(command, &partial, history),
+        Format::Csv => write_csv(command, path, &partial, history),
         Format::Rpc3 => write_rpc3(command, path, &partial, args, history),
     }
     .and_then(|()| std::fs::rename(&partial, path).map_err(|e| cannot_write(path, e)));
@@ -291,12 +291,13 @@ pub fn write(
     })
 }
 
+/// The error of a failed write, naming the file the user asked for (FILE.partial is ours).
 fn cannot_write(path: &Path, e: std::io::Error) -> String {
     format!("{}: cannot write: {e}", path.display())
 }
 
-fn write_csv(command: &str, partial: &Path, h: &mut dyn TimeHistory) -> Result<(), String> {
-    let io = |e| cannot_write(partial, e);
+fn write_csv(command: &str, path: &Path, partial: &Path, h: &mut dyn TimeHistory) -> Result<(), String> {
+    let io = |e| cannot_write(path, e);
     let f = std::fs::File::create(partial).map_err(io)?;
     let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
     let names: Vec<String> = h.channels().into_iter().map(|c| c.name).collect();
@@ -325,7 +326,7 @@ fn write_rpc3(
     args: &TimeHistoryArgs,
     h: &mut dyn TimeHistory,
 ) -> Result<(), String> {
-    let io = |e| cannot_write(partial, e);
+    let io = |e| cannot_write(path, e);
     let (channels, rows, dt) = (h.channels(), h.rows(), h.dt());
     let f = std::fs::File::create(partial).map_err(io)?;
     let mut w = std::io::BufWriter::with_capacity(1 << 20, f);

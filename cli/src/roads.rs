@@ -145,7 +145,8 @@ pub fn analyze_profile(
                     return Err(format!(
                         "--segment: {m} m is {k} samples at dx = {} m; it must hold 8 .. {n} samples (the profile is {} m long)",
                         profile.dx,
-                        profile.length()
+                        // (n - 1) dx as the multiple of dx it is, not its product in floating point.
+                        crate::numbers::time_text(n.saturating_sub(1) as u64, profile.dx)
                     ));
                 }
                 k

@@ -82,7 +82,8 @@ impl Stats {
 }
 
 fn road(params: &Params, opts: &RealizeOptions, periodic: bool) -> Result<Box<dyn RoadProfile>, String> {
-    let e = |e: kingpin::realize::RealizeError| e.to_string();
+    // The road's options are the flags' (--f-max, --seed), named as flags.
+    let e = crate::commands::realize_error;
     Ok(if periodic {
         Box::new(GeneratedRoad::new(params, opts).map_err(e)?)
     } else {

@@ -187,7 +187,7 @@ pub fn rainflow_file(
     let open = || {
         std::fs::File::open(path)
             .map(BufReader::new)
-            .map_err(|e| FatigueError::Io(format!("{}: {e}", path.display())))
+            .map_err(|e| FatigueError::Io(format!("{}: cannot read: {e}", path.display())))
     };
     match opts.bins {
         None => Ok(rainflow_reader(open()?, column, opts, None, csv)?.0),
