@@ -13,6 +13,7 @@ mod road_support;
 
 mod cli;
 mod cli_parser;
+mod conventions;
 mod drive_profile;
 mod fatigue_cli;
 mod mission_cli;

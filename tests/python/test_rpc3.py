@@ -190,3 +190,88 @@ def test_library_reader_rejects_truncated_and_corrupted_foreign_files_by_name(tm
     bad.write_bytes(bytes(corrupt))
     code, _, err = dump(bad)
     assert code == 2 and "DELTA_T" in err, err
+
+
+# Every command that writes a time history follows one rule (docs/cli.md, "Time histories"): a
+# name ending in .rsp, .tim or .drv, or --format rpc3, is RPC III (SHORT_INTEGER, FLOATING_POINT
+# with --rpc-float), any other name is CSV. `simulate -o X.rsp` wrote CSV text into the .rsp.
+# The reference is each command's own CSV, read by numpy; the RPC III files by rpc3-file.
+SIMULATE = ["--road", "C", "--speed", "20", "--seed", "7", "--duration", "5"]
+TIME_HISTORIES = {
+    "simulate": (["zeta_1", "F", "F_total"] + [f"N_{i}" for i in range(1, 7)], ["m"] + ["N"] * 8),
+    "drive": (CHANNELS, UNITS),
+}
+OUTPUTS = [
+    # name, extra flags, DATA_TYPE (None: CSV), TIME_TYPE
+    ("h.rsp", [], "SHORT_INTEGER", "RESPONSE"),
+    ("h.TIM", ["--rpc-float"], "FLOATING_POINT", "RESPONSE"),
+    ("h.drv", [], "SHORT_INTEGER", "DRIVE"),
+    ("h.bin", ["--format", "rpc3"], "SHORT_INTEGER", "RESPONSE"),
+    ("h.txt", [], None, None),
+    ("h", [], None, None),
+]
+
+
+@pytest.fixture(scope="module")
+def time_histories(tmp_path_factory):
+    d = tmp_path_factory.mktemp("time_histories")
+    # 400 m of a random walk at dx = 0.05 m (about class C) for drive.
+    rng = np.random.default_rng(5)
+    x = np.arange(8000) * 0.05
+    z = np.cumsum(rng.uniform(-2.75e-3, 2.75e-3, x.size))
+    profile = d / "road.csv"
+    np.savetxt(profile, np.column_stack([x, z]), delimiter=",", header="x,z", comments="", fmt="%.17g")
+    args = {"simulate": SIMULATE, "drive": ["--profile", profile, "--speed", "20"]}
+    csvs, runs = {}, {}
+    for cmd in TIME_HISTORIES:
+        for name, extra, _, _ in [("h.csv", [], None, None)] + OUTPUTS:
+            runs[cmd, name] = run(RELEASE / "kingpin", cmd, *args[cmd], *extra, "-o", d / f"{cmd}_{name}")
+        code, _, err = runs[cmd, "h.csv"]
+        assert code == 0, err
+        csvs[cmd] = np.loadtxt(d / f"{cmd}_h.csv", delimiter=",", skiprows=1)
+    return d, csvs, runs
+
+
+@pytest.mark.parametrize("cmd", sorted(TIME_HISTORIES))
+@pytest.mark.parametrize("name,extra,data_type,time_type", OUTPUTS)
+def test_every_time_history_is_rpc3_for_an_rpc3_name_and_csv_otherwise(
+    time_histories, cmd, name, extra, data_type, time_type
+):
+    d, csvs, runs = time_histories
+    path, csv = d / f"{cmd}_{name}", csvs[cmd]
+    names, units = TIME_HISTORIES[cmd]
+    code, _, err = runs[cmd, name]
+    assert code == 0, err
+    assert not (d / f"{cmd}_{name}.partial").exists()
+    if data_type is None:
+        assert path.read_bytes() == (d / f"{cmd}_h.csv").read_bytes()
+        assert path.read_text().splitlines()[0] == ",".join(["t"] + names)
+        return
+    assert not path.read_bytes().startswith(b"t,"), "CSV text in an RPC III file"
+    channels, params = read(path)
+    assert params["FORMAT"] == "BINARY" and params["FILE_TYPE"] == "TIME_HISTORY"
+    assert params["DATA_TYPE"] == data_type and params["TIME_TYPE"] == time_type
+    assert params["DELTA_T"] == 0.001
+    assert [c.name for c in channels] == names and [c.unit for c in channels] == units
+    for i, c in enumerate(channels):
+        want = csv[:, 1 + i]  # the CSV's shortest round-trip text: the f64 itself
+        assert c.data.size == len(csv)
+        if data_type == "FLOATING_POINT":
+            np.testing.assert_array_equal(c.data, want.astype(np.float32), err_msg=c.name)
+        else:
+            # Half a step of the channel's scale (its peak is 32752 counts), and rpc3-file's f32.
+            scale = c.resolution
+            assert scale == pytest.approx(np.abs(want).max() / 32752, rel=1e-9), c.name
+            err = np.abs(c.data.astype(np.float64) - want)
+            assert (err <= 0.5 * scale * (1 + 1e-9) + np.abs(want) * 2.0**-24).all(), c.name
+
+
+@pytest.mark.parametrize("cmd", sorted(TIME_HISTORIES))
+def test_rpc_float_with_a_csv_name_is_refused_and_writes_nothing(time_histories, cmd, tmp_path):
+    d, _, _ = time_histories
+    args = {"simulate": SIMULATE, "drive": ["--profile", d / "road.csv", "--speed", "20"]}
+    path = tmp_path / "h.csv"
+    code, stdout, err = run(RELEASE / "kingpin", cmd, *args[cmd], "--rpc-float", "-o", path)
+    assert code == 2 and stdout == ""
+    assert err.startswith(f"kingpin {cmd}: --rpc-float: only for RPC III output"), err
+    assert not path.exists() and not (tmp_path / "h.csv.partial").exists()
