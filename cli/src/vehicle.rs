@@ -376,7 +376,8 @@ impl Vehicle {
             let (names, key): (Vec<&str>, String) = match &e {
                 ParamError::NotFinite { name, .. }
                 | ParamError::NotPositive { name, .. }
-                | ParamError::Negative { name, .. } => (vec![*name], qualify(name)),
+                | ParamError::Negative { name, .. }
+                | ParamError::NotBoolean { name, .. } => (vec![*name], qualify(name)),
                 ParamError::SingularGeometry { definition, name, .. } => (
                     definition.split(" + ").collect(),
                     format!("{name} = {definition}"),

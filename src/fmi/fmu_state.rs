@@ -19,10 +19,11 @@
 use super::model_description::{fnv1a64, guid};
 use super::slave::{Config, Snapshot, Status};
 use super::variables::{self, Binding, Causality};
-use crate::model::NZETA;
+use crate::model::nonlinear::NlKind;
+use crate::model::{Nonlinear, NZETA};
 
 pub const MAGIC: &[u8; 8] = b"KPFMUST\0";
-/// 3: the nonlinear options of issue 12 (tire_liftoff, gaps, k_bs, c_reb, F_fr, v_fr).
+/// 3: the nonlinear options (tire_liftoff, gaps, k_bs, c_reb, F_fr, v_fr).
 pub const FORMAT_VERSION: u32 = 3;
 const FNV_BASIS: u64 = 0xcbf2_9ce4_8422_2325;
 
@@ -40,9 +41,9 @@ pub fn serialize(s: &Snapshot) -> Vec<u8> {
     b.extend_from_slice(&s.state.to_le_bytes());
     b.extend_from_slice(&(s.last_step as i32).to_le_bytes());
     let params: Vec<f64> = param_vars()
-        .map(|v| match c_reb_index(v.binding) {
-            Some(i) if s.cfg.nl.c_reb[i].is_none() => f64::NAN,
-            _ => s.cfg.value(v).expect("a parameter of its type"),
+        .map(|v| match v.binding {
+            Binding::Nonlinear(i) if !Nonlinear::FIELDS[i].is_set(&s.cfg.nl) => f64::NAN,
+            _ => s.cfg.value(v).expect("a parameter"),
         })
         .collect();
     b.extend_from_slice(&(params.len() as u32).to_le_bytes());
@@ -74,12 +75,9 @@ pub fn serialize(s: &Snapshot) -> Vec<u8> {
     b
 }
 
-/// The suspension index of a c_reb_i parameter.
-fn c_reb_index(b: Binding) -> Option<usize> {
-    match b {
-        Binding::Nonlinear(n) => crate::model::nonlinear::C_REB.iter().position(|c| *c == n),
-        _ => None,
-    }
+/// An option that may be left unset (c_reb_i, which then follows c_i).
+fn may_be_unset(b: Binding) -> bool {
+    matches!(b, Binding::Nonlinear(i) if Nonlinear::FIELDS[i].kind == NlKind::Rebound)
 }
 
 struct Reader<'a> {
@@ -172,7 +170,7 @@ pub fn deserialize(bytes: &[u8], valid_state: fn(u32) -> bool) -> Result<Snapsho
     let mut cfg = Config::default();
     for v in vars {
         let x = r.f64(&v.name)?;
-        if x.is_nan() && c_reb_index(v.binding).is_some() {
+        if x.is_nan() && may_be_unset(v.binding) {
             // Never set: it follows c_i (the default).
             continue;
         }
@@ -248,10 +246,8 @@ mod tests {
     }
 
     fn sample() -> Snapshot {
-        let mut cfg = Config {
-            road_source: 2,
-            ..Config::default()
-        };
+        let mut cfg = Config::default();
+        cfg.fmu.road_source = crate::sim::RoadSource::FrontAxleDelayed;
         cfg.params.v = 13.5;
         cfg.nl.tire_liftoff = true;
         cfg.nl.gap_c[2] = 0.03;

@@ -19,6 +19,7 @@ pub mod fmi2;
 pub mod fmi3;
 pub mod fmu_state;
 pub mod model_description;
+pub mod own;
 pub mod slave;
 // Generated (fmu-gen): kept exactly as written so the drift test can compare it.
 #[rustfmt::skip]

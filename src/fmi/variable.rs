@@ -67,59 +67,26 @@ impl Initial {
     }
 }
 
-/// Calculated parameters, evaluated by the core for the current parameter set.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Calculated {
-    /// f_1..f_9, index 0..8.
-    NaturalFrequency(usize),
-    F_stat,
-    sigma_F,
-    F_max,
-    F_min,
-    /// Dirlik damage-equivalent load over T_DEL for k_SN and N_ref (`crate::fatigue`).
-    DEL_dirlik,
-}
-
-/// What a variable reads or writes in the instance.
+/// What a variable reads or writes in the instance: its row in one of the tables. Indices only,
+/// so that the generated table writes a binding as its `Debug` text.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Binding {
-    /// `Params::FIELDS[i]` (every scalar model parameter except S_d0).
-    Param(usize),
-    /// The FMU's S_d0 setting; 0 means "take it from road_class".
-    S_d0,
-    /// Upper frequency of the spectral band [Hz].
-    f_max,
-    /// Line spacing [Hz] of the periodic road realization (road_source 3 with mode 2 or
-    /// road_generator 2).
-    df,
-    /// S-N exponent k of N·ΔF^k = C for DEL_dirlik.
-    k_SN,
-    /// Reference cycle count of DEL_dirlik.
-    N_ref,
-    /// Duration [s] whose cycles DEL_dirlik counts.
-    T_DEL,
-    RoadSource,
-    RoadClass,
-    Seed,
-    Mode,
-    /// Mode 1's generated road: 1 streaming (never repeats), 2 periodic (period 1/df).
-    RoadGenerator,
-    /// A nonlinear option of issue 12 (`model::Nonlinear`), by its name there (tire_liftoff,
-    /// gap_c_i, gap_r_i, k_bs_i, c_reb_i, F_fr_i, v_fr).
-    Nonlinear(&'static str),
     /// Road input zeta_{k+1}.
     Input(usize),
     /// `Model::outputs[i]`.
     Output(usize),
-    /// F_total = F_stat + F.
-    F_total,
-    /// Total tire contact force N_{k+1} [N] (`sim::ContactForces::N`).
-    TireForce(usize),
-    /// Bump-stop force B_{k+1} [N] (`sim::ContactForces::B`).
-    BumpForce(usize),
-    /// Tire k+1 on the ground (Boolean; always true without tire_liftoff).
-    Contact(usize),
-    Calculated(Calculated),
+    /// Member k of `own::OUTPUTS[row]` (k = 0 for a single output).
+    FmuOutput(usize, usize),
+    /// Member k of `own::CALCULATED[row]`.
+    Calculated(usize, usize),
+    /// `Params::FIELDS[i]` (every scalar model parameter except S_d0).
+    Param(usize),
+    /// The FMU's S_d0 setting; 0 means "take it from road_class".
+    S_d0,
+    /// `own::FmuParams::FIELDS[i]`.
+    FmuParam(usize),
+    /// `Nonlinear::FIELDS[i]`.
+    Nonlinear(usize),
 }
 
 #[derive(Debug, Clone, PartialEq)]

@@ -2,10 +2,11 @@
 //! (`table_gen.rs`: names, value references, causality, units, start values) and an O(1)
 //! lookup by value reference.
 //!
-//! The table is built from the core's tables (`Params::FIELDS`, `Model::outputs`) by the
-//! generator `fmu-gen` of the workspace member `tools/` (package kingpin-tools), which also writes
-//! `modelDescription.xml`, `include/kingpin_fmu.h`, `vr.rs` and the documentation from it. The
-//! library does not depend on the generator: it only reads the data the generator wrote.
+//! The table is built from the core's tables (`Params::FIELDS`, `Model::outputs`,
+//! `Nonlinear::FIELDS`) and the FMU's own ([`super::own`]) by the generator `fmu-gen` of the
+//! workspace member `tools/` (package kingpin-tools), which also writes `modelDescription.xml`,
+//! `include/kingpin_fmu.h`, `vr.rs` and the documentation from it. The library does not depend
+//! on the generator: it only reads the data the generator wrote.
 //!
 //! Value references are frozen: the generator takes each one from the append-only list
 //! `modelDescription/value_references.txt` (name, type, VR of every variable ever shipped), never
@@ -14,28 +15,7 @@
 
 use crate::model::{Model, Params};
 
-pub use super::variable::{Binding, Calculated, Causality, Initial, VarType, Variability, Variable};
-
-/// Defaults of the FMU's own parameters.
-pub mod defaults {
-    pub const ROAD_SOURCE: i32 = 1;
-    /// ISO 8608 class C.
-    pub const ROAD_CLASS: i32 = 3;
-    pub const SEED: i32 = 1;
-    pub const MODE: i32 = 1;
-    /// The streaming road that never repeats.
-    pub const ROAD_GENERATOR: i32 = 1;
-    /// The paper's analysis band: 0..20 Hz.
-    pub const F_MAX: f64 = 20.0;
-    /// 1025 spectral lines over 0..20 Hz.
-    pub const DF: f64 = 20.0 / 1025.0;
-    /// S-N exponent of DEL_dirlik (`crate::fatigue::DEFAULT_K`).
-    pub const K_SN: f64 = crate::fatigue::DEFAULT_K;
-    /// Reference cycle count of DEL_dirlik (`crate::fatigue::DEFAULT_N_REF`).
-    pub const N_REF: f64 = crate::fatigue::DEFAULT_N_REF;
-    /// DEL_dirlik counts the cycles of one hour.
-    pub const T_DEL: f64 = crate::fatigue::spectral::DEFAULT_DURATION;
-}
+pub use super::variable::{Binding, Causality, Initial, VarType, Variability, Variable};
 
 /// The compiled-in table (`table_gen::TABLE`, written by `fmu-gen write`), sorted by value
 /// reference. Static data, so that the library holds no heap memory of its own (nothing is left

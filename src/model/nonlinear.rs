@@ -1,4 +1,4 @@
-//! The nonlinear options of issue 12 (docs/nonlinear.md): tire lift-off, bump stops,
+//! The nonlinear options (docs/nonlinear.md): tire lift-off, bump stops,
 //! asymmetric dampers and dry friction, each defined relative to the static equilibrium so that
 //! F_stat and the linear model (37) are unchanged when every option is off.
 //!
@@ -17,7 +17,7 @@
 //! ([`Characteristics`]).
 #![allow(non_snake_case)]
 
-use super::params::{ParamError, Params};
+use super::params::{Kind, ParamError, Params, POSITIVE_MIN};
 use super::NZETA;
 
 /// Default bump-stop stiffness k_bs_i [N/m].
@@ -25,271 +25,348 @@ pub const K_BS_DEFAULT: f64 = 5e6;
 /// Default friction regularization velocity v_fr [m/s].
 pub const V_FR_DEFAULT: f64 = 0.01;
 
-/// Parameter names by suspension index 0..5 (the issue's names, also the vehicle-file keys).
-pub const GAP_C: [&str; NZETA] = ["gap_c_1", "gap_c_2", "gap_c_3", "gap_c_4", "gap_c_5", "gap_c_6"];
-pub const GAP_R: [&str; NZETA] = ["gap_r_1", "gap_r_2", "gap_r_3", "gap_r_4", "gap_r_5", "gap_r_6"];
-pub const K_BS: [&str; NZETA] = ["k_bs_1", "k_bs_2", "k_bs_3", "k_bs_4", "k_bs_5", "k_bs_6"];
-pub const C_REB: [&str; NZETA] = ["c_reb_1", "c_reb_2", "c_reb_3", "c_reb_4", "c_reb_5", "c_reb_6"];
-pub const F_FR: [&str; NZETA] = ["F_fr_1", "F_fr_2", "F_fr_3", "F_fr_4", "F_fr_5", "F_fr_6"];
-
-/// One scalar nonlinear parameter: name, unit, description.
-#[derive(Debug, Clone, Copy)]
-pub struct NlField {
-    pub name: &'static str,
-    pub unit: &'static str,
-    pub description: &'static str,
+/// What an option is; decides its type and its validation rule ([`NlKind::check`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NlKind {
+    /// A Boolean switch; where a number stands for it, 0 or 1.
+    Switch,
+    /// A gap from the static position: >= 0, +∞ = none (the default: the option is off).
+    Gap,
+    /// A stiffness: > 0 and finite.
+    Stiffness,
+    /// The rebound damping of a suspension: >= 0 and finite; not set, it is that suspension's
+    /// c_i (and follows it).
+    Rebound,
+    /// A friction force amplitude: >= 0 and finite.
+    Friction,
+    /// A regularization velocity: > 0 and finite.
+    Velocity,
 }
 
-/// The nonlinear options. `Nonlinear::default()` is the linear model.
+impl NlKind {
+    /// The one validation rule of a value of this kind; the error names the option.
+    pub fn check(self, name: &'static str, value: f64) -> Result<(), ParamError> {
+        match self {
+            NlKind::Switch if value == 0.0 || value == 1.0 => Ok(()),
+            NlKind::Switch => Err(ParamError::NotBoolean { name, value }),
+            NlKind::Gap if value.is_nan() => Err(ParamError::NotFinite { name, value }),
+            NlKind::Gap if value < 0.0 => Err(ParamError::Negative { name, value }),
+            NlKind::Gap => Ok(()),
+            NlKind::Stiffness | NlKind::Velocity => Kind::Positive.check(name, value),
+            NlKind::Rebound | NlKind::Friction => Kind::Damping.check(name, value),
+        }
+    }
+
+    /// The lower bound as FMI's inclusive `min` attribute, consistent with [`NlKind::check`]
+    /// (as [`Kind::min`]); `None` for a switch.
+    pub fn min(self) -> Option<f64> {
+        match self {
+            NlKind::Switch => None,
+            NlKind::Gap | NlKind::Rebound | NlKind::Friction => Some(0.0),
+            NlKind::Stiffness | NlKind::Velocity => Some(POSITIVE_MIN),
+        }
+    }
+
+    /// +∞ is a value of this kind ("none"), not an error.
+    pub fn admits_infinity(self) -> bool {
+        self == NlKind::Gap
+    }
+}
+
+/// An option's value with its type: what a writer of parameter sets needs (Boolean or Real).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Nonlinear {
-    /// Tires may lose contact (N_i ≥ 0); false: the tire force is linear.
-    pub tire_liftoff: bool,
-    /// Compression gap to the bump stop from the static position [m] (+∞: none).
-    pub gap_c: [f64; NZETA],
-    /// Rebound gap to the rebound stop from the static position [m] (+∞: none).
-    pub gap_r: [f64; NZETA],
-    /// Bump-stop stiffness [N/m].
-    pub k_bs: [f64; NZETA],
-    /// Rebound (u̇ < 0) damping [N·s/m]; None: c_i (symmetric damper).
-    pub c_reb: [Option<f64>; NZETA],
-    /// Dry friction force amplitude [N].
-    pub F_fr: [f64; NZETA],
-    /// Friction regularization velocity [m/s].
-    pub v_fr: f64,
+pub enum NlValue {
+    Bool(bool),
+    Real(f64),
 }
 
-impl Default for Nonlinear {
-    fn default() -> Self {
-        Nonlinear {
-            tire_liftoff: false,
-            gap_c: [f64::INFINITY; NZETA],
-            gap_r: [f64::INFINITY; NZETA],
-            k_bs: [K_BS_DEFAULT; NZETA],
-            c_reb: [None; NZETA],
-            F_fr: [0.0; NZETA],
-            v_fr: V_FR_DEFAULT,
+impl NlValue {
+    /// The value as a number (a Boolean as 0 or 1), as the FMU and `Nonlinear::get` give it.
+    pub fn as_f64(self) -> f64 {
+        match self {
+            NlValue::Bool(b) => b as u8 as f64,
+            NlValue::Real(x) => x,
         }
     }
 }
 
-fn index_of(names: &[&'static str; NZETA], name: &str) -> Option<usize> {
-    names.iter().position(|n| *n == name)
+/// A typed field of [`Nonlinear`] as the table reads and writes it: a number, a Boolean (0/1),
+/// or an optional number (`None`: not set).
+trait Slot: Copy {
+    fn read(self) -> Option<f64>;
+    /// `x` has passed the kind's type check (a switch gets 0 or 1).
+    fn write(&mut self, x: f64);
+}
+
+impl Slot for bool {
+    fn read(self) -> Option<f64> {
+        Some(self as u8 as f64)
+    }
+    fn write(&mut self, x: f64) {
+        *self = x != 0.0;
+    }
+}
+
+impl Slot for f64 {
+    fn read(self) -> Option<f64> {
+        Some(self)
+    }
+    fn write(&mut self, x: f64) {
+        *self = x;
+    }
+}
+
+impl Slot for Option<f64> {
+    fn read(self) -> Option<f64> {
+        self
+    }
+    fn write(&mut self, x: f64) {
+        *self = Some(x);
+    }
+}
+
+/// One row of the options table: one scalar option, or one axle's member of a per-axle family.
+#[derive(Clone, Copy)]
+pub struct NlField {
+    /// The name: the FMU's variable and the vehicle file's key.
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub kind: NlKind,
+    pub description: &'static str,
+    /// What the FMU's model description says instead, if it says more (`{k}`: the axle).
+    pub fmu_description: Option<&'static str>,
+    /// The suspension or tire index 0..5 of a per-axle option; `None` for a scalar one.
+    pub axle: Option<usize>,
+    read: fn(&Nonlinear) -> Option<f64>,
+    write: fn(&mut Nonlinear, f64),
+}
+
+impl std::fmt::Debug for NlField {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("NlField").field("name", &self.name).finish()
+    }
+}
+
+impl NlField {
+    /// The value, typed; a rebound damping that was not set is c_i of `params`.
+    pub fn value(&self, nl: &Nonlinear, params: &Params) -> NlValue {
+        let x = (self.read)(nl).unwrap_or_else(|| self.unset_value(params));
+        match self.kind {
+            NlKind::Switch => NlValue::Bool(x != 0.0),
+            _ => NlValue::Real(x),
+        }
+    }
+
+    /// False for an option that was never set and so follows its default (c_reb_i: c_i).
+    pub fn is_set(&self, nl: &Nonlinear) -> bool {
+        (self.read)(nl).is_some()
+    }
+
+    /// Sets the value; only the type is checked here (a switch takes 0 or 1), the range by
+    /// [`Nonlinear::validate`].
+    pub fn set(&self, nl: &mut Nonlinear, x: f64) -> Result<(), ParamError> {
+        if self.kind == NlKind::Switch {
+            self.kind.check(self.name, x)?;
+        }
+        (self.write)(nl, x);
+        Ok(())
+    }
+
+    /// Checks the value by its kind's rule (an option that is not set passes).
+    fn validate(&self, nl: &Nonlinear) -> Result<(), ParamError> {
+        match (self.read)(nl) {
+            Some(x) => self.kind.check(self.name, x),
+            None => Ok(()),
+        }
+    }
+
+    /// Whether the option changes the model: a switch on, a gap finite, a friction force, a
+    /// rebound damping set to another value than c_i. A stiffness or a velocity only shapes
+    /// another option and is never "on" by itself.
+    fn is_on(&self, nl: &Nonlinear, params: &Params) -> bool {
+        let Some(x) = (self.read)(nl) else {
+            return false;
+        };
+        match self.kind {
+            NlKind::Switch => x != 0.0,
+            NlKind::Gap => x != f64::INFINITY,
+            NlKind::Friction => x != 0.0,
+            NlKind::Rebound => x != self.unset_value(params),
+            NlKind::Stiffness | NlKind::Velocity => false,
+        }
+    }
+
+    /// The value of an option that is not set: a rebound damping is the suspension's c_i.
+    fn unset_value(&self, params: &Params) -> f64 {
+        let i = self.axle.expect("only a per-axle option (c_reb_i) can be unset");
+        params.c_susp()[i]
+    }
+}
+
+/// Declares the options, as `params!` declares the paper's symbols: the struct [`Nonlinear`]
+/// with its typed fields and defaults, the per-axle name arrays ([`GAP_C`], ...) and the table
+/// [`Nonlinear::FIELDS`] that the FMU, the vehicle files and the docs read by name.
+macro_rules! nonlinear_options {
+    (
+        scalar { $( $name:ident : $ty:ty = $default:expr, $kind:ident, $unit:literal, $desc:literal
+                    $(, fmu $fmu:literal)?; )* }
+        per_axle { $( $aname:ident ($NAMES:ident) : $aty:ty = $adefault:expr, $akind:ident,
+                      $aunit:literal, $adesc:literal $(, fmu $afmu:literal)?; )* }
+    ) => {
+        /// The nonlinear options. `Nonlinear::default()` is the linear model.
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub struct Nonlinear {
+            $( #[doc = $desc] #[doc = concat!(" [", $unit, "]")] pub $name: $ty, )*
+            $( #[doc = $adesc] #[doc = concat!(" [", $aunit, "], by suspension 0..5")]
+               pub $aname: [$aty; NZETA], )*
+        }
+
+        impl Default for Nonlinear {
+            fn default() -> Self {
+                Nonlinear { $( $name: $default, )* $( $aname: [$adefault; NZETA], )* }
+            }
+        }
+
+        $(
+            #[doc = concat!("The names of ", stringify!($aname), "_1..6, by suspension index 0..5 (also the vehicle-file keys).")]
+            pub const $NAMES: [&str; NZETA] = [
+                concat!(stringify!($aname), "_1"), concat!(stringify!($aname), "_2"),
+                concat!(stringify!($aname), "_3"), concat!(stringify!($aname), "_4"),
+                concat!(stringify!($aname), "_5"), concat!(stringify!($aname), "_6"),
+            ];
+        )*
+
+        impl Nonlinear {
+            /// Every option, in a fixed order: the scalar ones, then each per-axle family for
+            /// axles 1..6.
+            pub const FIELDS: &'static [NlField] = &[
+                $( NlField {
+                    name: stringify!($name), unit: $unit, kind: NlKind::$kind, description: $desc,
+                    fmu_description: fmu_text!($($fmu)?), axle: None,
+                    read: |n| Slot::read(n.$name), write: |n, x| Slot::write(&mut n.$name, x),
+                }, )*
+                $(
+                    axle_field!($aname, $akind, $aunit, $adesc, fmu_text!($($afmu)?), 0, "_1"),
+                    axle_field!($aname, $akind, $aunit, $adesc, fmu_text!($($afmu)?), 1, "_2"),
+                    axle_field!($aname, $akind, $aunit, $adesc, fmu_text!($($afmu)?), 2, "_3"),
+                    axle_field!($aname, $akind, $aunit, $adesc, fmu_text!($($afmu)?), 3, "_4"),
+                    axle_field!($aname, $akind, $aunit, $adesc, fmu_text!($($afmu)?), 4, "_5"),
+                    axle_field!($aname, $akind, $aunit, $adesc, fmu_text!($($afmu)?), 5, "_6"),
+                )*
+            ];
+        }
+    };
+}
+
+/// The row of one axle's member of a per-axle family (`nonlinear_options!`).
+macro_rules! axle_field {
+    ($name:ident, $kind:ident, $unit:literal, $desc:literal, $fmu:expr, $i:tt, $suffix:literal) => {
+        NlField {
+            name: concat!(stringify!($name), $suffix),
+            unit: $unit,
+            kind: NlKind::$kind,
+            description: $desc,
+            fmu_description: $fmu,
+            axle: Some($i),
+            read: |n| Slot::read(n.$name[$i]),
+            write: |n, x| Slot::write(&mut n.$name[$i], x),
+        }
+    };
+}
+
+macro_rules! fmu_text {
+    () => {
+        None
+    };
+    ($text:literal) => {
+        Some($text)
+    };
+}
+
+// `nonlinear_options!` writes out the six axles.
+const _: () = assert!(NZETA == 6);
+
+nonlinear_options! {
+    scalar {
+        tire_liftoff: bool = false, Switch, "1",
+            "Tires may lift off (contact force N_i >= 0); 0 = linear tires",
+            fmu "Tires may lift off: N_i = max(0, N0_i + k_1i u_1i + c_1i du_1i/dt) while in contact (docs/nonlinear.md); false = linear tires";
+        v_fr: f64 = V_FR_DEFAULT, Velocity, "m/s",
+            "Dry-friction regularization velocity: R_i = F_fr_i tanh(du_i/dt / v_fr)";
+    }
+    per_axle {
+        gap_c (GAP_C): f64 = f64::INFINITY, Gap, "m",
+            "Compression gap to the bump stop from the static position (inf: none)",
+            fmu "Compression gap to the bump stop from the static position (INF, the default: none), suspension {k}";
+        gap_r (GAP_R): f64 = f64::INFINITY, Gap, "m",
+            "Rebound gap to the rebound stop from the static position (inf: none)",
+            fmu "Rebound gap to the rebound stop from the static position (INF, the default: none), suspension {k}";
+        k_bs (K_BS): f64 = K_BS_DEFAULT, Stiffness, "N/m", "Bump-stop stiffness";
+        c_reb (C_REB): Option<f64> = None, Rebound, "N.s/m",
+            "Rebound damping (du/dt < 0); default: the suspension damping c_i",
+            fmu "Rebound damping (du_{k}/dt < 0) of suspension {k}; not set, it is c_{k} (and follows a change of c_{k}); set, it is kept";
+        F_fr (F_FR): f64 = 0.0, Friction, "N", "Dry friction force amplitude of the suspension";
+    }
 }
 
 impl Nonlinear {
-    /// Every name `set`/`get` accept, in a fixed order: tire_liftoff, v_fr, then the per-axle
-    /// families gap_c, gap_r, k_bs, c_reb, F_fr.
+    /// Every name `set`/`get` accept, in the order of [`Nonlinear::FIELDS`].
     pub fn names() -> impl Iterator<Item = &'static str> {
-        ["tire_liftoff", "v_fr"]
-            .into_iter()
-            .chain(GAP_C)
-            .chain(GAP_R)
-            .chain(K_BS)
-            .chain(C_REB)
-            .chain(F_FR)
+        Self::FIELDS.iter().map(|f| f.name)
     }
 
-    /// Unit and description of a name of [`Nonlinear::names`].
-    pub fn field(name: &str) -> Option<NlField> {
-        let axle = |names: &[&'static str; NZETA]| index_of(names, name).map(|i| names[i]);
-        let f = |name, unit, description| {
-            Some(NlField {
-                name,
-                unit,
-                description,
-            })
-        };
-        if name == "tire_liftoff" {
-            return f(
-                "tire_liftoff",
-                "1",
-                "Tires may lift off (contact force N_i >= 0); 0 = linear tires",
-            );
-        }
-        if name == "v_fr" {
-            return f(
-                "v_fr",
-                "m/s",
-                "Dry-friction regularization velocity: R_i = F_fr_i tanh(du_i/dt / v_fr)",
-            );
-        }
-        if let Some(n) = axle(&GAP_C) {
-            return f(
-                n,
-                "m",
-                "Compression gap to the bump stop from the static position (inf: none)",
-            );
-        }
-        if let Some(n) = axle(&GAP_R) {
-            return f(
-                n,
-                "m",
-                "Rebound gap to the rebound stop from the static position (inf: none)",
-            );
-        }
-        if let Some(n) = axle(&K_BS) {
-            return f(n, "N/m", "Bump-stop stiffness");
-        }
-        if let Some(n) = axle(&C_REB) {
-            return f(
-                n,
-                "N.s/m",
-                "Rebound damping (du/dt < 0); default: the suspension damping c_i",
-            );
-        }
-        if let Some(n) = axle(&F_FR) {
-            return f(n, "N", "Dry friction force amplitude of the suspension");
-        }
-        None
+    /// The row of a name of [`Nonlinear::names`].
+    pub fn field(name: &str) -> Option<&'static NlField> {
+        Self::FIELDS.iter().find(|f| f.name == name)
     }
 
-    /// The value of a named option (tire_liftoff as 0/1; c_reb_i as c_i of `params` when unset).
+    fn known(name: &str) -> Result<&'static NlField, ParamError> {
+        Self::field(name).ok_or_else(|| ParamError::UnknownParameter(name.to_string()))
+    }
+
+    /// The value of a named option as a number (tire_liftoff as 0/1; c_reb_i as c_i of
+    /// `params` when unset).
     pub fn get(&self, name: &str, params: &Params) -> Result<f64, ParamError> {
-        let unknown = || ParamError::UnknownParameter(name.to_string());
-        if name == "tire_liftoff" {
-            return Ok(self.tire_liftoff as u8 as f64);
-        }
-        if name == "v_fr" {
-            return Ok(self.v_fr);
-        }
-        for (names, values) in [
-            (&GAP_C, &self.gap_c),
-            (&GAP_R, &self.gap_r),
-            (&K_BS, &self.k_bs),
-            (&F_FR, &self.F_fr),
-        ] {
-            if let Some(i) = index_of(names, name) {
-                return Ok(values[i]);
-            }
-        }
-        let i = index_of(&C_REB, name).ok_or_else(unknown)?;
-        Ok(self.c_reb[i].unwrap_or(params.c_susp()[i]))
+        Ok(Self::known(name)?.value(self, params).as_f64())
     }
 
-    /// Sets a named option (tire_liftoff: 0 or 1). The value is checked by [`validate`]
-    /// (`tire_liftoff` here: it must be 0 or 1).
-    ///
-    /// [`validate`]: Nonlinear::validate
+    /// Sets a named option (a switch such as tire_liftoff: 0 or 1, else
+    /// [`ParamError::NotBoolean`]). The range is checked by [`Nonlinear::validate`].
     pub fn set(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
-        if name == "tire_liftoff" {
-            self.tire_liftoff = if value == 0.0 {
-                false
-            } else if value == 1.0 {
-                true
-            } else {
-                return Err(ParamError::NotFinite {
-                    name: "tire_liftoff (a Boolean: 0 or 1)",
-                    value,
-                });
-            };
-            return Ok(());
-        }
-        if name == "v_fr" {
-            self.v_fr = value;
-            return Ok(());
-        }
-        for (names, values) in [
-            (&GAP_C, &mut self.gap_c),
-            (&GAP_R, &mut self.gap_r),
-            (&K_BS, &mut self.k_bs),
-            (&F_FR, &mut self.F_fr),
-        ] {
-            if let Some(i) = index_of(names, name) {
-                values[i] = value;
-                return Ok(());
-            }
-        }
-        let i = index_of(&C_REB, name).ok_or_else(|| ParamError::UnknownParameter(name.to_string()))?;
-        self.c_reb[i] = Some(value);
-        Ok(())
+        Self::known(name)?.set(self, value)
     }
 
-    /// Checks every option; the error names the first offending one. Gaps must be ≥ 0 (+∞ is
-    /// "none"), k_bs > 0 and finite, c_reb and F_fr ≥ 0 and finite, v_fr > 0 and finite; NaN is
-    /// refused everywhere.
+    /// Checks every option by its kind's rule; the error names the first offending one
+    /// (suspension by suspension, then the scalar options). Gaps must be ≥ 0 (+∞ is "none"),
+    /// k_bs > 0 and finite, c_reb and F_fr ≥ 0 and finite, v_fr > 0 and finite; NaN is refused
+    /// everywhere.
     pub fn validate(&self) -> Result<(), ParamError> {
-        for i in 0..NZETA {
-            for (name, g) in [(GAP_C[i], self.gap_c[i]), (GAP_R[i], self.gap_r[i])] {
-                if g.is_nan() {
-                    return Err(ParamError::NotFinite { name, value: g });
-                }
-                if g < 0.0 {
-                    return Err(ParamError::Negative { name, value: g });
-                }
-            }
-            let k = self.k_bs[i];
-            if !k.is_finite() {
-                return Err(ParamError::NotFinite {
-                    name: K_BS[i],
-                    value: k,
-                });
-            }
-            if k <= 0.0 {
-                return Err(ParamError::NotPositive {
-                    name: K_BS[i],
-                    value: k,
-                });
-            }
-            for (name, x) in [(C_REB[i], self.c_reb[i]), (F_FR[i], Some(self.F_fr[i]))] {
-                let Some(x) = x else { continue };
-                if !x.is_finite() {
-                    return Err(ParamError::NotFinite { name, value: x });
-                }
-                if x < 0.0 {
-                    return Err(ParamError::Negative { name, value: x });
-                }
-            }
-        }
-        if !self.v_fr.is_finite() {
-            return Err(ParamError::NotFinite {
-                name: "v_fr",
-                value: self.v_fr,
-            });
-        }
-        if self.v_fr <= 0.0 {
-            return Err(ParamError::NotPositive {
-                name: "v_fr",
-                value: self.v_fr,
-            });
-        }
-        Ok(())
+        Self::axle_major().try_for_each(|f| f.validate(self))
     }
 
     /// True when no option changes the model: it is then exactly the linear model (37).
     pub fn is_linear(&self, params: &Params) -> bool {
-        let c = params.c_susp();
-        !self.tire_liftoff
-            && (0..NZETA).all(|i| {
-                self.gap_c[i] == f64::INFINITY
-                    && self.gap_r[i] == f64::INFINITY
-                    && self.F_fr[i] == 0.0
-                    && self.c_reb[i].map_or(true, |r| r == c[i])
-            })
+        !Self::FIELDS.iter().any(|f| f.is_on(self, params))
     }
 
-    /// The names of the options that are on (for messages such as "mode 2 refuses ...").
+    /// The names of the options that are on (for messages such as "mode 2 refuses ..."): the
+    /// scalar ones, then suspension by suspension.
     pub fn active_options(&self, params: &Params) -> Vec<String> {
-        let c = params.c_susp();
-        let mut out = Vec::new();
-        if self.tire_liftoff {
-            out.push("tire_liftoff".to_string());
-        }
-        for i in 0..NZETA {
-            if self.gap_c[i] != f64::INFINITY {
-                out.push(GAP_C[i].to_string());
-            }
-            if self.gap_r[i] != f64::INFINITY {
-                out.push(GAP_R[i].to_string());
-            }
-            if self.c_reb[i].is_some_and(|r| r != c[i]) {
-                out.push(C_REB[i].to_string());
-            }
-            if self.F_fr[i] != 0.0 {
-                out.push(F_FR[i].to_string());
-            }
-        }
-        out
+        let scalar = Self::FIELDS.iter().filter(|f| f.axle.is_none());
+        scalar
+            .chain(Self::axle_major().filter(|f| f.axle.is_some()))
+            .filter(|f| f.is_on(self, params))
+            .map(|f| f.name.to_string())
+            .collect()
+    }
+
+    /// The per-axle options suspension by suspension (each in the families' order), then the
+    /// scalar ones.
+    fn axle_major() -> impl Iterator<Item = &'static NlField> {
+        let axle = |i| Self::FIELDS.iter().filter(move |f| f.axle == Some(i));
+        (0..NZETA)
+            .flat_map(axle)
+            .chain(Self::FIELDS.iter().filter(|f| f.axle.is_none()))
     }
 }
 

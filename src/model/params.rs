@@ -33,7 +33,7 @@ impl Kind {
     /// smallest positive normal double, [`POSITIVE_MIN`] (FMI has no exclusive bound; this one
     /// excludes only 0 and subnormals, and C's strtod reads it without ERANGE); `None` for any
     /// finite value.
-    pub fn min(self) -> Option<f64> {
+    pub const fn min(self) -> Option<f64> {
         match self {
             Kind::Damping => Some(0.0),
             Kind::Inertia | Kind::Stiffness | Kind::Positive => Some(POSITIVE_MIN),
@@ -90,6 +90,11 @@ pub enum ParamError {
         name: &'static str,
         value: f64,
     },
+    /// A switch (a Boolean option) given as a number other than 0 or 1.
+    NotBoolean {
+        name: &'static str,
+        value: f64,
+    },
     /// A derived length that the kinematics divide by is zero (or too small to be a length).
     SingularGeometry {
         name: &'static str,
@@ -115,6 +120,9 @@ impl fmt::Display for ParamError {
             }
             ParamError::Negative { name, value } => {
                 write!(f, "parameter {name} = {value} must be >= 0")
+            }
+            ParamError::NotBoolean { name, value } => {
+                write!(f, "parameter {name} = {value} must be a Boolean (0 or 1)")
             }
             ParamError::SingularGeometry {
                 name,

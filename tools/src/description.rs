@@ -4,7 +4,8 @@
 //! writer takes the same table and the same pieces.
 #![allow(non_snake_case)]
 
-use kingpin::fmi::variables::{Binding, Calculated, Variable};
+use kingpin::fmi::own::{self, numbered, Feeds, Feedthrough, FmuParams};
+use kingpin::fmi::variables::{Binding, Variable};
 use kingpin::model::params::Kind;
 use kingpin::model::{Model, Params, NZETA};
 
@@ -43,68 +44,58 @@ pub fn units_used(table: &[Variable]) -> impl Iterator<Item = &'static UnitDef> 
 
 /// Which inputs an output depends on directly at a communication point (y = c·x + d·ζ + d_v·ζ̇),
 /// over every road source: with road_source 2 all six axles are fed from zeta_1, so any
-/// direct term also makes the output depend on zeta_1.
+/// direct term also makes the output depend on zeta_1. An FMU output has the direct terms of
+/// the core outputs its row names (`own::Feedthrough`).
 pub fn input_dependencies(model: &Model, binding: Binding) -> [bool; NZETA] {
-    let index = match binding {
-        Binding::Output(i) => i,
-        Binding::F_total => kingpin::model::F_INDEX,
-        // N_k (and contact_k, a function of it) has the direct terms of the tire deflection
-        // u_1k and its rate: the row of u_1k (zeta_k, plus zeta_1 below).
-        Binding::TireForce(k) | Binding::Contact(k) => {
-            let name = format!("u_1{}", k + 1);
-            model
-                .outputs
-                .iter()
-                .position(|o| o.name == name)
-                .expect("the core has the tire deflections")
-        }
-        // B_k is a function of the suspension deflection u_k, a position: no direct term.
-        _ => return [false; NZETA],
+    let core = |name: String| {
+        model
+            .output_index(&name)
+            .unwrap_or_else(|| panic!("a feedthrough names the core output {name}"))
     };
-    let so = model.ss.output(&model.outputs[index].row);
-    let mut dep: [bool; NZETA] = core::array::from_fn(|k| so.d[k] != 0.0 || so.d_v[k] != 0.0);
+    let rows: Vec<usize> = match binding {
+        Binding::Output(i) => vec![i],
+        Binding::FmuOutput(row, k) => match own::OUTPUTS[row].feedthrough {
+            Feedthrough::None => vec![],
+            Feedthrough::Of(name) => vec![core(numbered(name, k))],
+            Feedthrough::OfEvery(name) => (0..NZETA).map(|j| core(numbered(name, j))).collect(),
+        },
+        _ => vec![],
+    };
+    let mut dep = [false; NZETA];
+    for i in rows {
+        let so = model.ss.output(&model.outputs[i].row);
+        for (k, d) in dep.iter_mut().enumerate() {
+            *d |= so.d[k] != 0.0 || so.d_v[k] != 0.0;
+        }
+    }
     if dep.iter().any(|&d| d) {
         dep[0] = true;
     }
     dep
 }
 
-/// Which parameters a calculated parameter depends on.
-pub fn calculated_depends_on(c: Calculated, v: &Variable) -> bool {
-    let kind = |i: usize| Params::FIELDS[i].kind;
-    let body = |b: Binding| match b {
-        Binding::Param(i) => matches!(kind(i), Kind::Inertia | Kind::Stiffness | Kind::Length),
-        _ => false,
-    };
-    match c {
-        // Undamped: M and K only.
-        Calculated::NaturalFrequency(_) => body(v.binding),
-        Calculated::F_stat => body(v.binding) || v.name == "g",
-        Calculated::sigma_F => {
-            matches!(
-                v.binding,
-                Binding::Param(_) | Binding::S_d0 | Binding::f_max | Binding::RoadClass
-            ) && v.name != "g"
+/// What a parameter feeds among the calculated values (`own::Feeds`): a model parameter by
+/// its kind (M and K: masses, stiffnesses, lengths; g the statics; the rest the spectrum), S_d0
+/// the spectrum, an FMU parameter by its row, a nonlinear option only the run.
+pub fn feeds(v: &Variable) -> Feeds {
+    match v.binding {
+        Binding::Param(i) => {
+            let f = &Params::FIELDS[i];
+            match f.kind {
+                Kind::Inertia | Kind::Stiffness | Kind::Length => Feeds::Body,
+                _ if f.name == "g" => Feeds::Gravity,
+                _ => Feeds::Spectrum,
+            }
         }
-        Calculated::F_max | Calculated::F_min => {
-            matches!(
-                v.binding,
-                Binding::Param(_) | Binding::S_d0 | Binding::f_max | Binding::RoadClass
-            )
-        }
-        Calculated::DEL_dirlik => {
-            matches!(
-                v.binding,
-                Binding::Param(_)
-                    | Binding::S_d0
-                    | Binding::f_max
-                    | Binding::RoadClass
-                    | Binding::k_SN
-                    | Binding::N_ref
-                    | Binding::T_DEL
-            ) && v.name != "g"
-        }
+        Binding::S_d0 => Feeds::Spectrum,
+        Binding::FmuParam(i) => FmuParams::FIELDS[i].feeds,
+        _ => Feeds::Run,
     }
+}
+
+/// Whether calculated parameter `row` depends on parameter `v`.
+pub fn calculated_depends_on(row: usize, v: &Variable) -> bool {
+    own::CALCULATED[row].from.contains(&feeds(v))
 }
 
 /// A number as an attribute value: Rust's shortest round-trip representation (stable and

@@ -167,8 +167,8 @@ pub fn write(table: &[Variable], model: &Model, guid: &str) -> io::Result<String
                                 d.sort_unstable();
                                 d
                             }
-                            (Causality::CalculatedParameter, Binding::Calculated(c)) => {
-                                params.iter().filter(|(_, p)| calculated_depends_on(c, p)).map(|(j, _)| *j).collect()
+                            (Causality::CalculatedParameter, Binding::Calculated(row, _)) => {
+                                params.iter().filter(|(_, p)| calculated_depends_on(row, p)).map(|(j, _)| *j).collect()
                             }
                             _ => continue,
                         };

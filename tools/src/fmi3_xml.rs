@@ -171,8 +171,8 @@ fn write(table: &[Variable], model: &Model, token: &str) -> io::Result<String> {
                             d.sort_unstable();
                             d
                         }
-                        (Causality::CalculatedParameter, Binding::Calculated(c)) => {
-                            params.iter().filter(|p| calculated_depends_on(c, p)).map(|p| p.vr).collect()
+                        (Causality::CalculatedParameter, Binding::Calculated(row, _)) => {
+                            params.iter().filter(|p| calculated_depends_on(row, p)).map(|p| p.vr).collect()
                         }
                         _ => continue,
                     };

@@ -2,7 +2,7 @@
 //! value-reference index and the GUID as static data) and `src/fmi/vr.rs` (one constant per
 //! value reference, for Rust callers).
 
-use kingpin::fmi::variables::{Binding, Calculated, VarType, Variable};
+use kingpin::fmi::variables::{Binding, VarType, Variable};
 
 pub const TABLE_PATH: &str = "src/fmi/table_gen.rs";
 pub const VR_PATH: &str = "src/fmi/vr.rs";
@@ -66,38 +66,9 @@ pub fn vr_source(table: &[Variable]) -> String {
     s
 }
 
-/// The Rust expression of a binding (the generated table names every variant in full).
+/// The Rust expression of a binding: its `Debug` text (a binding holds only indices).
 fn binding_expr(b: Binding) -> String {
-    let calc = |c: Calculated| match c {
-        Calculated::NaturalFrequency(i) => format!("Calculated::NaturalFrequency({i})"),
-        Calculated::F_stat => "Calculated::F_stat".into(),
-        Calculated::sigma_F => "Calculated::sigma_F".into(),
-        Calculated::F_max => "Calculated::F_max".into(),
-        Calculated::F_min => "Calculated::F_min".into(),
-        Calculated::DEL_dirlik => "Calculated::DEL_dirlik".into(),
-    };
-    match b {
-        Binding::Param(i) => format!("Binding::Param({i})"),
-        Binding::S_d0 => "Binding::S_d0".into(),
-        Binding::f_max => "Binding::f_max".into(),
-        Binding::df => "Binding::df".into(),
-        Binding::k_SN => "Binding::k_SN".into(),
-        Binding::N_ref => "Binding::N_ref".into(),
-        Binding::T_DEL => "Binding::T_DEL".into(),
-        Binding::RoadSource => "Binding::RoadSource".into(),
-        Binding::RoadClass => "Binding::RoadClass".into(),
-        Binding::Seed => "Binding::Seed".into(),
-        Binding::Mode => "Binding::Mode".into(),
-        Binding::RoadGenerator => "Binding::RoadGenerator".into(),
-        Binding::Input(i) => format!("Binding::Input({i})"),
-        Binding::Output(i) => format!("Binding::Output({i})"),
-        Binding::F_total => "Binding::F_total".into(),
-        Binding::Nonlinear(n) => format!("Binding::Nonlinear({n:?})"),
-        Binding::TireForce(i) => format!("Binding::TireForce({i})"),
-        Binding::BumpForce(i) => format!("Binding::BumpForce({i})"),
-        Binding::Contact(i) => format!("Binding::Contact({i})"),
-        Binding::Calculated(c) => format!("Binding::Calculated({})", calc(c)),
-    }
+    format!("Binding::{b:?}")
 }
 
 /// Dense index over 0..=max vr into `table`: `u16::MAX` where no variable has that reference.
@@ -130,7 +101,7 @@ pub fn table_source(table: &[Variable], guid: &str) -> String {
     );
     s.push_str(GENERATED);
     s.push_str(
-        "use super::variable::{Binding, Calculated, Causality, Initial, VarType, Variability, Variable};\n\
+        "use super::variable::{Binding, Causality, Initial, VarType, Variability, Variable};\n\
          use std::borrow::Cow;\n\n",
     );
     s.push_str(&format!("pub const GUID: &str = {guid:?};\n\n"));

@@ -6,9 +6,11 @@
 use super::log::{err, Error as FmiError, PreparedMessage, Result};
 use crate::fatigue::{SnOptions, SpectralDel};
 use crate::fmi::engine::Engine;
-use crate::fmi::variables::{defaults, Binding, Calculated, VarType, Variable};
+use crate::fmi::own::{CalcValues, FmuParams, Mode, RoadGenerator};
+use crate::fmi::variables::{Binding, VarType, Variable};
+use crate::model::nonlinear::NlField;
 use crate::model::params::Kind;
-use crate::model::{Nonlinear, Params, NQ, NZETA};
+use crate::model::{Nonlinear, Params, NZETA};
 use crate::prepared::PreparedModel;
 use crate::realize::{
     Amplitudes, GeneratedRoad, Playback, Realization, RealizeError, RealizeOptions, StreamingRoad,
@@ -23,37 +25,20 @@ use crate::spectral::{Spectral, SpectralOptions, C64};
 pub struct Config {
     /// `road.S_d0` holds the FMU setting: 0 means "from road_class".
     pub params: Params,
-    pub f_max: f64,
-    pub df: f64,
-    /// S-N exponent, reference cycle count and duration of DEL_dirlik.
-    pub k_SN: f64,
-    pub N_ref: f64,
-    pub T_DEL: f64,
-    pub road_source: i32,
-    pub road_class: i32,
-    pub seed: i32,
-    pub mode: i32,
-    pub road_generator: i32,
-    /// The nonlinear options of issue 12 (`c_reb` None: not set, it is c_i).
+    /// The FMU's own parameters (`own::FmuParams::FIELDS`).
+    pub fmu: FmuParams,
+    /// The nonlinear options (`c_reb` None: not set, it is c_i).
     pub nl: Nonlinear,
 }
 
+/// The parameters at their start values (S_d0 = 0: from road_class).
 impl Default for Config {
     fn default() -> Self {
         let mut params = Params::default();
         params.road.S_d0 = 0.0;
         Config {
             params,
-            f_max: defaults::F_MAX,
-            df: defaults::DF,
-            k_SN: defaults::K_SN,
-            N_ref: defaults::N_REF,
-            T_DEL: defaults::T_DEL,
-            road_source: defaults::ROAD_SOURCE,
-            road_class: defaults::ROAD_CLASS,
-            seed: defaults::SEED,
-            mode: defaults::MODE,
-            road_generator: defaults::ROAD_GENERATOR,
+            fmu: FmuParams::default(),
             nl: Nonlinear::default(),
         }
     }
@@ -64,10 +49,10 @@ impl Config {
     pub fn effective_params(&self) -> Result<Params> {
         let mut p = self.params;
         if p.road.S_d0 == 0.0 {
-            let class = IsoClass::from_index(self.road_class as i64).ok_or_else(|| {
+            let class = IsoClass::from_index(self.fmu.road_class as i64).ok_or_else(|| {
                 FmiError::new(format!(
                     "parameter road_class = {} must be 1..8 (A..H)",
-                    self.road_class
+                    self.fmu.road_class
                 ))
             })?;
             p.road.S_d0 = class.S_d0();
@@ -76,76 +61,48 @@ impl Config {
         Ok(p)
     }
 
-    pub fn real(&self, b: Binding) -> Option<f64> {
-        Some(match b {
+    /// The value of a parameter of any type as f64 (Booleans 0/1, Integers exact); None for a
+    /// variable that is not a parameter.
+    pub fn value(&self, v: &Variable) -> Option<f64> {
+        Some(match v.binding {
             Binding::Param(i) => (Params::FIELDS[i].get)(&self.params),
             Binding::S_d0 => self.params.road.S_d0,
-            Binding::f_max => self.f_max,
-            Binding::df => self.df,
-            Binding::k_SN => self.k_SN,
-            Binding::N_ref => self.N_ref,
-            Binding::T_DEL => self.T_DEL,
-            Binding::Nonlinear(n) if n != "tire_liftoff" => self.nl.get(n, &self.params).ok()?,
+            Binding::FmuParam(i) => (FmuParams::FIELDS[i].get)(&self.fmu),
+            Binding::Nonlinear(i) => Nonlinear::FIELDS[i].value(&self.nl, &self.params).as_f64(),
             _ => return None,
         })
-    }
-
-    pub fn boolean(&self, b: Binding) -> Option<bool> {
-        match b {
-            Binding::Nonlinear("tire_liftoff") => Some(self.nl.tire_liftoff),
-            _ => None,
-        }
-    }
-
-    /// The value of a parameter of any type as f64 (Booleans 0/1, Integers exact).
-    pub fn value(&self, v: &Variable) -> Option<f64> {
-        match v.ty {
-            VarType::Real => self.real(v.binding),
-            VarType::Integer => self.integer(v.binding).map(f64::from),
-            VarType::Boolean => self.boolean(v.binding).map(|b| b as u8 as f64),
-        }
     }
 
     /// Sets a nonlinear option after checking it (`Nonlinear::validate`, which names it: the
     /// other options were checked when they were set). A gap takes +inf ("no bump stop", its
     /// start value), never NaN; every other option must be finite.
-    fn set_nonlinear(&mut self, name: &'static str, x: f64) -> Result<()> {
-        let is_gap = name.starts_with("gap_");
-        if !(x.is_finite() || (is_gap && x == f64::INFINITY)) {
-            return err(if is_gap {
+    fn set_nonlinear(&mut self, f: &NlField, x: f64) -> Result<()> {
+        let name = f.name;
+        let gap = f.kind.admits_infinity();
+        if !(x.is_finite() || (gap && x == f64::INFINITY)) {
+            return err(if gap {
                 format!("parameter {name} = {x} must be a number >= 0 (INF = no bump stop)")
             } else {
                 format!("parameter {name} = {x} is not a finite number")
             });
         }
         let mut nl = self.nl;
-        nl.set(name, x)
+        f.set(&mut nl, x)
             .and_then(|()| nl.validate())
             .map_err(|e| FmiError::new(e.to_string()))?;
         self.nl = nl;
         Ok(())
     }
 
-    pub fn integer(&self, b: Binding) -> Option<i32> {
-        Some(match b {
-            Binding::RoadSource => self.road_source,
-            Binding::RoadClass => self.road_class,
-            Binding::Seed => self.seed,
-            Binding::Mode => self.mode,
-            Binding::RoadGenerator => self.road_generator,
-            _ => return None,
-        })
-    }
-
     /// Sets a parameter after checking the value on its own (cross-checks run at
     /// ExitInitializationMode); the error names the parameter.
     pub fn set(&mut self, v: &'static Variable, x: f64) -> Result<()> {
         let name: &'static str = &v.name;
-        if let Binding::Nonlinear(n) = v.binding {
+        if let Binding::Nonlinear(i) = v.binding {
             if v.ty == VarType::Boolean && x != 0.0 && x != 1.0 {
                 return err(format!("parameter {name} = {x} must be a Boolean (0 or 1)"));
             }
-            return self.set_nonlinear(n, x);
+            return self.set_nonlinear(&Nonlinear::FIELDS[i], x);
         }
         if !x.is_finite() {
             return err(format!("parameter {name} = {x} is not a finite number"));
@@ -173,17 +130,13 @@ impl Config {
                 ))
             }
             Binding::S_d0 => self.params.road.S_d0 = x,
-            // The FMU's own Real parameters are all of kind Positive (declared min 0).
-            Binding::f_max => self.f_max = kind(Kind::Positive).map(|()| x)?,
-            Binding::df => self.df = kind(Kind::Positive).map(|()| x)?,
-            Binding::k_SN => self.k_SN = kind(Kind::Positive).map(|()| x)?,
-            Binding::N_ref => self.N_ref = kind(Kind::Positive).map(|()| x)?,
-            Binding::T_DEL => self.T_DEL = kind(Kind::Positive).map(|()| x)?,
-            Binding::RoadSource => self.road_source = x as i32,
-            Binding::RoadClass => self.road_class = x as i32,
-            Binding::Seed => self.seed = x as i32,
-            Binding::Mode => self.mode = x as i32,
-            Binding::RoadGenerator => self.road_generator = x as i32,
+            Binding::FmuParam(i) => {
+                let f = &FmuParams::FIELDS[i];
+                if let Some(k) = f.kind {
+                    kind(k)?;
+                }
+                (f.set)(&mut self.fmu, x);
+            }
             _ => return err(format!("{name} is not a parameter")),
         }
         Ok(())
@@ -207,14 +160,14 @@ pub struct Experiment {
 /// does not repeat within the run.
 pub fn realize_options(cfg: &Config, exp: &Experiment) -> RealizeOptions {
     let df = match exp.t_stop {
-        Some(stop) if (stop - exp.t_start) * cfg.df > 1.0 => 1.0 / (stop - exp.t_start),
-        _ => cfg.df,
+        Some(stop) if (stop - exp.t_start) * cfg.fmu.df > 1.0 => 1.0 / (stop - exp.t_start),
+        _ => cfg.fmu.df,
     };
     RealizeOptions {
-        f_max: cfg.f_max,
+        f_max: cfg.fmu.f_max,
         df,
         // `seed` is declared with min 0, so the cast keeps its value.
-        seed: cfg.seed.max(0) as u64,
+        seed: cfg.fmu.seed.max(0) as u64,
         amplitudes: Amplitudes::Deterministic,
     }
 }
@@ -250,12 +203,12 @@ pub fn road_profile(
     let model = &prepared.model;
     let opts = realize_options(cfg, exp);
     let gen = |e: RealizeError| FmiError::new(format!("road generator: {e}"));
-    match cfg.road_generator {
-        1 => Ok((
+    match cfg.fmu.road_generator {
+        RoadGenerator::Streaming => Ok((
             Box::new(StreamingRoad::new(&model.params, &opts).map_err(gen)?),
             None,
         )),
-        2 => {
+        RoadGenerator::Periodic => {
             check_periodic_memory("road_generator = 2", NZETA, &opts, exp)?;
             let road = Realization::from_prepared(prepared, &opts)
                 .and_then(|r| GeneratedRoad::from_realization(&r))
@@ -263,60 +216,64 @@ pub fn road_profile(
             let period = road.period();
             Ok((Box::new(road), Some(period)))
         }
-        other => err(format!("parameter road_generator = {other} must be 1 or 2")),
     }
 }
 
 /// Builds the engine for the configured mode and road source.
 pub fn build_engine(cfg: &Config, prepared: &PreparedModel, exp: &Experiment) -> Result<Engine> {
-    let model = &prepared.model;
-    match cfg.mode {
-        1 => {}
-        2 => {
-            // The playback is the linear model's: a nonlinear option cannot be played back.
-            let active = cfg.nl.active_options(&model.params);
-            if !active.is_empty() {
-                return err(format!(
-                    "parameter mode = 2 (spectral IDFT playback) is the linear model and refuses the nonlinear option{} {} (use mode = 1, which integrates the nonlinear model, or switch the option off)",
-                    if active.len() > 1 { "s" } else { "" },
-                    active.join(", ")
-                ));
-            }
-            // The spectral realization is of the generated road: an external road has no
-            // spectrum to play back.
-            if cfg.road_source != 3 {
-                return err(format!(
-                    "parameter mode = 2 (spectral IDFT playback) needs road_source = 3 (internal generator), not {}",
-                    cfg.road_source
-                ));
-            }
-            let opts = realize_options(cfg, exp);
-            check_periodic_memory("mode = 2", model.outputs.len(), &opts, exp)?;
-            let playback = Realization::from_prepared(prepared, &opts)
-                .and_then(|r| Playback::from_realization(&r))
-                .map_err(|e| FmiError::new(format!("road generator: {e}")))?;
-            return Ok(Engine::spectral(playback, model, exp.t_start));
-        }
-        other => return err(format!("parameter mode = {other} must be 1 or 2")),
+    match cfg.fmu.mode {
+        Mode::TimeDomain => time_domain_engine(cfg, prepared, exp),
+        Mode::Spectral => spectral_engine(cfg, prepared, exp),
     }
-    let (source, profile, period) = match cfg.road_source {
-        1 => (RoadSource::SixInputs, None, None),
-        2 => (RoadSource::FrontAxleDelayed, None, None),
-        3 => {
+}
+
+/// Mode 1: the integrator of the model (nonlinear when an option is on) on the road source.
+fn time_domain_engine(cfg: &Config, prepared: &PreparedModel, exp: &Experiment) -> Result<Engine> {
+    let source = cfg.fmu.road_source;
+    let (profile, period) = match source {
+        RoadSource::SixInputs | RoadSource::FrontAxleDelayed => (None, None),
+        RoadSource::Generated => {
             let (profile, period) = road_profile(cfg, prepared, exp)?;
-            (RoadSource::Generated, Some(profile), period)
+            (Some(profile), period)
         }
-        other => return err(format!("parameter road_source = {other} must be 1, 2 or 3")),
     };
     Simulator::new_prepared_nonlinear(prepared, source, profile, exp.t_start, &cfg.nl)
         .map(|sim| Engine::time_domain(sim, period))
         .map_err(|e| FmiError::new(e.to_string()))
 }
 
+/// Mode 2: the playback of the spectral realizations of the generated road.
+fn spectral_engine(cfg: &Config, prepared: &PreparedModel, exp: &Experiment) -> Result<Engine> {
+    let model = &prepared.model;
+    // The playback is the linear model's: a nonlinear option cannot be played back.
+    let active = cfg.nl.active_options(&model.params);
+    if !active.is_empty() {
+        return err(format!(
+            "parameter mode = 2 (spectral IDFT playback) is the linear model and refuses the nonlinear option{} {} (use mode = 1, which integrates the nonlinear model, or switch the option off)",
+            if active.len() > 1 { "s" } else { "" },
+            active.join(", ")
+        ));
+    }
+    // The spectral realization is of the generated road: an external road has no spectrum to
+    // play back.
+    if cfg.fmu.road_source != RoadSource::Generated {
+        return err(format!(
+            "parameter mode = 2 (spectral IDFT playback) needs road_source = 3 (internal generator), not {}",
+            cfg.fmu.road_source.code()
+        ));
+    }
+    let opts = realize_options(cfg, exp);
+    check_periodic_memory("mode = 2", model.outputs.len(), &opts, exp)?;
+    let playback = Realization::from_prepared(prepared, &opts)
+        .and_then(|r| Playback::from_realization(&r))
+        .map_err(|e| FmiError::new(format!("road generator: {e}")))?;
+    Ok(Engine::spectral(playback, model, exp.t_start))
+}
+
 /// The warning logged once when a periodic road starts to repeat.
 pub fn wrap_warning(engine: &Engine, cfg: &Config) -> Option<PreparedMessage> {
     let period = engine.period()?;
-    let what = if cfg.mode == 2 {
+    let what = if cfg.fmu.mode == Mode::Spectral {
         "mode 2 (spectral playback)"
     } else {
         "road_generator 2 (periodic road)"
@@ -329,21 +286,13 @@ pub fn wrap_warning(engine: &Engine, cfg: &Config) -> Option<PreparedMessage> {
     ))
 }
 
-/// Calculated parameters from the core.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CalcValues {
-    pub f: [f64; NQ],
-    pub F_stat: f64,
-    pub sigma_F: f64,
-    pub DEL_dirlik: f64,
-}
-
 impl CalcValues {
+    /// The calculated parameters of the parameter set (`own::CALCULATED` reads them).
     pub fn compute(cfg: &Config, prepared: &PreparedModel) -> Result<CalcValues> {
         let model = &prepared.model;
         let p = &model.params;
         let opts = SpectralOptions {
-            f_max: cfg.f_max,
+            f_max: cfg.fmu.f_max,
             ..SpectralOptions::default()
         };
         let spectral = Spectral::from_prepared(prepared, opts).map_err(|e| FmiError::new(e.to_string()))?;
@@ -365,23 +314,12 @@ impl CalcValues {
     fn del_dirlik(cfg: &Config, spectral: &Spectral) -> f64 {
         let p = &spectral.model.params;
         let sn = SnOptions {
-            k: cfg.k_SN,
-            n_ref: cfg.N_ref,
+            k: cfg.fmu.k_SN,
+            n_ref: cfg.fmu.N_ref,
         };
         spectral
             .fatigue_moments(&p.road, p.v)
-            .and_then(|m| SpectralDel::new(&m, sn, cfg.T_DEL))
+            .and_then(|m| SpectralDel::new(&m, sn, cfg.fmu.T_DEL))
             .map_or(f64::NAN, |d| d.del_dirlik())
-    }
-
-    pub fn get(&self, c: Calculated) -> f64 {
-        match c {
-            Calculated::NaturalFrequency(i) => self.f[i],
-            Calculated::F_stat => self.F_stat,
-            Calculated::sigma_F => self.sigma_F,
-            Calculated::F_max => self.F_stat + 3.0 * self.sigma_F,
-            Calculated::F_min => self.F_stat - 3.0 * self.sigma_F,
-            Calculated::DEL_dirlik => self.DEL_dirlik,
-        }
     }
 }

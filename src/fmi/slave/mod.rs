@@ -9,12 +9,14 @@
 pub mod config;
 pub mod log;
 
-pub use config::{build_engine, road_profile, CalcValues, Config, Experiment, MAX_PERIODIC_BYTES};
+pub use super::own::CalcValues;
+pub use config::{build_engine, road_profile, Config, Experiment, MAX_PERIODIC_BYTES};
 pub use log::{Error, Log, LogSink, PreparedMessage, Result, Status};
 
 use super::engine::Engine;
+use super::own;
 use super::variables::{self, Binding, Causality, VarType, Variable};
-use crate::model::{F_INDEX, NZETA};
+use crate::model::{Model, Nonlinear, F_INDEX, NZETA};
 use crate::prepared::PreparedModel;
 use crate::sim::hold::all_finite;
 use crate::sim::{step_refusal, Hold, SimError};
@@ -311,8 +313,9 @@ impl Slave {
     /// bump-stop gap, whose +inf is its value "no stop" (the start value `INF`).
     fn value(&mut self, v: &Variable) -> Result<f64> {
         let x = self.raw_value(v)?;
-        let gap = matches!(v.binding, Binding::Nonlinear(n) if n.starts_with("gap_"));
-        if !(x.is_finite() || (gap && x == f64::INFINITY)) {
+        let inf_ok =
+            matches!(v.binding, Binding::Nonlinear(i) if Nonlinear::FIELDS[i].kind.admits_infinity());
+        if !(x.is_finite() || (inf_ok && x == f64::INFINITY)) {
             return err(format!(
                 "{} = {x} is not finite: the parameters are numerically out of range",
                 v.name
@@ -325,16 +328,20 @@ impl Slave {
         Ok(match v.binding {
             Binding::Input(k) => self.inputs().zeta[k],
             Binding::Output(i) => self.engine()?.output(i),
-            Binding::F_total => {
-                let F = self.engine()?.output(F_INDEX);
-                self.prepared()?.model.model.statics.F_stat + F
+            Binding::FmuOutput(row, k) => {
+                let (engine, model) = self.engine_and_model()?;
+                (own::OUTPUTS[row].get)(engine, model, k)
             }
-            Binding::Calculated(c) => self.calc()?.get(c),
-            Binding::TireForce(k) => self.engine()?.contact_forces().N[k],
-            Binding::BumpForce(k) => self.engine()?.contact_forces().B[k],
-            Binding::Contact(k) => self.engine()?.contact_forces().contact[k] as u8 as f64,
-            _ => self.cfg.value(v).expect("a parameter binding of its type"),
+            Binding::Calculated(row, k) => (own::CALCULATED[row].get)(&self.calc()?, k),
+            _ => self.cfg.value(v).expect("a parameter binding"),
         })
+    }
+
+    /// The engine (built on first use) and the model it runs.
+    fn engine_and_model(&mut self) -> Result<(&Engine, &Model)> {
+        self.engine()?;
+        let p = self.prepared.as_ref().expect("built with the engine");
+        Ok((p.engine.as_deref().expect("built above"), &p.model.model))
     }
 
     /// Boolean values; an error names the variable it failed on.
