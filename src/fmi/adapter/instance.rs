@@ -80,7 +80,7 @@ impl<E: Standard> Instance<E> {
     /// Stays in InitializationMode on error so that the parameter can be corrected.
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
         self.slave.exit_initialization_mode()?;
-        self.state = E::STEPPING;
+        self.state = E::AFTER_INITIALIZATION;
         Ok(())
     }
 

@@ -25,8 +25,9 @@ pub trait Standard: 'static {
 
     const INSTANTIATED: Self::State;
     const INITIALIZATION_MODE: Self::State;
-    /// Where ExitInitializationMode leads: the state that steps.
-    const STEPPING: Self::State;
+    /// Where ExitInitializationMode leads: Co-Simulation's step state (FMI 2 StepComplete,
+    /// FMI 3 StepMode); a Model Exchange edition's Event Mode.
+    const AFTER_INITIALIZATION: Self::State;
     const TERMINATED: Self::State;
     /// Where a refused call leaves the instance: unchanged (`None`) or in this state.
     const AFTER_ERROR: Option<Self::State>;

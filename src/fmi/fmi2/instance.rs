@@ -32,7 +32,7 @@ impl Standard for Fmi2 {
     const NEW_LOG: fn(Box<dyn LogSink>, bool) -> Log = Log::new;
     const INSTANTIATED: State = State::Instantiated;
     const INITIALIZATION_MODE: State = State::InitializationMode;
-    const STEPPING: State = State::StepComplete;
+    const AFTER_INITIALIZATION: State = State::StepComplete;
     const TERMINATED: State = State::Terminated;
     const AFTER_ERROR: Option<State> = None;
     const AFTER_FAILURE: Option<State> = Some(State::Error);

@@ -27,7 +27,7 @@ impl Standard for Fmi3 {
     const INSTANTIATED: State = State::Instantiated;
     const INITIALIZATION_MODE: State = State::InitializationMode;
     /// No event mode: ExitInitializationMode goes to Step Mode.
-    const STEPPING: State = State::StepMode;
+    const AFTER_INITIALIZATION: State = State::StepMode;
     const TERMINATED: State = State::Terminated;
     const AFTER_ERROR: Option<State> = Some(State::Terminated);
     /// Every error moves to Terminated already.

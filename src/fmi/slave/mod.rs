@@ -569,22 +569,13 @@ impl Slave {
         Ok(())
     }
 
-    /// The step from t_c over h. Allocates nothing on success. Warning: a periodic road
-    /// started to repeat in this step (logged once). An error with `failed` set means the
-    /// integration failed and the instance cannot go on.
+    /// Co-Simulation's step from the master's communication point t_c over h: t_c must be the
+    /// FMU's time ([`Slave::check_communication_point`]), the engine advances by h, and the
+    /// FMU's time becomes t_c + h (the master's clock). Allocates nothing on success. Warning:
+    /// a periodic road started to repeat in this step (logged once). An error with `failed`
+    /// set means the integration failed and the instance cannot go on.
     pub fn do_step(&mut self, t_c: f64, h: f64) -> Result<Status> {
-        let tol = time_tolerance(self.time);
-        if !t_c.is_finite() || (t_c - self.time).abs() > tol {
-            return err(format!(
-                "currentCommunicationPoint = {t_c} does not match the FMU time {} (tolerance {tol:e} s)",
-                self.time
-            ));
-        }
-        // The step checks on the master's communication point: the FMU's time becomes t_c + h,
-        // which must move even where the integrator's own time (within the tolerance) would.
-        if let Err(e) = step_refusal(t_c, h) {
-            return err(e.to_string());
-        }
+        self.check_communication_point(t_c, h)?;
         let Some(p) = self.prepared.as_mut() else {
             return err("no integrator (internal error)".into());
         };
@@ -620,6 +611,22 @@ impl Slave {
         self.time = t_c + h;
         self.last_step = status;
         Ok(status)
+    }
+
+    /// Co-Simulation's rule for a step: t_c is the FMU's time (within the rounding of a master
+    /// that accumulates t += h), and the step is one the engine can take from t_c. The checks
+    /// are on the master's communication point: the FMU's time becomes t_c + h, which must
+    /// move even where the integrator's own time (within the tolerance) would.
+    #[inline]
+    fn check_communication_point(&self, t_c: f64, h: f64) -> Result<()> {
+        let tol = time_tolerance(self.time);
+        if !t_c.is_finite() || (t_c - self.time).abs() > tol {
+            return err(format!(
+                "currentCommunicationPoint = {t_c} does not match the FMU time {} (tolerance {tol:e} s)",
+                self.time
+            ));
+        }
+        step_refusal(t_c, h).or_else(|e| err(e.to_string()))
     }
 
     pub fn time(&self) -> f64 {
