@@ -40,8 +40,8 @@ pub mod group {
         first: 100,
         end: 200,
     };
-    /// Outputs the FMU adds: F_total = 200; N_1..N_6 = 201..206, B_1..B_6 = 207..212 (Real),
-    /// contact_1..contact_6 = 213..218 (Boolean).
+    /// Outputs the FMU adds, the rows of `fmi::own::OUTPUTS`: F_total = 200, N_1 = 201, ...
+    /// (modelDescription/value_references.txt holds each).
     pub const FMU_OUTPUT: Group = Group {
         name: "outputs of the FMU",
         first: 200,
