@@ -7,7 +7,7 @@
 
 /* The modelIdentifier (binary name) and the GUID that fmi2Instantiate expects. */
 #define KINGPIN_MODEL_IDENTIFIER "TractorSemitrailer"
-#define KINGPIN_GUID "{b3373ce2-df03-195d-f665-4aeb7053f542}"
+#define KINGPIN_GUID "{25fc135b-b76a-e2ad-ad05-79e74bb894c8}"
 
 /* zeta_1 (input, Real) [m]: Road height under axle 1, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only) */
 #define KINGPIN_VR_zeta_1 1
@@ -218,6 +218,9 @@
 
 /* contact_6 (output, Boolean): Tire 6 is on the ground (N_6 > 0); always true without tire_liftoff (the linear tire cannot lift off) */
 #define KINGPIN_VR_contact_6 218
+
+/* lifted_any (output, Boolean): Some tire is off the ground: not every contact_i is true (with tire_liftoff: some N_i <= 0); always false without tire_liftoff and in mode 2 (the linear tire cannot lift off) */
+#define KINGPIN_VR_lifted_any 219
 
 /* f_1 (calculatedParameter, Real) [Hz]: Undamped natural frequency number 1 (ascending), eqs. (71)-(73) */
 #define KINGPIN_VR_f_1 301

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TractorSemitrailer" guid="{b3373ce2-df03-195d-f665-4aeb7053f542}" description="Tractor-semitrailer, 9-DOF pitch-plane model: road roughness to the dynamic vertical kingpin force F" version="0.1.0" generationTool="kingpin 0.1.0 (fmu-gen, tools/src/fmi2_xml.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TractorSemitrailer" guid="{25fc135b-b76a-e2ad-ad05-79e74bb894c8}" description="Tractor-semitrailer, 9-DOF pitch-plane model: road roughness to the dynamic vertical kingpin force F" version="0.1.0" generationTool="kingpin 0.1.0 (fmu-gen, tools/src/fmi2_xml.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TractorSemitrailer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -333,427 +333,431 @@
     <ScalarVariable name="contact_6" valueReference="218" description="Tire 6 is on the ground (N_6 &gt; 0); always true without tire_liftoff (the linear tire cannot lift off)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 71, vr 301 -->
+    <!-- index 71, vr 219 -->
+    <ScalarVariable name="lifted_any" valueReference="219" description="Some tire is off the ground: not every contact_i is true (with tire_liftoff: some N_i &lt;= 0); always false without tire_liftoff and in mode 2 (the linear tire cannot lift off)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 72, vr 301 -->
     <ScalarVariable name="f_1" valueReference="301" description="Undamped natural frequency number 1 (ascending), eqs. (71)-(73)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 72, vr 302 -->
+    <!-- index 73, vr 302 -->
     <ScalarVariable name="f_2" valueReference="302" description="Undamped natural frequency number 2 (ascending), eqs. (71)-(73)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 73, vr 303 -->
+    <!-- index 74, vr 303 -->
     <ScalarVariable name="f_3" valueReference="303" description="Undamped natural frequency number 3 (ascending), eqs. (71)-(73)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 74, vr 304 -->
+    <!-- index 75, vr 304 -->
     <ScalarVariable name="f_4" valueReference="304" description="Undamped natural frequency number 4 (ascending), eqs. (71)-(73)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 75, vr 305 -->
+    <!-- index 76, vr 305 -->
     <ScalarVariable name="f_5" valueReference="305" description="Undamped natural frequency number 5 (ascending), eqs. (71)-(73)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 76, vr 306 -->
+    <!-- index 77, vr 306 -->
     <ScalarVariable name="f_6" valueReference="306" description="Undamped natural frequency number 6 (ascending), eqs. (71)-(73)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 77, vr 307 -->
+    <!-- index 78, vr 307 -->
     <ScalarVariable name="f_7" valueReference="307" description="Undamped natural frequency number 7 (ascending), eqs. (71)-(73)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 78, vr 308 -->
+    <!-- index 79, vr 308 -->
     <ScalarVariable name="f_8" valueReference="308" description="Undamped natural frequency number 8 (ascending), eqs. (71)-(73)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 79, vr 309 -->
+    <!-- index 80, vr 309 -->
     <ScalarVariable name="f_9" valueReference="309" description="Undamped natural frequency number 9 (ascending), eqs. (71)-(73)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 80, vr 310 -->
+    <!-- index 81, vr 310 -->
     <ScalarVariable name="F_stat" valueReference="310" description="Static load of the fifth wheel on the semitrailer, positive up" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 81, vr 311 -->
+    <!-- index 82, vr 311 -->
     <ScalarVariable name="sigma_F" valueReference="311" description="Standard deviation of F from the spectral analysis for the current v and road, eq. (68)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 82, vr 312 -->
+    <!-- index 83, vr 312 -->
     <ScalarVariable name="F_max" valueReference="312" description="F_stat + 3 sigma_F, eq. (70)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 83, vr 313 -->
+    <!-- index 84, vr 313 -->
     <ScalarVariable name="F_min" valueReference="313" description="F_stat - 3 sigma_F, eq. (70)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 84, vr 314 -->
+    <!-- index 85, vr 314 -->
     <ScalarVariable name="DEL_dirlik" valueReference="314" description="Damage-equivalent load range (Dirlik 1985) of F for the current v and road: (sum n dF^k / N_ref)^(1/k) with k = k_SN over the cycles of T_DEL (docs/fatigue.md)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 85, vr 1000 -->
+    <!-- index 86, vr 1000 -->
     <ScalarVariable name="m_S" valueReference="1000" description="Tractor body mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="5470" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 86, vr 1001 -->
+    <!-- index 87, vr 1001 -->
     <ScalarVariable name="m_T" valueReference="1001" description="Semitrailer body mass" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="25035" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 87, vr 1002 -->
+    <!-- index 88, vr 1002 -->
     <ScalarVariable name="I_S" valueReference="1002" description="Tractor body pitch moment of inertia about S" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="10500" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 88, vr 1003 -->
+    <!-- index 89, vr 1003 -->
     <ScalarVariable name="I_T" valueReference="1003" description="Semitrailer body pitch moment of inertia about T" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="244800" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 89, vr 1004 -->
+    <!-- index 90, vr 1004 -->
     <ScalarVariable name="m_11" valueReference="1004" description="Unsprung mass of tractor axle 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="430" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 90, vr 1005 -->
+    <!-- index 91, vr 1005 -->
     <ScalarVariable name="m_12" valueReference="1005" description="Unsprung mass of tractor axle 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="1100" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 91, vr 1006 -->
+    <!-- index 92, vr 1006 -->
     <ScalarVariable name="m_13" valueReference="1006" description="Unsprung mass of tractor axle 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="1100" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 92, vr 1007 -->
+    <!-- index 93, vr 1007 -->
     <ScalarVariable name="m_14" valueReference="1007" description="Unsprung mass of semitrailer axle 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="600" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 93, vr 1008 -->
+    <!-- index 94, vr 1008 -->
     <ScalarVariable name="m_15" valueReference="1008" description="Unsprung mass of semitrailer axle 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="600" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 94, vr 1009 -->
+    <!-- index 95, vr 1009 -->
     <ScalarVariable name="m_16" valueReference="1009" description="Unsprung mass of semitrailer axle 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="600" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 95, vr 1010 -->
+    <!-- index 96, vr 1010 -->
     <ScalarVariable name="k_1" valueReference="1010" description="Suspension stiffness, axle 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="411800" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 96, vr 1011 -->
+    <!-- index 97, vr 1011 -->
     <ScalarVariable name="k_2" valueReference="1011" description="Suspension stiffness, axle 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="715550" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 97, vr 1012 -->
+    <!-- index 98, vr 1012 -->
     <ScalarVariable name="k_3" valueReference="1012" description="Suspension stiffness, axle 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="715550" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 98, vr 1013 -->
+    <!-- index 99, vr 1013 -->
     <ScalarVariable name="k_4" valueReference="1013" description="Suspension stiffness, axle 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="385140" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 99, vr 1014 -->
+    <!-- index 100, vr 1014 -->
     <ScalarVariable name="k_5" valueReference="1014" description="Suspension stiffness, axle 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="385140" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 100, vr 1015 -->
+    <!-- index 101, vr 1015 -->
     <ScalarVariable name="k_6" valueReference="1015" description="Suspension stiffness, axle 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="385140" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 101, vr 1016 -->
+    <!-- index 102, vr 1016 -->
     <ScalarVariable name="k_11" valueReference="1016" description="Tire radial stiffness, axle 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="2140000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 102, vr 1017 -->
+    <!-- index 103, vr 1017 -->
     <ScalarVariable name="k_12" valueReference="1017" description="Tire radial stiffness, axle 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="4542000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 103, vr 1018 -->
+    <!-- index 104, vr 1018 -->
     <ScalarVariable name="k_13" valueReference="1018" description="Tire radial stiffness, axle 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="4542000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 104, vr 1019 -->
+    <!-- index 105, vr 1019 -->
     <ScalarVariable name="k_14" valueReference="1019" description="Tire radial stiffness, axle 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="2500000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 105, vr 1020 -->
+    <!-- index 106, vr 1020 -->
     <ScalarVariable name="k_15" valueReference="1020" description="Tire radial stiffness, axle 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="2500000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 106, vr 1021 -->
+    <!-- index 107, vr 1021 -->
     <ScalarVariable name="k_16" valueReference="1021" description="Tire radial stiffness, axle 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="2500000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 107, vr 1022 -->
+    <!-- index 108, vr 1022 -->
     <ScalarVariable name="c_1" valueReference="1022" description="Suspension damping, axle 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="23225" min="0"/>
     </ScalarVariable>
-    <!-- index 108, vr 1023 -->
+    <!-- index 109, vr 1023 -->
     <ScalarVariable name="c_2" valueReference="1023" description="Suspension damping, axle 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="52560" min="0"/>
     </ScalarVariable>
-    <!-- index 109, vr 1024 -->
+    <!-- index 110, vr 1024 -->
     <ScalarVariable name="c_3" valueReference="1024" description="Suspension damping, axle 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="52560" min="0"/>
     </ScalarVariable>
-    <!-- index 110, vr 1025 -->
+    <!-- index 111, vr 1025 -->
     <ScalarVariable name="c_4" valueReference="1025" description="Suspension damping, axle 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="43440" min="0"/>
     </ScalarVariable>
-    <!-- index 111, vr 1026 -->
+    <!-- index 112, vr 1026 -->
     <ScalarVariable name="c_5" valueReference="1026" description="Suspension damping, axle 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="43440" min="0"/>
     </ScalarVariable>
-    <!-- index 112, vr 1027 -->
+    <!-- index 113, vr 1027 -->
     <ScalarVariable name="c_6" valueReference="1027" description="Suspension damping, axle 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="43440" min="0"/>
     </ScalarVariable>
-    <!-- index 113, vr 1028 -->
+    <!-- index 114, vr 1028 -->
     <ScalarVariable name="c_11" valueReference="1028" description="Tire radial damping, axle 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="1000" min="0"/>
     </ScalarVariable>
-    <!-- index 114, vr 1029 -->
+    <!-- index 115, vr 1029 -->
     <ScalarVariable name="c_12" valueReference="1029" description="Tire radial damping, axle 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="1800" min="0"/>
     </ScalarVariable>
-    <!-- index 115, vr 1030 -->
+    <!-- index 116, vr 1030 -->
     <ScalarVariable name="c_13" valueReference="1030" description="Tire radial damping, axle 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="1800" min="0"/>
     </ScalarVariable>
-    <!-- index 116, vr 1031 -->
+    <!-- index 117, vr 1031 -->
     <ScalarVariable name="c_14" valueReference="1031" description="Tire radial damping, axle 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="1200" min="0"/>
     </ScalarVariable>
-    <!-- index 117, vr 1032 -->
+    <!-- index 118, vr 1032 -->
     <ScalarVariable name="c_15" valueReference="1032" description="Tire radial damping, axle 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="1200" min="0"/>
     </ScalarVariable>
-    <!-- index 118, vr 1033 -->
+    <!-- index 119, vr 1033 -->
     <ScalarVariable name="c_16" valueReference="1033" description="Tire radial damping, axle 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="1200" min="0"/>
     </ScalarVariable>
-    <!-- index 119, vr 1034 -->
+    <!-- index 120, vr 1034 -->
     <ScalarVariable name="L_1S" valueReference="1034" description="Horizontal distance from point 1 (axle 1) to S" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.502"/>
     </ScalarVariable>
-    <!-- index 120, vr 1035 -->
+    <!-- index 121, vr 1035 -->
     <ScalarVariable name="L_S2" valueReference="1035" description="Horizontal distance from S to point 2 (axle 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.798"/>
     </ScalarVariable>
-    <!-- index 121, vr 1036 -->
+    <!-- index 122, vr 1036 -->
     <ScalarVariable name="L_23" valueReference="1036" description="Horizontal distance from point 2 to point 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.35"/>
     </ScalarVariable>
-    <!-- index 122, vr 1037 -->
+    <!-- index 123, vr 1037 -->
     <ScalarVariable name="L_SB" valueReference="1037" description="Horizontal distance from S to the kingpin B" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="2.473"/>
     </ScalarVariable>
-    <!-- index 123, vr 1038 -->
+    <!-- index 124, vr 1038 -->
     <ScalarVariable name="L_B4" valueReference="1038" description="Horizontal distance from B to point 4 (axle 4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="4.89"/>
     </ScalarVariable>
-    <!-- index 124, vr 1039 -->
+    <!-- index 125, vr 1039 -->
     <ScalarVariable name="L_4T" valueReference="1039" description="Horizontal distance from point 4 to T (negative: T is ahead of axle 4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-1.047"/>
     </ScalarVariable>
-    <!-- index 125, vr 1040 -->
+    <!-- index 126, vr 1040 -->
     <ScalarVariable name="L_T5" valueReference="1040" description="Horizontal distance from T to point 5 (axle 5)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="2.357"/>
     </ScalarVariable>
-    <!-- index 126, vr 1041 -->
+    <!-- index 127, vr 1041 -->
     <ScalarVariable name="L_56" valueReference="1041" description="Horizontal distance from point 5 to point 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1.31"/>
     </ScalarVariable>
-    <!-- index 127, vr 1042 -->
+    <!-- index 128, vr 1042 -->
     <ScalarVariable name="v" valueReference="1042" description="Forward speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" start="20" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 128, vr 1043 -->
+    <!-- index 129, vr 1043 -->
     <ScalarVariable name="l_op" valueReference="1043" description="Half-length of the tire footprint, eq. (64)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.125" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 129, vr 1044 -->
+    <!-- index 130, vr 1044 -->
     <ScalarVariable name="g" valueReference="1044" description="Gravitational acceleration (static load F_stat only)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 130, vr 1045 -->
+    <!-- index 131, vr 1045 -->
     <ScalarVariable name="S_d0" valueReference="1045" description="Road PSD S_d(Omega_0), eq. (63); default ISO 8608 class C; 0 = take it from road_class (4^(k-1)e-6 m3/rad)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/rad" start="0" min="0"/>
     </ScalarVariable>
-    <!-- index 131, vr 1046 -->
+    <!-- index 132, vr 1046 -->
     <ScalarVariable name="Omega_0" valueReference="1046" description="Reference angular spatial frequency" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/m" start="1" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 132, vr 1047 -->
+    <!-- index 133, vr 1047 -->
     <ScalarVariable name="w" valueReference="1047" description="Road waviness exponent" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="2"/>
     </ScalarVariable>
-    <!-- index 133, vr 1048 -->
+    <!-- index 134, vr 1048 -->
     <ScalarVariable name="L_min" valueReference="1048" description="Shortest road wavelength" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.1" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 134, vr 1049 -->
+    <!-- index 135, vr 1049 -->
     <ScalarVariable name="L_max" valueReference="1049" description="Longest road wavelength" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="100" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 135, vr 1100 -->
+    <!-- index 136, vr 1100 -->
     <ScalarVariable name="f_max" valueReference="1100" description="Upper frequency of the spectral band for sigma_F and the road generator" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" start="20" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 136, vr 1101 -->
+    <!-- index 137, vr 1101 -->
     <ScalarVariable name="df" valueReference="1101" description="Line spacing of the periodic road realization (road_source 3 with mode 2 or road_generator 2); it repeats after 1/df, refined to 1/(stopTime - startTime) when that is longer" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" start="0.01951219512195122" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 137, vr 1102 -->
+    <!-- index 138, vr 1102 -->
     <ScalarVariable name="k_SN" valueReference="1102" description="S-N exponent k of N dF^k = C (ranges) for DEL_dirlik" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="5" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 138, vr 1103 -->
+    <!-- index 139, vr 1103 -->
     <ScalarVariable name="N_ref" valueReference="1103" description="Reference cycle count of DEL_dirlik (the DEL does that damage in N_ref cycles)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1000000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 139, vr 1104 -->
+    <!-- index 140, vr 1104 -->
     <ScalarVariable name="T_DEL" valueReference="1104" description="Duration whose cycles DEL_dirlik counts" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="3600" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 140, vr 1105 -->
+    <!-- index 141, vr 1105 -->
     <ScalarVariable name="gap_c_1" valueReference="1105" description="Compression gap to the bump stop from the static position (INF, the default: none), suspension 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="INF" min="0"/>
     </ScalarVariable>
-    <!-- index 141, vr 1106 -->
+    <!-- index 142, vr 1106 -->
     <ScalarVariable name="gap_c_2" valueReference="1106" description="Compression gap to the bump stop from the static position (INF, the default: none), suspension 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="INF" min="0"/>
     </ScalarVariable>
-    <!-- index 142, vr 1107 -->
+    <!-- index 143, vr 1107 -->
     <ScalarVariable name="gap_c_3" valueReference="1107" description="Compression gap to the bump stop from the static position (INF, the default: none), suspension 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="INF" min="0"/>
     </ScalarVariable>
-    <!-- index 143, vr 1108 -->
+    <!-- index 144, vr 1108 -->
     <ScalarVariable name="gap_c_4" valueReference="1108" description="Compression gap to the bump stop from the static position (INF, the default: none), suspension 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="INF" min="0"/>
     </ScalarVariable>
-    <!-- index 144, vr 1109 -->
+    <!-- index 145, vr 1109 -->
     <ScalarVariable name="gap_c_5" valueReference="1109" description="Compression gap to the bump stop from the static position (INF, the default: none), suspension 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="INF" min="0"/>
     </ScalarVariable>
-    <!-- index 145, vr 1110 -->
+    <!-- index 146, vr 1110 -->
     <ScalarVariable name="gap_c_6" valueReference="1110" description="Compression gap to the bump stop from the static position (INF, the default: none), suspension 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="INF" min="0"/>
     </ScalarVariable>
-    <!-- index 146, vr 1111 -->
+    <!-- index 147, vr 1111 -->
     <ScalarVariable name="gap_r_1" valueReference="1111" description="Rebound gap to the rebound stop from the static position (INF, the default: none), suspension 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="INF" min="0"/>
     </ScalarVariable>
-    <!-- index 147, vr 1112 -->
+    <!-- index 148, vr 1112 -->
     <ScalarVariable name="gap_r_2" valueReference="1112" description="Rebound gap to the rebound stop from the static position (INF, the default: none), suspension 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="INF" min="0"/>
     </ScalarVariable>
-    <!-- index 148, vr 1113 -->
+    <!-- index 149, vr 1113 -->
     <ScalarVariable name="gap_r_3" valueReference="1113" description="Rebound gap to the rebound stop from the static position (INF, the default: none), suspension 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="INF" min="0"/>
     </ScalarVariable>
-    <!-- index 149, vr 1114 -->
+    <!-- index 150, vr 1114 -->
     <ScalarVariable name="gap_r_4" valueReference="1114" description="Rebound gap to the rebound stop from the static position (INF, the default: none), suspension 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="INF" min="0"/>
     </ScalarVariable>
-    <!-- index 150, vr 1115 -->
+    <!-- index 151, vr 1115 -->
     <ScalarVariable name="gap_r_5" valueReference="1115" description="Rebound gap to the rebound stop from the static position (INF, the default: none), suspension 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="INF" min="0"/>
     </ScalarVariable>
-    <!-- index 151, vr 1116 -->
+    <!-- index 152, vr 1116 -->
     <ScalarVariable name="gap_r_6" valueReference="1116" description="Rebound gap to the rebound stop from the static position (INF, the default: none), suspension 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="INF" min="0"/>
     </ScalarVariable>
-    <!-- index 152, vr 1117 -->
+    <!-- index 153, vr 1117 -->
     <ScalarVariable name="k_bs_1" valueReference="1117" description="Bump-stop stiffness, suspension 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="5000000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 153, vr 1118 -->
+    <!-- index 154, vr 1118 -->
     <ScalarVariable name="k_bs_2" valueReference="1118" description="Bump-stop stiffness, suspension 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="5000000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 154, vr 1119 -->
+    <!-- index 155, vr 1119 -->
     <ScalarVariable name="k_bs_3" valueReference="1119" description="Bump-stop stiffness, suspension 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="5000000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 155, vr 1120 -->
+    <!-- index 156, vr 1120 -->
     <ScalarVariable name="k_bs_4" valueReference="1120" description="Bump-stop stiffness, suspension 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="5000000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 156, vr 1121 -->
+    <!-- index 157, vr 1121 -->
     <ScalarVariable name="k_bs_5" valueReference="1121" description="Bump-stop stiffness, suspension 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="5000000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 157, vr 1122 -->
+    <!-- index 158, vr 1122 -->
     <ScalarVariable name="k_bs_6" valueReference="1122" description="Bump-stop stiffness, suspension 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" start="5000000" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 158, vr 1123 -->
+    <!-- index 159, vr 1123 -->
     <ScalarVariable name="c_reb_1" valueReference="1123" description="Rebound damping (du_1/dt &lt; 0) of suspension 1; not set, it is c_1 (and follows a change of c_1); set, it is kept" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="23225" min="0"/>
     </ScalarVariable>
-    <!-- index 159, vr 1124 -->
+    <!-- index 160, vr 1124 -->
     <ScalarVariable name="c_reb_2" valueReference="1124" description="Rebound damping (du_2/dt &lt; 0) of suspension 2; not set, it is c_2 (and follows a change of c_2); set, it is kept" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="52560" min="0"/>
     </ScalarVariable>
-    <!-- index 160, vr 1125 -->
+    <!-- index 161, vr 1125 -->
     <ScalarVariable name="c_reb_3" valueReference="1125" description="Rebound damping (du_3/dt &lt; 0) of suspension 3; not set, it is c_3 (and follows a change of c_3); set, it is kept" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="52560" min="0"/>
     </ScalarVariable>
-    <!-- index 161, vr 1126 -->
+    <!-- index 162, vr 1126 -->
     <ScalarVariable name="c_reb_4" valueReference="1126" description="Rebound damping (du_4/dt &lt; 0) of suspension 4; not set, it is c_4 (and follows a change of c_4); set, it is kept" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="43440" min="0"/>
     </ScalarVariable>
-    <!-- index 162, vr 1127 -->
+    <!-- index 163, vr 1127 -->
     <ScalarVariable name="c_reb_5" valueReference="1127" description="Rebound damping (du_5/dt &lt; 0) of suspension 5; not set, it is c_5 (and follows a change of c_5); set, it is kept" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="43440" min="0"/>
     </ScalarVariable>
-    <!-- index 163, vr 1128 -->
+    <!-- index 164, vr 1128 -->
     <ScalarVariable name="c_reb_6" valueReference="1128" description="Rebound damping (du_6/dt &lt; 0) of suspension 6; not set, it is c_6 (and follows a change of c_6); set, it is kept" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="43440" min="0"/>
     </ScalarVariable>
-    <!-- index 164, vr 1129 -->
+    <!-- index 165, vr 1129 -->
     <ScalarVariable name="F_fr_1" valueReference="1129" description="Dry friction force amplitude of the suspension, suspension 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="0" min="0"/>
     </ScalarVariable>
-    <!-- index 165, vr 1130 -->
+    <!-- index 166, vr 1130 -->
     <ScalarVariable name="F_fr_2" valueReference="1130" description="Dry friction force amplitude of the suspension, suspension 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="0" min="0"/>
     </ScalarVariable>
-    <!-- index 166, vr 1131 -->
+    <!-- index 167, vr 1131 -->
     <ScalarVariable name="F_fr_3" valueReference="1131" description="Dry friction force amplitude of the suspension, suspension 3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="0" min="0"/>
     </ScalarVariable>
-    <!-- index 167, vr 1132 -->
+    <!-- index 168, vr 1132 -->
     <ScalarVariable name="F_fr_4" valueReference="1132" description="Dry friction force amplitude of the suspension, suspension 4" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="0" min="0"/>
     </ScalarVariable>
-    <!-- index 168, vr 1133 -->
+    <!-- index 169, vr 1133 -->
     <ScalarVariable name="F_fr_5" valueReference="1133" description="Dry friction force amplitude of the suspension, suspension 5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="0" min="0"/>
     </ScalarVariable>
-    <!-- index 169, vr 1134 -->
+    <!-- index 170, vr 1134 -->
     <ScalarVariable name="F_fr_6" valueReference="1134" description="Dry friction force amplitude of the suspension, suspension 6" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="0" min="0"/>
     </ScalarVariable>
-    <!-- index 170, vr 1135 -->
+    <!-- index 171, vr 1135 -->
     <ScalarVariable name="v_fr" valueReference="1135" description="Dry-friction regularization velocity: R_i = F_fr_i tanh(du_i/dt / v_fr)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0.01" min="2.2250738585072014e-308"/>
     </ScalarVariable>
-    <!-- index 171, vr 2000 -->
+    <!-- index 172, vr 2000 -->
     <ScalarVariable name="road_source" valueReference="2000" description="1 = six inputs zeta_1..zeta_6; 2 = zeta_1 only, delayed to axles 2-6 by eqs. (26)-(30); 3 = internal seeded ISO 8608 generator" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="3"/>
     </ScalarVariable>
-    <!-- index 172, vr 2001 -->
+    <!-- index 173, vr 2001 -->
     <ScalarVariable name="road_class" valueReference="2001" description="ISO 8608 road class 1..8 = A..H (used when S_d0 = 0)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="3" min="1" max="8"/>
     </ScalarVariable>
-    <!-- index 173, vr 2002 -->
+    <!-- index 174, vr 2002 -->
     <ScalarVariable name="seed" valueReference="2002" description="Seed of the road generator (road_source 3, mode 2): 0..2147483647, as the CLI&apos;s --seed" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
-    <!-- index 174, vr 2003 -->
+    <!-- index 175, vr 2003 -->
     <ScalarVariable name="mode" valueReference="2003" description="1 = time-domain integration; 2 = spectral IDFT playback" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
-    <!-- index 175, vr 2004 -->
+    <!-- index 176, vr 2004 -->
     <ScalarVariable name="road_generator" valueReference="2004" description="Generated road of mode 1 (road_source 3): 1 = streaming overlap-add of independent seeded blocks, never repeats; 2 = the periodic line spectrum of mode 2 (period 1/df)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
-    <!-- index 176, vr 3000 -->
+    <!-- index 177, vr 3000 -->
     <ScalarVariable name="tire_liftoff" valueReference="3000" description="Tires may lift off: N_i = max(0, N0_i + k_1i u_1i + c_1i du_1i/dt) while in contact (docs/nonlinear.md); false = linear tires" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
@@ -824,86 +828,88 @@
       <Unknown index="68" dependencies="1 4"/>
       <Unknown index="69" dependencies="1 5"/>
       <Unknown index="70" dependencies="1 6"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="7" dependencies="1 2 3 4 5 6 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="8" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="9" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="10" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="11" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="12" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="13" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="14" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="15" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="16" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="17" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="18" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="19" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="20" dependencies="1 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="21" dependencies="1 2 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="22" dependencies="1 3 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="23" dependencies="1 4 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="24" dependencies="1 5 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="25" dependencies="1 6 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="26" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="27" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="28" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="29" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="30" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="31" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="32" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="33" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="34" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="35" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="36" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="37" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="38" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="39" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="40" dependencies="1 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="41" dependencies="1 2 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="42" dependencies="1 3 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="43" dependencies="1 4 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="44" dependencies="1 5 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="45" dependencies="1 6 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="46" dependencies="1 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="47" dependencies="1 2 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="48" dependencies="1 3 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="49" dependencies="1 4 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="50" dependencies="1 5 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="51" dependencies="1 6 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="53" dependencies="1 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="54" dependencies="1 2 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="55" dependencies="1 3 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="56" dependencies="1 4 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="57" dependencies="1 5 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="58" dependencies="1 6 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="59" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="60" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="61" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="62" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="63" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="64" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="65" dependencies="1 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="66" dependencies="1 2 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="67" dependencies="1 3 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="68" dependencies="1 4 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="69" dependencies="1 5 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="70" dependencies="1 6 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176"/>
-      <Unknown index="71" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 119 120 121 122 123 124 125 126"/>
-      <Unknown index="72" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 119 120 121 122 123 124 125 126"/>
-      <Unknown index="73" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 119 120 121 122 123 124 125 126"/>
-      <Unknown index="74" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 119 120 121 122 123 124 125 126"/>
-      <Unknown index="75" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 119 120 121 122 123 124 125 126"/>
-      <Unknown index="76" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 119 120 121 122 123 124 125 126"/>
-      <Unknown index="77" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 119 120 121 122 123 124 125 126"/>
-      <Unknown index="78" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 119 120 121 122 123 124 125 126"/>
-      <Unknown index="79" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 119 120 121 122 123 124 125 126"/>
-      <Unknown index="80" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 119 120 121 122 123 124 125 126 129"/>
-      <Unknown index="81" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 130 131 132 133 134 135 172"/>
-      <Unknown index="82" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 172"/>
-      <Unknown index="83" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 172"/>
-      <Unknown index="84" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 130 131 132 133 134 135 137 138 139 172"/>
+      <Unknown index="7" dependencies="1 2 3 4 5 6 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="8" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="9" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="10" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="11" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="12" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="13" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="14" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="15" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="16" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="17" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="18" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="19" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="20" dependencies="1 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="21" dependencies="1 2 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="22" dependencies="1 3 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="23" dependencies="1 4 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="24" dependencies="1 5 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="25" dependencies="1 6 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="26" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="27" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="28" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="29" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="30" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="31" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="32" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="33" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="34" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="35" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="36" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="37" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="38" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="39" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="40" dependencies="1 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="41" dependencies="1 2 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="42" dependencies="1 3 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="43" dependencies="1 4 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="44" dependencies="1 5 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="45" dependencies="1 6 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="46" dependencies="1 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="47" dependencies="1 2 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="48" dependencies="1 3 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="49" dependencies="1 4 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="50" dependencies="1 5 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="51" dependencies="1 6 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="53" dependencies="1 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="54" dependencies="1 2 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="55" dependencies="1 3 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="56" dependencies="1 4 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="57" dependencies="1 5 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="58" dependencies="1 6 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="59" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="60" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="61" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="62" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="63" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="64" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="65" dependencies="1 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="66" dependencies="1 2 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="67" dependencies="1 3 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="68" dependencies="1 4 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="69" dependencies="1 5 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="70" dependencies="1 6 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177"/>
+      <Unknown index="72" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 120 121 122 123 124 125 126 127"/>
+      <Unknown index="73" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 120 121 122 123 124 125 126 127"/>
+      <Unknown index="74" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 120 121 122 123 124 125 126 127"/>
+      <Unknown index="75" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 120 121 122 123 124 125 126 127"/>
+      <Unknown index="76" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 120 121 122 123 124 125 126 127"/>
+      <Unknown index="77" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 120 121 122 123 124 125 126 127"/>
+      <Unknown index="78" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 120 121 122 123 124 125 126 127"/>
+      <Unknown index="79" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 120 121 122 123 124 125 126 127"/>
+      <Unknown index="80" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 120 121 122 123 124 125 126 127"/>
+      <Unknown index="81" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 120 121 122 123 124 125 126 127 130"/>
+      <Unknown index="82" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 131 132 133 134 135 136 173"/>
+      <Unknown index="83" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 173"/>
+      <Unknown index="84" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 173"/>
+      <Unknown index="85" dependencies="86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 131 132 133 134 135 136 138 139 140 173"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

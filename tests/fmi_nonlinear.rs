@@ -1,5 +1,5 @@
 //! The nonlinear model of issue 12 through the FMU's C ABI (FMI 2.0 and 3.0): the parameters
-//! (tire_liftoff, gaps, k_bs, c_reb, F_fr, v_fr), the outputs N_i, B_i, contact_i, mode 1
+//! (tire_liftoff, gaps, k_bs, c_reb, F_fr, v_fr), the outputs N_i, B_i, contact_i, lifted_any, mode 1
 //! against the core's `Simulator::new_nonlinear`, mode 2's refusal, bad values, divergence and
 //! the FMU state (docs/fmu.md, docs/nonlinear.md).
 #![allow(non_snake_case)]
@@ -125,6 +125,58 @@ fn road_d_with_liftoff_is_the_core_nonlinear_run() {
     assert!(
         off.iter().any(|&n| n > 0),
         "road D at 25 m/s lifts a wheel off: {off:?}"
+    );
+}
+
+/// lifted_any, true while any tire is off the ground: on road D at 25 m/s with lift-off it is
+/// "some N_i <= 0" and "some contact_i false" at every step, and true at some; without
+/// lift-off it is false at every step, also where the bilateral linear tire pulls (N_i < 0).
+#[test]
+fn lifted_any_is_some_tire_off_the_ground() {
+    let (n_names, c_names) = (names("N_"), names("contact_"));
+    let lifted = ["lifted_any".to_string()];
+    let steps = 10_000;
+    let fmu = road_d(true, &[]);
+    let mut lifted_steps = 0;
+    for j in 0..steps {
+        assert_eq!(fmu.do_step(j as f64 * H, H), OK, "{:?}", fmu.log.errors());
+        let t = (j + 1) as f64 * H;
+        let any = get_bools(&fmu, &lifted)[0];
+        let N = reals(&fmu, &n_names);
+        let contact = get_bools(&fmu, &c_names);
+        assert_eq!(
+            any,
+            N.iter().any(|&n| n <= 0.0),
+            "t = {t}: lifted_any {any}, N {N:?}"
+        );
+        assert_eq!(
+            any,
+            contact.contains(&false),
+            "t = {t}: lifted_any {any}, contact {contact:?}"
+        );
+        lifted_steps += any as usize;
+    }
+    assert!(
+        lifted_steps > 0,
+        "road D at 25 m/s lifts a wheel off: lifted_any never true"
+    );
+    let fmu = road_d(false, &[]);
+    let mut pulled_steps = 0;
+    for j in 0..steps {
+        assert_eq!(fmu.do_step(j as f64 * H, H), OK, "{:?}", fmu.log.errors());
+        let t = (j + 1) as f64 * H;
+        assert!(
+            !get_bools(&fmu, &lifted)[0],
+            "t = {t}: lifted_any without tire_liftoff"
+        );
+        pulled_steps += reals(&fmu, &n_names).iter().any(|&n| n < 0.0) as usize;
+    }
+    println!(
+        "lifted_any true at {lifted_steps} of {steps} steps with lift-off; linear N_i < 0 at {pulled_steps}"
+    );
+    assert!(
+        pulled_steps > 0,
+        "the linear tire pulls somewhere on road D at 25 m/s, where lifted_any stays false"
     );
 }
 
@@ -452,7 +504,7 @@ fn fmi3_booleans_and_the_same_nonlinear_run() {
         assert_eq!(got, 1);
         assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
         let contact: Vec<u32> = names("contact_").iter().map(|n| vr(n)).collect();
-        let f = vr("F");
+        let (f, lifted) = (vr("F"), vr("lifted_any"));
         let mut off = 0;
         for j in 0..3000 {
             let t = j as f64 * H;
@@ -480,6 +532,13 @@ fn fmi3_booleans_and_the_same_nonlinear_run() {
                 assert!(c3[i] <= 1);
                 off += (c3[i] == 0) as usize;
             }
+            let mut lifted3 = 7u8;
+            assert_eq!(fmi3GetBoolean(c, &lifted, 1, &mut lifted3, 1), fmi3OK);
+            assert_eq!(
+                lifted3 == 1,
+                c3.contains(&0),
+                "t = {t}: lifted_any {lifted3}, contact {c3:?}"
+            );
         }
         assert!(off > 0, "some wheel lifts off");
         // FMI 3 FMU state on the nonlinear path: set back, the run continues bit for bit.

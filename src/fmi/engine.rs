@@ -243,6 +243,13 @@ impl Engine {
         }
     }
 
+    /// Some tire is off the ground: a contact flag of [`Engine::contact_forces`] is false
+    /// (with lift-off, some N_i <= 0). Never for the bilateral linear tire (lift-off off, or
+    /// mode 2), whose N_i < 0 is a pull, not a lift-off. Allocation-free.
+    pub fn lifted_any(&self) -> bool {
+        self.contact_forces().contact.contains(&false)
+    }
+
     pub fn state_len(&self) -> usize {
         match &self.kind {
             Kind::TimeDomain(sim) => sim.state_len(),

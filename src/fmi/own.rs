@@ -300,6 +300,16 @@ pub const OUTPUTS: &[Output] = &[
         feedthrough: Feedthrough::Of("u_1{k}"),
         get: |e, _, k| e.contact_forces().contact[k] as u8 as f64,
     },
+    Output {
+        name: "lifted_any",
+        count: 1,
+        ty: VarType::Boolean,
+        unit: None,
+        description: "Some tire is off the ground: not every contact_i is true (with tire_liftoff: some N_i <= 0); always false without tire_liftoff and in mode 2 (the linear tire cannot lift off)",
+        // A function of every N_k.
+        feedthrough: Feedthrough::OfEvery("u_1{k}"),
+        get: |e, _, _| e.lifted_any() as u8 as f64,
+    },
 ];
 
 /// The calculated parameters, computed once per parameter set (`slave::config`), read by rows.

@@ -7,9 +7,9 @@
 use super::variable::{Binding, Causality, Initial, VarType, Variability, Variable};
 use std::borrow::Cow;
 
-pub const GUID: &str = "{b3373ce2-df03-195d-f665-4aeb7053f542}";
+pub const GUID: &str = "{25fc135b-b76a-e2ad-ad05-79e74bb894c8}";
 
-pub static TABLE: [Variable; 176] = [
+pub static TABLE: [Variable; 177] = [
     Variable { name: Cow::Borrowed("zeta_1"), vr: 1, ty: VarType::Real, causality: Causality::Input, variability: Variability::Continuous, initial: None, unit: Some("m"), display_unit: None, start: Some(0.0), min: None, max: None, description: Cow::Borrowed("Road height under axle 1, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only)"), binding: Binding::Input(0) },
     Variable { name: Cow::Borrowed("zeta_2"), vr: 2, ty: VarType::Real, causality: Causality::Input, variability: Variability::Continuous, initial: None, unit: Some("m"), display_unit: None, start: Some(0.0), min: None, max: None, description: Cow::Borrowed("Road height under axle 2, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only)"), binding: Binding::Input(1) },
     Variable { name: Cow::Borrowed("zeta_3"), vr: 3, ty: VarType::Real, causality: Causality::Input, variability: Variability::Continuous, initial: None, unit: Some("m"), display_unit: None, start: Some(0.0), min: None, max: None, description: Cow::Borrowed("Road height under axle 3, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only)"), binding: Binding::Input(2) },
@@ -80,6 +80,7 @@ pub static TABLE: [Variable; 176] = [
     Variable { name: Cow::Borrowed("contact_4"), vr: 216, ty: VarType::Boolean, causality: Causality::Output, variability: Variability::Discrete, initial: Some(Initial::Calculated), unit: None, display_unit: None, start: None, min: None, max: None, description: Cow::Borrowed("Tire 4 is on the ground (N_4 > 0); always true without tire_liftoff (the linear tire cannot lift off)"), binding: Binding::FmuOutput(3, 3) },
     Variable { name: Cow::Borrowed("contact_5"), vr: 217, ty: VarType::Boolean, causality: Causality::Output, variability: Variability::Discrete, initial: Some(Initial::Calculated), unit: None, display_unit: None, start: None, min: None, max: None, description: Cow::Borrowed("Tire 5 is on the ground (N_5 > 0); always true without tire_liftoff (the linear tire cannot lift off)"), binding: Binding::FmuOutput(3, 4) },
     Variable { name: Cow::Borrowed("contact_6"), vr: 218, ty: VarType::Boolean, causality: Causality::Output, variability: Variability::Discrete, initial: Some(Initial::Calculated), unit: None, display_unit: None, start: None, min: None, max: None, description: Cow::Borrowed("Tire 6 is on the ground (N_6 > 0); always true without tire_liftoff (the linear tire cannot lift off)"), binding: Binding::FmuOutput(3, 5) },
+    Variable { name: Cow::Borrowed("lifted_any"), vr: 219, ty: VarType::Boolean, causality: Causality::Output, variability: Variability::Discrete, initial: Some(Initial::Calculated), unit: None, display_unit: None, start: None, min: None, max: None, description: Cow::Borrowed("Some tire is off the ground: not every contact_i is true (with tire_liftoff: some N_i <= 0); always false without tire_liftoff and in mode 2 (the linear tire cannot lift off)"), binding: Binding::FmuOutput(4, 0) },
     Variable { name: Cow::Borrowed("f_1"), vr: 301, ty: VarType::Real, causality: Causality::CalculatedParameter, variability: Variability::Fixed, initial: Some(Initial::Calculated), unit: Some("Hz"), display_unit: None, start: None, min: None, max: None, description: Cow::Borrowed("Undamped natural frequency number 1 (ascending), eqs. (71)-(73)"), binding: Binding::Calculated(0, 0) },
     Variable { name: Cow::Borrowed("f_2"), vr: 302, ty: VarType::Real, causality: Causality::CalculatedParameter, variability: Variability::Fixed, initial: Some(Initial::Calculated), unit: Some("Hz"), display_unit: None, start: None, min: None, max: None, description: Cow::Borrowed("Undamped natural frequency number 2 (ascending), eqs. (71)-(73)"), binding: Binding::Calculated(0, 1) },
     Variable { name: Cow::Borrowed("f_3"), vr: 303, ty: VarType::Real, causality: Causality::CalculatedParameter, variability: Variability::Fixed, initial: Some(Initial::Calculated), unit: Some("Hz"), display_unit: None, start: None, min: None, max: None, description: Cow::Borrowed("Undamped natural frequency number 3 (ascending), eqs. (71)-(73)"), binding: Binding::Calculated(0, 2) },
@@ -202,13 +203,13 @@ pub static INDEX: [u16; 3001] = [
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 51, 52, 53, 54, 55, 56, 57, 58,
-    59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 65535, 65535, 65535, 65535, 65535,
+    59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
-    65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 70, 71, 72,
-    73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83, 65535, 65535, 65535, 65535, 65535,
+    65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 71, 72, 73,
+    74, 75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
@@ -251,15 +252,15 @@ pub static INDEX: [u16; 3001] = [
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
-    65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 84, 85, 86, 87, 88, 89, 90, 91,
-    92, 93, 94, 95, 96, 97, 98, 99, 100, 101, 102, 103, 104, 105, 106, 107,
-    108, 109, 110, 111, 112, 113, 114, 115, 116, 117, 118, 119, 120, 121, 122, 123,
-    124, 125, 126, 127, 128, 129, 130, 131, 132, 133, 65535, 65535, 65535, 65535, 65535, 65535,
+    65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 85, 86, 87, 88, 89, 90, 91, 92,
+    93, 94, 95, 96, 97, 98, 99, 100, 101, 102, 103, 104, 105, 106, 107, 108,
+    109, 110, 111, 112, 113, 114, 115, 116, 117, 118, 119, 120, 121, 122, 123, 124,
+    125, 126, 127, 128, 129, 130, 131, 132, 133, 134, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
-    65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 134, 135, 136, 137,
-    138, 139, 140, 141, 142, 143, 144, 145, 146, 147, 148, 149, 150, 151, 152, 153,
-    154, 155, 156, 157, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 169,
+    65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 135, 136, 137, 138,
+    139, 140, 141, 142, 143, 144, 145, 146, 147, 148, 149, 150, 151, 152, 153, 154,
+    155, 156, 157, 158, 159, 160, 161, 162, 163, 164, 165, 166, 167, 168, 169, 170,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
@@ -314,7 +315,7 @@ pub static INDEX: [u16; 3001] = [
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
-    170, 171, 172, 173, 174, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
+    171, 172, 173, 174, 175, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
@@ -376,5 +377,5 @@ pub static INDEX: [u16; 3001] = [
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
-    65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 175,
+    65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 176,
 ];

@@ -216,6 +216,9 @@ pub const KINGPIN_VR_contact_5: u32 = 217;
 /// contact_6 (output, Boolean): Tire 6 is on the ground (N_6 > 0); always true without tire_liftoff (the linear tire cannot lift off)
 pub const KINGPIN_VR_contact_6: u32 = 218;
 
+/// lifted_any (output, Boolean): Some tire is off the ground: not every contact_i is true (with tire_liftoff: some N_i <= 0); always false without tire_liftoff and in mode 2 (the linear tire cannot lift off)
+pub const KINGPIN_VR_lifted_any: u32 = 219;
+
 /// f_1 (calculatedParameter, Real) [Hz]: Undamped natural frequency number 1 (ascending), eqs. (71)-(73)
 pub const KINGPIN_VR_f_1: u32 = 301;
 
