@@ -5,7 +5,7 @@
 //! modelDescription.xml). Masters that read SSP apply it to the FMU unchanged;
 //! `tests/python/test_vehicle_fmu.py` validates it against the standard's XSD.
 use crate::vehicle::{self, Vehicle, F_MAX, F_MAX_UNIT, NONLINEAR_TABLE};
-use kingpin::model::Nonlinear;
+use kingpin::model::nonlinear::{NlValue, Nonlinear};
 
 pub const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
 pub const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
@@ -50,7 +50,7 @@ pub enum Value {
 }
 
 /// (name, value) of every parameter: the vehicle file's keys in its order, then the nonlinear
-/// options in [`Nonlinear::names`] order.
+/// options in [`Nonlinear::FIELDS`] order.
 pub fn parameters(v: &Vehicle) -> Vec<(&'static str, Value)> {
     let real = |value, unit| Value::Real { value, unit };
     let mut p: Vec<_> = vehicle::top_fields()
@@ -66,25 +66,23 @@ pub fn parameters(v: &Vehicle) -> Vec<(&'static str, Value)> {
 /// linear vehicle, whose .ssv is then the one of the linear keys alone).
 fn nonlinear_parameters(v: &Vehicle) -> Vec<(&'static str, Value)> {
     let (nl, off) = (&v.nonlinear, Nonlinear::default());
-    let get = |n: &Nonlinear, name| n.get(name, &v.params).expect("a name of Nonlinear::names");
-    Nonlinear::names()
-        .filter(|name| {
-            v.set
-                .iter()
-                .any(|k| k.strip_prefix(NONLINEAR_TABLE).and_then(|k| k.strip_prefix('.')) == Some(name))
-                || get(nl, name).to_bits() != get(&off, name).to_bits()
+    let in_file = |name| {
+        v.set
+            .iter()
+            .any(|k| k.strip_prefix(NONLINEAR_TABLE).and_then(|k| k.strip_prefix('.')) == Some(name))
+    };
+    Nonlinear::FIELDS
+        .iter()
+        .filter(|f| {
+            let (value, default) = (f.value(nl, &v.params), f.value(&off, &v.params));
+            in_file(f.name) || value.as_f64().to_bits() != default.as_f64().to_bits()
         })
-        .map(|name| {
-            let value = if name == "tire_liftoff" {
-                Value::Boolean(nl.tire_liftoff)
-            } else {
-                let unit = Nonlinear::field(name).expect("a name of Nonlinear::names").unit;
-                Value::Real {
-                    value: get(nl, name),
-                    unit,
-                }
+        .map(|f| {
+            let value = match f.value(nl, &v.params) {
+                NlValue::Bool(b) => Value::Boolean(b),
+                NlValue::Real(value) => Value::Real { value, unit: f.unit },
             };
-            (name, value)
+            (f.name, value)
         })
         .collect()
 }

@@ -13,7 +13,7 @@
 //! Rust's shortest round-trip form, so its output loads back bit for bit.
 #![allow(non_snake_case)]
 
-use kingpin::model::nonlinear::{self as nonlin, Nonlinear};
+use kingpin::model::nonlinear::{self as nonlin, NlKind, NlValue, Nonlinear};
 use kingpin::model::params::Field;
 use kingpin::model::{ParamError, Params, Preset};
 use kingpin::prepared::PreparedModel;
@@ -342,11 +342,11 @@ impl Vehicle {
                 for (nk, nv) in table.iter() {
                     let key: &str = nk.get_ref();
                     let qualified = format!("{NONLINEAR_TABLE}.{key}");
-                    if Nonlinear::field(key).is_none() {
+                    let Some(field) = Nonlinear::field(key) else {
                         return Err(r.unknown(nk, Some(NONLINEAR_TABLE)));
-                    }
+                    };
                     let at = Some(nv.span().start);
-                    let x = if key == "tire_liftoff" {
+                    let x = if field.kind == NlKind::Switch {
                         match nv.get_ref() {
                             DeValue::Boolean(b) => *b as u8 as f64,
                             other => {
@@ -463,12 +463,6 @@ impl Vehicle {
         let nl = &self.nonlinear;
         let d = Nonlinear::default();
         let mut keys: Vec<(String, String)> = Vec::new();
-        if nl.tire_liftoff {
-            keys.push(("tire_liftoff".into(), "true".into()));
-        }
-        if nl.v_fr != d.v_fr {
-            keys.push(("v_fr".into(), format!("{:?}", nl.v_fr)));
-        }
         let toml_num = |x: f64| {
             if x == f64::INFINITY {
                 "inf".to_string()
@@ -476,6 +470,16 @@ impl Vehicle {
                 format!("{x:?}")
             }
         };
+        for f in Nonlinear::FIELDS.iter().filter(|f| f.axle.is_none()) {
+            let value = f.value(nl, &self.params);
+            if value != f.value(&d, &self.params) {
+                let text = match value {
+                    NlValue::Bool(b) => b.to_string(),
+                    NlValue::Real(x) => toml_num(x),
+                };
+                keys.push((f.name.into(), text));
+            }
+        }
         for i in 0..kingpin::model::NZETA {
             for (names, value, default) in [
                 (&nonlin::GAP_C, nl.gap_c[i], d.gap_c[i]),

@@ -554,11 +554,19 @@ mod tests {
         }
         let mut nl = Nonlinear::default();
         assert!(nl.set("gap_c_7", 0.1).is_err());
-        assert!(nl
-            .set("tire_liftoff", 0.5)
-            .unwrap_err()
-            .to_string()
-            .contains("tire_liftoff"));
+        let e = nl.set("tire_liftoff", 0.5).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "parameter tire_liftoff = 0.5 must be a Boolean (0 or 1)"
+        );
+        assert!(matches!(
+            e,
+            ParamError::NotBoolean {
+                name: "tire_liftoff",
+                ..
+            }
+        ));
+        assert!(!nl.tire_liftoff, "a refused value leaves the switch as it was");
         nl.set("gap_c_1", f64::INFINITY).unwrap();
         nl.validate().unwrap();
     }
@@ -568,8 +576,8 @@ mod tests {
         let p = Params::default();
         let mut nl = Nonlinear::default();
         for (k, name) in Nonlinear::names().enumerate() {
-            assert!(Nonlinear::field(name).is_some(), "{name}");
-            let v = if name == "tire_liftoff" {
+            let field = Nonlinear::field(name).unwrap_or_else(|| panic!("{name}"));
+            let v = if field.kind == NlKind::Switch {
                 1.0
             } else {
                 0.5 + k as f64
