@@ -235,7 +235,8 @@ impl Fuzzer {
                 })
             }
             "fmi3SetBoolean" => {
-                let v = self.refs(VarType::Boolean);
+                // Mostly the settable ones, some outputs (refused by causality), some others.
+                let v = value_refs(&mut self.rng, &self.vrs.settable_boolean, &self.vrs.boolean);
                 let x: Vec<u8> = v.iter().map(|_| self.rng.pick(&[0u8, 1, 1, 2, 255])).collect();
                 self.set_checked(c, v, x, VarType::Boolean, before, |c, r, n, x, m| {
                     fmi3SetBoolean(c, r, n, x, m)

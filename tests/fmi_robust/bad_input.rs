@@ -278,22 +278,21 @@ fn unknown_and_mistyped_value_references_are_named() {
     let mut iy = [0 as fmi2Integer; 1];
     let mut b = [0 as fmi2Boolean; 1];
     let mut s = [ptr::null::<c_char>(); 1];
+    // Past the end of each run of value references (the next one a new variable of that group
+    // would take: computed, so that adding one moves the probe), the ends of the groups, and
+    // far off.
+    let known: Vec<u32> = kingpin::fmi::variables::table().iter().map(|v| v.vr).collect();
+    let past_runs = known.iter().map(|r| r + 1).filter(|r| !known.contains(r));
+    let unknown: Vec<u32> = [0u32, 99, 999, 1099, 1999, 123_456, u32::MAX]
+        .into_iter()
+        .chain(past_runs)
+        .collect();
+    assert!(
+        unknown.len() >= 13 && unknown.iter().all(|r| !known.contains(r)),
+        "{unknown:?}"
+    );
     unsafe {
-        for bad in [
-            0u32,
-            7,
-            99,
-            219,
-            315,
-            999,
-            1099,
-            1136,
-            1999,
-            2005,
-            3001,
-            123_456,
-            u32::MAX,
-        ] {
+        for bad in unknown {
             assert_error_names(
                 &fmu,
                 fmi2GetReal(c, [bad].as_ptr(), 1, y.as_mut_ptr()),

@@ -33,6 +33,9 @@ pub struct ValueRefs {
     pub real: Vec<u32>,
     pub integer: Vec<u32>,
     pub boolean: Vec<u32>,
+    /// The Booleans a master may set (parameters and inputs): the few among the outputs, so
+    /// that a set call reaches them however many Boolean outputs the FMU has.
+    pub settable_boolean: Vec<u32>,
 }
 
 impl ValueRefs {
@@ -40,10 +43,19 @@ impl ValueRefs {
         let of = |ty: VarType| -> Vec<u32> { table().iter().filter(|v| v.ty == ty).map(|v| v.vr).collect() };
         let mut real = extra_real.to_vec();
         real.extend(of(VarType::Real));
+        let settable = |v: &&kingpin::fmi::variables::Variable| {
+            matches!(v.causality, Causality::Parameter | Causality::Input)
+        };
         ValueRefs {
             real,
             integer: of(VarType::Integer),
             boolean: of(VarType::Boolean),
+            settable_boolean: table()
+                .iter()
+                .filter(|v| v.ty == VarType::Boolean)
+                .filter(settable)
+                .map(|v| v.vr)
+                .collect(),
         }
     }
 }
