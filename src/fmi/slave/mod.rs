@@ -9,12 +9,14 @@
 pub mod config;
 pub mod log;
 
-pub use config::{build_engine, road_profile, CalcValues, Config, Experiment, MAX_PERIODIC_BYTES};
+pub use super::own::CalcValues;
+pub use config::{build_engine, road_profile, Config, Experiment, MAX_PERIODIC_BYTES};
 pub use log::{Error, Log, LogSink, PreparedMessage, Result, Status};
 
 use super::engine::Engine;
+use super::own;
 use super::variables::{self, Binding, Causality, VarType, Variable};
-use crate::model::{F_INDEX, NZETA};
+use crate::model::{Model, Nonlinear, F_INDEX, NZETA};
 use crate::prepared::PreparedModel;
 use crate::sim::hold::all_finite;
 use crate::sim::{step_refusal, Hold, SimError};
@@ -322,8 +324,9 @@ impl Slave {
     /// bump-stop gap, whose +inf is its value "no stop" (the start value `INF`).
     fn value(&mut self, v: &Variable) -> Result<f64> {
         let x = self.raw_value(v)?;
-        let gap = matches!(v.binding, Binding::Nonlinear(n) if n.starts_with("gap_"));
-        if !(x.is_finite() || (gap && x == f64::INFINITY)) {
+        let inf_ok =
+            matches!(v.binding, Binding::Nonlinear(i) if Nonlinear::FIELDS[i].kind.admits_infinity());
+        if !(x.is_finite() || (inf_ok && x == f64::INFINITY)) {
             return err(format!(
                 "{} = {x} is not finite: the parameters are numerically out of range",
                 v.name
@@ -336,16 +339,20 @@ impl Slave {
         Ok(match v.binding {
             Binding::Input(k) => self.inputs().zeta[k],
             Binding::Output(i) => self.engine()?.output(i),
-            Binding::F_total => {
-                let F = self.engine()?.output(F_INDEX);
-                self.prepared()?.model.model.statics.F_stat + F
+            Binding::FmuOutput(row, k) => {
+                let (engine, model) = self.engine_and_model()?;
+                (own::OUTPUTS[row].get)(engine, model, k)
             }
-            Binding::Calculated(c) => self.calc()?.get(c),
-            Binding::TireForce(k) => self.engine()?.contact_forces().N[k],
-            Binding::BumpForce(k) => self.engine()?.contact_forces().B[k],
-            Binding::Contact(k) => self.engine()?.contact_forces().contact[k] as u8 as f64,
-            _ => self.cfg.value(v).expect("a parameter binding of its type"),
+            Binding::Calculated(row, k) => (own::CALCULATED[row].get)(&self.calc()?, k),
+            _ => self.cfg.value(v).expect("a parameter binding"),
         })
+    }
+
+    /// The engine (built on first use) and the model it runs.
+    fn engine_and_model(&mut self) -> Result<(&Engine, &Model)> {
+        self.engine()?;
+        let p = self.prepared.as_ref().expect("built with the engine");
+        Ok((p.engine.as_deref().expect("built above"), &p.model.model))
     }
 
     /// Boolean values; an error names the variable it failed on.
@@ -573,22 +580,13 @@ impl Slave {
         Ok(())
     }
 
-    /// The step from t_c over h. Allocates nothing on success. Warning: a periodic road
-    /// started to repeat in this step (logged once). An error with `failed` set means the
-    /// integration failed and the instance cannot go on.
+    /// Co-Simulation's step from the master's communication point t_c over h: t_c must be the
+    /// FMU's time ([`Slave::check_communication_point`]), the engine advances by h, and the
+    /// FMU's time becomes t_c + h (the master's clock). Allocates nothing on success. Warning:
+    /// a periodic road started to repeat in this step (logged once). An error with `failed`
+    /// set means the integration failed and the instance cannot go on.
     pub fn do_step(&mut self, t_c: f64, h: f64) -> Result<Status> {
-        let tol = time_tolerance(self.time);
-        if !t_c.is_finite() || (t_c - self.time).abs() > tol {
-            return err(format!(
-                "currentCommunicationPoint = {t_c} does not match the FMU time {} (tolerance {tol:e} s)",
-                self.time
-            ));
-        }
-        // The step checks on the master's communication point: the FMU's time becomes t_c + h,
-        // which must move even where the integrator's own time (within the tolerance) would.
-        if let Err(e) = step_refusal(t_c, h) {
-            return err(e.to_string());
-        }
+        self.check_communication_point(t_c, h)?;
         let Some(p) = self.prepared.as_mut() else {
             return err("no integrator (internal error)".into());
         };
@@ -624,6 +622,22 @@ impl Slave {
         self.time = t_c + h;
         self.last_step = status;
         Ok(status)
+    }
+
+    /// Co-Simulation's rule for a step: t_c is the FMU's time (within the rounding of a master
+    /// that accumulates t += h), and the step is one the engine can take from t_c. The checks
+    /// are on the master's communication point: the FMU's time becomes t_c + h, which must
+    /// move even where the integrator's own time (within the tolerance) would.
+    #[inline]
+    fn check_communication_point(&self, t_c: f64, h: f64) -> Result<()> {
+        let tol = time_tolerance(self.time);
+        if !t_c.is_finite() || (t_c - self.time).abs() > tol {
+            return err(format!(
+                "currentCommunicationPoint = {t_c} does not match the FMU time {} (tolerance {tol:e} s)",
+                self.time
+            ));
+        }
+        step_refusal(t_c, h).or_else(|e| err(e.to_string()))
     }
 
     pub fn time(&self) -> f64 {
