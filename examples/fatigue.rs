@@ -9,9 +9,9 @@
 //!                    [--f-max HZ] [--set NAME=VALUE]...
 //!       stdout: `road,v,k,n_ref,duration,nu_p,DEL_nb,DEL_dirlik,DEL_tb` (+ `D_…` with --C)
 //!   Errors go to stderr with exit status 2.
-use kingpin::fatigue::csv::{rainflow_file, DEFAULT_COLUMN};
 use kingpin::fatigue::spectral::{fatigue_table, write_csv, FatigueOptions};
 use kingpin::fatigue::{RainflowOptions, SnOptions};
+use kingpin::io::column::{rainflow_file, DEFAULT_COLUMN};
 use kingpin::model::Params;
 use kingpin::road::IsoClass;
 use kingpin::spectral::{Spectral, SpectralOptions};

@@ -4,7 +4,7 @@
 //!   rpc3 dump FILE
 //!       prints DELTA_T, DATA_TYPE, then a CSV: channel names, units, SCALE, then every point
 //!       (shortest round-trip text); errors go to stderr with exit status 2
-use kingpin::rpc3;
+use kingpin::io::rpc3;
 use std::path::Path;
 use std::process::ExitCode;
 

@@ -6,13 +6,14 @@
 //! FMI edge.
 #![deny(unsafe_code)]
 
+pub mod drive;
 pub mod fatigue;
 pub mod fmi;
+pub mod io;
 pub mod model;
 pub mod prepared;
 pub mod realize;
 pub mod road;
-pub mod rpc3;
 pub mod sim;
 pub mod spectral;
 pub mod stability;

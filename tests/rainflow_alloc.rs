@@ -4,13 +4,13 @@
 //! time. Counted by a global allocator (one test in this binary, so no
 //! other test thread allocates while counting).
 
-use kingpin::fatigue::csv::{rainflow_file, rainflow_reader};
 use kingpin::fatigue::rainflow::Rainflow;
 use kingpin::fatigue::{RainflowOptions, SnOptions};
+use kingpin::io::column::{rainflow_file, rainflow_reader};
+use kingpin::io::rpc3::{write_file, ChannelInfo, DataType, WriteOptions};
 use kingpin::model::{Params, F_INDEX};
 use kingpin::realize::{Realization, RealizeOptions};
 use kingpin::road::IsoClass;
-use kingpin::rpc3::{write_file, ChannelInfo, DataType, WriteOptions};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::io::Read;
 use std::sync::atomic::{AtomicUsize, Ordering};

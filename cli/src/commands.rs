@@ -14,13 +14,13 @@ use crate::{
 use kingpin::fatigue::spectral::csv_number;
 use kingpin::fatigue::spectral::{fatigue_table_psd, FatigueOptions, FatigueRow};
 use kingpin::fatigue::{FatigueError, RainflowOptions, SnOptions};
+use kingpin::io::drive_file::DriveFile;
+use kingpin::io::drive_rpc3::DriveRpc3;
+use kingpin::io::rpc3::ChannelInfo;
 use kingpin::model::Preset;
 use kingpin::model::{Model, Params};
-use kingpin::realize::drive_file::DriveFile;
-use kingpin::realize::drive_rpc3::DriveRpc3;
 use kingpin::realize::{RealizeError, RealizeOptions};
 use kingpin::road::RoadPsd;
-use kingpin::rpc3::ChannelInfo;
 use kingpin::spectral::{AnalysisRow, Spectral, SpectralError, SpectralOptions};
 use std::path::Path;
 
@@ -215,7 +215,7 @@ fn rainflow(o: &RainflowArgs) -> Result<String, String> {
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
     let csv: Option<&mut dyn std::io::Write> = if o.csv { Some(&mut out) } else { None };
-    let summary = kingpin::fatigue::csv::rainflow_file(&o.file, &o.column, &opts, csv)
+    let summary = kingpin::io::column::rainflow_file(&o.file, &o.column, &opts, csv)
         .map_err(|e| fatigue_error(e, Some(&o.file)))?;
     drop(out);
     eprintln!("kingpin rainflow: {}: {summary}", o.file.display());
@@ -774,7 +774,7 @@ impl TimeHistory for RealizeCsv {
     }
 }
 
-/// The CSV columns after t (`kingpin::realize::drive_file::HEADER`).
+/// The CSV columns after t (`kingpin::io::drive_file::HEADER`).
 fn realize_csv_channels() -> Vec<ChannelInfo> {
     [("zeta_1", "m"), ("F", "N"), ("F_total", "N")]
         .iter()
@@ -933,16 +933,15 @@ fn drive(o: &DriveArgs) -> Result<String, String> {
         return Err(format!("drive: --dt: {} is not a time step > 0 in s", o.dt));
     }
     let profile = o.measured.load(&o.track).map_err(|e| format!("drive: {e}"))?;
-    let opts = kingpin::road::drive::DriveOptions {
+    let opts = kingpin::drive::DriveOptions {
         keep_trend: o.keep_trend,
-        ..kingpin::road::drive::DriveOptions::new(o.dt, vehicle.f_max)
+        ..kingpin::drive::DriveOptions::new(o.dt, vehicle.f_max)
     };
-    kingpin::road::drive::check_band(&profile, &vehicle.params)
+    kingpin::drive::check_band(&profile, &vehicle.params)
         .map_err(|e| format!("drive: --profile {}: {e}", o.measured.profile.display()))?;
     check_drive_size(o, &profile)?;
-    let run =
-        kingpin::road::drive::drive_nonlinear(&profile, &vehicle.params, &vehicle.nonlinear, o.speed, &opts)
-            .map_err(|e| format!("drive: --profile {}: {e}", o.measured.profile.display()))?;
+    let run = kingpin::drive::drive_nonlinear(&profile, &vehicle.params, &vehicle.nonlinear, o.speed, &opts)
+        .map_err(|e| format!("drive: --profile {}: {e}", o.measured.profile.display()))?;
     let mut h = DriveHistory { run: &run, j: 0 };
     let written = output::write("drive", &o.file, &mut h, &drive_set_by(o, &profile))?;
     Ok(format!(
@@ -977,10 +976,10 @@ fn check_drive_size(o: &DriveArgs, profile: &kingpin::road::profile::Profile) ->
     })
 }
 
-/// The drive's rows as a time history: ζ_1..ζ_6, F, F_total (`kingpin::road::drive::COLUMNS`
+/// The drive's rows as a time history: ζ_1..ζ_6, F, F_total (`kingpin::drive::COLUMNS`
 /// after t).
 struct DriveHistory<'a> {
-    run: &'a kingpin::road::drive::ProfileDrive,
+    run: &'a kingpin::drive::ProfileDrive,
     j: usize,
 }
 

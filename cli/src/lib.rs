@@ -497,7 +497,7 @@ pub struct RainflowArgs {
     #[arg(value_name = "FILE")]
     pub file: PathBuf,
     /// Column (CSV) or channel (RPC III) to count
-    #[arg(long, value_name = "NAME", default_value = kingpin::fatigue::csv::DEFAULT_COLUMN)]
+    #[arg(long, value_name = "NAME", default_value = kingpin::io::column::DEFAULT_COLUMN)]
     pub column: String,
     #[command(flatten)]
     pub sn: SnArgs,

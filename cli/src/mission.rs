@@ -31,13 +31,13 @@
 
 use crate::roads::ProfileAnalysis;
 use crate::vehicle::{self, line_col, Vehicle};
+use kingpin::drive::DriveOptions;
 use kingpin::fatigue::rainflow::count;
 use kingpin::fatigue::spectral::{fatigue_table_psd, FatigueOptions};
 use kingpin::fatigue::SnOptions;
+use kingpin::io::drive_file::DriveFile;
 use kingpin::model::{Params, Road};
-use kingpin::realize::drive_file::DriveFile;
 use kingpin::realize::RealizeOptions;
-use kingpin::road::drive::DriveOptions;
 use kingpin::road::IsoClass;
 use kingpin::road::RoadPsd;
 use kingpin::spectral::{Spectral, SpectralOptions};
@@ -386,7 +386,7 @@ fn rainflow_series(
                 band: Some((lo, hi.min(2.0 * std::f64::consts::PI * f_max / params.v))),
                 ..DriveOptions::new(dt, f_max)
             };
-            let run = kingpin::road::drive::drive(&a.profile, params, params.v, &opts)
+            let run = kingpin::drive::drive(&a.profile, params, params.v, &opts)
                 .map_err(|e| format!("{}: {e}", a.file))?;
             let f: Vec<f64> = run.rows.iter().map(|r| r[7]).collect();
             let seconds = f.len() as f64 * dt;

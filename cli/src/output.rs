@@ -12,7 +12,7 @@
 use crate::numbers::{bytes_text, count_text, time_csv, time_text};
 use crate::progress::Progress;
 use clap::Args;
-use kingpin::rpc3::{self, ChannelInfo, DataType, WriteOptions};
+use kingpin::io::rpc3::{self, ChannelInfo, DataType, WriteOptions};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 

@@ -90,17 +90,17 @@ pub fn load_profile(
                 if !(w.is_finite() && w > 0.0) {
                     return Err(format!("--track-width: {w} is not a width > 0 in m"));
                 }
-                kingpin::road::crg::Track::Width(w)
+                kingpin::io::crg::Track::Width(w)
             }
             (Some(v), None) => {
                 if !v.is_finite() {
                     return Err(format!("--track-offset: {v} is not a finite offset in m"));
                 }
-                kingpin::road::crg::Track::Offset(v)
+                kingpin::io::crg::Track::Offset(v)
             }
-            (None, None) => kingpin::road::crg::Track::Offset(0.0),
+            (None, None) => kingpin::io::crg::Track::Offset(0.0),
         };
-        return kingpin::road::crg::read_crg(path, track).map_err(|e| {
+        return kingpin::io::crg::read_crg(path, track).map_err(|e| {
             if e.message.starts_with("--track") {
                 format!("{}: {}", e.message, e.file)
             } else {
@@ -114,7 +114,7 @@ pub fn load_profile(
             if track_width.is_some() { "width" } else { "offset" }
         ));
     }
-    Profile::read_csv(path, resample).map_err(|e| {
+    kingpin::io::profile_csv::read_csv(path, resample).map_err(|e| {
         if e.message.starts_with("--resample") {
             e.message.clone()
         } else {

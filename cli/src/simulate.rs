@@ -12,10 +12,10 @@ use crate::output::{self, Shape, TimeHistory};
 use crate::SimulateArgs;
 use kingpin::fatigue::rainflow::Rainflow;
 use kingpin::fatigue::SnOptions;
+use kingpin::io::rpc3::ChannelInfo;
 use kingpin::model::{Model, Nonlinear, Params, F_INDEX, NZETA};
 use kingpin::realize::stream::StreamingRoad;
 use kingpin::realize::{GeneratedRoad, RealizeOptions};
-use kingpin::rpc3::ChannelInfo;
 use kingpin::sim::{RoadProfile, RoadSource, Simulator};
 
 /// The header of the CSV file.

@@ -10,7 +10,6 @@
 //!
 //! Definitions and references: docs/fatigue.md.
 
-pub mod csv;
 pub mod gamma;
 pub mod rainflow;
 pub mod spectral;

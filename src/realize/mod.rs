@@ -42,8 +42,6 @@
 //! amplitude, (ωh ≤ 2π/12 at the top line: ≤ 2e-4), and far less relative to σ.
 #![allow(non_snake_case)]
 
-pub mod drive_file;
-pub mod drive_rpc3;
 pub mod irfft;
 pub mod lines;
 pub mod periodic;

@@ -12,8 +12,6 @@
 //!   variance is unchanged.
 #![allow(non_snake_case)]
 
-pub mod crg;
-pub mod drive;
 pub mod profile;
 pub mod sampled;
 

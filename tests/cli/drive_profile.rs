@@ -323,7 +323,7 @@ fn std_f_on_20_km_of_class_c_equals_the_spectral_sigma_f() {
         out.to_str().unwrap(),
     ]);
     assert_eq!(code, 0, "{err}");
-    let file = kingpin::rpc3::read_file(&out).unwrap();
+    let file = kingpin::io::rpc3::read_file(&out).unwrap();
     let f = &file.channel("F").unwrap().values;
     // Past the ramp of the last axle (a_6 + 10 m at 25 m/s < 1.2 s) and its transient: t > 10 s.
     let skip = (10.0 / file.delta_t) as usize;
@@ -440,8 +440,8 @@ fn rpc3_drive_holds_the_csv_channels() {
         assert_eq!(code, 0, "{err}");
     }
     let rows = read_csv(&csv);
-    let float = kingpin::rpc3::read_file(&rsp).unwrap();
-    let short = kingpin::rpc3::read_file(&tim).unwrap();
+    let float = kingpin::io::rpc3::read_file(&rsp).unwrap();
+    let short = kingpin::io::rpc3::read_file(&tim).unwrap();
     assert_eq!(float.len(), rows.len());
     assert_eq!(float.delta_t, 0.001);
     let names = [

@@ -5,9 +5,9 @@ use crate::road_support;
 use cli_support::kingpin;
 use kingpin::fatigue::spectral::{fatigue_table, FatigueOptions};
 use kingpin::fatigue::{rainflow, SnOptions};
+use kingpin::io::rpc3::{self, ChannelInfo, WriteOptions};
 use kingpin::model::Params;
 use kingpin::road::IsoClass;
-use kingpin::rpc3::{self, ChannelInfo, WriteOptions};
 use kingpin::spectral::{Spectral, SpectralOptions};
 use std::path::PathBuf;
 

@@ -253,7 +253,7 @@ fn a_failed_write_keeps_an_earlier_file_and_names_the_path() {
 /// quantization step (the CSV prints 10 significant digits).
 #[test]
 fn rpc3_output_by_extension_or_format_flag() {
-    use kingpin::rpc3;
+    use kingpin::io::rpc3;
     let road = ["--road", "C", "--speed", "20", "--seed", "7", "--duration", "4"];
     let csv = realize(&road, "rpc.csv");
     for (name, extra, time_type, data_type) in [

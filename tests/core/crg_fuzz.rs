@@ -8,7 +8,7 @@
 //! (`KINGPIN_CRG_FUZZ_SEED` picks another sequence).
 use crate::fuzz_support;
 use fuzz_support::Rng;
-use kingpin::road::crg::{from_crg_bytes, Track};
+use kingpin::io::crg::{from_crg_bytes, Track};
 
 /// A small valid file (written here from the format: header, KD definition, data).
 fn base(rng: &mut Rng) -> Vec<u8> {

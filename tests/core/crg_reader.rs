@@ -6,8 +6,9 @@
 //! modifiers). The expected heights are the numbers written into the file, combined by hand
 //! (linear across the long sections); tests/python/test_crg.py compares the samples themselves
 //! with the OpenCRG C library.
-use kingpin::road::crg::{from_crg_bytes, Track};
-use kingpin::road::profile::{Profile, ProfileError};
+use kingpin::io::crg::{from_crg_bytes, Track};
+use kingpin::io::ProfileError;
+use kingpin::road::profile::Profile;
 
 /// Eight cross sections every 1 m, three long sections at v = -1, 0, 1 m, and an empty
 /// `$ROAD_CRG_MODS` block (no modifiers: the heights as written).

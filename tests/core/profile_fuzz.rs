@@ -8,8 +8,8 @@
 //! (`KINGPIN_PROFILE_FUZZ_SEED` picks another sequence).
 use crate::fuzz_support;
 use fuzz_support::Rng;
-use kingpin::road::drive::FilteredProfile;
-use kingpin::road::profile::{self, Profile};
+use kingpin::drive::FilteredProfile;
+use kingpin::road::profile;
 
 const TOKENS: [&str; 24] = [
     ",", "\n", "\r\n", "x,z\n", "nan", "NaN", "inf", "-inf", "1e308", "-1e308", "5e-324", "0", "-0", "1e-7",
@@ -66,7 +66,7 @@ fn fuzz_the_profile_reader_never_panics_and_what_it_accepts_is_consistent() {
             0 => Some([0.05, 0.3, 0.0, -1.0, f64::NAN, 1e-12][rng.below(6)]),
             _ => None,
         };
-        let r = std::panic::catch_unwind(|| Profile::from_csv(&text, "fuzz.csv", resample));
+        let r = std::panic::catch_unwind(|| kingpin::io::profile_csv::from_csv(&text, "fuzz.csv", resample));
         let r = r.unwrap_or_else(|_| {
             panic!("case {case} (seed {seed}) panicked on {text:?} resample {resample:?}")
         });

@@ -3,9 +3,9 @@
 //! with independent implementations (PyPI `rainflow`, `fatpack`) on 10⁶ random samples is
 //! tests/python/test_fatigue.py.
 
-use kingpin::fatigue::csv::{rainflow_file, rainflow_reader, ColumnReader};
 use kingpin::fatigue::rainflow::{count, Cycle, Rainflow, RainflowCounter, RangeMeanMatrix};
 use kingpin::fatigue::{FatigueError, RainflowOptions, SnOptions};
+use kingpin::io::column::{rainflow_file, rainflow_reader, ColumnReader};
 use rand_xoshiro::rand_core::{RngCore, SeedableRng};
 use rand_xoshiro::Xoshiro256StarStar;
 

@@ -1,4 +1,4 @@
-//! RPC III files (src/rpc3.rs, src/realize/drive_rpc3.rs): the byte layout decoded by hand, the
+//! RPC III files (src/io/rpc3/, src/io/drive_rpc3.rs): the byte layout decoded by hand, the
 //! round trip of both data types over channel counts, frame and group sizes and a padded last
 //! frame, the drive file's channels against the CSV drive file and the line sum, atomic
 //! writing, truncated and corrupted files rejected by name, and a fuzz test of the reader.
@@ -7,12 +7,12 @@
 
 use crate::fuzz_support;
 use fuzz_support::Rng;
+use kingpin::io::drive_file::DriveFile;
+use kingpin::io::drive_rpc3::{DriveRpc3, CHANNELS};
+use kingpin::io::rpc3::{self, ChannelInfo, DataType, TimeType, WriteOptions, INT_FULL_SCALE};
 use kingpin::model::Params;
-use kingpin::realize::drive_file::DriveFile;
-use kingpin::realize::drive_rpc3::{DriveRpc3, CHANNELS};
 use kingpin::realize::{Realization, RealizeOptions};
 use kingpin::road::IsoClass;
-use kingpin::rpc3::{self, ChannelInfo, DataType, TimeType, WriteOptions, INT_FULL_SCALE};
 use std::path::PathBuf;
 
 fn temp(name: &str) -> PathBuf {

@@ -9,7 +9,8 @@ use super::data::Records;
 use super::load::Keywords;
 use super::mods::Options;
 use super::{At, Track};
-use crate::road::profile::{Profile, ProfileError, MAX_ABS, MIN_SAMPLES};
+use crate::io::ProfileError;
+use crate::road::profile::{Profile, MAX_ABS, MIN_SAMPLES};
 
 /// The cross sections: u_i = u0 + i·du.
 pub(super) struct UGrid {

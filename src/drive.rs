@@ -21,9 +21,9 @@
 //!   x_last − l_op.
 #![allow(non_snake_case)]
 
-use super::profile::{self, Profile};
-use super::RoadProfile;
 use crate::model::{Model, Nonlinear, Params, F_INDEX, NZETA};
+use crate::road::profile::{self, Profile};
+use crate::road::RoadProfile;
 use crate::sim::{RoadSource, Simulator};
 use num_complex::Complex;
 use std::f64::consts::PI;

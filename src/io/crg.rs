@@ -24,7 +24,8 @@ mod load;
 mod mods;
 mod surface;
 
-use super::profile::{Profile, ProfileError};
+use super::ProfileError;
+use crate::road::profile::Profile;
 use surface::Surface;
 
 /// Where the profile is taken across the road.

@@ -15,7 +15,7 @@
 use super::load::{real, Mods, Setting};
 use super::surface::Surface;
 use super::{trunc, At};
-use crate::road::profile::ProfileError;
+use crate::io::ProfileError;
 use std::collections::BTreeMap;
 
 #[derive(Clone, Copy, PartialEq)]

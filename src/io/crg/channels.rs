@@ -4,7 +4,7 @@
 
 use super::load::{Keywords, Loaded};
 use super::{trunc, At};
-use crate::road::profile::ProfileError;
+use crate::io::ProfileError;
 
 /// The data forms OpenCRG reads.
 #[derive(Debug, Clone, Copy, PartialEq)]

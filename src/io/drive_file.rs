@@ -1,11 +1,11 @@
 //! The rig drive file of `kingpin realize`: t, ζ_1, F and F_total = F_stat + F as CSV (SI).
 #![allow(non_snake_case)]
 
-use super::lines::RealizeOptions;
-use super::periodic::PeriodicSignal;
-use super::realization::Realization;
-use super::RealizeError;
 use crate::model::{Params, F_INDEX};
+use crate::realize::lines::RealizeOptions;
+use crate::realize::periodic::PeriodicSignal;
+use crate::realize::realization::Realization;
+use crate::realize::RealizeError;
 use std::io::Write;
 
 /// The CSV header, exactly.

@@ -11,7 +11,7 @@
 use super::channels::{Channels, Form};
 use super::load::{Data, Lines};
 use super::{trunc, At};
-use crate::road::profile::ProfileError;
+use crate::io::ProfileError;
 
 /// `count` records of `width` values; a text record's first line for errors.
 pub(super) struct Records {

@@ -1,10 +1,11 @@
 //! Rainflow of one column of a file (the `kingpin rainflow` input). A CSV is streamed line by
 //! line, so memory is the counter's residue, not the file; errors name the line. An RPC III file
-//! (`.rsp`, `.tim`, `.drv`) is read with [`crate::rpc3`] and counted on its named channel.
+//! (`.rsp`, `.tim`, `.drv`) is read with [`super::rpc3`] and counted on its named channel.
 #![allow(non_snake_case)]
 
-use super::rainflow::{Cycle, Rainflow, RainflowOptions, RainflowSummary, RangeMeanMatrix, HEADER};
-use super::FatigueError;
+use super::rpc3;
+use crate::fatigue::rainflow::{Cycle, Rainflow, RainflowOptions, RainflowSummary, RangeMeanMatrix, HEADER};
+use crate::fatigue::FatigueError;
 use std::io::{BufRead, BufReader, Write};
 use std::path::Path;
 
@@ -181,7 +182,7 @@ pub fn rainflow_file(
     csv: Option<&mut dyn Write>,
 ) -> Result<RainflowSummary, FatigueError> {
     opts.validate()?;
-    if crate::rpc3::is_rpc3_path(path) {
+    if rpc3::is_rpc3_path(path) {
         return rainflow_rpc3(path, column, opts, csv);
     }
     let open = || {
@@ -204,15 +205,15 @@ pub fn rainflow_file(
 }
 
 /// [`rainflow_file`] of the channel named `column` of an RPC III file, streamed one group of
-/// points at a time ([`crate::rpc3::ChannelStream`]; binning reads the channel twice).
+/// points at a time ([`rpc3::ChannelStream`]; binning reads the channel twice).
 fn rainflow_rpc3(
     path: &Path,
     column: &str,
     opts: &RainflowOptions,
     csv: Option<&mut dyn Write>,
 ) -> Result<RainflowSummary, FatigueError> {
-    use crate::rpc3::{read_header, ChannelStream};
-    let io = |e: crate::rpc3::Rpc3Error| FatigueError::Io(e.to_string());
+    use rpc3::{read_header, ChannelStream};
+    let io = |e: rpc3::Rpc3Error| FatigueError::Io(e.to_string());
     let header = read_header(path).map_err(io)?;
     let Some(channel) = header.channels.iter().position(|c| c.name == column) else {
         let names: Vec<&str> = header.channels.iter().map(|c| c.name.as_str()).collect();

@@ -14,7 +14,7 @@
 //! default modifiers. The same holds for `$ROAD_CRG_OPTS`.
 
 use super::{trunc, At};
-use crate::road::profile::ProfileError;
+use crate::io::ProfileError;
 use std::borrow::Cow;
 use std::path::{Path, PathBuf};
 

@@ -1,17 +1,17 @@
-//! The rig drive file as RPC III ([`crate::rpc3`]): the road under each axle ζ_1..ζ_6 and the
+//! The rig drive file as RPC III ([`super::rpc3`]): the road under each axle ζ_1..ζ_6 and the
 //! kingpin force F, F_total = F_stat + F, on the same rows t_j = j·dt as the CSV drive file
 //! ([`super::drive_file::DriveFile`], same checks, same realization: ζ_1, F and F_total are the
 //! CSV's columns). ζ_2..ζ_6 are ζ_1 delayed by θ_k, applied exactly as phase factors on the
-//! lines ([`super::Realization::road_coefficients`]).
+//! lines ([`Realization::road_coefficients`]).
 #![allow(non_snake_case)]
 
 use super::drive_file::DriveFile;
-use super::lines::RealizeOptions;
-use super::periodic::PeriodicSignal;
-use super::realization::Realization;
-use super::RealizeError;
+use super::rpc3::{self, ChannelInfo, Rpc3Error, WriteOptions};
 use crate::model::{Params, F_INDEX, NZETA};
-use crate::rpc3::{self, ChannelInfo, Rpc3Error, WriteOptions};
+use crate::realize::lines::RealizeOptions;
+use crate::realize::periodic::PeriodicSignal;
+use crate::realize::realization::Realization;
+use crate::realize::RealizeError;
 use std::path::Path;
 
 /// The channels, in file order: `DESC.CHAN_n` and `UNITS.CHAN_n`.

@@ -1,0 +1,254 @@
+//! The writer: two passes over the rows (peaks and limits, then the data, group by group).
+
+use super::format_real;
+use super::header::{check_text, header_bytes};
+use super::{err, ChannelInfo, DataType, Rpc3Error, WriteOptions, INT_FULL_SCALE, RECORD};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// Writes an RPC III time history of `n_points` points of every channel to `w`. `source(j, row)`
+/// fills row j (one value per channel); it is called twice for every j in order, first to find
+/// each channel's peak and limits, then to write. `progress(done, total)` counts those calls
+/// (total = 2·n_points) every 2^16 points and at the end. `file` names the target in errors.
+#[allow(clippy::too_many_arguments)]
+pub fn write<W: Write>(
+    mut w: W,
+    file: &str,
+    delta_t: f64,
+    channels: &[ChannelInfo],
+    n_points: u64,
+    opts: &WriteOptions,
+    mut source: impl FnMut(u64, &mut [f64]),
+    mut progress: impl FnMut(u64, u64),
+) -> Result<(), Rpc3Error> {
+    let c = channels.len();
+    if c == 0 {
+        return err(file, "CHANNELS: no channel to write");
+    }
+    if !(delta_t.is_finite() && delta_t > 0.0) {
+        return err(file, format!("DELTA_T: {delta_t} s must be a finite number > 0"));
+    }
+    if n_points == 0 {
+        return err(file, "FRAMES: no point to write");
+    }
+    if opts.pts_per_frame == 0 || opts.frames_per_group == 0 {
+        return err(file, "PTS_PER_FRAME and frames per group must be >= 1");
+    }
+    let Some(pts_per_group) = opts.pts_per_frame.checked_mul(opts.frames_per_group) else {
+        return err(file, "PTS_PER_GROUP: PTS_PER_FRAME × frames per group overflows");
+    };
+    for (i, ch) in channels.iter().enumerate() {
+        check_text(file, &format!("DESC.CHAN_{}", i + 1), &ch.name)?;
+        check_text(file, &format!("UNITS.CHAN_{}", i + 1), &ch.units)?;
+    }
+    let total = 2 * n_points;
+    // Pass 1: limits and peaks; every value must be finite.
+    let mut row = vec![0.0; c];
+    let mut lo = vec![f64::INFINITY; c];
+    let mut hi = vec![f64::NEG_INFINITY; c];
+    for j in 0..n_points {
+        source(j, &mut row);
+        for (i, &x) in row.iter().enumerate() {
+            if !x.is_finite() {
+                return err(
+                    file,
+                    format!(
+                        "channel {} ({}), point {j}: value {x} is not finite",
+                        i + 1,
+                        channels[i].name
+                    ),
+                );
+            }
+            if opts.data_type == DataType::FloatingPoint && x.abs() > f32::MAX as f64 {
+                return err(
+                    file,
+                    format!(
+                        "channel {} ({}), point {j}: value {x} is beyond the FLOATING_POINT (f32) range",
+                        i + 1,
+                        channels[i].name
+                    ),
+                );
+            }
+            lo[i] = lo[i].min(x);
+            hi[i] = hi[i].max(x);
+        }
+        if (j + 1) % (1 << 16) == 0 {
+            progress(j + 1, total);
+        }
+    }
+    let scales: Vec<f64> = (0..c)
+        .map(|i| match opts.data_type {
+            DataType::FloatingPoint => 1.0,
+            DataType::ShortInteger => {
+                let peak = lo[i].abs().max(hi[i].abs());
+                if peak > 0.0 {
+                    peak / INT_FULL_SCALE as f64
+                } else {
+                    1.0
+                }
+            }
+        })
+        .collect();
+    for (i, s) in scales.iter().enumerate() {
+        if !(s.is_finite() && *s > 0.0) {
+            return err(
+                file,
+                format!(
+                    "SCALE.CHAN_{}: peak of {} gives scale {s}",
+                    i + 1,
+                    channels[i].name
+                ),
+            );
+        }
+    }
+    let frames = n_points.div_ceil(opts.pts_per_frame as u64);
+    let mut entries: Vec<(String, String)> = vec![
+        ("FILE_TYPE".into(), "TIME_HISTORY".into()),
+        ("TIME_TYPE".into(), opts.time_type.keyword().into()),
+        ("DELTA_T".into(), format_real(delta_t)),
+        ("CHANNELS".into(), c.to_string()),
+        ("PTS_PER_FRAME".into(), opts.pts_per_frame.to_string()),
+        ("PTS_PER_GROUP".into(), pts_per_group.to_string()),
+        ("FRAMES".into(), frames.to_string()),
+        ("SAMPLES".into(), n_points.to_string()),
+        ("HALF_FRAMES".into(), "0".into()),
+        ("REPEATS".into(), "1".into()),
+        ("BYPASS_FILTER".into(), "0".into()),
+        ("DATA_TYPE".into(), opts.data_type.keyword().into()),
+        ("INT_FULL_SCALE".into(), INT_FULL_SCALE.to_string()),
+        ("PARTITIONS".into(), "1".into()),
+        ("PART.CHAN_1".into(), "1".into()),
+        ("PART.NCHAN_1".into(), c.to_string()),
+        (
+            "OPERATION".into(),
+            format!("kingpin {}", env!("CARGO_PKG_VERSION")),
+        ),
+    ];
+    for (i, ch) in channels.iter().enumerate() {
+        let n = i + 1;
+        entries.push((format!("DESC.CHAN_{n}"), ch.name.clone()));
+        entries.push((format!("UNITS.CHAN_{n}"), ch.units.clone()));
+        entries.push((format!("SCALE.CHAN_{n}"), format_real(scales[i])));
+        entries.push((format!("LOWER_LIMIT.CHAN_{n}"), format_real(lo[i])));
+        entries.push((format!("UPPER_LIMIT.CHAN_{n}"), format_real(hi[i])));
+        entries.push((format!("MAP.CHAN_{n}"), n.to_string()));
+    }
+    debug_assert_eq!(entries.len(), FIXED_ENTRIES + ENTRIES_PER_CHANNEL * c);
+    let io = |e: std::io::Error| Rpc3Error {
+        file: file.to_string(),
+        message: format!("write failed: {e}"),
+    };
+    w.write_all(&header_bytes(file, &entries)?).map_err(io)?;
+
+    // Pass 2: the data, group by group; points past n_points repeat each channel's last value.
+    let g = pts_per_group;
+    let groups = frames.div_ceil(opts.frames_per_group as u64);
+    let mut block = vec![0.0; c * g]; // [channel][point in group]
+    let mut bytes = Vec::with_capacity(c * g * opts.data_type.size());
+    let mut j = 0u64;
+    for _ in 0..groups {
+        for k in 0..g {
+            if j < n_points {
+                source(j, &mut row);
+                j += 1;
+                if j % (1 << 16) == 0 {
+                    progress(n_points + j, total);
+                }
+            }
+            for i in 0..c {
+                block[i * g + k] = row[i];
+            }
+        }
+        bytes.clear();
+        for i in 0..c {
+            for &x in &block[i * g..(i + 1) * g] {
+                match opts.data_type {
+                    DataType::FloatingPoint => bytes.extend_from_slice(&(x as f32).to_le_bytes()),
+                    DataType::ShortInteger => {
+                        let q = (x / scales[i]).round();
+                        if !(-32768.0..=32767.0).contains(&q) {
+                            return err(
+                                file,
+                                format!(
+                                    "channel {} ({}): count {q} out of the 16-bit range",
+                                    i + 1,
+                                    channels[i].name
+                                ),
+                            );
+                        }
+                        bytes.extend_from_slice(&(q as i16).to_le_bytes());
+                    }
+                }
+            }
+        }
+        w.write_all(&bytes).map_err(io)?;
+    }
+    w.flush().map_err(io)?;
+    progress(total, total);
+    Ok(())
+}
+
+/// Header entries [`write`] writes besides the three leading ones, and per channel.
+const FIXED_ENTRIES: usize = 17;
+const ENTRIES_PER_CHANNEL: usize = 6;
+
+/// The exact size in bytes of the file [`write`] writes for `channels` channels of `n_points`
+/// points (the header records and every group, the last one padded); None on overflow or for
+/// options [`write`] refuses.
+pub fn file_size(channels: usize, n_points: u64, opts: &WriteOptions) -> Option<u64> {
+    if opts.pts_per_frame == 0 || opts.frames_per_group == 0 {
+        return None;
+    }
+    let entries = 3 + FIXED_ENTRIES + ENTRIES_PER_CHANNEL * channels;
+    let header = entries.div_ceil(4) as u64 * RECORD as u64;
+    let frames = n_points.div_ceil(opts.pts_per_frame as u64);
+    let groups = frames.div_ceil(opts.frames_per_group as u64);
+    let per_group = (opts.pts_per_frame as u64)
+        .checked_mul(opts.frames_per_group as u64)?
+        .checked_mul(channels as u64)?
+        .checked_mul(opts.data_type.size() as u64)?;
+    groups.checked_mul(per_group)?.checked_add(header)
+}
+
+/// `path` with `.partial` appended: where [`write_file`] writes before the rename.
+pub fn partial_path(path: &Path) -> PathBuf {
+    let mut p = path.as_os_str().to_owned();
+    p.push(".partial");
+    PathBuf::from(p)
+}
+
+/// [`write`] to `path`, atomically: into `path.partial`, synced, then renamed. On any error the
+/// partial file is removed and an existing `path` is left as it was.
+#[allow(clippy::too_many_arguments)]
+pub fn write_file(
+    path: &Path,
+    delta_t: f64,
+    channels: &[ChannelInfo],
+    n_points: u64,
+    opts: &WriteOptions,
+    source: impl FnMut(u64, &mut [f64]),
+    progress: impl FnMut(u64, u64),
+) -> Result<(), Rpc3Error> {
+    let name = path.display().to_string();
+    let partial = partial_path(path);
+    let io = |e: std::io::Error| Rpc3Error {
+        file: name.clone(),
+        message: format!("cannot write {}: {e}", partial.display()),
+    };
+    let result = (|| {
+        let f = std::fs::File::create(&partial).map_err(io)?;
+        let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
+        write(&mut w, &name, delta_t, channels, n_points, opts, source, progress)?;
+        let f = w.into_inner().map_err(|e| io(e.into_error()))?;
+        f.sync_all().map_err(io)?;
+        drop(f);
+        std::fs::rename(&partial, path).map_err(|e| Rpc3Error {
+            file: name.clone(),
+            message: format!("cannot rename {} to it: {e}", partial.display()),
+        })
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&partial);
+    }
+    result
+}
