@@ -365,20 +365,9 @@ impl GridArgs {
 /// Writes `contents` to `FILE.partial` and renames it to `path` when complete: a failed write
 /// never leaves a half-written file under the requested name, nor destroys an earlier one.
 pub fn write_atomically(path: &Path, contents: &[u8]) -> Result<(), String> {
-    let mut partial = path.as_os_str().to_owned();
-    partial.push(".partial");
-    let partial = std::path::PathBuf::from(partial);
-    let result = (|| -> std::io::Result<()> {
-        use std::io::Write;
-        let mut f = std::fs::File::create(&partial)?;
-        f.write_all(contents)?;
-        f.sync_all()?;
-        std::fs::rename(&partial, path)
-    })();
-    result.map_err(|e| {
-        let _ = std::fs::remove_file(&partial);
-        format!("{}: cannot write: {e}", path.display())
-    })
+    use std::io::Write;
+    kingpin::io::atomic::atomic_write(path, |w| w.write_all(contents))
+        .map_err(|e| format!("{}: cannot write: {}", path.display(), e.into_error(|e| e)))
 }
 
 fn params(o: &ParamsArgs) -> Result<String, String> {

@@ -12,9 +12,13 @@
 use crate::numbers::{bytes_text, count_text, time_csv, time_text};
 use crate::progress::Progress;
 use clap::Args;
+use kingpin::io::atomic::stage;
 use kingpin::io::rpc3::{self, ChannelInfo, DataType, WriteOptions};
 use std::io::Write;
 use std::path::{Path, PathBuf};
+
+/// The buffered `FILE.partial` a time history is written into.
+type File = std::io::BufWriter<std::fs::File>;
 
 /// The largest file written without `--force`: 1 GB.
 pub const MAX_BYTES: u64 = 1_000_000_000;
@@ -271,16 +275,20 @@ pub fn write(
     };
     args.check_size(&shape)?;
     let path = &args.output;
-    let partial = rpc3::partial_path(path);
-    let result = match format {
-        Format::Csv => write_csv(command, path, &partial, history),
-        Format::Rpc3 => write_rpc3(command, path, &partial, args, history),
+    // Written and synced, the progress finished, then renamed.
+    let mut progress = None;
+    let staged = stage(path, |w| {
+        progress = Some(match format {
+            Format::Csv => write_csv(command, path, w, history)?,
+            Format::Rpc3 => write_rpc3(command, path, w, args, history)?,
+        });
+        Ok(())
+    })
+    .map_err(|e| e.into_error(|e| cannot_write(path, e)))?;
+    if let Some(p) = progress {
+        p.finish();
     }
-    .and_then(|()| std::fs::rename(&partial, path).map_err(|e| cannot_write(path, e)));
-    if result.is_err() {
-        let _ = std::fs::remove_file(&partial);
-    }
-    result?;
+    staged.commit().map_err(|e| cannot_write(path, e))?;
     Ok(Written {
         path: path.clone(),
         format,
@@ -296,10 +304,8 @@ fn cannot_write(path: &Path, e: std::io::Error) -> String {
     format!("{}: cannot write: {e}", path.display())
 }
 
-fn write_csv(command: &str, path: &Path, partial: &Path, h: &mut dyn TimeHistory) -> Result<(), String> {
+fn write_csv(command: &str, path: &Path, w: &mut File, h: &mut dyn TimeHistory) -> Result<Progress, String> {
     let io = |e| cannot_write(path, e);
-    let f = std::fs::File::create(partial).map_err(io)?;
-    let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
     let names: Vec<String> = h.channels().into_iter().map(|c| c.name).collect();
     writeln!(w, "t,{}", names.join(",")).map_err(io)?;
     let rows = h.rows();
@@ -308,32 +314,26 @@ fn write_csv(command: &str, path: &Path, partial: &Path, h: &mut dyn TimeHistory
     h.rewind()?;
     for j in 0..rows {
         h.next_row(&mut row)?;
-        h.write_csv_row(&mut w, j, &row).map_err(io)?;
+        h.write_csv_row(w, j, &row).map_err(io)?;
         if (j + 1) % (1 << 16) == 0 {
             progress.update(j + 1);
         }
     }
-    let f = w.into_inner().map_err(|e| io(e.into_error()))?;
-    f.sync_all().map_err(io)?;
-    progress.finish();
-    Ok(())
+    Ok(progress)
 }
 
 fn write_rpc3(
     command: &str,
     path: &Path,
-    partial: &Path,
+    w: &mut File,
     args: &TimeHistoryArgs,
     h: &mut dyn TimeHistory,
-) -> Result<(), String> {
-    let io = |e| cannot_write(path, e);
+) -> Result<Progress, String> {
     let (channels, rows, dt) = (h.channels(), h.rows(), h.dt());
-    let f = std::fs::File::create(partial).map_err(io)?;
-    let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
     let mut progress = Progress::new(command, "points", rows, 2);
     let mut failed: Option<String> = None;
     let written = rpc3::write(
-        &mut w,
+        w,
         &path.display().to_string(),
         dt,
         &channels,
@@ -354,10 +354,7 @@ fn write_rpc3(
         return Err(e);
     }
     written.map_err(|e| e.to_string())?;
-    let f = w.into_inner().map_err(|e| io(e.into_error()))?;
-    f.sync_all().map_err(io)?;
-    progress.finish();
-    Ok(())
+    Ok(progress)
 }
 
 #[cfg(test)]

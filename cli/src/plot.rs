@@ -1208,38 +1208,30 @@ pub fn prepare_out_dir(dir: &Path) -> Result<bool, String> {
 /// Writes every file as NAME.partial, then renames them all; on any error removes the
 /// partials (and the directory when this run created it) so nothing is half-written.
 pub fn write_all(dir: &Path, files: &[(String, Vec<u8>)], created: bool) -> Result<Vec<PathBuf>, String> {
-    let mut partials: Vec<(PathBuf, PathBuf)> = Vec::new();
-    let result = (|| -> Result<(), String> {
+    use kingpin::io::atomic::stage;
+    use std::io::Write;
+    let cannot = |path: &Path, e: std::io::Error| format!("--out: cannot write {}: {e}", path.display());
+    // The staged files not yet renamed are removed when `staged` is dropped, before the
+    // directory is.
+    let result = (|| -> Result<Vec<PathBuf>, String> {
+        let mut staged = Vec::with_capacity(files.len());
         for (name, bytes) in files {
             let path = dir.join(name);
-            let partial = dir.join(format!("{name}.partial"));
-            partials.push((partial.clone(), path.clone()));
-            let write = || -> std::io::Result<()> {
-                use std::io::Write;
-                let mut f = std::fs::File::create(&partial)?;
-                f.write_all(bytes)?;
-                f.sync_all()
-            };
-            write().map_err(|e| format!("--out: cannot write {}: {e}", path.display()))?;
+            let s = stage(&path, |w| w.write_all(bytes)).map_err(|e| cannot(&path, e.into_error(|e| e)))?;
+            staged.push(s);
         }
-        for (partial, path) in &partials {
-            std::fs::rename(partial, path)
-                .map_err(|e| format!("--out: cannot write {}: {e}", path.display()))?;
+        let mut written = Vec::with_capacity(staged.len());
+        for s in staged {
+            let path = s.path().to_path_buf();
+            s.commit().map_err(|e| cannot(&path, e))?;
+            written.push(path);
         }
-        Ok(())
+        Ok(written)
     })();
-    match result {
-        Ok(()) => Ok(partials.into_iter().map(|p| p.1).collect()),
-        Err(e) => {
-            for (partial, _) in &partials {
-                let _ = std::fs::remove_file(partial);
-            }
-            if created {
-                let _ = std::fs::remove_dir(dir);
-            }
-            Err(e)
-        }
+    if result.is_err() && created {
+        let _ = std::fs::remove_dir(dir);
     }
+    result
 }
 
 #[cfg(test)]

@@ -6,7 +6,9 @@
 //! - [`profile_csv`]: the `x,z` CSV road profile;
 //! - [`column`]: one column of a CSV (or one channel of an RPC III file) counted by rainflow;
 //! - [`drive_file`], [`drive_rpc3`]: the rig drive file of a realization, as CSV and RPC III;
+//! - [`atomic`]: every file is written as `NAME.partial`, synced and renamed when complete.
 
+pub mod atomic;
 pub mod column;
 pub mod crg;
 pub mod drive_file;

@@ -293,7 +293,7 @@ fn written_drive_file_reads_back_within_half_a_step_of_the_csv_and_exactly_as_fl
         })
         .unwrap();
         assert!(calls >= 1 && last == (2 * 7300, 2 * 7300));
-        assert!(!rpc3::partial_path(&path).exists());
+        assert!(!kingpin::io::atomic::partial_path(&path).exists());
         let f = rpc3::read_file(&path).unwrap();
         assert_eq!(f.len(), 7300);
         assert_eq!(f.delta_t, dt);
@@ -357,7 +357,7 @@ fn writing_is_atomic_and_bad_input_is_named() {
     assert!(e.to_string().contains("channel 2 (b), point 77"), "{e}");
     assert!(e.to_string().contains("atomic.rsp"), "{e}");
     assert_eq!(std::fs::read(&path).unwrap(), b"earlier");
-    assert!(!rpc3::partial_path(&path).exists());
+    assert!(!kingpin::io::atomic::partial_path(&path).exists());
     // Unwritable directory: named, nothing created.
     let bad = temp("no-such-dir").join("x.rsp");
     let e = rpc3::write_file(&bad, 0.001, &info, 10, &WriteOptions::default(), ok, |_, _| {}).unwrap_err();

@@ -3,8 +3,9 @@
 use super::format_real;
 use super::header::{check_text, header_bytes};
 use super::{err, ChannelInfo, DataType, Rpc3Error, WriteOptions, INT_FULL_SCALE, RECORD};
+use crate::io::atomic::{atomic_write, partial_path, AtomicError};
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// Writes an RPC III time history of `n_points` points of every channel to `w`. `source(j, row)`
 /// fills row j (one value per channel); it is called twice for every j in order, first to find
@@ -210,13 +211,6 @@ pub fn file_size(channels: usize, n_points: u64, opts: &WriteOptions) -> Option<
     groups.checked_mul(per_group)?.checked_add(header)
 }
 
-/// `path` with `.partial` appended: where [`write_file`] writes before the rename.
-pub fn partial_path(path: &Path) -> PathBuf {
-    let mut p = path.as_os_str().to_owned();
-    p.push(".partial");
-    PathBuf::from(p)
-}
-
 /// [`write`] to `path`, atomically: into `path.partial`, synced, then renamed. On any error the
 /// partial file is removed and an existing `path` is left as it was.
 #[allow(clippy::too_many_arguments)]
@@ -230,25 +224,19 @@ pub fn write_file(
     progress: impl FnMut(u64, u64),
 ) -> Result<(), Rpc3Error> {
     let name = path.display().to_string();
-    let partial = partial_path(path);
-    let io = |e: std::io::Error| Rpc3Error {
-        file: name.clone(),
-        message: format!("cannot write {}: {e}", partial.display()),
-    };
-    let result = (|| {
-        let f = std::fs::File::create(&partial).map_err(io)?;
-        let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
-        write(&mut w, &name, delta_t, channels, n_points, opts, source, progress)?;
-        let f = w.into_inner().map_err(|e| io(e.into_error()))?;
-        f.sync_all().map_err(io)?;
-        drop(f);
-        std::fs::rename(&partial, path).map_err(|e| Rpc3Error {
+    let partial = partial_path(path).display().to_string();
+    atomic_write(path, |w| {
+        write(w, &name, delta_t, channels, n_points, opts, source, progress)
+    })
+    .map_err(|e| match e {
+        AtomicError::Content(e) => e,
+        AtomicError::Write(e) => Rpc3Error {
             file: name.clone(),
-            message: format!("cannot rename {} to it: {e}", partial.display()),
-        })
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&partial);
-    }
-    result
+            message: format!("cannot write {partial}: {e}"),
+        },
+        AtomicError::Rename(e) => Rpc3Error {
+            file: name.clone(),
+            message: format!("cannot rename {partial} to it: {e}"),
+        },
+    })
 }
