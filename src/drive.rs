@@ -22,8 +22,8 @@
 #![allow(non_snake_case)]
 
 use crate::model::{Model, Nonlinear, Params, F_INDEX, NZETA};
-use crate::road::profile::{self, Profile};
-use crate::road::RoadProfile;
+use crate::road::profile::{self, LongitudinalProfile};
+use crate::road::RoadSignal;
 use crate::sim::{RoadSource, Simulator};
 use num_complex::Complex;
 use std::f64::consts::PI;
@@ -73,7 +73,7 @@ impl DriveOptions {
 /// The footprint-filtered, ramped profile ζ(x) of [`drive`].
 #[derive(Debug, Clone)]
 pub struct FilteredProfile {
-    p: Profile,
+    p: LongitudinalProfile,
     /// I[i] = ∫ z dx from x0 to x_i (trapezoid, exact for the linear interpolant).
     integral: Vec<f64>,
     l_op: f64,
@@ -83,7 +83,7 @@ pub struct FilteredProfile {
 }
 
 impl FilteredProfile {
-    pub fn new(p: Profile, l_op: f64) -> FilteredProfile {
+    pub fn new(p: LongitudinalProfile, l_op: f64) -> FilteredProfile {
         let mut integral = Vec::with_capacity(p.z.len());
         let mut acc = 0.0;
         integral.push(0.0);
@@ -181,7 +181,7 @@ struct AxleRoad {
     f_top: f64,
 }
 
-impl RoadProfile for AxleRoad {
+impl RoadSignal for AxleRoad {
     fn sample(&self, axle: usize, t: f64) -> (f64, f64) {
         let x = self.f.x_start + self.v * t - self.a[axle];
         (self.f.zeta(x), self.v * self.f.zeta_slope(x))
@@ -196,7 +196,7 @@ impl RoadProfile for AxleRoad {
 /// even extension z_0 … z_{n−1}, z_{n−2} … z_1 outside the band are set to 0. The even
 /// extension is continuous where a periodic one would jump from z_{n−1} to z_0, so the ends
 /// do not ring.
-pub fn band_limited(p: &Profile, band: (f64, f64)) -> Profile {
+pub fn band_limited(p: &LongitudinalProfile, band: (f64, f64)) -> LongitudinalProfile {
     let n = p.z.len();
     if n < 2 {
         return p.clone();
@@ -216,7 +216,7 @@ pub fn band_limited(p: &Profile, band: (f64, f64)) -> Profile {
         }
     }
     planner.plan_fft_inverse(m).process(&mut buf);
-    Profile {
+    LongitudinalProfile {
         x0: p.x0,
         dx: p.dx,
         z: buf[..n].iter().map(|c| c.re / m as f64).collect(),
@@ -235,7 +235,7 @@ pub struct ProfileDrive {
 /// Runs the profile at speed v [m/s] (see the module documentation). Err names the offending
 /// quantity (`v`, `dt`, `f_top`, the profile's length or spacing) or the model's error.
 pub fn drive(
-    profile: &Profile,
+    profile: &LongitudinalProfile,
     params: &Params,
     v: f64,
     opts: &DriveOptions,
@@ -244,7 +244,7 @@ pub fn drive(
 }
 
 /// The profile as driven: detrended unless `keep_trend`, band-limited with `band`.
-fn prepared(profile: &Profile, opts: &DriveOptions) -> Profile {
+fn prepared(profile: &LongitudinalProfile, opts: &DriveOptions) -> LongitudinalProfile {
     let p = if opts.keep_trend {
         profile.clone()
     } else {
@@ -261,7 +261,7 @@ fn prepared(profile: &Profile, opts: &DriveOptions) -> Profile {
 /// Refuses a profile whose spacing cannot resolve the vehicle's band, by the rule of `kingpin
 /// road` ([`profile::fit_bins`] at the default segment): a profile in the wrong units would
 /// otherwise be driven into a huge, meaningless file.
-pub fn check_band(profile: &Profile, params: &Params) -> Result<(), String> {
+pub fn check_band(profile: &LongitudinalProfile, params: &Params) -> Result<(), String> {
     let nperseg = profile::default_segment(profile.z.len());
     profile::fit_bins(nperseg, profile.dx, params.road.omega_band())
         .map_err(|e| {
@@ -275,7 +275,7 @@ pub fn check_band(profile: &Profile, params: &Params) -> Result<(), String> {
 }
 
 pub fn drive_nonlinear(
-    profile: &Profile,
+    profile: &LongitudinalProfile,
     params: &Params,
     nl: &Nonlinear,
     v: f64,
@@ -356,7 +356,7 @@ mod tests {
         let z: Vec<f64> = (0..n)
             .map(|i| inside.iter().chain(&outside).map(|&(j, a)| a * line(j, i)).sum())
             .collect();
-        let p = Profile { x0: 3.0, dx, z };
+        let p = LongitudinalProfile { x0: 3.0, dx, z };
         let band = (omega(5.0), omega(100.0));
         let f = band_limited(&p, band);
         assert_eq!((f.x0, f.dx, f.z.len()), (3.0, dx, n));
@@ -370,13 +370,13 @@ mod tests {
     /// less its own (small) least-squares line.
     #[test]
     fn without_trend_removes_the_least_squares_line() {
-        let p = Profile {
+        let p = LongitudinalProfile {
             x0: 0.0,
             dx: 0.1,
             z: (0..500).map(|i| 300.0 + 0.03 * i as f64 * 0.1).collect(),
         };
         assert!(p.without_trend().z.iter().all(|z| z.abs() < 1e-12));
-        let q = Profile {
+        let q = LongitudinalProfile {
             z: p.z
                 .iter()
                 .enumerate()

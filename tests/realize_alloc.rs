@@ -1,9 +1,9 @@
-//! `RoadProfile::sample` and `Playback::output` never allocate: counted by a global allocator.
+//! `RoadSignal::sample` and `Playback::output` never allocate: counted by a global allocator.
 //! (One test in this binary, so no other test thread allocates while counting.)
 
 use kingpin::model::Params;
 use kingpin::realize::{GeneratedRoad, Playback, Realization, RealizeOptions};
-use kingpin::sim::RoadProfile;
+use kingpin::sim::RoadSignal;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -26,7 +26,7 @@ static GLOBAL: Counting = Counting;
 #[test]
 fn sampling_and_playback_do_not_allocate() {
     let r = Realization::new(&Params::default(), &RealizeOptions::default()).unwrap();
-    let road: Box<dyn RoadProfile> = Box::new(GeneratedRoad::from_realization(&r).unwrap());
+    let road: Box<dyn RoadSignal> = Box::new(GeneratedRoad::from_realization(&r).unwrap());
     let playback = Playback::from_realization(&r).unwrap();
     let mut out = vec![0.0; playback.len()];
     let before = ALLOCATIONS.load(Ordering::SeqCst);

@@ -4,7 +4,7 @@
 //! and evictions), the delay line wrapping around and decimating, outputs and FMU-state
 //! get/set into preallocated buffers.
 use kingpin::model::{Model, Params, NZETA};
-use kingpin::sim::{RoadProfile, RoadSource, Simulator, StepKernel};
+use kingpin::sim::{RoadSignal, RoadSource, Simulator, StepKernel};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
@@ -53,7 +53,7 @@ fn count(f: impl FnOnce()) -> usize {
 }
 
 struct Sine;
-impl RoadProfile for Sine {
+impl RoadSignal for Sine {
     fn sample(&self, axle: usize, t: f64) -> (f64, f64) {
         let a = 13.0 * t - axle as f64;
         (0.01 * a.sin(), 0.13 * a.cos())
@@ -94,7 +94,7 @@ fn per_step_calls_never_allocate() {
         .iter()
         .flat_map(|&s| [(s, StepKernel::Auto), (s, StepKernel::Dense)]);
     for (source, kernel) in cases {
-        let profile: Option<Box<dyn RoadProfile>> = Some(Box::new(Sine));
+        let profile: Option<Box<dyn RoadSignal>> = Some(Box::new(Sine));
         let mut sim = Simulator::new_with_kernel(&model, source, profile, 0.0, kernel).unwrap();
         assert_eq!(sim.is_modal(), kernel == StepKernel::Auto);
         let mut state = vec![0.0; sim.state_len()];
@@ -148,7 +148,7 @@ fn nonlinear_per_step_calls_never_allocate() {
     }
     /// A rough road: 3 cm at 13 rad/s and 1 cm at 70 rad/s (lifts the wheels off).
     struct Rough;
-    impl RoadProfile for Rough {
+    impl RoadSignal for Rough {
         fn sample(&self, axle: usize, t: f64) -> (f64, f64) {
             let (a, b) = (13.0 * t - axle as f64, 70.0 * t - 2.0 * axle as f64);
             (0.03 * a.sin() + 0.01 * b.sin(), 0.39 * a.cos() + 0.7 * b.cos())
@@ -166,7 +166,7 @@ fn nonlinear_per_step_calls_never_allocate() {
         .iter()
         .flat_map(|&s| [(s, StepKernel::Auto), (s, StepKernel::Dense)])
     {
-        let profile: Option<Box<dyn RoadProfile>> = Some(Box::new(Rough));
+        let profile: Option<Box<dyn RoadSignal>> = Some(Box::new(Rough));
         let mut sim =
             Simulator::new_nonlinear_with_kernel(&model, source, profile, 0.0, &nl, kernel).unwrap();
         assert!(sim.is_nonlinear());

@@ -942,7 +942,7 @@ fn drive(o: &DriveArgs) -> Result<String, String> {
 }
 
 /// What sets the length of a drive file, for the size message.
-fn drive_set_by(o: &DriveArgs, profile: &kingpin::road::profile::Profile) -> String {
+fn drive_set_by(o: &DriveArgs, profile: &kingpin::road::profile::LongitudinalProfile) -> String {
     format!(
         "the {} m of --profile at --speed {} m/s and --dt {} s",
         crate::numbers::time_text(profile.z.len().saturating_sub(1) as u64, profile.dx),
@@ -953,7 +953,10 @@ fn drive_set_by(o: &DriveArgs, profile: &kingpin::road::profile::Profile) -> Str
 
 /// Refuses a drive file over 1 GB before the profile is driven: the run has at most one row
 /// per dt over the profile's length at the speed.
-fn check_drive_size(o: &DriveArgs, profile: &kingpin::road::profile::Profile) -> Result<(), String> {
+fn check_drive_size(
+    o: &DriveArgs,
+    profile: &kingpin::road::profile::LongitudinalProfile,
+) -> Result<(), String> {
     let rows = (profile.length() / o.speed / o.dt).ceil().min(u64::MAX as f64) as u64 + 1;
     let channels = DriveRpc3::channel_info();
     o.file.check_size(&Shape {

@@ -5,7 +5,7 @@
 
 use crate::{CrgTrackArgs, GeneratedRoadArgs, MeasuredProfileArgs, PsdProfileArgs, RoadArgs};
 use kingpin::model::{Params, Road};
-use kingpin::road::profile::{self, Profile, PsdEstimate, PsdFit};
+use kingpin::road::profile::{self, LongitudinalProfile, PsdEstimate, PsdFit};
 use kingpin::road::{IsoClass, RoadPsd, TabulatedPsd};
 use std::path::Path;
 
@@ -62,7 +62,7 @@ pub fn csv_field(label: &str) -> String {
 /// A measured profile and what the `road` command derives from it.
 pub struct ProfileAnalysis {
     pub file: String,
-    pub profile: Profile,
+    pub profile: LongitudinalProfile,
     pub est: PsdEstimate,
     pub fit: PsdFit,
 }
@@ -76,7 +76,7 @@ pub fn load_profile(
     resample: Option<f64>,
     track_offset: Option<f64>,
     track_width: Option<f64>,
-) -> Result<Profile, String> {
+) -> Result<LongitudinalProfile, String> {
     let file = path.display().to_string();
     let is_crg = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("crg"));
     if is_crg {
@@ -127,7 +127,7 @@ pub fn load_profile(
 /// [L_min, L_max] of `road` (the vehicle's band). `segment` in m (None: the default).
 pub fn analyze_profile(
     path: &Path,
-    profile: Profile,
+    profile: LongitudinalProfile,
     segment: Option<f64>,
     road: &Road,
 ) -> Result<ProfileAnalysis, String> {
@@ -203,7 +203,7 @@ impl ProfileAnalysis {
 
 impl MeasuredProfileArgs {
     /// The profile, at the OpenCRG track of `track`.
-    pub fn load(&self, track: &CrgTrackArgs) -> Result<Profile, String> {
+    pub fn load(&self, track: &CrgTrackArgs) -> Result<LongitudinalProfile, String> {
         load_profile(
             &self.profile,
             self.resample,

@@ -16,7 +16,7 @@ use kingpin::io::rpc3::ChannelInfo;
 use kingpin::model::{Model, Nonlinear, Params, F_INDEX, NZETA};
 use kingpin::realize::stream::StreamingRoad;
 use kingpin::realize::{GeneratedRoad, RealizeOptions};
-use kingpin::sim::{RoadProfile, RoadSource, Simulator};
+use kingpin::sim::{RoadSignal, RoadSource, Simulator};
 
 /// The header of the CSV file.
 pub const COLUMNS: &str = "t,zeta_1,F,F_total,N_1,N_2,N_3,N_4,N_5,N_6";
@@ -81,7 +81,7 @@ impl Stats {
     }
 }
 
-fn road(params: &Params, opts: &RealizeOptions, periodic: bool) -> Result<Box<dyn RoadProfile>, String> {
+fn road(params: &Params, opts: &RealizeOptions, periodic: bool) -> Result<Box<dyn RoadSignal>, String> {
     // The road's options are the flags' (--f-max, --seed), named as flags.
     let e = crate::commands::realize_error;
     Ok(if periodic {

@@ -1,5 +1,5 @@
 //! ASAM OpenCRG 1.x road files (`.crg`): the elevation along the reference line at a lateral
-//! offset, as a [`Profile`] over u (docs/roads.md).
+//! offset, as a [`LongitudinalProfile`] over u (docs/roads.md).
 //!
 //! The reader gives the heights the OpenCRG C library gives (as pycrg 2.2.0 builds it: C API
 //! 2.0.1), in its order of steps:
@@ -25,7 +25,7 @@ mod mods;
 mod surface;
 
 use super::ProfileError;
-use crate::road::profile::Profile;
+use crate::road::profile::LongitudinalProfile;
 use surface::Surface;
 
 /// Where the profile is taken across the road.
@@ -39,17 +39,17 @@ pub enum Track {
 
 /// Reads a `.crg` file (see the module documentation); a file it references is read relative
 /// to its directory.
-pub fn read_crg(path: &std::path::Path, track: Track) -> Result<Profile, ProfileError> {
+pub fn read_crg(path: &std::path::Path, track: Track) -> Result<LongitudinalProfile, ProfileError> {
     profile_of(load::from_path(path)?, track)
 }
 
 /// Reads the bytes of a `.crg` file; `file` names it in errors. A file reference
 /// (`$ROAD_CRG_FILE`) needs a directory and is refused here: use [`read_crg`].
-pub fn from_crg_bytes(bytes: &[u8], file: &str, track: Track) -> Result<Profile, ProfileError> {
+pub fn from_crg_bytes(bytes: &[u8], file: &str, track: Track) -> Result<LongitudinalProfile, ProfileError> {
     profile_of(load::from_bytes(bytes, file)?, track)
 }
 
-fn profile_of(loaded: load::Loaded, track: Track) -> Result<Profile, ProfileError> {
+fn profile_of(loaded: load::Loaded, track: Track) -> Result<LongitudinalProfile, ProfileError> {
     let road = load::Keywords::new(&loaded.road);
     let channels = channels::Channels::parse(&loaded)?;
     let lateral = channels.lateral(&road)?;

@@ -2,7 +2,7 @@
 //! grid or resampled onto one (docs/roads.md). Errors name `file:line`.
 
 use super::ProfileError;
-use crate::road::profile::{Profile, MAX_ABS, MIN_SAMPLES};
+use crate::road::profile::{LongitudinalProfile, MAX_ABS, MIN_SAMPLES};
 
 /// Relative tolerance of the uniform spacing of a CSV profile.
 pub const SPACING_TOLERANCE: f64 = 1e-6;
@@ -12,7 +12,7 @@ pub const SPACING_TOLERANCE: f64 = 1e-6;
 /// relative of the first); with `resample = Some(dx)`, the profile is interpolated
 /// linearly onto x0, x0 + dx, … ≤ x_last instead. Blank lines and lines starting with `#`
 /// are skipped. `file` names the source in errors.
-pub fn from_csv(text: &str, file: &str, resample: Option<f64>) -> Result<Profile, ProfileError> {
+pub fn from_csv(text: &str, file: &str, resample: Option<f64>) -> Result<LongitudinalProfile, ProfileError> {
     let err = |line: Option<usize>, message: String| ProfileError {
         file: file.to_string(),
         line,
@@ -112,7 +112,7 @@ pub fn from_csv(text: &str, file: &str, resample: Option<f64>) -> Result<Profile
     }
     match resample {
         // The mean step over the whole profile: exact for an x written with rounding.
-        None => Ok(Profile {
+        None => Ok(LongitudinalProfile {
             x0,
             dx: mean_step,
             z: zs,
@@ -141,13 +141,13 @@ pub fn from_csv(text: &str, file: &str, resample: Option<f64>) -> Result<Profile
                 let t = ((x - xs[j]) / (xs[j + 1] - xs[j])).clamp(0.0, 1.0);
                 z.push(zs[j] + t * (zs[j + 1] - zs[j]));
             }
-            Ok(Profile { x0, dx: d, z })
+            Ok(LongitudinalProfile { x0, dx: d, z })
         }
     }
 }
 
 /// Reads a CSV profile file (see [`from_csv`]).
-pub fn read_csv(path: &std::path::Path, resample: Option<f64>) -> Result<Profile, ProfileError> {
+pub fn read_csv(path: &std::path::Path, resample: Option<f64>) -> Result<LongitudinalProfile, ProfileError> {
     let file = path.display().to_string();
     let bytes = std::fs::read(path).map_err(|e| ProfileError {
         file: file.clone(),

@@ -42,20 +42,20 @@
 //! amplitude, (ωh ≤ 2π/12 at the top line: ≤ 2e-4), and far less relative to σ.
 #![allow(non_snake_case)]
 
+pub mod generated_road;
 pub mod irfft;
 pub mod lines;
 pub mod periodic;
 pub mod playback;
 pub mod prng;
 pub mod realization;
-pub mod road_profile;
 pub mod stream;
 
+pub use generated_road::GeneratedRoad;
 pub use lines::{Amplitudes, RealizeOptions, RoadLines, DEFAULT_DF, MAX_SEED};
 pub use periodic::PeriodicSignal;
 pub use playback::Playback;
 pub use realization::Realization;
-pub use road_profile::GeneratedRoad;
 pub use stream::StreamingRoad;
 
 use crate::model::ModelError;

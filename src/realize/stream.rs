@@ -34,7 +34,7 @@ use super::prng::{SplitMix64, Xoshiro256StarStar};
 use super::{RealizeError, SAMPLES_PER_CYCLE};
 use crate::model::{Params, NZETA};
 use crate::road::Excitation;
-use crate::road::RoadProfile;
+use crate::road::RoadSignal;
 use crate::spectral::C64;
 use std::f64::consts::PI;
 
@@ -354,7 +354,7 @@ impl StreamingRoad {
     }
 }
 
-impl RoadProfile for StreamingRoad {
+impl RoadSignal for StreamingRoad {
     /// (ζ_axle(t) [m], dζ_axle/dt [m/s]) = ζ_1 at t − θ_axle; NaN for an axle index outside
     /// 0..6 or a time the ring does not hold (before `advance(t)`).
     fn sample(&self, axle: usize, t: f64) -> (f64, f64) {

@@ -13,11 +13,11 @@
 #![allow(non_snake_case)]
 
 pub mod profile;
-pub mod sampled;
+pub mod signal;
 
 use std::f64::consts::PI;
 
-pub use sampled::RoadProfile;
+pub use signal::RoadSignal;
 
 /// Road description of eq. (63): S_d(Ω) = S_d0·(Ω/Ω_0)^(−w) over the wavelength band
 /// [L_min, L_max]. One-sided PSD in angular spatial frequency Ω [rad/m].

@@ -13,9 +13,10 @@ use super::IsoClass;
 use num_complex::Complex;
 use std::f64::consts::PI;
 
-/// A profile on a uniform grid: z[i] is the elevation at x0 + i·dx [m].
+/// A longitudinal road profile (the elevation along one wheel track) on a uniform grid: z[i]
+/// is the elevation at x0 + i·dx [m].
 #[derive(Debug, Clone, PartialEq)]
-pub struct Profile {
+pub struct LongitudinalProfile {
     pub x0: f64,
     pub dx: f64,
     pub z: Vec<f64>,
@@ -27,7 +28,7 @@ pub const MAX_ABS: f64 = 1e9;
 /// The fewest samples a profile may have.
 pub const MIN_SAMPLES: usize = 8;
 
-impl Profile {
+impl LongitudinalProfile {
     /// Length covered, (N − 1)·dx [m].
     pub fn length(&self) -> f64 {
         (self.z.len().saturating_sub(1)) as f64 * self.dx
@@ -67,9 +68,9 @@ pub fn linear_trend(z: &[f64]) -> (f64, f64) {
     (mean, moment / (n * (n * n - 1.0) / 12.0))
 }
 
-impl Profile {
+impl LongitudinalProfile {
     /// The profile with its least-squares line removed (a constant grade, a survey height).
-    pub fn without_trend(&self) -> Profile {
+    pub fn without_trend(&self) -> LongitudinalProfile {
         let (mean, slope) = linear_trend(&self.z);
         let centre = 0.5 * (self.z.len() as f64 - 1.0);
         let z = self
@@ -78,7 +79,7 @@ impl Profile {
             .enumerate()
             .map(|(i, &v)| v - mean - slope * (i as f64 - centre))
             .collect();
-        Profile {
+        LongitudinalProfile {
             x0: self.x0,
             dx: self.dx,
             z,

@@ -51,7 +51,7 @@ pub enum RoadSource {
     SixInputs,
     /// 2: the external front-axle input ζ_1 only; axles 2..6 see it delayed by θ_k, eqs. (26)–(30).
     FrontAxleDelayed,
-    /// 3: the internal generated road, a `RoadProfile` (realize/: streaming or periodic).
+    /// 3: the internal generated road, a `RoadSignal` (realize/: streaming or periodic).
     Generated,
 }
 
@@ -67,7 +67,7 @@ impl RoadSource {
 }
 
 /// The road the integrator samples itself (road_source 3); defined in `road/`.
-pub use crate::road::RoadProfile;
+pub use crate::road::RoadSignal;
 
 /// Substeps per period of the profile's highest frequency, at least (road source 3). The
 /// chord of a sine over 1/50 of its period deviates from it by (2π/50)²/8 ≈ 0.2 % of its
@@ -183,7 +183,7 @@ const HEADER: usize = 7 + NX + 2 * NZETA;
 pub struct Simulator {
     model: Model,
     source: RoadSource,
-    profile: Option<Box<dyn RoadProfile>>,
+    profile: Option<Box<dyn RoadSignal>>,
     t: f64,
     t_start: f64,
     /// False until the first step: x then follows the rest position on the current road.
@@ -247,7 +247,7 @@ fn not_finite(name: &str, value: f64) -> SimError {
 }
 
 /// ζ and ζ̇ of every axle at t from the profile; Err naming the first non-finite one.
-fn sample_profile(p: &dyn RoadProfile, t: f64) -> Result<([f64; NZETA], [f64; NZETA]), SimError> {
+fn sample_profile(p: &dyn RoadSignal, t: f64) -> Result<([f64; NZETA], [f64; NZETA]), SimError> {
     let (mut z, mut zd) = ([0.0; NZETA], [0.0; NZETA]);
     for k in 0..NZETA {
         (z[k], zd[k]) = p.sample(k, t);
@@ -280,7 +280,7 @@ impl Simulator {
     pub fn new(
         model: &Model,
         source: RoadSource,
-        profile: Option<Box<dyn RoadProfile>>,
+        profile: Option<Box<dyn RoadSignal>>,
         t_start: f64,
     ) -> Result<Simulator, SimError> {
         Self::new_with_kernel(model, source, profile, t_start, StepKernel::Auto)
@@ -290,7 +290,7 @@ impl Simulator {
     pub fn new_prepared(
         prepared: &crate::prepared::PreparedModel,
         source: RoadSource,
-        profile: Option<Box<dyn RoadProfile>>,
+        profile: Option<Box<dyn RoadSignal>>,
         t_start: f64,
     ) -> Result<Simulator, SimError> {
         let basis = prepared
@@ -304,7 +304,7 @@ impl Simulator {
     pub fn new_with_kernel(
         model: &Model,
         source: RoadSource,
-        profile: Option<Box<dyn RoadProfile>>,
+        profile: Option<Box<dyn RoadSignal>>,
         t_start: f64,
         kernel: StepKernel,
     ) -> Result<Simulator, SimError> {
@@ -318,7 +318,7 @@ impl Simulator {
     fn build(
         model: &Model,
         source: RoadSource,
-        profile: Option<Box<dyn RoadProfile>>,
+        profile: Option<Box<dyn RoadSignal>>,
         t_start: f64,
         basis: Option<Basis>,
     ) -> Result<Simulator, SimError> {
@@ -424,7 +424,7 @@ impl Simulator {
     pub fn new_nonlinear(
         model: &Model,
         source: RoadSource,
-        profile: Option<Box<dyn RoadProfile>>,
+        profile: Option<Box<dyn RoadSignal>>,
         t_start: f64,
         nl: &Nonlinear,
     ) -> Result<Simulator, SimError> {
@@ -435,7 +435,7 @@ impl Simulator {
     pub fn new_nonlinear_with_kernel(
         model: &Model,
         source: RoadSource,
-        profile: Option<Box<dyn RoadProfile>>,
+        profile: Option<Box<dyn RoadSignal>>,
         t_start: f64,
         nl: &Nonlinear,
         kernel: StepKernel,
@@ -450,7 +450,7 @@ impl Simulator {
     pub fn new_prepared_nonlinear(
         prepared: &crate::prepared::PreparedModel,
         source: RoadSource,
-        profile: Option<Box<dyn RoadProfile>>,
+        profile: Option<Box<dyn RoadSignal>>,
         t_start: f64,
         nl: &Nonlinear,
     ) -> Result<Simulator, SimError> {

@@ -7,7 +7,7 @@ use cli_support::kingpin;
 use kingpin::model::Params;
 use kingpin::realize::{GeneratedRoad, RealizeOptions};
 use kingpin::road::IsoClass;
-use kingpin::sim::RoadProfile;
+use kingpin::sim::RoadSignal;
 use std::path::PathBuf;
 
 fn temp(name: &str) -> PathBuf {

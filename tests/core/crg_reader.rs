@@ -8,7 +8,7 @@
 //! with the OpenCRG C library.
 use kingpin::io::crg::{from_crg_bytes, Track};
 use kingpin::io::ProfileError;
-use kingpin::road::profile::Profile;
+use kingpin::road::profile::LongitudinalProfile;
 
 /// Eight cross sections every 1 m, three long sections at v = -1, 0, 1 m, and an empty
 /// `$ROAD_CRG_MODS` block (no modifiers: the heights as written).
@@ -75,7 +75,7 @@ fn plain(j: usize, i: usize) -> Option<&'static str> {
     None
 }
 
-fn read(bytes: &[u8], v: f64) -> Result<Profile, ProfileError> {
+fn read(bytes: &[u8], v: f64) -> Result<LongitudinalProfile, ProfileError> {
     from_crg_bytes(bytes, "road.crg", Track::Offset(v))
 }
 
@@ -88,7 +88,7 @@ fn record_line(edits: &[(&str, &str)], i: usize) -> usize {
     s.lines().count() + 2 + i
 }
 
-fn assert_heights(p: &Profile, want: impl Fn(usize) -> f64) {
+fn assert_heights(p: &LongitudinalProfile, want: impl Fn(usize) -> f64) {
     assert_eq!(p.z.len(), NU);
     for (i, &zi) in p.z.iter().enumerate() {
         let w = want(i);

@@ -7,7 +7,7 @@ use kingpin::model::{Params, F_INDEX};
 use kingpin::realize::prng::Xoshiro256StarStar;
 use kingpin::realize::{irfft, GeneratedRoad, Playback, Realization, RealizeOptions};
 use kingpin::road::{Excitation, IsoClass};
-use kingpin::sim::RoadProfile;
+use kingpin::sim::RoadSignal;
 use kingpin::spectral::{Spectral, SpectralOptions, C64};
 use std::f64::consts::PI;
 

@@ -6,7 +6,7 @@
 use kingpin::model::{Params, F_INDEX};
 use kingpin::realize::prng::{SplitMix64, Xoshiro256StarStar};
 use kingpin::realize::{GeneratedRoad, Playback, Realization, RealizeOptions};
-use kingpin::sim::RoadProfile;
+use kingpin::sim::RoadSignal;
 use rand_xoshiro::rand_core::{RngCore, SeedableRng};
 
 #[test]

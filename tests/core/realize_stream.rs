@@ -3,7 +3,7 @@
 //! and the hour-to-hour spread of σ is what a Gaussian road of this PSD has.
 use kingpin::model::Params;
 use kingpin::realize::{RealizeOptions, StreamingRoad};
-use kingpin::sim::RoadProfile;
+use kingpin::sim::RoadSignal;
 
 const SEEDS: u64 = 16;
 const FS: f64 = 200.0; // samples per second: the road's variance sits below 5 Hz

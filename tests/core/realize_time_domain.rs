@@ -9,7 +9,7 @@ use kingpin::model::state_space::RowX;
 use kingpin::model::{Params, NZETA};
 use kingpin::realize::{GeneratedRoad, Playback, Realization, RealizeOptions};
 use kingpin::road::IsoClass;
-use kingpin::sim::RoadProfile;
+use kingpin::sim::RoadSignal;
 use nalgebra::SVector;
 
 #[test]

@@ -5,7 +5,7 @@
 #![allow(non_snake_case)]
 
 use kingpin::model::{Model, Params, F_INDEX, NQ, NX, NZETA};
-use kingpin::sim::{RoadProfile, RoadSource, SimError, Simulator};
+use kingpin::sim::{RoadSignal, RoadSource, SimError, Simulator};
 use nalgebra::{SMatrix, SVector};
 
 type Vq = SVector<f64, NQ>;
@@ -272,7 +272,7 @@ struct SineProfile {
     theta: [f64; NZETA],
 }
 
-impl RoadProfile for SineProfile {
+impl RoadSignal for SineProfile {
     fn sample(&self, axle: usize, t: f64) -> (f64, f64) {
         let a = self.omega * (t - self.theta[axle]);
         (0.01 * a.sin(), 0.01 * self.omega * a.cos())
@@ -423,7 +423,7 @@ fn state_restore_continues_bit_for_bit() {
         (RoadSource::Generated, &model, Box::new(|_| 1e-3), 500),
     ];
     for (source, model, h, n0) in cases {
-        let profile = || -> Option<Box<dyn RoadProfile>> {
+        let profile = || -> Option<Box<dyn RoadSignal>> {
             Some(Box::new(SineProfile {
                 omega: 20.0,
                 theta: model.params.delays(),
@@ -540,7 +540,7 @@ fn bad_arguments_are_rejected_with_their_names() {
         "t_start",
     );
     struct NanRoad;
-    impl RoadProfile for NanRoad {
+    impl RoadSignal for NanRoad {
         fn sample(&self, axle: usize, t: f64) -> (f64, f64) {
             (if axle == 4 && t > 0.0105 { f64::NAN } else { 0.0 }, 0.0)
         }

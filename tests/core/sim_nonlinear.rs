@@ -16,7 +16,7 @@ use kingpin::model::{kinematics::Row, Model, Params, F_INDEX, NQ, NZETA};
 use kingpin::realize::stream::StreamingRoad;
 use kingpin::realize::RealizeOptions;
 use kingpin::road::IsoClass;
-use kingpin::sim::{RoadProfile, RoadSource, Simulator};
+use kingpin::sim::{RoadSignal, RoadSource, Simulator};
 use nalgebra::{SMatrix, SVector};
 
 type Vq = SVector<f64, NQ>;

@@ -17,7 +17,7 @@ use crate::realize::{
     SAMPLES_PER_CYCLE,
 };
 use crate::road::IsoClass;
-use crate::sim::{RoadProfile, RoadSource, Simulator};
+use crate::sim::{RoadSignal, RoadSource, Simulator};
 use crate::spectral::{Spectral, SpectralOptions, C64};
 
 /// Every parameter value as the user set it.
@@ -199,7 +199,7 @@ pub fn road_profile(
     cfg: &Config,
     prepared: &PreparedModel,
     exp: &Experiment,
-) -> Result<(Box<dyn RoadProfile>, Option<f64>)> {
+) -> Result<(Box<dyn RoadSignal>, Option<f64>)> {
     let model = &prepared.model;
     let opts = realize_options(cfg, exp);
     let gen = |e: RealizeError| FmiError::new(format!("road generator: {e}"));

@@ -10,7 +10,7 @@ use super::load::Keywords;
 use super::mods::Options;
 use super::{At, Track};
 use crate::io::ProfileError;
-use crate::road::profile::{Profile, MAX_ABS, MIN_SAMPLES};
+use crate::road::profile::{LongitudinalProfile, MAX_ABS, MIN_SAMPLES};
 
 /// The cross sections: u_i = u0 + i·du.
 pub(super) struct UGrid {
@@ -422,7 +422,7 @@ impl Surface {
 
     /// The profile at the track: z at every cross section (the mean of the two wheel tracks
     /// for a width).
-    pub fn profile(&self, track: Track, opts: &Options) -> Result<Profile, ProfileError> {
+    pub fn profile(&self, track: Track, opts: &Options) -> Result<LongitudinalProfile, ProfileError> {
         let whole = At::new(&self.file, None);
         let (flag, tracks) = match track {
             Track::Offset(v) => ("--track-offset", vec![v]),
@@ -447,7 +447,7 @@ impl Surface {
             }
             z.push(zi);
         }
-        Ok(Profile {
+        Ok(LongitudinalProfile {
             x0: self.u0,
             dx: self.du,
             z,

@@ -5,7 +5,7 @@ use super::periodic::PeriodicSignal;
 use super::realization::Realization;
 use super::RealizeError;
 use crate::model::Params;
-use crate::road::RoadProfile;
+use crate::road::RoadSignal;
 
 /// ζ_i(t) = ζ_1(t − θ_i) and dζ_i/dt for the six axles, each on its own grid generated with the
 /// exact phase delay e^{−iω_kθ_i}. Built once; `sample` never allocates.
@@ -40,7 +40,7 @@ impl GeneratedRoad {
     }
 }
 
-impl RoadProfile for GeneratedRoad {
+impl RoadSignal for GeneratedRoad {
     /// (ζ_axle(t) [m], dζ_axle/dt [m/s]); NaN for an axle index outside 0..6.
     fn sample(&self, axle: usize, t: f64) -> (f64, f64) {
         match self.axles.get(axle) {
