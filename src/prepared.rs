@@ -6,9 +6,9 @@
 //! `Model::new` and the Schur decomposition once per consumer; the results are the same bit for
 //! bit (the same deterministic computation on the same matrix), only computed once.
 
-use crate::model::{Model, ModelError, Params, NX};
-use crate::spectral::modal::Modal;
-use crate::spectral::C64;
+use crate::model::modal::{schur_poles, Modal};
+use crate::model::{Model, ModelError, Params};
+use crate::C64;
 
 #[derive(Debug, Clone)]
 pub struct PreparedModel {
@@ -26,18 +26,10 @@ impl PreparedModel {
     }
 
     pub fn from_model(model: Model) -> PreparedModel {
-        let poles = schur_poles(&model);
+        let poles = schur_poles(&model.ss.A);
         let modal = poles
             .as_deref()
             .and_then(|p| Modal::from_poles(&model.ss.A, &model.ss.B, p));
         PreparedModel { model, poles, modal }
     }
-}
-
-/// The eigenvalues of A (nalgebra's real Schur form, bounded iterations), in Schur order.
-pub fn schur_poles(model: &Model) -> Option<Vec<C64>> {
-    let schur = nalgebra::Schur::try_new(model.ss.A, f64::EPSILON, crate::model::MAX_EIGEN_ITERATIONS)?;
-    let poles: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
-    debug_assert_eq!(poles.len(), NX);
-    Some(poles)
 }

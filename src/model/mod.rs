@@ -3,6 +3,7 @@
 
 pub mod assembly;
 pub mod kinematics;
+pub mod modal;
 pub mod modes;
 pub mod nonlinear;
 pub mod outputs;

@@ -5,8 +5,8 @@ use super::irfft::Synthesizer;
 use super::lines::{RealizeOptions, RoadLines};
 use super::periodic::PeriodicSignal;
 use super::{RealizeError, SAMPLES_PER_CYCLE};
+use crate::model::modal::{Modal, Transfer};
 use crate::model::{Model, Params, NZETA};
-use crate::spectral::modal::{Modal, Transfer};
 use crate::spectral::C64;
 
 /// Phasors e^{−iω_kθ} are advanced by recurrence and re-anchored exactly this often, so their

@@ -8,6 +8,7 @@
 //! defective A) the integrator keeps x coordinates and the dense step.
 #![allow(non_snake_case)]
 
+use crate::model::modal::schur_poles;
 use crate::model::state_space::MatA;
 use crate::model::NX;
 use nalgebra::{SMatrix, SVector};
@@ -32,10 +33,7 @@ impl Basis {
         if !(a.norm().is_finite() && a.norm() > 0.0) {
             return None;
         }
-        // Bounded: nalgebra's default iterates forever when the QR iteration cannot converge.
-        let schur = nalgebra::Schur::try_new(*a, f64::EPSILON, crate::model::MAX_EIGEN_ITERATIONS)?;
-        let poles: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
-        Self::from_poles(a, &poles)
+        Self::from_poles(a, &schur_poles(a)?)
     }
 
     /// As [`Basis::new`], from A's eigenvalues computed elsewhere (`crate::prepared`).

@@ -4,7 +4,6 @@
 //! Units: ω in rad/s; one-sided PSDs per rad/s (S_F in N²·s/rad), so σ² = ∫₀^ω_max S dω.
 
 pub mod extremes;
-pub mod modal;
 pub mod reference;
 pub mod response;
 

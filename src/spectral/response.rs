@@ -5,8 +5,8 @@
 //! delays: h(iω) = Σ_k G_k(iω)·e^{−iωθ_k}, eq. (57), with the phasors advanced by recurrence.
 #![allow(non_snake_case)]
 
-use super::modal::{Modal, Transfer};
 use super::C64;
+use crate::model::modal::{Modal, Transfer};
 use crate::model::params::Road;
 use crate::model::{Model, ModelError, Params, F_INDEX, NZETA};
 use crate::road::{footprint_gain, Excitation, RoadPsd, TabulatedPsd};

@@ -16,10 +16,10 @@
 //!   Σ_k e^{−iωθ_k} [Σ_m c_m·c·(iω_m − A)⁻¹·B_k + d_k + β·d_{v,k}], ω_m = ω + 2πm/h. This holds
 //!   for any hold, including the tangent (exact-derivative) slopes whose error against H_F
 //!   is +(ωh)²/6 = 0.15 % at 15 Hz; the integrator must reproduce it to ~1e-9.
+use kingpin::model::modal::{Modal, Transfer};
 use kingpin::model::state_space::StateOutput;
 use kingpin::model::{Model, Params, F_INDEX, NZETA};
 use kingpin::sim::{RoadSource, Simulator};
-use kingpin::spectral::modal::{Modal, Transfer};
 use kingpin::spectral::{Spectral, SpectralOptions, C64};
 use std::f64::consts::PI;
 

@@ -79,7 +79,7 @@ fn dense_fallback_agrees_with_modal_path() {
     let spectral = Spectral::new(&Params::default(), SpectralOptions::default()).unwrap();
     let model = &spectral.model;
     let out = model.ss.output(&model.outputs[0].row);
-    let dense = kingpin::spectral::modal::Transfer::new(None, &model.ss.A, &model.ss.B, &out);
+    let dense = kingpin::model::modal::Transfer::new(None, &model.ss.A, &model.ss.B, &out);
     assert!(!dense.is_modal());
     for w in [0.0, 2.0, 10.0, 70.0] {
         let (a, b) = (dense.eval(w), spectral.transfer_F().eval(w));

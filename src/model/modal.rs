@@ -4,14 +4,15 @@
 //! y = c·x + d·ζ + d_v·ζ̇ then has H_{y,k}(s) = Σ_j R_jk / (s − λ_j) + d_k + s·d_v,k with
 //! residues R_jk = (c·v_j)·(w_j·B)_k: O(n) work per frequency instead of an O(n³) solve.
 //!
-//! Eigenvalues come from nalgebra's real Schur form; eigenvectors by shifted inverse iteration.
+//! Eigenvalues come from nalgebra's real Schur form ([`schur_poles`], the one place they are
+//! computed); eigenvectors by shifted inverse iteration.
 //! The decomposition is accepted only if it reproduces the resolvent at test frequencies to
 //! 1e-9 relative; otherwise (defective or near-defective A) [`Transfer`] falls back to a dense
 //! solve per frequency, slower but exact.
 
-use super::C64;
-use crate::model::state_space::{MatA, MatB, StateOutput, NX};
-use crate::model::NZETA;
+use super::state_space::{MatA, MatB, StateOutput, NX};
+use super::NZETA;
+use crate::C64;
 use nalgebra::{DMatrix, DVector};
 
 /// Poles λ_j and the input-side projections w_j·B.
@@ -65,6 +66,16 @@ fn pair_up(poles: &[C64]) -> Option<Vec<PoleKind>> {
     unmatched.is_empty().then_some(kinds)
 }
 
+/// The eigenvalues of A (the poles of the model) from nalgebra's real Schur form, in Schur
+/// order; None when the QR iteration does not converge within [`super::MAX_EIGEN_ITERATIONS`]
+/// (nalgebra's default would iterate forever).
+pub fn schur_poles(a: &MatA) -> Option<Vec<C64>> {
+    let schur = nalgebra::Schur::try_new(*a, f64::EPSILON, super::MAX_EIGEN_ITERATIONS)?;
+    let poles: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
+    debug_assert_eq!(poles.len(), NX);
+    Some(poles)
+}
+
 /// Relative accuracy the modal form must reach against the dense resolvent to be used.
 const ACCEPT_REL_ERR: f64 = 1e-9;
 const MAX_INVERSE_ITERATIONS: usize = 30;
@@ -77,9 +88,7 @@ impl Modal {
     /// None when A is (numerically) defective or its eigenvalues do not converge; the caller
     /// then uses the dense path.
     pub fn new(a: &MatA, b: &MatB) -> Option<Modal> {
-        let schur = nalgebra::Schur::try_new(*a, f64::EPSILON, crate::model::MAX_EIGEN_ITERATIONS)?;
-        let poles: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
-        Self::from_poles(a, b, &poles)
+        Self::from_poles(a, b, &schur_poles(a)?)
     }
 
     /// As [`Modal::new`], from A's eigenvalues computed elsewhere (`crate::prepared`).
