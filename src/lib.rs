@@ -16,7 +16,6 @@ pub mod realize;
 pub mod road;
 pub mod sim;
 pub mod spectral;
-pub mod stability;
 
 /// The complex number type of the whole crate (transmittances, line spectra, modal forms).
 pub type C64 = num_complex::Complex<f64>;

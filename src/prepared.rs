@@ -7,7 +7,7 @@
 //! bit (the same deterministic computation on the same matrix), only computed once.
 
 use crate::model::modal::{schur_poles, Modal};
-use crate::model::{Model, ModelError, Params};
+use crate::model::{stability, Model, ModelError, Params};
 use crate::C64;
 
 #[derive(Debug, Clone)]
@@ -31,5 +31,25 @@ impl PreparedModel {
             .as_deref()
             .and_then(|p| Modal::from_poles(&model.ss.A, &model.ss.B, p));
         PreparedModel { model, poles, modal }
+    }
+}
+
+impl PreparedModel {
+    /// The stability rule on this model's poles. `base` (a parameter set and its name, e.g.
+    /// the preset a vehicle file is based on, or the FMU's default start values) makes the
+    /// message name the parameters that changed from it. Poles that did not converge are an
+    /// error too: stability cannot be shown.
+    pub fn check_stable(&self, base: Option<(&Params, &str)>) -> Result<(), ModelError> {
+        let poles = self
+            .poles
+            .as_deref()
+            .ok_or(ModelError::NoConvergence("the state matrix A"))?;
+        stability::check(poles, self.model.ss.A.norm()).map_err(|mut e| {
+            if let Some((base, name)) = base {
+                e.changed = stability::changed_model_parameters(&self.model.params, base);
+                e.base = Some(name.to_string());
+            }
+            ModelError::Unstable(e)
+        })
     }
 }

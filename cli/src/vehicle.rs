@@ -246,7 +246,7 @@ impl Vehicle {
         }
     }
 
-    /// The stability rule of the core (`kingpin::stability`: every pole of the model has
+    /// The stability rule of the core (`kingpin::model::stability`: every pole of the model has
     /// Re < 0), whose message names the parameters changed from the base preset. Every command
     /// that computes a response checks it before it writes anything.
     pub fn check_stable(&self) -> Result<(), String> {

@@ -29,7 +29,7 @@ impl LinearTires {
                     .position(|o| o.name == name)
                     .expect("the core has the tire deflections")
             }),
-            N0: crate::sim::nonlinear::static_tire_loads(model),
+            N0: model.static_tire_loads(),
             k: model.params.k_tire(),
             c: model.params.c_tire(),
         }

@@ -8,6 +8,7 @@ pub mod modes;
 pub mod nonlinear;
 pub mod outputs;
 pub mod params;
+pub mod stability;
 pub mod state_space;
 pub mod statics;
 
@@ -27,8 +28,8 @@ pub enum ModelError {
     /// An eigenvalue iteration did not converge within [`MAX_EIGEN_ITERATIONS`]: the
     /// parameters are valid one by one but numerically absurd together.
     NoConvergence(&'static str),
-    /// A pole with Re >= 0: the stability rule of [`crate::stability`].
-    Unstable(crate::stability::Unstable),
+    /// A pole with Re >= 0: the stability rule of [`stability`].
+    Unstable(stability::Unstable),
 }
 
 /// Iteration cap for nalgebra's eigenvalue solvers. Their default (0) iterates forever when the
@@ -108,6 +109,13 @@ impl Model {
 
     pub fn output_index(&self, name: &str) -> Option<usize> {
         self.outputs.iter().position(|o| o.name == name)
+    }
+
+    /// Static tire loads N0_i = k_1i·(−z_1i,s) [N] from the statics (ζ = 0); their sum is the
+    /// total weight.
+    pub fn static_tire_loads(&self) -> [f64; NZETA] {
+        let k = self.params.k_tire();
+        std::array::from_fn(|i| -k[i] * self.statics.q_s[kinematics::q::AXLE + i])
     }
 
     /// Natural frequencies f_1..f_9 [Hz], eqs. (71)–(73), ascending.

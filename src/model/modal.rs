@@ -91,7 +91,7 @@ impl Modal {
         Self::from_poles(a, b, &schur_poles(a)?)
     }
 
-    /// As [`Modal::new`], from A's eigenvalues computed elsewhere (`crate::prepared`).
+    /// As [`Modal::new`], from A's eigenvalues computed elsewhere (`PreparedModel`, one layer up).
     pub fn from_poles(a: &MatA, b: &MatB, poles: &[C64]) -> Option<Modal> {
         let poles: Vec<C64> = poles.to_vec();
         let ac = complexify(a);

@@ -8,7 +8,7 @@
 //! `values_and_slopes` packs value and slope into one complex FFT of size n. A
 //! [`Synthesizer`] keeps the FFT plans and twiddles of one grid size for many signals.
 
-use crate::spectral::C64;
+use crate::C64;
 use rustfft::{Fft, FftPlanner};
 use std::f64::consts::PI;
 use std::sync::Arc;

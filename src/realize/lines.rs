@@ -5,7 +5,7 @@ use super::prng::Xoshiro256StarStar;
 use super::RealizeError;
 use crate::model::Params;
 use crate::road::Excitation;
-use crate::spectral::C64;
+use crate::C64;
 use std::f64::consts::PI;
 
 /// The largest seed: 2³¹ − 1, so that every seed of the CLI is also a seed of the FMU (an FMI

@@ -2,7 +2,7 @@
 //! Hermite interpolation. Evaluation never allocates.
 
 use super::irfft::Synthesizer;
-use crate::spectral::C64;
+use crate::C64;
 
 /// The cubic Hermite interpolant on s ∈ [0, 1) between grid points a and b, each packed as
 /// re = y, im = h·y′ (h the grid step): (y(s), h·y′(s)).

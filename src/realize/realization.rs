@@ -7,7 +7,7 @@ use super::periodic::PeriodicSignal;
 use super::{RealizeError, SAMPLES_PER_CYCLE};
 use crate::model::modal::{Modal, Transfer};
 use crate::model::{Model, Params, NZETA};
-use crate::spectral::C64;
+use crate::C64;
 
 /// Phasors e^{−iω_kθ} are advanced by recurrence and re-anchored exactly this often, so their
 /// rounding never accumulates beyond ~1e-14.

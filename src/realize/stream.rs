@@ -35,7 +35,7 @@ use super::{RealizeError, SAMPLES_PER_CYCLE};
 use crate::model::{Params, NZETA};
 use crate::road::Excitation;
 use crate::road::RoadSignal;
-use crate::spectral::C64;
+use crate::C64;
 use std::f64::consts::PI;
 
 /// Samples per block (a power of two: the block FFT's size).

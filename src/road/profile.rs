@@ -1,4 +1,4 @@
-//! Measured longitudinal road profiles (read by `crate::io::profile_csv` and `crate::io::crg`):
+//! Measured longitudinal road profiles (read by `io::profile_csv` and `io::crg`):
 //! the one-sided PSD estimate of a profile by Welch's method, and the least-squares fit of
 //! eq. (63) to it (docs/roads.md).
 //!

@@ -1,6 +1,6 @@
 //! A road as a function of time that the integrator samples itself (road_source 3): the road
 //! under each axle, ζ_i(t). The generated roads of `realize/` (streaming, periodic) and a
-//! measured profile driven at a speed (`crate::drive`) implement it.
+//! measured profile driven at a speed (`drive`, a layer above) implement it.
 
 /// The road under the six axles as signals of time, ζ_i(t), that the integrator samples itself
 /// (road_source 3).

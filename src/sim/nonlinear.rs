@@ -33,7 +33,6 @@
 use super::basis::Basis;
 use super::discretize::{self, StepCache, StepMatrix, Workspace, NW};
 use super::SimError;
-use crate::model::kinematics::q;
 use crate::model::nonlinear::{Characteristics, Nonlinear, Residual, CHANNELS};
 use crate::model::outputs::OutputRow;
 use crate::model::state_space::StateSpace;
@@ -62,15 +61,9 @@ pub struct Contact {
     pub B_w: [[f64; NX]; CHANNELS],
 }
 
-/// Static tire loads N0_i = k_1i·(−z_1i,s) from the statics (ζ = 0).
-pub fn static_tire_loads(model: &Model) -> [f64; NZETA] {
-    let k = model.params.k_tire();
-    std::array::from_fn(|i| -k[i] * model.statics.q_s[q::AXLE + i])
-}
-
 impl Contact {
     pub fn new(model: &Model, nl: &Nonlinear, basis: Option<&Basis>) -> Contact {
-        let ch = Characteristics::new(&model.params, nl, static_tire_loads(model));
+        let ch = Characteristics::new(&model.params, nl, model.static_tire_loads());
         let kin = &model.kin;
         let zero = OutputRow {
             c_q: SVector::zeros(),

@@ -120,7 +120,7 @@ impl Spectral {
     ) -> Result<[TireLiftOff; crate::model::NZETA], SpectralError> {
         use crate::model::{OutputRow, NZETA};
         let model = &self.model;
-        let N0 = crate::sim::nonlinear::static_tire_loads(model);
+        let N0 = model.static_tire_loads();
         let (k, c) = (model.params.k_tire(), model.params.c_tire());
         let mut out = [TireLiftOff {
             N0: 0.0,

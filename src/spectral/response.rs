@@ -300,7 +300,7 @@ impl Spectral {
 
     /// m_0, m_1, m_2, m_3, m_4 of S_F (every power of ω up to 4) in the band and quadrature of
     /// σ_F: m_0, m_2 and m_4 are bit for bit those of [`Self::moments`]. m_1 enters
-    /// spectral fatigue (Dirlik, Tovo–Benasciutti: `crate::fatigue::spectral`).
+    /// spectral fatigue (Dirlik, Tovo–Benasciutti: `fatigue::spectral`).
     pub fn moments_0_to_4(&self, road: &Road, v: f64, h_grid: &[C64]) -> Result<[f64; 5], SpectralError> {
         check_speed(v)?;
         self.weighted_from_grid(road, v, h_grid, |w| {

@@ -1,10 +1,10 @@
-//! The stability rule (`kingpin::stability`): every pole of A has Re < 0, to a documented
+//! The stability rule (`kingpin::model::stability`): every pole of A has Re < 0, to a documented
 //! tolerance. The undamped vehicle fails it with the paper's eq. (74) frequencies, lightly
 //! damped real sets pass, and the poles it reads are those of the quadratic eigenproblem
 //! (λ²M + λC + K) v = 0, an independent statement of the model.
+use kingpin::model::stability::{self, MIN_DAMPING_RATIO};
 use kingpin::model::{Matrices, Model, ModelError, Params};
 use kingpin::prepared::PreparedModel;
-use kingpin::stability::{self, MIN_DAMPING_RATIO};
 use kingpin::C64;
 use nalgebra::DMatrix;
 

@@ -107,7 +107,7 @@ pub struct Slave {
 }
 
 /// The model of `cfg`, built once per parameter set (ExitInitializationMode builds it, so
-/// that is where a set that breaks the stability rule of `crate::stability` is refused; the
+/// that is where a set that breaks the stability rule of `crate::model::stability` is refused; the
 /// message names what changed from the FMU's default start values).
 fn prepare(cfg: &Config) -> Result<PreparedModel> {
     let model = PreparedModel::new(&cfg.effective_params()?).map_err(|e| Error::new(e.to_string()))?;

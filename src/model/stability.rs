@@ -27,9 +27,7 @@
 //! way.
 #![allow(non_snake_case)]
 
-use crate::model::params::Kind;
-use crate::model::{ModelError, Params};
-use crate::prepared::PreparedModel;
+use super::params::{Kind, Params};
 use crate::C64;
 use std::f64::consts::PI;
 use std::fmt;
@@ -100,26 +98,6 @@ pub fn changed_model_parameters(params: &Params, base: &Params) -> Vec<&'static 
         .filter(|f| (f.get)(params).to_bits() != (f.get)(base).to_bits())
         .map(|f| f.name)
         .collect()
-}
-
-impl PreparedModel {
-    /// The stability rule on this model's poles. `base` (a parameter set and its name, e.g.
-    /// the preset a vehicle file is based on, or the FMU's default start values) makes the
-    /// message name the parameters that changed from it. Poles that did not converge are an
-    /// error too: stability cannot be shown.
-    pub fn check_stable(&self, base: Option<(&Params, &str)>) -> Result<(), ModelError> {
-        let poles = self
-            .poles
-            .as_deref()
-            .ok_or(ModelError::NoConvergence("the state matrix A"))?;
-        check(poles, self.model.ss.A.norm()).map_err(|mut e| {
-            if let Some((base, name)) = base {
-                e.changed = changed_model_parameters(&self.model.params, base);
-                e.base = Some(name.to_string());
-            }
-            ModelError::Unstable(e)
-        })
-    }
 }
 
 impl fmt::Display for Unstable {
