@@ -1,5 +1,5 @@
 //! The `kingpin` command line, run as a process: every subcommand's output, files and errors,
-//! and the README's generated --help block.
+//! and the generated --help reference of docs/cli.md.
 //!
 //! One test binary for these modules (each was its own before): one link of the library
 //! instead of one per file. The allocation-counting tests stay separate binaries
@@ -13,11 +13,11 @@ mod road_support;
 
 mod cli;
 mod cli_parser;
+mod cli_reference;
 mod drive_profile;
 mod fatigue_cli;
 mod mission_cli;
 mod psd_cli;
-mod readme_cli;
 mod realize_cli;
 mod road_profile;
 mod simulate_cli;
