@@ -1,5 +1,6 @@
-"""Every code block of README.md is either executed here or excluded by name, so an example cannot
-rot. The convention (also stated in the README's "How it is checked"):
+"""Every code block of the user's documents (DOCUMENTS: the README and the guide, the command
+line, benchmark and testing pages under docs/) is either executed here or excluded by name, so an
+example cannot rot. The convention (also stated in docs/testing.md):
 
 - The line before each fenced block (blank lines aside) is a marker comment:
   - `<!-- run -->`: the block is executed.
@@ -8,32 +9,45 @@ rot. The convention (also stated in the README's "How it is checked"):
       `kingpin: ...` and `kingpin <command>: ...` lines are expected on stderr (every stderr line
       of the tool has that prefix, docs/cli.md), all others on stdout, both in order and exactly
       (trailing `# ...` annotation columns dropped); a line ending in `...` matches any line that
-      starts with the text before it.
+      starts with the text before it. Every command must exit 0.
     - Any other block (```sh) is run as a bash script and must exit 0.
-  - `<!-- not run: REASON -->`: excluded, with the reason in the README itself (benchmarks, the
-    test command itself, the usage synopsis, output of an excluded command).
+  - `<!-- not run: REASON -->`: excluded, with the reason in the document itself (benchmarks,
+    the test command itself, the usage synopsis, output of an excluded command).
 - Commands run with `target/release` first on PATH (`kingpin` is the release binary built by
   tests/run_all.sh) in a fresh temporary directory in which `.venv` and `target` are links to the
-  repository's, so the README's relative paths work and nothing is written into the work tree.
+  repository's, so the documents' relative paths work and nothing is written into the work tree.
+
+It also checks that every relative link of README.md and docs/*.md names a file that exists and,
+after `#`, a heading of that file (GitHub's anchors), so a renamed heading cannot leave a link
+dangling.
 """
 import os
 import pathlib
 import re
 import shlex
 import subprocess
+import unicodedata
 
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-README = ROOT / "README.md"
+# The documents whose code blocks are run, and the fewest runnable blocks each must keep (a
+# document whose markers were lost would otherwise pass with nothing run).
+DOCUMENTS = {
+    "README.md": 10,
+    "docs/guide.md": 10,
+    "docs/cli.md": 3,
+    "docs/benchmarks.md": 0,
+    "docs/testing.md": 0,
+}
 MARKER = re.compile(r"^<!--\s*(run|not run:(.*?))\s*-->$")
 ANNOTATION = re.compile(r"\s+#.*$")
 STDERR = re.compile(r"^kingpin( [a-z]+)?: ")
 
 
-def blocks(text=None):
-    """(line number, marker or None, info string, lines) of every fenced block."""
-    lines = (README.read_text() if text is None else text).splitlines()
+def blocks(doc="README.md", text=None):
+    """(line number, marker or None, info string, lines) of every fenced block of `doc`."""
+    lines = ((ROOT / doc).read_text() if text is None else text).splitlines()
     out, i = [], 0
     while i < len(lines):
         m = re.match(r"^```(\S*)\s*$", lines[i])
@@ -47,24 +61,28 @@ def blocks(text=None):
         end = i + 1
         while end < len(lines) and lines[end].rstrip() != "```":
             end += 1
-        assert end < len(lines), f"README.md:{i + 1}: unterminated code block"
+        assert end < len(lines), f"{doc}:{i + 1}: unterminated code block"
         out.append((i + 1, marker, m.group(1), lines[i + 1 : end]))
         i = end + 1
     return out
 
 
-def runnable():
-    return [b for b in blocks() if b[1] == "<!-- run -->"]
+def runnable(doc):
+    return [b for b in blocks(doc) if b[1] == "<!-- run -->"]
 
 
-def test_every_block_is_marked_run_or_excluded_with_a_reason():
-    unmarked = [n for n, marker, _, _ in blocks() if marker is None]
-    assert not unmarked, f"README.md code blocks without <!-- run --> or <!-- not run: REASON -->: lines {unmarked}"
-    for n, marker, _, _ in blocks():
+RUNNABLE = [(doc, b) for doc in DOCUMENTS for b in runnable(doc)]
+
+
+@pytest.mark.parametrize("doc", DOCUMENTS)
+def test_every_block_is_marked_run_or_excluded_with_a_reason(doc):
+    unmarked = [n for n, marker, _, _ in blocks(doc) if marker is None]
+    assert not unmarked, f"{doc}: code blocks without <!-- run --> or <!-- not run: REASON -->: lines {unmarked}"
+    for n, marker, _, _ in blocks(doc):
         m = MARKER.match(marker)
         if m.group(1) != "run":
-            assert m.group(2).strip(), f"README.md:{n}: <!-- not run: --> needs a reason"
-    assert len(runnable()) >= 5, "the README's examples are no longer marked runnable"
+            assert m.group(2).strip(), f"{doc}:{n}: <!-- not run: --> needs a reason"
+    assert len(runnable(doc)) >= DOCUMENTS[doc], f"{doc}: fewer than {DOCUMENTS[doc]} examples are marked runnable"
 
 
 @pytest.fixture(scope="module")
@@ -103,49 +121,50 @@ def matches(expected, actual):
 
 def compare(what, expected, actual):
     assert len(expected) == len(actual) and all(map(matches, expected, actual)), (
-        f"{what} differs from the README:\n--- README\n" + "\n".join(expected) + "\n--- program\n" + "\n".join(actual)
+        f"{what} differs from the document:\n--- document\n" + "\n".join(expected) + "\n--- program\n" + "\n".join(actual)
     )
 
 
-def check_transcript(n, lines, env, cwd):
+def check_transcript(where, lines, env, cwd):
     steps = transcript(lines)
     assert steps
     for cmd, expected in steps:
         r = subprocess.run(shlex.split(cmd), cwd=cwd, env=env, capture_output=True, text=True, timeout=600)
-        assert r.returncode == 0, f"README.md:{n}: `{cmd}` exited {r.returncode}: {r.stderr}"
+        assert r.returncode == 0, f"{where}: `{cmd}` exited {r.returncode}: {r.stderr}"
         want_err = [x for x in expected if STDERR.match(x)]
         want_out = [x for x in expected if not STDERR.match(x)]
-        compare(f"README.md:{n}: stdout of `{cmd}`", want_out, [x.rstrip() for x in r.stdout.splitlines()])
-        compare(f"README.md:{n}: stderr of `{cmd}`", want_err, [x.rstrip() for x in r.stderr.splitlines()])
+        compare(f"{where}: stdout of `{cmd}`", want_out, [x.rstrip() for x in r.stdout.splitlines()])
+        compare(f"{where}: stderr of `{cmd}`", want_err, [x.rstrip() for x in r.stderr.splitlines()])
 
 
-@pytest.mark.parametrize("block", runnable(), ids=lambda b: f"README.md:{b[0]}")
-def test_readme_block_runs_and_prints_what_the_readme_shows(block, env, workdir):
+@pytest.mark.parametrize("doc, block", RUNNABLE, ids=[f"{doc}:{b[0]}" for doc, b in RUNNABLE])
+def test_block_runs_and_prints_what_the_document_shows(doc, block, env, workdir):
     n, _, info, lines = block
+    where = f"{doc}:{n}"
     if any(line.startswith("$ ") for line in lines):
-        check_transcript(n, lines, env, workdir)
+        check_transcript(where, lines, env, workdir)
     else:
-        assert info in ("sh", "bash"), f"README.md:{n}: a runnable block is a `$ ` transcript or a sh block"
+        assert info in ("sh", "bash"), f"{where}: a runnable block is a `$ ` transcript or a sh block"
         r = subprocess.run(
             ["bash", "-euo", "pipefail", "-c", "\n".join(lines)],
             cwd=workdir, env=env, capture_output=True, text=True, timeout=600,
         )
-        assert r.returncode == 0, f"README.md:{n}: exited {r.returncode}\n{r.stdout}\n{r.stderr}"
+        assert r.returncode == 0, f"{where}: exited {r.returncode}\n{r.stdout}\n{r.stderr}"
 
 
-# The harness itself: a README whose table no longer matches the program must fail.
+# The harness itself: a document whose table no longer matches the program must fail.
 def test_a_changed_number_in_a_shown_table_fails(env, tmp_path):
-    n, _, _, lines = next(b for b in runnable() if any(x.startswith("$ kingpin frequencies") for x in b[3]))
-    check_transcript(n, lines, env, tmp_path)
+    n, _, _, lines = next(b for b in runnable("README.md") if any(x.startswith("$ kingpin frequencies") for x in b[3]))
+    check_transcript(f"README.md:{n}", lines, env, tmp_path)
     changed = [re.sub(r"^1,1\.27\d+", "1,1.280000", x) for x in lines]
     assert changed != lines
-    with pytest.raises(AssertionError, match="differs from the README"):
-        check_transcript(n, changed, env, tmp_path)
+    with pytest.raises(AssertionError, match=r"README\.md:\d+: stdout .* differs from the document"):
+        check_transcript(f"README.md:{n}", changed, env, tmp_path)
 
 
 def test_markers_are_parsed_as_documented():
     text = "a\n\n<!-- run -->\n```sh\ntrue\n```\n<!-- not run: bench -->\n\n```\nx\n```\n```\ny\n```\n"
-    got = [(n, m, info, body) for n, m, info, body in blocks(text)]
+    got = [(n, m, info, body) for n, m, info, body in blocks(text=text)]
     assert got == [(4, "<!-- run -->", "sh", ["true"]), (9, "<!-- not run: bench -->", "", ["x"]), (12, None, "", ["y"])]
     assert transcript(["$ kingpin x --csv   # note", "a,b   # c", "kingpin: warning: ..."]) == [
         ("kingpin x --csv", ["a,b", "kingpin: warning: ..."])
@@ -154,3 +173,72 @@ def test_markers_are_parsed_as_documented():
     assert STDERR.match("kingpin analyze: warning: road D") and STDERR.match("kingpin: x")
     assert not STDERR.match("kingpin  frequencies") and not STDERR.match("road,v,sigma_F")
     assert not matches("1,1.28", "1,1.276762")
+
+
+# Links: every relative link of README.md and docs/*.md resolves, anchors included.
+LINK = re.compile(r"(?<!!)\[[^\]]*\]\(([^)\s]+)\)|!\[[^\]]*\]\(([^)\s]+)\)")
+
+
+def anchor(heading):
+    """GitHub's anchor of a heading: lower case, inline code marks and punctuation dropped (letters,
+    digits, `_` and `-` kept), each space a `-`."""
+    text = heading.strip().lower()
+    return "".join(
+        "-" if c == " " else c
+        for c in text
+        if c in " -_" or unicodedata.category(c)[0] in "LN"
+    )
+
+
+def anchors(path):
+    """The anchors of a Markdown file's headings (outside code blocks); repeats get -1, -2, ..."""
+    seen, out, fenced = {}, set(), False
+    for line in path.read_text().splitlines():
+        if line.startswith("```"):
+            fenced = not fenced
+        m = None if fenced else re.match(r"^#{1,6}\s+(.*?)\s*#*\s*$", line)
+        if m:
+            a = anchor(m.group(1))
+            k = seen.get(a, 0)
+            seen[a] = k + 1
+            out.add(a if k == 0 else f"{a}-{k}")
+    return out
+
+
+def links(path):
+    """(line number, target) of every relative link of `path`, outside code blocks."""
+    out, fenced = [], False
+    for n, line in enumerate(path.read_text().splitlines(), 1):
+        if line.startswith("```"):
+            fenced = not fenced
+            continue
+        if fenced:
+            continue
+        for m in LINK.finditer(re.sub(r"`[^`]*`", "", line)):
+            target = m.group(1) or m.group(2)
+            if not re.match(r"^[a-z]+:", target):
+                out.append((n, target))
+    return out
+
+
+LINKED = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+
+
+@pytest.mark.parametrize("path", LINKED, ids=lambda p: str(p.relative_to(ROOT)))
+def test_every_relative_link_names_a_file_and_a_heading_that_exist(path):
+    bad = []
+    for n, target in links(path):
+        file, _, frag = target.partition("#")
+        dest = (path.parent / file).resolve() if file else path
+        if not dest.exists():
+            bad.append(f"{path.relative_to(ROOT)}:{n}: {target}: no such file")
+        elif frag and dest.suffix == ".md" and frag not in anchors(dest):
+            bad.append(f"{path.relative_to(ROOT)}:{n}: {target}: no heading with that anchor")
+    assert not bad, "\n".join(bad)
+
+
+def test_anchors_are_githubs():
+    assert anchor("FMI 3.0 Co-Simulation (`TractorSemitrailer_fmi3.fmu`)") == "fmi-30-co-simulation-tractorsemitrailer_fmi3fmu"
+    assert anchor("The streaming road that never repeats") == "the-streaming-road-that-never-repeats"
+    assert anchor("Beyond 3σ: how often, and how far") == "beyond-3σ-how-often-and-how-far"
+    assert anchor("`kingpin road --profile FILE`") == "kingpin-road---profile-file"
