@@ -20,6 +20,8 @@ example cannot rot. The convention (also stated in docs/testing.md):
 It also checks that every relative link of README.md and docs/*.md names a file that exists and,
 after `#`, a heading of that file (GitHub's anchors), so a renamed heading cannot leave a link
 dangling.
+And it keeps tracker numbers ("issue 12") and commit hashes out of them: a reader of the
+repository has neither the tracker nor the history in mind.
 """
 import os
 import pathlib
@@ -242,3 +244,32 @@ def test_anchors_are_githubs():
     assert anchor("The streaming road that never repeats") == "the-streaming-road-that-never-repeats"
     assert anchor("Beyond 3σ: how often, and how far") == "beyond-3σ-how-often-and-how-far"
     assert anchor("`kingpin road --profile FILE`") == "kingpin-road---profile-file"
+
+
+# Words a reader can use: the documents name features by what they are, not by a tracker's
+# numbers ("issue 12") or by commits, which a reader of the repository has neither of.
+TRACKER = re.compile(r"\bissues?\s+#?\d+", re.IGNORECASE)
+# A commit hash: 7-40 hex digits with a letter and a digit among them, not part of a number
+# (1.951219512e-2) or of a longer word.
+HASH = re.compile(r"(?<![\w.+-])(?=[0-9a-f]*[a-f])(?=[0-9a-f]*\d)[0-9a-f]{7,40}(?![\w+-])")
+
+
+def tracker_words(text):
+    return [m.group(0) for m in TRACKER.finditer(text)] + [m.group(0) for m in HASH.finditer(text)]
+
+
+@pytest.mark.parametrize("path", LINKED, ids=lambda p: str(p.relative_to(ROOT)))
+def test_documents_hold_no_tracker_numbers_or_commit_hashes(path):
+    bad = [
+        f"{path.relative_to(ROOT)}:{n}: {w!r}"
+        for n, line in enumerate(path.read_text().splitlines(), 1)
+        for w in tracker_words(line)
+    ]
+    assert not bad, "name the feature, not its issue or commit:\n" + "\n".join(bad)
+
+
+def test_tracker_words_are_found():
+    assert tracker_words("the options of issue 12, issues 3 and 4, Issue #7") == ["issue 12", "issues 3", "Issue #7"]
+    assert tracker_words("measured on a91b351 and 777c2fe") == ["a91b351", "777c2fe"]
+    assert tracker_words("df = 1.951219512e-2 Hz, 1000000 calls, seed 0..2147483647") == []
+    assert tracker_words("[x](fmu.md#the-nonlinear-model) deadbeef00, colour #440154") == ["deadbeef00"]
