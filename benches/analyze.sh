@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 2: the σ_F table (3 roads × 5 speeds × 20001 points) in Rust and in the
+# Benchmark of the spectral analysis: the σ_F table (3 roads × 5 speeds × 20001 points) in Rust and in the
 # vectorized numpy baseline, run back to back on the same machine. Prints medians and ratios.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 3: ns per fmi2DoStep (h = 1 ms, road_source 1, six inputs, first-order
+# Benchmark of the FMU step: ns per fmi2DoStep (h = 1 ms, road_source 1, six inputs, first-order
 # hold) through the C ABI, the same for FMI 3 (held inputs), and scipy.signal.lsim on the same
 # system and input, back to back.
 set -euo pipefail

@@ -1,4 +1,4 @@
-//! ns per step of the nonlinear integrator (issue 12) against the linear one at h = 1 ms, both
+//! ns per step of the nonlinear integrator against the linear one at h = 1 ms, both
 //! on the generated road that never repeats (road_source 3, the FMU's mode 1 road), in the same
 //! run with the repeats interleaved: `Simulator::do_step` + `output(F)`, what fmi2DoStep and
 //! fmi2GetReal(F) call (the FMU does not expose the options yet: the FMI edge is being

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 12: ns per step (Simulator::do_step + output F, h = 1 ms, the generated
+# Benchmark of the nonlinear step: ns per step (Simulator::do_step + output F, h = 1 ms, the generated
 # road that never repeats) of the nonlinear integrator (tire lift-off, bump stops 4 cm / 5 cm)
 # against the linear one in the same run, on road C at 20 m/s and road D at 25 m/s.
 # Usage: bash benches/nonlinear_step.sh [REPEATS [STEPS]]

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 10, section 5: rainflow counting of 3.6·10⁶ samples (1 h of F at 1 kHz) by
+# Benchmark of rainflow counting of 3.6·10⁶ samples (1 h of F at 1 kHz) by
 # the library (streaming, ASTM E1049-85) and, on the same series in the same run, by
 # fatpack.find_rainflow_ranges and the `rainflow` package (pinned in tests/requirements.txt).
 # Prints the medians and the ratios (target: >= 30x fatpack), and the spectral DEL table

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 4: a 2^22-sample realization of F in Rust (from the parameters: model,
+# Benchmark of the drive-file realization: a 2^22-sample realization of F in Rust (from the parameters: model,
 # lines, H_F, inverse FFT) and numpy.fft.irfft of the same size, back to back in one run.
 # Prints the medians and the ratio (target: Rust <= 1.5x numpy).
 set -euo pipefail

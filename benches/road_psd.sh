@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 9 section 5: `kingpin road` on a 100 km profile at 0.05 m (2·10⁶ points)
+# Benchmark of the profile PSD: `kingpin road` on a 100 km profile at 0.05 m (2·10⁶ points)
 # against scipy.signal.welch with the same segments (4096 samples, Hann, 50 % overlap), in the
 # same run. Both read the same CSV file and fit the same line: kingpin road --csv end to end
 # (process start, CSV parse, Welch, fit) vs numpy.loadtxt + scipy.signal.welch + the weighted

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 14: ns per step (fmi2DoStep + fmi2GetReal(F), h = 1 ms) of the internal
+# Benchmark of the streaming road: ns per step (fmi2DoStep + fmi2GetReal(F), h = 1 ms) of the internal
 # road in mode 1: the streaming road that never repeats (block refills amortized over 1000 s)
 # against the periodic generator in the same run. Usage: bash benches/road_step.sh [REPEATS]
 set -euo pipefail

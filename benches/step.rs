@@ -1,4 +1,5 @@
-//! ns per integrator step at h = 1 ms (median over repeats), for the scenarios of issue 3.
+//! ns per integrator step at h = 1 ms (median over repeats): the step alone (first-order hold),
+//! a full importer step with six inputs and slopes, and the same through road source 2.
 //!
 //! Usage: step [REPEATS] [SYSTEM_JSON]. Writes the system (A, B, the F row c, d), the input
 //! recipe and the first F samples to SYSTEM_JSON so `benches/lsim_baseline.py` solves the same

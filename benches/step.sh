@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 3, point 7: ns per integrator step at h = 1 ms (Rust, median of repeats)
+# Benchmark of the integrator: ns per integrator step at h = 1 ms (Rust, median of repeats)
 # and scipy.signal.lsim on the same 18-state system and input, run back to back on the same
 # machine. Prints the medians and the ratio.
 set -euo pipefail

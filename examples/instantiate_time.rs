@@ -1,6 +1,6 @@
 //! Time from fmi2Instantiate to the end of fmi2ExitInitializationMode (model, calculated
 //! parameters, engine), median of REPEATS, per road source and mode: what "one prepared model"
-//! (issue 13) saves.
+//! (built once at initialization, not per call) saves.
 //!
 //! usage: cargo run --release --example instantiate_time [REPEATS [ONLY]]
 //! (ONLY: one scenario, 0..3; `valgrind --tool=callgrind` of `1 ONLY` counts its instructions)

@@ -1,4 +1,4 @@
-//! Spectral fatigue from the one-sided force PSD S_F (issue 10, section 2): the expected
+//! Spectral fatigue from the one-sided force PSD S_F: the expected
 //! Σ n·ΔF^k over a duration T, hence the DEL and the damage, by three methods that all start
 //! from the spectral moments m_j = ∫ ω^j·S_F(ω) dω (ω in rad/s, the band and trapezoid rule of
 //! σ_F, [`crate::spectral::Spectral::moments_0_to_4`]):

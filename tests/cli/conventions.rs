@@ -5,8 +5,8 @@
 //! `kingpin <command>: <what>: <why>` with exit status 2, the file and its line where a file is
 //! at fault, no internal field name, and no file written. Then one regression test per case of
 //! the conventions; each fails on the code before they were made one (4f08e9a).
-use crate::cli_support::kingpin;
 use crate::cli_reference::{commands, help};
+use crate::cli_support::kingpin;
 use crate::road_support::{synthesize, tmp, write_profile};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};

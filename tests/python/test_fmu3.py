@@ -22,7 +22,7 @@ FMI_HEADERS = pathlib.Path(fmpy.__file__).parent / "c-code"
 HARNESS3_C = ROOT / "tests" / "c" / "harness3.c"
 HARNESS2_C = ROOT / "tests" / "c" / "harness.c"
 
-# FMI 2 without input derivatives and FMI 3 run the same arithmetic (issue 13: 1e-12 relative).
+# FMI 2 without input derivatives and FMI 3 run the same arithmetic (to 1e-12 relative).
 REL_TOL = 1e-12
 
 

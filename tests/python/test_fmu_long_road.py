@@ -1,4 +1,4 @@
-"""Issue 14: the FMU's internal road (road_source 3) in mode 1 never repeats, and its result does
+"""The streaming road: the FMU's internal road (road_source 3) in mode 1 never repeats, and its result does
 not depend on the master's communication step.
 
 The reference values come from outside the FMU: the road PSD is written out here from the

@@ -1,4 +1,4 @@
-"""The nonlinear model of issue 12 in the packaged FMU, through fmpy: tire_liftoff (a Boolean
+"""The nonlinear model in the packaged FMU, through fmpy: tire_liftoff (a Boolean
 parameter), N_1..N_6 and contact_1..contact_6 on road D at 25 m/s, against `kingpin simulate`
 (the CLI's run of the same streaming road through the core), and the encodings of the model
 description (gaps start at INF, c_reb_i at c_i)."""

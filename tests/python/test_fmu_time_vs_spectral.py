@@ -1,5 +1,6 @@
 """End-to-end proof that model, integrator, delays, transmittances and generator agree
-(issue 4): with the same seed, road and speed, the time-domain integration of the periodic
+(section 3.2.13 of the paper): with the same seed, road and speed, the time-domain integration of
+the periodic
 generated road (mode 1, road_source 3, road_generator 2) and the spectral IDFT playback
 (mode 2) give the same F, road heights under every axle and z_T over the second half of a run
 longer than two periods. The run leaves stopTime undefined, so that both keep df = 20/1025 Hz

@@ -101,7 +101,7 @@ def test_params_prints_the_file_on_top_of_its_base(files):
     names = {k for k, x in full.items() if not isinstance(x, (dict, str))} | set(full["road"])
     fmu = {v.name for v in model_description().modelVariables
            if v.causality == "parameter" and v.type == "Real"}
-    # The nonlinear options (issue 12) are keys of the file's [nonlinear] table, which
+    # The nonlinear options are keys of the file's [nonlinear] table, which
     # `kingpin params` writes only where they differ from their defaults.
     nonlinear = {f"{p}_{k}" for p in ("gap_c", "gap_r", "k_bs", "c_reb", "F_fr") for k in range(1, 7)} | {"v_fr"}
     names |= set(full.get("nonlinear", {}))

@@ -122,7 +122,7 @@ communication step h (any h &gt; 0, variable). With <code>fmi2SetRealInputDeriva
 the inputs are held first-order over the step, otherwise zero-order; after the step the inputs take
 their held end values and the slopes expire.</li>
 <li><code>mode = 2</code>: spectral IDFT playback (the linear model: it refuses the nonlinear options).</li>
-<li>Nonlinear model (issue 12, mode 1): <code>tire_liftoff</code> (Boolean), bump stops
+<li>Nonlinear model (mode 1): <code>tire_liftoff</code> (Boolean), bump stops
 <code>gap_c_i</code>/<code>gap_r_i</code> (start INF = no stop) with <code>k_bs_i</code>, rebound damping
 <code>c_reb_i</code> (start c_i; while not set it follows c_i), dry friction <code>F_fr_i</code> with
 <code>v_fr</code>. Outputs <code>N_i</code> (total tire forces), <code>B_i</code> (bump-stop forces) and the
