@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job on a fresh machine: build everything, print the paper's results (eq. 74 and the
-# 3σ table of eq. 70), write a drive file, package the two-platform FMU and simulate it with fmpy.
+# 3σ table of eq. 70), write a drive file, build and install the Python package, package the
+# two-platform FMU and simulate it with fmpy.
 set -euo pipefail
 cd "$(dirname "$0")"
 cargo build --release --locked --bins
@@ -11,10 +12,13 @@ echo "== kingpin force extremes, eq. (70): roads B, C, D at 5..25 m/s"
 echo "== drive file: road C, 20 m/s, seed 7, one 51.25 s period at 1 ms"
 ./target/release/kingpin realize --road C --speed 20 --seed 7 -o target/drive_C_20mps_seed7.csv
 echo "wrote target/drive_C_20mps_seed7.csv"
+echo "== Python package kingpin: an abi3 wheel for Python >= 3.9 (maturin), installed into .venv"
+venv=$(bash tests/venv.sh)
+bash python/build_wheel.sh "$venv"
+"$venv/bin/python" -c "import kingpin; print(kingpin.analyze(road='C', speeds=[20]).to_string(index=False))"
 echo "== FMU"
 ./packaging/setup_cross.sh
 ./packaging/build_fmu.sh
-venv=$(bash tests/venv.sh)
 "$venv/bin/python" - <<'PY'
 import sys
 import fmpy, numpy as np

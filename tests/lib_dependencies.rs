@@ -1,6 +1,7 @@
 //! The library (rlib and the cdylib FMU binary) depends on none of the command line's crates
 //! (the argument parser and the file readers belong to the workspace member `cli/` only) and
-//! none of the generator's (the XML writer belongs to `tools/`, package kingpin-tools).
+//! none of the generator's (the XML writer belongs to `tools/`, package kingpin-tools) and none
+//! of the Python package's (PyO3 and rust-numpy belong to `python/`, package kingpin-python).
 use std::process::Command;
 
 /// The names of the packages in the normal (non-dev, non-build) dependency tree of `package`.
@@ -74,6 +75,39 @@ fn the_library_has_no_generator_dependency() {
             !lib.iter().any(|d| d == name),
             "the kingpin library (the FMU's cdylib) depends on {name}: {lib:?}"
         );
+    }
+}
+
+/// Crates of the Python package (the extension module kingpin._kingpin): neither in the FMU
+/// binary nor in the CLI.
+const PYTHON_ONLY: [&str; 6] = [
+    "pyo3",
+    "pyo3-ffi",
+    "pyo3-macros",
+    "pyo3-build-config",
+    "numpy",
+    "ndarray",
+];
+
+#[test]
+fn the_library_and_the_cli_have_no_python_dependency() {
+    for package in ["kingpin", "kingpin-cli"] {
+        let deps = normal_dependencies(package);
+        for name in PYTHON_ONLY {
+            assert!(
+                !deps.iter().any(|d| d == name),
+                "{package} (the FMU's cdylib or the CLI) depends on {name}: {deps:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_check_sees_the_python_dependencies_where_they_are() {
+    // The same query on the Python package finds PyO3 and rust-numpy, so the check above can fail.
+    let py = normal_dependencies("kingpin-python");
+    for name in ["kingpin", "kingpin-cli", "pyo3", "numpy"] {
+        assert!(py.iter().any(|d| d == name), "{name} not in {py:?}");
     }
 }
 

@@ -25,6 +25,8 @@ echo "== lint (rustfmt, clippy with warnings as errors)"
 if cargo fmt --version > /dev/null 2>&1 && cargo clippy --version > /dev/null 2>&1; then
   cargo fmt --check
   cargo clippy --profile ci-test --locked --all-targets -- -D warnings 2>&1
+  # The Python package is no default member (building it needs Python): linted on its own.
+  PYO3_PYTHON="$venv/bin/python" cargo clippy --profile ci-test --locked -p kingpin-python --all-targets -- -D warnings 2>&1
 elif [ "${CI:-}" = "true" ]; then
   echo "lint: rustfmt or clippy is not installed with this toolchain: CI must lint" >&2
   exit 1
@@ -41,8 +43,9 @@ if [ -x packaging/build_fmu.sh ]; then
 fi
 
 # The README's main job, exactly as a new user runs it on a fresh clone. It reuses the build above
-# (cargo and the FMU packaging find nothing to rebuild), so it costs only its own fmpy run; a
-# failure in any of its steps fails CI (set -e).
+# (cargo and the FMU packaging find nothing to rebuild), so it costs only its own fmpy run and
+# the Python wheel (built with maturin and installed into .venv: tests/python/test_python_*.py
+# test that package); a failure in any of its steps fails CI (set -e).
 echo "== main job (./run.sh)"
 ./run.sh
 

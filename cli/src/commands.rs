@@ -186,7 +186,7 @@ impl SnArgs {
 }
 
 /// A fatigue error with the flag it came from; `file` is the input a line number refers to.
-fn fatigue_error(e: FatigueError, file: Option<&Path>) -> String {
+pub fn fatigue_error(e: FatigueError, file: Option<&Path>) -> String {
     let flag = |name: &str| match name {
         "k" => "--k".to_string(),
         "N_ref" | "n_ref" => "--n-ref".to_string(),
@@ -233,20 +233,7 @@ fn rainflow(o: &RainflowArgs) -> Result<String, String> {
 /// `kingpin fatigue`: the spectral DEL (and damage) table of roads x speeds.
 fn fatigue(o: &FatigueArgs) -> Result<String, String> {
     let vehicle = o.model.params_for("fatigue")?;
-    let params = vehicle.params;
-    let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
-    let roads: Vec<(String, RoadPsd)> = o
-        .road
-        .roads(&params.road)?
-        .into_iter()
-        .map(|r| (r.label, r.psd))
-        .collect();
-    let opts = FatigueOptions {
-        sn: o.sn.options(),
-        duration: o.duration,
-        c: o.c,
-    };
-    let rows = fatigue_table_psd(&spectral, &roads, &o.speeds, &opts).map_err(|e| fatigue_error(e, None))?;
+    let (opts, rows) = fatigue_rows(o, &vehicle)?;
     if o.csv {
         let mut s = FatigueRow::header(&opts);
         s.push('\n');
@@ -284,6 +271,27 @@ fn fatigue(o: &FatigueArgs) -> Result<String, String> {
     Ok(s)
 }
 
+/// The rows of `kingpin fatigue` (the table of its --csv): one per road x speed, with the
+/// options they were computed with. `vehicle` is the checked parameter set
+/// ([`ModelArgs::params_for`]).
+pub fn fatigue_rows(o: &FatigueArgs, vehicle: &Vehicle) -> Result<(FatigueOptions, Vec<FatigueRow>), String> {
+    let params = vehicle.params;
+    let spectral = Spectral::new(&params, o.grid.spectral_options(vehicle)).map_err(spectral_error)?;
+    let roads: Vec<(String, RoadPsd)> = o
+        .road
+        .roads(&params.road)?
+        .into_iter()
+        .map(|r| (r.label, r.psd))
+        .collect();
+    let opts = FatigueOptions {
+        sn: o.sn.options(),
+        duration: o.duration,
+        c: o.c,
+    };
+    let rows = fatigue_table_psd(&spectral, &roads, &o.speeds, &opts).map_err(|e| fatigue_error(e, None))?;
+    Ok((opts, rows))
+}
+
 impl ModelArgs {
     /// The parameter set: the vehicle file, else the preset, else the corrected set.
     pub fn vehicle(&self) -> Result<Vehicle, String> {
@@ -315,7 +323,7 @@ impl ModelArgs {
 
     /// The parameter set of a command that takes S_d0 from --road and v from --speed(s): says
     /// so on stderr when the vehicle file holds other values (they stay the FMU's start values).
-    pub(crate) fn params_for(&self, cmd: &str) -> Result<Vehicle, String> {
+    pub fn params_for(&self, cmd: &str) -> Result<Vehicle, String> {
         let v = self.vehicle()?;
         v.check_stable().map_err(|e| self.vehicle_error(&e))?;
         let base = v.base.params();
@@ -402,7 +410,7 @@ fn params(o: &ParamsArgs) -> Result<String, String> {
 }
 
 /// A [`SpectralError`] with the CLI flag of the option it names, not the option's own name.
-fn spectral_error(e: SpectralError) -> String {
+pub fn spectral_error(e: SpectralError) -> String {
     match &e {
         SpectralError::Option { name, message } => match *name {
             "f_max" => format!("--f-max: {message}"),
@@ -440,11 +448,20 @@ fn frequencies(o: &FrequenciesArgs) -> Result<String, String> {
     Ok(s)
 }
 
-fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
+/// The --csv header of `kingpin analyze`.
+pub const ANALYZE_HEADER: &str = "road,v,sigma_F,three_sigma_F,F_stat,F_max,F_min";
+
+/// The rows of `kingpin analyze` (the table of its --csv): one per road x speed, road-major,
+/// each with its road's label. `vehicle` is the checked parameter set
+/// ([`ModelArgs::params_for`]); `warning` receives each of the command's warnings.
+pub fn analyze_rows(
+    o: &AnalyzeArgs,
+    vehicle: &Vehicle,
+    warning: &mut dyn FnMut(String),
+) -> Result<Vec<(String, AnalysisRow)>, String> {
     let speeds = &o.speeds;
-    let vehicle = o.model.params_for("analyze")?;
     let params = vehicle.params;
-    let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
+    let spectral = Spectral::new(&params, o.grid.spectral_options(vehicle)).map_err(spectral_error)?;
     let roads = o.road.roads(&params.road)?;
     let formula: Option<Vec<kingpin::model::Road>> = roads
         .iter()
@@ -470,19 +487,39 @@ fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
             rows
         }
     };
+    let rows: Vec<(String, AnalysisRow)> = rows
+        .into_iter()
+        .enumerate()
+        .map(|(i, r)| (roads[i / speeds.len()].label.clone(), r))
+        .collect();
+    for (label, r) in rows.iter().filter(|(_, r)| r.F_min() < 0.0) {
+        warning(format!(
+            "road {label} at {} m/s: F_min = F_stat - 3 sigma_F = {:.0} N < 0: the fifth wheel \
+             would have to pull the kingpin down, which it cannot; the linear model's extreme is not valid there",
+            r.v,
+            r.F_min()
+        ));
+    }
+    Ok(rows)
+}
+
+fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
+    let vehicle = o.model.params_for("analyze")?;
+    let mut warnings = Vec::new();
+    let rows = analyze_rows(o, &vehicle, &mut |w| warnings.push(w))?;
     let csv = o.output.csv;
-    let w = label_width("road", roads.iter().map(|r| r.label.as_str()));
+    let w = label_width("road", rows.iter().map(|(label, _)| label.as_str()));
     let mut s = String::new();
     if csv {
-        s.push_str("road,v,sigma_F,three_sigma_F,F_stat,F_max,F_min\n");
+        s.push_str(ANALYZE_HEADER);
+        s.push('\n');
     } else {
         s.push_str(&format!(
             "{:<w$}  v [m/s]  sigma_F [N]  3sigma_F [N]  F_stat [N]  F_max [N]  F_min [N]\n",
             "road"
         ));
     }
-    for (i, r) in rows.iter().enumerate() {
-        let label = &roads[i / speeds.len()].label;
+    for (label, r) in &rows {
         let road = if csv { csv_field(label) } else { label.clone() };
         if o.output.full_precision {
             s.push_str(&format!(
@@ -516,43 +553,75 @@ fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
             ));
         }
     }
-    for (i, r) in rows.iter().enumerate().filter(|(_, r)| r.F_min() < 0.0) {
-        warn(
-            "analyze",
-            &format!(
-                "road {} at {} m/s: F_min = F_stat - 3 sigma_F = {:.0} N < 0: the fifth wheel \
-                 would have to pull the kingpin down, which it cannot; the linear model's extreme is not valid there",
-                roads[i / speeds.len()].label,
-                r.v,
-                r.F_min()
-            ),
-        );
+    for w in warnings {
+        warn("analyze", &w);
     }
     Ok(s)
 }
 
-/// Rates and extremes over a duration for every road × speed (`spectral::extremes`).
-fn extremes(o: &ExtremesArgs) -> Result<String, String> {
+/// A row of `kingpin extremes` (its --csv columns).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExtremesRow {
+    pub road: String,
+    pub v: f64,
+    pub sigma_F: f64,
+    pub nu_0: f64,
+    pub nu_p: f64,
+    pub alpha_2: f64,
+    pub upcrossings_3sigma_per_h: f64,
+    pub duration: f64,
+    pub expected_max_F: f64,
+    pub max_F_1pct: f64,
+    pub F_total_max: f64,
+    pub F_total_min: f64,
+}
+
+/// The --csv header of `kingpin extremes`.
+pub const EXTREMES_HEADER: &str = "road,v,sigma_F,nu_0,nu_p,alpha_2,upcrossings_3sigma_per_h,duration,expected_max_F,max_F_1pct,F_total_max,F_total_min";
+
+/// A row of `kingpin extremes --tire-liftoff` (its --csv columns).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LiftoffRow {
+    pub road: String,
+    pub v: f64,
+    /// 1-based.
+    pub axle: usize,
+    pub N0: f64,
+    pub sigma_T: f64,
+    pub p_liftoff: f64,
+    pub liftoffs_per_h: f64,
+    pub liftoffs_in_duration: f64,
+}
+
+/// The --csv header of `kingpin extremes --tire-liftoff`.
+pub const LIFTOFF_HEADER: &str = "road,v,axle,N0,sigma_T,p_liftoff,liftoffs_per_h,liftoffs_in_duration";
+
+/// The table of `kingpin extremes`: the extremes of F, or with --tire-liftoff the tires'.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ExtremesTable {
+    Extremes(Vec<ExtremesRow>),
+    Liftoff(Vec<LiftoffRow>),
+}
+
+/// The rows of `kingpin extremes` (the table of its --csv): one per road x speed (x axle with
+/// --tire-liftoff), road-major. `vehicle` is the checked parameter set
+/// ([`ModelArgs::params_for`]); `warning` receives each of the command's warnings as it arises.
+pub fn extremes_rows(
+    o: &ExtremesArgs,
+    vehicle: &Vehicle,
+    warning: &mut dyn FnMut(String),
+) -> Result<ExtremesTable, String> {
     let speeds = &o.speeds;
     let duration = o.duration;
-    if !(duration.is_finite() && duration > 0.0) {
-        return Err(format!("--duration: {duration} is not a duration > 0 in s"));
-    }
-    let vehicle = o.model.params_for("extremes")?;
+    check_extremes_duration(duration)?;
     let params = vehicle.params;
-    let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
+    let spectral = Spectral::new(&params, o.grid.spectral_options(vehicle)).map_err(spectral_error)?;
     let F_stat = spectral.model.statics.F_stat;
     let roads = o.road.roads(&params.road)?;
     if o.tire_liftoff {
-        return lift_off(&spectral, &roads, speeds, duration, &o.output);
+        return lift_off(&spectral, &roads, speeds, duration, warning).map(ExtremesTable::Liftoff);
     }
-    let (csv, full) = (o.output.csv, o.output.full_precision);
-    let w = label_width("road", roads.iter().map(|r| r.label.as_str()));
-    let mut s = if csv {
-        "road,v,sigma_F,nu_0,nu_p,alpha_2,upcrossings_3sigma_per_h,duration,expected_max_F,max_F_1pct,F_total_max,F_total_min\n".to_string()
-    } else {
-        format!("{:<w$}  v [m/s]  sigma_F [N]  nu_0 [Hz]  nu_p [Hz]  alpha_2  3sigma up/h  E[max F] [N]  1% level [N]  F_total max/min [N]\n", "road")
-    };
+    let mut rows = Vec::new();
     for road in &roads {
         for &v in speeds {
             let m = spectral.moments_psd(&road.psd, v).map_err(spectral_error)?;
@@ -568,56 +637,84 @@ fn extremes(o: &ExtremesArgs) -> Result<String, String> {
             let a_1pct = m.level_exceeded(duration, 0.01).ok_or_else(too_short)?;
             let per_h = m.upcrossing_rate(3.0 * m.sigma()) * 3600.0;
             let (hi, lo) = (F_stat + e_max, F_stat - e_max);
-            let letter = if csv {
-                csv_field(&road.label)
-            } else {
-                road.label.clone()
-            };
-            if full {
-                let row = [
-                    m.sigma(),
-                    m.nu_0(),
-                    m.nu_p(),
-                    m.alpha_2(),
-                    per_h,
-                    duration,
-                    e_max,
-                    a_1pct,
-                    hi,
-                    lo,
-                ];
-                s.push_str(&format!("{letter},{v:?}"));
-                for x in row {
-                    s.push_str(&format!(",{x:?}"));
-                }
-                s.push('\n');
-            } else if csv {
-                s.push_str(&format!(
-                    "{letter},{v},{:.6},{:.6},{:.6},{:.6},{per_h:.6},{duration},{e_max:.6},{a_1pct:.6},{hi:.6},{lo:.6}\n",
-                    m.sigma(),
-                    m.nu_0(),
-                    m.nu_p(),
-                    m.alpha_2()
-                ));
-            } else {
-                s.push_str(&format!(
-                    "{letter:<w$}  {v:>7}  {:>11.1}  {:>9.3}  {:>9.3}  {:>7.3}  {per_h:>11.1}  {e_max:>12.1}  {a_1pct:>12.1}  {hi:>9.1} / {lo:.1}\n",
-                    m.sigma(),
-                    m.nu_0(),
-                    m.nu_p(),
-                    m.alpha_2()
-                ));
-            }
+            rows.push(ExtremesRow {
+                road: road.label.clone(),
+                v,
+                sigma_F: m.sigma(),
+                nu_0: m.nu_0(),
+                nu_p: m.nu_p(),
+                alpha_2: m.alpha_2(),
+                upcrossings_3sigma_per_h: per_h,
+                duration,
+                expected_max_F: e_max,
+                max_F_1pct: a_1pct,
+                F_total_max: hi,
+                F_total_min: lo,
+            });
             if lo < 0.0 {
-                warn(
-                    "extremes",
-                    &format!(
-                        "road {} at {v} m/s: the expected largest dynamic force over {duration} s \
-                         ({e_max:.0} N) exceeds F_stat = {F_stat:.0} N: the kingpin would lift off, where the linear model is not valid",
-                        road.label
-                    ),
-                );
+                warning(format!(
+                    "road {} at {v} m/s: the expected largest dynamic force over {duration} s \
+                     ({e_max:.0} N) exceeds F_stat = {F_stat:.0} N: the kingpin would lift off, where the linear model is not valid",
+                    road.label
+                ));
             }
+        }
+    }
+    Ok(ExtremesTable::Extremes(rows))
+}
+
+fn check_extremes_duration(duration: f64) -> Result<(), String> {
+    if !(duration.is_finite() && duration > 0.0) {
+        return Err(format!("--duration: {duration} is not a duration > 0 in s"));
+    }
+    Ok(())
+}
+
+/// Rates and extremes over a duration for every road × speed (`spectral::extremes`).
+fn extremes(o: &ExtremesArgs) -> Result<String, String> {
+    check_extremes_duration(o.duration)?;
+    let vehicle = o.model.params_for("extremes")?;
+    let (csv, full) = (o.output.csv, o.output.full_precision);
+    let rows = match extremes_rows(o, &vehicle, &mut |w| warn("extremes", &w))? {
+        ExtremesTable::Liftoff(rows) => return Ok(lift_off_text(&rows, &o.output)),
+        ExtremesTable::Extremes(rows) => rows,
+    };
+    let w = label_width("road", rows.iter().map(|r| r.road.as_str()));
+    let mut s = if csv {
+        format!("{EXTREMES_HEADER}\n")
+    } else {
+        format!("{:<w$}  v [m/s]  sigma_F [N]  nu_0 [Hz]  nu_p [Hz]  alpha_2  3sigma up/h  E[max F] [N]  1% level [N]  F_total max/min [N]\n", "road")
+    };
+    for r in &rows {
+        let (v, per_h, duration, e_max, a_1pct, hi, lo) = (
+            r.v,
+            r.upcrossings_3sigma_per_h,
+            r.duration,
+            r.expected_max_F,
+            r.max_F_1pct,
+            r.F_total_max,
+            r.F_total_min,
+        );
+        let letter = if csv { csv_field(&r.road) } else { r.road.clone() };
+        if full {
+            let row = [
+                r.sigma_F, r.nu_0, r.nu_p, r.alpha_2, per_h, duration, e_max, a_1pct, hi, lo,
+            ];
+            s.push_str(&format!("{letter},{v:?}"));
+            for x in row {
+                s.push_str(&format!(",{x:?}"));
+            }
+            s.push('\n');
+        } else if csv {
+            s.push_str(&format!(
+                "{letter},{v},{:.6},{:.6},{:.6},{:.6},{per_h:.6},{duration},{e_max:.6},{a_1pct:.6},{hi:.6},{lo:.6}\n",
+                r.sigma_F, r.nu_0, r.nu_p, r.alpha_2
+            ));
+        } else {
+            s.push_str(&format!(
+                "{letter:<w$}  {v:>7}  {:>11.1}  {:>9.3}  {:>9.3}  {:>7.3}  {per_h:>11.1}  {e_max:>12.1}  {a_1pct:>12.1}  {hi:>9.1} / {lo:.1}\n",
+                r.sigma_F, r.nu_0, r.nu_p, r.alpha_2
+            ));
         }
     }
     Ok(s)
@@ -629,73 +726,76 @@ fn lift_off(
     roads: &[roads::NamedRoad],
     speeds: &[f64],
     duration: f64,
-    output: &crate::CsvArgs,
-) -> Result<String, String> {
+    warning: &mut dyn FnMut(String),
+) -> Result<Vec<LiftoffRow>, String> {
+    let mut rows = Vec::new();
+    for road in roads {
+        for &v in speeds {
+            let checks = spectral.tire_liftoff_psd(&road.psd, v).map_err(spectral_error)?;
+            let mut worst: Option<(usize, f64)> = None;
+            for (i, c) in checks.iter().enumerate() {
+                let (per_h, n) = (c.rate * 3600.0, c.rate * duration);
+                rows.push(LiftoffRow {
+                    road: road.label.clone(),
+                    v,
+                    axle: i + 1,
+                    N0: c.N0,
+                    sigma_T: c.moments.sigma(),
+                    p_liftoff: c.probability,
+                    liftoffs_per_h: per_h,
+                    liftoffs_in_duration: n,
+                });
+                if n >= 1.0 && worst.map_or(true, |(_, m)| n > m) {
+                    worst = Some((i, n));
+                }
+            }
+            if let Some((i, n)) = worst {
+                warning(format!(
+                    "road {} at {v} m/s: the linear tire force of axle {} falls below zero about {n:.0} times in {duration} s \
+                     (P = {:.2e}): the wheels lift off, where the linear model is not valid; use `kingpin simulate --tire-liftoff`",
+                    road.label,
+                    i + 1,
+                    checks[i].probability
+                ));
+            }
+        }
+    }
+    Ok(rows)
+}
+
+/// The text or CSV of `extremes --tire-liftoff`.
+fn lift_off_text(rows: &[LiftoffRow], output: &crate::CsvArgs) -> String {
     let (csv, full) = (output.csv, output.full_precision);
-    let w = label_width("road", roads.iter().map(|r| r.label.as_str()));
+    let w = label_width("road", rows.iter().map(|r| r.road.as_str()));
     let mut s = if csv {
-        "road,v,axle,N0,sigma_T,p_liftoff,liftoffs_per_h,liftoffs_in_duration\n".to_string()
+        format!("{LIFTOFF_HEADER}\n")
     } else {
         format!(
             "{:<w$}  v [m/s]  axle  N0 [N]    sigma_T [N]  P(N < 0)   lift-offs/h  in duration\n",
             "road"
         )
     };
-    for road in roads {
-        for &v in speeds {
-            let checks = spectral.tire_liftoff_psd(&road.psd, v).map_err(spectral_error)?;
-            let label = if csv {
-                csv_field(&road.label)
-            } else {
-                road.label.clone()
-            };
-            let mut worst: Option<(usize, f64)> = None;
-            for (i, c) in checks.iter().enumerate() {
-                let (per_h, n) = (c.rate * 3600.0, c.rate * duration);
-                if full {
-                    s.push_str(&format!(
-                        "{label},{v:?},{},{:?},{:?},{:?},{per_h:?},{n:?}\n",
-                        i + 1,
-                        c.N0,
-                        c.moments.sigma(),
-                        c.probability
-                    ));
-                } else if csv {
-                    s.push_str(&format!(
-                        "{label},{v},{},{:.6},{:.6},{:.6e},{per_h:.6},{n:.6}\n",
-                        i + 1,
-                        c.N0,
-                        c.moments.sigma(),
-                        c.probability
-                    ));
-                } else {
-                    s.push_str(&format!(
-                        "{label:<w$}  {v:>7}  {:>4}  {:>8.1}  {:>11.1}  {:>9.3e}  {per_h:>11.1}  {n:>11.2}\n",
-                        i + 1,
-                        c.N0,
-                        c.moments.sigma(),
-                        c.probability
-                    ));
-                }
-                if n >= 1.0 && worst.map_or(true, |(_, m)| n > m) {
-                    worst = Some((i, n));
-                }
-            }
-            if let Some((i, n)) = worst {
-                warn(
-                    "extremes",
-                    &format!(
-                        "road {} at {v} m/s: the linear tire force of axle {} falls below zero about {n:.0} times in {duration} s \
-                         (P = {:.2e}): the wheels lift off, where the linear model is not valid; use `kingpin simulate --tire-liftoff`",
-                        road.label,
-                        i + 1,
-                        checks[i].probability
-                    ),
-                );
-            }
+    for r in rows {
+        let label = if csv { csv_field(&r.road) } else { r.road.clone() };
+        let (v, per_h, n) = (r.v, r.liftoffs_per_h, r.liftoffs_in_duration);
+        if full {
+            s.push_str(&format!(
+                "{label},{v:?},{},{:?},{:?},{:?},{per_h:?},{n:?}\n",
+                r.axle, r.N0, r.sigma_T, r.p_liftoff
+            ));
+        } else if csv {
+            s.push_str(&format!(
+                "{label},{v},{},{:.6},{:.6},{:.6e},{per_h:.6},{n:.6}\n",
+                r.axle, r.N0, r.sigma_T, r.p_liftoff
+            ));
+        } else {
+            s.push_str(&format!(
+                "{label:<w$}  {v:>7}  {:>4}  {:>8.1}  {:>11.1}  {:>9.3e}  {per_h:>11.1}  {n:>11.2}\n",
+                r.axle, r.N0, r.sigma_T, r.p_liftoff
+            ));
         }
     }
-    Ok(s)
+    s
 }
 
 fn spectra(o: &SpectraArgs) -> Result<String, String> {
@@ -721,7 +821,8 @@ fn realize_flag(name: &str) -> String {
     }
 }
 
-fn realize_error(e: RealizeError) -> String {
+/// A [`RealizeError`] with the CLI flag of the option it names.
+pub fn realize_error(e: RealizeError) -> String {
     match e {
         RealizeError::Option { name, message } => format!("{}: {message}", realize_flag(name)),
         other => other.to_string(),
@@ -796,8 +897,10 @@ impl TimeHistory for RealizeRpc3 {
     }
 }
 
-fn realize(o: &RealizeArgs) -> Result<String, String> {
-    let vehicle = o.model.params_for("realize")?;
+/// The inputs of `kingpin realize`: the parameter set at the road and speed of the flags, and
+/// the realization options (df as given: [`DriveFile::checked`] refines it for the duration).
+/// `vehicle` is the checked parameter set ([`ModelArgs::params_for`]).
+pub fn realize_inputs(o: &RealizeArgs, vehicle: &Vehicle) -> Result<(Params, RealizeOptions), String> {
     let d = RealizeOptions::default();
     let opts = RealizeOptions {
         f_max: o.f_max.unwrap_or(vehicle.f_max),
@@ -807,6 +910,19 @@ fn realize(o: &RealizeArgs) -> Result<String, String> {
     };
     let mut params = vehicle.params;
     o.road.apply(&mut params, "realize")?;
+    Ok((params, opts))
+}
+
+/// The realization of `kingpin realize` with every channel (ζ_1..ζ_6, F, F_total; the CSV's
+/// are ζ_1, F and F_total of the same rows), after the command's checks.
+pub fn realize_channels(o: &RealizeArgs, vehicle: &Vehicle) -> Result<DriveRpc3, String> {
+    let (params, opts) = realize_inputs(o, vehicle)?;
+    DriveRpc3::new(&params, &opts, o.duration, o.dt).map_err(realize_error)
+}
+
+fn realize(o: &RealizeArgs) -> Result<String, String> {
+    let vehicle = o.model.params_for("realize")?;
+    let (params, opts) = realize_inputs(o, &vehicle)?;
     let format = o.file.format()?;
     // The size is known from the flags: refuse a file over 1 GB before the lines are made.
     let (checked, duration) = DriveFile::checked(&opts, o.duration, o.dt).map_err(realize_error)?;
@@ -916,6 +1032,30 @@ fn plot(o: &PlotArgs) -> Result<String, String> {
 fn drive(o: &DriveArgs) -> Result<String, String> {
     let vehicle = o.model.params_for("drive")?;
     o.file.format()?;
+    let mut set_by = String::new();
+    let run = drive_run(o, &vehicle, &mut |profile| {
+        set_by = drive_set_by(o, profile);
+        check_drive_size(o, profile)
+    })?;
+    let mut h = DriveHistory { run: &run, j: 0 };
+    let written = output::write("drive", &o.file, &mut h, &set_by)?;
+    Ok(format!(
+        "{} at {} m/s, F_stat = {:.1} N\n",
+        written.summary(),
+        run.v,
+        run.F_stat
+    ))
+}
+
+/// The run of `kingpin drive`: the profile of --profile through the time-domain model (with
+/// the vehicle's nonlinear options), after the command's checks; `before_run` sees the profile
+/// once it is read and checked, before it is driven. `vehicle` is the checked parameter set
+/// ([`ModelArgs::params_for`]).
+pub fn drive_run(
+    o: &DriveArgs,
+    vehicle: &Vehicle,
+    before_run: &mut dyn FnMut(&kingpin::road::profile::Profile) -> Result<(), String>,
+) -> Result<kingpin::road::drive::ProfileDrive, String> {
     if !(o.dt.is_finite() && o.dt > 0.0) {
         return Err(format!("drive: --dt: {} is not a time step > 0 in s", o.dt));
     }
@@ -926,18 +1066,9 @@ fn drive(o: &DriveArgs) -> Result<String, String> {
     };
     kingpin::road::drive::check_band(&profile, &vehicle.params)
         .map_err(|e| format!("drive: --profile {}: {e}", o.measured.profile.display()))?;
-    check_drive_size(o, &profile)?;
-    let run =
-        kingpin::road::drive::drive_nonlinear(&profile, &vehicle.params, &vehicle.nonlinear, o.speed, &opts)
-            .map_err(|e| format!("drive: --profile {}: {e}", o.measured.profile.display()))?;
-    let mut h = DriveHistory { run: &run, j: 0 };
-    let written = output::write("drive", &o.file, &mut h, &drive_set_by(o, &profile))?;
-    Ok(format!(
-        "{} at {} m/s, F_stat = {:.1} N\n",
-        written.summary(),
-        run.v,
-        run.F_stat
-    ))
+    before_run(&profile)?;
+    kingpin::road::drive::drive_nonlinear(&profile, &vehicle.params, &vehicle.nonlinear, o.speed, &opts)
+        .map_err(|e| format!("drive: --profile {}: {e}", o.measured.profile.display()))
 }
 
 /// What sets the length of a drive file, for the size message.

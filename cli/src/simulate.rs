@@ -9,6 +9,7 @@
 use crate::messages::prefix;
 use crate::numbers::time_text;
 use crate::output::{self, Shape, TimeHistory};
+use crate::vehicle::Vehicle;
 use crate::SimulateArgs;
 use kingpin::fatigue::rainflow::Rainflow;
 use kingpin::fatigue::SnOptions;
@@ -93,8 +94,10 @@ fn road(params: &Params, opts: &RealizeOptions, periodic: bool) -> Result<Box<dy
 /// The two runs on one road (two generators from the same seed), as a time history of the
 /// nonlinear one: ζ_1, F, F_total, N_1..N_6. Rewinding starts both again from t = 0 (the RPC
 /// III writer reads every row twice), so the statistics are those of one pass.
-struct Run<'a> {
-    model: &'a Model,
+pub struct Run {
+    model: Model,
+    /// The road's label (`C`, `psd(1.6e-5,2)`).
+    pub label: String,
     params: Params,
     opts: RealizeOptions,
     periodic: bool,
@@ -120,9 +123,98 @@ fn simulator(
     Simulator::new_nonlinear(model, RoadSource::Generated, Some(road), 0.0, nl).map_err(|e| e.to_string())
 }
 
-impl Run<'_> {
+/// One row of the nonlinear run: the road under each axle, F, F_total and the tire forces.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Row {
+    /// ζ_1..ζ_6 [m].
+    pub zeta: [f64; NZETA],
+    /// Dynamic kingpin force [N].
+    pub F: f64,
+    /// F_stat + F [N].
+    pub F_total: f64,
+    /// Total tire forces N_1..N_6 [N].
+    pub N: [f64; NZETA],
+}
+
+/// The statistics of one run (the stderr summary's column).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunSummary {
+    /// Standard deviation of F over the rows [N].
+    pub sigma_F: f64,
+    pub F_total_min: f64,
+    pub F_total_max: f64,
+    /// Share of the rows with F_total < 0.
+    pub F_total_negative_share: f64,
+    /// Share of the rows with N_i <= 0, per tire.
+    pub liftoff_share: [f64; NZETA],
+    pub bump_stop_contacts: u64,
+    /// Rainflow DEL of F at the default S-N line (k = 5, N_ref = 1e6) [N].
+    pub DEL: f64,
+}
+
+impl Stats {
+    fn summary(&self) -> RunSummary {
+        let n = self.n as f64;
+        RunSummary {
+            sigma_F: self.sigma(),
+            F_total_min: self.min_total,
+            F_total_max: self.max_total,
+            F_total_negative_share: self.negative as f64 / n,
+            liftoff_share: self.off.map(|k| k as f64 / n),
+            bump_stop_contacts: self.bump_contacts,
+            DEL: self.rainflow.clone().finish(&mut |_| {}).0.del(),
+        }
+    }
+}
+
+impl Run {
     fn simulator(&self, nl: &Nonlinear) -> Result<Simulator, String> {
-        simulator(self.model, &self.params, &self.opts, self.periodic, nl)
+        simulator(&self.model, &self.params, &self.opts, self.periodic, nl)
+    }
+
+    /// Rows t_j = j dt, j = 0 ..= steps.
+    pub fn rows(&self) -> u64 {
+        self.steps + 1
+    }
+
+    /// The communication step [s].
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// The next row of the nonlinear run (the linear one advances beside it).
+    pub fn next(&mut self) -> Result<Row, String> {
+        let at = || time_text(self.j.saturating_sub(1), self.dt);
+        if self.j > 0 {
+            for sim in [&mut self.nonlin, &mut self.lin] {
+                sim.do_step(self.dt)
+                    .map_err(|e| format!("at t = {} s: {e}", at()))?;
+            }
+        }
+        let (F, F_lin) = (self.nonlin.output(F_INDEX), self.lin.output(F_INDEX));
+        if !(F.is_finite() && F_lin.is_finite()) {
+            return Err(format!("F is not finite at t = {} s", time_text(self.j, self.dt)));
+        }
+        let F_stat = self.model.statics.F_stat;
+        let N = self.s_nl.add(&self.nonlin, F, F_stat)?;
+        self.s_lin.add(&self.lin, F_lin, F_stat)?;
+        self.j += 1;
+        Ok(Row {
+            zeta: self.nonlin.applied_road(),
+            F,
+            F_total: F + F_stat,
+            N,
+        })
+    }
+
+    /// The statistics of the rows so far: (linear, nonlinear).
+    pub fn summary(&self) -> (RunSummary, RunSummary) {
+        (self.s_lin.summary(), self.s_nl.summary())
+    }
+
+    /// The nonlinear options in force (empty: both runs are the linear model).
+    pub fn active_options(&self) -> Vec<String> {
+        self.nl.active_options(&self.params)
     }
 }
 
@@ -135,7 +227,7 @@ fn channels() -> Vec<ChannelInfo> {
         .collect()
 }
 
-impl TimeHistory for Run<'_> {
+impl TimeHistory for Run {
     fn channels(&self) -> Vec<ChannelInfo> {
         channels()
     }
@@ -152,29 +244,21 @@ impl TimeHistory for Run<'_> {
         Ok(())
     }
     fn next_row(&mut self, row: &mut [f64]) -> Result<(), String> {
-        let at = || time_text(self.j.saturating_sub(1), self.dt);
-        if self.j > 0 {
-            for sim in [&mut self.nonlin, &mut self.lin] {
-                sim.do_step(self.dt)
-                    .map_err(|e| format!("at t = {} s: {e}", at()))?;
-            }
-        }
-        let (F, F_lin) = (self.nonlin.output(F_INDEX), self.lin.output(F_INDEX));
-        if !(F.is_finite() && F_lin.is_finite()) {
-            return Err(format!("F is not finite at t = {} s", time_text(self.j, self.dt)));
-        }
-        let F_stat = self.model.statics.F_stat;
-        let N = self.s_nl.add(&self.nonlin, F, F_stat)?;
-        self.s_lin.add(&self.lin, F_lin, F_stat)?;
-        row[..3].copy_from_slice(&[self.nonlin.applied_road()[0], F, F + F_stat]);
-        row[3..].copy_from_slice(&N);
-        self.j += 1;
+        let r = self.next()?;
+        row[..3].copy_from_slice(&[r.zeta[0], r.F, r.F_total]);
+        row[3..].copy_from_slice(&r.N);
         Ok(())
     }
 }
 
-pub fn simulate(o: &SimulateArgs) -> Result<String, String> {
-    let vehicle = o.model.params_for("simulate")?;
+/// The runs of `kingpin simulate` at t = 0, after the command's checks; `check_rows` sees the
+/// row count before anything is computed (the CLI's file size limit). `vehicle` is the
+/// checked parameter set (`ModelArgs::params_for`).
+pub fn prepare(
+    o: &SimulateArgs,
+    vehicle: &Vehicle,
+    check_rows: &mut dyn FnMut(u64) -> Result<(), String>,
+) -> Result<Run, String> {
     let mut nl = vehicle.nonlinear;
     if o.tire_liftoff {
         nl.tire_liftoff = true;
@@ -193,15 +277,7 @@ pub fn simulate(o: &SimulateArgs) -> Result<String, String> {
         ));
     }
     let steps = steps as u64;
-    let set_by = format!("--duration {duration} s and --dt {dt} s");
-    let columns = channels();
-    o.file.check_size(&Shape {
-        channels: &columns,
-        rows: steps + 1,
-        dt,
-        csv_row_bytes: Shape::default_csv_row_bytes(columns.len(), steps + 1, dt),
-        set_by: set_by.clone(),
-    })?;
+    check_rows(steps + 1)?;
     let mut params = vehicle.params;
     let label = o.road.apply(&mut params, "simulate")?;
     let model = Model::new(&params).map_err(|e| e.to_string())?;
@@ -210,22 +286,38 @@ pub fn simulate(o: &SimulateArgs) -> Result<String, String> {
         seed: o.road.seed,
         ..RealizeOptions::default()
     };
-    let mut run = Run {
-        model: &model,
+    Ok(Run {
+        nonlin: simulator(&model, &params, &opts, o.periodic, &nl)?,
+        lin: simulator(&model, &params, &opts, o.periodic, &Nonlinear::default())?,
+        model,
+        label,
         params,
         opts,
         periodic: o.periodic,
         nl,
         steps,
         dt,
-        nonlin: simulator(&model, &params, &opts, o.periodic, &nl)?,
-        lin: simulator(&model, &params, &opts, o.periodic, &Nonlinear::default())?,
         s_lin: Stats::new(),
         s_nl: Stats::new(),
         j: 0,
-    };
+    })
+}
+
+pub fn simulate(o: &SimulateArgs) -> Result<String, String> {
+    let vehicle = o.model.params_for("simulate")?;
+    let set_by = format!("--duration {} s and --dt {} s", o.duration, o.dt);
+    let columns = channels();
+    let mut run = prepare(o, &vehicle, &mut |rows| {
+        o.file.check_size(&Shape {
+            channels: &columns,
+            rows,
+            dt: o.dt,
+            csv_row_bytes: Shape::default_csv_row_bytes(columns.len(), rows, o.dt),
+            set_by: set_by.clone(),
+        })
+    })?;
     let written = output::write("simulate", &o.file, &mut run, &set_by)?;
-    eprint!("{}", summary(o, &run, &label));
+    eprint!("{}", summary(o, &run, &run.label));
     Ok(format!("{}\n", written.summary()))
 }
 

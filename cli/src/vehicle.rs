@@ -383,7 +383,16 @@ impl Vehicle {
                 .find(|(q, _)| names.iter().any(|n| q.rsplit('.').next() == Some(*n)))
                 .map(|(_, at)| *at)
         };
-        if let Err(e) = vehicle.params.validate() {
+        if let Some((names, message)) = vehicle.rule_error() {
+            return Err(r.err(place(&names), message));
+        }
+        Ok(vehicle)
+    }
+
+    /// The first rule of the model that the set breaks (the parameters' ranges and geometry,
+    /// the nonlinear options', f_max > 0): the names of the keys to blame and the message.
+    fn rule_error(&self) -> Option<(Vec<&'static str>, String)> {
+        if let Err(e) = self.params.validate() {
             let (names, key): (Vec<&str>, String) = match &e {
                 ParamError::NotFinite { name, .. }
                 | ParamError::NotPositive { name, .. }
@@ -398,27 +407,82 @@ impl Vehicle {
                 ),
                 ParamError::UnknownParameter(n) => (vec![], n.clone()),
             };
-            return Err(r.err(place(&names), format!("{key}: {e}")));
+            return Some((names, format!("{key}: {e}")));
         }
-        if let Err(e) = vehicle.nonlinear.validate() {
+        if let Err(e) = self.nonlinear.validate() {
             let name = match &e {
                 ParamError::NotFinite { name, .. }
                 | ParamError::NotPositive { name, .. }
                 | ParamError::Negative { name, .. } => *name,
                 _ => "",
             };
-            return Err(r.err(place(&[name]), format!("{NONLINEAR_TABLE}.{name}: {e}")));
+            return Some((vec![name], format!("{NONLINEAR_TABLE}.{name}: {e}")));
         }
-        if !(vehicle.f_max.is_finite() && vehicle.f_max > 0.0) {
-            return Err(r.err(
-                place(&[F_MAX]),
+        if !(self.f_max.is_finite() && self.f_max > 0.0) {
+            return Some((
+                vec![F_MAX],
                 format!(
                     "{ROAD_TABLE}.{F_MAX}: parameter f_max = {} must be a finite number > 0",
-                    vehicle.f_max
+                    self.f_max
                 ),
             ));
         }
-        Ok(vehicle)
+        None
+    }
+
+    /// `base` with the FMU parameters `values` set, by the FMU's names (`m_S`, `S_d0`, `f_max`,
+    /// `tire_liftoff` as 0 or 1, `gap_c_1`: no table prefix), checked by the rules of a vehicle
+    /// file. An error names the parameter (an unknown one with the closest known name).
+    pub fn with_parameters(base: Preset, values: &[(&str, f64)]) -> Result<Vehicle, String> {
+        let mut v = Vehicle::from_preset(base);
+        for &(name, x) in values {
+            if name == F_MAX {
+                v.f_max = x;
+                v.set.push(qualify(name));
+            } else if let Some(f) = Params::field(name) {
+                (f.set)(&mut v.params, x);
+                v.set.push(qualify(name));
+            } else if Nonlinear::field(name).is_some() {
+                v.nonlinear
+                    .set(name, x)
+                    .map_err(|e| format!("{NONLINEAR_TABLE}.{name}: {e}"))?;
+                v.set.push(format!("{NONLINEAR_TABLE}.{name}"));
+            } else {
+                let closest = closest_key(name);
+                let closest = closest.rsplit('.').next().unwrap_or(&closest);
+                return Err(format!(
+                    "unknown parameter {name}: did you mean {closest}? (the FMU's parameter names)"
+                ));
+            }
+        }
+        match v.rule_error() {
+            Some((_, message)) => Err(message),
+            None => Ok(v),
+        }
+    }
+
+    /// Every parameter of the set by its FMU name, in vehicle-file order: the top-level keys,
+    /// the road keys, f_max, then the nonlinear options (tire_liftoff as 0 or 1; an unset
+    /// c_reb_i as c_i, the value the FMU reports).
+    pub fn parameters(&self) -> Vec<(&'static str, f64)> {
+        let mut out: Vec<(&'static str, f64)> = top_fields()
+            .chain(road_fields())
+            .map(|f| (f.name, (f.get)(&self.params)))
+            .collect();
+        out.push((F_MAX, self.f_max));
+        for name in Nonlinear::names() {
+            let x = self
+                .nonlinear
+                .get(name, &self.params)
+                .expect("Nonlinear::names are known names");
+            out.push((name, x));
+        }
+        out
+    }
+
+    /// The name of the base preset (`corrected`, `paper-as-printed`).
+    pub fn base_name(&self) -> &'static str {
+        preset_name(self.base)
     }
 
     /// The complete parameter set as a vehicle file: every key, its unit and meaning in a

@@ -68,11 +68,7 @@ impl Profile {
             line,
             message,
         };
-        if let Some(d) = resample {
-            if !(d.is_finite() && d > 0.0) {
-                return Err(err(None, format!("--resample {d}: not a spacing > 0 in m")));
-            }
-        }
+        let mut points = ProfileBuilder::new(resample).map_err(|m| err(None, m))?;
         let mut lines = text
             .lines()
             .enumerate()
@@ -91,9 +87,6 @@ impl Profile {
                 format!("the header is {header:?}, expected exactly `x,z`"),
             ));
         }
-        let mut xs: Vec<f64> = Vec::new();
-        let mut zs: Vec<f64> = Vec::new();
-        let mut step0 = 0.0;
         for (ln, line) in lines {
             // One comma, found bytewise (a line is short: an iterator per line costs more).
             let bytes = line.as_bytes();
@@ -107,93 +100,12 @@ impl Profile {
                     .trim_ascii()
                     .parse()
                     .map_err(|_| err(Some(ln), format!("{name} = {:?} is not a number", s.trim())))?;
-                if !v.is_finite() {
-                    Err(err(Some(ln), format!("{name} = {v} is not finite")))
-                } else if v.abs() > MAX_ABS {
-                    Err(err(Some(ln), format!("{name} = {v} m is outside +-1e9 m")))
-                } else {
-                    Ok(v)
-                }
+                check_coordinate(name, v).map_err(|m| err(Some(ln), m))
             };
             let (x, z) = (num(a, "x")?, num(b, "z")?);
-            if let Some(&xp) = xs.last() {
-                let step = x - xp;
-                if step.is_nan() || step <= 0.0 {
-                    return Err(err(
-                        Some(ln),
-                        format!("x = {x} does not increase (the previous row has x = {xp}): x must be strictly increasing"),
-                    ));
-                }
-                if xs.len() == 1 {
-                    step0 = step;
-                } else if resample.is_none() && (step - step0).abs() > SPACING_TOLERANCE * step0 {
-                    return Err(err(
-                        Some(ln),
-                        format!(
-                            "x = {x}: step {step} m differs from the first step {step0} m by more than 1e-6 relative \
-                             (the profile must be uniformly spaced; use --resample DX to interpolate onto a uniform grid)"
-                        ),
-                    ));
-                }
-            }
-            xs.push(x);
-            zs.push(z);
+            points.push(x, z).map_err(|m| err(Some(ln), m))?;
         }
-        if xs.len() < MIN_SAMPLES {
-            return Err(err(
-                None,
-                format!(
-                    "only {} data rows: a profile needs at least {MIN_SAMPLES}",
-                    xs.len()
-                ),
-            ));
-        }
-        let x0 = xs[0];
-        let span = xs[xs.len() - 1] - x0;
-        let mean_step = span / (xs.len() - 1) as f64;
-        if !(span.is_finite() && mean_step.is_normal()) {
-            return Err(err(
-                None,
-                format!(
-                    "x spans {x0} .. {} m: the length and the step must be finite numbers > 0",
-                    xs[xs.len() - 1]
-                ),
-            ));
-        }
-        match resample {
-            // The mean step over the whole profile: exact for an x written with rounding.
-            None => Ok(Profile {
-                x0,
-                dx: mean_step,
-                z: zs,
-            }),
-            Some(d) => {
-                let n = (span / d * (1.0 + 1e-12)).floor() as usize + 1;
-                if n < MIN_SAMPLES {
-                    return Err(err(
-                        None,
-                        format!("--resample {d}: gives {n} samples over {span} m: a profile needs at least {MIN_SAMPLES}"),
-                    ));
-                }
-                if n > 1 << 31 {
-                    return Err(err(
-                        None,
-                        format!("--resample {d}: gives {n} samples over {span} m: too many"),
-                    ));
-                }
-                let mut z = Vec::with_capacity(n);
-                let mut j = 0;
-                for i in 0..n {
-                    let x = (x0 + i as f64 * d).min(xs[xs.len() - 1]);
-                    while j + 2 < xs.len() && xs[j + 1] < x {
-                        j += 1;
-                    }
-                    let t = ((x - xs[j]) / (xs[j + 1] - xs[j])).clamp(0.0, 1.0);
-                    z.push(zs[j] + t * (zs[j + 1] - zs[j]));
-                }
-                Ok(Profile { x0, dx: d, z })
-            }
-        }
+        points.finish().map_err(|m| err(None, m))
     }
 
     /// Reads a CSV profile file (see [`Profile::from_csv`]).
@@ -216,6 +128,123 @@ impl Profile {
             }
         })?;
         Profile::from_csv(&text, &file, resample)
+    }
+}
+
+/// A coordinate of a profile point: finite and within +-[`MAX_ABS`] m; the message names it.
+pub fn check_coordinate(name: &str, v: f64) -> Result<f64, String> {
+    if !v.is_finite() {
+        Err(format!("{name} = {v} is not finite"))
+    } else if v.abs() > MAX_ABS {
+        Err(format!("{name} = {v} m is outside +-1e9 m"))
+    } else {
+        Ok(v)
+    }
+}
+
+/// A profile from its points in order, with the checks of [`Profile::from_csv`] (x strictly
+/// increasing; uniformly spaced, or resampled onto `resample`). Each error is the message
+/// alone: the caller names the place (a file's line, an array's index).
+#[derive(Debug, Clone)]
+pub struct ProfileBuilder {
+    resample: Option<f64>,
+    xs: Vec<f64>,
+    zs: Vec<f64>,
+    step0: f64,
+}
+
+impl ProfileBuilder {
+    /// `resample`: the spacing of the uniform grid to interpolate onto [m] (None: x must be
+    /// uniform).
+    pub fn new(resample: Option<f64>) -> Result<ProfileBuilder, String> {
+        if let Some(d) = resample {
+            if !(d.is_finite() && d > 0.0) {
+                return Err(format!("--resample {d}: not a spacing > 0 in m"));
+            }
+        }
+        Ok(ProfileBuilder {
+            resample,
+            xs: Vec::new(),
+            zs: Vec::new(),
+            step0: 0.0,
+        })
+    }
+
+    /// The next point [m].
+    pub fn push(&mut self, x: f64, z: f64) -> Result<(), String> {
+        let (x, z) = (check_coordinate("x", x)?, check_coordinate("z", z)?);
+        if let Some(&xp) = self.xs.last() {
+            let step = x - xp;
+            if step.is_nan() || step <= 0.0 {
+                return Err(format!(
+                    "x = {x} does not increase (the previous row has x = {xp}): x must be strictly increasing"
+                ));
+            }
+            let step0 = self.step0;
+            if self.xs.len() == 1 {
+                self.step0 = step;
+            } else if self.resample.is_none() && (step - step0).abs() > SPACING_TOLERANCE * step0 {
+                return Err(format!(
+                    "x = {x}: step {step} m differs from the first step {step0} m by more than 1e-6 relative \
+                     (the profile must be uniformly spaced; use --resample DX to interpolate onto a uniform grid)"
+                ));
+            }
+        }
+        self.xs.push(x);
+        self.zs.push(z);
+        Ok(())
+    }
+
+    /// The profile of the points (at least [`MIN_SAMPLES`]).
+    pub fn finish(self) -> Result<Profile, String> {
+        let (xs, zs) = (self.xs, self.zs);
+        if xs.len() < MIN_SAMPLES {
+            return Err(format!(
+                "only {} data rows: a profile needs at least {MIN_SAMPLES}",
+                xs.len()
+            ));
+        }
+        let x0 = xs[0];
+        let span = xs[xs.len() - 1] - x0;
+        let mean_step = span / (xs.len() - 1) as f64;
+        if !(span.is_finite() && mean_step.is_normal()) {
+            return Err(format!(
+                "x spans {x0} .. {} m: the length and the step must be finite numbers > 0",
+                xs[xs.len() - 1]
+            ));
+        }
+        match self.resample {
+            // The mean step over the whole profile: exact for an x written with rounding.
+            None => Ok(Profile {
+                x0,
+                dx: mean_step,
+                z: zs,
+            }),
+            Some(d) => {
+                let n = (span / d * (1.0 + 1e-12)).floor() as usize + 1;
+                if n < MIN_SAMPLES {
+                    return Err(format!(
+                        "--resample {d}: gives {n} samples over {span} m: a profile needs at least {MIN_SAMPLES}"
+                    ));
+                }
+                if n > 1 << 31 {
+                    return Err(format!(
+                        "--resample {d}: gives {n} samples over {span} m: too many"
+                    ));
+                }
+                let mut z = Vec::with_capacity(n);
+                let mut j = 0;
+                for i in 0..n {
+                    let x = (x0 + i as f64 * d).min(xs[xs.len() - 1]);
+                    while j + 2 < xs.len() && xs[j + 1] < x {
+                        j += 1;
+                    }
+                    let t = ((x - xs[j]) / (xs[j + 1] - xs[j])).clamp(0.0, 1.0);
+                    z.push(zs[j] + t * (zs[j + 1] - zs[j]));
+                }
+                Ok(Profile { x0, dx: d, z })
+            }
+        }
     }
 }
 
