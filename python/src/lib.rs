@@ -104,8 +104,8 @@ fn command_error(command: &str) -> impl Fn(String) -> String + '_ {
 /// vehicle file's keys without their table: ``m_S``, ``k_14``, ``S_d0``, ``f_max``,
 /// ``tire_liftoff``, ``gap_c_4``, ...), the values in SI units (m, s, kg, N; f_max in Hz),
 /// checked by the rules of a vehicle file.
-#[pyclass(name = "Vehicle", module = "kingpin", frozen, eq, from_py_object)]
-#[derive(Clone, PartialEq)]
+#[pyclass(name = "Vehicle", module = "kingpin", frozen, from_py_object)]
+#[derive(Clone)]
 pub struct PyVehicle {
     inner: CliVehicle,
 }
@@ -200,6 +200,16 @@ impl PyVehicle {
     /// pole of the model has Re < 0), which every command that computes a response enforces.
     fn check_stable(&self) -> PyResult<()> {
         self.inner.check_stable().map_err(value_error)
+    }
+
+    /// Equal when the preset and every parameter are (bit for bit), however they were set.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        let Ok(other) = other.cast::<PyVehicle>() else {
+            return false;
+        };
+        let (a, b) = (&self.inner, &other.get().inner);
+        let bits = |v: &CliVehicle| -> Vec<u64> { v.parameters().iter().map(|(_, x)| x.to_bits()).collect() };
+        a.base == b.base && bits(a) == bits(b) && a.nonlinear.c_reb == b.nonlinear.c_reb
     }
 
     fn __getitem__(&self, name: &str) -> PyResult<f64> {

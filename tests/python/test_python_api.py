@@ -86,7 +86,7 @@ def profile_csv(tmp_path_factory):
     z = np.fft.irfft(amp * np.exp(1j * rng.uniform(0, 2 * np.pi, k.size)) * n / 2, n)
     x = np.arange(n) * dx
     path = tmp_path_factory.mktemp("profile") / "road.csv"
-    path.write_text("x,z\n" + "".join(f"{a!r},{b!r}\n" for a, b in zip(x, z)))
+    path.write_text("x,z\n" + "".join(f"{float(a)!r},{float(b)!r}\n" for a, b in zip(x, z)))
     return path, x, z
 
 
@@ -169,8 +169,12 @@ def test_realize_is_the_cli_drive_file_csv_and_rpc3(tmp_path):
     assert text[0] == "t,zeta_1,F,F_total" and len(text) - 1 == len(r["t"]) == 1500
     # The CSV holds t to 9 decimals and the others to 10 significant digits: ours give the same
     # text, digit for digit.
+    def e9(x):  # Rust's {:.9e}: no exponent sign for positive, no leading zeros
+        m, e = f"{x:.9e}".split("e")
+        return f"{m}e{int(e)}"
+
     for j, line in enumerate(text[1:]):
-        ours = f"{r['t'][j]:.9f},{r['zeta_1'][j]:.9e},{r['F'][j]:.9e},{r['F_total'][j]:.9e}"
+        ours = f"{r['t'][j]:.9f},{e9(r['zeta_1'][j])},{e9(r['F'][j])},{e9(r['F_total'][j])}"
         assert ours == line, (j, ours, line)
     # Every channel of the RPC III file, FLOATING_POINT (4-byte floats).
     f = kingpin.read_rpc3(tmp_path / "d.rsp")
@@ -192,7 +196,8 @@ def check_simulate(r, path, stderr):
     for j, name in enumerate(header):
         assert_close(r[name], data[:, j], what=name)
     # The stderr summary is the package's summary at the CLI's digits.
-    lines = {l.split("kingpin simulate: ", 1)[1][:32].strip(): l.split()[-2:] for l in stderr.splitlines()[2:]}
+    rows = [l.split("kingpin simulate: ", 1)[1].split() for l in stderr.splitlines()[2:]]
+    lines = {" ".join(r[:-2]): r[-2:] for r in rows}
     s = r.summary
     for key, name, scale, digits in [("sigma_F [N]", "sigma_F", 1, 1), ("F_total min [N]", "F_total_min", 1, 1),
                                      ("F_total max [N]", "F_total_max", 1, 1),
@@ -217,7 +222,8 @@ def test_simulate_nonlinear_is_the_cli_file(tmp_path, nonlinear_vehicle):
     r = kingpin.simulate(road="E", speed=25, seed=11, duration=3, dt=0.0005, vehicle=v)
     check_simulate(r, tmp_path / "s.csv", r_cli.stderr)
     assert "tire_liftoff" in r.summary["options"]
-    assert r.summary["nonlinear"]["liftoff_share_1"] > 0  # class E at 25 m/s lifts the wheels
+    s = r.summary["nonlinear"]
+    assert s["liftoff_share_3"] > 0 and s["bump_stop_contacts"] > 0  # class E at 25 m/s: wheels off, stops hit
 
 
 def test_simulate_psd_periodic_tire_liftoff_is_the_cli_file(tmp_path):
@@ -262,7 +268,7 @@ def test_drive_is_the_cli_file(tmp_path, profile_csv, nonlinear_vehicle):
 def signal(tmp_path_factory):
     x = kingpin.simulate(road="D", speed=20, seed=2, duration=5)["F"]
     path = tmp_path_factory.mktemp("signal") / "f.csv"
-    path.write_text("t,F\n" + "".join(f"{i},{v!r}\n" for i, v in enumerate(x)))
+    path.write_text("t,F\n" + "".join(f"{i},{float(v)!r}\n" for i, v in enumerate(x)))
     return x, path
 
 
@@ -309,7 +315,7 @@ def test_road_psd_resampled_is_the_cli(tmp_path):
     x = np.cumsum(rng.uniform(0.04, 0.06, 6000))
     z = np.cumsum(rng.normal(0, 1e-4, x.size))
     path = tmp_path / "p.csv"
-    path.write_text("x,z\n" + "".join(f"{a!r},{b!r}\n" for a, b in zip(x, z)))
+    path.write_text("x,z\n" + "".join(f"{float(a)!r},{float(b)!r}\n" for a, b in zip(x, z)))
     header, rows = cli_table("road", "--profile", path, "--resample", "0.05", "--csv")
     r = kingpin.road_psd(x, z, resample=0.05)
     for j, name in enumerate(header):
@@ -406,10 +412,14 @@ def test_vehicle_to_dict_has_the_fmu_parameter_names():
             fmu[sv.get("name")] = (child.tag, child.get("start"))
     d = kingpin.Vehicle().to_dict()
     # Every key is an FMU parameter, and its value the FMU's start value (the FMU's defaults are
-    # the corrected preset).
+    # the corrected preset), but S_d0: the FMU's 0 takes it from road_class, 3 (C) by default.
+    assert fmu["S_d0"][1] == "0" and fmu["road_class"][1] == "3"
+    assert d["S_d0"] == 16e-6
     for name, value in d.items():
         assert name in fmu, name
         tag, start = fmu[name]
+        if name == "S_d0":
+            continue
         if tag == "Boolean":
             assert value is (start == "true"), name
         else:
@@ -467,7 +477,7 @@ def test_long_calls_release_the_gil():
     done = threading.Event()
 
     def work():
-        kingpin.simulate(road="C", speed=20, duration=20, arrays=False)
+        kingpin.simulate(road="C", speed=20, duration=900, arrays=False)
         done.set()
 
     t = threading.Thread(target=work)

@@ -62,7 +62,7 @@ CASES = [
     ("NaN in a profile", lambda f: kingpin.analyze(profile=f / "nan.csv"), lambda f: ["analyze", "--profile", f / "nan.csv"]),
     ("preset", lambda f: kingpin.analyze(preset="empty"), lambda f: ["analyze", "--preset", "empty"]),
     ("preset and vehicle", lambda f: kingpin.analyze(preset="corrected", vehicle=kingpin.Vehicle()),
-     lambda f: ["analyze", "--preset", "corrected", "--vehicle", "<Vehicle>"]),
+     lambda f: ["analyze", "--vehicle", "<Vehicle>", "--preset", "corrected"]),
     ("missing vehicle", lambda f: kingpin.analyze(vehicle=f / "missing.toml"), lambda f: ["analyze", "--vehicle", f / "missing.toml"]),
     ("unknown key", lambda f: kingpin.analyze(vehicle=f / "typo.toml"), lambda f: ["analyze", "--vehicle", f / "typo.toml"]),
     ("unstable file", lambda f: kingpin.analyze(vehicle=f / "undamped.toml"), lambda f: ["analyze", "--vehicle", f / "undamped.toml"]),
@@ -108,7 +108,7 @@ def test_an_unstable_vehicle_object_is_refused_with_the_rule(files):
 
 def test_vehicle_errors_are_the_vehicle_file_errors(files, tmp_path):
     for key, value in [("k_14", -1.0), ("m_S", math.nan), ("L_min", 500.0), ("f_max", 0.0), ("gap_c_3", -0.01),
-                       ("k_bs_1", math.inf), ("L_1S", -3.0)]:
+                       ("k_bs_1", math.inf), ("c_1", -5.0), ("I_S", 0.0)]:
         table = {"L_min": "road", "f_max": "road", "gap_c_3": "nonlinear", "k_bs_1": "nonlinear"}.get(key)
         text = f"[{table}]\n" if table else ""
         literal = {math.inf: "inf"}.get(value, repr(value))
@@ -155,8 +155,7 @@ def test_profile_errors(files):
     assert "one length" in python_error(kingpin.road_psd, x, z[:50])
     assert "only 0 data rows" in python_error(kingpin.road_psd, [], [])
     assert "--resample" in python_error(kingpin.road_psd, x, z, resample=-1.0)
-    assert python_error(kingpin.read_profile, files / "missing.csv") == \
-        cli_error("road", "--profile", files / "missing.csv").replace("kingpin road: ", "kingpin road: ", 1)
+    assert python_error(kingpin.read_profile, files / "missing.csv") == cli_error("road", "--profile", files / "missing.csv")
     assert python_error(kingpin.read_profile, files / "nan.csv") == cli_error("road", "--profile", files / "nan.csv")
 
 
@@ -175,9 +174,11 @@ def test_rpc3_errors(tmp_path):
 
 def test_arrays_over_a_gigabyte_need_force():
     msg = python_error(kingpin.simulate, road="C", speed=20, duration=36000.0)
-    assert msg.startswith("kingpin simulate: the arrays would be 4.61 GB (36,000,001 rows of 15 channels") or \
-        "needs force=True" in msg, msg
-    assert "needs force=True" in msg
+    # 36 000 001 rows of t, zeta_1..zeta_6, F, F_total, N_1..N_6 in 8-byte floats.
+    assert msg == ("kingpin simulate: the arrays would be 4.32 GB (36 000 001 rows of 15 channels; set by "
+                   "--duration 36000 s and --dt 0.001 s); more than 1.00 GB needs force=True"), msg
+    msg = python_error(kingpin.realize, road="C", speed=20, duration=20000.0)
+    assert "(20 000 000 rows of 9 channels" in msg and "force=True" in msg, msg
     # Without arrays nothing is stored: no limit (not run here).
 
 
@@ -203,10 +204,10 @@ def test_bad_calls_never_crash_the_interpreter(files):
             lambda: kingpin.realize(road="C", speed=20, duration=1e12, dt=1e-9),
             lambda: kingpin.simulate(road="C", speed=20, duration=1e-9),
             lambda: kingpin.simulate(road="C", speed=1e300, duration=0.1),
-            lambda: kingpin.simulate(road="C", speed=20, vehicle=kingpin.Vehicle(c_1=0.0, c_2=0.0, c_3=0.0)),
+            lambda: kingpin.simulate(road="C", speed=20, vehicle=kingpin.Vehicle(**{{c: 0.0 for c in {DAMPERS!r}}})),
             lambda: kingpin.drive(files + "/short.csv", 10),
             lambda: kingpin.drive(files + "/profile.csv", 0.0),
-            lambda: kingpin.Vehicle(m_S=1e-300),
+            lambda: kingpin.Vehicle(m_S=-1.0),
             lambda: kingpin.Vehicle(**{{"L_1S": 0.0, "L_S2": 0.0}}),
             lambda: kingpin.Vehicle.from_toml_str("m_S = [1, 2]"),
             lambda: kingpin.Vehicle.from_toml_str("\\x00\\xff"),
@@ -227,6 +228,5 @@ def test_bad_calls_never_crash_the_interpreter(files):
     """)
     r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
-    assert r.stdout.strip().splitlines()[-1] == f"alive {r.stdout.count('') and 26} 26" or "alive" in r.stdout, r.stdout
     last = r.stdout.strip().splitlines()[-1].split()
     assert last[0] == "alive" and last[1] == last[2], r.stdout
