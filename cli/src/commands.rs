@@ -421,6 +421,13 @@ pub fn spectral_error(e: SpectralError) -> String {
     }
 }
 
+/// The natural frequencies f_1..f_9 [Hz] of the undamped model, eqs. (71)-(74) (`kingpin
+/// frequencies`: M and K alone, so any valid set has them, stable or not).
+pub fn natural_frequencies(v: &Vehicle) -> Result<Vec<f64>, String> {
+    let model = Model::new(&v.params).map_err(|e| e.to_string())?;
+    Ok(model.natural_frequencies().to_vec())
+}
+
 fn frequencies(o: &FrequenciesArgs) -> Result<String, String> {
     let v = o.model.vehicle()?;
     o.model.note_if_unstable(
@@ -428,8 +435,7 @@ fn frequencies(o: &FrequenciesArgs) -> Result<String, String> {
         &v,
         "the natural frequencies of eqs. (71)-(73) are those of M and K alone, but every command that computes a response refuses this set",
     );
-    let model = Model::new(&v.params).map_err(|e| e.to_string())?;
-    let f = model.natural_frequencies();
+    let f = natural_frequencies(&v)?;
     let mut s = String::new();
     if o.output.csv {
         s.push_str("mode,f_hz\n");
@@ -798,14 +804,24 @@ fn lift_off_text(rows: &[LiftoffRow], output: &crate::CsvArgs) -> String {
     s
 }
 
-fn spectra(o: &SpectraArgs) -> Result<String, String> {
-    let v = o.speed;
-    let vehicle = o.model.params_for("spectra")?;
+/// The CSV header of `kingpin spectra`.
+pub const SPECTRA_HEADER: &str = "omega,S_df,H_F_abs,S_F";
+
+/// The rows of `kingpin spectra` (omega [rad/s], S_df, |H_F|, S_F), unrounded. `vehicle` is
+/// the checked parameter set ([`ModelArgs::params_for`]).
+pub fn spectra_rows(o: &SpectraArgs, vehicle: &Vehicle) -> Result<Vec<[f64; 4]>, String> {
     let params = vehicle.params;
-    let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
+    let spectral = Spectral::new(&params, o.grid.spectral_options(vehicle)).map_err(spectral_error)?;
     let road = roads::resolve(o.road.map(|c| vec![c]), &o.psd_profile, &params.road)?;
-    let rows = spectral.spectra_psd(&road[0].psd, v).map_err(spectral_error)?;
-    let mut s = String::from("omega,S_df,H_F_abs,S_F\n");
+    spectral
+        .spectra_psd(&road[0].psd, o.speed)
+        .map_err(spectral_error)
+}
+
+fn spectra(o: &SpectraArgs) -> Result<String, String> {
+    let vehicle = o.model.params_for("spectra")?;
+    let rows = spectra_rows(o, &vehicle)?;
+    let mut s = format!("{SPECTRA_HEADER}\n");
     for [w, sd, h, sf] in rows {
         s.push_str(&format!("{w:.9},{sd:.9e},{h:.9e},{sf:.9e}\n"));
     }

@@ -7,8 +7,8 @@ Every function is a command of the CLI with the same names, units and defaults: 
 ``--n-ref`` is the keyword ``n_ref``, a list flag (``--speeds 10,20``) takes a sequence. Units
 are SI: m, s, kg, N; speeds in m/s, frequencies in Hz, every duration and time step in s.
 
-- ``analyze``, ``fatigue``, ``extremes`` return a ``pandas.DataFrame`` with exactly the columns
-  of the command's ``--csv``.
+- ``analyze``, ``fatigue``, ``extremes`` (and ``frequencies``, ``spectra``) return a
+  ``pandas.DataFrame`` with exactly the columns of the command's ``--csv``.
 - ``realize``, ``simulate``, ``drive`` return a :class:`TimeSeries`, a dict of NumPy arrays
   ``t, zeta_1..zeta_6, F, F_total`` (``simulate`` also ``N_1..N_6``).
 - ``rainflow``, ``damage``, ``road_psd``, ``read_profile``, ``read_rpc3``, ``write_rpc3`` work on
@@ -36,6 +36,8 @@ __all__ = [
     "Vehicle",
     "TimeSeries",
     "KingpinWarning",
+    "frequencies",
+    "spectra",
     "analyze",
     "fatigue",
     "extremes",
@@ -192,6 +194,35 @@ def _signal(x: Any, name: str = "x") -> np.ndarray:
 # ---------------------------------------------------------------------------------------------
 # Spectral tables
 # ---------------------------------------------------------------------------------------------
+
+def frequencies(*, vehicle: VehicleLike = None, preset: Optional[str] = None):
+    """Natural frequencies of the undamped model, eqs. (71)-(74) (``kingpin frequencies``).
+
+    Returns a DataFrame with the columns of ``--csv``: mode (1..9), f_hz [Hz].
+    """
+    argv, given = _argv(vehicle, preset)
+    return _table(_kingpin.frequencies(argv, given))
+
+
+def spectra(road: Optional[str] = None, speed: Optional[float] = None, *,
+            psd: Optional[Tuple[float, float]] = None, profile: Optional[PathLike] = None,
+            use_fit: bool = False, resample: Optional[float] = None, segment: Optional[float] = None,
+            track_offset: Optional[float] = None, track_width: Optional[float] = None,
+            vehicle: VehicleLike = None, preset: Optional[str] = None,
+            f_max: Optional[float] = None, points: Optional[int] = None):
+    """The spectra of Figs. 9-11 for one road and speed (``kingpin spectra``).
+
+    road: one ISO 8608 class A..H (or psd, or profile as in :func:`analyze`); speed [m/s].
+
+    Returns a DataFrame with the columns of the command's CSV, unrounded: omega [rad/s], the road
+    PSD at the tire after the footprint filter S_df [m^2 s/rad], |H_F| [N/m] and the force PSD
+    S_F [N^2 s/rad].
+    """
+    argv, given = _argv(vehicle, preset, road=road, psd=_psd(psd), profile=profile, use_fit=use_fit,
+                        resample=resample, segment=segment, track_offset=track_offset,
+                        track_width=track_width, speed=speed, f_max=f_max, points=points)
+    return _table(_kingpin.spectra(argv, given))
+
 
 def analyze(road: Roads = None, speeds: Union[float, Sequence[float]] = SPEEDS, *,
             psd: Optional[Tuple[float, float]] = None, profile: Optional[PathLike] = None,

@@ -56,6 +56,10 @@ class Vehicle:
     def __getitem__(self, name: str) -> float: ...
     def __eq__(self, other: object) -> bool: ...
 
+def frequencies(argv: Sequence[str], vehicle: Optional[Vehicle] = None) -> _Table:
+    """``kingpin frequencies``: mode, f_hz [Hz]."""
+def spectra(argv: Sequence[str], vehicle: Optional[Vehicle] = None) -> _Table:
+    """``kingpin spectra``: omega [rad/s], S_df [m^2 s/rad], H_F_abs [N/m], S_F [N^2 s/rad]."""
 def analyze(argv: Sequence[str], vehicle: Optional[Vehicle] = None) -> _Table:
     """``kingpin analyze``: (names, columns, warnings) of road, v [m/s], sigma_F, three_sigma_F, F_stat, F_max, F_min [N]."""
 def fatigue(argv: Sequence[str], vehicle: Optional[Vehicle] = None) -> _Table:

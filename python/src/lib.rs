@@ -227,7 +227,10 @@ impl PyVehicle {
             .parameters()
             .into_iter()
             .filter(|(n, _)| self.inner.set.iter().any(|k| k.rsplit('.').next() == Some(*n)))
-            .map(|(n, x)| format!(", {n}={x:?}"))
+            .map(|(n, x)| match n {
+                "tire_liftoff" => format!(", {n}={}", if x != 0.0 { "True" } else { "False" }),
+                _ => format!(", {n}={x:?}"),
+            })
             .collect();
         format!("Vehicle(preset={:?}{})", self.inner.base_name(), set.concat())
     }
@@ -414,6 +417,81 @@ fn extremes_table(argv: &[String], given: Option<CliVehicle>) -> Result<Table, S
         }
     };
     Ok(Table { columns, warnings })
+}
+
+fn frequencies_table(argv: &[String], given: Option<CliVehicle>) -> Result<Table, String> {
+    let Command::Frequencies(o) = parse("frequencies", argv)? else {
+        unreachable!()
+    };
+    let err = command_error("frequencies");
+    // As the CLI: M and K alone, so the stability rule does not apply.
+    let vehicle = match given {
+        Some(v) => v,
+        None => o.model.vehicle().map_err(&err)?,
+    };
+    let f = commands::natural_frequencies(&vehicle).map_err(&err)?;
+    let columns = vec![
+        (
+            "mode".to_string(),
+            Column::Integer((1..=f.len() as i64).collect()),
+        ),
+        ("f_hz".to_string(), Column::Number(f)),
+    ];
+    Ok(Table {
+        columns,
+        warnings: Vec::new(),
+    })
+}
+
+fn spectra_table(argv: &[String], given: Option<CliVehicle>) -> Result<Table, String> {
+    let Command::Spectra(o) = parse("spectra", argv)? else {
+        unreachable!()
+    };
+    let err = command_error("spectra");
+    let vehicle = vehicle_for("spectra", &o.model, given).map_err(&err)?;
+    let rows = commands::spectra_rows(&o, &vehicle).map_err(&err)?;
+    let columns = commands::SPECTRA_HEADER
+        .split(',')
+        .enumerate()
+        .map(|(j, name)| {
+            (
+                name.to_string(),
+                Column::Number(rows.iter().map(|r| r[j]).collect()),
+            )
+        })
+        .collect();
+    Ok(Table {
+        columns,
+        warnings: Vec::new(),
+    })
+}
+
+/// `kingpin frequencies` as a table: (column names, column values, warnings).
+#[pyfunction]
+#[pyo3(signature = (argv, vehicle = None))]
+fn frequencies<'py>(
+    py: Python<'py>,
+    argv: Vec<String>,
+    vehicle: Option<&Bound<'py, PyVehicle>>,
+) -> PyResult<Bound<'py, PyTuple>> {
+    let given = given_vehicle(vehicle);
+    py.detach(|| frequencies_table(&argv, given))
+        .map_err(value_error)?
+        .into_py(py)
+}
+
+/// `kingpin spectra` as a table: (column names, column values, warnings).
+#[pyfunction]
+#[pyo3(signature = (argv, vehicle = None))]
+fn spectra<'py>(
+    py: Python<'py>,
+    argv: Vec<String>,
+    vehicle: Option<&Bound<'py, PyVehicle>>,
+) -> PyResult<Bound<'py, PyTuple>> {
+    let given = given_vehicle(vehicle);
+    py.detach(|| spectra_table(&argv, given))
+        .map_err(value_error)?
+        .into_py(py)
 }
 
 /// `kingpin analyze` as a table: (column names, column values, warnings).
@@ -1053,6 +1131,8 @@ fn _kingpin(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("VEHICLE_OBJECT", VEHICLE_OBJECT)?;
     m.add("NO_FILE", NO_FILE)?;
     m.add_class::<PyVehicle>()?;
+    m.add_function(wrap_pyfunction!(frequencies, m)?)?;
+    m.add_function(wrap_pyfunction!(spectra, m)?)?;
     m.add_function(wrap_pyfunction!(analyze, m)?)?;
     m.add_function(wrap_pyfunction!(fatigue, m)?)?;
     m.add_function(wrap_pyfunction!(extremes, m)?)?;

@@ -92,6 +92,29 @@ def profile_csv(tmp_path_factory):
 
 # --- spectral tables -------------------------------------------------------------------------
 
+def test_frequencies_is_the_cli_table(nonlinear_vehicle):
+    v, path = nonlinear_vehicle
+    header, rows = cli_table("frequencies", "--csv", "--full-precision")
+    df = kingpin.frequencies()
+    assert_frame_is_cli_csv(df, header, rows)
+    assert df["mode"].dtype.kind == "i"
+    header, rows = cli_table("frequencies", "--vehicle", path, "--csv", "--full-precision")
+    assert_frame_is_cli_csv(kingpin.frequencies(vehicle=v), header, rows)
+
+
+def test_spectra_is_the_cli_table_to_its_digits():
+    header, rows = cli_table("spectra", "--road", "D", "--speed", "17", "--points", "2001")
+    df = kingpin.spectra(road="D", speed=17, points=2001)
+    assert list(df.columns) == header == ["omega", "S_df", "H_F_abs", "S_F"]
+
+    def e9(x):  # Rust's {:.9e}
+        m, e = f"{x:.9e}".split("e")
+        return f"{m}e{int(e)}"
+
+    ours = [[f"{w:.9f}", e9(a), e9(b), e9(c)] for w, a, b, c in df.itertuples(index=False)]
+    assert ours == rows
+
+
 def test_analyze_is_the_cli_table():
     header, rows = cli_table("analyze", "--csv", "--full-precision")
     assert_frame_is_cli_csv(kingpin.analyze(), header, rows)
