@@ -183,7 +183,7 @@ impl Run {
     }
 
     /// The next row of the nonlinear run (the linear one advances beside it).
-    pub fn next(&mut self) -> Result<Row, String> {
+    pub fn step(&mut self) -> Result<Row, String> {
         let at = || time_text(self.j.saturating_sub(1), self.dt);
         if self.j > 0 {
             for sim in [&mut self.nonlin, &mut self.lin] {
@@ -244,7 +244,7 @@ impl TimeHistory for Run {
         Ok(())
     }
     fn next_row(&mut self, row: &mut [f64]) -> Result<(), String> {
-        let r = self.next()?;
+        let r = self.step()?;
         row[..3].copy_from_slice(&[r.zeta[0], r.F, r.F_total]);
         row[3..].copy_from_slice(&r.N);
         Ok(())

@@ -651,7 +651,7 @@ fn simulate_series(
         None
     };
     for j in 0..rows {
-        let r = run.next().map_err(&err)?;
+        let r = run.step().map_err(&err)?;
         if let Some(s) = &mut s {
             let i = j as usize;
             s.columns[0][i] = j as f64 * o.dt;
@@ -777,6 +777,17 @@ fn drive<'py>(
 // Signals: rainflow, damage, road_psd, profiles, RPC III
 // ------------------------------------------------------------------------------------------
 
+/// Two arrays (x and z of a profile).
+type Pair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
+
+/// Rainflow cycles as arrays (range, mean, count) and the totals.
+type Cycles<'py> = (
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyDict>,
+);
+
 /// The S-N options of `kingpin rainflow` from its flags (`--k`, `--n-ref`, `--bins`).
 fn rainflow_options(argv: &[String]) -> Result<RainflowOptions, String> {
     let mut args = vec![NO_FILE.to_string()];
@@ -858,16 +869,7 @@ fn summary_dict<'py>(
 /// totals).
 #[pyfunction]
 #[pyo3(signature = (x, argv))]
-fn rainflow<'py>(
-    py: Python<'py>,
-    x: PyReadonlyArray1<'py, f64>,
-    argv: Vec<String>,
-) -> PyResult<(
-    Bound<'py, PyArray1<f64>>,
-    Bound<'py, PyArray1<f64>>,
-    Bound<'py, PyArray1<f64>>,
-    Bound<'py, PyDict>,
-)> {
+fn rainflow<'py>(py: Python<'py>, x: PyReadonlyArray1<'py, f64>, argv: Vec<String>) -> PyResult<Cycles<'py>> {
     let x = x
         .as_slice()
         .map(<[f64]>::to_vec)
@@ -1002,7 +1004,7 @@ fn read_profile<'py>(
     resample: Option<f64>,
     track_offset: Option<f64>,
     track_width: Option<f64>,
-) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+) -> PyResult<Pair<'py>> {
     let p = py
         .detach(|| kingpin_cli::roads::load_profile(&path, resample, track_offset, track_width))
         .map_err(|e| value_error(error_line("road", &e)))?;
