@@ -516,3 +516,25 @@ def test_long_calls_release_the_gil():
     gaps = np.diff([start, *ticks])
     assert gaps.max() < 0.5 * elapsed, (gaps.max(), elapsed)
     assert len(ticks) > 50
+
+
+def test_time_series_pickle_with_their_attributes():
+    import pickle
+
+    s = kingpin.simulate(road="C", speed=20, duration=0.5)
+    t = pickle.loads(pickle.dumps(s))
+    assert isinstance(t, kingpin.TimeSeries) and list(t) == list(s)
+    assert t.dt == s.dt and t.units == s.units and t.summary == s.summary
+    for k in s:
+        np.testing.assert_array_equal(t[k], s[k])
+
+
+def test_threads_compute_in_parallel_and_agree():
+    """Four threads on the same cases give the single-thread numbers (no shared state)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    cases = [dict(road="C", speed=v, seed=s, duration=2) for v in (10, 20) for s in (1, 2)]
+    alone = [kingpin.simulate(**c, arrays=False).summary for c in cases]
+    with ThreadPoolExecutor(4) as ex:
+        together = list(ex.map(lambda c: kingpin.simulate(**c, arrays=False).summary, cases))
+    assert together == alone
