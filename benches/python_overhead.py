@@ -19,18 +19,22 @@ import subprocess
 import sys
 import tempfile
 import time
+import warnings
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 KINGPIN = ROOT / "target" / "release" / "kingpin"
 
 
-def median_time(fn, repeats):
-    times = []
+def medians(fns, repeats):
+    """The median time of each function, the runs interleaved (so a change of the machine's
+    load falls on every function alike)."""
+    times = [[] for _ in fns]
     for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times), times
+        for fn, ts in zip(fns, times):
+            t0 = time.perf_counter()
+            fn()
+            ts.append(time.perf_counter() - t0)
+    return [statistics.median(ts) for ts in times]
 
 
 def cli(*args):
@@ -47,37 +51,45 @@ def report(name, t_cli, t_py, target):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeats", type=int, default=5, help="runs of each spectral case (median)")
+    ap.add_argument("--repeats", type=int, default=21, help="runs of each spectral case (median)")
     ap.add_argument("--sim-repeats", type=int, default=3, help="runs of each simulate case (median)")
-    ap.add_argument("--hours", type=float, default=1.0, help="length of the simulate case in h")
+    ap.add_argument("--hours", type=float, default=1.0, help="length of the simulate case in h (0: none)")
     a = ap.parse_args()
     if not KINGPIN.exists():
         sys.exit(f"{KINGPIN} is missing: ./run.sh (or cargo build --release --bins) first")
     import kingpin
 
+    warnings.simplefilter("ignore", kingpin.KingpinWarning)  # road D at 25 m/s: F_min < 0
     print(f"kingpin {kingpin.__version__} from {pathlib.Path(kingpin.__file__).parent}")
     # Warm up: the page cache of the binary and the extension.
     cli("analyze", "--csv")
     kingpin.analyze()
 
-    t_cli, _ = median_time(lambda: cli("analyze", "--csv", "--full-precision"), a.repeats)
-    t_py, _ = median_time(lambda: kingpin.analyze(), a.repeats)
+    t_cli, t_py, t_ext = medians([lambda: cli("analyze", "--csv", "--full-precision"), lambda: kingpin.analyze(),
+                                  lambda: kingpin._kingpin.analyze([])], a.repeats)
     report("spectral: analyze, 3 roads x 5 speeds", t_cli, t_py, 0.10)
+    # The wrapper alone: keyword arguments to flags and the DataFrame, over the extension call.
+    print(f"{'  the extension call alone (no DataFrame)':<44} {t_ext:9.4f} s: the Python layer adds "
+          f"{1e3 * (t_py - t_ext):.2f} ms ({100 * (t_py / t_ext - 1):.1f} %)")
 
-    t_cli, _ = median_time(lambda: cli("fatigue", "--csv"), a.repeats)
-    t_py, _ = median_time(lambda: kingpin.fatigue(), a.repeats)
+    t_cli, t_py = medians([lambda: cli("fatigue", "--csv"), lambda: kingpin.fatigue()], a.repeats)
     report("spectral: fatigue, 3 roads x 5 speeds", t_cli, t_py, 0.10)
 
+    if a.hours <= 0:
+        return
     duration = 3600.0 * a.hours
     args = ["--road", "C", "--speed", "20", "--seed", "1", "--duration", repr(duration)]
     with tempfile.TemporaryDirectory() as d:
         out = pathlib.Path(d) / "sim.csv"
-        t_cli, _ = median_time(lambda: cli("simulate", *args, "-o", out), a.sim_repeats)
-    t_py, _ = median_time(lambda: kingpin.simulate(road="C", speed=20, seed=1, duration=duration), a.sim_repeats)
+        t_cli, t_py, t_py0 = medians([
+            lambda: cli("simulate", *args, "-o", out),
+            lambda: kingpin.simulate(road="C", speed=20, seed=1, duration=duration),
+            lambda: kingpin.simulate(road="C", speed=20, seed=1, duration=duration, arrays=False),
+        ], a.sim_repeats)
     report(f"time domain: simulate {a.hours:g} h, arrays", t_cli, t_py, 0.02)
-    t_py0, _ = median_time(lambda: kingpin.simulate(road="C", speed=20, seed=1, duration=duration, arrays=False),
-                           a.sim_repeats)
     report(f"time domain: simulate {a.hours:g} h, summary only", t_cli, t_py0, 0.02)
+    print(f"{'  the arrays over the summary-only run':<44} +{t_py - t_py0:.3f} s "
+          f"({100 * (t_py / t_py0 - 1):.1f} %: 15 channels of 8-byte floats, first touch of the pages)")
 
 
 if __name__ == "__main__":
