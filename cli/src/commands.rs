@@ -2,26 +2,27 @@
 //! names the flag or parameter) for stderr.
 #![allow(non_snake_case)]
 
-use crate::messages::{note, warn};
+use crate::args::GridArgs;
+use crate::messages::{fatigue_error, realize_error, spectral_error, warn};
 use crate::numbers::label_width;
-use crate::output::{self, Format as DriveFormat, Shape, TimeHistory};
+use crate::output::{self, write_atomically, Format as DriveFormat, Shape, TimeHistory};
 use crate::roads::{self, csv_field};
-use crate::vehicle::{self, Vehicle};
 use crate::{
-    AnalyzeArgs, Command, DriveArgs, ExtremesArgs, FatigueArgs, FrequenciesArgs, GridArgs, ModelArgs,
-    ParamsArgs, PlotArgs, RainflowArgs, RealizeArgs, SnArgs, SpectraArgs,
+    AnalyzeArgs, Command, DriveArgs, ExtremesArgs, FatigueArgs, FrequenciesArgs, ParamsArgs, PlotArgs,
+    RainflowArgs, RealizeArgs, SpectraArgs,
 };
 use kingpin::fatigue::spectral::csv_number;
 use kingpin::fatigue::spectral::{fatigue_table_psd, FatigueOptions, FatigueRow};
-use kingpin::fatigue::{FatigueError, RainflowOptions, SnOptions};
+use kingpin::fatigue::RainflowOptions;
+use kingpin::fatigue::SnOptions;
+use kingpin::model::Model;
 use kingpin::model::Preset;
-use kingpin::model::{Model, Params};
 use kingpin::realize::drive_file::DriveFile;
 use kingpin::realize::drive_rpc3::DriveRpc3;
-use kingpin::realize::{RealizeError, RealizeOptions};
+use kingpin::realize::RealizeOptions;
 use kingpin::road::RoadPsd;
 use kingpin::rpc3::ChannelInfo;
-use kingpin::spectral::{AnalysisRow, Spectral, SpectralError, SpectralOptions};
+use kingpin::spectral::{AnalysisRow, Spectral};
 use std::path::Path;
 
 pub fn run(cmd: &Command) -> Result<String, String> {
@@ -177,35 +178,6 @@ fn mission(o: &crate::MissionArgs) -> Result<String, String> {
     Ok(s)
 }
 
-impl SnArgs {
-    fn options(&self) -> SnOptions {
-        SnOptions {
-            k: self.k,
-            n_ref: self.n_ref,
-        }
-    }
-}
-
-/// A fatigue error with the flag it came from; `file` is the input a line number refers to.
-fn fatigue_error(e: FatigueError, file: Option<&Path>) -> String {
-    let flag = |name: &str| match name {
-        "k" => "--k".to_string(),
-        "N_ref" | "n_ref" => "--n-ref".to_string(),
-        "C" | "c" => "--c".to_string(),
-        other => format!("--{other}"),
-    };
-    let file = file.map_or(String::new(), |f| f.display().to_string());
-    match e {
-        FatigueError::NotPositive { name, value } => {
-            format!("{}: {value} must be a finite number > 0", flag(name))
-        }
-        FatigueError::Invalid { name, message } => format!("{}: {message}", flag(name)),
-        FatigueError::MissingColumn { .. } => format!("--column: {file}: {e}"),
-        FatigueError::Csv { line, message } => format!("{file}:{line}: {message}"),
-        other => other.to_string(),
-    }
-}
-
 /// `kingpin rainflow`: cycles to stdout as they are counted (--csv), the summary to stderr.
 fn rainflow(o: &RainflowArgs) -> Result<String, String> {
     let opts = RainflowOptions {
@@ -285,102 +257,6 @@ fn fatigue(o: &FatigueArgs) -> Result<String, String> {
     Ok(s)
 }
 
-impl ModelArgs {
-    /// The parameter set: the vehicle file, else the preset, else the corrected set.
-    pub fn vehicle(&self) -> Result<Vehicle, String> {
-        match &self.vehicle {
-            Some(path) => vehicle::load(path).map_err(|e| format!("--vehicle: {e}")),
-            None => Ok(Vehicle::from_preset(self.preset.unwrap_or(Preset::Corrected))),
-        }
-    }
-
-    pub fn params(&self) -> Result<Params, String> {
-        Ok(self.vehicle()?.params)
-    }
-
-    /// `message` about the parameter set, as the errors of the vehicle file say it.
-    fn vehicle_error(&self, message: &str) -> String {
-        match &self.vehicle {
-            Some(path) => format!("--vehicle: {}: {message}", path.display()),
-            None => message.to_string(),
-        }
-    }
-
-    /// For a command whose output does not depend on the damping: says on stderr when the set
-    /// breaks the stability rule, which the commands that compute a response enforce.
-    fn note_if_unstable(&self, cmd: &str, v: &Vehicle, why: &str) {
-        if let Err(e) = v.check_stable() {
-            eprintln!("kingpin {cmd}: note: {}; {why}", self.vehicle_error(&e));
-        }
-    }
-
-    /// The parameter set of a command that takes S_d0 from --road and v from --speed(s): says
-    /// so on stderr when the vehicle file holds other values (they stay the FMU's start values).
-    pub(crate) fn params_for(&self, cmd: &str) -> Result<Vehicle, String> {
-        let v = self.vehicle()?;
-        v.check_stable().map_err(|e| self.vehicle_error(&e))?;
-        let base = v.base.params();
-        for (key, flag, mine, theirs) in [
-            ("v", "--speed(s)", v.params.v, base.v),
-            ("road.S_d0", "--road", v.params.road.S_d0, base.road.S_d0),
-        ] {
-            if v.set.iter().any(|k| k == key) && mine.to_bits() != theirs.to_bits() {
-                let file = self
-                    .vehicle
-                    .as_deref()
-                    .map_or(String::new(), |p| p.display().to_string());
-                note(
-                    cmd,
-                    &format!("{key} = {mine:?} of {file} is not used here: {cmd} takes it from {flag}"),
-                );
-            }
-        }
-        Ok(v)
-    }
-}
-
-impl GridArgs {
-    /// Refuses a bad --f-max or --points before any file is read (mission evaluates its
-    /// segments with the grid and would otherwise blame the segment).
-    pub fn validate(&self) -> Result<(), String> {
-        let d = SpectralOptions::default();
-        SpectralOptions {
-            f_max: self.f_max.unwrap_or(d.f_max),
-            n_points: self.points.unwrap_or(d.n_points),
-        }
-        .validate()
-        .map_err(spectral_error)
-    }
-
-    /// The grid; f_max defaults to the vehicle file's road.f_max.
-    pub fn spectral_options(&self, vehicle: &Vehicle) -> SpectralOptions {
-        let d = SpectralOptions::default();
-        SpectralOptions {
-            f_max: self.f_max.unwrap_or(vehicle.f_max),
-            n_points: self.points.unwrap_or(d.n_points),
-        }
-    }
-}
-
-/// Writes `contents` to `FILE.partial` and renames it to `path` when complete: a failed write
-/// never leaves a half-written file under the requested name, nor destroys an earlier one.
-pub fn write_atomically(path: &Path, contents: &[u8]) -> Result<(), String> {
-    let mut partial = path.as_os_str().to_owned();
-    partial.push(".partial");
-    let partial = std::path::PathBuf::from(partial);
-    let result = (|| -> std::io::Result<()> {
-        use std::io::Write;
-        let mut f = std::fs::File::create(&partial)?;
-        f.write_all(contents)?;
-        f.sync_all()?;
-        std::fs::rename(&partial, path)
-    })();
-    result.map_err(|e| {
-        let _ = std::fs::remove_file(&partial);
-        format!("{}: cannot write: {e}", path.display())
-    })
-}
-
 fn params(o: &ParamsArgs) -> Result<String, String> {
     let v = o.model.vehicle()?;
     o.model.note_if_unstable(
@@ -412,18 +288,6 @@ fn params(o: &ParamsArgs) -> Result<String, String> {
         path.display(),
         crate::ssv::parameters(&v).len()
     ))
-}
-
-/// A [`SpectralError`] with the CLI flag of the option it names, not the option's own name.
-pub(crate) fn spectral_error(e: SpectralError) -> String {
-    match &e {
-        SpectralError::Option { name, message } => match *name {
-            "f_max" => format!("--f-max: {message}"),
-            "n_points" => format!("--points: {message}"),
-            _ => e.to_string(),
-        },
-        _ => e.to_string(),
-    }
 }
 
 fn frequencies(o: &FrequenciesArgs) -> Result<String, String> {
@@ -642,7 +506,7 @@ fn lift_off(
     roads: &[roads::NamedRoad],
     speeds: &[f64],
     duration: f64,
-    output: &crate::CsvArgs,
+    output: &crate::args::CsvArgs,
 ) -> Result<String, String> {
     let (csv, full) = (output.csv, output.full_precision);
     let w = label_width("road", roads.iter().map(|r| r.label.as_str()));
@@ -723,22 +587,6 @@ fn spectra(o: &SpectraArgs) -> Result<String, String> {
         s.push_str(&format!("{w:.9},{sd:.9e},{h:.9e},{sf:.9e}\n"));
     }
     Ok(s)
-}
-
-/// The CLI flag of a realization option named in a [`RealizeError`].
-fn realize_flag(name: &str) -> String {
-    match name {
-        "f_max" => "--f-max".into(),
-        "v" => "--speed".into(),
-        other => format!("--{other}"),
-    }
-}
-
-pub(crate) fn realize_error(e: RealizeError) -> String {
-    match e {
-        RealizeError::Option { name, message } => format!("{}: {message}", realize_flag(name)),
-        other => other.to_string(),
-    }
 }
 
 /// `realize`'s CSV drive file: t, ζ_1, F, F_total in the format of [`DriveFile`].
@@ -880,7 +728,7 @@ fn plot(o: &PlotArgs) -> Result<String, String> {
                 n_ref: o.n_ref,
             };
             sn.validate().map_err(|e| fatigue_error(e, None))?;
-            let grid = crate::GridArgs {
+            let grid = GridArgs {
                 f_max: None,
                 points: None,
             };

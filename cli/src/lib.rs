@@ -5,6 +5,7 @@
 //! `--help` and `--version` go to stdout with status 0.
 #![allow(non_snake_case)]
 
+pub mod args;
 pub mod commands;
 pub mod messages;
 pub mod mission;
@@ -17,23 +18,19 @@ pub mod simulate;
 pub mod ssv;
 pub mod vehicle;
 
+use args::{
+    parse_one_road, parse_one_speed, parse_seed, parse_speeds, CrgTrackArgs, CsvArgs, DriveFileArgs,
+    GeneratedRoadArgs, GridArgs, MeasuredProfileArgs, ModelArgs, PsdProfileArgs, RoadArgs, SnArgs, Speeds,
+    DEFAULT_SEED,
+};
 use clap::{Args, Parser, Subcommand};
-use kingpin::model::Preset;
 use kingpin::road::IsoClass;
 use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-/// Comma-separated lists, parsed whole (an alias, so clap does not take them as repeated flags).
-pub type Classes = Vec<IsoClass>;
-pub type Speeds = Vec<f64>;
-
 /// Exit status of every usage or input error (clap's own usage errors use it too).
 pub const EXIT_USAGE: u8 = 2;
-
-/// The seed of every `--seed` left out: the FMU's default `seed` (its modelDescription.xml start
-/// value), so a run without one is reproduced by the FMU as it comes.
-pub const DEFAULT_SEED: u64 = 1;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -71,41 +68,6 @@ pub enum Command {
     Fatigue(FatigueArgs),
     Mission(MissionArgs),
     Plot(PlotArgs),
-}
-
-/// Which parameter set the command computes with.
-#[derive(Debug, Args, Clone)]
-pub struct ModelArgs {
-    /// Parameter preset: corrected (default; section 4.1 with k_14 = k_15 = k_16 = 2.5e6 N/m)
-    /// or paper-as-printed
-    #[arg(long, value_name = "NAME", value_parser = parse_preset)]
-    pub preset: Option<Preset>,
-    /// Vehicle file (TOML; `kingpin params` prints a complete one): the keys it sets replace
-    /// those of its base preset
-    #[arg(long, value_name = "FILE", conflicts_with = "preset")]
-    pub vehicle: Option<PathBuf>,
-}
-
-/// The spectral grid of eqs. (67)-(69).
-#[derive(Debug, Args, Clone)]
-pub struct GridArgs {
-    /// Upper end of the analysis band in Hz [default: 20, or the vehicle file's road.f_max]
-    #[arg(long = "f-max", value_name = "HZ", allow_negative_numbers = true)]
-    pub f_max: Option<f64>,
-    /// Number of trapezoid nodes over 0..f-max [default: 20001]
-    #[arg(long, value_name = "N", allow_negative_numbers = true)]
-    pub points: Option<usize>,
-}
-
-/// `--csv` and its number format, for the tables that can be read back exactly.
-#[derive(Debug, Args, Clone)]
-pub struct CsvArgs {
-    /// Print CSV instead of the text table
-    #[arg(long)]
-    pub csv: bool,
-    /// CSV numbers in the shortest form that reads back to the same double, instead of 6 decimals
-    #[arg(long, requires = "csv")]
-    pub full_precision: bool,
 }
 
 /// Natural frequencies of the undamped model, eqs. (71)-(74)
@@ -237,115 +199,6 @@ pub struct RealizeArgs {
     pub file: DriveFileArgs,
 }
 
-/// The seeded generated road of realize and simulate: a class or a formula PSD, the speed and
-/// the seed of the random phases.
-#[derive(Debug, Args, Clone)]
-pub struct GeneratedRoadArgs {
-    /// ISO 8608 road class A..H (or --psd)
-    #[arg(long, value_name = "CLASS", value_parser = parse_one_road, required_unless_present = "psd")]
-    pub road: Option<IsoClass>,
-    /// Road PSD of eq. (63): S_d0 in m^3/rad at Omega_0 = 1 rad/m and the exponent w, instead of
-    /// a class (the band stays [L_min, L_max])
-    #[arg(long, value_name = "S_d0,w", value_parser = roads::parse_psd, conflicts_with = "road", allow_hyphen_values = true)]
-    pub psd: Option<roads::PsdSpec>,
-    /// Speed in m/s
-    #[arg(long, alias = "speeds", value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
-    pub speed: f64,
-    /// Seed of the random phases (an integer 0..2147483647, as the FMU's seed)
-    #[arg(long, value_name = "N", default_value_t = DEFAULT_SEED, value_parser = parse_seed, allow_negative_numbers = true)]
-    pub seed: u64,
-}
-
-/// The road of analyze and extremes: classes, a formula PSD or a measured profile.
-#[derive(Debug, Args, Clone)]
-pub struct RoadArgs {
-    /// ISO 8608 road classes A..H, comma-separated [default: B,C,D]
-    #[arg(long, value_name = "CLASSES", value_parser = parse_roads)]
-    pub road: Option<Classes>,
-    #[command(flatten)]
-    pub psd_profile: PsdProfileArgs,
-}
-
-/// The roads other than a class: `--psd S_d0,w` or `--profile FILE`.
-#[derive(Debug, Args, Clone)]
-pub struct PsdProfileArgs {
-    /// Road PSD of eq. (63): S_d0 in m^3/rad at Omega_0 = 1 rad/m and the exponent w, instead of
-    /// a class (the band stays [L_min, L_max]); rows are labelled psd(S_d0,w)
-    #[arg(long, value_name = "S_d0,w", value_parser = roads::parse_psd, conflicts_with = "road", allow_hyphen_values = true)]
-    pub psd: Option<roads::PsdSpec>,
-    #[command(flatten)]
-    pub profile: ProfileArgs,
-}
-
-/// A measured profile as the road.
-#[derive(Debug, Args, Clone)]
-pub struct ProfileArgs {
-    /// Measured road profile, CSV with the header x,z [m] or OpenCRG (.crg): its Welch PSD
-    /// estimate (as `kingpin road`, each segment's linear trend removed) is the road, interpolated log-log between bins and 0 outside the band it resolves
-    /// within [L_min, L_max]; rows are labelled profile(NAME)
-    #[arg(long, value_name = "FILE", conflicts_with_all = ["road", "psd"])]
-    pub profile: Option<PathBuf>,
-    /// Use the fitted line S_d0 (Omega/Omega_0)^-w of the profile over [L_min, L_max] instead of
-    /// its estimate; rows are labelled fit(NAME)
-    #[arg(long = "use-fit", requires = "profile")]
-    pub use_fit: bool,
-    /// Interpolate the profile linearly onto a uniform grid of DX m (else x must be uniform)
-    #[arg(long, value_name = "DX", requires = "profile", allow_negative_numbers = true)]
-    pub resample: Option<f64>,
-    /// Welch segment length in m, rounded to an even number of samples [default: 4096 dx m
-    /// (204.8 m at dx = 0.05 m), or the profile's largest power of two of samples times dx]
-    #[arg(long, value_name = "M", requires = "profile", allow_negative_numbers = true)]
-    pub segment: Option<f64>,
-    /// OpenCRG (.crg) only: the lateral offset of the track from the reference line in m
-    /// (positive to the left) [default: 0]
-    #[arg(
-        long = "track-offset",
-        value_name = "M",
-        requires = "profile",
-        allow_negative_numbers = true
-    )]
-    pub track_offset: Option<f64>,
-    /// OpenCRG (.crg) only: the mean of the two wheel tracks W m apart, at +-W/2 (what a
-    /// pitch-plane model sees), instead of one track
-    #[arg(
-        long = "track-width",
-        value_name = "W",
-        requires = "profile",
-        conflicts_with = "track_offset",
-        allow_negative_numbers = true
-    )]
-    pub track_width: Option<f64>,
-}
-
-/// The measured profile that `road` and `drive` read.
-#[derive(Debug, Args, Clone)]
-pub struct MeasuredProfileArgs {
-    /// Measured road profile: CSV with the header x,z [m], x uniformly spaced, or OpenCRG (.crg)
-    #[arg(long, value_name = "FILE")]
-    pub profile: PathBuf,
-    /// Interpolate the profile linearly onto a uniform grid of DX m (else x must be uniform)
-    #[arg(long, value_name = "DX", allow_negative_numbers = true)]
-    pub resample: Option<f64>,
-}
-
-/// The track of an OpenCRG profile that `road` and `drive` read.
-#[derive(Debug, Args, Clone)]
-pub struct CrgTrackArgs {
-    /// OpenCRG (.crg) only: the lateral offset of the track from the reference line in m
-    /// (positive to the left) [default: 0]
-    #[arg(long = "track-offset", value_name = "M", allow_negative_numbers = true)]
-    pub track_offset: Option<f64>,
-    /// OpenCRG (.crg) only: the mean of the two wheel tracks W m apart, at +-W/2 (what a
-    /// pitch-plane model sees), instead of one track
-    #[arg(
-        long = "track-width",
-        value_name = "W",
-        conflicts_with = "track_offset",
-        allow_negative_numbers = true
-    )]
-    pub track_width: Option<f64>,
-}
-
 /// One-sided PSD of a measured profile (Welch), its fit S_d0, w and ISO 8608 class
 #[derive(Debug, Args)]
 #[command(
@@ -466,20 +319,6 @@ pub struct SimulateArgs {
     pub model: ModelArgs,
     #[command(flatten)]
     pub file: DriveFileArgs,
-}
-
-/// The time-history file of `realize`, `drive` and `simulate` (output.rs: one set of rules).
-pub type DriveFileArgs = output::TimeHistoryArgs;
-
-/// The S-N line N dF^k = C and the reference cycle count of the damage-equivalent load.
-#[derive(Debug, Args, Clone)]
-pub struct SnArgs {
-    /// Slope k of the S-N line N dF^k = C
-    #[arg(long, value_name = "K", default_value_t = kingpin::fatigue::DEFAULT_K, allow_negative_numbers = true)]
-    pub k: f64,
-    /// Cycles N_ref of the damage-equivalent load
-    #[arg(long = "n-ref", value_name = "N", default_value_t = kingpin::fatigue::DEFAULT_N_REF, allow_negative_numbers = true)]
-    pub n_ref: f64,
 }
 
 /// Rainflow cycles of a load history (ASTM E1049-85) and its damage-equivalent load
@@ -677,51 +516,6 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
         return Err(bad());
     }
     Ok((w, h))
-}
-
-fn parse_preset(s: &str) -> Result<Preset, String> {
-    Preset::from_name(s).ok_or_else(|| {
-        let names: Vec<&str> = Preset::NAMES.iter().map(|(n, _)| *n).collect();
-        format!("unknown preset {s:?} ({})", names.join(", "))
-    })
-}
-
-fn parse_roads(s: &str) -> Result<Vec<IsoClass>, String> {
-    s.split(',')
-        .map(|r| IsoClass::from_letter(r).ok_or_else(|| format!("{r:?} is not an ISO 8608 class A..H")))
-        .collect()
-}
-
-fn parse_one_road(s: &str) -> Result<IsoClass, String> {
-    match parse_roads(s)?[..] {
-        [road] => Ok(road),
-        _ => Err(format!("{s:?}: takes exactly one class")),
-    }
-}
-
-fn parse_speeds(s: &str) -> Result<Vec<f64>, String> {
-    s.split(',')
-        .map(|x| match x.trim().parse::<f64>() {
-            Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
-            _ => Err(format!("{x:?} is not a speed > 0 in m/s")),
-        })
-        .collect()
-}
-
-fn parse_one_speed(s: &str) -> Result<f64, String> {
-    match parse_speeds(s)?[..] {
-        [v] => Ok(v),
-        _ => Err(format!("{s:?}: takes exactly one value")),
-    }
-}
-
-/// Seeds are 0..=2^31-1, the FMU's `seed` range, so a CLI run can be reproduced in the FMU.
-fn parse_seed(s: &str) -> Result<u64, String> {
-    let max = kingpin::realize::MAX_SEED;
-    match s.parse::<u64>() {
-        Ok(n) if n <= max => Ok(n),
-        _ => Err(format!("{s:?} is not an integer 0..{max} (the FMU's seed range)")),
-    }
 }
 
 fn parse_amplitudes(s: &str) -> Result<kingpin::realize::Amplitudes, String> {

@@ -1,7 +1,13 @@
 //! The one form of every line the tool writes to stderr: `kingpin <command>: <what>: <why>`
 //! (docs/cli.md, "Conventions"). Commands return `<what>: <why>`; [`error_line`] adds the
-//! prefix once, and [`clap_error_line`] puts clap's usage errors into the same form.
+//! prefix once, and [`clap_error_line`] puts clap's usage errors into the same form. The
+//! library's errors about an option name the flag it came from ([`spectral_error`],
+//! [`realize_error`], [`fatigue_error`]).
 use clap::error::{ContextKind, ContextValue, ErrorKind};
+use kingpin::fatigue::FatigueError;
+use kingpin::realize::RealizeError;
+use kingpin::spectral::SpectralError;
+use std::path::Path;
 
 /// The prefix of every stderr line of `command` (`kingpin` alone before a command is known).
 pub fn prefix(command: Option<&str>) -> String {
@@ -27,6 +33,55 @@ pub fn error_line(command: &str, message: &str) -> String {
     let own = format!("{command}: ");
     let message = message.strip_prefix(&own).unwrap_or(message);
     format!("kingpin {command}: {message}")
+}
+
+/// A [`SpectralError`] with the CLI flag of the option it names, not the option's own name.
+pub fn spectral_error(e: SpectralError) -> String {
+    match &e {
+        SpectralError::Option { name, message } => match *name {
+            "f_max" => format!("--f-max: {message}"),
+            "n_points" => format!("--points: {message}"),
+            _ => e.to_string(),
+        },
+        _ => e.to_string(),
+    }
+}
+
+/// The CLI flag of a realization option named in a [`RealizeError`].
+fn realize_flag(name: &str) -> String {
+    match name {
+        "f_max" => "--f-max".into(),
+        "v" => "--speed".into(),
+        other => format!("--{other}"),
+    }
+}
+
+/// A [`RealizeError`] with the CLI flag of the option it names.
+pub fn realize_error(e: RealizeError) -> String {
+    match e {
+        RealizeError::Option { name, message } => format!("{}: {message}", realize_flag(name)),
+        other => other.to_string(),
+    }
+}
+
+/// A fatigue error with the flag it came from; `file` is the input a line number refers to.
+pub fn fatigue_error(e: FatigueError, file: Option<&Path>) -> String {
+    let flag = |name: &str| match name {
+        "k" => "--k".to_string(),
+        "N_ref" | "n_ref" => "--n-ref".to_string(),
+        "C" | "c" => "--c".to_string(),
+        other => format!("--{other}"),
+    };
+    let file = file.map_or(String::new(), |f| f.display().to_string());
+    match e {
+        FatigueError::NotPositive { name, value } => {
+            format!("{}: {value} must be a finite number > 0", flag(name))
+        }
+        FatigueError::Invalid { name, message } => format!("{}: {message}", flag(name)),
+        FatigueError::MissingColumn { .. } => format!("--column: {file}: {e}"),
+        FatigueError::Csv { line, message } => format!("{file}:{line}: {message}"),
+        other => other.to_string(),
+    }
 }
 
 /// The subcommand the arguments name: the first argument after the program that is not a

@@ -409,7 +409,7 @@ fn rainflow_series(
                             name: "df" | "duration",
                             message,
                         } => format!("--td-duration: {seconds} s sets df = 1/duration: {message}"),
-                        other => crate::commands::realize_error(other),
+                        other => crate::messages::realize_error(other),
                     },
                 )?;
             let f: Vec<f64> = (0..file.rows()).map(|j| file.row(j)[2]).collect();
@@ -438,7 +438,7 @@ fn rig_hours(rig: &Rig, sn: SnOptions, life_sum: f64, sum: f64, hours: f64) -> R
 pub fn evaluate(
     m: &Mission,
     sn: SnOptions,
-    grid: &crate::GridArgs,
+    grid: &crate::args::GridArgs,
     td: Option<&TimeDomain>,
 ) -> Result<MissionResult, String> {
     if let Some(td) = td {

@@ -7,7 +7,8 @@
 //! - Before anything is computed or written, the size is estimated (RPC III exactly, CSV
 //!   bounded above); more than [`MAX_BYTES`] is refused unless `--force`.
 //! - The file is written to `FILE.partial` and renamed when complete; on any error nothing is
-//!   left and an earlier FILE is kept.
+//!   left and an earlier FILE is kept ([`write_atomically`] does the same for the small files
+//!   other commands write).
 //! - The "wrote …" line names the format, the RPC III data type and the channels.
 use crate::numbers::{bytes_text, count_text, time_csv, time_text};
 use crate::progress::Progress;
@@ -288,6 +289,25 @@ pub fn write(
         rows: history.rows(),
         dt: history.dt(),
         channels: channels.iter().map(|c| c.name.clone()).collect(),
+    })
+}
+
+/// Writes `contents` to `FILE.partial` and renames it to `path` when complete: a failed write
+/// never leaves a half-written file under the requested name, nor destroys an earlier one.
+pub fn write_atomically(path: &Path, contents: &[u8]) -> Result<(), String> {
+    let mut partial = path.as_os_str().to_owned();
+    partial.push(".partial");
+    let partial = PathBuf::from(partial);
+    let result = (|| -> std::io::Result<()> {
+        use std::io::Write;
+        let mut f = std::fs::File::create(&partial)?;
+        f.write_all(contents)?;
+        f.sync_all()?;
+        std::fs::rename(&partial, path)
+    })();
+    result.map_err(|e| {
+        let _ = std::fs::remove_file(&partial);
+        format!("{}: cannot write: {e}", path.display())
     })
 }
 

@@ -3,7 +3,7 @@
 //! and the `road` command that estimates and fits the PSD of a profile (docs/roads.md).
 #![allow(non_snake_case)]
 
-use crate::{CrgTrackArgs, GeneratedRoadArgs, MeasuredProfileArgs, PsdProfileArgs, RoadArgs};
+use crate::args::{CrgTrackArgs, GeneratedRoadArgs, MeasuredProfileArgs, PsdProfileArgs, RoadArgs};
 use kingpin::model::{Params, Road};
 use kingpin::road::profile::{self, Profile, PsdEstimate, PsdFit};
 use kingpin::road::{IsoClass, RoadPsd, TabulatedPsd};

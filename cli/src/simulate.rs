@@ -83,7 +83,7 @@ impl Stats {
 
 fn road(params: &Params, opts: &RealizeOptions, periodic: bool) -> Result<Box<dyn RoadProfile>, String> {
     // The road's options are the flags' (--f-max, --seed), named as flags.
-    let e = crate::commands::realize_error;
+    let e = crate::messages::realize_error;
     Ok(if periodic {
         Box::new(GeneratedRoad::new(params, opts).map_err(e)?)
     } else {

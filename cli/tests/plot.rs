@@ -611,7 +611,7 @@ fn bar_heights_against_evaluate(dir: &Path, file: &Path, k: Option<f64>) -> Vec<
 
     // The shares as `kingpin mission` computes them (k = 5, N_ref = 1e6, default grid).
     let m = Mission::load(file).unwrap();
-    let grid = kingpin_cli::GridArgs {
+    let grid = kingpin_cli::args::GridArgs {
         f_max: None,
         points: None,
     };
