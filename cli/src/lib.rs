@@ -19,11 +19,15 @@ pub mod ssv;
 pub mod vehicle;
 
 use args::{
-    parse_one_road, parse_one_speed, parse_seed, parse_speeds, CrgTrackArgs, CsvArgs, DriveFileArgs,
-    GeneratedRoadArgs, GridArgs, MeasuredProfileArgs, ModelArgs, PsdProfileArgs, RoadArgs, SnArgs, Speeds,
-    DEFAULT_SEED,
+    parse_one_road, parse_one_speed, parse_seed, parse_speeds, CrgTrackArgs, DriveFileArgs,
+    GeneratedRoadArgs, GridArgs, MeasuredProfileArgs, ModelArgs, SnArgs, Speeds, DEFAULT_SEED,
 };
 use clap::{Args, Parser, Subcommand};
+use commands::analyze::AnalyzeArgs;
+use commands::extremes::ExtremesArgs;
+use commands::fatigue::FatigueArgs;
+use commands::frequencies::FrequenciesArgs;
+use commands::spectra::SpectraArgs;
 use kingpin::road::IsoClass;
 use std::ffi::OsString;
 use std::path::PathBuf;
@@ -68,96 +72,6 @@ pub enum Command {
     Fatigue(FatigueArgs),
     Mission(MissionArgs),
     Plot(PlotArgs),
-}
-
-/// Natural frequencies of the undamped model, eqs. (71)-(74)
-#[derive(Debug, Args)]
-#[command(long_about = None, after_help = "CSV header: mode,f_hz")]
-pub struct FrequenciesArgs {
-    #[command(flatten)]
-    pub model: ModelArgs,
-    #[command(flatten)]
-    pub output: CsvArgs,
-}
-
-/// sigma_F and F_stat +- 3 sigma_F, eqs. (67)-(70), for every road x speed
-#[derive(Debug, Args)]
-#[command(
-    long_about = None,
-    after_help = "CSV header: road,v,sigma_F,three_sigma_F,F_stat,F_max,F_min"
-)]
-pub struct AnalyzeArgs {
-    #[command(flatten)]
-    pub road: RoadArgs,
-    /// Speeds in m/s, comma-separated
-    #[arg(long, alias = "speed", value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
-    pub speeds: Speeds,
-    #[command(flatten)]
-    pub model: ModelArgs,
-    #[command(flatten)]
-    pub grid: GridArgs,
-    #[command(flatten)]
-    pub output: CsvArgs,
-}
-
-/// The spectra of Figs. 9-11 for one road and speed
-#[derive(Debug, Args)]
-#[command(
-    long_about = None,
-    after_help = "Columns: omega [rad/s], the road PSD at the tire after the footprint filter S_df, \
-                  |H_F| and the force PSD S_F. CSV header: omega,S_df,H_F_abs,S_F"
-)]
-pub struct SpectraArgs {
-    /// ISO 8608 road class A..H (or --psd, or --profile)
-    #[arg(long, value_name = "CLASS", value_parser = parse_one_road, required_unless_present_any = ["psd", "profile"])]
-    pub road: Option<IsoClass>,
-    #[command(flatten)]
-    pub psd_profile: PsdProfileArgs,
-    /// Speed in m/s
-    #[arg(long, alias = "speeds", value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
-    pub speed: f64,
-    #[command(flatten)]
-    pub model: ModelArgs,
-    #[command(flatten)]
-    pub grid: GridArgs,
-    /// Accepted for scripts: CSV is this command's only format
-    #[arg(long, hide = true)]
-    pub csv: bool,
-}
-
-/// Crossing rates of F and its largest value over a test duration (Rice, Davenport)
-#[derive(Debug, Args)]
-#[command(
-    long_about = None,
-    after_help = "From the spectral moments m0, m2, m4 of S_F. CSV header:\n\
-                  road,v,sigma_F,nu_0,nu_p,alpha_2,upcrossings_3sigma_per_h,duration,expected_max_F,\
-                  max_F_1pct,F_total_max,F_total_min"
-)]
-pub struct ExtremesArgs {
-    #[command(flatten)]
-    pub road: RoadArgs,
-    /// Speeds in m/s, comma-separated
-    #[arg(long, alias = "speed", value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
-    pub speeds: Speeds,
-    /// Duration of the test in s
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 3600.0,
-        allow_negative_numbers = true
-    )]
-    pub duration: f64,
-    #[command(flatten)]
-    pub model: ModelArgs,
-    #[command(flatten)]
-    pub grid: GridArgs,
-    #[command(flatten)]
-    pub output: CsvArgs,
-    /// Per axle instead: the probability that the linear dynamic tire force exceeds the static
-    /// load (the wheel would lift off) and the Rice rate of those events per hour; warns where
-    /// the linear model is not valid
-    #[arg(long = "tire-liftoff", alias = "lift-off")]
-    pub tire_liftoff: bool,
 }
 
 /// Writes a drive file for the rig: road and kingpin force over time
@@ -344,39 +258,6 @@ pub struct RainflowArgs {
     #[arg(long, value_name = "B", allow_negative_numbers = true)]
     pub bins: Option<usize>,
     /// Print the cycles as CSV on stdout
-    #[arg(long)]
-    pub csv: bool,
-}
-
-/// Spectral fatigue of F: narrow-band, Dirlik and Tovo-Benasciutti DEL from S_F
-#[derive(Debug, Args)]
-#[command(
-    long_about = None,
-    after_help = "From the spectral moments m0, m1, m2, m4 of S_F (the band and quadrature of \
-                  sigma_F); the cycles of --duration. CSV header: \
-                  road,v,k,n_ref,duration,nu_p,DEL_nb,DEL_dirlik,DEL_tb, and with --c the damage \
-                  over the duration: D_nb,D_dirlik,D_tb."
-)]
-pub struct FatigueArgs {
-    #[command(flatten)]
-    pub road: RoadArgs,
-    /// Speeds in m/s, comma-separated
-    #[arg(long, alias = "speed", value_name = "V,...", default_value = "5,10,15,20,25", value_parser = parse_speeds, allow_negative_numbers = true)]
-    pub speeds: Speeds,
-    #[command(flatten)]
-    pub sn: SnArgs,
-    /// Duration in s whose cycles the DEL and the damage count
-    #[arg(long, value_name = "S", default_value_t = kingpin::fatigue::spectral::DEFAULT_DURATION, allow_negative_numbers = true)]
-    pub duration: f64,
-    /// C of the S-N line N dF^k = C in N^k: adds the damage columns
-    #[arg(long = "c", alias = "C", value_name = "C", allow_negative_numbers = true)]
-    pub c: Option<f64>,
-    #[command(flatten)]
-    pub model: ModelArgs,
-    #[command(flatten)]
-    pub grid: GridArgs,
-    /// Print CSV instead of the text table (numbers in the shortest form that reads back to
-    /// the same double)
     #[arg(long)]
     pub csv: bool,
 }

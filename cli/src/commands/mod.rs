@@ -1,43 +1,46 @@
-//! The computing subcommands: each returns its stdout text, or the message of an error (which
-//! names the flag or parameter) for stderr.
+//! The subcommands, one module each: its flags (the `Args` struct clap reads), the function
+//! that computes its result as typed rows (for the CLI and for other callers, such as a
+//! Python binding, that parse the same flags), and the text it prints. Each command returns
+//! its stdout text, or the message of an error (which names the flag or parameter) for stderr.
+//!
+//! The flag groups that several commands share are in [`crate::args`].
 #![allow(non_snake_case)]
 
+pub mod analyze;
+pub mod extremes;
+pub mod fatigue;
+pub mod frequencies;
+pub mod spectra;
+
 use crate::args::GridArgs;
-use crate::messages::{fatigue_error, realize_error, spectral_error, warn};
+use crate::messages::{fatigue_error, realize_error};
 use crate::numbers::label_width;
 use crate::output::{self, write_atomically, Format as DriveFormat, Shape, TimeHistory};
-use crate::roads::{self, csv_field};
-use crate::{
-    AnalyzeArgs, Command, DriveArgs, ExtremesArgs, FatigueArgs, FrequenciesArgs, ParamsArgs, PlotArgs,
-    RainflowArgs, RealizeArgs, SpectraArgs,
-};
+use crate::{Command, DriveArgs, ParamsArgs, PlotArgs, RainflowArgs, RealizeArgs};
 use kingpin::fatigue::spectral::csv_number;
-use kingpin::fatigue::spectral::{fatigue_table_psd, FatigueOptions, FatigueRow};
 use kingpin::fatigue::RainflowOptions;
 use kingpin::fatigue::SnOptions;
-use kingpin::model::Model;
 use kingpin::model::Preset;
 use kingpin::realize::drive_file::DriveFile;
 use kingpin::realize::drive_rpc3::DriveRpc3;
 use kingpin::realize::RealizeOptions;
-use kingpin::road::RoadPsd;
 use kingpin::rpc3::ChannelInfo;
-use kingpin::spectral::{AnalysisRow, Spectral};
 use std::path::Path;
 
+/// Runs `cmd`: its stdout text, or the error message for stderr.
 pub fn run(cmd: &Command) -> Result<String, String> {
     match cmd {
-        Command::Frequencies(a) => frequencies(a),
-        Command::Analyze(a) => analyze(a),
-        Command::Spectra(a) => spectra(a),
-        Command::Extremes(a) => extremes(a),
+        Command::Frequencies(a) => frequencies::frequencies(a),
+        Command::Analyze(a) => analyze::analyze(a),
+        Command::Spectra(a) => spectra::spectra(a),
+        Command::Extremes(a) => extremes::extremes(a),
         Command::Realize(a) => realize(a),
         Command::Road(a) => crate::roads::road_command(a),
         Command::Drive(a) => drive(a),
         Command::Simulate(a) => crate::simulate::simulate(a),
         Command::Params(a) => params(a),
         Command::Rainflow(a) => rainflow(a),
-        Command::Fatigue(a) => fatigue(a),
+        Command::Fatigue(a) => fatigue::fatigue(a),
         Command::Mission(a) => mission(a),
         Command::Plot(a) => plot(a),
     }
@@ -203,60 +206,6 @@ fn rainflow(o: &RainflowArgs) -> Result<String, String> {
     Ok(String::new())
 }
 
-/// `kingpin fatigue`: the spectral DEL (and damage) table of roads x speeds.
-fn fatigue(o: &FatigueArgs) -> Result<String, String> {
-    let vehicle = o.model.params_for("fatigue")?;
-    let params = vehicle.params;
-    let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
-    let roads: Vec<(String, RoadPsd)> = o
-        .road
-        .roads(&params.road)?
-        .into_iter()
-        .map(|r| (r.label, r.psd))
-        .collect();
-    let opts = FatigueOptions {
-        sn: o.sn.options(),
-        duration: o.duration,
-        c: o.c,
-    };
-    let rows = fatigue_table_psd(&spectral, &roads, &o.speeds, &opts).map_err(|e| fatigue_error(e, None))?;
-    if o.csv {
-        let mut s = FatigueRow::header(&opts);
-        s.push('\n');
-        for r in &rows {
-            // The label may hold a comma (psd(S_d0,w)): quote it as the other tables do.
-            let row = r.csv_row();
-            let rest = &row[r.road.len()..];
-            s.push_str(&crate::roads::csv_field(&r.road));
-            s.push_str(rest);
-            s.push('\n');
-        }
-        return Ok(s);
-    }
-    let w = label_width("road", rows.iter().map(|r| r.road.as_str()));
-    let mut s = format!(
-        "{:<w$}  v [m/s]  nu_p [Hz]  DEL_nb [N]  DEL_dirlik [N]  DEL_tb [N]   (k = {}, N_ref = {}, {} s)\n",
-        "road", opts.sn.k, opts.sn.n_ref, opts.duration
-    );
-    for r in &rows {
-        let d = &r.del;
-        s.push_str(&format!(
-            "{:<w$}  {:>7}  {:>9.3}  {:>10.1}  {:>14.1}  {:>10.1}",
-            r.road,
-            r.v,
-            d.nu_p,
-            d.del_nb(),
-            d.del_dirlik(),
-            d.del_tb()
-        ));
-        if let Some([nb, dk, tb]) = r.damage {
-            s.push_str(&format!("   D = {nb:.4e} / {dk:.4e} / {tb:.4e}"));
-        }
-        s.push('\n');
-    }
-    Ok(s)
-}
-
 fn params(o: &ParamsArgs) -> Result<String, String> {
     let v = o.model.vehicle()?;
     o.model.note_if_unstable(
@@ -288,305 +237,6 @@ fn params(o: &ParamsArgs) -> Result<String, String> {
         path.display(),
         crate::ssv::parameters(&v).len()
     ))
-}
-
-fn frequencies(o: &FrequenciesArgs) -> Result<String, String> {
-    let v = o.model.vehicle()?;
-    o.model.note_if_unstable(
-        "frequencies",
-        &v,
-        "the natural frequencies of eqs. (71)-(73) are those of M and K alone, but every command that computes a response refuses this set",
-    );
-    let model = Model::new(&v.params).map_err(|e| e.to_string())?;
-    let f = model.natural_frequencies();
-    let mut s = String::new();
-    if o.output.csv {
-        s.push_str("mode,f_hz\n");
-        for (i, fi) in f.iter().enumerate() {
-            if o.output.full_precision {
-                s.push_str(&format!("{},{fi:?}\n", i + 1));
-            } else {
-                s.push_str(&format!("{},{fi:.6}\n", i + 1));
-            }
-        }
-    } else {
-        for (i, fi) in f.iter().enumerate() {
-            s.push_str(&format!("f_{} = {fi:.2} Hz\n", i + 1));
-        }
-    }
-    Ok(s)
-}
-
-fn analyze(o: &AnalyzeArgs) -> Result<String, String> {
-    let speeds = &o.speeds;
-    let vehicle = o.model.params_for("analyze")?;
-    let params = vehicle.params;
-    let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
-    let roads = o.road.roads(&params.road)?;
-    let formula: Option<Vec<kingpin::model::Road>> = roads
-        .iter()
-        .map(|r| match &r.psd {
-            RoadPsd::Formula(road) => Some(*road),
-            RoadPsd::Tabulated(_) => None,
-        })
-        .collect();
-    let rows = match formula {
-        Some(road_specs) => spectral.analyze(&road_specs, speeds).map_err(spectral_error)?,
-        None => {
-            let mut rows = Vec::new();
-            for r in &roads {
-                for &v in speeds {
-                    rows.push(AnalysisRow {
-                        road: params.road,
-                        v,
-                        sigma_F: spectral.sigma_F_psd(&r.psd, v).map_err(spectral_error)?,
-                        F_stat: spectral.model.statics.F_stat,
-                    });
-                }
-            }
-            rows
-        }
-    };
-    let csv = o.output.csv;
-    let w = label_width("road", roads.iter().map(|r| r.label.as_str()));
-    let mut s = String::new();
-    if csv {
-        s.push_str("road,v,sigma_F,three_sigma_F,F_stat,F_max,F_min\n");
-    } else {
-        s.push_str(&format!(
-            "{:<w$}  v [m/s]  sigma_F [N]  3sigma_F [N]  F_stat [N]  F_max [N]  F_min [N]\n",
-            "road"
-        ));
-    }
-    for (i, r) in rows.iter().enumerate() {
-        let label = &roads[i / speeds.len()].label;
-        let road = if csv { csv_field(label) } else { label.clone() };
-        if o.output.full_precision {
-            s.push_str(&format!(
-                "{road},{:?},{:?},{:?},{:?},{:?},{:?}\n",
-                r.v,
-                r.sigma_F,
-                r.three_sigma_F(),
-                r.F_stat,
-                r.F_max(),
-                r.F_min()
-            ));
-        } else if csv {
-            s.push_str(&format!(
-                "{road},{},{:.6},{:.6},{:.6},{:.6},{:.6}\n",
-                r.v,
-                r.sigma_F,
-                r.three_sigma_F(),
-                r.F_stat,
-                r.F_max(),
-                r.F_min()
-            ));
-        } else {
-            s.push_str(&format!(
-                "{road:<w$}  {:>7}  {:>11.1}  {:>12.1}  {:>10.1}  {:>9.1}  {:>9.1}\n",
-                r.v,
-                r.sigma_F,
-                r.three_sigma_F(),
-                r.F_stat,
-                r.F_max(),
-                r.F_min()
-            ));
-        }
-    }
-    for (i, r) in rows.iter().enumerate().filter(|(_, r)| r.F_min() < 0.0) {
-        warn(
-            "analyze",
-            &format!(
-                "road {} at {} m/s: F_min = F_stat - 3 sigma_F = {:.0} N < 0: the fifth wheel \
-                 would have to pull the kingpin down, which it cannot; the linear model's extreme is not valid there",
-                roads[i / speeds.len()].label,
-                r.v,
-                r.F_min()
-            ),
-        );
-    }
-    Ok(s)
-}
-
-/// Rates and extremes over a duration for every road × speed (`spectral::extremes`).
-fn extremes(o: &ExtremesArgs) -> Result<String, String> {
-    let speeds = &o.speeds;
-    let duration = o.duration;
-    if !(duration.is_finite() && duration > 0.0) {
-        return Err(format!("--duration: {duration} is not a duration > 0 in s"));
-    }
-    let vehicle = o.model.params_for("extremes")?;
-    let params = vehicle.params;
-    let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
-    let F_stat = spectral.model.statics.F_stat;
-    let roads = o.road.roads(&params.road)?;
-    if o.tire_liftoff {
-        return lift_off(&spectral, &roads, speeds, duration, &o.output);
-    }
-    let (csv, full) = (o.output.csv, o.output.full_precision);
-    let w = label_width("road", roads.iter().map(|r| r.label.as_str()));
-    let mut s = if csv {
-        "road,v,sigma_F,nu_0,nu_p,alpha_2,upcrossings_3sigma_per_h,duration,expected_max_F,max_F_1pct,F_total_max,F_total_min\n".to_string()
-    } else {
-        format!("{:<w$}  v [m/s]  sigma_F [N]  nu_0 [Hz]  nu_p [Hz]  alpha_2  3sigma up/h  E[max F] [N]  1% level [N]  F_total max/min [N]\n", "road")
-    };
-    for road in &roads {
-        for &v in speeds {
-            let m = spectral.moments_psd(&road.psd, v).map_err(spectral_error)?;
-            let too_short = || {
-                format!(
-                    "--duration: {duration} s holds only {:.2} zero up-crossings of F at road {} and {v} m/s; \
-                     the extreme-value formulas need several (use a longer duration)",
-                    m.nu_0() * duration,
-                    road.label
-                )
-            };
-            let e_max = m.expected_max(duration).ok_or_else(too_short)?;
-            let a_1pct = m.level_exceeded(duration, 0.01).ok_or_else(too_short)?;
-            let per_h = m.upcrossing_rate(3.0 * m.sigma()) * 3600.0;
-            let (hi, lo) = (F_stat + e_max, F_stat - e_max);
-            let letter = if csv {
-                csv_field(&road.label)
-            } else {
-                road.label.clone()
-            };
-            if full {
-                let row = [
-                    m.sigma(),
-                    m.nu_0(),
-                    m.nu_p(),
-                    m.alpha_2(),
-                    per_h,
-                    duration,
-                    e_max,
-                    a_1pct,
-                    hi,
-                    lo,
-                ];
-                s.push_str(&format!("{letter},{v:?}"));
-                for x in row {
-                    s.push_str(&format!(",{x:?}"));
-                }
-                s.push('\n');
-            } else if csv {
-                s.push_str(&format!(
-                    "{letter},{v},{:.6},{:.6},{:.6},{:.6},{per_h:.6},{duration},{e_max:.6},{a_1pct:.6},{hi:.6},{lo:.6}\n",
-                    m.sigma(),
-                    m.nu_0(),
-                    m.nu_p(),
-                    m.alpha_2()
-                ));
-            } else {
-                s.push_str(&format!(
-                    "{letter:<w$}  {v:>7}  {:>11.1}  {:>9.3}  {:>9.3}  {:>7.3}  {per_h:>11.1}  {e_max:>12.1}  {a_1pct:>12.1}  {hi:>9.1} / {lo:.1}\n",
-                    m.sigma(),
-                    m.nu_0(),
-                    m.nu_p(),
-                    m.alpha_2()
-                ));
-            }
-            if lo < 0.0 {
-                warn(
-                    "extremes",
-                    &format!(
-                        "road {} at {v} m/s: the expected largest dynamic force over {duration} s \
-                         ({e_max:.0} N) exceeds F_stat = {F_stat:.0} N: the kingpin would lift off, where the linear model is not valid",
-                        road.label
-                    ),
-                );
-            }
-        }
-    }
-    Ok(s)
-}
-
-/// `extremes --tire-liftoff`: per road, speed and axle the linear model's lift-off check.
-fn lift_off(
-    spectral: &Spectral,
-    roads: &[roads::NamedRoad],
-    speeds: &[f64],
-    duration: f64,
-    output: &crate::args::CsvArgs,
-) -> Result<String, String> {
-    let (csv, full) = (output.csv, output.full_precision);
-    let w = label_width("road", roads.iter().map(|r| r.label.as_str()));
-    let mut s = if csv {
-        "road,v,axle,N0,sigma_T,p_liftoff,liftoffs_per_h,liftoffs_in_duration\n".to_string()
-    } else {
-        format!(
-            "{:<w$}  v [m/s]  axle  N0 [N]    sigma_T [N]  P(N < 0)   lift-offs/h  in duration\n",
-            "road"
-        )
-    };
-    for road in roads {
-        for &v in speeds {
-            let checks = spectral.tire_liftoff_psd(&road.psd, v).map_err(spectral_error)?;
-            let label = if csv {
-                csv_field(&road.label)
-            } else {
-                road.label.clone()
-            };
-            let mut worst: Option<(usize, f64)> = None;
-            for (i, c) in checks.iter().enumerate() {
-                let (per_h, n) = (c.rate * 3600.0, c.rate * duration);
-                if full {
-                    s.push_str(&format!(
-                        "{label},{v:?},{},{:?},{:?},{:?},{per_h:?},{n:?}\n",
-                        i + 1,
-                        c.N0,
-                        c.moments.sigma(),
-                        c.probability
-                    ));
-                } else if csv {
-                    s.push_str(&format!(
-                        "{label},{v},{},{:.6},{:.6},{:.6e},{per_h:.6},{n:.6}\n",
-                        i + 1,
-                        c.N0,
-                        c.moments.sigma(),
-                        c.probability
-                    ));
-                } else {
-                    s.push_str(&format!(
-                        "{label:<w$}  {v:>7}  {:>4}  {:>8.1}  {:>11.1}  {:>9.3e}  {per_h:>11.1}  {n:>11.2}\n",
-                        i + 1,
-                        c.N0,
-                        c.moments.sigma(),
-                        c.probability
-                    ));
-                }
-                if n >= 1.0 && worst.map_or(true, |(_, m)| n > m) {
-                    worst = Some((i, n));
-                }
-            }
-            if let Some((i, n)) = worst {
-                warn(
-                    "extremes",
-                    &format!(
-                        "road {} at {v} m/s: the linear tire force of axle {} falls below zero about {n:.0} times in {duration} s \
-                         (P = {:.2e}): the wheels lift off, where the linear model is not valid; use `kingpin simulate --tire-liftoff`",
-                        road.label,
-                        i + 1,
-                        checks[i].probability
-                    ),
-                );
-            }
-        }
-    }
-    Ok(s)
-}
-
-fn spectra(o: &SpectraArgs) -> Result<String, String> {
-    let v = o.speed;
-    let vehicle = o.model.params_for("spectra")?;
-    let params = vehicle.params;
-    let spectral = Spectral::new(&params, o.grid.spectral_options(&vehicle)).map_err(spectral_error)?;
-    let road = roads::resolve(o.road.map(|c| vec![c]), &o.psd_profile, &params.road)?;
-    let rows = spectral.spectra_psd(&road[0].psd, v).map_err(spectral_error)?;
-    let mut s = String::from("omega,S_df,H_F_abs,S_F\n");
-    for [w, sd, h, sf] in rows {
-        s.push_str(&format!("{w:.9},{sd:.9e},{h:.9e},{sf:.9e}\n"));
-    }
-    Ok(s)
 }
 
 /// `realize`'s CSV drive file: t, ζ_1, F, F_total in the format of [`DriveFile`].
