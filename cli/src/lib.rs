@@ -14,19 +14,19 @@ pub mod output;
 pub mod plot;
 pub mod progress;
 pub mod roads;
-pub mod simulate;
 pub mod ssv;
 pub mod vehicle;
 
-use args::{
-    parse_one_road, parse_one_speed, parse_seed, parse_speeds, CrgTrackArgs, DriveFileArgs,
-    GeneratedRoadArgs, GridArgs, MeasuredProfileArgs, ModelArgs, SnArgs, Speeds, DEFAULT_SEED,
-};
+use args::{parse_one_road, parse_seed, parse_speeds, GridArgs, ModelArgs, SnArgs, Speeds, DEFAULT_SEED};
 use clap::{Args, Parser, Subcommand};
 use commands::analyze::AnalyzeArgs;
+use commands::drive::DriveArgs;
 use commands::extremes::ExtremesArgs;
 use commands::fatigue::FatigueArgs;
 use commands::frequencies::FrequenciesArgs;
+use commands::realize::RealizeArgs;
+use commands::road::RoadCmdArgs;
+use commands::simulate::SimulateArgs;
 use commands::spectra::SpectraArgs;
 use kingpin::road::IsoClass;
 use std::ffi::OsString;
@@ -72,167 +72,6 @@ pub enum Command {
     Fatigue(FatigueArgs),
     Mission(MissionArgs),
     Plot(PlotArgs),
-}
-
-/// Writes a drive file for the rig: road and kingpin force over time
-#[derive(Debug, Args)]
-#[command(
-    long_about = None,
-    after_help = "The IDFT realization of section 3.2.13 on a seeded road, over [0, duration). \
-                  CSV header: t,zeta_1,F,F_total. RPC III (a FILE ending in .rsp, .tim or .drv, or \
-                  --format rpc3): channels zeta_1..zeta_6 [m], F and F_total [N], SHORT_INTEGER \
-                  scaled to each channel's peak, FLOATING_POINT with --rpc-float. A duration above \
-                  1/df = 51.25 s sets df = 1/duration, so the load never repeats."
-)]
-pub struct RealizeArgs {
-    #[command(flatten)]
-    pub road: GeneratedRoadArgs,
-    /// Length of the file in s [default: 1/df]
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
-    pub duration: Option<f64>,
-    /// Time step in s
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 0.001,
-        allow_negative_numbers = true
-    )]
-    pub dt: f64,
-    /// Spectral line spacing in Hz [default: 20/1025]
-    #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
-    pub df: Option<f64>,
-    /// Highest spectral line in Hz [default: 20, or the vehicle file's road.f_max]
-    #[arg(long = "f-max", value_name = "HZ", allow_negative_numbers = true)]
-    pub f_max: Option<f64>,
-    /// Road amplitudes: deterministic sqrt(2 S_df dw) or rayleigh-distributed
-    #[arg(long, value_name = "KIND", default_value = "deterministic", value_parser = parse_amplitudes)]
-    pub amplitudes: kingpin::realize::Amplitudes,
-    #[command(flatten)]
-    pub model: ModelArgs,
-    #[command(flatten)]
-    pub file: DriveFileArgs,
-}
-
-/// One-sided PSD of a measured profile (Welch), its fit S_d0, w and ISO 8608 class
-#[derive(Debug, Args)]
-#[command(
-    long_about = None,
-    after_help = "Welch: periodic Hann window, 50 % overlap, each segment's least-squares line \
-                  removed (as scipy.signal.welch with detrend='linear': a constant grade does not \
-                  change the estimate); S_d(Omega) = G(n)/(2 pi) in m^3/rad over Omega = 2 pi n \
-                  [rad/m], one-sided. The fit is least squares of log S_d = log S_d0 - w \
-                  log(Omega/Omega_0), Omega_0 = 1 rad/m, each bin weighted 1/Omega, over the band \
-                  the profile resolves (bin 4 .. 0.8 Nyquist) within [L_min, L_max] of the \
-                  vehicle. ISO class k spans S_d0 in [4^(k-1.5), 4^(k-0.5)] 1e-6. CSV header: \
-                  S_d0,w,iso_class,length_m,dx_m; with --psd: Omega,S_d,S_d_fit"
-)]
-pub struct RoadCmdArgs {
-    #[command(flatten)]
-    pub measured: MeasuredProfileArgs,
-    /// Welch segment length in m, rounded to an even number of samples [default: 4096 dx m
-    /// (204.8 m at dx = 0.05 m), or the profile's largest power of two of samples times dx]
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
-    pub segment: Option<f64>,
-    #[command(flatten)]
-    pub track: CrgTrackArgs,
-    /// Print the estimate and the fitted line per Welch bin as CSV (Omega,S_d,S_d_fit)
-    #[arg(long)]
-    pub psd: bool,
-    /// Print the profile as read (CSV x,z; e.g. to convert a .crg) instead of its PSD
-    #[arg(long = "print-profile", conflicts_with_all = ["psd", "csv"])]
-    pub print_profile: bool,
-    #[command(flatten)]
-    pub model: ModelArgs,
-    /// Print CSV instead of the text report
-    #[arg(long)]
-    pub csv: bool,
-}
-
-/// Runs a measured profile through the time-domain model: a drive file of the axles' road and F
-#[derive(Debug, Args)]
-#[command(
-    long_about = None,
-    after_help = "Axle k sees the profile at x_s + v t - a_k (a_k its distance behind axle 1, eqs. \
-                  26-30), averaged over the footprint 2 l_op (eqs. 64-65 in the space domain). The \
-                  run starts at rest in static equilibrium with axle 1 at x_s = first x + l_op; \
-                  the profile is ramped in by a raised cosine over its first 10 m and ends when \
-                  axle 1 reaches the last x - l_op. The profile's least-squares line (a grade) is \
-                  removed first unless --keep-trend; a profile whose spacing cannot resolve the \
-                  band [L_min, L_max] is refused (the rule of `kingpin road`). The time-domain \
-                  model follows the road in substeps of at most 1/(50 f_top), f_top = max(f_max, \
-                  20 Hz) (f_max of the vehicle file), so --dt only sets where F is written. CSV header: \
-                  t,zeta_1,zeta_2,zeta_3,zeta_4,zeta_5,zeta_6,F,F_total (shortest round-trip \
-                  numbers). RPC III (FILE ending in .rsp, .tim or .drv, or --format rpc3): \
-                  channels zeta_1..zeta_6, F, F_total."
-)]
-pub struct DriveArgs {
-    #[command(flatten)]
-    pub measured: MeasuredProfileArgs,
-    #[command(flatten)]
-    pub track: CrgTrackArgs,
-    /// Speed in m/s
-    #[arg(long, alias = "speeds", value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
-    pub speed: f64,
-    /// Time step of the rows in s (the road is followed in substeps of at most 1/(50 f_top))
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 0.001,
-        allow_negative_numbers = true
-    )]
-    pub dt: f64,
-    /// Drive the profile with its least-squares line (grade) kept, as measured
-    #[arg(long = "keep-trend")]
-    pub keep_trend: bool,
-    #[command(flatten)]
-    pub model: ModelArgs,
-    #[command(flatten)]
-    pub file: DriveFileArgs,
-}
-
-/// Time-domain integration of a seeded generated road: linear and nonlinear side by side
-#[derive(Debug, Args)]
-#[command(
-    long_about = None,
-    after_help = "The road is the FMU's non-repeating generated road (road_source 3) for the seed, \
-                  integrated through the FMU's integrator (docs/sim.md), with the nonlinear options \
-                  of the vehicle file's [nonlinear] table (docs/nonlinear.md) and --tire-liftoff. \
-                  CSV header: t,zeta_1,F,F_total,N_1,N_2,N_3,N_4,N_5,N_6 (the nonlinear run; N_i the \
-                  total tire forces); RPC III (a FILE ending in .rsp, .tim or .drv, or --format rpc3): \
-                  the same channels, zeta_1 [m] and the forces [N] (the run is made twice: each \
-                  channel's peak sets its SHORT_INTEGER scale). stderr: sigma_F, min/max F_total, the share of time each tire is \
-                  off the ground (linear: N_i <= 0), bump-stop contacts and the rainflow DEL of F, \
-                  linear and nonlinear side by side."
-)]
-pub struct SimulateArgs {
-    #[command(flatten)]
-    pub road: GeneratedRoadArgs,
-    /// Length of the run in s
-    #[arg(long, value_name = "S", default_value_t = 60.0, allow_negative_numbers = true)]
-    pub duration: f64,
-    /// Time step in s (the communication step; the road is followed in substeps of at most
-    /// 1/(50 f_top))
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 0.001,
-        allow_negative_numbers = true
-    )]
-    pub dt: f64,
-    /// Highest road frequency in Hz [default: 20, or the vehicle file's road.f_max]
-    #[arg(long = "f-max", value_name = "HZ", allow_negative_numbers = true)]
-    pub f_max: Option<f64>,
-    /// The periodic road of `kingpin realize` (one line spectrum, period 1/df) instead of the
-    /// road that never repeats: for a linear set F is then realize's F
-    #[arg(long)]
-    pub periodic: bool,
-    /// Tires may lift off (as [nonlinear] tire_liftoff = true in the vehicle file)
-    #[arg(long = "tire-liftoff")]
-    pub tire_liftoff: bool,
-    #[command(flatten)]
-    pub model: ModelArgs,
-    #[command(flatten)]
-    pub file: DriveFileArgs,
 }
 
 /// Rainflow cycles of a load history (ASTM E1049-85) and its damage-equivalent load
@@ -397,14 +236,6 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
         return Err(bad());
     }
     Ok((w, h))
-}
-
-fn parse_amplitudes(s: &str) -> Result<kingpin::realize::Amplitudes, String> {
-    match s {
-        "deterministic" => Ok(kingpin::realize::Amplitudes::Deterministic),
-        "rayleigh" => Ok(kingpin::realize::Amplitudes::Rayleigh),
-        other => Err(format!("{other:?} is not deterministic or rayleigh")),
-    }
 }
 
 /// Parses `args` (program name first), runs the command, prints its output; the exit status.

@@ -1,6 +1,6 @@
 //! The roads of a command: ISO 8608 classes (`--road`), a formula PSD (`--psd S_d0,w`), or a
 //! measured profile (`--profile FILE`, its Welch estimate or with `--use-fit` its fitted line);
-//! and the `road` command that estimates and fits the PSD of a profile (docs/roads.md).
+//! and the estimate and fit of a profile's PSD that the `road` command prints (docs/roads.md).
 #![allow(non_snake_case)]
 
 use crate::args::{CrgTrackArgs, GeneratedRoadArgs, MeasuredProfileArgs, PsdProfileArgs, RoadArgs};
@@ -293,81 +293,4 @@ pub fn resolve(
             class: Some(c),
         })
         .collect())
-}
-
-/// `kingpin road`: the PSD estimate, its fit and class.
-pub fn road_command(o: &crate::RoadCmdArgs) -> Result<String, String> {
-    let vehicle = o.model.vehicle()?;
-    let road = vehicle.params.road;
-    let p = o.measured.load(&o.track)?;
-    if o.print_profile {
-        let mut s = String::from("x,z\n");
-        for (i, z) in p.z.iter().enumerate() {
-            s.push_str(&format!("{:?},{z:?}\n", p.x0 + i as f64 * p.dx));
-        }
-        return Ok(s);
-    }
-    let a = analyze_profile(&o.measured.profile, p, o.segment, &road)?;
-    let (class, inside) = a.fit.iso_class();
-    if !inside {
-        eprintln!(
-            "kingpin road: note: S_d0 = {:e} m^3/rad lies beyond the ISO 8608 classes A..H; reported as the nearest, {}",
-            a.fit.S_d0,
-            class.letter()
-        );
-    }
-    let mut s = String::new();
-    if o.psd {
-        s.push_str("Omega,S_d,S_d_fit\n");
-        for (&om, &sd) in a.est.omega.iter().zip(&a.est.s).skip(1) {
-            s.push_str(&format!("{om:?},{sd:?},{:?}\n", a.fit.S_d(om)));
-        }
-        return Ok(s);
-    }
-    let p = &a.profile;
-    if o.csv {
-        s.push_str("S_d0,w,iso_class,length_m,dx_m\n");
-        s.push_str(&format!(
-            "{:?},{:?},{},{:?},{:?}\n",
-            a.fit.S_d0,
-            a.fit.w,
-            class.letter(),
-            p.length(),
-            p.dx
-        ));
-        return Ok(s);
-    }
-    let (lo, hi) = a.fit.band;
-    let k = class.index() as i32;
-    s.push_str(&format!(
-        "profile  {}: {} samples every {} m, {} m\n",
-        a.file,
-        p.z.len(),
-        p.dx,
-        p.length()
-    ));
-    s.push_str(&format!(
-        "Welch    Hann, 50 % overlap, {} segments of {} samples ({} m)\n",
-        a.est.segments,
-        a.est.nperseg,
-        a.est.nperseg as f64 * p.dx
-    ));
-    s.push_str(&format!(
-        "band     Omega {lo:.4} .. {hi:.4} rad/m (wavelengths {:.3} .. {:.3} m), {} bins\n",
-        2.0 * std::f64::consts::PI / hi,
-        2.0 * std::f64::consts::PI / lo,
-        a.fit.bins
-    ));
-    s.push_str(&format!(
-        "fit      S_d0 = {:.4e} m^3/rad at Omega_0 = 1 rad/m, w = {:.4}\n",
-        a.fit.S_d0, a.fit.w
-    ));
-    s.push_str(&format!(
-        "class    ISO 8608 {} (S_d0 {:.2e} .. {:.2e}, mean {:.2e} m^3/rad)\n",
-        class.letter(),
-        4f64.powf(k as f64 - 1.5) * 1e-6,
-        4f64.powf(k as f64 - 0.5) * 1e-6,
-        class.S_d0()
-    ));
-    Ok(s)
 }

@@ -7,24 +7,24 @@
 #![allow(non_snake_case)]
 
 pub mod analyze;
+pub mod drive;
 pub mod extremes;
 pub mod fatigue;
 pub mod frequencies;
+pub mod realize;
+pub mod road;
+pub mod simulate;
 pub mod spectra;
 
 use crate::args::GridArgs;
-use crate::messages::{fatigue_error, realize_error};
+use crate::messages::fatigue_error;
 use crate::numbers::label_width;
-use crate::output::{self, write_atomically, Format as DriveFormat, Shape, TimeHistory};
-use crate::{Command, DriveArgs, ParamsArgs, PlotArgs, RainflowArgs, RealizeArgs};
+use crate::output::write_atomically;
+use crate::{Command, ParamsArgs, PlotArgs, RainflowArgs};
 use kingpin::fatigue::spectral::csv_number;
 use kingpin::fatigue::RainflowOptions;
 use kingpin::fatigue::SnOptions;
 use kingpin::model::Preset;
-use kingpin::realize::drive_file::DriveFile;
-use kingpin::realize::drive_rpc3::DriveRpc3;
-use kingpin::realize::RealizeOptions;
-use kingpin::rpc3::ChannelInfo;
 use std::path::Path;
 
 /// Runs `cmd`: its stdout text, or the error message for stderr.
@@ -34,10 +34,10 @@ pub fn run(cmd: &Command) -> Result<String, String> {
         Command::Analyze(a) => analyze::analyze(a),
         Command::Spectra(a) => spectra::spectra(a),
         Command::Extremes(a) => extremes::extremes(a),
-        Command::Realize(a) => realize(a),
-        Command::Road(a) => crate::roads::road_command(a),
-        Command::Drive(a) => drive(a),
-        Command::Simulate(a) => crate::simulate::simulate(a),
+        Command::Realize(a) => realize::realize(a),
+        Command::Road(a) => road::road(a),
+        Command::Drive(a) => drive::drive(a),
+        Command::Simulate(a) => simulate::simulate(a),
         Command::Params(a) => params(a),
         Command::Rainflow(a) => rainflow(a),
         Command::Fatigue(a) => fatigue::fatigue(a),
@@ -239,126 +239,6 @@ fn params(o: &ParamsArgs) -> Result<String, String> {
     ))
 }
 
-/// `realize`'s CSV drive file: t, ζ_1, F, F_total in the format of [`DriveFile`].
-struct RealizeCsv {
-    file: DriveFile,
-    j: u64,
-}
-
-impl TimeHistory for RealizeCsv {
-    fn channels(&self) -> Vec<ChannelInfo> {
-        realize_csv_channels()
-    }
-    fn dt(&self) -> f64 {
-        self.file.dt
-    }
-    fn rows(&self) -> u64 {
-        self.file.rows()
-    }
-    fn rewind(&mut self) -> Result<(), String> {
-        self.j = 0;
-        Ok(())
-    }
-    fn next_row(&mut self, row: &mut [f64]) -> Result<(), String> {
-        row.copy_from_slice(&self.file.row(self.j)[1..]);
-        self.j += 1;
-        Ok(())
-    }
-    fn csv_row_bytes(&self) -> u64 {
-        DriveFile::csv_row_bytes(self.file.duration)
-    }
-    fn write_csv_row(&self, w: &mut dyn std::io::Write, j: u64, _row: &[f64]) -> std::io::Result<()> {
-        self.file.write_csv_row(w, j)
-    }
-}
-
-/// The CSV columns after t (`kingpin::realize::drive_file::HEADER`).
-fn realize_csv_channels() -> Vec<ChannelInfo> {
-    [("zeta_1", "m"), ("F", "N"), ("F_total", "N")]
-        .iter()
-        .map(|(n, u)| ChannelInfo::new(n, u))
-        .collect()
-}
-
-/// `realize`'s RPC III drive file: ζ_1..ζ_6, F, F_total.
-struct RealizeRpc3 {
-    file: DriveRpc3,
-    j: u64,
-}
-
-impl TimeHistory for RealizeRpc3 {
-    fn channels(&self) -> Vec<ChannelInfo> {
-        DriveRpc3::channel_info()
-    }
-    fn dt(&self) -> f64 {
-        self.file.dt
-    }
-    fn rows(&self) -> u64 {
-        self.file.rows()
-    }
-    fn rewind(&mut self) -> Result<(), String> {
-        self.j = 0;
-        Ok(())
-    }
-    fn next_row(&mut self, row: &mut [f64]) -> Result<(), String> {
-        row.copy_from_slice(&self.file.row(self.j));
-        self.j += 1;
-        Ok(())
-    }
-}
-
-fn realize(o: &RealizeArgs) -> Result<String, String> {
-    let vehicle = o.model.params_for("realize")?;
-    let d = RealizeOptions::default();
-    let opts = RealizeOptions {
-        f_max: o.f_max.unwrap_or(vehicle.f_max),
-        df: o.df.unwrap_or(d.df),
-        seed: o.road.seed,
-        amplitudes: o.amplitudes,
-    };
-    let mut params = vehicle.params;
-    o.road.apply(&mut params, "realize")?;
-    let format = o.file.format()?;
-    // The size is known from the flags: refuse a file over 1 GB before the lines are made.
-    let (checked, duration) = DriveFile::checked(&opts, o.duration, o.dt).map_err(realize_error)?;
-    let rows = DriveFile::row_count(duration, o.dt);
-    let (channels, csv_row_bytes) = match format {
-        DriveFormat::Csv => (realize_csv_channels(), DriveFile::csv_row_bytes(duration)),
-        DriveFormat::Rpc3 => (DriveRpc3::channel_info(), 0),
-    };
-    let set_by = match o.duration {
-        Some(_) => format!("--duration {duration} s and --dt {} s", o.dt),
-        None => format!("--dt {} s over one period 1/df = {duration} s", o.dt),
-    };
-    o.file.check_size(&Shape {
-        channels: &channels,
-        rows,
-        dt: o.dt,
-        csv_row_bytes,
-        set_by: set_by.clone(),
-    })?;
-    let (written, F_stat) = match format {
-        DriveFormat::Csv => {
-            let file = DriveFile::new(&params, &opts, o.duration, o.dt).map_err(realize_error)?;
-            let F_stat = file.F_stat;
-            let mut h = RealizeCsv { file, j: 0 };
-            (output::write("realize", &o.file, &mut h, &set_by)?, F_stat)
-        }
-        DriveFormat::Rpc3 => {
-            let file = DriveRpc3::new(&params, &opts, o.duration, o.dt).map_err(realize_error)?;
-            let F_stat = file.F_stat;
-            let mut h = RealizeRpc3 { file, j: 0 };
-            (output::write("realize", &o.file, &mut h, &set_by)?, F_stat)
-        }
-    };
-    Ok(format!(
-        "{}, df = {:.9e} Hz (period {} s), F_stat = {F_stat:.1} N\n",
-        written.summary(),
-        checked.df,
-        1.0 / checked.df,
-    ))
-}
-
 /// The figures of `kingpin plot`, PNG and SVG, written into --out all or nothing.
 fn plot(o: &PlotArgs) -> Result<String, String> {
     if o.speeds.len() > crate::plot::MAX_SPEEDS {
@@ -421,84 +301,4 @@ fn plot(o: &PlotArgs) -> Result<String, String> {
         let _ = std::fs::remove_dir(&o.out);
     }
     result
-}
-
-/// `kingpin drive`: the profile through the time-domain model, CSV or RPC III, atomically.
-fn drive(o: &DriveArgs) -> Result<String, String> {
-    let vehicle = o.model.params_for("drive")?;
-    o.file.format()?;
-    if !(o.dt.is_finite() && o.dt > 0.0) {
-        return Err(format!("drive: --dt: {} is not a time step > 0 in s", o.dt));
-    }
-    let profile = o.measured.load(&o.track).map_err(|e| format!("drive: {e}"))?;
-    let opts = kingpin::road::drive::DriveOptions {
-        keep_trend: o.keep_trend,
-        ..kingpin::road::drive::DriveOptions::new(o.dt, vehicle.f_max)
-    };
-    kingpin::road::drive::check_band(&profile, &vehicle.params)
-        .map_err(|e| format!("drive: --profile {}: {e}", o.measured.profile.display()))?;
-    check_drive_size(o, &profile)?;
-    let run =
-        kingpin::road::drive::drive_nonlinear(&profile, &vehicle.params, &vehicle.nonlinear, o.speed, &opts)
-            .map_err(|e| format!("drive: --profile {}: {e}", o.measured.profile.display()))?;
-    let mut h = DriveHistory { run: &run, j: 0 };
-    let written = output::write("drive", &o.file, &mut h, &drive_set_by(o, &profile))?;
-    Ok(format!(
-        "{} at {} m/s, F_stat = {:.1} N\n",
-        written.summary(),
-        run.v,
-        run.F_stat
-    ))
-}
-
-/// What sets the length of a drive file, for the size message.
-fn drive_set_by(o: &DriveArgs, profile: &kingpin::road::profile::Profile) -> String {
-    format!(
-        "the {} m of --profile at --speed {} m/s and --dt {} s",
-        crate::numbers::time_text(profile.z.len().saturating_sub(1) as u64, profile.dx),
-        o.speed,
-        o.dt
-    )
-}
-
-/// Refuses a drive file over 1 GB before the profile is driven: the run has at most one row
-/// per dt over the profile's length at the speed.
-fn check_drive_size(o: &DriveArgs, profile: &kingpin::road::profile::Profile) -> Result<(), String> {
-    let rows = (profile.length() / o.speed / o.dt).ceil().min(u64::MAX as f64) as u64 + 1;
-    let channels = DriveRpc3::channel_info();
-    o.file.check_size(&Shape {
-        channels: &channels,
-        rows,
-        dt: o.dt,
-        csv_row_bytes: Shape::default_csv_row_bytes(channels.len(), rows, o.dt),
-        set_by: drive_set_by(o, profile),
-    })
-}
-
-/// The drive's rows as a time history: ζ_1..ζ_6, F, F_total (`kingpin::road::drive::COLUMNS`
-/// after t).
-struct DriveHistory<'a> {
-    run: &'a kingpin::road::drive::ProfileDrive,
-    j: usize,
-}
-
-impl TimeHistory for DriveHistory<'_> {
-    fn channels(&self) -> Vec<ChannelInfo> {
-        DriveRpc3::channel_info()
-    }
-    fn dt(&self) -> f64 {
-        self.run.dt
-    }
-    fn rows(&self) -> u64 {
-        self.run.rows.len() as u64
-    }
-    fn rewind(&mut self) -> Result<(), String> {
-        self.j = 0;
-        Ok(())
-    }
-    fn next_row(&mut self, row: &mut [f64]) -> Result<(), String> {
-        row.copy_from_slice(&self.run.rows[self.j][1..]);
-        self.j += 1;
-        Ok(())
-    }
 }

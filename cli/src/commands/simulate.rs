@@ -6,10 +6,11 @@
 //! both.
 #![allow(non_snake_case)]
 
-use crate::messages::prefix;
+use crate::args::{DriveFileArgs, GeneratedRoadArgs, ModelArgs};
+use crate::messages::{prefix, realize_error};
 use crate::numbers::time_text;
 use crate::output::{self, Shape, TimeHistory};
-use crate::SimulateArgs;
+use clap::Args;
 use kingpin::fatigue::rainflow::Rainflow;
 use kingpin::fatigue::SnOptions;
 use kingpin::model::{Model, Nonlinear, Params, F_INDEX, NZETA};
@@ -17,6 +18,51 @@ use kingpin::realize::stream::StreamingRoad;
 use kingpin::realize::{GeneratedRoad, RealizeOptions};
 use kingpin::rpc3::ChannelInfo;
 use kingpin::sim::{RoadProfile, RoadSource, Simulator};
+
+/// Time-domain integration of a seeded generated road: linear and nonlinear side by side
+#[derive(Debug, Args)]
+#[command(
+    long_about = None,
+    after_help = "The road is the FMU's non-repeating generated road (road_source 3) for the seed, \
+                  integrated through the FMU's integrator (docs/sim.md), with the nonlinear options \
+                  of the vehicle file's [nonlinear] table (docs/nonlinear.md) and --tire-liftoff. \
+                  CSV header: t,zeta_1,F,F_total,N_1,N_2,N_3,N_4,N_5,N_6 (the nonlinear run; N_i the \
+                  total tire forces); RPC III (a FILE ending in .rsp, .tim or .drv, or --format rpc3): \
+                  the same channels, zeta_1 [m] and the forces [N] (the run is made twice: each \
+                  channel's peak sets its SHORT_INTEGER scale). stderr: sigma_F, min/max F_total, the share of time each tire is \
+                  off the ground (linear: N_i <= 0), bump-stop contacts and the rainflow DEL of F, \
+                  linear and nonlinear side by side."
+)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub road: GeneratedRoadArgs,
+    /// Length of the run in s
+    #[arg(long, value_name = "S", default_value_t = 60.0, allow_negative_numbers = true)]
+    pub duration: f64,
+    /// Time step in s (the communication step; the road is followed in substeps of at most
+    /// 1/(50 f_top))
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 0.001,
+        allow_negative_numbers = true
+    )]
+    pub dt: f64,
+    /// Highest road frequency in Hz [default: 20, or the vehicle file's road.f_max]
+    #[arg(long = "f-max", value_name = "HZ", allow_negative_numbers = true)]
+    pub f_max: Option<f64>,
+    /// The periodic road of `kingpin realize` (one line spectrum, period 1/df) instead of the
+    /// road that never repeats: for a linear set F is then realize's F
+    #[arg(long)]
+    pub periodic: bool,
+    /// Tires may lift off (as [nonlinear] tire_liftoff = true in the vehicle file)
+    #[arg(long = "tire-liftoff")]
+    pub tire_liftoff: bool,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub file: DriveFileArgs,
+}
 
 /// The header of the CSV file.
 pub const COLUMNS: &str = "t,zeta_1,F,F_total,N_1,N_2,N_3,N_4,N_5,N_6";
@@ -83,7 +129,7 @@ impl Stats {
 
 fn road(params: &Params, opts: &RealizeOptions, periodic: bool) -> Result<Box<dyn RoadProfile>, String> {
     // The road's options are the flags' (--f-max, --seed), named as flags.
-    let e = crate::messages::realize_error;
+    let e = realize_error;
     Ok(if periodic {
         Box::new(GeneratedRoad::new(params, opts).map_err(e)?)
     } else {
