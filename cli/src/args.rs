@@ -1,6 +1,7 @@
 //! The flag groups that several commands share (the parameter set, the spectral grid, the
-//! roads, the S-N line, the time-history file), what they resolve to, and the parsers of the
-//! values those commands' flags take.
+//! roads, the S-N line, the time-history file) and the parsers of the values their flags
+//! take. The parameter set, the grid and the S-N line resolve here; the roads in
+//! [`crate::roads`], the time-history file in [`crate::output`].
 use crate::messages::{note, spectral_error};
 use crate::output;
 use crate::roads::{self, parse_psd};
@@ -264,14 +265,14 @@ impl SnArgs {
     }
 }
 
-pub(crate) fn parse_preset(s: &str) -> Result<Preset, String> {
+fn parse_preset(s: &str) -> Result<Preset, String> {
     Preset::from_name(s).ok_or_else(|| {
         let names: Vec<&str> = Preset::NAMES.iter().map(|(n, _)| *n).collect();
         format!("unknown preset {s:?} ({})", names.join(", "))
     })
 }
 
-pub(crate) fn parse_roads(s: &str) -> Result<Vec<IsoClass>, String> {
+fn parse_roads(s: &str) -> Result<Vec<IsoClass>, String> {
     s.split(',')
         .map(|r| IsoClass::from_letter(r).ok_or_else(|| format!("{r:?} is not an ISO 8608 class A..H")))
         .collect()
