@@ -225,11 +225,6 @@ impl StreamingRoad {
         self.amplitudes.len() - 1
     }
 
-    /// Line spacing 1/T_b [Hz].
-    pub fn line_spacing(&self) -> f64 {
-        1.0 / self.block_length()
-    }
-
     /// The line amplitudes A_k, k = 0..=K_b [m].
     pub fn amplitudes(&self) -> &[f64] {
         &self.amplitudes

@@ -413,26 +413,7 @@ impl NlCore {
         t: f64,
     ) -> Result<(), SimError> {
         self.stats.steps += 1;
-        self.step_rec(cache, ss, basis, h, z, zeta0, s, None, t, 0, false)
-    }
-
-    /// As `step`, with the road value at the end of the step given (road source 3: the
-    /// profile's sample, of which ζ0 + s·h is the rounded chord).
-    #[allow(clippy::too_many_arguments)]
-    pub fn step_to(
-        &mut self,
-        cache: &mut StepCache,
-        ss: &StateSpace,
-        basis: Option<&Basis>,
-        h: f64,
-        z: &mut [f64; NX],
-        zeta0: &[f64; NZETA],
-        s: &[f64; NZETA],
-        zeta1: &[f64; NZETA],
-        t: f64,
-    ) -> Result<(), SimError> {
-        self.stats.steps += 1;
-        self.step_rec(cache, ss, basis, h, z, zeta0, s, Some(zeta1), t, 0, false)
+        self.step_rec(cache, ss, basis, h, z, zeta0, s, t, 0, false)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -445,14 +426,13 @@ impl NlCore {
         z: &mut [f64; NX],
         zeta0: &[f64; NZETA],
         s: &[f64; NZETA],
-        zeta1: Option<&[f64; NZETA]>,
         t: f64,
         halvings: u32,
         in_event: bool,
     ) -> Result<(), SimError> {
         let saved = (*z, self.y_end, self.zeta_end, self.s_end, self.y_valid);
         let last_try = halvings >= MAX_HALVINGS;
-        let outcome = self.try_step(cache, ss, basis, h, z, zeta0, s, zeta1, last_try, t)?;
+        let outcome = self.try_step(cache, ss, basis, h, z, zeta0, s, last_try, t)?;
         let parts = match outcome {
             Outcome::Smooth => return Ok(()),
             Outcome::Switched if in_event || EVENT_SUBSTEPS <= 1 => return Ok(()),
@@ -474,8 +454,7 @@ impl NlCore {
         for p in 0..parts {
             let zeta_p: [f64; NZETA] = std::array::from_fn(|l| zeta0[l] + s[l] * (p as f64 * dt));
             let t_p = t + p as f64 * dt;
-            let end = if p + 1 == parts { zeta1 } else { None };
-            self.step_rec(cache, ss, basis, dt, z, &zeta_p, s, end, t_p, next_halvings, true)?;
+            self.step_rec(cache, ss, basis, dt, z, &zeta_p, s, t_p, next_halvings, true)?;
         }
         Ok(())
     }
@@ -491,7 +470,6 @@ impl NlCore {
         z: &mut [f64; NX],
         zeta0: &[f64; NZETA],
         s: &[f64; NZETA],
-        zeta_end: Option<&[f64; NZETA]>,
         accept_unconverged: bool,
         t: f64,
     ) -> Result<Outcome, SimError> {
@@ -530,10 +508,7 @@ impl NlCore {
                 }
             }
         }
-        let zeta1: [f64; NZETA] = match zeta_end {
-            Some(z1) => *z1,
-            None => std::array::from_fn(|l| zeta0[l] + s[l] * h),
-        };
+        let zeta1: [f64; NZETA] = std::array::from_fn(|l| zeta0[l] + s[l] * h);
         let mut yb = [0.0; MONITORED];
         self.monitor(z, &zeta1, s, &mut yb);
         // Newton on g(w) = w − φ(y_base + Q·(w − w_n)).
