@@ -4,7 +4,7 @@
 //!
 //! usage: fmu_step REPEATS OUT_DIR   (writes system.json, u.bin, F.bin there; prints JSON)
 #![allow(non_snake_case)]
-use kingpin::fmi::exports::*;
+use kingpin::fmi::fmi2::exports::*;
 use kingpin::fmi::{variables, vr};
 use kingpin::model::F_INDEX;
 #[path = "../tests/fmi_common/mod.rs"]

@@ -6,7 +6,7 @@
 //!
 //! usage: road_step REPEATS [STEPS [GENERATOR]]   (prints JSON; GENERATOR 1 or 2 runs only that
 //! one, for instruction counts: benches/road_step_instructions.sh)
-use kingpin::fmi::exports::*;
+use kingpin::fmi::fmi2::exports::*;
 use kingpin::fmi::vr;
 #[path = "../tests/fmi_common/mod.rs"]
 mod fmi_common;

@@ -4,7 +4,7 @@
 //!
 //! usage: cargo run --release --example instantiate_time [REPEATS [ONLY]]
 //! (ONLY: one scenario, 0..3; `valgrind --tool=callgrind` of `1 ONLY` counts its instructions)
-use kingpin::fmi::exports::*;
+use kingpin::fmi::fmi2::exports::*;
 use kingpin::fmi::model_description::guid;
 use kingpin::fmi::variables;
 use std::ffi::CString;

@@ -1,5 +1,5 @@
 //! The C ABI edge on bad pointers and odd call sequences: errors, never crashes.
-use kingpin::fmi::exports::*;
+use kingpin::fmi::fmi2::exports::*;
 use kingpin::fmi::{model_description, vr};
 use std::ffi::CString;
 use std::ptr::{null, null_mut};

@@ -10,7 +10,7 @@
 //!
 //! Re-record (only when a change of the numbers is intended and explained in the commit):
 //! `KINGPIN_GOLDEN_WRITE=1 cargo test --profile ci-test --test fmi_golden`.
-use kingpin::fmi::exports::*;
+use kingpin::fmi::fmi2::exports::*;
 use kingpin::fmi::model_description;
 use kingpin::fmi::variables;
 use std::ffi::CString;

@@ -1,7 +1,7 @@
 //! Memory per FMU instance with the internal road (issue 14): bounded (≤ 8 MB for the streaming
 //! road) and independent of the run length. A global allocator in this test binary keeps the
 //! live heap bytes of this thread; the test runs on one thread.
-use kingpin::fmi::exports::*;
+use kingpin::fmi::fmi2::exports::*;
 use kingpin::fmi::vr;
 mod fmi_common;
 use std::alloc::{GlobalAlloc, Layout, System};

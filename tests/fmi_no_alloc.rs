@@ -1,6 +1,6 @@
 //! fmi2DoStep (and the rest of a rig's per-step calls) never allocate: a counting global
 //! allocator, in this test binary only, counts every allocation made on this thread.
-use kingpin::fmi::exports::*;
+use kingpin::fmi::fmi2::exports::*;
 use kingpin::fmi::vr;
 mod fmi_common;
 use std::alloc::{GlobalAlloc, Layout, System};

@@ -7,7 +7,7 @@
 #[path = "fmi_robust/support.rs"]
 mod support;
 
-use kingpin::fmi::exports::*;
+use kingpin::fmi::fmi2::exports::*;
 use kingpin::model::{Model, Nonlinear, Params, F_INDEX, NZETA};
 use kingpin::realize::{Amplitudes, RealizeOptions, StreamingRoad};
 use kingpin::road::IsoClass;

@@ -27,6 +27,3 @@ pub mod table_gen;
 pub mod variable;
 pub mod variables;
 pub mod vr;
-
-/// The FMI 2 paths of before the edition split (`kingpin::fmi::exports::fmi2DoStep`, ...).
-pub use fmi2::{exports, instance, state_machine};

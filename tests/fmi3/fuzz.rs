@@ -466,7 +466,7 @@ fn guid_token() -> CString {
 
 /// The bytes of an FMU state serialized by the FMI 2 edition of the same binary.
 fn fmi2_serialized_state() -> Vec<u8> {
-    use kingpin::fmi::exports::*;
+    use kingpin::fmi::fmi2::exports::*;
     let a = Fmu2::initialized(&[], &[], None);
     unsafe {
         let mut st: fmi2FMUstate = ptr::null_mut();

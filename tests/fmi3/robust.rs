@@ -358,9 +358,9 @@ fn fmu_state_round_trips_continue_bit_for_bit_and_fmi2_states_are_refused() {
     }
     // A state serialized by the FMI 2 edition carries an FMI 2 state code.
     let a = Fmu2::initialized(&[], &[], None);
-    let mut s2: kingpin::fmi::exports::fmi2FMUstate = ptr::null_mut();
+    let mut s2: kingpin::fmi::fmi2::exports::fmi2FMUstate = ptr::null_mut();
     let blob = unsafe {
-        use kingpin::fmi::exports::*;
+        use kingpin::fmi::fmi2::exports::*;
         assert_eq!(fmi2GetFMUstate(a.0, &mut s2), fmi2OK);
         let mut n = 0;
         assert_eq!(fmi2SerializedFMUstateSize(a.0, s2, &mut n), fmi2OK);

@@ -154,7 +154,7 @@ fn a_state_taken_in_any_reachable_state_restores_that_state() {
 /// edition is no state of the other.
 #[test]
 fn fmi3_states_are_refused_by_fmi2() {
-    use kingpin::fmi::exports::*;
+    use kingpin::fmi::fmi2::exports::*;
     let f = Fmu3::initialized("three", &[], &[], None);
     let blob = f.serialize(f.get_state());
     let two = Fmu2::initialized(&[], &[], None);

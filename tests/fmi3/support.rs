@@ -2,7 +2,7 @@
 //! references by name, and the instance behind an `fmi3Instance` (to arm the panic hook).
 #![allow(dead_code)]
 
-use kingpin::fmi::exports as f2;
+use kingpin::fmi::fmi2::exports as f2;
 use kingpin::fmi::fmi3::exports::*;
 use kingpin::fmi::fmi3::instance::Instance;
 use kingpin::fmi::model_description::guid;

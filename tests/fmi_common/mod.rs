@@ -1,7 +1,7 @@
 //! An initialized FMU instance through the C ABI, for the test binaries that need their own
 //! global allocator (and so cannot share `tests/fmi_robust/support.rs`).
 #![allow(dead_code)]
-use kingpin::fmi::exports::*;
+use kingpin::fmi::fmi2::exports::*;
 use kingpin::fmi::model_description;
 use std::ffi::CString;
 

@@ -8,8 +8,8 @@
 //! FMU states freed twice. C passes no array lengths, so the FMU can only trust `nvr`.
 
 use super::support::*;
-use kingpin::fmi::exports::*;
-use kingpin::fmi::state_machine::State;
+use kingpin::fmi::fmi2::exports::*;
+use kingpin::fmi::fmi2::state_machine::State;
 use std::ffi::{c_char, CString};
 use std::ptr;
 

@@ -5,7 +5,7 @@
 //! input, the applied road output `road_k` is that same input: one copy, which a set refused
 //! partway cannot split.
 use super::support::*;
-use kingpin::fmi::exports::*;
+use kingpin::fmi::fmi2::exports::*;
 
 const INPUTS: [&str; 6] = ["zeta_1", "zeta_2", "zeta_3", "zeta_4", "zeta_5", "zeta_6"];
 const A: [f64; 6] = [0.011, -0.007, 0.023, 0.002, -0.019, 0.005];

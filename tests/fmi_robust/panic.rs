@@ -8,8 +8,8 @@
 
 use super::support::*;
 use crate::fuzz_support::fmi::quiet_injected_panics;
-use kingpin::fmi::exports::*;
-use kingpin::fmi::state_machine::State;
+use kingpin::fmi::fmi2::exports::*;
+use kingpin::fmi::fmi2::state_machine::State;
 use std::ptr;
 
 /// Calls `func` with valid arguments on an instance in StepComplete.

@@ -8,8 +8,8 @@
 //! edited blobs with their own FNV-1a so that the field checks, not only the checksum, are hit.
 
 use super::support::*;
-use kingpin::fmi::exports::*;
-use kingpin::fmi::state_machine::State;
+use kingpin::fmi::fmi2::exports::*;
+use kingpin::fmi::fmi2::state_machine::State;
 use std::ptr;
 
 const H: f64 = 1e-3;

@@ -13,8 +13,8 @@
 //! checked too.
 
 use super::support::*;
-use kingpin::fmi::exports::*;
-use kingpin::fmi::state_machine::State;
+use kingpin::fmi::fmi2::exports::*;
+use kingpin::fmi::fmi2::state_machine::State;
 use std::ptr;
 
 /// The columns of the standard's table, in its order.

@@ -3,10 +3,10 @@
 //! never enters and to arm the panic hook).
 #![allow(dead_code)]
 
-use kingpin::fmi::exports::*;
-use kingpin::fmi::instance::Instance;
+use kingpin::fmi::fmi2::exports::*;
+use kingpin::fmi::fmi2::instance::Instance;
+use kingpin::fmi::fmi2::state_machine::State;
 use kingpin::fmi::model_description::guid;
-use kingpin::fmi::state_machine::State;
 use kingpin::fmi::variables;
 use std::cell::RefCell;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};

@@ -3,7 +3,7 @@
 
 use super::support::*;
 use crate::fmi_threads::{different_scenarios_match, same_scenario_is_bit_identical};
-use kingpin::fmi::exports::*;
+use kingpin::fmi::fmi2::exports::*;
 use std::sync::Barrier;
 
 const STEPS: usize = 1500;
