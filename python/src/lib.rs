@@ -14,12 +14,15 @@ use kingpin::fatigue::SnOptions;
 use kingpin::model::{Preset, NZETA};
 use kingpin::road::profile::{Profile, ProfileBuilder};
 use kingpin::rpc3::{self, ChannelInfo, DataType, WriteOptions};
-use kingpin_cli::commands::{self, ExtremesTable};
+use kingpin_cli::args::ModelArgs;
+use kingpin_cli::commands;
+use kingpin_cli::commands::extremes::ExtremesTable;
 use kingpin_cli::messages::{clap_error_line, error_line};
+use kingpin_cli::messages::{fatigue_error, realize_error};
 use kingpin_cli::numbers::{bytes_text, count_text};
 use kingpin_cli::output::MAX_BYTES;
 use kingpin_cli::vehicle::{self, Vehicle as CliVehicle};
-use kingpin_cli::{Cli, Command, ModelArgs};
+use kingpin_cli::{Cli, Command};
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -316,9 +319,9 @@ fn analyze_table(argv: &[String], given: Option<CliVehicle>) -> Result<Table, St
     let err = command_error("analyze");
     let vehicle = vehicle_for("analyze", &o.model, given).map_err(&err)?;
     let mut warnings = Vec::new();
-    let rows = commands::analyze_rows(&o, &vehicle, &mut |w| warnings.push(w)).map_err(&err)?;
+    let rows = commands::analyze::analyze_rows(&o, &vehicle, &mut |w| warnings.push(w)).map_err(&err)?;
     let columns = numeric_columns(
-        commands::ANALYZE_HEADER,
+        commands::analyze::ANALYZE_HEADER,
         &rows,
         |(label, _)| label.clone(),
         |(_, r)| vec![r.v, r.sigma_F, r.three_sigma_F(), r.F_stat, r.F_max(), r.F_min()],
@@ -332,7 +335,7 @@ fn fatigue_table(argv: &[String], given: Option<CliVehicle>) -> Result<Table, St
     };
     let err = command_error("fatigue");
     let vehicle = vehicle_for("fatigue", &o.model, given).map_err(&err)?;
-    let (opts, rows) = commands::fatigue_rows(&o, &vehicle).map_err(&err)?;
+    let (opts, rows) = commands::fatigue::fatigue_rows(&o, &vehicle).map_err(&err)?;
     let header = kingpin::fatigue::spectral::FatigueRow::header(&opts);
     let columns = numeric_columns(
         &header,
@@ -373,10 +376,10 @@ fn extremes_table(argv: &[String], given: Option<CliVehicle>) -> Result<Table, S
     }
     let vehicle = vehicle_for("extremes", &o.model, given).map_err(&err)?;
     let mut warnings = Vec::new();
-    let table = commands::extremes_rows(&o, &vehicle, &mut |w| warnings.push(w)).map_err(&err)?;
+    let table = commands::extremes::extremes_rows(&o, &vehicle, &mut |w| warnings.push(w)).map_err(&err)?;
     let columns = match table {
         ExtremesTable::Extremes(rows) => numeric_columns(
-            commands::EXTREMES_HEADER,
+            commands::extremes::EXTREMES_HEADER,
             &rows,
             |r| r.road.clone(),
             |r| {
@@ -397,7 +400,7 @@ fn extremes_table(argv: &[String], given: Option<CliVehicle>) -> Result<Table, S
         ),
         ExtremesTable::Liftoff(rows) => {
             let mut columns = numeric_columns(
-                commands::LIFTOFF_HEADER,
+                commands::extremes::LIFTOFF_HEADER,
                 &rows,
                 |r| r.road.clone(),
                 |r| {
@@ -429,7 +432,7 @@ fn frequencies_table(argv: &[String], given: Option<CliVehicle>) -> Result<Table
         Some(v) => v,
         None => o.model.vehicle().map_err(&err)?,
     };
-    let f = commands::natural_frequencies(&vehicle).map_err(&err)?;
+    let f = commands::frequencies::natural_frequencies(&vehicle).map_err(&err)?;
     let columns = vec![
         (
             "mode".to_string(),
@@ -449,8 +452,8 @@ fn spectra_table(argv: &[String], given: Option<CliVehicle>) -> Result<Table, St
     };
     let err = command_error("spectra");
     let vehicle = vehicle_for("spectra", &o.model, given).map_err(&err)?;
-    let rows = commands::spectra_rows(&o, &vehicle).map_err(&err)?;
-    let columns = commands::SPECTRA_HEADER
+    let rows = commands::spectra::spectra_rows(&o, &vehicle).map_err(&err)?;
+    let columns = commands::spectra::SPECTRA_HEADER
         .split(',')
         .enumerate()
         .map(|(j, name)| {
@@ -595,9 +598,9 @@ fn realize_series(argv: &[String], given: Option<CliVehicle>) -> Result<Series, 
     };
     let err = command_error("realize");
     let vehicle = vehicle_for("realize", &o.model, given).map_err(&err)?;
-    let (params, opts) = commands::realize_inputs(&o, &vehicle).map_err(&err)?;
+    let (params, opts) = commands::realize::realize_inputs(&o, &vehicle).map_err(&err)?;
     let (_, duration) = kingpin::realize::drive_file::DriveFile::checked(&opts, o.duration, o.dt)
-        .map_err(|e| err(commands::realize_error(e)))?;
+        .map_err(|e| err(realize_error(e)))?;
     let rows = kingpin::realize::drive_file::DriveFile::row_count(duration, o.dt);
     let names = time_history_names(false);
     let set_by = match o.duration {
@@ -606,7 +609,7 @@ fn realize_series(argv: &[String], given: Option<CliVehicle>) -> Result<Series, 
     };
     check_arrays(o.file.force, rows, names.len(), &set_by).map_err(&err)?;
     let file = kingpin::realize::drive_rpc3::DriveRpc3::new(&params, &opts, o.duration, o.dt)
-        .map_err(|e| err(commands::realize_error(e)))?;
+        .map_err(|e| err(realize_error(e)))?;
     let mut s = Series::new(&names, rows, o.dt, "realize").map_err(&err)?;
     for j in 0..rows {
         let row = file.row(j);
@@ -627,7 +630,7 @@ fn simulate_series(
     argv: &[String],
     given: Option<CliVehicle>,
     arrays: bool,
-) -> Result<(Option<Series>, kingpin_cli::simulate::Run), String> {
+) -> Result<(Option<Series>, kingpin_cli::commands::simulate::Run), String> {
     let Command::Simulate(o) = parse("simulate", argv)? else {
         unreachable!()
     };
@@ -636,7 +639,7 @@ fn simulate_series(
     let names = time_history_names(true);
     let set_by = format!("--duration {} s and --dt {} s", o.duration, o.dt);
     let force = o.file.force;
-    let mut run = kingpin_cli::simulate::prepare(&o, &vehicle, &mut |rows| {
+    let mut run = kingpin_cli::commands::simulate::prepare(&o, &vehicle, &mut |rows| {
         if arrays {
             check_arrays(force, rows, names.len(), &set_by)
         } else {
@@ -666,7 +669,10 @@ fn simulate_series(
     Ok((s, run))
 }
 
-fn run_summary<'py>(py: Python<'py>, s: &kingpin_cli::simulate::RunSummary) -> PyResult<Bound<'py, PyDict>> {
+fn run_summary<'py>(
+    py: Python<'py>,
+    s: &kingpin_cli::commands::simulate::RunSummary,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("sigma_F", s.sigma_F)?;
     d.set_item("F_total_min", s.F_total_min)?;
@@ -687,7 +693,7 @@ fn drive_series(argv: &[String], given: Option<CliVehicle>) -> Result<Series, St
     let err = command_error("drive");
     let vehicle = vehicle_for("drive", &o.model, given).map_err(&err)?;
     let names = time_history_names(false);
-    let run = commands::drive_run(&o, &vehicle, &mut |profile| {
+    let run = commands::drive::drive_run(&o, &vehicle, &mut |profile| {
         let rows = (profile.length() / o.speed / o.dt).ceil().min(u64::MAX as f64) as u64 + 1;
         check_arrays(
             o.file.force,
@@ -803,7 +809,7 @@ fn rainflow_options(argv: &[String]) -> Result<RainflowOptions, String> {
         bins: o.bins,
     };
     opts.validate()
-        .map_err(|e| error_line("rainflow", &commands::fatigue_error(e, None)))?;
+        .map_err(|e| error_line("rainflow", &fatigue_error(e, None)))?;
     Ok(opts)
 }
 
@@ -813,9 +819,8 @@ fn count(
     x: &[f64],
     opts: &RainflowOptions,
 ) -> Result<(Vec<Cycle>, kingpin::fatigue::rainflow::RainflowSummary), String> {
-    let err = |e: kingpin::fatigue::FatigueError| {
-        error_line("rainflow", &format!("x: {}", commands::fatigue_error(e, None)))
-    };
+    let err =
+        |e: kingpin::fatigue::FatigueError| error_line("rainflow", &format!("x: {}", fatigue_error(e, None)));
     if x.is_empty() {
         return Err(error_line(
             "rainflow",
@@ -905,8 +910,8 @@ fn damage<'py>(
         .detach(|| {
             let mut o = rainflow_options(&argv)?;
             o.bins = None;
-            let mut rf = Rainflow::new(o.sn, None)
-                .map_err(|e| error_line("rainflow", &commands::fatigue_error(e, None)))?;
+            let mut rf =
+                Rainflow::new(o.sn, None).map_err(|e| error_line("rainflow", &fatigue_error(e, None)))?;
             if x.is_empty() {
                 return Err(error_line(
                     "rainflow",
@@ -914,7 +919,7 @@ fn damage<'py>(
                 ));
             }
             rf.push_slice(&x, &mut |_| {})
-                .map_err(|e| error_line("rainflow", &format!("x: {}", commands::fatigue_error(e, None))))?;
+                .map_err(|e| error_line("rainflow", &format!("x: {}", fatigue_error(e, None))))?;
             Ok(rf.finish(&mut |_| {}).0)
         })
         .map_err(value_error)?;
@@ -922,7 +927,7 @@ fn damage<'py>(
     if let Some(c) = c {
         let damage = s
             .damage(c)
-            .map_err(|e| value_error(error_line("rainflow", &commands::fatigue_error(e, None))))?;
+            .map_err(|e| value_error(error_line("rainflow", &fatigue_error(e, None))))?;
         d.set_item("damage", damage)?;
     }
     Ok(d)
