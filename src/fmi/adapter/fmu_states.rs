@@ -56,12 +56,12 @@ pub unsafe fn get<E: Standard>(i: &mut Instance<E>, slot: *mut Handle) -> Result
         return Err(null(E::FMU_STATE));
     }
     if (*slot).is_null() {
-        let snapshot = i.snapshot(None).expect("a new snapshot");
+        let snapshot = i.snapshot();
         *slot = keep_state(i, snapshot);
     } else {
         let k = own_state(i, *slot)?;
         let mut b = i.fmu_states.swap_remove(k);
-        i.snapshot(Some(&mut b));
+        i.snapshot_into(&mut b);
         i.fmu_states.push(b);
     }
     Ok(())

@@ -158,8 +158,14 @@ impl<E: Standard> Instance<E> {
         }
     }
 
-    pub fn snapshot(&self, into: Option<&mut Snapshot>) -> Option<Snapshot> {
-        self.slave.snapshot(self.state.bit(), into)
+    /// GetFMUState into a new snapshot.
+    pub fn snapshot(&self) -> Snapshot {
+        self.slave.snapshot(self.state.bit())
+    }
+
+    /// GetFMUState into an earlier snapshot, overwritten in place.
+    pub fn snapshot_into(&self, into: &mut Snapshot) {
+        self.slave.snapshot_into(self.state.bit(), into)
     }
 
     /// SetFMUState; a refused snapshot leaves the instance as it was.

@@ -118,9 +118,6 @@ fn prepare(cfg: &Config) -> Result<PreparedModel> {
     Ok(model)
 }
 
-/// The invariant of [`Slave::snapshot`]'s engine buffers.
-const SIZED: &str = "the engine state buffer has state_len() values";
-
 impl Slave {
     pub fn new(edition: &'static Edition, log: Log) -> Slave {
         Slave {
@@ -653,52 +650,30 @@ impl Slave {
         self.last_step
     }
 
-    /// Writes the snapshot (with the adapter's `state`) into `into`, reusing its buffers, or
-    /// returns a new one. The engine's buffer is sized by its `state_len()` first, so its
-    /// `write_state` cannot fail; if it ever did, the panic reaches the adapter's guard and the
-    /// call returns an error (never a silently empty state).
-    pub fn snapshot(&self, state: u32, into: Option<&mut Snapshot>) -> Option<Snapshot> {
-        let sim = self.prepared.as_ref().and_then(|p| p.engine.as_ref());
-        match into {
-            Some(s) => {
-                s.state = state;
-                s.cfg = self.cfg.clone();
-                let inputs = self.inputs();
-                s.zeta = inputs.zeta;
-                s.zeta_dot = inputs.zeta_dot;
-                s.t_start = self.t_start;
-                s.t_stop = self.t_stop;
-                s.time = self.time;
-                s.last_step = self.last_step;
-                match (sim, &mut s.sim) {
-                    (Some(sim), Some(buf)) => {
-                        buf.resize(sim.state_len(), 0.0);
-                        sim.write_state(buf).expect(SIZED);
-                    }
-                    (Some(sim), none) => {
-                        let mut buf = vec![0.0; sim.state_len()];
-                        sim.write_state(&mut buf).expect(SIZED);
-                        *none = Some(buf);
-                    }
-                    (None, buf) => *buf = None,
-                }
-                None
-            }
-            None => Some(Snapshot {
-                state,
-                cfg: self.cfg.clone(),
-                zeta: self.inputs().zeta,
-                zeta_dot: self.inputs().zeta_dot,
-                t_start: self.t_start,
-                t_stop: self.t_stop,
-                time: self.time,
-                last_step: self.last_step,
-                sim: sim.map(|sim| {
-                    let mut buf = vec![0.0; sim.state_len()];
-                    sim.write_state(&mut buf).expect(SIZED);
-                    buf
-                }),
-            }),
+    /// GetFMUState into a new snapshot, with the adapter's `state`.
+    pub fn snapshot(&self, state: u32) -> Snapshot {
+        self.snapshot_reusing(state, Vec::new())
+    }
+
+    /// GetFMUState into an earlier snapshot, overwritten in place: its engine buffer is reused.
+    pub fn snapshot_into(&self, state: u32, into: &mut Snapshot) {
+        let buf = into.sim.take().unwrap_or_default();
+        *into = self.snapshot_reusing(state, buf);
+    }
+
+    /// The snapshot, with the engine's state (if the engine exists) written into `buf`.
+    fn snapshot_reusing(&self, state: u32, buf: Vec<f64>) -> Snapshot {
+        let inputs = self.inputs();
+        Snapshot {
+            state,
+            cfg: self.cfg.clone(),
+            zeta: inputs.zeta,
+            zeta_dot: inputs.zeta_dot,
+            t_start: self.t_start,
+            t_stop: self.t_stop,
+            time: self.time,
+            last_step: self.last_step,
+            sim: self.engine_if_built().map(|sim| engine_state(sim, buf)),
         }
     }
 
@@ -707,106 +682,125 @@ impl Slave {
     /// a refused snapshot leaves the instance as it was, never partly restored (an error with
     /// `failed` set is the one unreachable exception).
     pub fn restore(&mut self, s: &Snapshot) -> Result<()> {
-        let misfit = |e: String| Error::new(format!("FMU state does not fit this configuration: {e}"));
-        let fits = |sim: &Engine, x: &[f64]| {
-            if x.len() == sim.state_len() {
-                Ok(())
-            } else {
-                Err(misfit(format!(
-                    "integrator state has {} values, the integrator needs {}",
-                    x.len(),
-                    sim.state_len()
-                )))
-            }
-        };
-        let same_cfg = s.cfg == self.cfg && s.t_start == self.t_start && s.t_stop == self.t_stop;
-        match &s.sim {
-            Some(x) => {
-                let reuse = same_cfg && self.prepared.as_ref().is_some_and(|p| p.engine.is_some());
-                if reuse {
-                    let sim = self
-                        .prepared
-                        .as_mut()
-                        .and_then(|p| p.engine.as_mut())
-                        .expect("checked");
-                    fits(sim, x)?;
-                    // read_state checks everything first and changes nothing on error.
-                    sim.read_state(x).map_err(|e| misfit(e.to_string()))?;
-                    let r = sim
-                        .set_inputs(&s.zeta)
-                        .and_then(|_| sim.set_input_derivatives(&s.zeta_dot));
-                    if let Err(e) = r {
-                        // Not reachable (the inputs were checked when set or deserialized); the
-                        // integrator is half restored, so the instance must not go on.
-                        return Err(Error {
-                            failed: true,
-                            ..misfit(e.to_string())
-                        });
-                    }
-                } else {
-                    // The engine may go with the prepared model: its inputs stay as set.
-                    self.pending = self.inputs();
-                    let (model, calc) = match self.prepared.take() {
-                        Some(p) if same_cfg => (p.model, p.calc),
-                        other => {
-                            self.prepared = other;
-                            (Box::new(prepare(&s.cfg)?), None)
-                        }
-                    };
-                    let exp = Experiment {
-                        t_start: s.t_start,
-                        t_stop: s.t_stop,
-                    };
-                    let built = build_engine(&s.cfg, &model, &exp).and_then(|mut sim| {
-                        fits(&sim, x)?;
-                        sim.read_state(x)
-                            .and_then(|_| sim.set_inputs(&s.zeta))
-                            .and_then(|_| sim.set_input_derivatives(&s.zeta_dot))
-                            .map_err(|e| misfit(e.to_string()))?;
-                        Ok(sim)
-                    });
-                    match built {
-                        Ok(sim) => {
-                            self.prepared = Some(Prepared {
-                                model,
-                                calc,
-                                wrap_warning: wrap_warning(&sim, &s.cfg),
-                                engine: Some(Box::new(sim)),
-                            })
-                        }
-                        Err(e) => {
-                            if same_cfg && self.prepared.is_none() {
-                                // Put the prepared model back (it was taken above).
-                                self.prepared = Some(Prepared {
-                                    model,
-                                    calc,
-                                    engine: None,
-                                    wrap_warning: None,
-                                });
-                            }
-                            return Err(e);
-                        }
-                    }
-                }
-            }
-            None if same_cfg => {
+        let same_setup = s.cfg == self.cfg && s.t_start == self.t_start && s.t_stop == self.t_stop;
+        match (&s.sim, same_setup) {
+            (Some(x), true) if self.engine_if_built().is_some() => self.restore_engine_in_place(s, x)?,
+            (Some(x), true) => self.restore_engine_on_prepared(s, x)?,
+            (Some(x), false) => self.restore_engine_on_new_model(s, x)?,
+            // The snapshot was taken before the engine was built.
+            (None, true) => {
                 if let Some(p) = self.prepared.as_mut() {
                     p.engine = None;
                 }
             }
-            None => self.prepared = None,
+            (None, false) => self.prepared = None,
         }
+        self.adopt_setup_and_time(s);
+        Ok(())
+    }
+
+    /// The same setup and a built engine: the engine reads the state (it checks everything
+    /// first and changes nothing on error), then takes the snapshot's inputs.
+    fn restore_engine_in_place(&mut self, s: &Snapshot, x: &[f64]) -> Result<()> {
+        let sim = self
+            .built_engine()
+            .expect("restore checked that the engine is built");
+        fits(sim, x)?;
+        sim.read_state(x).map_err(|e| misfit(e.to_string()))?;
+        let r = sim
+            .set_inputs(&s.zeta)
+            .and_then(|_| sim.set_input_derivatives(&s.zeta_dot));
+        if let Err(e) = r {
+            // Not reachable (the inputs were checked when set or deserialized); the
+            // integrator is half restored, so the instance must not go on.
+            return Err(Error {
+                failed: true,
+                ..misfit(e.to_string())
+            });
+        }
+        Ok(())
+    }
+
+    /// The same setup, no engine yet: the engine is built on the prepared model (prepared
+    /// first if need be; it stays prepared when the engine is refused).
+    fn restore_engine_on_prepared(&mut self, s: &Snapshot, x: &[f64]) -> Result<()> {
+        let p = self.prepared()?;
+        let sim = engine_from_snapshot(&p.model, s, x)?;
+        p.wrap_warning = wrap_warning(&sim, &s.cfg);
+        p.engine = Some(Box::new(sim));
+        Ok(())
+    }
+
+    /// Another setup: the snapshot's model and engine are built on the side and replace the
+    /// prepared ones only when both succeed.
+    fn restore_engine_on_new_model(&mut self, s: &Snapshot, x: &[f64]) -> Result<()> {
+        let model = Box::new(prepare(&s.cfg)?);
+        let sim = engine_from_snapshot(&model, s, x)?;
+        self.prepared = Some(Prepared {
+            model,
+            calc: None,
+            wrap_warning: wrap_warning(&sim, &s.cfg),
+            engine: Some(Box::new(sim)),
+        });
+        Ok(())
+    }
+
+    /// The snapshot's parameters, experiment, inputs, time and last step status (the last,
+    /// infallible part of a restore).
+    fn adopt_setup_and_time(&mut self, s: &Snapshot) {
         self.cfg = s.cfg.clone();
         self.t_start = s.t_start;
         self.t_stop = s.t_stop;
-        // A restored engine was given s's inputs above; without one they wait here.
+        // A restored engine was given s's inputs; without one they wait here.
         self.pending = Hold {
             zeta: s.zeta,
             zeta_dot: s.zeta_dot,
         };
         self.time = s.time;
         self.last_step = s.last_step;
+    }
+}
+
+/// The engine's state in `buf`, resized to its `state_len()` first, so that `write_state`
+/// cannot fail; if it ever did, the panic reaches the adapter's guard and the call returns an
+/// error (never a silently empty state).
+fn engine_state(sim: &Engine, mut buf: Vec<f64>) -> Vec<f64> {
+    buf.resize(sim.state_len(), 0.0);
+    sim.write_state(&mut buf)
+        .expect("the engine state buffer has state_len() values");
+    buf
+}
+
+/// A snapshot's engine: built for its setup on `model`, with its state and inputs.
+fn engine_from_snapshot(model: &PreparedModel, s: &Snapshot, x: &[f64]) -> Result<Engine> {
+    let exp = Experiment {
+        t_start: s.t_start,
+        t_stop: s.t_stop,
+    };
+    let mut sim = build_engine(&s.cfg, model, &exp)?;
+    fits(&sim, x)?;
+    sim.read_state(x)
+        .and_then(|_| sim.set_inputs(&s.zeta))
+        .and_then(|_| sim.set_input_derivatives(&s.zeta_dot))
+        .map_err(|e| misfit(e.to_string()))?;
+    Ok(sim)
+}
+
+/// A snapshot that does not fit the instance's configuration.
+fn misfit(e: String) -> Error {
+    Error::new(format!("FMU state does not fit this configuration: {e}"))
+}
+
+/// The snapshot's engine state `x` has as many values as `sim` needs.
+fn fits(sim: &Engine, x: &[f64]) -> Result<()> {
+    if x.len() == sim.state_len() {
         Ok(())
+    } else {
+        Err(misfit(format!(
+            "integrator state has {} values, the integrator needs {}",
+            x.len(),
+            sim.state_len()
+        )))
     }
 }
 
