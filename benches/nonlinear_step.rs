@@ -54,7 +54,11 @@ fn simulator(class: &str, v: f64, nl: &Nonlinear) -> Simulator {
         },
     )
     .unwrap();
-    Simulator::new_nonlinear(&model, RoadSource::Generated, Some(Box::new(road)), 0.0, nl).unwrap()
+    Simulator::builder(&model, RoadSource::Generated)
+        .profile(Box::new(road))
+        .nonlinear(nl)
+        .build()
+        .unwrap()
 }
 
 /// Untimed steps before the timed ones (fixed, so that instruction counts of n and 0 steps

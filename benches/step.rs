@@ -81,22 +81,24 @@ fn main() {
     let (z, dz) = inputs(&theta, INPUT_STEPS);
 
     // 1: do_step alone, FOH (constant non-zero slopes, so all 30 columns are used).
-    let mut sim = Simulator::new(&model, RoadSource::SixInputs, None, 0.0).unwrap();
+    let mut sim = Simulator::builder(&model, RoadSource::SixInputs).build().unwrap();
     sim.set_input_derivatives(&dz[0]).unwrap();
     let do_step = time_it(&mut sim, repeats, |s, _| {
         s.do_step(H).unwrap();
         0.0
     });
     // 1b: the same with the dense x-coordinate step (the fallback without a modal basis).
-    let mut sim =
-        Simulator::new_with_kernel(&model, RoadSource::SixInputs, None, 0.0, StepKernel::Dense).unwrap();
+    let mut sim = Simulator::builder(&model, RoadSource::SixInputs)
+        .kernel(StepKernel::Dense)
+        .build()
+        .unwrap();
     sim.set_input_derivatives(&dz[0]).unwrap();
     let do_step_dense = time_it(&mut sim, repeats, |s, _| {
         s.do_step(H).unwrap();
         0.0
     });
     // 2: what an importer does per step: inputs, slopes, step, read F.
-    let mut sim = Simulator::new(&model, RoadSource::SixInputs, None, 0.0).unwrap();
+    let mut sim = Simulator::builder(&model, RoadSource::SixInputs).build().unwrap();
     let full_six = time_it(&mut sim, repeats, |s, n| {
         s.set_inputs(&z[n]).unwrap();
         s.set_input_derivatives(&dz[n]).unwrap();
@@ -104,7 +106,9 @@ fn main() {
         s.output(F_INDEX)
     });
     // 3: the same through road source 2 (delay line, ζ_1 only).
-    let mut sim = Simulator::new(&model, RoadSource::FrontAxleDelayed, None, 0.0).unwrap();
+    let mut sim = Simulator::builder(&model, RoadSource::FrontAxleDelayed)
+        .build()
+        .unwrap();
     let full_delayed = time_it(&mut sim, repeats, |s, n| {
         s.set_inputs(&[z[n][0], 0.0, 0.0, 0.0, 0.0, 0.0]).unwrap();
         s.set_input_derivatives(&[dz[n][0], 0.0, 0.0, 0.0, 0.0, 0.0])
@@ -114,7 +118,7 @@ fn main() {
     });
 
     // 4: a new step size on every step: each one computes a 30×30 exponential (cache miss).
-    let mut sim = Simulator::new(&model, RoadSource::SixInputs, None, 0.0).unwrap();
+    let mut sim = Simulator::builder(&model, RoadSource::SixInputs).build().unwrap();
     let mut miss = Vec::with_capacity(400);
     for i in 0..400 {
         let t0 = Instant::now();
@@ -126,7 +130,7 @@ fn main() {
 
     if let Some(path) = json_path {
         // F at t_0..t_CHECK of scenario 2, for the lsim cross-check.
-        let mut sim = Simulator::new(&model, RoadSource::SixInputs, None, 0.0).unwrap();
+        let mut sim = Simulator::builder(&model, RoadSource::SixInputs).build().unwrap();
         sim.set_inputs(&z[0]).unwrap();
         let mut f = Vec::with_capacity(CHECK_STEPS + 1);
         let x0: Vec<f64> = sim.state().to_vec();

@@ -94,8 +94,11 @@ fn per_step_calls_never_allocate() {
         .iter()
         .flat_map(|&s| [(s, StepKernel::Auto), (s, StepKernel::Dense)]);
     for (source, kernel) in cases {
-        let profile: Option<Box<dyn RoadProfile>> = Some(Box::new(Sine));
-        let mut sim = Simulator::new_with_kernel(&model, source, profile, 0.0, kernel).unwrap();
+        let mut sim = Simulator::builder(&model, source)
+            .profile(Box::new(Sine))
+            .kernel(kernel)
+            .build()
+            .unwrap();
         assert_eq!(sim.is_modal(), kernel == StepKernel::Auto);
         let mut state = vec![0.0; sim.state_len()];
         let mut sink = 0.0;
@@ -166,9 +169,12 @@ fn nonlinear_per_step_calls_never_allocate() {
         .iter()
         .flat_map(|&s| [(s, StepKernel::Auto), (s, StepKernel::Dense)])
     {
-        let profile: Option<Box<dyn RoadProfile>> = Some(Box::new(Rough));
-        let mut sim =
-            Simulator::new_nonlinear_with_kernel(&model, source, profile, 0.0, &nl, kernel).unwrap();
+        let mut sim = Simulator::builder(&model, source)
+            .profile(Box::new(Rough))
+            .nonlinear(&nl)
+            .kernel(kernel)
+            .build()
+            .unwrap();
         assert!(sim.is_nonlinear());
         let mut state = vec![0.0; sim.state_len()];
         let mut sink = 0.0;

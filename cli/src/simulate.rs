@@ -118,7 +118,11 @@ fn simulator(
     nl: &Nonlinear,
 ) -> Result<Simulator, String> {
     let road = road(params, opts, periodic)?;
-    Simulator::new_nonlinear(model, RoadSource::Generated, Some(road), 0.0, nl).map_err(|e| e.to_string())
+    Simulator::builder(model, RoadSource::Generated)
+        .profile(road)
+        .nonlinear(nl)
+        .build()
+        .map_err(|e| e.to_string())
 }
 
 impl Run<'_> {

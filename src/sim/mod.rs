@@ -29,6 +29,7 @@
 #![allow(non_snake_case)]
 
 pub mod basis;
+pub mod builder;
 pub mod delay;
 pub mod discretize;
 pub mod hold;
@@ -37,6 +38,7 @@ pub mod nonlinear;
 use crate::model::nonlinear::Nonlinear;
 use crate::model::{Model, F_INDEX, NQ, NX, NZETA};
 use basis::Basis;
+pub use builder::SimulatorBuilder;
 use delay::DelayLine;
 use discretize::{StepCache, NW};
 pub use hold::Hold;
@@ -157,7 +159,7 @@ const STATE_TAG: f64 = 20_261_214.0;
 const HEADER: usize = 7 + NX + 2 * NZETA;
 
 /// The integrator: state x = [q; p] of `model::state_space`, inputs, time, caches.
-/// Every allocation happens in `new`; `do_step`, `output`, `set_*` never allocate.
+/// Every allocation happens in [`SimulatorBuilder::build`]; `do_step`, `output`, `set_*` never allocate.
 ///
 /// A 1 cm step under all six wheels at once lifts the vehicle as a whole: the dynamic kingpin
 /// force F rings while the suspensions settle, then returns to zero (a uniform lift changes no
@@ -168,7 +170,7 @@ const HEADER: usize = 7 + NX + 2 * NZETA;
 /// use kingpin::sim::{RoadSource, Simulator};
 ///
 /// let model = Model::new(&Params::default())?;
-/// let mut sim = Simulator::new(&model, RoadSource::SixInputs, None, 0.0)?;
+/// let mut sim = Simulator::builder(&model, RoadSource::SixInputs).build()?;
 /// sim.do_step(1e-3)?; // at rest on the flat road
 /// sim.set_inputs(&[0.01; 6])?;
 /// let mut peak = 0.0_f64;
@@ -275,152 +277,8 @@ fn check_finite(values: &[f64], what: &str) -> Result<(), SimError> {
 }
 
 impl Simulator {
-    /// Prepares everything for the given road source. `profile` is required for `Generated`
-    /// (and ignored otherwise). For `FrontAxleDelayed` the delay line is allocated here.
-    pub fn new(
-        model: &Model,
-        source: RoadSource,
-        profile: Option<Box<dyn RoadProfile>>,
-        t_start: f64,
-    ) -> Result<Simulator, SimError> {
-        Self::new_with_kernel(model, source, profile, t_start, StepKernel::Auto)
-    }
-
-    /// As `new`, on a prepared model: the modal basis starts from its Schur eigenvalues.
-    pub fn new_prepared(
-        prepared: &crate::prepared::PreparedModel,
-        source: RoadSource,
-        profile: Option<Box<dyn RoadProfile>>,
-        t_start: f64,
-    ) -> Result<Simulator, SimError> {
-        let basis = prepared
-            .poles
-            .as_deref()
-            .and_then(|p| Basis::from_poles(&prepared.model.ss.A, p));
-        Self::build(&prepared.model, source, profile, t_start, basis)
-    }
-
-    /// As `new`, with the choice of step coordinates.
-    pub fn new_with_kernel(
-        model: &Model,
-        source: RoadSource,
-        profile: Option<Box<dyn RoadProfile>>,
-        t_start: f64,
-        kernel: StepKernel,
-    ) -> Result<Simulator, SimError> {
-        let basis = match kernel {
-            StepKernel::Auto => Basis::new(&model.ss.A),
-            StepKernel::Dense => None,
-        };
-        Self::build(model, source, profile, t_start, basis)
-    }
-
-    fn build(
-        model: &Model,
-        source: RoadSource,
-        profile: Option<Box<dyn RoadProfile>>,
-        t_start: f64,
-        basis: Option<Basis>,
-    ) -> Result<Simulator, SimError> {
-        if !t_start.is_finite() {
-            return Err(not_finite("start time t_start", t_start));
-        }
-        let rest_q = model
-            .mats
-            .K
-            .cholesky()
-            .map(|c| c.solve(&model.mats.K_zeta))
-            .ok_or_else(|| {
-                SimError::Unsupported(
-                    "stiffness matrix K is not positive definite: no static equilibrium".into(),
-                )
-            })?;
-        let out_rows = model
-            .outputs
-            .iter()
-            .map(|o| {
-                let so = model.ss.output(&o.row);
-                let c = match &basis {
-                    Some(b) => (so.c.transpose() * b.T).transpose(),
-                    None => so.c,
-                };
-                let mut w = [0.0; NW];
-                w[..NX].copy_from_slice(c.as_slice());
-                w[NX..NX + NZETA].copy_from_slice(so.d.as_slice());
-                w[NX + NZETA..].copy_from_slice(so.d_v.as_slice());
-                OutRow {
-                    direct: w[NX..].iter().any(|&d| d != 0.0),
-                    w,
-                }
-            })
-            .collect();
-        let theta = model.params.delays();
-        let delay = match source {
-            RoadSource::FrontAxleDelayed => {
-                Some(DelayLine::new(theta, model.params.axle_offsets(), t_start)?)
-            }
-            _ => None,
-        };
-        let profile = match source {
-            RoadSource::Generated => Some(profile.ok_or_else(|| {
-                SimError::BadArgument("road_source 3 (generated road) needs a road profile".into())
-            })?),
-            _ => None,
-        };
-        let mut sim = Simulator {
-            model: model.clone(),
-            source,
-            profile,
-            t: t_start,
-            t_start,
-            started: false,
-            z: [0.0; NX],
-            basis,
-            zeta: [0.0; NZETA],
-            zeta_dot: [0.0; NZETA],
-            unapplied: Hold::default(),
-            cache: StepCache::default(),
-            out_rows,
-            rest_q,
-            delay,
-            substep_max: f64::INFINITY,
-            fingerprint: [0.0; 2],
-            nl: None,
-            contact_lin: None,
-            a_norm: model
-                .ss
-                .A
-                .column_iter()
-                .map(|c| c.abs().sum())
-                .fold(0.0, f64::max),
-        };
-        sim.contact_lin = Some(Box::new(Contact::new(
-            model,
-            &Nonlinear::default(),
-            sim.basis.as_ref(),
-        )));
-        sim.fingerprint = sim.compute_fingerprint();
-        if let Some(p) = &mut sim.profile {
-            if let Some(f) = p.top_frequency() {
-                if !(f.is_finite() && f > 0.0) {
-                    return Err(SimError::BadArgument(format!(
-                        "road profile: highest frequency {f} Hz must be a finite number > 0"
-                    )));
-                }
-                sim.substep_max = 1.0 / (SUBSTEPS_PER_CYCLE * f);
-            }
-            p.seek(t_start);
-            let (z, zd) = sample_profile(p.as_ref(), t_start)?;
-            sim.zeta = z;
-            sim.zeta_dot = zd;
-        }
-        sim.rest_on_current_road(); // not started yet
-        Ok(sim)
-    }
-
-    /// As `new`, with the nonlinear options of issue 12 (docs/nonlinear.md). Options that are
-    /// all off (`Nonlinear::is_linear`) give exactly the linear simulator of `new`: the same
-    /// code path. Invalid options are refused with an error naming the field.
+    /// Shorthand for [`Simulator::builder`] with a profile (if any), a start time and the
+    /// nonlinear options.
     pub fn new_nonlinear(
         model: &Model,
         source: RoadSource,
@@ -428,35 +286,14 @@ impl Simulator {
         t_start: f64,
         nl: &Nonlinear,
     ) -> Result<Simulator, SimError> {
-        Self::new_nonlinear_with_kernel(model, source, profile, t_start, nl, StepKernel::Auto)
-    }
-
-    /// As `new_nonlinear`, with the choice of step coordinates.
-    pub fn new_nonlinear_with_kernel(
-        model: &Model,
-        source: RoadSource,
-        profile: Option<Box<dyn RoadProfile>>,
-        t_start: f64,
-        nl: &Nonlinear,
-        kernel: StepKernel,
-    ) -> Result<Simulator, SimError> {
-        nl.validate().map_err(|e| SimError::BadArgument(e.to_string()))?;
-        let sim = Self::new_with_kernel(model, source, profile, t_start, kernel)?;
-        Ok(sim.with_nonlinear(model, nl))
-    }
-
-    /// As `new_prepared`, with the nonlinear options (the FMU's mode 1): options that are all
-    /// off give exactly `new_prepared`'s simulator.
-    pub fn new_prepared_nonlinear(
-        prepared: &crate::prepared::PreparedModel,
-        source: RoadSource,
-        profile: Option<Box<dyn RoadProfile>>,
-        t_start: f64,
-        nl: &Nonlinear,
-    ) -> Result<Simulator, SimError> {
-        nl.validate().map_err(|e| SimError::BadArgument(e.to_string()))?;
-        let sim = Self::new_prepared(prepared, source, profile, t_start)?;
-        Ok(sim.with_nonlinear(&prepared.model, nl))
+        let b = Simulator::builder(model, source)
+            .start_time(t_start)
+            .nonlinear(nl);
+        match profile {
+            Some(p) => b.profile(p),
+            None => b,
+        }
+        .build()
     }
 
     /// Attaches the nonlinear step unless every option is off.

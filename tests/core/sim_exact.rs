@@ -54,7 +54,7 @@ fn run_pattern(
     pattern: &[f64],
     segments: usize,
 ) -> Vec<(f64, [f64; NX], f64)> {
-    let mut sim = Simulator::new(model, RoadSource::SixInputs, None, 0.0).unwrap();
+    let mut sim = Simulator::builder(model, RoadSource::SixInputs).build().unwrap();
     let mut out = Vec::new();
     for s in 0..segments {
         for &h in pattern {
@@ -172,7 +172,7 @@ fn matches_runge_kutta_on_the_physical_equations() {
         .collect();
     let h = 10e-3;
     for foh in [true, false] {
-        let mut sim = Simulator::new(&model, RoadSource::SixInputs, None, 0.0).unwrap();
+        let mut sim = Simulator::builder(&model, RoadSource::SixInputs).build().unwrap();
         let (z0, _) = road.at(0.0);
         // At rest in static equilibrium on the initial road: K·q = Kζ·ζ, q̇ = 0.
         let mut q = model.mats.K.try_inverse().unwrap() * model.mats.K_zeta * V6::from(z0);
@@ -241,7 +241,7 @@ fn road_velocity_term_matters_for_this_road() {
 fn rests_on_a_constant_uneven_road() {
     let model = model();
     let z = [0.03, -0.01, 0.02, 0.05, -0.02, 0.01];
-    let mut sim = Simulator::new(&model, RoadSource::SixInputs, None, 0.0).unwrap();
+    let mut sim = Simulator::builder(&model, RoadSource::SixInputs).build().unwrap();
     sim.set_inputs(&z).unwrap();
     let x0 = sim.state();
     // Independent of the integrator: q solves K·q = Kζ·ζ, and q̇ = p + N·ζ = 0.
@@ -289,14 +289,11 @@ fn generated_road_equals_six_inputs_with_chord_slopes() {
         omega: 2.0 * std::f64::consts::PI * 3.0,
         theta,
     };
-    let mut gen = Simulator::new(
-        &model,
-        RoadSource::Generated,
-        Some(Box::new(SineProfile { ..profile })),
-        0.0,
-    )
-    .unwrap();
-    let mut six = Simulator::new(&model, RoadSource::SixInputs, None, 0.0).unwrap();
+    let mut gen = Simulator::builder(&model, RoadSource::Generated)
+        .profile(Box::new(SineProfile { ..profile }))
+        .build()
+        .unwrap();
+    let mut six = Simulator::builder(&model, RoadSource::SixInputs).build().unwrap();
     let h = 2e-3;
     for n in 0..2000 {
         let t = six.time();
@@ -331,8 +328,10 @@ fn front_axle_delayed_on_the_grid_equals_six_delayed_inputs() {
     }
     // Zero slope at the start, so the flat road before the start continues smoothly.
     let road = |t: f64| (0.02 * (9.0 * t).cos(), -0.18 * (9.0 * t).sin());
-    let mut delayed = Simulator::new(&model, RoadSource::FrontAxleDelayed, None, 0.0).unwrap();
-    let mut six = Simulator::new(&model, RoadSource::SixInputs, None, 0.0).unwrap();
+    let mut delayed = Simulator::builder(&model, RoadSource::FrontAxleDelayed)
+        .build()
+        .unwrap();
+    let mut six = Simulator::builder(&model, RoadSource::SixInputs).build().unwrap();
     let mut history = Vec::new();
     let (mut worst_v, mut worst_s, mut worst_f, mut f_max): (f64, f64, f64, f64) = (0.0, 0.0, 0.0, 0.0);
     for n in 0..4000 {
@@ -423,13 +422,16 @@ fn state_restore_continues_bit_for_bit() {
         (RoadSource::Generated, &model, Box::new(|_| 1e-3), 500),
     ];
     for (source, model, h, n0) in cases {
-        let profile = || -> Option<Box<dyn RoadProfile>> {
-            Some(Box::new(SineProfile {
+        let profile = || -> Box<dyn RoadProfile> {
+            Box::new(SineProfile {
                 omega: 20.0,
                 theta: model.params.delays(),
-            }))
+            })
         };
-        let mut sim = Simulator::new(model, source, profile(), 0.0).unwrap();
+        let mut sim = Simulator::builder(model, source)
+            .profile(profile())
+            .build()
+            .unwrap();
         drive(&mut sim, 0, n0, &h);
         let mut saved = vec![0.0; sim.state_len()];
         sim.write_state(&mut saved).unwrap();
@@ -437,7 +439,10 @@ fn state_restore_continues_bit_for_bit() {
         // Into the same instance, and into a fresh one built with the same configuration.
         sim.read_state(&saved).unwrap();
         assert_eq!(drive(&mut sim, n0, 700, &h), first, "{source:?}: same instance");
-        let mut other = Simulator::new(model, source, profile(), 0.0).unwrap();
+        let mut other = Simulator::builder(model, source)
+            .profile(profile())
+            .build()
+            .unwrap();
         other.read_state(&saved).unwrap();
         assert_eq!(
             drive(&mut other, n0, 700, &h),
@@ -455,7 +460,9 @@ fn bad(e: SimError, needle: &str) {
 #[test]
 fn bad_state_is_rejected_and_changes_nothing() {
     let model = model();
-    let mut sim = Simulator::new(&model, RoadSource::FrontAxleDelayed, None, 0.0).unwrap();
+    let mut sim = Simulator::builder(&model, RoadSource::FrontAxleDelayed)
+        .build()
+        .unwrap();
     drive(&mut sim, 0, 100, |_| 1e-3);
     let mut s = vec![0.0; sim.state_len()];
     sim.write_state(&mut s).unwrap();
@@ -473,9 +480,11 @@ fn bad_state_is_rejected_and_changes_nothing() {
         ..Params::default()
     })
     .unwrap();
-    let mut sim2 = Simulator::new(&other, RoadSource::FrontAxleDelayed, None, 0.0).unwrap();
+    let mut sim2 = Simulator::builder(&other, RoadSource::FrontAxleDelayed)
+        .build()
+        .unwrap();
     bad(sim2.read_state(&s).unwrap_err(), "other parameters");
-    let six = Simulator::new(&model, RoadSource::SixInputs, None, 0.0).unwrap();
+    let six = Simulator::builder(&model, RoadSource::SixInputs).build().unwrap();
     let mut s6 = vec![0.0; six.state_len()];
     six.write_state(&mut s6).unwrap();
     bad(sim.read_state(&s6).unwrap_err(), "expected");
@@ -486,7 +495,7 @@ fn bad_state_is_rejected_and_changes_nothing() {
 #[test]
 fn bad_arguments_are_rejected_with_their_names() {
     let model = model();
-    let mut sim = Simulator::new(&model, RoadSource::SixInputs, None, 0.0).unwrap();
+    let mut sim = Simulator::builder(&model, RoadSource::SixInputs).build().unwrap();
     sim.set_inputs(&[0.01; NZETA]).unwrap();
     sim.do_step(1e-3).unwrap();
     let (x, t) = (sim.state(), sim.time());
@@ -512,7 +521,9 @@ fn bad_arguments_are_rejected_with_their_names() {
     assert!(sim.output(sim.output_count()).is_nan());
     bad(sim.try_output(sim.output_count()).unwrap_err(), "output index");
 
-    let mut delayed = Simulator::new(&model, RoadSource::FrontAxleDelayed, None, 0.0).unwrap();
+    let mut delayed = Simulator::builder(&model, RoadSource::FrontAxleDelayed)
+        .build()
+        .unwrap();
     bad(
         delayed
             .set_inputs(&[f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0])
@@ -528,13 +539,16 @@ fn bad_arguments_are_rejected_with_their_names() {
     );
 
     bad(
-        Simulator::new(&model, RoadSource::Generated, None, 0.0)
+        Simulator::builder(&model, RoadSource::Generated)
+            .build()
             .err()
             .unwrap(),
         "road profile",
     );
     bad(
-        Simulator::new(&model, RoadSource::SixInputs, None, f64::NAN)
+        Simulator::builder(&model, RoadSource::SixInputs)
+            .start_time(f64::NAN)
+            .build()
             .err()
             .unwrap(),
         "t_start",
@@ -545,7 +559,10 @@ fn bad_arguments_are_rejected_with_their_names() {
             (if axle == 4 && t > 0.0105 { f64::NAN } else { 0.0 }, 0.0)
         }
     }
-    let mut gen = Simulator::new(&model, RoadSource::Generated, Some(Box::new(NanRoad)), 0.0).unwrap();
+    let mut gen = Simulator::builder(&model, RoadSource::Generated)
+        .profile(Box::new(NanRoad))
+        .build()
+        .unwrap();
     while gen.time() < 0.0095 {
         gen.do_step(1e-3).unwrap();
     }
@@ -558,18 +575,21 @@ fn bad_arguments_are_rejected_with_their_names() {
     };
     let odd_model = Model::new(&odd).unwrap();
     bad(
-        Simulator::new(&odd_model, RoadSource::FrontAxleDelayed, None, 0.0)
+        Simulator::builder(&odd_model, RoadSource::FrontAxleDelayed)
+            .build()
             .err()
             .unwrap(),
         "theta_3",
     );
-    Simulator::new(&odd_model, RoadSource::SixInputs, None, 0.0).unwrap();
+    Simulator::builder(&odd_model, RoadSource::SixInputs)
+        .build()
+        .unwrap();
 }
 
 #[test]
 fn step_size_cache_recomputes_only_new_sizes() {
     let model = model();
-    let mut sim = Simulator::new(&model, RoadSource::SixInputs, None, 0.0).unwrap();
+    let mut sim = Simulator::builder(&model, RoadSource::SixInputs).build().unwrap();
     for _ in 0..100 {
         sim.do_step(1e-3).unwrap();
         sim.do_step(2e-3).unwrap();
@@ -617,7 +637,7 @@ fn modal_step_equals_dense_step_across_parameters() {
     for (name, p) in variants {
         let model = Model::new(&p).unwrap();
         for source in [RoadSource::SixInputs, RoadSource::FrontAxleDelayed] {
-            let make = |k| Simulator::new_with_kernel(&model, source, None, 0.0, k).unwrap();
+            let make = |k| Simulator::builder(&model, source).kernel(k).build().unwrap();
             let (mut modal, mut dense) = (make(StepKernel::Auto), make(StepKernel::Dense));
             assert!(!dense.is_modal());
             let (mut worst, mut scale): (f64, f64) = (0.0, 0.0);
@@ -663,7 +683,11 @@ fn simulator_is_send() {
 #[test]
 fn new_step_sizes_fit_a_64_kb_stack() {
     let model = model();
-    let mut sim = Box::new(Simulator::new(&model, RoadSource::FrontAxleDelayed, None, 0.0).unwrap());
+    let mut sim = Box::new(
+        Simulator::builder(&model, RoadSource::FrontAxleDelayed)
+            .build()
+            .unwrap(),
+    );
     let worker = std::thread::Builder::new().stack_size(64 * 1024).spawn(move || {
         for i in 0..20 {
             sim.do_step(1e-3 * (1.0 + 0.1 * i as f64)).unwrap();

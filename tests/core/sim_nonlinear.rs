@@ -94,7 +94,10 @@ fn run_sim_bumps(
     nl: &Nonlinear,
     road: &Sampled,
 ) -> (Vec<f64>, Vec<[f64; NZETA]>, usize, Simulator) {
-    let mut sim = Simulator::new_nonlinear(model, RoadSource::SixInputs, None, 0.0, nl).unwrap();
+    let mut sim = Simulator::builder(model, RoadSource::SixInputs)
+        .nonlinear(nl)
+        .build()
+        .unwrap();
     let (mut f, mut n, mut bumps) = (Vec::new(), Vec::new(), 0);
     for j in 0..road.steps() {
         sim.set_inputs(&road.z[j]).unwrap();
@@ -391,7 +394,7 @@ fn linear_limit() {
     let model = Model::new(&Params::default()).unwrap();
     let road = Sampled::generated("C", 20.0, 5.0);
     let (f_lin, n_lin, _) = run_sim(&model, &Nonlinear::default(), &road);
-    let mut plain = Simulator::new(&model, RoadSource::SixInputs, None, 0.0).unwrap();
+    let mut plain = Simulator::builder(&model, RoadSource::SixInputs).build().unwrap();
     for (j, f) in f_lin.iter().enumerate() {
         plain.set_inputs(&road.z[j]).unwrap();
         plain.set_input_derivatives(&road.slope(j)).unwrap();
@@ -403,11 +406,11 @@ fn linear_limit() {
         c_reb: std::array::from_fn(|i| Some(model.params.c_susp()[i])),
         ..Nonlinear::default()
     };
-    assert!(
-        !Simulator::new_nonlinear(&model, RoadSource::SixInputs, None, 0.0, &sym)
-            .unwrap()
-            .is_nonlinear()
-    );
+    assert!(!Simulator::builder(&model, RoadSource::SixInputs)
+        .nonlinear(&sym)
+        .build()
+        .unwrap()
+        .is_nonlinear());
     // Lift-off and far bump stops on road C at 20 m/s: the nonlinear path, never active.
     let mut idle = Nonlinear {
         tire_liftoff: true,
@@ -456,7 +459,11 @@ fn generated_source_runs_nonlinear_and_linear_limit_holds() {
             },
         )
         .unwrap();
-        Simulator::new_nonlinear(&model, RoadSource::Generated, Some(Box::new(road)), 0.0, nl).unwrap()
+        Simulator::builder(&model, RoadSource::Generated)
+            .profile(Box::new(road))
+            .nonlinear(nl)
+            .build()
+            .unwrap()
     };
     let mut lin = make(&Nonlinear::default());
     let mut off = make(&Nonlinear {
@@ -501,7 +508,10 @@ fn divergence_is_an_error() {
         k_bs: [1e300; NZETA],
         ..Nonlinear::default()
     };
-    let mut sim = Simulator::new_nonlinear(&model, RoadSource::SixInputs, None, 0.0, &nl).unwrap();
+    let mut sim = Simulator::builder(&model, RoadSource::SixInputs)
+        .nonlinear(&nl)
+        .build()
+        .unwrap();
     let mut err = None;
     for j in 0..1000 {
         let t = j as f64 * H;
@@ -527,7 +537,9 @@ fn invalid_options_are_refused_by_name() {
     let model = Model::new(&Params::default()).unwrap();
     let mut nl = Nonlinear::default();
     nl.k_bs[3] = 0.0;
-    let e = Simulator::new_nonlinear(&model, RoadSource::SixInputs, None, 0.0, &nl)
+    let e = Simulator::builder(&model, RoadSource::SixInputs)
+        .nonlinear(&nl)
+        .build()
         .err()
         .unwrap();
     assert!(e.to_string().contains("k_bs_4"), "{e}");
@@ -535,7 +547,9 @@ fn invalid_options_are_refused_by_name() {
         v_fr: -1.0,
         ..Nonlinear::default()
     };
-    let e = Simulator::new_nonlinear(&model, RoadSource::SixInputs, None, 0.0, &nl)
+    let e = Simulator::builder(&model, RoadSource::SixInputs)
+        .nonlinear(&nl)
+        .build()
         .err()
         .unwrap();
     assert!(e.to_string().contains("v_fr"), "{e}");

@@ -125,7 +125,7 @@ impl Reference {
 /// Complex amplitude Y of F, F_n = Im(Y·e^{iωt_n}), read after the inputs at t_n are set.
 fn simulate(model: &Model, source: RoadSource, hold: Hold, omega: f64, settle: f64) -> C64 {
     let theta = model.params.delays();
-    let mut sim = Simulator::new(model, source, None, 0.0).unwrap();
+    let mut sim = Simulator::builder(model, source).build().unwrap();
     let n_settle = (settle / H).ceil() as usize;
     let mut acc = C64::new(0.0, 0.0);
     for n in 0..n_settle + FIT_STEPS {

@@ -230,14 +230,17 @@ pub fn build_engine(cfg: &Config, prepared: &PreparedModel, exp: &Experiment) ->
 /// Mode 1: the integrator of the model (nonlinear when an option is on) on the road source.
 fn time_domain_engine(cfg: &Config, prepared: &PreparedModel, exp: &Experiment) -> Result<Engine> {
     let source = cfg.fmu.road_source;
-    let (profile, period) = match source {
-        RoadSource::SixInputs | RoadSource::FrontAxleDelayed => (None, None),
+    let sim = Simulator::builder_prepared(prepared, source)
+        .start_time(exp.t_start)
+        .nonlinear(&cfg.nl);
+    let (sim, period) = match source {
+        RoadSource::SixInputs | RoadSource::FrontAxleDelayed => (sim, None),
         RoadSource::Generated => {
             let (profile, period) = road_profile(cfg, prepared, exp)?;
-            (Some(profile), period)
+            (sim.profile(profile), period)
         }
     };
-    Simulator::new_prepared_nonlinear(prepared, source, profile, exp.t_start, &cfg.nl)
+    sim.build()
         .map(|sim| Engine::time_domain(sim, period))
         .map_err(|e| FmiError::new(e.to_string()))
 }

@@ -1,0 +1,260 @@
+//! How a [`Simulator`] is set up: one builder over the model, the road source and the options,
+//! each option with its default (no profile, start at t = 0, [`StepKernel::Auto`], the linear
+//! model).
+//!
+//! ```
+//! use kingpin::model::{Model, Params};
+//! use kingpin::sim::{RoadSource, Simulator, StepKernel};
+//!
+//! let model = Model::new(&Params::default())?;
+//! let sim = Simulator::builder(&model, RoadSource::FrontAxleDelayed)
+//!     .start_time(2.0)
+//!     .kernel(StepKernel::Dense)
+//!     .build()?;
+//! assert_eq!(sim.time(), 2.0);
+//! assert!(!sim.is_modal());
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use super::basis::Basis;
+use super::delay::DelayLine;
+use super::discretize::{StepCache, NW};
+use super::nonlinear::Contact;
+use super::{
+    not_finite, sample_profile, Hold, OutRow, RoadProfile, RoadSource, SimError, Simulator, StepKernel,
+    SUBSTEPS_PER_CYCLE,
+};
+use crate::model::nonlinear::Nonlinear;
+use crate::model::{Model, NQ, NX, NZETA};
+use crate::prepared::PreparedModel;
+use nalgebra::SMatrix;
+
+/// The model a simulator is built on.
+#[derive(Clone, Copy)]
+enum Origin<'a> {
+    /// A model: the modal basis comes from its own eigen-decomposition.
+    Model(&'a Model),
+    /// A prepared model: the modal basis starts from its Schur eigenvalues.
+    Prepared(&'a PreparedModel),
+}
+
+/// The set-up of a [`Simulator`] ([`Simulator::builder`], [`Simulator::builder_prepared`]).
+#[must_use = "a builder does nothing until `build` is called"]
+pub struct SimulatorBuilder<'a> {
+    origin: Origin<'a>,
+    source: RoadSource,
+    profile: Option<Box<dyn RoadProfile>>,
+    t_start: f64,
+    kernel: StepKernel,
+    nonlinear: Option<&'a Nonlinear>,
+}
+
+impl Simulator {
+    /// A simulator of `model` on the road `source`.
+    pub fn builder(model: &Model, source: RoadSource) -> SimulatorBuilder<'_> {
+        SimulatorBuilder::new(Origin::Model(model), source)
+    }
+
+    /// As [`Simulator::builder`], on a prepared model: the modal basis starts from its Schur
+    /// eigenvalues (none when they did not converge: the dense step).
+    pub fn builder_prepared(prepared: &PreparedModel, source: RoadSource) -> SimulatorBuilder<'_> {
+        SimulatorBuilder::new(Origin::Prepared(prepared), source)
+    }
+}
+
+impl<'a> SimulatorBuilder<'a> {
+    fn new(origin: Origin<'a>, source: RoadSource) -> SimulatorBuilder<'a> {
+        SimulatorBuilder {
+            origin,
+            source,
+            profile: None,
+            t_start: 0.0,
+            kernel: StepKernel::Auto,
+            nonlinear: None,
+        }
+    }
+
+    /// The road the integrator samples itself: required for [`RoadSource::Generated`],
+    /// ignored by the other sources.
+    pub fn profile(mut self, profile: Box<dyn RoadProfile>) -> Self {
+        self.profile = Some(profile);
+        self
+    }
+
+    /// The start time (default 0); for [`RoadSource::FrontAxleDelayed`] the road is flat at
+    /// ζ_1(t_start) before it.
+    pub fn start_time(mut self, t_start: f64) -> Self {
+        self.t_start = t_start;
+        self
+    }
+
+    /// The step coordinates (default [`StepKernel::Auto`]).
+    pub fn kernel(mut self, kernel: StepKernel) -> Self {
+        self.kernel = kernel;
+        self
+    }
+
+    /// The nonlinear options (docs/nonlinear.md). Options that are all off
+    /// (`Nonlinear::is_linear`) give exactly the linear simulator: the same code path.
+    pub fn nonlinear(mut self, nl: &'a Nonlinear) -> Self {
+        self.nonlinear = Some(nl);
+        self
+    }
+
+    /// Prepares everything for the road source: every allocation of the simulator happens
+    /// here (for `FrontAxleDelayed` the delay line). Invalid nonlinear options are refused
+    /// first, with an error naming the field.
+    pub fn build(self) -> Result<Simulator, SimError> {
+        if let Some(nl) = self.nonlinear {
+            nl.validate().map_err(|e| SimError::BadArgument(e.to_string()))?;
+        }
+        let model = self.model();
+        let basis = self.basis();
+        let sim = linear(model, self.source, self.profile, self.t_start, basis)?;
+        Ok(match self.nonlinear {
+            Some(nl) => sim.with_nonlinear(model, nl),
+            None => sim,
+        })
+    }
+
+    fn model(&self) -> &'a Model {
+        match self.origin {
+            Origin::Model(m) => m,
+            Origin::Prepared(p) => &p.model,
+        }
+    }
+
+    /// The modal basis of the step, if the kernel and the model give one.
+    fn basis(&self) -> Option<Basis> {
+        match (self.kernel, self.origin) {
+            (StepKernel::Dense, _) => None,
+            (StepKernel::Auto, Origin::Model(m)) => Basis::new(&m.ss.A),
+            (StepKernel::Auto, Origin::Prepared(p)) => p
+                .poles
+                .as_deref()
+                .and_then(|poles| Basis::from_poles(&p.model.ss.A, poles)),
+        }
+    }
+}
+
+/// The linear simulator, at rest on the road at t_start.
+fn linear(
+    model: &Model,
+    source: RoadSource,
+    profile: Option<Box<dyn RoadProfile>>,
+    t_start: f64,
+    basis: Option<Basis>,
+) -> Result<Simulator, SimError> {
+    if !t_start.is_finite() {
+        return Err(not_finite("start time t_start", t_start));
+    }
+    let rest_q = rest_deflection(model)?;
+    let out_rows = output_rows(model, basis.as_ref());
+    let delay = match source {
+        RoadSource::FrontAxleDelayed => Some(DelayLine::new(
+            model.params.delays(),
+            model.params.axle_offsets(),
+            t_start,
+        )?),
+        _ => None,
+    };
+    let profile = match source {
+        RoadSource::Generated => Some(profile.ok_or_else(|| {
+            SimError::BadArgument("road_source 3 (generated road) needs a road profile".into())
+        })?),
+        _ => None,
+    };
+    let mut sim = Simulator {
+        model: model.clone(),
+        source,
+        profile,
+        t: t_start,
+        t_start,
+        started: false,
+        z: [0.0; NX],
+        basis,
+        zeta: [0.0; NZETA],
+        zeta_dot: [0.0; NZETA],
+        unapplied: Hold::default(),
+        cache: StepCache::default(),
+        out_rows,
+        rest_q,
+        delay,
+        substep_max: f64::INFINITY,
+        fingerprint: [0.0; 2],
+        nl: None,
+        contact_lin: None,
+        a_norm: model
+            .ss
+            .A
+            .column_iter()
+            .map(|c| c.abs().sum())
+            .fold(0.0, f64::max),
+    };
+    sim.contact_lin = Some(Box::new(Contact::new(
+        model,
+        &Nonlinear::default(),
+        sim.basis.as_ref(),
+    )));
+    sim.fingerprint = sim.compute_fingerprint();
+    start_profile(&mut sim)?;
+    sim.rest_on_current_road(); // not started yet
+    Ok(sim)
+}
+
+/// K⁻¹·Kζ: the static deflection per unit road height.
+fn rest_deflection(model: &Model) -> Result<SMatrix<f64, NQ, NZETA>, SimError> {
+    model
+        .mats
+        .K
+        .cholesky()
+        .map(|c| c.solve(&model.mats.K_zeta))
+        .ok_or_else(|| {
+            SimError::Unsupported("stiffness matrix K is not positive definite: no static equilibrium".into())
+        })
+}
+
+/// Per output: [c·T; d; d_v] (c alone in dense coordinates).
+fn output_rows(model: &Model, basis: Option<&Basis>) -> Vec<OutRow> {
+    model
+        .outputs
+        .iter()
+        .map(|o| {
+            let so = model.ss.output(&o.row);
+            let c = match basis {
+                Some(b) => (so.c.transpose() * b.T).transpose(),
+                None => so.c,
+            };
+            let mut w = [0.0; NW];
+            w[..NX].copy_from_slice(c.as_slice());
+            w[NX..NX + NZETA].copy_from_slice(so.d.as_slice());
+            w[NX + NZETA..].copy_from_slice(so.d_v.as_slice());
+            OutRow {
+                direct: w[NX..].iter().any(|&d| d != 0.0),
+                w,
+            }
+        })
+        .collect()
+}
+
+/// Road source 3: the substep bound from the profile's highest frequency, and the road at the
+/// start time.
+fn start_profile(sim: &mut Simulator) -> Result<(), SimError> {
+    let t_start = sim.t_start;
+    let Some(p) = &mut sim.profile else {
+        return Ok(());
+    };
+    if let Some(f) = p.top_frequency() {
+        if !(f.is_finite() && f > 0.0) {
+            return Err(SimError::BadArgument(format!(
+                "road profile: highest frequency {f} Hz must be a finite number > 0"
+            )));
+        }
+        sim.substep_max = 1.0 / (SUBSTEPS_PER_CYCLE * f);
+    }
+    p.seek(t_start);
+    let (z, zd) = sample_profile(p.as_ref(), t_start)?;
+    sim.zeta = z;
+    sim.zeta_dot = zd;
+    Ok(())
+}
