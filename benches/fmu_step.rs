@@ -7,8 +7,9 @@
 use kingpin::fmi::exports::*;
 use kingpin::fmi::{variables, vr};
 use kingpin::model::F_INDEX;
-#[path = "../tests/fmi_common/mod.rs"]
-mod fmi_common;
+#[path = "../tests/fmu_harness/mod.rs"]
+mod fmu_harness;
+use fmu_harness::{initialized_handle, Fmi2};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -107,7 +108,7 @@ fn main() {
         let mut y = 0.0;
         for _ in 0..repeats {
             for rig in [true, false] {
-                let c = fmi_common::initialized3("bench3", &[], &[]);
+                let c = initialized_handle::<fmu_harness::Fmi3>("bench3", None, &[], &[], &[]);
                 let t0 = Instant::now();
                 unsafe {
                     for (n, un) in u.iter().take(N).enumerate() {
@@ -176,7 +177,7 @@ fn main() {
 }
 
 fn new_instance() -> fmi2Component {
-    fmi_common::initialized("bench", None, &[], &[])
+    initialized_handle::<Fmi2>("bench", None, &[], &[], &[])
 }
 
 fn write_f64(path: &std::path::Path, x: &[f64]) {

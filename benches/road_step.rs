@@ -8,8 +8,9 @@
 //! one, for instruction counts: benches/road_step_instructions.sh)
 use kingpin::fmi::exports::*;
 use kingpin::fmi::vr;
-#[path = "../tests/fmi_common/mod.rs"]
-mod fmi_common;
+#[path = "../tests/fmu_harness/mod.rs"]
+mod fmu_harness;
+use fmu_harness::{initialized_handle, Fmi2};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -26,7 +27,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 fn instance(generator: i32) -> fmi2Component {
-    fmi_common::initialized(
+    initialized_handle::<Fmi2>(
         "bench",
         None,
         &[
@@ -35,6 +36,7 @@ fn instance(generator: i32) -> fmi2Component {
             (vr::KINGPIN_VR_seed, 7),
         ],
         &[(vr::KINGPIN_VR_v, 20.0)],
+        &[],
     )
 }
 

@@ -4,10 +4,10 @@
 
 #[path = "fmi_threads/mod.rs"]
 mod fmi_threads;
+#[path = "fmu_harness/mod.rs"]
+mod fmu_harness;
 #[path = "fuzz_support/mod.rs"]
 mod fuzz_support;
-#[path = "fmi3/support.rs"]
-mod support;
 
 #[path = "fmi3/calls.rs"]
 mod calls;

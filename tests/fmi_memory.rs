@@ -3,7 +3,9 @@
 //! live heap bytes of this thread; the test runs on one thread.
 use kingpin::fmi::exports::*;
 use kingpin::fmi::vr;
-mod fmi_common;
+#[path = "fmu_harness/mod.rs"]
+mod fmu_harness;
+use fmu_harness::{initialized_handle, Fmi2};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
@@ -43,7 +45,7 @@ fn live() -> i64 {
 /// v), and after `seconds` of steps of 10 ms.
 fn instance_bytes(generator: i32, v: f64, seconds: f64) -> (i64, i64) {
     let before = live();
-    let c = fmi_common::initialized(
+    let c = initialized_handle::<Fmi2>(
         "memory",
         None,
         &[
@@ -51,6 +53,7 @@ fn instance_bytes(generator: i32, v: f64, seconds: f64) -> (i64, i64) {
             (vr::KINGPIN_VR_road_generator, generator),
         ],
         &[(vr::KINGPIN_VR_v, v)],
+        &[],
     );
     unsafe {
         let initialized = live() - before;

@@ -2,7 +2,9 @@
 //! allocator, in this test binary only, counts every allocation made on this thread.
 use kingpin::fmi::exports::*;
 use kingpin::fmi::vr;
-mod fmi_common;
+#[path = "fmu_harness/mod.rs"]
+mod fmu_harness;
+use fmu_harness::{initialized_handle, Fmi2, Fmi3};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
@@ -37,7 +39,7 @@ fn allocations() -> u64 {
 static WARNINGS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
 /// A logger that only counts warnings. Declared without the trailing `...` (see
-/// tests/fmi_robust/support.rs): the FMU passes pre-formatted text.
+/// tests/fmu_harness/fmi2.rs): the FMU passes pre-formatted text.
 unsafe extern "C" fn count_warnings(
     _env: *mut std::ffi::c_void,
     _name: *const std::ffi::c_char,
@@ -64,7 +66,7 @@ fn counting_logger() -> fmi2CallbackLogger {
 
 /// An initialized instance with the internal road (road_source 3), no stopTime.
 fn generated(mode: i32, road_generator: i32) -> fmi2Component {
-    fmi_common::initialized(
+    initialized_handle::<Fmi2>(
         "noalloc-generated",
         Some(counting_logger()),
         &[
@@ -72,6 +74,7 @@ fn generated(mode: i32, road_generator: i32) -> fmi2Component {
             (vr::KINGPIN_VR_mode, mode),
             (vr::KINGPIN_VR_road_generator, road_generator),
         ],
+        &[],
         &[],
     )
 }
@@ -123,7 +126,13 @@ fn block_refills_substeps_and_the_wrap_warning_do_not_allocate() {
 }
 
 fn instance(road_source: i32) -> fmi2Component {
-    fmi_common::initialized("noalloc", None, &[(vr::KINGPIN_VR_road_source, road_source)], &[])
+    initialized_handle::<Fmi2>(
+        "noalloc",
+        None,
+        &[(vr::KINGPIN_VR_road_source, road_source)],
+        &[],
+        &[],
+    )
 }
 
 #[test]
@@ -184,7 +193,7 @@ fn the_nonlinear_do_step_loop_does_not_allocate() {
         .chain([(vr::KINGPIN_VR_v, 25.0), (vr::KINGPIN_VR_F_fr_1, 400.0)])
         .collect();
     for road_source in [3, 1] {
-        let c = fmi_common::initialized_with_booleans(
+        let c = initialized_handle::<Fmi2>(
             "noalloc-nonlinear",
             None,
             &[
@@ -242,12 +251,14 @@ fn the_nonlinear_do_step_loop_does_not_allocate() {
 fn the_fmi3_rig_loop_does_not_allocate() {
     use kingpin::fmi::fmi3::exports::*;
     for (road_source, mode) in [(1, 1), (2, 1), (3, 1), (3, 2)] {
-        let c = fmi_common::initialized3(
+        let c = initialized_handle::<Fmi3>(
             "noalloc3",
+            None,
             &[
                 (vr::KINGPIN_VR_road_source, road_source),
                 (vr::KINGPIN_VR_mode, mode),
             ],
+            &[],
             &[],
         );
         let inputs = [1u32, 2, 3, 4, 5, 6];

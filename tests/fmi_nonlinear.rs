@@ -4,25 +4,25 @@
 //! the FMU state (docs/fmu.md, docs/nonlinear.md).
 #![allow(non_snake_case)]
 
-#[path = "fmi_robust/support.rs"]
-mod support;
+#[path = "fmu_harness/mod.rs"]
+mod fmu_harness;
 
+use fmu_harness::{vr, Fmu2, ERROR, OK};
 use kingpin::fmi::exports::*;
 use kingpin::model::{Model, Nonlinear, Params, F_INDEX, NZETA};
 use kingpin::realize::{Amplitudes, RealizeOptions, StreamingRoad};
 use kingpin::road::IsoClass;
 use kingpin::sim::{RoadSource, Simulator};
-use support::{vr, Fmu, ERROR, OK};
 
 const H: f64 = 1e-3;
 
-fn set_bool(fmu: &Fmu, name: &str, x: bool) -> fmi2Status {
+fn set_bool(fmu: &Fmu2, name: &str, x: bool) -> fmi2Status {
     let r = vr(name);
     let v: fmi2Boolean = x as fmi2Boolean;
     unsafe { fmi2SetBoolean(fmu.c, &r, 1, &v) }
 }
 
-fn get_bools(fmu: &Fmu, names: &[String]) -> Vec<bool> {
+fn get_bools(fmu: &Fmu2, names: &[String]) -> Vec<bool> {
     let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
     let mut out = vec![-1 as fmi2Boolean; vrs.len()];
     let s = unsafe { fmi2GetBoolean(fmu.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
@@ -39,14 +39,14 @@ fn names(prefix: &str) -> Vec<String> {
     (1..=NZETA).map(|k| format!("{prefix}{k}")).collect()
 }
 
-fn reals(fmu: &Fmu, names: &[String]) -> Vec<f64> {
+fn reals(fmu: &Fmu2, names: &[String]) -> Vec<f64> {
     let n: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
     fmu.get_reals(&n).unwrap()
 }
 
 /// Road D at 25 m/s on the internal streaming road (road_source 3, seed 1), in an instance.
-fn road_d(liftoff: bool, extra: &[(&str, f64)]) -> Fmu {
-    let fmu = Fmu::new("nonlinear");
+fn road_d(liftoff: bool, extra: &[(&str, f64)]) -> Fmu2 {
+    let fmu = Fmu2::new("nonlinear");
     fmu.setup_and_enter();
     assert_eq!(fmu.set_ints(&["road_source", "road_class"], &[3, 4]), OK);
     assert_eq!(fmu.set_reals(&["v"], &[25.0]), OK);
@@ -79,7 +79,11 @@ fn core_road_d(nl: &Nonlinear) -> Simulator {
         amplitudes: Amplitudes::Deterministic,
     };
     let road = StreamingRoad::new(&p, &opts).unwrap();
-    Simulator::new_nonlinear(&model, RoadSource::Generated, Some(Box::new(road)), 0.0, nl).unwrap()
+    Simulator::builder(&model, RoadSource::Generated)
+        .profile(Box::new(road))
+        .nonlinear(nl)
+        .build()
+        .unwrap()
 }
 
 /// Issue 12 §2: road D at 25 m/s with lift-off on. F of the FMU is the core's nonlinear
@@ -185,7 +189,7 @@ fn lifted_any_is_some_tire_off_the_ground() {
 /// input (road_source 1, no derivatives) u̇_1i = −der(z_1i); at rest the loads are the weight.
 #[test]
 fn defaults_give_the_linear_tire_forces_and_no_bump_stop() {
-    let fmu = Fmu::new("linear");
+    let fmu = Fmu2::new("linear");
     fmu.setup_and_enter();
     assert_eq!(fmu.exit_init(), OK);
     let p = Params::default();
@@ -226,7 +230,7 @@ fn defaults_give_the_linear_tire_forces_and_no_bump_stop() {
 /// tire_liftoff false.
 #[test]
 fn defaults_read_back_and_c_reb_follows_c_until_set() {
-    let fmu = Fmu::new("defaults");
+    let fmu = Fmu2::new("defaults");
     fmu.setup_and_enter();
     assert_eq!(get_bools(&fmu, &["tire_liftoff".into()]), [false]);
     assert!(reals(&fmu, &names("gap_c_")).iter().all(|&g| g == f64::INFINITY));
@@ -259,7 +263,7 @@ fn defaults_read_back_and_c_reb_follows_c_until_set() {
 /// Bad values are refused at once, by name, through the logger; the parameter keeps its value.
 #[test]
 fn bad_values_are_refused_by_name() {
-    let fmu = Fmu::new("bad");
+    let fmu = Fmu2::new("bad");
     fmu.setup_and_enter();
     for (name, x) in [
         ("gap_c_3", -0.01),
@@ -322,7 +326,7 @@ fn bad_values_are_refused_by_name() {
 /// in Initialization Mode, and switching the options off lets it go on.
 #[test]
 fn mode_2_refuses_a_nonlinear_set_naming_the_options() {
-    let fmu = Fmu::new("mode2");
+    let fmu = Fmu2::new("mode2");
     fmu.setup_and_enter();
     assert_eq!(fmu.set_ints(&["road_source", "mode"], &[3, 2]), OK);
     assert_eq!(set_bool(&fmu, "tire_liftoff", true), OK);
@@ -352,7 +356,7 @@ fn mode_2_refuses_a_nonlinear_set_naming_the_options() {
 /// fmi2Error with a message, and the outputs stay readable and finite.
 #[test]
 fn a_diverging_nonlinear_case_is_an_error_not_nan() {
-    let fmu = Fmu::new("diverge");
+    let fmu = Fmu2::new("diverge");
     fmu.setup_and_enter();
     for i in 1..=6 {
         let n = [format!("gap_c_{i}"), format!("gap_r_{i}"), format!("k_bs_{i}")];
@@ -421,7 +425,7 @@ fn fmu_state_round_trips_the_nonlinear_integrator() {
         unsafe { fmi2SerializeFMUstate(a.c, state, blob.as_mut_ptr(), size) },
         OK
     );
-    let run = |fmu: &Fmu| -> Vec<u64> {
+    let run = |fmu: &Fmu2| -> Vec<u64> {
         let mut bits = Vec::new();
         for j in 2000..3000 {
             assert_eq!(fmu.do_step(j as f64 * H, H), OK, "{:?}", fmu.log.errors());

@@ -5,10 +5,10 @@
 
 #[path = "fmi_threads/mod.rs"]
 mod fmi_threads;
+#[path = "fmu_harness/mod.rs"]
+mod fmu_harness;
 #[path = "fuzz_support/mod.rs"]
 mod fuzz_support;
-#[path = "fmi_robust/support.rs"]
-mod support;
 
 #[path = "fmi_robust/bad_input.rs"]
 mod bad_input;

@@ -3,7 +3,7 @@
 //! instance. The values are the standard's valid ones for this FMU; functions of things it does
 //! not have get arguments of the right shape (an empty list, a scalar).
 
-use super::support::vr;
+use crate::fmu_harness::vr;
 use kingpin::fmi::fmi3::exports::*;
 use std::ptr;
 

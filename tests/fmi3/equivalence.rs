@@ -1,7 +1,7 @@
 //! The same scenario through FMI 2 (inputs without derivatives, i.e. held like FMI 3's) and
 //! FMI 3 gives the same outputs, in every road source and mode (issue 13: 1e-12 relative);
 //! and the error of FMI 3's hold against FMI 2's first-order hold at h = 1 ms, measured.
-use super::support::{Fmu2, Fmu3, OK, WARNING};
+use crate::fmu_harness::{Fmu2, Fmu3, OK, WARNING};
 
 const OUTPUTS: [&str; 6] = ["F", "F_total", "z_T", "der(z_T)", "road_1", "road_6"];
 
@@ -18,7 +18,7 @@ fn compare(
     axles: usize,
     steps: usize,
 ) -> f64 {
-    let a = Fmu2::initialized(integers, reals, stop);
+    let a = Fmu2::initialized("fmi2", integers, reals, stop);
     let b = Fmu3::initialized("fmi3", integers, reals, stop);
     let mut t = 0.0;
     let mut worst = 0.0f64;
@@ -28,10 +28,10 @@ fn compare(
         let h = [1e-3, 2.5e-3, 0.7e-3, 1e-2][n % 4];
         for k in 0..axles {
             let name = format!("zeta_{}", k + 1);
-            a.set(&name, road(k, t));
+            assert_eq!(a.set(&name, road(k, t)), OK);
             assert_eq!(b.set(&name, road(k, t)), OK);
         }
-        let (sa, sb) = (a.step(t, h), b.do_step(t, h));
+        let (sa, sb) = (a.do_step(t, h), b.do_step(t, h));
         assert_eq!(sa, sb, "step {n}: status FMI 2 {sa}, FMI 3 {sb}");
         assert!(sb == OK || sb == WARNING);
         t += h;
@@ -106,13 +106,13 @@ fn run_front_axle(zeta: &dyn Fn(f64) -> (f64, f64), h: f64, t_end: f64, fmi3: bo
             out.push((t + h, b.get("F")));
         }
     } else {
-        let a = Fmu2::initialized(&ints, &reals, None);
+        let a = Fmu2::initialized("fmi2", &ints, &reals, None);
         for n in 0..steps {
             let t = n as f64 * h;
             let (z, zd) = zeta(t);
-            a.set("zeta_1", z);
+            assert_eq!(a.set("zeta_1", z), OK);
             a.set_der("zeta_1", zd);
-            assert_eq!(a.step(t, h), 0);
+            assert_eq!(a.do_step(t, h), 0);
             out.push((t + h, a.get("F")));
         }
     }

@@ -21,12 +21,12 @@
 //! sized by KINGPIN_FUZZ_CALLS and KINGPIN_FUZZ_SEED.
 
 use super::state_table::{expect, functions, next_state, state_name, Expect, STATES};
-use super::support::*;
+use crate::fmu_harness::*;
 use crate::fuzz_support::fmi::*;
 use crate::fuzz_support::Rng;
 use kingpin::fmi::fmi3::exports::*;
 use kingpin::fmi::fmi3::state_machine::State;
-use kingpin::fmi::model_description::{guid, LOG_CATEGORIES};
+use kingpin::fmi::model_description::LOG_CATEGORIES;
 use std::ffi::{c_void, CStr, CString};
 use std::ptr;
 
@@ -186,8 +186,8 @@ impl Fuzzer {
         let log = Box::<Log>::default();
         let env = &*log as *const Log as *mut c_void;
         let with_logger = !self.rng.chance(0.02);
-        let logger = with_logger.then_some(record as fmi3LogMessageCallback);
-        let token = guid_token();
+        let logger = with_logger.then_some(log_message as fmi3LogMessageCallback);
+        let token = guid_c();
         let wrong = CString::new("{wrong}").unwrap();
         let name = CString::new(format!("fuzz3 {} %s#{}#", self.next_name, self.rng.below(100))).unwrap();
         self.next_name += 1;
@@ -286,7 +286,12 @@ impl Fuzzer {
             return;
         }
         self.stats.instances += 1;
-        let fmu = Fmu3 { c, log };
+        let fmu = Fmu3 {
+            c,
+            log,
+            name,
+            keep: (),
+        };
         assert_eq!(fmu.inst().state(), State::Instantiated);
         let logging = Logging::from_instantiation(with_logger, logging_on);
         self.slots.push(Slot {
@@ -460,21 +465,17 @@ impl Fuzzer {
     }
 }
 
-fn guid_token() -> CString {
-    CString::new(guid()).unwrap()
-}
-
 /// The bytes of an FMU state serialized by the FMI 2 edition of the same binary.
 fn fmi2_serialized_state() -> Vec<u8> {
     use kingpin::fmi::exports::*;
-    let a = Fmu2::initialized(&[], &[], None);
+    let a = Fmu2::initialized("fmi2", &[], &[], None);
     unsafe {
         let mut st: fmi2FMUstate = ptr::null_mut();
-        assert_eq!(fmi2GetFMUstate(a.0, &mut st), fmi2OK);
+        assert_eq!(fmi2GetFMUstate(a.c, &mut st), fmi2OK);
         let mut n = 0;
-        assert_eq!(fmi2SerializedFMUstateSize(a.0, st, &mut n), fmi2OK);
+        assert_eq!(fmi2SerializedFMUstateSize(a.c, st, &mut n), fmi2OK);
         let mut b = vec![0 as fmi2Byte; n];
-        assert_eq!(fmi2SerializeFMUstate(a.0, st, b.as_mut_ptr(), n), fmi2OK);
+        assert_eq!(fmi2SerializeFMUstate(a.c, st, b.as_mut_ptr(), n), fmi2OK);
         b.iter().map(|&x| x as u8).collect()
     }
 }

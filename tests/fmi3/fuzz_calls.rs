@@ -4,7 +4,7 @@
 //! `fuzz_fmu_state.rs`).
 
 use super::fuzz::{Fuzzer, Outcome};
-use super::support::*;
+use crate::fmu_harness::*;
 use crate::fuzz_support::fmi::*;
 use kingpin::fmi::fmi3::exports::*;
 use kingpin::fmi::fmi3::state_machine::State;

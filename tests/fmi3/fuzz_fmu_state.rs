@@ -3,7 +3,7 @@
 //! bookkeeping of what each handle holds, with what a success implies.
 
 use super::fuzz::{Fuzzer, Held, Outcome};
-use super::support::*;
+use crate::fmu_harness::*;
 use crate::fuzz_support::fmi::*;
 use kingpin::fmi::fmi3::exports::*;
 use kingpin::fmi::fmi3::state_machine::State;

@@ -9,7 +9,7 @@
 
 use super::calls::valid_call;
 use super::state_table::functions;
-use super::support::*;
+use crate::fmu_harness::*;
 use crate::fuzz_support::fmi::quiet_injected_panics;
 use kingpin::fmi::fmi3::exports::*;
 use kingpin::fmi::fmi3::state_machine::State;

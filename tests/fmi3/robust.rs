@@ -1,6 +1,6 @@
 //! Bad input, FMU state and logging against the FMI 3 edge (the FMI 2 suite, tests/fmi_robust,
 //! for the other edition; panics, threads and the fuzzer have modules of their own).
-use super::support::*;
+use crate::fmu_harness::*;
 use kingpin::fmi::fmi3::exports::*;
 use kingpin::fmi::fmi3::state_machine::State;
 use kingpin::fmi::model_description::guid;
@@ -14,14 +14,6 @@ fn instantiation_checks_its_arguments_and_logs_why() {
     let name = CString::new("x").unwrap();
     let token = CString::new(guid()).unwrap();
     let bad = CString::new("{wrong}").unwrap();
-    unsafe extern "C" fn rec(env: *mut c_void, s: i32, c: *const i8, m: *const i8) {
-        let log = &*(env as *const Log);
-        log.entries.borrow_mut().push(Entry {
-            status: s,
-            category: std::ffi::CStr::from_ptr(c).to_string_lossy().into(),
-            message: std::ffi::CStr::from_ptr(m).to_string_lossy().into(),
-        });
-    }
     let inst = |n: *const i8, t: *const i8, event: u8| unsafe {
         fmi3InstantiateCoSimulation(
             n,
@@ -34,7 +26,7 @@ fn instantiation_checks_its_arguments_and_logs_why() {
             ptr::null(),
             0,
             env,
-            Some(rec),
+            Some(log_message),
             None,
         )
     };
@@ -49,7 +41,15 @@ fn instantiation_checks_its_arguments_and_logs_why() {
     assert!(inst(name.as_ptr(), token.as_ptr(), 1).is_null());
     assert!(log.last_error().contains("eventModeUsed"));
     let me = unsafe {
-        fmi3InstantiateModelExchange(name.as_ptr(), token.as_ptr(), ptr::null(), 0, 0, env, Some(rec))
+        fmi3InstantiateModelExchange(
+            name.as_ptr(),
+            token.as_ptr(),
+            ptr::null(),
+            0,
+            0,
+            env,
+            Some(log_message),
+        )
     };
     assert!(me.is_null());
     assert!(log.last_error().contains("Co-Simulation only"));
@@ -357,15 +357,15 @@ fn fmu_state_round_trips_continue_bit_for_bit_and_fmi2_states_are_refused() {
         assert_eq!(g.get("time"), t);
     }
     // A state serialized by the FMI 2 edition carries an FMI 2 state code.
-    let a = Fmu2::initialized(&[], &[], None);
+    let a = Fmu2::initialized("fmi2", &[], &[], None);
     let mut s2: kingpin::fmi::exports::fmi2FMUstate = ptr::null_mut();
     let blob = unsafe {
         use kingpin::fmi::exports::*;
-        assert_eq!(fmi2GetFMUstate(a.0, &mut s2), fmi2OK);
+        assert_eq!(fmi2GetFMUstate(a.c, &mut s2), fmi2OK);
         let mut n = 0;
-        assert_eq!(fmi2SerializedFMUstateSize(a.0, s2, &mut n), fmi2OK);
+        assert_eq!(fmi2SerializedFMUstateSize(a.c, s2, &mut n), fmi2OK);
         let mut b = vec![0 as fmi2Byte; n];
-        assert_eq!(fmi2SerializeFMUstate(a.0, s2, b.as_mut_ptr(), n), fmi2OK);
+        assert_eq!(fmi2SerializeFMUstate(a.c, s2, b.as_mut_ptr(), n), fmi2OK);
         b.iter().map(|&x| x as u8).collect::<Vec<u8>>()
     };
     let g = Fmu3::new("c");

@@ -6,7 +6,7 @@
 //! refused by FMI 2. The byte format is shared (`src/fmi/fmu_state.rs`); its field-by-field checks
 //! are in the FMI 2 module.
 
-use super::support::*;
+use crate::fmu_harness::*;
 use kingpin::fmi::fmi3::exports::*;
 use kingpin::fmi::fmi3::state_machine::State;
 use std::ptr;
@@ -157,9 +157,9 @@ fn fmi3_states_are_refused_by_fmi2() {
     use kingpin::fmi::exports::*;
     let f = Fmu3::initialized("three", &[], &[], None);
     let blob = f.serialize(f.get_state());
-    let two = Fmu2::initialized(&[], &[], None);
+    let two = Fmu2::initialized("fmi2", &[], &[], None);
     let mut st: fmi2FMUstate = ptr::null_mut();
-    let s = unsafe { fmi2DeSerializeFMUstate(two.0, blob.as_ptr() as *const fmi2Byte, blob.len(), &mut st) };
+    let s = unsafe { fmi2DeSerializeFMUstate(two.c, blob.as_ptr() as *const fmi2Byte, blob.len(), &mut st) };
     assert_eq!(s, fmi2Error);
     assert!(st.is_null());
 }

@@ -24,7 +24,7 @@
 //! entered by this FMU; the test forces them on the instance so that their columns are checked.
 
 use super::calls::valid_call;
-use super::support::*;
+use crate::fmu_harness::*;
 use kingpin::fmi::fmi3::exports::*;
 use kingpin::fmi::fmi3::state_machine::State;
 

@@ -4,8 +4,8 @@
 //! name). The twin of `tests/fmi_robust/threads.rs`, whose source scan for global mutable state
 //! covers both editions.
 
-use super::support::*;
 use crate::fmi_threads::{different_scenarios_match, same_scenario_is_bit_identical};
+use crate::fmu_harness::*;
 use kingpin::fmi::fmi3::exports::*;
 use std::sync::Barrier;
 

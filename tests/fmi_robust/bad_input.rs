@@ -7,13 +7,13 @@
 //! Not testable from C or Rust: `nvr` larger than the arrays really are, dangling pointers and
 //! FMU states freed twice. C passes no array lengths, so the FMU can only trust `nvr`.
 
-use super::support::*;
+use crate::fmu_harness::*;
 use kingpin::fmi::exports::*;
 use kingpin::fmi::state_machine::State;
 use std::ffi::{c_char, CString};
 use std::ptr;
 
-fn assert_error_names(fmu: &Fmu, status: fmi2Status, words: &[&str]) {
+fn assert_error_names(fmu: &Fmu2, status: fmi2Status, words: &[&str]) {
     assert_eq!(status, ERROR, "expected fmi2Error; log {:?}", fmu.log.take());
     let errors = fmu.log.errors();
     assert!(
@@ -26,9 +26,9 @@ fn assert_error_names(fmu: &Fmu, status: fmi2Status, words: &[&str]) {
 /// `fmu` was initialized with (`source`, `v`) and then driven by `drive` from step 0 in steps of
 /// 1 ms, with refused calls in between: a fresh instance with only the accepted calls must
 /// continue exactly like it, bit for bit.
-fn still_usable(fmu: &Fmu, source: i32, v: f64) {
+fn still_usable(fmu: &Fmu2, source: i32, v: f64) {
     assert_eq!(fmu.state(), State::StepComplete);
-    let reference = Fmu::new("reference");
+    let reference = Fmu2::new("reference");
     reference.initialize(source, v);
     let n0 = (fmu.time() / 1e-3).round() as usize;
     drive(&reference, source, 0, n0, 1e-3);
@@ -92,7 +92,7 @@ fn null_instance_is_refused_by_every_function() {
 
 #[test]
 fn null_arrays_with_nvr_above_zero_are_refused_and_nvr_zero_with_null_is_fine() {
-    let fmu = Fmu::new("nulls");
+    let fmu = Fmu2::new("nulls");
     fmu.initialize(1, 20.0);
     let vrs = [vr("zeta_1")];
     let vals = [0.0];
@@ -271,7 +271,7 @@ fn null_arrays_with_nvr_above_zero_are_refused_and_nvr_zero_with_null_is_fine() 
 
 #[test]
 fn unknown_and_mistyped_value_references_are_named() {
-    let fmu = Fmu::new("vrs");
+    let fmu = Fmu2::new("vrs");
     fmu.initialize(1, 20.0);
     let c = fmu.c;
     let mut y = [0.0; 2];
@@ -352,7 +352,7 @@ fn unknown_and_mistyped_value_references_are_named() {
 
 #[test]
 fn variables_that_cannot_be_set_are_named() {
-    let fmu = Fmu::new("fixed");
+    let fmu = Fmu2::new("fixed");
     // Calculated parameters and outputs: never settable, in any state.
     for (name, kind) in [
         ("sigma_F", "calculatedParameter"),
@@ -452,7 +452,7 @@ fn bad_parameter_values_are_refused_by_name() {
         ("T_DEL", -3600.0, "> 0"),
         ("T_DEL", f64::NAN, "finite"),
     ];
-    let fmu = Fmu::new("params");
+    let fmu = Fmu2::new("params");
     fmu.setup_and_enter();
     let before = fmu
         .get_reals(&real_cases.iter().map(|c| c.0).collect::<Vec<_>>())
@@ -504,7 +504,7 @@ fn singular_geometry_and_empty_band_are_named_at_exit_initialization() {
         (&["L_min", "L_max"], &[3.0, 3.0], &["L_min", "L_max"]),
     ];
     for &(names, values, words) in cases {
-        let fmu = Fmu::new("geometry");
+        let fmu = Fmu2::new("geometry");
         fmu.setup_and_enter();
         let good = fmu.get_reals(names).unwrap();
         assert_eq!(fmu.set_reals(names, values), OK, "{:?}", fmu.log.errors());
@@ -540,7 +540,7 @@ const UNDAMPED: &str = "the model is unstable (poles with Re >= 0: the 1.28, 1.6
 /// calculated parameter says the same. With the suspension dampers back (tires undamped) it runs.
 #[test]
 fn an_undamped_vehicle_is_refused_at_exit_initialization() {
-    let fmu = Fmu::new("undamped");
+    let fmu = Fmu2::new("undamped");
     fmu.setup_and_enter();
     let good = fmu.get_reals(&DAMPERS).unwrap();
     assert_eq!(fmu.set_reals(&DAMPERS, &[0.0; 12]), OK, "{:?}", fmu.log.errors());
@@ -563,7 +563,7 @@ fn an_undamped_vehicle_is_refused_at_exit_initialization() {
 /// Lightly damped sets are stable and run: every c_i = 1 N.s/m (damping ratio 7.5e-6).
 #[test]
 fn a_lightly_damped_vehicle_runs() {
-    let fmu = Fmu::new("light");
+    let fmu = Fmu2::new("light");
     fmu.setup_and_enter();
     assert_eq!(fmu.set_reals(&DAMPERS, &[1.0; 12]), OK);
     assert_eq!(fmu.set_ints(&["road_source"], &[1]), OK);
@@ -573,7 +573,7 @@ fn a_lightly_damped_vehicle_runs() {
 
 #[test]
 fn step_size_and_communication_point_are_checked() {
-    let fmu = Fmu::new("steps");
+    let fmu = Fmu2::new("steps");
     fmu.initialize(1, 20.0);
     drive(&fmu, 1, 0, 10, 1e-3);
     let t = fmu.time();
@@ -614,7 +614,7 @@ fn step_size_and_communication_point_are_checked() {
 /// are not stored); a permuted batch stores each value under its own input.
 #[test]
 fn six_value_batches_are_checked_like_single_values() {
-    let fmu = Fmu::new("batch");
+    let fmu = Fmu2::new("batch");
     fmu.initialize(1, 20.0);
     drive(&fmu, 1, 0, 5, 1e-3);
     let names = ["zeta_1", "zeta_2", "zeta_3", "zeta_4", "zeta_5", "zeta_6"];
@@ -665,7 +665,7 @@ fn six_value_batches_are_checked_like_single_values() {
 
 #[test]
 fn non_finite_inputs_are_refused_by_name_and_not_stored() {
-    let fmu = Fmu::new("inputs");
+    let fmu = Fmu2::new("inputs");
     fmu.initialize(1, 20.0);
     drive(&fmu, 1, 0, 5, 1e-3);
     let before = fmu.get_reals(&["zeta_3"]).unwrap();
@@ -681,7 +681,7 @@ fn non_finite_inputs_are_refused_by_name_and_not_stored() {
     }
     assert_eq!(fmu.get_reals(&["zeta_3"]).unwrap(), before);
     // Parameters and inputs refused in setupExperiment, too.
-    let fresh = Fmu::new("setup");
+    let fresh = Fmu2::new("setup");
     unsafe {
         assert_error_names(
             &fresh,
@@ -824,14 +824,17 @@ fn odd_resource_locations_are_accepted_because_no_resources_are_needed() {
 #[test]
 fn log_text_is_passed_through_safely() {
     // '%' in names and values must reach a printf-style logger escaped; NULs cannot occur.
-    let fmu = Fmu::new("pct %s %n");
+    let fmu = Fmu2::new("pct %s %n");
     let cats = [c"logCalls".as_ptr()];
     assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, 1, 1, cats.as_ptr()) }, OK);
     let bad = CString::new("log%s%n").unwrap();
     let cats = [bad.as_ptr()];
     assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, 1, 1, cats.as_ptr()) }, ERROR);
     let log = fmu.log.take();
-    assert!(log.iter().all(|e| e.instance == "pct %s %n"), "{log:?}");
+    assert!(
+        log.iter().all(|e| e.instance.as_deref() == Some("pct %s %n")),
+        "{log:?}"
+    );
     let err = log.iter().find(|e| e.status == ERROR).expect("an error");
     assert!(
         err.message.contains("log%%s%%n"),
@@ -868,7 +871,7 @@ fn numerically_absurd_parameters_give_errors_or_finite_numbers_never_nan() {
     ];
     for &(name, x) in cases {
         for source in [1, 2] {
-            let fmu = Fmu::new("absurd");
+            let fmu = Fmu2::new("absurd");
             fmu.setup_and_enter();
             assert_eq!(fmu.set_ints(&["road_source"], &[source]), OK);
             assert_eq!(
@@ -930,13 +933,16 @@ fn a_name_that_is_not_utf8_is_kept_not_refused() {
         assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 1), ERROR);
     }
     let log = keep.take();
-    assert!(log.iter().any(|e| e.instance == "rig\u{fffd}1"), "{log:?}");
+    assert!(
+        log.iter().any(|e| e.instance.as_deref() == Some("rig\u{fffd}1")),
+        "{log:?}"
+    );
     unsafe { fmi2FreeInstance(c) };
 }
 
 #[test]
 fn a_refused_set_debug_logging_changes_nothing() {
-    let fmu = Fmu::new("logging");
+    let fmu = Fmu2::new("logging");
     let cats = [c"logCalls".as_ptr(), c"logNonsense".as_ptr()];
     assert_error_names(
         &fmu,
@@ -956,7 +962,7 @@ fn a_refused_set_debug_logging_changes_nothing() {
 
 #[test]
 fn a_step_below_the_time_resolution_is_refused() {
-    let fmu = Fmu::new("resolution");
+    let fmu = Fmu2::new("resolution");
     unsafe {
         assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 1e20, 0, 0.0), OK);
         assert_eq!(fmi2EnterInitializationMode(fmu.c), OK);
@@ -973,7 +979,7 @@ fn a_step_below_the_time_resolution_is_refused() {
     // The master's communication point counts, not the integrator's time: at FMU time 0 a
     // point of 3e-13 matches within the tolerance, and 3e-13 + 1e-300 == 3e-13 would not move
     // the time although 0 + 1e-300 would (the FMI 3 fuzzer found the integrator's time used).
-    let at_zero = Fmu::new("resolution at 0");
+    let at_zero = Fmu2::new("resolution at 0");
     at_zero.initialize(1, 20.0);
     assert_error_names(
         &at_zero,
@@ -991,7 +997,7 @@ fn a_step_below_the_time_resolution_is_refused() {
 #[test]
 fn a_partly_refused_derivative_call_keeps_instance_and_integrator_consistent() {
     let run = |bad: bool| -> (Vec<f64>, fmi2Status) {
-        let fmu = Fmu::new(if bad { "partial" } else { "whole" });
+        let fmu = Fmu2::new(if bad { "partial" } else { "whole" });
         fmu.initialize(1, 20.0);
         let vrs = [vr("zeta_1"), vr("zeta_2")];
         let ord = [1, 1];

@@ -14,7 +14,7 @@
 //! sized by KINGPIN_FUZZ_CALLS and KINGPIN_FUZZ_SEED.
 
 use super::state_table::allowed;
-use super::support::*;
+use crate::fmu_harness::*;
 use crate::fuzz_support::fmi::*;
 use crate::fuzz_support::Rng;
 use kingpin::fmi::exports::*;
@@ -69,7 +69,7 @@ const LIFECYCLE: [&str; 8] = [
 ];
 
 struct Slot {
-    fmu: Fmu,
+    fmu: Fmu2,
     /// FMU states handed out by this instance, with the state-machine state they hold.
     states: Vec<(fmi2FMUstate, State)>,
     history: History,
@@ -173,11 +173,11 @@ impl Fuzzer {
             return;
         }
         self.stats.instances += 1;
-        let fmu = Fmu {
+        let fmu = Fmu2 {
             c,
             log,
-            cb,
             name: cname,
+            keep: cb,
         };
         assert_eq!(fmu.state(), State::Instantiated);
         fmu.log.take();
@@ -652,7 +652,7 @@ impl Fuzz for Fuzzer {
         assert!((0..=3).contains(&s), "invalid status: {}", ctx());
         let name = sl.fmu.name.to_str().unwrap();
         assert!(
-            log.iter().all(|e| e.instance == name),
+            log.iter().all(|e| e.instance.as_deref() == Some(name)),
             "wrong instance name: {}",
             ctx()
         );
@@ -791,7 +791,7 @@ fn fuzz_long() {
 #[test]
 #[ignore]
 fn sanitizer_control_double_free() {
-    let fmu = Fmu::new("control");
+    let fmu = Fmu2::new("control");
     unsafe { free_twice(fmu.c, fmi2FreeInstance) };
     std::mem::forget(fmu);
 }

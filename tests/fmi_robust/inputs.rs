@@ -4,7 +4,7 @@
 //! derivatives expire), and across an FMU-state round trip. Where a road source applies an
 //! input, the applied road output `road_k` is that same input: one copy, which a set refused
 //! partway cannot split.
-use super::support::*;
+use crate::fmu_harness::*;
 use kingpin::fmi::exports::*;
 
 const INPUTS: [&str; 6] = ["zeta_1", "zeta_2", "zeta_3", "zeta_4", "zeta_5", "zeta_6"];
@@ -12,12 +12,12 @@ const A: [f64; 6] = [0.011, -0.007, 0.023, 0.002, -0.019, 0.005];
 const D: [f64; 6] = [0.4, -0.25, 0.1, 0.0, 1.5, -0.8];
 const H: f64 = 1e-3;
 
-fn set_derivatives(fmu: &Fmu, d: &[f64; 6]) -> fmi2Status {
+fn set_derivatives(fmu: &Fmu2, d: &[f64; 6]) -> fmi2Status {
     let vrs: Vec<u32> = INPUTS.iter().map(|n| vr(n)).collect();
     unsafe { fmi2SetRealInputDerivatives(fmu.c, vrs.as_ptr(), 6, [1; 6].as_ptr(), d.as_ptr()) }
 }
 
-fn inputs(fmu: &Fmu) -> Vec<f64> {
+fn inputs(fmu: &Fmu2) -> Vec<f64> {
     fmu.get_reals(&INPUTS).unwrap()
 }
 
@@ -28,7 +28,7 @@ const CASES: [(i32, i32); 4] = [(1, 1), (1, 2), (1, 3), (2, 3)];
 fn inputs_read_back_as_set_in_every_road_source_and_mode() {
     for (mode, source) in CASES {
         let case = format!("mode {mode}, road_source {source}");
-        let fmu = Fmu::new("inputs");
+        let fmu = Fmu2::new("inputs");
         fmu.setup_and_enter();
         assert_eq!(fmu.set_ints(&["mode", "road_source"], &[mode, source]), OK);
         assert_eq!(fmu.set_reals(&INPUTS, &A.map(|a| -a)), OK, "{case}");
@@ -53,7 +53,7 @@ fn inputs_read_back_as_set_in_every_road_source_and_mode() {
         assert_eq!(inputs(&fmu), held, "{case}: after a step without derivatives");
 
         // A state round trip restores the inputs with everything else.
-        let s = get_state(&fmu);
+        let s = fmu.get_state();
         assert_eq!(fmu.set_reals(&INPUTS, &[0.0; 6]), OK);
         assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, s) }, OK, "{case}");
         assert_eq!(inputs(&fmu), held, "{case}: after fmi2SetFMUstate");
@@ -68,7 +68,7 @@ fn the_applied_road_is_the_input_where_the_road_source_applies_it() {
         let applied = if source == 1 { 6 } else { 1 };
         let roads: Vec<String> = (1..=applied).map(|k| format!("road_{k}")).collect();
         let roads: Vec<&str> = roads.iter().map(String::as_str).collect();
-        let fmu = Fmu::new("applied");
+        let fmu = Fmu2::new("applied");
         fmu.initialize(source, 20.0);
         let mut t = 0.0;
         for n in 0..40 {
@@ -104,7 +104,7 @@ fn the_applied_road_is_the_input_where_the_road_source_applies_it() {
 /// same state computes (an FMU state carried over by serialization), not the F of the step.
 #[test]
 fn an_output_read_after_a_set_is_evaluated_for_the_new_inputs() {
-    let fmu = Fmu::new("nonlinear");
+    let fmu = Fmu2::new("nonlinear");
     fmu.setup_and_enter();
     assert_eq!(fmu.set_ints(&["road_source"], &[1]), OK);
     let on = [1];
@@ -124,7 +124,7 @@ fn an_output_read_after_a_set_is_evaluated_for_the_new_inputs() {
     let after_set = fmu.get_reals(&["F"]).unwrap()[0];
     assert_ne!(after_set, after_step, "the set must change F with lift-off on");
 
-    let st = get_state(&fmu);
+    let st = fmu.get_state();
     let mut n = 0usize;
     let mut blob = Vec::new();
     unsafe {
@@ -135,7 +135,7 @@ fn an_output_read_after_a_set_is_evaluated_for_the_new_inputs() {
             OK
         );
     }
-    let fresh = Fmu::new("fresh");
+    let fresh = Fmu2::new("fresh");
     fresh.setup_and_enter();
     let mut restored: fmi2FMUstate = std::ptr::null_mut();
     unsafe {

@@ -6,14 +6,14 @@
 //! The panic is injected through `Instance::panic_in`, a field the C API cannot reach: in an
 //! importer's process it is always `None` (see docs/robustness.md).
 
-use super::support::*;
+use crate::fmu_harness::*;
 use crate::fuzz_support::fmi::quiet_injected_panics;
 use kingpin::fmi::exports::*;
 use kingpin::fmi::state_machine::State;
 use std::ptr;
 
 /// Calls `func` with valid arguments on an instance in StepComplete.
-unsafe fn call(func: &str, fmu: &Fmu, st: &mut fmi2FMUstate, blob: &[u8]) -> fmi2Status {
+unsafe fn call(func: &str, fmu: &Fmu2, st: &mut fmi2FMUstate, blob: &[u8]) -> fmi2Status {
     let c = fmu.c;
     let r = [vr("F")];
     let mut y = [0.0];
@@ -79,13 +79,13 @@ fn exports() -> Vec<&'static str> {
 #[test]
 fn a_panic_in_any_export_becomes_a_logged_error_of_that_instance_only() {
     quiet_injected_panics();
-    let bystander = Fmu::new("bystander");
+    let bystander = Fmu2::new("bystander");
     bystander.initialize(2, 20.0);
-    let reference = Fmu::new("reference");
+    let reference = Fmu2::new("reference");
     reference.initialize(2, 20.0);
     let mut n0 = 0;
     for func in exports() {
-        let fmu = Fmu::new("victim");
+        let fmu = Fmu2::new("victim");
         fmu.initialize(2, 20.0);
         drive(&fmu, 2, 0, 5, 1e-3);
         let mut st = ptr::null_mut();
@@ -116,7 +116,7 @@ fn a_panic_in_any_export_becomes_a_logged_error_of_that_instance_only() {
         assert!(fmu.get_reals(&["F"]).is_ok());
         assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK, "{func}: {:?}", fmu.log.errors());
         fmu.initialize(2, 20.0);
-        let fresh = Fmu::new("fresh");
+        let fresh = Fmu2::new("fresh");
         fresh.initialize(2, 20.0);
         assert_eq!(
             drive(&fmu, 2, 0, 10, 1e-3),
@@ -138,7 +138,7 @@ fn a_panic_in_any_export_becomes_a_logged_error_of_that_instance_only() {
 #[test]
 fn a_panic_in_free_instance_does_not_unwind_into_c() {
     quiet_injected_panics();
-    let mut fmu = Fmu::new("free");
+    let mut fmu = Fmu2::new("free");
     fmu.initialize(1, 20.0);
     let mut st = ptr::null_mut();
     assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut st) }, OK);
@@ -151,7 +151,7 @@ fn a_panic_in_free_instance_does_not_unwind_into_c() {
 #[test]
 fn a_panic_after_an_fmu_state_was_taken_can_be_undone_with_set_fmu_state() {
     quiet_injected_panics();
-    let fmu = Fmu::new("undo");
+    let fmu = Fmu2::new("undo");
     fmu.initialize(1, 20.0);
     drive(&fmu, 1, 0, 30, 1e-3);
     let mut st = ptr::null_mut();

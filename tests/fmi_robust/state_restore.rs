@@ -7,7 +7,7 @@
 //! time f64 | flag u8 | len u32 | integrator f64×len | FNV-1a 64 checksum. The tests re-seal
 //! edited blobs with their own FNV-1a so that the field checks, not only the checksum, are hit.
 
-use super::support::*;
+use crate::fmu_harness::*;
 use kingpin::fmi::exports::*;
 use kingpin::fmi::state_machine::State;
 use std::ptr;
@@ -78,7 +78,7 @@ fn put_f64(b: &mut [u8], at: usize, x: f64) {
     b[at..at + 8].copy_from_slice(&x.to_le_bytes());
 }
 
-fn serialize(fmu: &Fmu, st: fmi2FMUstate) -> Vec<u8> {
+fn serialize(fmu: &Fmu2, st: fmi2FMUstate) -> Vec<u8> {
     let mut n = 0usize;
     unsafe {
         assert_eq!(fmi2SerializedFMUstateSize(fmu.c, st, &mut n), OK);
@@ -91,7 +91,7 @@ fn serialize(fmu: &Fmu, st: fmi2FMUstate) -> Vec<u8> {
     }
 }
 
-fn deserialize(fmu: &Fmu, b: &[u8]) -> Result<fmi2FMUstate, String> {
+fn deserialize(fmu: &Fmu2, b: &[u8]) -> Result<fmi2FMUstate, String> {
     let mut st: fmi2FMUstate = ptr::null_mut();
     match unsafe { fmi2DeSerializeFMUstate(fmu.c, b.as_ptr() as *const fmi2Byte, b.len(), &mut st) } {
         OK => Ok(st),
@@ -102,20 +102,20 @@ fn deserialize(fmu: &Fmu, b: &[u8]) -> Result<fmi2FMUstate, String> {
     }
 }
 
-fn set_state(fmu: &Fmu, st: fmi2FMUstate) -> fmi2Status {
+fn set_state(fmu: &Fmu2, st: fmi2FMUstate) -> fmi2Status {
     unsafe { fmi2SetFMUstate(fmu.c, st) }
 }
 
-fn free_state(fmu: &Fmu, mut st: fmi2FMUstate) {
+fn free_state(fmu: &Fmu2, mut st: fmi2FMUstate) {
     assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut st) }, OK);
 }
 
 /// An instance driven for `n` steps of road_source `source`, plus the serialized state.
-fn driven(source: i32, v: f64, n: usize) -> (Fmu, Vec<u8>) {
-    let fmu = Fmu::new("state");
+fn driven(source: i32, v: f64, n: usize) -> (Fmu2, Vec<u8>) {
+    let fmu = Fmu2::new("state");
     fmu.initialize(source, v);
     drive(&fmu, source, 0, n, H);
-    let st = get_state(&fmu);
+    let st = fmu.get_state();
     let blob = serialize(&fmu, st);
     free_state(&fmu, st);
     (fmu, blob)
@@ -124,10 +124,10 @@ fn driven(source: i32, v: f64, n: usize) -> (Fmu, Vec<u8>) {
 #[test]
 fn get_and_set_continue_bit_for_bit() {
     for source in [1, 2] {
-        let fmu = Fmu::new("getset");
+        let fmu = Fmu2::new("getset");
         fmu.initialize(source, 18.0);
         drive(&fmu, source, 0, 300, H);
-        let mut st = get_state(&fmu);
+        let mut st = fmu.get_state();
         let at_save = fmu.get_reals(&output_names()).unwrap();
         let first = drive(&fmu, source, 300, 200, H);
         for _ in 0..2 {
@@ -159,7 +159,7 @@ fn serialized_state_continues_bit_for_bit_in_another_instance() {
         let first = drive(&a, source, 400, 200, H);
         // A fresh instance with other parameters, and one already stepping with other ones.
         for other_state in [State::Instantiated, State::StepComplete] {
-            let b = Fmu::new("other");
+            let b = Fmu2::new("other");
             if other_state == State::StepComplete {
                 b.initialize(3 - source, 25.0);
                 drive(&b, 3 - source, 0, 10, H);
@@ -170,9 +170,9 @@ fn serialized_state_continues_bit_for_bit_in_another_instance() {
             assert_eq!(b.get_reals(&["v"]).unwrap(), [17.0]);
             assert_eq!(drive(&b, source, 400, 200, H), first);
             // Serializing the restored state gives the same bytes back.
-            let st2 = get_state(&b);
+            let st2 = b.get_state();
             assert_eq!(set_state(&b, st), OK);
-            let again = get_state(&b);
+            let again = b.get_state();
             assert_eq!(serialize(&b, again), blob);
             for s in [st, st2, again] {
                 free_state(&b, s);
@@ -183,10 +183,10 @@ fn serialized_state_continues_bit_for_bit_in_another_instance() {
 
 #[test]
 fn state_taken_before_initialization_restores_the_earlier_state() {
-    let fmu = Fmu::new("early");
+    let fmu = Fmu2::new("early");
     fmu.setup_and_enter();
     assert_eq!(fmu.set_reals(&["v"], &[12.0]), OK);
-    let st = get_state(&fmu);
+    let st = fmu.get_state();
     assert_eq!(fmu.set_ints(&["road_source"], &[1]), OK);
     assert_eq!(fmu.exit_init(), OK);
     drive(&fmu, 1, 0, 20, H);
@@ -195,7 +195,7 @@ fn state_taken_before_initialization_restores_the_earlier_state() {
     // Parameters may be set again, as in InitializationMode.
     assert_eq!(fmu.set_ints(&["road_source"], &[2]), OK);
     assert_eq!(fmu.exit_init(), OK, "{:?}", fmu.log.errors());
-    let reference = Fmu::new("reference");
+    let reference = Fmu2::new("reference");
     reference.initialize(2, 12.0);
     assert_eq!(drive(&fmu, 2, 0, 50, H), drive(&reference, 2, 0, 50, H));
     free_state(&fmu, st);
@@ -217,11 +217,11 @@ fn positions(b: &[u8]) -> Vec<usize> {
 #[test]
 fn truncated_and_corrupted_blobs_are_refused() {
     let (fmu, blob) = driven(2, 20.0, 50);
-    let control = Fmu::new("control");
+    let control = Fmu2::new("control");
     control.initialize(2, 20.0);
     drive(&control, 2, 0, 50, H);
     // An existing state passed in must survive a refused blob unchanged.
-    let existing = get_state(&fmu);
+    let existing = fmu.get_state();
     let at = positions(&blob);
     assert!(at.len() > 800, "{} positions of {} bytes", at.len(), blob.len());
     for &n in &at {
@@ -404,10 +404,10 @@ fn set_state_that_does_not_fit_leaves_the_instance_unchanged() {
     short.drain(l.sim..l.sim + 8);
     let short = reseal(short);
     // A state with other parameters and other inputs, so that a partial restore would show.
-    let other = Fmu::new("other");
+    let other = Fmu2::new("other");
     other.initialize(1, 31.0);
     drive(&other, 1, 0, 70, H);
-    let other_st = get_state(&other);
+    let other_st = other.get_state();
     let other_blob = serialize(&other, other_st);
     free_state(&other, other_st);
     let ol = layout(&other_blob);
@@ -418,7 +418,7 @@ fn set_state_that_does_not_fit_leaves_the_instance_unchanged() {
     let other_short = reseal(other_short);
 
     drive(&fmu, 1, 10, 40, H);
-    let control = Fmu::new("control");
+    let control = Fmu2::new("control");
     control.initialize(1, 20.0);
     drive(&control, 1, 0, 50, H);
     for bad in [short, other_short] {
@@ -447,11 +447,11 @@ fn set_state_that_does_not_fit_leaves_the_instance_unchanged() {
 /// (another instance's state, a freed one, garbage) is refused without being dereferenced.
 #[test]
 fn foreign_state_pointers_are_refused() {
-    let a = Fmu::new("a");
-    let b = Fmu::new("b");
+    let a = Fmu2::new("a");
+    let b = Fmu2::new("b");
     a.initialize(1, 20.0);
     b.initialize(1, 20.0);
-    let sa = get_state(&a);
+    let sa = a.get_state();
     let mut junk = [0u64; 8];
     let junk_ptr = junk.as_mut_ptr() as fmi2FMUstate;
     for p in [sa, junk_ptr, 8 as fmi2FMUstate, usize::MAX as fmi2FMUstate] {

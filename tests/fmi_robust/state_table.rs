@@ -12,7 +12,7 @@
 //! internal failure; the test forces these states on the instance so that their rows are
 //! checked too.
 
-use super::support::*;
+use crate::fmu_harness::*;
 use kingpin::fmi::exports::*;
 use kingpin::fmi::state_machine::State;
 use std::ptr;
@@ -98,14 +98,14 @@ pub fn allowed(func: &str, s: State) -> bool {
 
 /// An instance in a given state, with an FMU state of its own and a serialized state.
 struct Fixture {
-    fmu: Fmu,
+    fmu: Fmu2,
     handle: fmi2FMUstate,
     /// The state-machine state `handle` was taken in.
     handle_state: State,
     blob: Vec<u8>,
 }
 
-fn serialized(fmu: &Fmu, st: fmi2FMUstate) -> Vec<u8> {
+fn serialized(fmu: &Fmu2, st: fmi2FMUstate) -> Vec<u8> {
     let mut n = 0usize;
     unsafe {
         assert_eq!(fmi2SerializedFMUstateSize(fmu.c, st, &mut n), OK);
@@ -120,7 +120,7 @@ fn serialized(fmu: &Fmu, st: fmi2FMUstate) -> Vec<u8> {
 
 /// Reaches `target` through the API where the API can, otherwise forces it from StepComplete.
 fn fixture(target: State) -> Fixture {
-    let fmu = Fmu::new("table");
+    let fmu = Fmu2::new("table");
     match target {
         State::Instantiated => {}
         State::InitializationMode => fmu.setup_and_enter(),
@@ -129,7 +129,7 @@ fn fixture(target: State) -> Fixture {
             drive(&fmu, 2, 0, 3, 1e-3);
         }
     }
-    let handle = get_state(&fmu);
+    let handle = fmu.get_state();
     let handle_state = fmu.state();
     let blob = serialized(&fmu, handle);
     match target {
@@ -432,7 +432,7 @@ fn version_and_platform_need_no_instance() {
 /// The instance stays usable after a refused call: the ordinary sequence still works.
 #[test]
 fn refused_calls_do_not_spoil_the_instance() {
-    let fmu = Fmu::new("refused");
+    let fmu = Fmu2::new("refused");
     unsafe {
         assert_eq!(fmi2DoStep(fmu.c, 0.0, 1e-3, 1), ERROR);
         assert_eq!(fmi2ExitInitializationMode(fmu.c), ERROR);
@@ -446,7 +446,7 @@ fn refused_calls_do_not_spoil_the_instance() {
         assert_eq!(fmi2EnterInitializationMode(fmu.c), ERROR);
         assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0), ERROR);
     }
-    let reference = Fmu::new("reference");
+    let reference = Fmu2::new("reference");
     reference.initialize(1, 20.0);
     assert_eq!(drive(&fmu, 1, 0, 50, 1e-3), drive(&reference, 1, 0, 50, 1e-3));
     assert_eq!(unsafe { fmi2Terminate(fmu.c) }, OK);

@@ -1,8 +1,8 @@
 //! Instances are independent: 8 threads, each with its own instance, run at the same time and
 //! give bit-identical results to serial runs; the source has no global mutable state.
 
-use super::support::*;
 use crate::fmi_threads::{different_scenarios_match, same_scenario_is_bit_identical};
+use crate::fmu_harness::*;
 use kingpin::fmi::exports::*;
 use std::sync::Barrier;
 
@@ -11,7 +11,7 @@ const STEPS: usize = 1500;
 /// One scenario: parameters, initialization, a road drive, an FMU state round trip and the
 /// calculated parameters; returns the bits of everything it read.
 fn scenario(source: i32, v: f64, barrier: Option<&Barrier>) -> Vec<u64> {
-    let fmu = Fmu::new(&format!("thread v={v}"));
+    let fmu = Fmu2::new(&format!("thread v={v}"));
     if let Some(b) = barrier {
         b.wait(); // all threads initialize and step at the same moment
     }
@@ -30,7 +30,10 @@ fn scenario(source: i32, v: f64, barrier: Option<&Barrier>) -> Vec<u64> {
     assert_eq!(fmu.do_step(-1.0, 1e-3), ERROR);
     let log = fmu.log.take();
     assert!(
-        !log.is_empty() && log.iter().all(|e| e.instance == format!("thread v={v}")),
+        !log.is_empty()
+            && log
+                .iter()
+                .all(|e| e.instance.as_deref() == Some(format!("thread v={v}").as_str())),
         "{log:?}"
     );
     bits
