@@ -10,21 +10,16 @@
 //!
 //! Re-record (only when a change of the numbers is intended and explained in the commit):
 //! `KINGPIN_GOLDEN_WRITE=1 cargo test --profile ci-test --test fmi_golden`.
+#[path = "fmu_harness/mod.rs"]
+mod fmu_harness;
+
+use fmu_harness::vr;
 use kingpin::fmi::exports::*;
 use kingpin::fmi::model_description;
-use kingpin::fmi::variables;
 use std::ffi::CString;
 use std::fmt::Write as _;
 
 const FILE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/fmi2_golden.txt");
-
-fn vr(name: &str) -> u32 {
-    variables::table()
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
-}
 
 const RECORDED: [&str; 7] = ["F", "F_total", "z_T", "der(z_T)", "road_1", "road_6", "u_11"];
 
