@@ -1,5 +1,5 @@
 //! State-machine fuzzer of the FMI 3.0 edge, the twin of the FMI 2 one
-//! (`tests/fmi_robust/fuzz.rs`): random sequences of all 70 functions that take an instance
+//! (`tests/fmi2/fuzz.rs`): random sequences of all 70 functions that take an instance
 //! (`fuzz_calls.rs`, `fuzz_fmu_state.rs`), with random arguments (valid, wrong, NULL, NaN/Inf, unknown value
 //! references, wrong nValues, mutated serialized states and FMI 2 ones, other instances' and junk
 //! FMU-state pointers), instantiation (also refused, and of the other interface types) and

@@ -2,7 +2,7 @@
 //! with the function's name, never unwinds into C (Rust aborts the process when an `extern "C"`
 //! function unwinds, so a missing guard would kill this test binary), moves that instance to
 //! Terminated as every fmi3Error does (§2.3.1) and leaves other instances alone; fmi3SetFMUState
-//! or fmi3Reset continue bit for bit. The twin of `tests/fmi_robust/panic.rs`.
+//! or fmi3Reset continue bit for bit. The twin of `tests/fmi2/panic.rs`.
 //!
 //! The panic is injected through `Instance::panic_in`, which the C API cannot reach (see
 //! docs/robustness.md).

@@ -1,4 +1,4 @@
-//! Bad input, FMU state and logging against the FMI 3 edge (the FMI 2 suite, tests/fmi_robust,
+//! Bad input, FMU state and logging against the FMI 3 edge (the FMI 2 suite, tests/fmi2,
 //! for the other edition; panics, threads and the fuzzer have modules of their own).
 use crate::fmu_harness::*;
 use kingpin::fmi::fmi3::exports::*;

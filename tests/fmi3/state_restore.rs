@@ -1,4 +1,4 @@
-//! FMU state through the FMI 3 functions, the twin of `tests/fmi_robust/state_restore.rs`:
+//! FMU state through the FMI 3 functions, the twin of `tests/fmi2/state_restore.rs`:
 //! truncated and corrupted serialized states are refused and change nothing (*FMUState stays as
 //! it was, a state handed out keeps its content, the intact bytes still continue bit for bit);
 //! pointers the instance did not hand out are refused without being dereferenced; a state taken

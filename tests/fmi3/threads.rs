@@ -1,7 +1,7 @@
 //! FMI 3 instances are independent: 8 threads, each with its own instance, start together at a
 //! barrier and give bit-identical results to serial runs, also through an FMU-state round trip;
 //! each instance's errors reach its own instanceEnvironment (FMI 3's logger has no instance
-//! name). The twin of `tests/fmi_robust/threads.rs`, whose source scan for global mutable state
+//! name). The twin of `tests/fmi2/threads.rs`, whose source scan for global mutable state
 //! covers both editions.
 
 use crate::fmi_threads::{different_scenarios_match, same_scenario_is_bit_identical};

@@ -1,4 +1,4 @@
-//! The thread checks of both FMI editions (`tests/fmi_robust/threads.rs`,
+//! The thread checks of both FMI editions (`tests/fmi2/threads.rs`,
 //! `tests/fmi3/threads.rs`): an edition's scenario on 8 threads that start together at a
 //! barrier, against serial runs of the same scenario.
 use std::sync::{Arc, Barrier};

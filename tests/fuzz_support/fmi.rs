@@ -1,4 +1,4 @@
-//! The edition-neutral parts of the FMI state-machine fuzzers (`tests/fmi_robust/fuzz.rs` for
+//! The edition-neutral parts of the FMI state-machine fuzzers (`tests/fmi2/fuzz.rs` for
 //! FMI 2, `tests/fmi3/fuzz.rs` for FMI 3). Both editions are one binary over one variable table
 //! and one serialized-state format, so the random arguments, the FMU-state handles and blobs,
 //! the coverage counters, the call history shown by a failing check, the hang watchdog and the

@@ -10,17 +10,17 @@ mod fmu_harness;
 #[path = "fuzz_support/mod.rs"]
 mod fuzz_support;
 
-#[path = "fmi_robust/bad_input.rs"]
+#[path = "fmi2/bad_input.rs"]
 mod bad_input;
-#[path = "fmi_robust/fuzz.rs"]
+#[path = "fmi2/fuzz.rs"]
 mod fuzz;
-#[path = "fmi_robust/inputs.rs"]
+#[path = "fmi2/inputs.rs"]
 mod inputs;
-#[path = "fmi_robust/panic.rs"]
+#[path = "fmi2/panic.rs"]
 mod panic;
-#[path = "fmi_robust/state_restore.rs"]
+#[path = "fmi2/state_restore.rs"]
 mod state_restore;
-#[path = "fmi_robust/state_table.rs"]
+#[path = "fmi2/state_table.rs"]
 mod state_table;
-#[path = "fmi_robust/threads.rs"]
+#[path = "fmi2/threads.rs"]
 mod threads;
