@@ -3,6 +3,8 @@
 //! What each part shows, and the long runs under AddressSanitizer and valgrind, are described
 //! in docs/robustness.md.
 
+#[path = "close_support/mod.rs"]
+mod close_support;
 #[path = "fmi_threads/mod.rs"]
 mod fmi_threads;
 #[path = "fmu_harness/mod.rs"]

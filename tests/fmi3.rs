@@ -2,6 +2,8 @@
 //! state machine of the standard, equality with FMI 2 in every road source and mode, the error
 //! of FMI 3's held inputs, bad input, FMU state, panics and threads.
 
+#[path = "close_support/mod.rs"]
+mod close_support;
 #[path = "fmi_threads/mod.rs"]
 mod fmi_threads;
 #[path = "fmu_harness/mod.rs"]

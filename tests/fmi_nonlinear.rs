@@ -4,9 +4,12 @@
 //! the FMU state (docs/fmu.md, docs/nonlinear.md).
 #![allow(non_snake_case)]
 
+#[path = "close_support/mod.rs"]
+mod close_support;
 #[path = "fmu_harness/mod.rs"]
 mod fmu_harness;
 
+use close_support::{assert_close, assert_close_abs};
 use fmu_harness::{vr, Fmu2, ERROR, OK};
 use kingpin::fmi::exports::*;
 use kingpin::model::{Model, Nonlinear, Params, F_INDEX, NZETA};
@@ -196,10 +199,7 @@ fn defaults_give_the_linear_tire_forces_and_no_bump_stop() {
     let weight = p.g * (p.m_S + p.m_T + p.m_axle().iter().sum::<f64>());
     let N = reals(&fmu, &names("N_"));
     let total: f64 = N.iter().sum();
-    assert!(
-        (total - weight).abs() <= 1e-9 * weight,
-        "sum N0 = {total}, weight {weight}"
-    );
+    assert_close("sum N0 against the weight", total, weight, 1e-9, 0.0);
     let zeta: Vec<u32> = (1..=6).map(|k| vr(&format!("zeta_{k}"))).collect();
     let (k1, c1) = (p.k_tire(), p.c_tire());
     for j in 0..2000 {
@@ -213,11 +213,15 @@ fn defaults_give_the_linear_tire_forces_and_no_bump_stop() {
         let dz = reals(&fmu, &dz);
         for i in 0..NZETA {
             let want = N[i] + k1[i] * u1[i] - c1[i] * dz[i];
-            assert!(
-                (N_now[i] - want).abs() <= 1e-9 * N[i],
-                "t = {t}: N_{} = {} but N0 + k u1 + c du1 = {want}",
-                i + 1,
-                N_now[i]
+            assert_close_abs(
+                format_args!(
+                    "t = {t}: N_{} = {} but N0 + k u1 + c du1 = {want}",
+                    i + 1,
+                    N_now[i]
+                ),
+                N_now[i],
+                want,
+                1e-9 * N[i],
             );
         }
         assert!(reals(&fmu, &names("B_")).iter().all(|&b| b == 0.0));

@@ -1,5 +1,6 @@
 //! The `kingpin` command line: output formats, defaults and error reporting.
 use crate::cli_support;
+use crate::close_support::{assert_close, assert_close_abs};
 use cli_support::kingpin;
 
 #[test]
@@ -10,7 +11,7 @@ fn frequencies_csv() {
     assert_eq!(lines[0], "mode,f_hz");
     assert_eq!(lines.len(), 10);
     let f1: f64 = lines[1].split(',').nth(1).unwrap().parse().unwrap();
-    assert!((f1 - 1.28).abs() < 0.005);
+    assert_close_abs("first natural frequency [Hz]", f1, 1.28, 0.005);
 }
 
 #[test]
@@ -34,11 +35,9 @@ fn analyze_defaults_to_the_papers_roads_and_speeds() {
         let [sigma, three, stat, max, min] = x[..] else {
             panic!()
         };
-        assert!(
-            (three - 3.0 * sigma).abs() < 1e-5
-                && (max - stat - three).abs() < 1e-5
-                && (stat - min - three).abs() < 1e-5
-        );
+        assert_close_abs("3 sigma_F", three, 3.0 * sigma, 1e-5);
+        assert_close_abs("F_max - F_stat", max - stat, three, 1e-5);
+        assert_close_abs("F_stat - F_min", stat - min, three, 1e-5);
     }
 }
 
@@ -67,7 +66,12 @@ fn spectra_csv_has_the_figure_series() {
     assert_eq!(lines[0], "omega,S_df,H_F_abs,S_F");
     assert_eq!(lines.len(), 20002);
     let last: Vec<f64> = lines[20001].split(',').map(|s| s.parse().unwrap()).collect();
-    assert!((last[0] - 2.0 * std::f64::consts::PI * 20.0).abs() < 1e-6);
+    assert_close_abs(
+        "last omega = 2π 20 Hz",
+        last[0],
+        2.0 * std::f64::consts::PI * 20.0,
+        1e-6,
+    );
 }
 
 #[test]
@@ -122,7 +126,7 @@ fn extremes_csv_and_duration_errors() {
         .unwrap()
         .parse()
         .unwrap();
-    assert!((row[1] - sigma).abs() < 1e-6 * sigma);
+    assert_close("sigma_F", row[1], sigma, 1e-6, 0.0);
     assert!(row[7] > 4.0 * sigma && row[8] > row[7], "{row:?}");
     for (d, needle) in [
         ("0", "--duration"),

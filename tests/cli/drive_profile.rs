@@ -2,6 +2,7 @@
 //! distance behind axle 1, the run starts at rest, std(F) on 20 km of class C equals the
 //! spectral σ_F of the same PSD, bad input exits 2 with nothing written.
 use crate::cli_support;
+use crate::close_support::assert_close_abs;
 use crate::road_support;
 use cli_support::kingpin;
 use kingpin::model::Preset;
@@ -91,11 +92,15 @@ fn axles_see_the_footprint_mean_of_a_sine_delayed_by_their_offsets() {
                 let want =
                     ramp * (amp * gain * ((om * x).sin() - (om * x_s).sin()) + (grade - removed) * (x - x_s));
                 // Linear interpolation of the sampled sine: error ≤ A (Ω dx)²/8 ≈ 5.5e-7 m.
-                assert!(
-                    (r[1 + k] - want).abs() < 6e-7,
-                    "keep_trend {keep_trend}: t {t} axle {}: {} vs {want}",
-                    k + 1,
-                    r[1 + k]
+                assert_close_abs(
+                    format_args!(
+                        "keep_trend {keep_trend}: t {t} axle {}: {} vs {want}",
+                        k + 1,
+                        r[1 + k]
+                    ),
+                    r[1 + k],
+                    want,
+                    6e-7,
                 );
             }
             assert_eq!(r[8], r[7] + rows[0][8], "F_total = F_stat + F");
@@ -138,11 +143,11 @@ fn f_against_the_fine_run(profile: &std::path::Path, dts: &[f64]) -> Vec<(f64, f
             let mut worst = 0.0f64;
             for r in &rows {
                 let j = (r[0] / fine).round() as usize;
-                assert!(
-                    (reference[j][0] - r[0]).abs() < 1e-9,
-                    "t {} against {}",
+                assert_close_abs(
+                    format_args!("t {} against {}", r[0], reference[j][0]),
+                    reference[j][0],
                     r[0],
-                    reference[j][0]
+                    1e-9,
                 );
                 worst = worst.max((r[7] - reference[j][7]).abs());
             }
@@ -237,25 +242,30 @@ fn a_grade_does_not_change_the_drive() {
     assert_eq!(flat.len(), sloped.len());
     let (s0, s1) = (std(&flat), std(&sloped));
     eprintln!("std(F): flat {s0}, 3 % grade {s1}");
-    assert!(
-        (s1 / s0 - 1.0).abs() < 0.01,
-        "std(F) {s1} with the grade, {s0} without"
+    assert_close_abs(
+        format_args!("std(F) {s1} with the grade, {s0} without"),
+        s1 / s0,
+        1.0,
+        0.01,
     );
     for c in 1..8 {
         let (p0, p1) = (peak(&flat, c), peak(&sloped, c));
-        assert!(
-            (p1 / p0 - 1.0).abs() < 0.01,
-            "column {c}: peak {p1} with the grade, {p0} without"
+        assert_close_abs(
+            format_args!("column {c}: peak {p1} with the grade, {p0} without"),
+            p1 / p0,
+            1.0,
+            0.01,
         );
     }
     // As measured: the axles climb the grade, 3 % of the distance from x_s (± the roughness).
     let kept = run("kept", &graded, &["--keep-trend"]);
     let last = kept.last().unwrap();
     let climbed = grade * 20.0 * last[0];
-    assert!(
-        (last[1] - climbed).abs() < 0.05 * climbed,
-        "zeta_1 = {} at the end, climbed {climbed}",
-        last[1]
+    assert_close_abs(
+        format_args!("zeta_1 = {} at the end, climbed {climbed}", last[1]),
+        last[1],
+        climbed,
+        0.05 * climbed,
     );
 }
 
@@ -356,11 +366,13 @@ fn std_f_on_20_km_of_class_c_equals_the_spectral_sigma_f() {
         .parse()
         .unwrap();
     eprintln!("std(F) = {std}, spectral sigma_F = {sigma}");
-    assert!(
-        (std / sigma - 1.0).abs() < 0.03,
-        "std(F) = {std}, spectral sigma_F = {sigma}"
+    assert_close_abs(
+        format_args!("std(F) = {std}, spectral sigma_F = {sigma}"),
+        std / sigma,
+        1.0,
+        0.03,
     );
-    assert!(mean.abs() < 0.05 * sigma, "mean {mean}");
+    assert_close_abs(format_args!("mean {mean}"), mean, 0.0, 0.05 * sigma);
 }
 
 #[test]
@@ -454,9 +466,11 @@ fn rpc3_drive_holds_the_csv_channels() {
         for (j, r) in rows.iter().enumerate() {
             assert_eq!(f[j], r[1 + c] as f32 as f64, "{name} row {j}");
             // 16-bit integers, SCALE = peak/32752 (INT_FULL_SCALE): within half a step.
-            assert!(
-                (s.values[j] - r[1 + c]).abs() <= 0.5 * peak / 32752.0 * 1.000001,
-                "{name} row {j}"
+            assert_close_abs(
+                format_args!("{name} row {j}"),
+                s.values[j],
+                r[1 + c],
+                0.5 * peak / 32752.0 * 1.000001,
             );
         }
     }

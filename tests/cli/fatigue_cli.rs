@@ -1,6 +1,7 @@
 //! `kingpin rainflow` and `kingpin fatigue`: the CLI gives the library's cycles and DEL exactly,
 //! reads RPC III as it reads CSV, and refuses bad input with exit status 2 naming the flag.
 use crate::cli_support;
+use crate::close_support::assert_close_abs;
 use crate::road_support;
 use cli_support::kingpin;
 use kingpin::fatigue::spectral::{fatigue_table, FatigueOptions};
@@ -217,10 +218,20 @@ fn fatigue_takes_psd_and_profile_roads() {
     let e = run(&["extremes", "--profile", p, "--speeds", "20", "--csv"]);
     let sigma: f64 = a[0][2].parse().unwrap();
     let (nu_p_f, nu_p_e): (f64, f64) = (f[0][5].parse().unwrap(), e[0][4].parse().unwrap());
-    assert!((nu_p_f / nu_p_e - 1.0).abs() < 1e-6, "nu_p {nu_p_f} vs {nu_p_e}");
+    assert_close_abs(
+        format_args!("nu_p {nu_p_f} vs {nu_p_e}"),
+        nu_p_f / nu_p_e,
+        1.0,
+        1e-6,
+    );
     let del_nb: f64 = f[0][6].parse().unwrap();
     let nu_0: f64 = e[0][3].parse().unwrap(); // 6 decimals
     let want = 2.0 * 2f64.sqrt() * sigma * (nu_0 * 3600.0 / 1e6).sqrt();
-    assert!((del_nb / want - 1.0).abs() < 1e-6, "DEL_nb {del_nb} vs {want}");
+    assert_close_abs(
+        format_args!("DEL_nb {del_nb} vs {want}"),
+        del_nb / want,
+        1.0,
+        1e-6,
+    );
     assert!(f[0][0].starts_with("profile("), "{:?}", f[0][0]);
 }

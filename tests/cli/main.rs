@@ -8,6 +8,8 @@
 
 #[path = "../cli_support/mod.rs"]
 mod cli_support;
+#[path = "../close_support/mod.rs"]
+mod close_support;
 #[path = "../road_support/mod.rs"]
 mod road_support;
 

@@ -2,6 +2,7 @@
 //! fatigue`, the rig hours are the life damage over the rig segment's damage rate, and bad files
 //! are refused by name with exit status 2.
 use crate::cli_support;
+use crate::close_support::assert_close_abs;
 use crate::road_support;
 use cli_support::kingpin;
 use std::path::PathBuf;
@@ -109,19 +110,29 @@ fn damage_adds_over_segments_and_the_rig_hours_follow() {
     let total: f64 = sums.iter().sum();
     for (row, s) in rows.iter().zip(&sums) {
         let share: f64 = row[6].parse().unwrap();
-        assert!((share - s / total).abs() < 1e-12, "{share} vs {}", s / total);
+        assert_close_abs(format_args!("{share} vs {}", s / total), share, s / total, 1e-12);
     }
     let shares: f64 = rows.iter().map(|r| r[6].parse::<f64>().unwrap()).sum();
-    assert!((shares - 1.0).abs() < 1e-12);
+    assert_close_abs("sum of the damage shares", shares, 1.0, 1e-12);
     let text = std::fs::read_to_string(&summary).unwrap();
     let s = &csv_rows(&text, "life_km,DEL_life,rig_segment,rig_hours")[0];
     let del_life: f64 = s[1].parse().unwrap();
-    assert!((del_life / (total / n_ref).powf(1.0 / k) - 1.0).abs() < 1e-12);
+    assert_close_abs(
+        "DEL_life against (Σ n ΔF^k / N_ref)^(1/k)",
+        del_life / (total / n_ref).powf(1.0 / k),
+        1.0,
+        1e-12,
+    );
     assert_eq!(s[2], "2");
     let rig_hours: f64 = s[3].parse().unwrap();
     let h2 = 0.2 * 1e6 / (3.6 * 20.0);
     let want = total / (1.2f64.powf(k) * sums[1] / h2);
-    assert!((rig_hours / want - 1.0).abs() < 1e-12, "{rig_hours} vs {want}");
+    assert_close_abs(
+        format_args!("{rig_hours} vs {want}"),
+        rig_hours / want,
+        1.0,
+        1e-12,
+    );
     assert!(
         err.contains("DEL_life") && err.contains("h give the life damage"),
         "{err}"
@@ -311,10 +322,14 @@ fn time_domain_column_is_realize_then_rainflow_and_adds_over_segments() {
         let expected = rainflow_del_over(&file, seconds, num(row, 4), 5.0);
         let got = num(row, 7);
         // realize writes 10 significant digits: ranges to ~1e-10, the DEL to ~1e-9.
-        assert!(
-            (got / expected - 1.0).abs() < 1e-8,
-            "segment {}: mission {got} against realize + rainflow {expected}",
-            n + 1
+        assert_close_abs(
+            format_args!(
+                "segment {}: mission {got} against realize + rainflow {expected}",
+                n + 1
+            ),
+            got / expected,
+            1.0,
+            1e-8,
         );
         // Dirlik within a few percent of rainflow (Dirlik 1985; the ±5 % of the fatigue tests).
         let ratio = num(row, 5) / got;
@@ -329,7 +344,7 @@ fn time_domain_column_is_realize_then_rainflow_and_adds_over_segments() {
     let sums: Vec<f64> = rows.iter().map(|r| 1e6 * num(r, 7).powf(k)).collect();
     let life: f64 = sums.iter().sum();
     for (r, s) in rows.iter().zip(&sums) {
-        assert!((num(r, 8) - s / life).abs() < 1e-12);
+        assert_close_abs("damage share", num(r, 8), s / life, 1e-12);
     }
     let text = std::fs::read_to_string(&summary).unwrap();
     let srow = &csv_rows(
@@ -337,14 +352,20 @@ fn time_domain_column_is_realize_then_rainflow_and_adds_over_segments() {
         "life_km,DEL_life,rig_segment,rig_hours,DEL_life_rainflow,rig_hours_rainflow",
     )[0];
     let del_life: f64 = srow[4].parse().unwrap();
-    assert!(((1e6 * del_life.powf(k)) / life - 1.0).abs() < 1e-12);
+    assert_close_abs(
+        "DEL_life^k N_ref against the life damage",
+        (1e6 * del_life.powf(k)) / life,
+        1.0,
+        1e-12,
+    );
     // The rig replays segment 2 scaled by 1.1: hours = life damage / its damage rate.
     let rate = 1.1f64.powf(k) * sums[1] / num(&rows[1], 4);
     let rig: f64 = srow[5].parse().unwrap();
-    assert!(
-        (rig / (life / rate) - 1.0).abs() < 1e-12,
-        "{rig} against {}",
-        life / rate
+    assert_close_abs(
+        format_args!("{rig} against {}", life / rate),
+        rig / (life / rate),
+        1.0,
+        1e-12,
     );
 }
 
@@ -429,16 +450,20 @@ fn time_domain_of_a_profile_segment_is_its_drive_in_the_dirlik_band() {
         assert_eq!(code, 0, "{err}");
         let rows = std::fs::read_to_string(&drive).unwrap().lines().count() - 1;
         let seconds: f64 = row[9].parse().unwrap();
-        assert!(
-            (seconds - rows as f64 * 0.001).abs() < 1e-9,
-            "{seconds} s against {rows} rows"
+        assert_close_abs(
+            format_args!("{seconds} s against {rows} rows"),
+            seconds,
+            rows as f64 * 0.001,
+            1e-9,
         );
         let expected = rainflow_del_over(&drive, seconds, 500.0, 3.0);
         let got: f64 = row[7].parse().unwrap();
         // The same filter to rounding, then every value in full precision.
-        assert!(
-            (got / expected - 1.0).abs() < 1e-9,
-            "f_max {f_max}: {got} against {expected}"
+        assert_close_abs(
+            format_args!("f_max {f_max}: {got} against {expected}"),
+            got / expected,
+            1.0,
+            1e-9,
         );
     }
 }
@@ -502,9 +527,11 @@ fn dirlik_agrees_with_rainflow_on_a_profile_segment_at_any_f_max() {
         let (rig, rig_rf): (f64, f64) = (s[3].parse().unwrap(), s[5].parse().unwrap());
         eprintln!("f_max {f_max:?}: rig hours {rig}, from rainflow {rig_rf}");
         // Both segments' Dirlik/rainflow ratios nearly cancel in the rig hours.
-        assert!(
-            (rig / rig_rf - 1.0).abs() < 0.1,
-            "f_max {f_max:?}: rig hours {rig} against {rig_rf}"
+        assert_close_abs(
+            format_args!("f_max {f_max:?}: rig hours {rig} against {rig_rf}"),
+            rig / rig_rf,
+            1.0,
+            0.1,
         );
     }
 }

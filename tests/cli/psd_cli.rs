@@ -3,6 +3,7 @@
 //! √S_d0); errors name the flag. And the fitted line of a profile (`--use-fit`) is the same
 //! road as `--psd` with the fitted S_d0, w printed by `kingpin road --csv`.
 use crate::cli_support;
+use crate::close_support::assert_close_abs;
 use crate::road_support;
 use cli_support::kingpin;
 use road_support::{synthesize, tmp, write_profile};
@@ -115,7 +116,7 @@ fn psd_scales_and_bends_as_eq_63() {
     };
     // σ_F ∝ √S_d0 for a fixed w.
     let (s1, s4) = (sigma("1e-5,2.5"), sigma("4e-5,2.5"));
-    assert!((s4 / s1 - 2.0).abs() < 1e-12, "{s1} {s4}");
+    assert_close_abs(format_args!("{s1} {s4}"), s4 / s1, 2.0, 1e-12);
     // A steeper road with the same S_d0 at 1 rad/m has more long waves: more body motion.
     assert!(sigma("16e-6,3") > sigma("16e-6,2"));
 }

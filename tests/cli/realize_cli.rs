@@ -3,6 +3,7 @@
 #![allow(non_snake_case)]
 
 use crate::cli_support;
+use crate::close_support::assert_close_abs;
 use cli_support::kingpin;
 use kingpin::model::Params;
 use kingpin::realize::{GeneratedRoad, RealizeOptions};
@@ -55,7 +56,7 @@ fn drive_file_is_the_libraries_realization_with_the_spectral_sigma() {
     // Default: one period of 51.25 s at 1 ms, rows t_j = j·dt < 51.25 s.
     assert_eq!(rows.len(), 51250);
     for (j, r) in rows.iter().enumerate() {
-        assert!((r[0] - j as f64 * 1e-3).abs() < 1e-9, "row {j}: t = {}", r[0]);
+        assert_close_abs(format_args!("row {j}: t = {}", r[0]), r[0], j as f64 * 1e-3, 1e-9);
     }
     // F_total − F is the static load that `kingpin analyze` prints; σ of F is its σ_F.
     let (code, table, _) = kingpin(&["analyze", "--road", "C", "--speeds", "20", "--csv"]);
@@ -70,11 +71,16 @@ fn drive_file_is_the_libraries_realization_with_the_spectral_sigma() {
         .collect();
     let (sigma_F, F_stat) = (cols[1], cols[3]);
     for r in &rows {
-        assert!((r[3] - r[2] - F_stat).abs() < 1e-4 * F_stat, "{r:?}");
+        assert_close_abs(format_args!("{r:?}"), r[3] - r[2], F_stat, 1e-4 * F_stat);
     }
     let sigma = rms(rows.iter().map(|r| r[2]));
     println!("drive file sigma_F = {sigma:.2} N, spectral sigma_F = {sigma_F:.2} N");
-    assert!((sigma / sigma_F - 1.0).abs() < 0.01);
+    assert_close_abs(
+        "sigma of F against the spectral sigma_F",
+        sigma / sigma_F,
+        1.0,
+        0.01,
+    );
     // ζ_1 is the library's generated road of the same seed (to the 10 digits of the file).
     let p = Params {
         road: IsoClass::from_letter("C").unwrap().road(),
@@ -91,10 +97,11 @@ fn drive_file_is_the_libraries_realization_with_the_spectral_sigma() {
     .unwrap();
     let sigma_z = rms(rows.iter().map(|r| r[1]));
     for r in rows.iter().step_by(997) {
-        assert!(
-            (road.sample(0, r[0]).0 - r[1]).abs() < 1e-8 * sigma_z,
-            "t = {}",
-            r[0]
+        assert_close_abs(
+            format_args!("t = {}", r[0]),
+            road.sample(0, r[0]).0,
+            r[1],
+            1e-8 * sigma_z,
         );
     }
 }
@@ -122,7 +129,12 @@ fn a_duration_beyond_the_period_refines_df_so_the_load_does_not_repeat() {
     );
     // ...and the whole file is one period of the refined spacing, with the spectral σ.
     let sigma_one = rms(one.iter().map(|r| r[2]));
-    assert!((sigma / sigma_one - 1.0).abs() < 0.01, "{sigma} vs {sigma_one}");
+    assert_close_abs(
+        format_args!("{sigma} vs {sigma_one}"),
+        sigma / sigma_one,
+        1.0,
+        0.01,
+    );
 }
 
 #[test]
@@ -296,7 +308,7 @@ fn rpc3_output_by_extension_or_format_flag() {
             } else {
                 row[2].abs() * 2f64.powi(-23)
             } + 1e-9 * row[2].abs();
-            assert!((got - row[2]).abs() <= tol, "{name}: {got} vs {}", row[2]);
+            assert_close_abs(format_args!("{name}: {got} vs {}", row[2]), *got, row[2], tol);
         }
     }
     // --format csv wins over the extension.

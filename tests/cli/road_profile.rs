@@ -3,6 +3,7 @@
 //! its Welch code) are classified into their ISO 8608 class, with S_d0 and w recovered; bad
 //! profiles exit with status 2 and name file:line; the profile as a road in analyze.
 use crate::cli_support;
+use crate::close_support::assert_close_abs;
 use crate::road_support;
 use cli_support::kingpin;
 use road_support::{synthesize, tmp, write_profile};
@@ -38,17 +39,21 @@ fn classes_b_c_d_recovered_on_2_km_for_10_seeds() {
             let z = synthesize(s_d0, 2.0, n, dx, 1000 * seed + s_d0.to_bits() % 997);
             let path = write_profile(&format!("{class}{seed}.csv"), &z, dx);
             let (fit_s, fit_w, fit_class, length, fit_dx) = road_csv(&path, &[]);
-            assert!(
-                (fit_s / s_d0 - 1.0).abs() < 0.15,
-                "class {class} seed {seed}: S_d0 = {fit_s:e}, true {s_d0:e}"
+            assert_close_abs(
+                format_args!("class {class} seed {seed}: S_d0 = {fit_s:e}, true {s_d0:e}"),
+                fit_s / s_d0,
+                1.0,
+                0.15,
             );
-            assert!(
-                (fit_w - 2.0).abs() < 0.15,
-                "class {class} seed {seed}: w = {fit_w}"
+            assert_close_abs(
+                format_args!("class {class} seed {seed}: w = {fit_w}"),
+                fit_w,
+                2.0,
+                0.15,
             );
             assert_eq!(fit_class, class, "seed {seed}: S_d0 = {fit_s:e}");
-            assert!((length - (n - 1) as f64 * dx).abs() < 1e-9, "{length}");
-            assert!((fit_dx - dx).abs() < 1e-12, "{fit_dx}");
+            assert_close_abs(format_args!("{length}"), length, (n - 1) as f64 * dx, 1e-9);
+            assert_close_abs(format_args!("{fit_dx}"), fit_dx, dx, 1e-12);
             std::fs::remove_file(&path).unwrap();
         }
     }
@@ -62,8 +67,8 @@ fn another_exponent_and_the_class_between_means() {
         let z = synthesize(16e-6, w, n, dx, seed);
         let path = write_profile(&format!("w{w}.csv"), &z, dx);
         let (s, fw, class, _, _) = road_csv(&path, &[]);
-        assert!((s / 16e-6 - 1.0).abs() < 0.15, "w {w}: S_d0 = {s:e}");
-        assert!((fw - w).abs() < 0.15, "w {w}: fitted {fw}");
+        assert_close_abs(format_args!("w {w}: S_d0 = {s:e}"), s / 16e-6, 1.0, 0.15);
+        assert_close_abs(format_args!("w {w}: fitted {fw}"), fw, w, 0.15);
         assert_eq!(class, "C");
     }
     // C's upper bound is 4^1.5·1e-6 = 32e-6 (geometric, not the arithmetic midpoint 40e-6 of
@@ -96,12 +101,17 @@ fn psd_csv_prints_the_estimate_and_the_fit_per_bin() {
         let f: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
         assert!(f[1] >= 0.0 && f[1].is_finite());
         let fit = s_d0 * f[0].powf(-w);
-        assert!((f[2] / fit - 1.0).abs() < 1e-12, "{l}");
+        assert_close_abs(format_args!("{l}"), f[2] / fit, 1.0, 1e-12);
         // Inside the resolved band the estimate follows the synthesis within its noise.
         let omega = f[0];
         if omega > 4.0 * 2.0 * PI / 51.2 && omega < 0.8 * PI / dx {
             let truth = 16e-6 * omega.powf(-2.0);
-            assert!((f[1] / truth).ln().abs() < 0.6, "{l}: truth {truth:e}");
+            assert_close_abs(
+                format_args!("{l}: truth {truth:e}"),
+                (f[1] / truth).ln(),
+                0.0,
+                0.6,
+            );
         }
     }
 }
@@ -222,10 +232,8 @@ fn resample_interpolates_an_irregular_profile() {
     assert_eq!(rdx, 0.05);
     assert_eq!(class, "C");
     // The coarse half loses its shortest waves to linear interpolation: w rises a little.
-    assert!(
-        (s_d0 / 16e-6 - 1.0).abs() < 0.15 && (w - 2.0).abs() < 0.15,
-        "{s_d0:e} {w}"
-    );
+    assert_close_abs(format_args!("S_d0 {s_d0:e} / 16e-6"), s_d0 / 16e-6, 1.0, 0.15);
+    assert_close_abs("w", w, 2.0, 0.15);
     for bad in ["0", "-1", "nan"] {
         let (code, _, err) = kingpin(&["road", "--profile", p, "--resample", bad]);
         assert_eq!(code, 2);
@@ -262,13 +270,17 @@ fn analyze_with_the_profile_gives_sigma_f_of_its_psd() {
     let class_c = sigma(&["--road", "C"]);
     let est = sigma(&["--profile", p, "--segment", "1000"]);
     let fit = sigma(&["--profile", p, "--segment", "1000", "--use-fit"]);
-    assert!(
-        (est / class_c - 1.0).abs() < 0.03,
-        "estimate {est} vs class C {class_c}"
+    assert_close_abs(
+        format_args!("estimate {est} vs class C {class_c}"),
+        est / class_c,
+        1.0,
+        0.03,
     );
-    assert!(
-        (fit / class_c - 1.0).abs() < 0.03,
-        "fit {fit} vs class C {class_c}"
+    assert_close_abs(
+        format_args!("fit {fit} vs class C {class_c}"),
+        fit / class_c,
+        1.0,
+        0.03,
     );
     // The label says which road it was.
     let (_, out, _) = kingpin(&[
@@ -288,9 +300,11 @@ fn analyze_with_the_profile_gives_sigma_f_of_its_psd() {
     // With the default 204.8 m segments the wavelengths above 51.2 m are not resolved (the
     // estimate is 0 there), which at 20 m/s lies below the body modes: σ_F stays close.
     let short = sigma(&["--profile", p]);
-    assert!(
-        (short / class_c - 1.0).abs() < 0.03,
-        "default segment {short} vs class C {class_c}"
+    assert_close_abs(
+        format_args!("default segment {short} vs class C {class_c}"),
+        short / class_c,
+        1.0,
+        0.03,
     );
 }
 
@@ -351,16 +365,25 @@ fn a_constant_grade_changes_neither_the_class_nor_s_d0_nor_sigma_f() {
         let (s, w, class, _, _) = road_csv(&path, &[]);
         eprintln!("grade {g}: S_d0 = {s:e} (flat {s0:e}), w = {w} (flat {w0})");
         assert_eq!(class, "B", "grade {g}: S_d0 = {s:e}");
-        assert!(
-            (s / s0 - 1.0).abs() < 0.05,
-            "grade {g}: S_d0 = {s:e}, flat {s0:e}"
+        assert_close_abs(
+            format_args!("grade {g}: S_d0 = {s:e}, flat {s0:e}"),
+            s / s0,
+            1.0,
+            0.05,
         );
         let sg = sigma(p);
-        assert!(
-            (sg / sigma0 - 1.0).abs() < 0.01,
-            "grade {g}: sigma_F = {sg}, flat {sigma0}"
+        assert_close_abs(
+            format_args!("grade {g}: sigma_F = {sg}, flat {sigma0}"),
+            sg / sigma0,
+            1.0,
+            0.01,
         );
         let d = del(p);
-        assert!((d / del0 - 1.0).abs() < 0.01, "grade {g}: DEL = {d}, flat {del0}");
+        assert_close_abs(
+            format_args!("grade {g}: DEL = {d}, flat {del0}"),
+            d / del0,
+            1.0,
+            0.01,
+        );
     }
 }

@@ -4,6 +4,7 @@
 //! options, and errors that name the flag or key.
 #![allow(non_snake_case)]
 use crate::cli_support;
+use crate::close_support::assert_close_abs;
 use crate::road_support;
 use cli_support::kingpin;
 use road_support::tmp;
@@ -75,7 +76,7 @@ fn linear_simulate_on_the_periodic_road_equals_realize() {
     // From 20 s on (the body modes decay as e^{-1.5 t} or faster).
     let (mut num, mut den, mut dz) = (0.0, 0.0, 0.0f64);
     for j in 20_000..51_000 {
-        assert!((a[j][0] - b[j][0]).abs() < 1e-9);
+        assert_close_abs("time column", a[j][0], b[j][0], 1e-9);
         dz = dz.max((a[j][1] - b[j][1]).abs());
         num += (a[j][2] - b[j][2]).powi(2);
         den += b[j][2].powi(2);
@@ -125,7 +126,7 @@ fn linear_simulate_on_the_streaming_road_has_the_spectral_sigma() {
         "streaming road C 20 m/s, 600 s: sigma_F {lin} N, spectral {sigma} N ({:+.2} %)",
         100.0 * (lin / sigma - 1.0)
     );
-    assert!((lin / sigma - 1.0).abs() < 0.12, "{lin} vs {sigma}");
+    assert_close_abs(format_args!("{lin} vs {sigma}"), lin / sigma, 1.0, 0.12);
     assert_eq!(read(&out, HEADER).len(), 600_001);
 }
 
@@ -171,7 +172,7 @@ fn liftoff_on_road_d_side_by_side() {
         "linear F_total goes negative on road D at 25 m/s: {err}"
     );
     for r in &rows {
-        assert!((r[3] - r[2] - 95062.5).abs() < 0.1, "F_total = F_stat + F");
+        assert_close_abs("F_total = F_stat + F", r[3] - r[2], 95062.5, 0.1);
     }
 }
 
@@ -380,7 +381,12 @@ fn extremes_lift_off_predicts_the_linear_share_off_the_ground() {
             i + 1
         );
         if pi > 5e-3 {
-            assert!((share / pi - 1.0).abs() < 0.3, "axle {}: {share} vs {pi}", i + 1);
+            assert_close_abs(
+                format_args!("axle {}: {share} vs {pi}", i + 1),
+                share / pi,
+                1.0,
+                0.3,
+            );
         }
     }
     // Road B at 10 m/s: no lift-off, no warning.

@@ -6,6 +6,7 @@
 //! modifiers). The expected heights are the numbers written into the file, combined by hand
 //! (linear across the long sections); tests/python/test_crg.py compares the samples themselves
 //! with the OpenCRG C library.
+use crate::close_support::assert_close_abs;
 use kingpin::road::crg::{from_crg_bytes, Track};
 use kingpin::road::profile::{Profile, ProfileError};
 
@@ -91,7 +92,7 @@ fn assert_heights(p: &Profile, want: impl Fn(usize) -> f64) {
     assert_eq!(p.z.len(), NU);
     for (i, &zi) in p.z.iter().enumerate() {
         let w = want(i);
-        assert!((zi - w).abs() < 1e-12, "cross section {i}: {zi}, want {w}");
+        assert_close_abs(format_args!("cross section {i}: {zi}, want {w}"), zi, w, 1e-12);
     }
 }
 
@@ -216,7 +217,7 @@ fn without_a_mods_block_the_default_modifiers_apply() {
     // z at (u_start, v = 0) as written: 5 m + long section 2's first value, 2.4 mm.
     let z00 = 5.0 + z(1, 0);
     let p = read(&crg(&[start_z, no_block], plain), 0.0).unwrap();
-    assert!(p.z[0].abs() < 1e-12, "{}", p.z[0]);
+    assert_close_abs(format_args!("{}", p.z[0]), p.z[0], 0.0, 1e-12);
     assert_heights(&p, |i| 5.0 + z(1, i) - z00);
     let kept = read(&crg(&[start_z], plain), 0.0).unwrap();
     assert_heights(&kept, |i| 5.0 + z(1, i));

@@ -3,7 +3,7 @@
 //! value against counts in long realizations of F (the time series of `realize`).
 #![allow(non_snake_case)]
 
-use crate::close_support::assert_close;
+use crate::close_support::{assert_close, assert_close_abs};
 use kingpin::model::{Model, Params, F_INDEX};
 use kingpin::realize::{Realization, RealizeOptions};
 use kingpin::road::{Excitation, IsoClass};
@@ -53,7 +53,7 @@ fn moments_equal_a_brute_force_reference() {
             ("m2", fast.m2, slow[1]),
             ("m4", fast.m4, slow[2]),
         ] {
-            assert_close(&format!("{road} {v}: {name}"), a, b, 5e-4, 0.0);
+            assert_close(format_args!("{road} {v}: {name}"), a, b, 5e-4, 0.0);
         }
         assert_eq!(fast.sigma(), spectral.sigma_F(&p.road, v).unwrap());
     }
@@ -136,11 +136,11 @@ fn crossing_and_peak_rates_match_counts_in_long_realizations() {
                 expected[i],
                 100.0 * rel
             );
-            assert!(
-                rel.abs() < tol,
-                "{road} {v}: {name}: {} vs {}",
-                count[i],
-                expected[i]
+            assert_close_abs(
+                format_args!("{road} {v}: {name}: {} vs {}", count[i], expected[i]),
+                rel,
+                0.0,
+                tol,
             );
         }
     }
@@ -173,7 +173,7 @@ fn expected_largest_value_matches_the_mean_of_segment_maxima() {
         100.0 * rel
     );
     // The mean of 128 maxima scatters by about 1 %.
-    assert!(rel.abs() < 0.025, "{mean} vs {davenport}");
+    assert_close_abs(format_args!("{mean} vs {davenport}"), rel, 0.0, 0.025);
     // The paper's 3 sigma is far below the largest value of even one 51 s segment.
     assert!(davenport > 3.4 * m.sigma());
 }
@@ -186,13 +186,23 @@ fn formulas_follow_their_definitions() {
         m4: 4.0 * (2.0 * std::f64::consts::PI).powi(4) * 4.0,
     };
     // A process with ν_0 = 1 Hz, ν_p = 2 Hz, σ = 2.
-    assert!((m.nu_0() - 1.0).abs() < 1e-12);
-    assert!((m.nu_p() - 2.0).abs() < 1e-12);
-    assert!((m.alpha_2() - 0.5).abs() < 1e-12);
-    assert!((m.upcrossing_rate(2.0 * 3.0) - (-4.5f64).exp()).abs() < 1e-12);
+    assert_close_abs("nu_0", m.nu_0(), 1.0, 1e-12);
+    assert_close_abs("nu_p", m.nu_p(), 2.0, 1e-12);
+    assert_close_abs("alpha_2", m.alpha_2(), 0.5, 1e-12);
+    assert_close_abs(
+        "up-crossing rate of 3 sigma",
+        m.upcrossing_rate(2.0 * 3.0),
+        (-4.5f64).exp(),
+        1e-12,
+    );
     // P(max over T ≤ a_p) = exp(−ν_a·T) = 1 − p.
     let a = m.level_exceeded(1000.0, 0.01).unwrap();
-    assert!(((-m.upcrossing_rate(a) * 1000.0).exp() - 0.99).abs() < 1e-12);
+    assert_close_abs(
+        "P(max over T <= a_p)",
+        (-m.upcrossing_rate(a) * 1000.0).exp(),
+        0.99,
+        1e-12,
+    );
     // Too few crossings: no asymptotic answer rather than a wrong one.
     assert_eq!(m.expected_max(2.0), None);
     assert_eq!(m.level_exceeded(0.001, 0.5), None);

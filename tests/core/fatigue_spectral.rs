@@ -6,7 +6,7 @@
 // The reference constants are quoted with all their published digits.
 #![allow(clippy::excessive_precision)]
 
-use crate::close_support::assert_close;
+use crate::close_support::{assert_close, assert_close_abs};
 use kingpin::fatigue::gamma::{gamma, ln_gamma};
 use kingpin::fatigue::rainflow::count;
 use kingpin::fatigue::spectral::{
@@ -44,11 +44,21 @@ fn ln_gamma_matches_known_values() {
         (1.25, 0.906_402_477_055_477_077_8),
     ] {
         let rel = gamma(x) / g - 1.0;
-        assert!(rel.abs() < 2e-14, "Gamma({x}) = {} vs {g}: {rel:e}", gamma(x));
+        assert_close_abs(
+            format_args!("Gamma({x}) = {} vs {g}: {rel:e}", gamma(x)),
+            rel,
+            0.0,
+            2e-14,
+        );
     }
     // ln Γ(100) = ln(99!), DLMF; ln Γ(1/2) = ln √π.
-    assert!((ln_gamma(100.0) - 359.134_205_369_575_398_776).abs() < 1e-11);
-    assert!((ln_gamma(0.5) - sqrt_pi.ln()).abs() < 1e-15);
+    assert_close_abs(
+        "ln Gamma(100)",
+        ln_gamma(100.0),
+        359.134_205_369_575_398_776,
+        1e-11,
+    );
+    assert_close_abs("ln Gamma(1/2)", ln_gamma(0.5), sqrt_pi.ln(), 1e-15);
     assert!(ln_gamma(0.0).is_nan() && ln_gamma(-1.0).is_nan());
 }
 
@@ -99,7 +109,7 @@ fn moments_equal_a_brute_force_reference_and_the_sigma_quadrature() {
             ("m4", fast.m4, slow[3]),
         ] {
             // As tests/core/extremes.rs: the two quadratures differ by < 5e-4.
-            assert_close(&format!("{road} {v}: {name}"), a, b, 5e-4, 0.0);
+            assert_close(format_args!("{road} {v}: {name}"), a, b, 5e-4, 0.0);
         }
         // The same band and quadrature as sigma_F and the crossing rates: bit for bit.
         let even = spectral.moments(&p.road, v).unwrap();
@@ -126,15 +136,21 @@ fn closed_forms_equal_quadrature_of_their_densities() {
     let spectral = Spectral::new(&Params::default(), SpectralOptions::default()).unwrap();
     let m = spectral.fatigue_moments(&params("C", 20.0).road, 20.0).unwrap();
     let d = Dirlik::new(&m);
-    assert!((d.d1 + d.d2 + d.d3 - 1.0).abs() < 1e-15);
+    assert_close_abs("Dirlik weights D1 + D2 + D3", d.d1 + d.d2 + d.d3, 1.0, 1e-15);
     // The Dirlik density is a density, with its closed-form moments.
-    assert!((simpson(|z| d.pdf_z(z), 60.0, 200_000) - 1.0).abs() < 1e-9);
+    assert_close_abs(
+        "integral of the Dirlik density",
+        simpson(|z| d.pdf_z(z), 60.0, 200_000),
+        1.0,
+        1e-9,
+    );
     for k in [3.0, 5.0, 8.0] {
         let q = simpson(|z| z.powf(k) * d.pdf_z(z), 200.0, 400_000);
-        assert!(
-            (d.moment_z(k) / q - 1.0).abs() < 1e-8,
-            "k {k}: {} vs {q}",
-            d.moment_z(k)
+        assert_close_abs(
+            format_args!("k {k}: {} vs {q}", d.moment_z(k)),
+            d.moment_z(k) / q,
+            1.0,
+            1e-8,
         );
         // Narrow band: ranges 2A with A Rayleigh(σ): E[ΔF^k] from quadrature of the Rayleigh
         // density, times ν_0·T.
@@ -145,21 +161,38 @@ fn closed_forms_equal_quadrature_of_their_densities() {
         };
         let e_nb = simpson(rayleigh, 40.0 * sigma, 400_000);
         let del = SpectralDel::new(&m, sn(k), 3600.0).unwrap();
-        assert!(
-            (del.sum_nb / (m.nu_0() * 3600.0 * e_nb) - 1.0).abs() < 1e-9,
-            "k {k}"
+        assert_close_abs(
+            format_args!("k {k}"),
+            del.sum_nb / (m.nu_0() * 3600.0 * e_nb),
+            1.0,
+            1e-9,
         );
         // Dirlik: one cycle per peak.
         let e_d = (2.0 * sigma).powf(k) * q;
-        assert!((del.sum_dirlik / (m.nu_p() * 3600.0 * e_d) - 1.0).abs() < 1e-8);
+        assert_close_abs(
+            "Dirlik damage sum / nu_p T E[ΔF^k]",
+            del.sum_dirlik / (m.nu_p() * 3600.0 * e_d),
+            1.0,
+            1e-8,
+        );
         // DEL and damage follow their definitions.
-        assert!((del.del_dirlik() - (del.sum_dirlik / 1e6).powf(1.0 / k)).abs() <= 1e-12 * del.del_dirlik());
+        assert_close_abs(
+            "DEL Dirlik",
+            del.del_dirlik(),
+            (del.sum_dirlik / 1e6).powf(1.0 / k),
+            1e-12 * del.del_dirlik(),
+        );
         let [_, dd, _] = del.damage(1e30).unwrap();
         assert_eq!(dd, del.sum_dirlik / 1e30);
     }
     // k = 2 in the narrow band: E[ΔF²] = E[(2A)²] = 8σ², exactly the variance identity.
     let del2 = SpectralDel::new(&m, sn(2.0), 1.0).unwrap();
-    assert!((del2.sum_nb / (m.nu_0() * 8.0 * m.m0) - 1.0).abs() < 1e-14);
+    assert_close_abs(
+        "narrow-band k = 2 sum / 8 nu_0 m0",
+        del2.sum_nb / (m.nu_0() * 8.0 * m.m0),
+        1.0,
+        1e-14,
+    );
 }
 
 #[test]
@@ -179,10 +212,13 @@ fn narrow_spectrum_dirlik_and_tb_tend_to_narrow_band() {
             // Both below the conservative narrow band, and closer as the band narrows.
             assert!(r_d <= 1e-12 && r_tb <= 1e-12);
             // The deviation vanishes with the bandwidth 1 − α2 (∝ ε²).
-            assert!(
-                r_d.abs() < 2.0 * (1.0 - a2) && r_tb.abs() < 2.0 * (1.0 - a2),
-                "eps {eps} k {k}: {r_d} {r_tb}"
+            assert_close_abs(
+                format_args!("eps {eps} k {k}: Dirlik"),
+                r_d,
+                0.0,
+                2.0 * (1.0 - a2),
             );
+            assert_close_abs(format_args!("eps {eps} k {k}: TB"), r_tb, 0.0, 2.0 * (1.0 - a2));
         }
         let d = SpectralDel::new(&m, sn(5.0), 3600.0).unwrap();
         let gap = 1.0 - d.del_dirlik() / d.del_nb();
@@ -191,7 +227,8 @@ fn narrow_spectrum_dirlik_and_tb_tend_to_narrow_band() {
     }
     // A pure sinusoid's narrow band: ν_0 = ν_p = 2 Hz.
     let m = FatigueMoments::band(1.0, wc * 0.999, wc * 1.001);
-    assert!((m.nu_0() / 2.0 - 1.0).abs() < 1e-6 && (m.nu_p() / 2.0 - 1.0).abs() < 1e-6);
+    assert_close_abs("nu_0 / 2 Hz", m.nu_0() / 2.0, 1.0, 1e-6);
+    assert_close_abs("nu_p / 2 Hz", m.nu_p() / 2.0, 1.0, 1e-6);
 }
 
 #[test]
@@ -293,7 +330,12 @@ fn table_rows_and_header() {
     }
     // Road D has 4× the PSD of C: every DEL doubles (ranges ∝ √S_d0).
     let (c20, d20) = (&rows[5 + 3], &rows[10 + 3]);
-    assert!((d20.del.del_dirlik() / c20.del.del_dirlik() - 2.0).abs() < 1e-12);
+    assert_close_abs(
+        "DEL road D / road C",
+        d20.del.del_dirlik() / c20.del.del_dirlik(),
+        2.0,
+        1e-12,
+    );
 }
 
 /// Rainflow Σ n·ΔF^k of F over `seeds` periods of a realization (df = 20/65 536 Hz: one period

@@ -2,6 +2,7 @@
 //! and the Lagrange assembly against energies written out literally from (3)–(35).
 #![allow(non_snake_case)]
 
+use crate::close_support::{assert_close, assert_close_abs};
 use kingpin::model::{Model, Params, Preset};
 
 /// Eq. (74), as printed.
@@ -160,23 +161,41 @@ fn assembly_matches_lagrange_equations_of_the_literal_energies() {
     let ep = |x: &[f64]| potential(&p, &split(x));
     let ek = |x: &[f64]| kinetic(&p, std::array::from_fn(|i| x[i]));
     let r = |x: &[f64]| dissipation(&p, &split(x));
-    let rel = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-6 * scale;
     let (sm, sk, sc) = (m.M.norm(), m.K.norm(), m.C.norm());
     for i in 0..9 {
         for j in 0..9 {
-            assert!(rel(m.M[(i, j)], hessian(&ek, 15, i, j), sm), "M[{i},{j}]");
-            assert!(rel(m.K[(i, j)], hessian(&ep, 15, i, j), sk), "K[{i},{j}]");
-            assert!(rel(m.C[(i, j)], hessian(&r, 15, i, j), sc), "C[{i},{j}]");
+            assert_close_abs(
+                format_args!("M[{i},{j}]"),
+                m.M[(i, j)],
+                hessian(&ek, 15, i, j),
+                1e-6 * sm,
+            );
+            assert_close_abs(
+                format_args!("K[{i},{j}]"),
+                m.K[(i, j)],
+                hessian(&ep, 15, i, j),
+                1e-6 * sk,
+            );
+            assert_close_abs(
+                format_args!("C[{i},{j}]"),
+                m.C[(i, j)],
+                hessian(&r, 15, i, j),
+                1e-6 * sc,
+            );
         }
         for k in 0..6 {
             // Lagrange: the ζ forcing is −∂²E_p/∂q_i∂ζ_k, moved to the right-hand side of (37).
-            assert!(
-                rel(m.K_zeta[(i, k)], -hessian(&ep, 15, i, 9 + k), sk),
-                "K_zeta[{i},{k}]"
+            assert_close_abs(
+                format_args!("K_zeta[{i},{k}]"),
+                m.K_zeta[(i, k)],
+                -hessian(&ep, 15, i, 9 + k),
+                1e-6 * sk,
             );
-            assert!(
-                rel(m.C_zeta[(i, k)], -hessian(&r, 15, i, 9 + k), sc),
-                "C_zeta[{i},{k}]"
+            assert_close_abs(
+                format_args!("C_zeta[{i},{k}]"),
+                m.C_zeta[(i, k)],
+                -hessian(&r, 15, i, 9 + k),
+                1e-6 * sc,
             );
         }
     }
@@ -211,7 +230,7 @@ fn delays_follow_eqs_26_to_30() {
         (p.L_1S + p.L_SB + p.L_B4 + p.L_4T + p.L_T5 + p.L_56) / 20.0,
     ];
     for k in 0..6 {
-        assert!((t[k] - expect[k]).abs() < 1e-15, "theta_{}", k + 1);
+        assert_close_abs(format_args!("theta_{}", k + 1), t[k], expect[k], 1e-15);
     }
 }
 
@@ -224,7 +243,7 @@ fn static_load_balances_the_weight() {
     let kt = p.k_tire();
     let tires: f64 = (0..6).map(|i| -kt[i] * q_s[3 + i]).sum();
     let weight = p.g * (p.m_S + p.m_T + p.m_axle().iter().sum::<f64>());
-    assert!((tires - weight).abs() < 1e-9 * weight, "{tires} vs {weight}");
+    assert_close("tire loads against the weight", tires, weight, 1e-9, 0.0);
     // Semitrailer moments about B: F_stat acts at B, weight at T, suspensions at 4, 5, 6.
     let k = p.k_susp();
     let kin = &model.kin;
@@ -237,9 +256,11 @@ fn static_load_balances_the_weight() {
         .map(|i| k[i] * kin.u_susp(i).dot(&q_s) * arm[i - 3])
         .sum::<f64>()
         - p.m_T * p.g * (p.L_B4 + p.L_4T);
-    assert!(
-        moment.abs() < 1e-6 * p.m_T * p.g,
-        "trailer moment about B = {moment}"
+    assert_close_abs(
+        format_args!("trailer moment about B = {moment}"),
+        moment,
+        0.0,
+        1e-6 * p.m_T * p.g,
     );
     let F = model.statics.F_stat;
     assert!(F > 0.0 && F < p.m_T * p.g, "F_stat = {F}");

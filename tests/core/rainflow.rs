@@ -3,6 +3,7 @@
 //! with independent implementations (PyPI `rainflow`, `fatpack`) on 10⁶ random samples is
 //! tests/python/test_fatigue.py.
 
+use crate::close_support::assert_close_abs;
 use kingpin::fatigue::csv::{rainflow_file, rainflow_reader, ColumnReader};
 use kingpin::fatigue::rainflow::{count, Cycle, Rainflow, RainflowCounter, RangeMeanMatrix};
 use kingpin::fatigue::{FatigueError, RainflowOptions, SnOptions};
@@ -89,8 +90,8 @@ fn shifted_signal_same_ranges_means_shifted_and_scaled_signal_scaled_ranges() {
     // Shifts and scales by powers of two are exact in floating point: every cycle maps exactly.
     let shifted: Vec<f64> = x.iter().map(|v| v + 1024.0).collect();
     for (a, b) in base.iter().zip(cycles(&shifted)) {
-        assert!((a.range - b.range).abs() <= 1e-12, "{a:?} {b:?}");
-        assert!((a.mean + 1024.0 - b.mean).abs() <= 1e-12);
+        assert_close_abs(format_args!("{a:?} {b:?}"), a.range, b.range, 1e-12);
+        assert_close_abs("shifted cycle mean", a.mean + 1024.0, b.mean, 1e-12);
         assert_eq!(a.count, b.count);
     }
     assert_eq!(base.len(), cycles(&shifted).len());
@@ -120,8 +121,13 @@ fn shifted_signal_same_ranges_means_shifted_and_scaled_signal_scaled_ranges() {
     // Σ n·ΔF^k scales with s^k.
     let (_, s1) = count(&x, sn(5.0)).unwrap();
     let (_, s8) = count(&scaled, sn(5.0)).unwrap();
-    assert!((s8.sum_n_sk / s1.sum_n_sk / 8f64.powi(5) - 1.0).abs() < 1e-13);
-    assert!((s8.del() / s1.del() - 8.0).abs() < 1e-13);
+    assert_close_abs(
+        "damage sum scaled by 8^5",
+        s8.sum_n_sk / s1.sum_n_sk / 8f64.powi(5),
+        1.0,
+        1e-13,
+    );
+    assert_close_abs("DEL scaled by 8", s8.del() / s1.del(), 8.0, 1e-13);
 }
 
 #[test]
@@ -268,7 +274,12 @@ fn range_mean_matrix_holds_every_cycle_once() {
     let m = m.unwrap();
     let rows = m.rows();
     assert_eq!(rows.len(), 256);
-    assert!((m.total() - s.cycles()).abs() < 1e-9);
+    assert_close_abs(
+        "matrix total against the cycle count",
+        m.total(),
+        s.cycles(),
+        1e-9,
+    );
     // Recount one bin by hand.
     let w_r = (hi - lo) / 16.0;
     let w_m = (hi - lo) / 16.0;
@@ -278,7 +289,8 @@ fn range_mean_matrix_holds_every_cycle_once() {
         .map(|c| c.count)
         .sum();
     let row = rows[2 * 16 + 7];
-    assert!((row.range - 2.5 * w_r).abs() < 1e-12 && (row.mean - (lo + 7.5 * w_m)).abs() < 1e-12);
+    assert_close_abs("bin range", row.range, 2.5 * w_r, 1e-12);
+    assert_close_abs("bin mean", row.mean, lo + 7.5 * w_m, 1e-12);
     assert_eq!(row.count, by_hand);
     assert!(by_hand > 0.0);
 }

@@ -3,6 +3,7 @@
 //! coefficients rebuilt here from S_df, the generator's draws and the core's h_F(iω).
 #![allow(non_snake_case)]
 
+use crate::close_support::assert_close_abs;
 use kingpin::model::{Params, F_INDEX};
 use kingpin::realize::prng::Xoshiro256StarStar;
 use kingpin::realize::{irfft, GeneratedRoad, Playback, Realization, RealizeOptions};
@@ -102,20 +103,23 @@ fn inverse_ffts_equal_direct_sums() {
                 y += e.re;
                 hdy -= 2.0 * PI * k as f64 / n as f64 * e.im;
             }
-            assert!(
-                (values[j] - y).abs() < 1e-12 * lines as f64,
-                "n = {n}, j = {j}: {} vs {y}",
-                values[j]
+            assert_close_abs(
+                format_args!("n = {n}, j = {j}: {} vs {y}", values[j]),
+                values[j],
+                y,
+                1e-12 * lines as f64,
             );
-            assert!(
-                (packed[j].re - y).abs() < 1e-12 * lines as f64,
-                "n = {n}, j = {j}: {} vs {y}",
-                packed[j].re
+            assert_close_abs(
+                format_args!("n = {n}, j = {j}: {} vs {y}", packed[j].re),
+                packed[j].re,
+                y,
+                1e-12 * lines as f64,
             );
-            assert!(
-                (packed[j].im - hdy).abs() < 1e-11 * lines as f64,
-                "slope n = {n}, j = {j}: {} vs {hdy}",
-                packed[j].im
+            assert_close_abs(
+                format_args!("slope n = {n}, j = {j}: {} vs {hdy}", packed[j].im),
+                packed[j].im,
+                hdy,
+                1e-11 * lines as f64,
             );
         }
     }
@@ -145,9 +149,11 @@ fn road_and_force_on_the_grid_equal_the_direct_cosine_sum() {
         worst[1] = worst[1].max((f_values[j] - f_ref).abs() / s_force);
         worst[2] = worst[2].max((f_signal.grid_value(j) - f_ref).abs() / s_force);
         let s_slope = sigma(&road.iter().map(|&(w, z)| (w, z * w)).collect::<Vec<_>>());
-        assert!(
-            (zeta.grid_slope(j) - dz_ref).abs() < 1e-9 * s_slope,
-            "slope at t = {t}"
+        assert_close_abs(
+            format_args!("slope at t = {t}"),
+            zeta.grid_slope(j),
+            dz_ref,
+            1e-9 * s_slope,
         );
     }
     println!(
@@ -229,9 +235,11 @@ fn every_output_plays_back_its_own_transmittance_and_the_road_agrees() {
         let index = model.output_index(&format!("road_{}", axle + 1)).unwrap();
         for &t in &times {
             let (z, _) = generated.sample(axle, t);
-            assert!(
-                (playback.output(index, t) - z).abs() < 1e-12,
-                "axle {axle}, t = {t}"
+            assert_close_abs(
+                format_args!("axle {axle}, t = {t}"),
+                playback.output(index, t),
+                z,
+                1e-12,
             );
         }
     }
@@ -249,16 +257,26 @@ fn realizations_repeat_with_the_period_one_over_df() {
         ..Default::default()
     };
     let r = Realization::new(&p, &opts).unwrap();
-    assert!((r.period() - 20.0).abs() < 1e-12);
+    assert_close_abs("period", r.period(), 20.0, 1e-12);
     let playback = Playback::from_realization(&r).unwrap();
     let generated = GeneratedRoad::from_realization(&r).unwrap();
     let s = playback.signal(F_INDEX).unwrap().rms();
     for t in test_times(50, 20.0) {
         for m in [-3.0, 1.0, 7.0] {
             let shifted = t + m * r.period();
-            assert!((playback.output(F_INDEX, shifted) - playback.output(F_INDEX, t)).abs() < 1e-9 * s);
+            assert_close_abs(
+                "F a whole number of periods later",
+                playback.output(F_INDEX, shifted),
+                playback.output(F_INDEX, t),
+                1e-9 * s,
+            );
             let (a, b) = (generated.sample(3, shifted), generated.sample(3, t));
-            assert!((a.0 - b.0).abs() < 1e-9 * a.0.abs().max(1e-3));
+            assert_close_abs(
+                "road a whole number of periods later",
+                a.0,
+                b.0,
+                1e-9 * a.0.abs().max(1e-3),
+            );
         }
     }
 }

@@ -3,6 +3,7 @@
 //! seeds give uncorrelated realizations.
 #![allow(non_snake_case)]
 
+use crate::close_support::assert_close_abs;
 use kingpin::model::{Params, F_INDEX};
 use kingpin::realize::prng::{SplitMix64, Xoshiro256StarStar};
 use kingpin::realize::{GeneratedRoad, Playback, Realization, RealizeOptions};
@@ -144,10 +145,11 @@ fn neighbouring_seeds_give_uncorrelated_draws() {
             (0..l).map(|_| r.next_f64()).collect::<Vec<_>>()
         };
         let c = corr(&draw(seed), &draw(seed + 1));
-        assert!(
-            c.abs() < 5.0 / (l as f64).sqrt(),
-            "seeds {seed}, {}: corr {c}",
-            seed + 1
+        assert_close_abs(
+            format_args!("seeds {seed}, {}: corr {c}", seed + 1),
+            c,
+            0.0,
+            5.0 / (l as f64).sqrt(),
         );
     }
 }
@@ -196,11 +198,15 @@ fn different_seeds_give_uncorrelated_realizations() {
         for pair in 0..pairs {
             let c = corr(&series(2 * pair + 100), &series(2 * pair + 101));
             let z = c / sd;
-            assert!(
-                z.abs() < 5.0,
-                "{name}: seeds {}, {}: corr {c}, sd {sd}",
-                2 * pair + 100,
-                2 * pair + 101
+            assert_close_abs(
+                format_args!(
+                    "{name}: seeds {}, {}: corr {c}, sd {sd}",
+                    2 * pair + 100,
+                    2 * pair + 101
+                ),
+                z,
+                0.0,
+                5.0,
             );
             z2 += z * z;
         }

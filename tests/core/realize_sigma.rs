@@ -2,6 +2,7 @@
 //! σ_F from the PSD integral of the core) and the road periodogram against the target PSD.
 #![allow(non_snake_case)]
 
+use crate::close_support::assert_close_abs;
 use kingpin::model::{Params, F_INDEX};
 use kingpin::realize::{Amplitudes, Realization, RealizeOptions};
 use kingpin::road::{Excitation, IsoClass};
@@ -48,9 +49,11 @@ fn fig14_sigma_of_the_force_realization_matches_the_spectral_sigma() {
                 3.0 * sigma_realized,
                 100.0 * rel
             );
-            assert!(
-                rel.abs() < 0.01,
-                "road {road}, v = {v}: {sigma_realized} vs {sigma_spectral}"
+            assert_close_abs(
+                format_args!("road {road}, v = {v}: {sigma_realized} vs {sigma_spectral}"),
+                rel,
+                0.0,
+                0.01,
             );
         }
     }
@@ -95,9 +98,11 @@ fn road_periodogram_equals_the_target_psd_on_the_lines() {
                 // Relative 1e-9, or FFT rounding (~1e-24 of the largest line) near the zeros
                 // of the footprint filter.
                 let tol = 1e-9 * target + 1e-20 * target_max;
-                assert!(
-                    (got - target).abs() < tol,
-                    "road {road} v {v} line {k}: {got} vs {target}"
+                assert_close_abs(
+                    format_args!("road {road} v {v} line {k}: {got} vs {target}"),
+                    got,
+                    target,
+                    tol,
                 );
             } else {
                 assert!(
@@ -142,7 +147,7 @@ fn rayleigh_amplitudes_keep_the_mean_square() {
         "Rayleigh: mean sigma^2 / deterministic = {:.4}, z = {z:.2}",
         mean_var / var_det
     );
-    assert!(z.abs() < 4.0, "z = {z}");
+    assert_close_abs(format_args!("z = {z}"), z, 0.0, 4.0);
     // And the amplitudes are random: σ differs between seeds, the phases do not change.
     let a = Realization::new(
         &p,

@@ -1,6 +1,7 @@
 //! The streaming road's statistics over many seeds (issue 14): the variance is the spectral one
 //! on average and at every position relative to the block seams (no seam in the statistics),
 //! and the hour-to-hour spread of σ is what a Gaussian road of this PSD has.
+use crate::close_support::assert_close_abs;
 use kingpin::model::Params;
 use kingpin::realize::{RealizeOptions, StreamingRoad};
 use kingpin::sim::RoadProfile;
@@ -55,7 +56,7 @@ fn variance_is_spectral_on_average_and_flat_across_the_block_seams() {
         100.0 * se / sigma2,
         50.0 * sd / sigma2
     );
-    assert!((mean - sigma2).abs() < 3.0 * se, "biased variance");
+    assert_close_abs("biased variance", mean, sigma2, 3.0 * se);
     // A Gaussian process of this PSD has Var(sigma^2 estimate) = 2/T ∫ S² df / σ⁴ (one-sided in
     // Hz): about 1/(3 f_lo T)·2 for S ∝ f⁻² above f_lo = 0.2 Hz, an SD of sigma near 1.5 %.
     // The blocks' deterministic amplitudes must not make it worse than that.
@@ -69,9 +70,11 @@ fn variance_is_spectral_on_average_and_flat_across_the_block_seams() {
     for b in 0..BINS {
         let v = bin_sum[b] / bin_n[b] as f64;
         println!("hop phase {b}/8: {:+.2}%", 100.0 * (v / sigma2 - 1.0));
-        assert!(
-            (v / sigma2 - 1.0).abs() < 3.0 * (8.0f64).sqrt() * se / sigma2,
-            "bin {b}"
+        assert_close_abs(
+            format_args!("bin {b}"),
+            v / sigma2,
+            1.0,
+            3.0 * (8.0f64).sqrt() * se / sigma2,
         );
     }
 }

@@ -5,6 +5,7 @@
 //! The independent reader (PyPI rpc3-file) is in tests/python/test_rpc3.py.
 #![allow(non_snake_case)]
 
+use crate::close_support::assert_close_abs;
 use crate::fuzz_support;
 use fuzz_support::Rng;
 use kingpin::model::Params;
@@ -140,9 +141,11 @@ fn layout_decoded_by_hand_matches_the_rpc_iii_description() {
             max_count = max_count.max(count.unsigned_abs());
             // Points past the last one hold the last value (no step to 0 at the end of a drive).
             let x = signal(c, j.min(n - 1));
-            assert!(
-                (count as f64 * scale - x).abs() <= 0.5 * scale * (1.0 + 1e-9),
-                "c {c} j {j}"
+            assert_close_abs(
+                format_args!("c {c} j {j}"),
+                count as f64 * scale,
+                x,
+                0.5 * scale * (1.0 + 1e-9),
             );
         }
         assert_eq!(max_count, 32752, "the peak uses the 16-bit range (channel {c})");
@@ -182,12 +185,12 @@ fn round_trip_both_data_types_any_channel_count_frame_and_group_size() {
                     let x = signal(i, j as u64);
                     match data_type {
                         DataType::FloatingPoint => assert_eq!(got, x as f32 as f64),
-                        DataType::ShortInteger => {
-                            assert!(
-                                (got - x).abs() <= 0.5 * ch.scale * (1.0 + 1e-9),
-                                "{i} {j}: {got} {x}"
-                            )
-                        }
+                        DataType::ShortInteger => assert_close_abs(
+                            format_args!("{i} {j}: {got} {x}"),
+                            got,
+                            x,
+                            0.5 * ch.scale * (1.0 + 1e-9),
+                        ),
                     }
                 }
             }
@@ -248,11 +251,11 @@ fn drive_channels_are_the_csv_columns_and_the_delayed_line_sums() {
                     z.re * ph.cos() - z.im * ph.sin()
                 })
                 .sum();
-            assert!(
-                (row[i] - direct).abs() <= bound,
-                "row {j} zeta_{}: {} vs {direct}",
-                i + 1,
-                row[i]
+            assert_close_abs(
+                format_args!("row {j} zeta_{}: {} vs {direct}", i + 1, row[i]),
+                row[i],
+                direct,
+                bound,
             );
         }
     }
@@ -311,9 +314,11 @@ fn written_drive_file_reads_back_within_half_a_step_of_the_csv_and_exactly_as_fl
                     // f32 rounds to within 2^-24 relative.
                     DataType::FloatingPoint => want.abs() * 2f64.powi(-24) + csv_round,
                 };
-                assert!(
-                    (got - want).abs() <= tol,
-                    "{data_type:?} {name} row {j}: {got} vs {want}"
+                assert_close_abs(
+                    format_args!("{data_type:?} {name} row {j}: {got} vs {want}"),
+                    got,
+                    want,
+                    tol,
                 );
             }
         }

@@ -4,6 +4,7 @@
 //! FMU-state continuation bit for bit, and errors that name what is wrong.
 #![allow(non_snake_case)]
 
+use crate::close_support::{assert_close, assert_close_abs};
 use kingpin::model::{Model, Params, F_INDEX, NQ, NX, NZETA};
 use kingpin::sim::{RoadProfile, RoadSource, SimError, Simulator};
 use nalgebra::{SMatrix, SVector};
@@ -96,7 +97,7 @@ fn piecewise_linear_road_is_exact_for_any_step_sequence() {
         let mut worst_f: f64 = 0.0;
         let mut worst_x: f64 = 0.0;
         for (a, b) in reference.iter().zip(&run) {
-            assert!((a.0 - b.0).abs() < 1e-12, "times {} vs {}", a.0, b.0);
+            assert_close_abs(format_args!("times {} vs {}", a.0, b.0), a.0, b.0, 1e-12);
             worst_f = worst_f.max((a.2 - b.2).abs() / f_max);
             for i in 0..NX {
                 worst_x = worst_x.max((a.1[i] - b.1[i]).abs() / x_max);
@@ -259,7 +260,7 @@ fn rests_on_a_constant_uneven_road() {
     let drift = (0..NX).map(|i| (x1[i] - x0[i]).abs()).fold(0.0, f64::max);
     let scale = x0.iter().map(|v| v.abs()).fold(0.0, f64::max);
     assert!(drift < 1e-12 * scale, "drift {drift:e} of {scale:e}");
-    assert!((sim.output(F_INDEX) - f0).abs() < 1e-9 * f0.abs().max(1.0));
+    assert_close("F at rest", sim.output(F_INDEX), f0, 1e-9, 1.0);
     for (k, &zk) in z.iter().enumerate() {
         let u = model.output_index(&format!("road_{}", k + 1)).unwrap();
         assert_eq!(sim.output(u), zk);
@@ -306,7 +307,7 @@ fn generated_road_equals_six_inputs_with_chord_slopes() {
         six.do_step(h).unwrap();
         gen.do_step(h).unwrap();
         let (a, b) = (gen.output(F_INDEX), six.output(F_INDEX));
-        assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "step {n}: {a} vs {b}");
+        assert_close(format_args!("step {n}: F"), a, b, 1e-12, 1.0);
     }
 }
 
@@ -324,7 +325,7 @@ fn front_axle_delayed_on_the_grid_equals_six_delayed_inputs() {
     let model = Model::new(&params).unwrap();
     let lag = params.delays().map(|t| (t / h).round() as usize);
     for (k, (&d, &n)) in params.delays().iter().zip(&lag).enumerate() {
-        assert!((d / h - n as f64).abs() < 1e-9, "axle {k}");
+        assert_close_abs(format_args!("axle {k}"), d / h, n as f64, 1e-9);
     }
     // Zero slope at the start, so the flat road before the start continues smoothly.
     let road = |t: f64| (0.02 * (9.0 * t).cos(), -0.18 * (9.0 * t).sin());

@@ -11,6 +11,7 @@
 //! never active, 1e-12.
 #![allow(non_snake_case)]
 
+use crate::close_support::assert_close;
 use kingpin::model::nonlinear::Nonlinear;
 use kingpin::model::{kinematics::Row, Model, Params, F_INDEX, NQ, NZETA};
 use kingpin::realize::stream::StreamingRoad;
@@ -139,9 +140,12 @@ impl Reference {
         let k_t = p.k_tire();
         let N0: [f64; NZETA] = std::array::from_fn(|i| -k_t[i] * q_s[3 + i]);
         let weight = p.g * (p.m_S + p.m_T + p.m_axle().iter().sum::<f64>());
-        assert!(
-            (N0.iter().sum::<f64>() - weight).abs() < 1e-9 * weight,
-            "the static tire loads carry the weight"
+        assert_close(
+            "the static tire loads carry the weight",
+            N0.iter().sum::<f64>(),
+            weight,
+            1e-9,
+            0.0,
         );
         Reference {
             m_inv: m.M.try_inverse().unwrap(),

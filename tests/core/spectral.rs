@@ -1,7 +1,7 @@
 //! The spectral path against an independent slow reference and against physical limits.
 #![allow(non_snake_case)]
 
-use crate::close_support::assert_close;
+use crate::close_support::{assert_close, assert_close_abs};
 use kingpin::model::{Model, Params, Road};
 use kingpin::road::{footprint_gain, Excitation, IsoClass};
 use kingpin::spectral::{reference, six_input, Spectral, SpectralOptions, C64};
@@ -126,7 +126,7 @@ fn sigma_has_converged_on_the_default_grid() {
         let road = IsoClass::from_letter(road).unwrap().road();
         for v in [5.0, 10.0, 15.0, 20.0, 25.0] {
             let (sa, sb) = (a.sigma_F(&road, v).unwrap(), b.sigma_F(&road, v).unwrap());
-            assert_close(&format!("sigma_F at v = {v}"), sa, sb, 5e-4, 0.0);
+            assert_close(format_args!("sigma_F at v = {v}"), sa, sb, 5e-4, 0.0);
         }
     }
 }
@@ -161,7 +161,7 @@ fn sigma_equals_brute_force_reference() {
     for v in [5.0, 20.0] {
         let fast = spectral.sigma_F(&road, v).unwrap();
         let slow = sigma_slow(&params, &road, v, 20.0, 40000);
-        assert_close(&format!("sigma_F at v = {v}"), fast, slow, 2e-4, 0.0);
+        assert_close(format_args!("sigma_F at v = {v}"), fast, slow, 2e-4, 0.0);
     }
 }
 
@@ -177,11 +177,26 @@ fn analyze_table_equals_single_sigma_calls_and_scales_with_road_class() {
     for (i, r) in rows.iter().enumerate() {
         let direct = spectral.sigma_F(&roads[i / 3], speeds[i % 3]).unwrap();
         assert_close("sigma_F of the table", r.sigma_F, direct, 1e-12, 0.0);
-        assert!((r.F_max() - r.F_stat - 3.0 * r.sigma_F).abs() < 1e-9 * r.F_stat);
-        assert!((r.F_stat - r.F_min() - 3.0 * r.sigma_F).abs() < 1e-9 * r.F_stat);
+        assert_close_abs(
+            "F_max − F_stat against 3 sigma_F",
+            r.F_max() - r.F_stat,
+            3.0 * r.sigma_F,
+            1e-9 * r.F_stat,
+        );
+        assert_close_abs(
+            "F_stat − F_min against 3 sigma_F",
+            r.F_stat - r.F_min(),
+            3.0 * r.sigma_F,
+            1e-9 * r.F_stat,
+        );
     }
     // Each ISO class step multiplies S_d0 by 4, hence σ by exactly 2.
-    assert!((rows[3].sigma_F / rows[0].sigma_F - 2.0).abs() < 1e-12);
+    assert_close_abs(
+        "sigma_F ratio of one ISO class step",
+        rows[3].sigma_F / rows[0].sigma_F,
+        2.0,
+        1e-12,
+    );
     // The paper's Fig. 12: 3σ_F grows with speed.
     for r in 0..3 {
         assert!(
@@ -223,8 +238,18 @@ fn road_psd_conventions() {
     // Outside the wavelength band the PSD is zero; the footprint filter is sin(x)/x.
     assert_eq!(exc.S_df_spatial(lo * 0.99), 0.0);
     assert_eq!(exc.S_df_spatial(hi * 1.01), 0.0);
-    assert!((footprint_gain(std::f64::consts::PI / 0.125, 0.125)).abs() < 1e-15);
-    assert!((footprint_gain(2.0, 0.125) - (0.25f64).sin() / 0.25).abs() < 1e-15);
+    assert_close_abs(
+        "footprint gain at its first zero",
+        footprint_gain(std::f64::consts::PI / 0.125, 0.125),
+        0.0,
+        1e-15,
+    );
+    assert_close_abs(
+        "footprint gain sin(x)/x",
+        footprint_gain(2.0, 0.125),
+        (0.25f64).sin() / 0.25,
+        1e-15,
+    );
 }
 
 #[test]
@@ -247,8 +272,13 @@ fn spectra_series_are_consistent() {
     .delays();
     for [w, s_df, h_abs, s_f] in rows.iter().copied().step_by(50) {
         let h = six_input(&spectral.transfer_F().eval(w), w, &theta);
-        assert!((h.norm() - h_abs).abs() <= 1e-9 * h_abs.max(1.0));
-        assert!((s_f - h_abs * h_abs * s_df).abs() <= 1e-12 * s_f.max(1e-300));
+        assert_close("|H_F|", h.norm(), h_abs, 1e-9, 1.0);
+        assert_close_abs(
+            "S_F = |H_F|² S_df",
+            s_f,
+            h_abs * h_abs * s_df,
+            1e-12 * s_f.max(1e-300),
+        );
     }
 }
 

@@ -2,6 +2,7 @@
 //! tolerance. The undamped vehicle fails it with the paper's eq. (74) frequencies, lightly
 //! damped real sets pass, and the poles it reads are those of the quadratic eigenproblem
 //! (λ²M + λC + K) v = 0, an independent statement of the model.
+use crate::close_support::{assert_close, assert_close_abs};
 use kingpin::model::{Matrices, Model, ModelError, Params};
 use kingpin::prepared::PreparedModel;
 use kingpin::stability::{self, MIN_DAMPING_RATIO};
@@ -105,7 +106,7 @@ fn the_undamped_vehicle_fails_with_the_frequencies_of_eq_74() {
     let (max_re, _) = extremes(&p);
     println!("undamped: max Re = {max_re:+.4e} 1/s");
     // Rounding of either sign, far below the tolerance.
-    assert!(max_re.abs() < 1e-11);
+    assert_close_abs("max Re of the undamped poles", max_re, 0.0, 1e-11);
     let e = check(&p).unwrap_err();
     assert_eq!(
         e,
@@ -122,7 +123,8 @@ fn the_undamped_vehicle_fails_with_the_frequencies_of_eq_74() {
     let f = model.model.natural_frequencies();
     assert_eq!(u.modes.len(), 9);
     for (m, f) in u.modes.iter().zip(f) {
-        assert!(!m.growing && (m.f_hz - f).abs() <= 1e-9 * f, "{} vs {f}", m.f_hz);
+        assert!(!m.growing, "{} Hz grows", m.f_hz);
+        assert_close("mode frequency", m.f_hz, f, 1e-9, 0.0);
     }
     // Without a base, no list of changes.
     assert!(!model
@@ -153,7 +155,7 @@ fn the_threshold_is_a_damping_ratio_of_1e_9() {
     let light = |c| with(with(Params::default(), &SUSPENSION, c), &TIRES, c);
     let z3 = extremes(&light(1e-3)).1;
     let z4 = extremes(&light(1e-4)).1;
-    assert!((z4 / z3 - 0.1).abs() < 1e-3, "{z3:e} {z4:e}");
+    assert_close_abs(format_args!("{z3:e} {z4:e}"), z4 / z3, 0.1, 1e-3);
     assert!(z3 > MIN_DAMPING_RATIO && z4 < MIN_DAMPING_RATIO);
     assert!(check(&light(1e-3)).is_ok());
     for c in [1e-4, 1e-6, 1e-9] {

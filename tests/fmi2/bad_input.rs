@@ -7,6 +7,7 @@
 //! Not testable from C or Rust: `nvr` larger than the arrays really are, dangling pointers and
 //! FMU states freed twice. C passes no array lengths, so the FMU can only trust `nvr`.
 
+use crate::close_support::assert_close_abs;
 use crate::fmu_harness::*;
 use kingpin::fmi::exports::*;
 use kingpin::fmi::state_machine::State;
@@ -557,7 +558,7 @@ fn an_undamped_vehicle_is_refused_at_exit_initialization() {
     assert_eq!(fmu.exit_init(), OK, "{:?}", fmu.log.errors());
     drive(&fmu, 1, 0, 200, 1e-3);
     let f = fmu.get_reals(&["F", "F_stat"]).unwrap();
-    assert!(f[0].is_finite() && f[0].abs() < f[1], "{f:?}");
+    assert_close_abs(format_args!("F within F_stat: {f:?}"), f[0], 0.0, f[1]);
 }
 
 /// Lightly damped sets are stable and run: every c_i = 1 N.s/m (damping ratio 7.5e-6).
@@ -1012,7 +1013,7 @@ fn a_partly_refused_derivative_call_keeps_instance_and_integrator_consistent() {
     let (whole, ok) = run(false);
     assert_eq!((status, ok), (ERROR, OK));
     // zeta_1 = 0.05 m/s · 0.01 s at the end of the step in both.
-    assert!((partial[1] - 5e-4).abs() < 1e-15, "{partial:?}");
+    assert_close_abs(format_args!("{partial:?}"), partial[1], 5e-4, 1e-15);
     assert_eq!(
         partial, whole,
         "F, zeta_1, zeta_2, z_1: partly refused call against the first value alone"

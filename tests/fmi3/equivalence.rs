@@ -1,6 +1,7 @@
 //! The same scenario through FMI 2 (inputs without derivatives, i.e. held like FMI 3's) and
 //! FMI 3 gives the same outputs, in every road source and mode (issue 13: 1e-12 relative);
 //! and the error of FMI 3's hold against FMI 2's first-order hold at h = 1 ms, measured.
+use crate::close_support::assert_close_abs;
 use crate::fmu_harness::{Fmu2, Fmu3, OK, WARNING};
 
 const OUTPUTS: [&str; 6] = ["F", "F_total", "z_T", "der(z_T)", "road_1", "road_6"];
@@ -125,7 +126,7 @@ fn rel_rms(y: &[(f64, f64)], reference: &[(f64, f64)], ratio: usize) -> f64 {
     let (mut e, mut r) = (0.0, 0.0);
     for (n, (t, v)) in y.iter().enumerate().skip(y.len() / 2) {
         let (tr, vr) = reference[(n + 1) * ratio - 1];
-        assert!((tr - t).abs() < 1e-9);
+        assert_close_abs("reference time", tr, *t, 1e-9);
         e += (v - vr) * (v - vr);
         r += vr * vr;
     }
@@ -157,9 +158,11 @@ fn hold_error_of_fmi3_against_the_first_order_hold_at_1_ms() {
         // an error of |exp(-i w h / 2) - 1| = 2 sin(w h / 4) of the amplitude (~ pi f h).
         let delay = 2.0 * (w * h / 4.0).sin();
         assert!(zoh > foh, "the held input is the coarser one");
-        assert!(
-            (zoh / delay - 1.0).abs() < 0.2,
-            "held-input error {zoh:e} vs half-step delay {delay:e}"
+        assert_close_abs(
+            format_args!("held-input error {zoh:e} vs half-step delay {delay:e}"),
+            zoh / delay,
+            1.0,
+            0.2,
         );
     }
 }

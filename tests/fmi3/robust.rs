@@ -1,5 +1,6 @@
 //! Bad input, FMU state and logging against the FMI 3 edge (the FMI 2 suite, tests/fmi2,
 //! for the other edition; panics, threads and the fuzzer have modules of their own).
+use crate::close_support::assert_close_abs;
 use crate::fmu_harness::*;
 use kingpin::fmi::fmi3::exports::*;
 use kingpin::fmi::fmi3::state_machine::State;
@@ -313,7 +314,7 @@ fn an_undamped_vehicle_is_refused_at_exit_initialization() {
         f.log.last_error()
     );
     drive(&f, 1, 0, 200, 1e-3);
-    assert!(f.get("F").is_finite() && f.get("F").abs() < f.get("F_stat"));
+    assert_close_abs("F within F_stat", f.get("F"), 0.0, f.get("F_stat"));
 }
 
 #[test]
