@@ -3,8 +3,12 @@
 //! Components", its spectral analysis, and an FMI 2.0 Co-Simulation edge.
 //!
 //! The numerical core (`model`, `road`, `spectral`) is safe Rust; `unsafe` lives only in the
-//! FMI edge.
+//! FMI edge, where every unsafe operation sits in its own `unsafe` block (also inside an
+//! `unsafe fn`) with a `SAFETY` comment that names what makes it sound (the importer's
+//! contract: `fmi::adapter::ffi`).
 #![deny(unsafe_code)]
+#![deny(unsafe_op_in_unsafe_fn)]
+#![deny(clippy::undocumented_unsafe_blocks)]
 
 pub mod fatigue;
 pub mod fmi;

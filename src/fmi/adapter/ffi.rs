@@ -1,6 +1,22 @@
 //! The C side shared by both editions' exports: the panic guard every export runs in, C
 //! strings and arrays, NULL checks. Each export converts its own arguments with these and
 //! calls its edition's [`Instance`].
+//!
+//! # The importer's contract
+//!
+//! Every `unsafe` block of the FMI edge rests on what the standard asks of the importer (FMI 2.0
+//! §2.1, and FMI 3.0 in its description of each function) and on nothing else:
+//! - an instance argument is NULL or a handle that this edition's instantiation returned and
+//!   its FreeInstance has not freed, and one instance is not called from two threads at once;
+//! - an array argument with a length `n` points to `n` values (it may be NULL when `n` = 0);
+//!   an output array is writable and not read by the importer during the call;
+//! - a string argument is NULL or NUL-terminated, and stays unchanged during the call;
+//! - a single output argument (a status, a time, an FMU-state slot) is NULL or writable.
+//!
+//! The code checks what it can: NULL handles and pointers are refused (or, where the standard
+//! allows them, ignored) before anything is read or written. What it cannot check (that a
+//! non-NULL pointer is valid, that a length is right) is the contract, and each `SAFETY`
+//! comment says which clause its block relies on.
 
 use super::instance::Instance;
 use super::Standard;
@@ -15,19 +31,41 @@ const OK: c_int = Status::Ok as c_int;
 /// The status of a refused or failed call (fmi2Error / fmi3Error).
 const ERROR: c_int = Status::Error as c_int;
 
+/// The instance behind an export's instance argument `$c` (`None` for NULL), for
+/// [`Instance::guarded`]. Only for an export's own argument: its contract is the importer's.
+macro_rules! instance {
+    ($c:expr) => {
+        // SAFETY: `$c` is the instance argument of the export this expands in: NULL or a live
+        // instance of this edition that no other call uses at the same time (the importer's
+        // contract, module docs of `adapter::ffi`).
+        unsafe { $crate::fmi::adapter::instance::Instance::from_handle($c) }
+    };
+}
+pub(crate) use instance;
+
 impl<E: Standard> Instance<E> {
-    /// Runs `f` on the instance behind `c` after the state check, inside a panic guard.
+    /// The instance behind an importer's handle; `None` for NULL.
     ///
     /// # Safety
-    /// `c` is NULL or an instance of this edition that the importer has not freed.
+    /// `c` is NULL or a handle from [`Self::into_handle`] of this edition that [`Self::free`]
+    /// has not freed, and no other reference to that instance is live for `'a`.
     #[inline(always)]
-    pub unsafe fn guarded(
-        c: *mut c_void,
+    pub unsafe fn from_handle<'a>(c: *mut c_void) -> Option<&'a mut Self> {
+        // SAFETY: by the contract a non-NULL `c` is the address of the live `Box<Self>` that
+        // `into_handle` leaked (so aligned and initialized), borrowed by no one else.
+        unsafe { (c as *mut Self).as_mut() }
+    }
+
+    /// Runs `f` on the instance (`None`: a NULL handle, refused with fmi2Error / fmi3Error and
+    /// nothing to log through) after the state check, inside a panic guard.
+    #[inline(always)]
+    pub fn guarded(
+        inst: Option<&mut Self>,
         func: &'static str,
         allowed: u32,
         f: impl FnOnce(&mut Self) -> Result<()>,
     ) -> c_int {
-        Self::guarded_status(c, func, allowed, |i| f(i).map(|()| OK))
+        Self::guarded_status(inst, func, allowed, |i| f(i).map(|()| OK))
     }
 
     /// As [`Self::guarded`], for functions that may succeed with another status than OK.
@@ -36,20 +74,16 @@ impl<E: Standard> Instance<E> {
     /// guard, the state bit test and the call. Logging a call, the "Illegal call sequence"
     /// message, logging an error and reporting a panic are out of line and only run when
     /// needed.
-    ///
-    /// # Safety
-    /// As [`Self::guarded`].
     #[inline(always)]
-    pub unsafe fn guarded_status(
-        c: *mut c_void,
+    pub fn guarded_status(
+        inst: Option<&mut Self>,
         func: &'static str,
         allowed: u32,
         f: impl FnOnce(&mut Self) -> Result<c_int>,
     ) -> c_int {
-        if c.is_null() {
+        let Some(inst) = inst else {
             return ERROR;
-        }
-        let inst = &mut *(c as *mut Self);
+        };
         let r = catch_unwind(AssertUnwindSafe(|| {
             if inst.panic_in.is_some() && inst.panic_in == Some(func) {
                 panic!("injected panic in {func}");
@@ -102,13 +136,15 @@ impl<E: Standard> Instance<E> {
     /// it frees all memory the instance allocated).
     ///
     /// # Safety
-    /// As [`Self::guarded`].
+    /// As [`Self::from_handle`]; the importer does not use `c` afterwards.
     pub unsafe fn free(c: *mut c_void, func: &'static str) {
         if c.is_null() {
             return;
         }
         let _ = catch_unwind(AssertUnwindSafe(|| {
-            let inst = Box::from_raw(c as *mut Self);
+            // SAFETY: `c` is not NULL, so by the contract it is the pointer `into_handle` got
+            // from `Box::into_raw`, not freed and not used again: the box is taken back once.
+            let inst = unsafe { Box::from_raw(c as *mut Self) };
             if inst.panic_in == Some(func) {
                 panic!("injected panic in {func}"); // unwinding drops `inst`
             }
@@ -128,7 +164,8 @@ impl<E: Standard> Instance<E> {
     /// `resources` is NULL or a NUL-terminated string.
     pub unsafe fn log_instantiated(&self, func: &str, resources: *const c_char) {
         if self.log_calls() {
-            let loc = lossy(resources).unwrap_or(Cow::Borrowed("NULL"));
+            // SAFETY: `resources` is NULL or NUL-terminated (this function's contract).
+            let loc = unsafe { lossy(resources) }.unwrap_or(Cow::Borrowed("NULL"));
             let name = &self.name;
             self.log(
                 Status::Ok,
@@ -145,7 +182,8 @@ impl<E: Standard> Instance<E> {
 /// # Safety
 /// `token` is NULL or a NUL-terminated string.
 pub unsafe fn check_guid(token: *const c_char, arg: &str, noun: &str) -> std::result::Result<(), String> {
-    match cstr(token) {
+    // SAFETY: `token` is NULL or NUL-terminated (this function's contract).
+    match unsafe { cstr(token) } {
         Some(g) if g == guid() => Ok(()),
         g => Err(format!(
             "{arg} = {:?} does not match the {noun} {} of this binary (modelDescription.xml and binary from different builds?)",
@@ -163,48 +201,57 @@ pub fn c_text(s: &str) -> CString {
 /// A C string as UTF-8; None when NULL or not UTF-8.
 ///
 /// # Safety
-/// `p` is NULL or a NUL-terminated string.
+/// `p` is NULL or a NUL-terminated string that stays unchanged for `'a`.
 pub unsafe fn cstr<'a>(p: *const c_char) -> Option<&'a str> {
     if p.is_null() {
         None
     } else {
-        CStr::from_ptr(p).to_str().ok()
+        // SAFETY: `p` is not NULL, so by the contract it is NUL-terminated and unchanged for
+        // `'a`.
+        unsafe { CStr::from_ptr(p) }.to_str().ok()
     }
 }
 
 /// A C string kept even if it is not UTF-8 (lossily); None when NULL.
 ///
 /// # Safety
-/// `p` is NULL or a NUL-terminated string.
+/// As [`cstr`].
 pub unsafe fn lossy<'a>(p: *const c_char) -> Option<Cow<'a, str>> {
     if p.is_null() {
         None
     } else {
-        Some(CStr::from_ptr(p).to_string_lossy())
+        // SAFETY: as in `cstr`.
+        Some(unsafe { CStr::from_ptr(p) }.to_string_lossy())
     }
 }
 
 /// A slice from a C array, empty when n == 0 (the pointer may then be NULL).
 ///
 /// # Safety
-/// For n > 0, `p` points to n values.
+/// For n > 0, `p` points to n initialized values that nothing writes for `'a`.
 pub unsafe fn slice<'a, T>(p: *const T, n: usize) -> &'a [T] {
     if n == 0 {
         &[]
     } else {
-        std::slice::from_raw_parts(p, n)
+        // SAFETY: n > 0, so by the contract `p` is a C array of n values of T: not NULL,
+        // aligned, one allocation (hence n·size_of::<T>() ≤ isize::MAX), unchanged for `'a`.
+        unsafe { std::slice::from_raw_parts(p, n) }
     }
 }
 
-/// As [`slice`], writable.
+/// As [`slice`], writable: an importer's output array. `T` is a plain number type (`Copy`: no
+/// drop runs when a value is overwritten), so a buffer the importer has not initialized is
+/// only written through the slice, never read.
 ///
 /// # Safety
-/// For n > 0, `p` points to n writable values.
-pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> &'a mut [T] {
+/// For n > 0, `p` points to n writable values that nothing else reads or writes for `'a`.
+pub unsafe fn slice_mut<'a, T: Copy>(p: *mut T, n: usize) -> &'a mut [T] {
     if n == 0 {
         &mut []
     } else {
-        std::slice::from_raw_parts_mut(p, n)
+        // SAFETY: as in `slice`, and the array is ours alone for `'a` (the importer does not
+        // touch an output array before the call returns).
+        unsafe { std::slice::from_raw_parts_mut(p, n) }
     }
 }
 

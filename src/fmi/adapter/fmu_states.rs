@@ -50,12 +50,15 @@ fn keep_state<E: Standard>(i: &mut Instance<E>, snapshot: Snapshot) -> Handle {
 /// allocation).
 ///
 /// # Safety
-/// `slot` is NULL or points to a handle.
+/// `slot` is NULL or points to a readable and writable handle.
 pub unsafe fn get<E: Standard>(i: &mut Instance<E>, slot: *mut Handle) -> Result<()> {
     if slot.is_null() {
         return Err(null(E::FMU_STATE));
     }
-    if (*slot).is_null() {
+    // SAFETY: `slot` is not NULL, so by the contract it points to a handle we may read and
+    // write; nothing else refers to it during the call.
+    let slot = unsafe { &mut *slot };
+    if slot.is_null() {
         let snapshot = i.snapshot();
         *slot = keep_state(i, snapshot);
     } else {
@@ -79,9 +82,14 @@ pub fn set<E: Standard>(i: &mut Instance<E>, handle: Handle) -> Result<()> {
 /// FreeFMUState: NULL, or a handle that is NULL, is nothing to free.
 ///
 /// # Safety
-/// `slot` is NULL or points to a handle.
+/// As [`get`].
 pub unsafe fn free<E: Standard>(i: &mut Instance<E>, slot: *mut Handle) -> Result<()> {
-    if slot.is_null() || (*slot).is_null() {
+    if slot.is_null() {
+        return Ok(());
+    }
+    // SAFETY: as in `get`.
+    let slot = unsafe { &mut *slot };
+    if slot.is_null() {
         return Ok(());
     }
     let k = own_state(i, *slot)?;
@@ -99,7 +107,9 @@ pub unsafe fn serialized_size<E: Standard>(i: &Instance<E>, handle: Handle, size
         return Err(null("size"));
     }
     let k = own_state(i, handle)?;
-    *size = fmu_state::serialize(&i.fmu_states[k]).len();
+    let n = fmu_state::serialize(&i.fmu_states[k]).len();
+    // SAFETY: `size` is not NULL, so by the contract it is writable.
+    unsafe { *size = n };
     Ok(())
 }
 
@@ -125,7 +135,9 @@ pub unsafe fn serialize<E: Standard>(
             E::SERIALIZED_SIZE_FUNCTION
         )));
     }
-    ptr::copy_nonoverlapping(bytes.as_ptr(), out, size);
+    // SAFETY: `out` is not NULL, so by the contract it points to `size` writable bytes, and
+    // `size` is the length of `bytes`, a buffer of ours that cannot overlap the importer's.
+    unsafe { ptr::copy_nonoverlapping(bytes.as_ptr(), out, size) };
     Ok(())
 }
 
@@ -146,13 +158,18 @@ pub unsafe fn deserialize<E: Standard>(
     if data.is_null() {
         return Err(null("serializedState"));
     }
-    let reuse = if (*slot).is_null() {
+    // SAFETY: as in `get`.
+    let slot = unsafe { &mut *slot };
+    let reuse = if slot.is_null() {
         None
     } else {
         Some(own_state(i, *slot)?)
     };
-    let snapshot = fmu_state::deserialize(slice(data, size), |b| from_bit::<E::State>(b).is_some())
-        .map_err(Error::new)?;
+    // SAFETY: `data` is not NULL, so by the contract it points to `size` bytes, unchanged
+    // during the call.
+    let bytes = unsafe { slice(data, size) };
+    let snapshot =
+        fmu_state::deserialize(bytes, |b| from_bit::<E::State>(b).is_some()).map_err(Error::new)?;
     match reuse {
         None => *slot = keep_state(i, snapshot),
         Some(k) => *i.fmu_states[k] = snapshot,

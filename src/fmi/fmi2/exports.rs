@@ -6,6 +6,9 @@
 //! Each body checks its pointers, runs inside the guard (`catch_unwind`: no panic crosses into
 //! C; the state check) and delegates to the safe [`Instance`]. Errors are logged through the
 //! importer's callback with the function name and returned as fmi2Error.
+//!
+//! Every export is `unsafe`: its pointer arguments are valid only by the importer's contract
+//! (`crate::fmi::adapter::ffi`, "The importer's contract"), which each `SAFETY` comment cites.
 #![allow(
     non_snake_case,
     non_camel_case_types,
@@ -15,7 +18,7 @@
 
 use super::instance::Instance;
 use super::state_machine::{mask, State};
-use crate::fmi::adapter::ffi::{c_text, check_guid, cstr, lossy, need, slice, slice_mut};
+use crate::fmi::adapter::ffi::{c_text, check_guid, cstr, instance, lossy, need, slice, slice_mut};
 use crate::fmi::adapter::fmu_states;
 use crate::fmi::slave::{Error, LogSink, PreparedMessage, Result, Status};
 use std::ffi::{c_char, c_int, c_void, CString};
@@ -74,8 +77,9 @@ impl LogSink for CLogger {
         let category = c_text(category);
         // Pre-formatted: the importer may run the text through printf, so '%' is escaped.
         let message = c_text(&message.replace('%', "%%"));
-        // SAFETY: the importer promised a valid logger for the instance's lifetime; all
-        // strings are NUL-terminated and outlive the call.
+        // SAFETY: `logger` is the importer's fmi2CallbackLogger, valid while the instance
+        // lives (FMI 2.0 §2.1.5), given back its own `componentEnvironment`; the three strings
+        // are NUL-terminated CStrings that outlive the call, and '%' is escaped for its printf.
         unsafe {
             logger(
                 self.env,
@@ -89,7 +93,8 @@ impl LogSink for CLogger {
 
     fn emit_prepared(&self, status: Status, message: &PreparedMessage) {
         let Some(logger) = self.logger else { return };
-        // SAFETY: as in `emit`; the prepared strings are NUL-terminated, '%' escaped.
+        // SAFETY: as in `emit`: the prepared strings are NUL-terminated CStrings of the
+        // instance, '%' escaped.
         unsafe {
             logger(
                 self.env,
@@ -124,12 +129,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
 ) -> fmi2Component {
     let _ = visible;
     let r = catch_unwind(AssertUnwindSafe(|| {
-        let (logger, env) = match functions.as_ref() {
+        // SAFETY: `functions` is NULL or points to the importer's fmi2CallbackFunctions
+        // (FMI 2.0 §2.1.5); its two fields are copied out here.
+        let (logger, env) = match unsafe { functions.as_ref() } {
             Some(f) => (f.logger, f.componentEnvironment),
             None => (None, ptr::null_mut()),
         };
         // A name that is not UTF-8 is kept (lossily), not mistaken for a missing one.
-        let name = lossy(instanceName).unwrap_or_default();
+        // SAFETY: `instanceName` is NULL or NUL-terminated (the importer's contract).
+        let name = unsafe { lossy(instanceName) }.unwrap_or_default();
         let name = name.as_ref();
         let sink = CLogger {
             logger,
@@ -160,11 +168,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 ))
             }
         }
-        if let Err(msg) = check_guid(fmuGUID, "fmuGUID", "GUID") {
+        // SAFETY: `fmuGUID` is NULL or NUL-terminated (the importer's contract).
+        if let Err(msg) = unsafe { check_guid(fmuGUID, "fmuGUID", "GUID") } {
             return fail(msg);
         }
         // The resource location is not needed (no resources); it may be NULL or any URI.
-        inst.log_instantiated("fmi2Instantiate", fmuResourceLocation);
+        // SAFETY: `fmuResourceLocation` is NULL or NUL-terminated (the importer's contract).
+        unsafe { inst.log_instantiated("fmi2Instantiate", fmuResourceLocation) };
         inst.into_handle()
     }));
     r.unwrap_or(ptr::null_mut())
@@ -172,7 +182,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    Instance::free(c, "fmi2FreeInstance")
+    // SAFETY: `c` is NULL or a live instance, which the importer gives up with this call
+    // (FMI 2.0 §2.1.5).
+    unsafe { Instance::free(c, "fmi2FreeInstance") }
 }
 
 #[no_mangle]
@@ -182,11 +194,24 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    Instance::guarded(c, "fmi2SetDebugLogging", mask::SET_DEBUG_LOGGING, |i| {
-        need!(categories, nCategories, "categories");
-        let cats: Vec<Option<&str>> = slice(categories, nCategories).iter().map(|&p| cstr(p)).collect();
-        i.set_debug_logging(loggingOn != 0, &cats)
-    })
+    Instance::guarded(
+        instance!(c),
+        "fmi2SetDebugLogging",
+        mask::SET_DEBUG_LOGGING,
+        |i| {
+            need!(categories, nCategories, "categories");
+            // SAFETY: `categories` holds `nCategories` strings (the importer's contract), and it is
+            // not NULL when nCategories > 0 (checked above).
+            let cats: Vec<Option<&str>> = unsafe { slice(categories, nCategories) }
+                .iter()
+                .map(|&p| {
+                    // SAFETY: each category is NULL or NUL-terminated (the importer's contract).
+                    unsafe { cstr(p) }
+                })
+                .collect();
+            i.set_debug_logging(loggingOn != 0, &cats)
+        },
+    )
 }
 
 #[no_mangle]
@@ -200,7 +225,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 ) -> fmi2Status {
     // The discretization is exact: a tolerance has nothing to control.
     let _ = (toleranceDefined, tolerance);
-    Instance::guarded(c, "fmi2SetupExperiment", mask::SETUP_EXPERIMENT, |i| {
+    Instance::guarded(instance!(c), "fmi2SetupExperiment", mask::SETUP_EXPERIMENT, |i| {
         i.setup_experiment(startTime, (stopTimeDefined != 0).then_some(stopTime))
     })
 }
@@ -208,7 +233,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
     Instance::guarded(
-        c,
+        instance!(c),
         "fmi2EnterInitializationMode",
         mask::ENTER_INITIALIZATION_MODE,
         |i| i.enter_initialization_mode(),
@@ -218,7 +243,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     Instance::guarded(
-        c,
+        instance!(c),
         "fmi2ExitInitializationMode",
         mask::EXIT_INITIALIZATION_MODE,
         |i| i.exit_initialization_mode(),
@@ -227,39 +252,42 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    Instance::guarded(c, "fmi2Terminate", mask::TERMINATE, |i| i.terminate())
+    Instance::guarded(instance!(c), "fmi2Terminate", mask::TERMINATE, |i| i.terminate())
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    Instance::guarded(c, "fmi2Reset", mask::RESET, |i| i.reset())
+    Instance::guarded(instance!(c), "fmi2Reset", mask::RESET, |i| i.reset())
 }
 
-/// Runs `f` on the arrays of a get, `nvr` value references and as many values, after their
-/// NULL checks.
+/// The arrays of a get, `nvr` value references and as many values, after their NULL checks.
+///
+/// # Safety
+/// For nvr > 0, `vr` points to nvr value references and `value` to nvr writable values
+/// (the importer's contract).
 #[inline(always)]
-unsafe fn get_arrays<T>(
+unsafe fn get_arrays<'a, T: Copy>(
     vr: *const u32,
     nvr: usize,
     value: *mut T,
-    f: impl FnOnce(&[u32], &mut [T]) -> Result<()>,
-) -> Result<()> {
+) -> Result<(&'a [u32], &'a mut [T])> {
     need!(vr, nvr, "vr[]");
     need!(value, nvr, "value[]");
-    f(slice(vr, nvr), slice_mut(value, nvr))
+    // SAFETY: for nvr > 0 neither is NULL (checked above), and they hold nvr values (this
+    // function's contract).
+    Ok(unsafe { (slice(vr, nvr), slice_mut(value, nvr)) })
 }
 
 /// As [`get_arrays`], for a set.
+///
+/// # Safety
+/// For nvr > 0, `vr` and `value` point to nvr values (the importer's contract).
 #[inline(always)]
-unsafe fn set_arrays<T>(
-    vr: *const u32,
-    nvr: usize,
-    value: *const T,
-    f: impl FnOnce(&[u32], &[T]) -> Result<()>,
-) -> Result<()> {
+unsafe fn set_arrays<'a, T>(vr: *const u32, nvr: usize, value: *const T) -> Result<(&'a [u32], &'a [T])> {
     need!(vr, nvr, "vr[]");
     need!(value, nvr, "value[]");
-    f(slice(vr, nvr), slice(value, nvr))
+    // SAFETY: as in `get_arrays`.
+    Ok(unsafe { (slice(vr, nvr), slice(value, nvr)) })
 }
 
 #[no_mangle]
@@ -269,8 +297,11 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    Instance::guarded(c, "fmi2GetReal", mask::GET, |i| {
-        get_arrays(vr, nvr, value, |vrs, out| i.get_real(vrs, out))
+    Instance::guarded(instance!(c), "fmi2GetReal", mask::GET, |i| {
+        // SAFETY: `vr` and `value` hold `nvr` values, `value` writable (the importer's
+        // contract, FMI 2.0 §2.1.7).
+        let (vrs, out) = unsafe { get_arrays(vr, nvr, value) }?;
+        i.get_real(vrs, out)
     })
 }
 
@@ -281,8 +312,11 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    Instance::guarded(c, "fmi2GetInteger", mask::GET, |i| {
-        get_arrays(vr, nvr, value, |vrs, out| i.get_integer(vrs, out))
+    Instance::guarded(instance!(c), "fmi2GetInteger", mask::GET, |i| {
+        // SAFETY: `vr` and `value` hold `nvr` values, `value` writable (the importer's
+        // contract, FMI 2.0 §2.1.7).
+        let (vrs, out) = unsafe { get_arrays(vr, nvr, value) }?;
+        i.get_integer(vrs, out)
     })
 }
 
@@ -302,13 +336,14 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    Instance::guarded(c, "fmi2GetBoolean", mask::GET, |i| {
-        get_arrays(vr, nvr, value, |vrs, out| {
-            for (r, out) in vrs.iter().zip(out) {
-                *out = if i.get_boolean(*r)? { FMI2_TRUE } else { FMI2_FALSE };
-            }
-            Ok(())
-        })
+    Instance::guarded(instance!(c), "fmi2GetBoolean", mask::GET, |i| {
+        // SAFETY: `vr` and `value` hold `nvr` values, `value` writable (the importer's
+        // contract, FMI 2.0 §2.1.7).
+        let (vrs, out) = unsafe { get_arrays(vr, nvr, value) }?;
+        for (r, out) in vrs.iter().zip(out) {
+            *out = if i.get_boolean(*r)? { FMI2_TRUE } else { FMI2_FALSE };
+        }
+        Ok(())
     })
 }
 
@@ -320,9 +355,11 @@ pub unsafe extern "C" fn fmi2GetString(
     value: *mut fmi2String,
 ) -> fmi2Status {
     let _ = value;
-    Instance::guarded(c, "fmi2GetString", mask::GET, |_| {
+    Instance::guarded(instance!(c), "fmi2GetString", mask::GET, |_| {
         need!(vr, nvr, "vr[]");
-        no_variables_of_type("fmi2GetString", "String", slice(vr, nvr))
+        // SAFETY: `vr` holds `nvr` value references (the importer's contract), and it is not
+        // NULL when nvr > 0 (checked above).
+        no_variables_of_type("fmi2GetString", "String", unsafe { slice(vr, nvr) })
     })
 }
 
@@ -333,8 +370,10 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    Instance::guarded(c, "fmi2SetReal", mask::SET_REAL, |i| {
-        set_arrays(vr, nvr, value, |vrs, values| i.set_real(vrs, values))
+    Instance::guarded(instance!(c), "fmi2SetReal", mask::SET_REAL, |i| {
+        // SAFETY: `vr` and `value` hold `nvr` values (the importer's contract, FMI 2.0 §2.1.7).
+        let (vrs, values) = unsafe { set_arrays(vr, nvr, value) }?;
+        i.set_real(vrs, values)
     })
 }
 
@@ -345,8 +384,10 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    Instance::guarded(c, "fmi2SetInteger", mask::SET_INTEGER, |i| {
-        set_arrays(vr, nvr, value, |vrs, values| i.set_integer(vrs, values))
+    Instance::guarded(instance!(c), "fmi2SetInteger", mask::SET_INTEGER, |i| {
+        // SAFETY: `vr` and `value` hold `nvr` values (the importer's contract, FMI 2.0 §2.1.7).
+        let (vrs, values) = unsafe { set_arrays(vr, nvr, value) }?;
+        i.set_integer(vrs, values)
     })
 }
 
@@ -357,14 +398,14 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    Instance::guarded(c, "fmi2SetBoolean", mask::SET_INTEGER, |i| {
-        set_arrays(vr, nvr, value, |vrs, values| {
-            // fmi2False is 0; any other value is true (C's convention; fmi2True is 1).
-            for (r, x) in vrs.iter().zip(values) {
-                i.set_boolean(*r, *x != FMI2_FALSE)?;
-            }
-            Ok(())
-        })
+    Instance::guarded(instance!(c), "fmi2SetBoolean", mask::SET_INTEGER, |i| {
+        // SAFETY: `vr` and `value` hold `nvr` values (the importer's contract, FMI 2.0 §2.1.7).
+        let (vrs, values) = unsafe { set_arrays(vr, nvr, value) }?;
+        // fmi2False is 0; any other value is true (C's convention; fmi2True is 1).
+        for (r, x) in vrs.iter().zip(values) {
+            i.set_boolean(*r, *x != FMI2_FALSE)?;
+        }
+        Ok(())
     })
 }
 
@@ -376,30 +417,34 @@ pub unsafe extern "C" fn fmi2SetString(
     value: *const fmi2String,
 ) -> fmi2Status {
     let _ = value;
-    Instance::guarded(c, "fmi2SetString", mask::SET_OTHER, |_| {
+    Instance::guarded(instance!(c), "fmi2SetString", mask::SET_OTHER, |_| {
         need!(vr, nvr, "vr[]");
-        no_variables_of_type("fmi2SetString", "String", slice(vr, nvr))
+        // SAFETY: `vr` holds `nvr` value references (the importer's contract), and it is not
+        // NULL when nvr > 0 (checked above).
+        no_variables_of_type("fmi2SetString", "String", unsafe { slice(vr, nvr) })
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    Instance::guarded(c, "fmi2GetFMUstate", mask::FMU_STATE, |i| {
-        fmu_states::get(i, FMUstate)
+    Instance::guarded(instance!(c), "fmi2GetFMUstate", mask::FMU_STATE, |i| {
+        // SAFETY: `FMUstate` is NULL or points to the importer's fmi2FMUstate (FMI 2.0 §2.1.8).
+        unsafe { fmu_states::get(i, FMUstate) }
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    Instance::guarded(c, "fmi2SetFMUstate", mask::FMU_STATE, |i| {
+    Instance::guarded(instance!(c), "fmi2SetFMUstate", mask::FMU_STATE, |i| {
         fmu_states::set(i, FMUstate)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    Instance::guarded(c, "fmi2FreeFMUstate", mask::FMU_STATE, |i| {
-        fmu_states::free(i, FMUstate)
+    Instance::guarded(instance!(c), "fmi2FreeFMUstate", mask::FMU_STATE, |i| {
+        // SAFETY: `FMUstate` is NULL or points to the importer's fmi2FMUstate (FMI 2.0 §2.1.8).
+        unsafe { fmu_states::free(i, FMUstate) }
     })
 }
 
@@ -409,8 +454,9 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    Instance::guarded(c, "fmi2SerializedFMUstateSize", mask::FMU_STATE, |i| {
-        fmu_states::serialized_size(i, FMUstate, size)
+    Instance::guarded(instance!(c), "fmi2SerializedFMUstateSize", mask::FMU_STATE, |i| {
+        // SAFETY: `size` is NULL or writable (the importer's contract).
+        unsafe { fmu_states::serialized_size(i, FMUstate, size) }
     })
 }
 
@@ -421,8 +467,10 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    Instance::guarded(c, "fmi2SerializeFMUstate", mask::FMU_STATE, |i| {
-        fmu_states::serialize(i, FMUstate, serializedState as *mut u8, size)
+    Instance::guarded(instance!(c), "fmi2SerializeFMUstate", mask::FMU_STATE, |i| {
+        // SAFETY: `serializedState` is NULL or points to `size` writable bytes (FMI 2.0
+        // §2.1.8).
+        unsafe { fmu_states::serialize(i, FMUstate, serializedState as *mut u8, size) }
     })
 }
 
@@ -433,8 +481,10 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    Instance::guarded(c, "fmi2DeSerializeFMUstate", mask::FMU_STATE, |i| {
-        fmu_states::deserialize(i, serializedState as *const u8, size, FMUstate)
+    Instance::guarded(instance!(c), "fmi2DeSerializeFMUstate", mask::FMU_STATE, |i| {
+        // SAFETY: `serializedState` is NULL or points to `size` bytes, `FMUstate` is NULL or
+        // points to the importer's fmi2FMUstate (FMI 2.0 §2.1.8).
+        unsafe { fmu_states::deserialize(i, serializedState as *const u8, size, FMUstate) }
     })
 }
 
@@ -450,7 +500,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 ) -> fmi2Status {
     let _ = (vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown);
     Instance::guarded(
-        c,
+        instance!(c),
         "fmi2GetDirectionalDerivative",
         mask::GET_DIRECTIONAL_DERIVATIVE,
         |_| {
@@ -470,14 +520,17 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     value: *const fmi2Real,
 ) -> fmi2Status {
     Instance::guarded(
-        c,
+        instance!(c),
         "fmi2SetRealInputDerivatives",
         mask::SET_REAL_INPUT_DERIVATIVES,
         |i| {
             need!(vr, nvr, "vr[]");
             need!(order, nvr, "order[]");
             need!(value, nvr, "value[]");
-            i.set_real_input_derivatives(slice(vr, nvr), slice(order, nvr), slice(value, nvr))
+            // SAFETY: the three arrays hold `nvr` values each (the importer's contract), and
+            // none is NULL when nvr > 0 (checked above).
+            let (vrs, orders, values) = unsafe { (slice(vr, nvr), slice(order, nvr), slice(value, nvr)) };
+            i.set_real_input_derivatives(vrs, orders, values)
         },
     )
 }
@@ -492,7 +545,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 ) -> fmi2Status {
     let _ = (vr, order, value);
     Instance::guarded(
-        c,
+        instance!(c),
         "fmi2GetRealOutputDerivatives",
         mask::GET_REAL_OUTPUT_DERIVATIVES,
         |_| {
@@ -512,7 +565,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     let _ = noSetFMUStatePriorToCurrentPoint;
-    Instance::guarded_status(c, "fmi2DoStep", mask::DO_STEP, |i| {
+    Instance::guarded_status(instance!(c), "fmi2DoStep", mask::DO_STEP, |i| {
         i.do_step(currentCommunicationPoint, communicationStepSize)
             .map(|s| s as fmi2Status)
     })
@@ -521,7 +574,7 @@ pub unsafe extern "C" fn fmi2DoStep(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     // fmi2DoStep never returns fmi2Pending, so the state check always refuses this call.
-    Instance::guarded(c, "fmi2CancelStep", mask::CANCEL_STEP, |i| {
+    Instance::guarded(instance!(c), "fmi2CancelStep", mask::CANCEL_STEP, |i| {
         i.set_state(State::StepCanceled);
         Ok(())
     })
@@ -551,12 +604,14 @@ pub unsafe extern "C" fn fmi2GetStatus(
     value: *mut fmi2Status,
 ) -> fmi2Status {
     const F: &str = "fmi2GetStatus";
-    Instance::guarded_status(c, F, mask::GET_STATUS, |i| {
+    Instance::guarded_status(instance!(c), F, mask::GET_STATUS, |i| {
         need!(value, 1, "value");
         match s {
             // Steps complete synchronously: this is the status the last fmi2DoStep returned.
             fmi2DoStepStatus => {
-                *value = i.last_step_status() as fmi2Status;
+                // SAFETY: `value` is not NULL (checked above), so it is writable (the importer's
+                // contract).
+                unsafe { *value = i.last_step_status() as fmi2Status };
                 Ok(fmi2OK)
             }
             k => unsupported_kind(i, F, k, "fmi2GetStatus takes fmi2DoStepStatus"),
@@ -571,11 +626,12 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     const F: &str = "fmi2GetRealStatus";
-    Instance::guarded_status(c, F, mask::GET_STATUS, |i| {
+    Instance::guarded_status(instance!(c), F, mask::GET_STATUS, |i| {
         need!(value, 1, "value");
         match s {
             fmi2LastSuccessfulTime => {
-                *value = i.time();
+                // SAFETY: as in fmi2GetStatus.
+                unsafe { *value = i.time() };
                 Ok(fmi2OK)
             }
             k => unsupported_kind(i, F, k, "fmi2GetRealStatus takes fmi2LastSuccessfulTime"),
@@ -591,7 +647,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
 ) -> fmi2Status {
     const F: &str = "fmi2GetIntegerStatus";
     let _ = value;
-    Instance::guarded_status(c, F, mask::GET_STATUS, |i| {
+    Instance::guarded_status(instance!(c), F, mask::GET_STATUS, |i| {
         unsupported_kind(i, F, s, "FMI 2.0 defines no Integer status")
     })
 }
@@ -603,12 +659,13 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     const F: &str = "fmi2GetBooleanStatus";
-    Instance::guarded_status(c, F, mask::GET_STATUS, |i| {
+    Instance::guarded_status(instance!(c), F, mask::GET_STATUS, |i| {
         need!(value, 1, "value");
         match s {
             // The FMU never asks to end the simulation.
             fmi2Terminated => {
-                *value = 0;
+                // SAFETY: as in fmi2GetStatus.
+                unsafe { *value = 0 };
                 Ok(fmi2OK)
             }
             k => unsupported_kind(i, F, k, "fmi2GetBooleanStatus takes fmi2Terminated"),
@@ -624,7 +681,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 ) -> fmi2Status {
     const F: &str = "fmi2GetStringStatus";
     let _ = value;
-    Instance::guarded_status(c, F, mask::GET_STATUS, |i| {
+    Instance::guarded_status(instance!(c), F, mask::GET_STATUS, |i| {
         unsupported_kind(
             i,
             F,

@@ -9,6 +9,9 @@
 //! resolves every symbol loads the binary; they log an error naming the reason and return
 //! fmi3Error. As the standard says (§2.3.1), every fmi3Error moves the instance to Terminated,
 //! from where fmi3Reset or fmi3SetFMUState continue.
+//!
+//! Every export is `unsafe`: its pointer arguments are valid only by the importer's contract
+//! (`crate::fmi::adapter::ffi`, "The importer's contract"), which each `SAFETY` comment cites.
 #![allow(
     non_snake_case,
     non_camel_case_types,
@@ -19,7 +22,7 @@
 
 use super::instance::Instance;
 use super::state_machine::mask;
-use crate::fmi::adapter::ffi::{c_text, check_guid, cstr, lossy, need, slice, slice_mut};
+use crate::fmi::adapter::ffi::{c_text, check_guid, cstr, instance, lossy, need, slice, slice_mut};
 use crate::fmi::adapter::fmu_states;
 use crate::fmi::slave::{Error, LogSink, PreparedMessage, Result, Status};
 use std::ffi::{c_char, c_int, c_void};
@@ -88,14 +91,16 @@ impl LogSink for CLogger {
         let Some(logger) = self.logger else { return };
         let category = c_text(category);
         let message = c_text(&message.replace('#', "##"));
-        // SAFETY: the importer promised a valid logger for the instance's lifetime; the
-        // strings are NUL-terminated and outlive the call.
+        // SAFETY: `logger` is the importer's fmi3LogMessageCallback, valid while the instance
+        // lives (given at its instantiation), called with its own `instanceEnvironment`; both
+        // strings are NUL-terminated CStrings that outlive the call.
         unsafe { logger(self.env, status as c_int, category.as_ptr(), message.as_ptr()) }
     }
 
     fn emit_prepared(&self, status: Status, message: &PreparedMessage) {
         let Some(logger) = self.logger else { return };
-        // SAFETY: as in `emit`.
+        // SAFETY: as in `emit`: the prepared strings are NUL-terminated CStrings of the
+        // instance.
         unsafe {
             logger(
                 self.env,
@@ -124,35 +129,43 @@ fn not_scalars(nvr: usize, n_values: usize) -> Error {
     ))
 }
 
-/// Runs `f` on the arrays of a Get{Type}, value references and as many values (scalars only),
-/// after their NULL checks.
+/// The arrays of a Get{Type}, value references and as many values (scalars only), after their
+/// NULL checks.
+///
+/// # Safety
+/// `vrs` points to `nvr` value references (for nvr > 0) and `values` to `n_values` writable
+/// values (for n_values > 0): the importer's contract.
 #[inline(always)]
-unsafe fn get_arrays<T>(
+unsafe fn get_arrays<'a, T: Copy>(
     vrs: *const u32,
     nvr: usize,
     values: *mut T,
     n_values: usize,
-    f: impl FnOnce(&[u32], &mut [T]) -> Result<()>,
-) -> Result<()> {
+) -> Result<(&'a [u32], &'a mut [T])> {
     need!(vrs, nvr, "valueReferences[]");
     need!(values, n_values, "values[]");
     scalars(nvr, n_values)?;
-    f(slice(vrs, nvr), slice_mut(values, n_values))
+    // SAFETY: neither is NULL where its length is > 0 (checked above), and the lengths are
+    // this function's contract.
+    Ok(unsafe { (slice(vrs, nvr), slice_mut(values, n_values)) })
 }
 
 /// As [`get_arrays`], for a Set{Type}.
+///
+/// # Safety
+/// As [`get_arrays`], `values` read only.
 #[inline(always)]
-unsafe fn set_arrays<T>(
+unsafe fn set_arrays<'a, T>(
     vrs: *const u32,
     nvr: usize,
     values: *const T,
     n_values: usize,
-    f: impl FnOnce(&[u32], &[T]) -> Result<()>,
-) -> Result<()> {
+) -> Result<(&'a [u32], &'a [T])> {
     need!(vrs, nvr, "valueReferences[]");
     need!(values, n_values, "values[]");
     scalars(nvr, n_values)?;
-    f(slice(vrs, nvr), slice(values, n_values))
+    // SAFETY: as in `get_arrays`.
+    Ok(unsafe { (slice(vrs, nvr), slice(values, n_values)) })
 }
 
 #[no_mangle]
@@ -167,15 +180,28 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     nCategories: usize,
     categories: *const fmi3String,
 ) -> fmi3Status {
-    Instance::guarded(instance, "fmi3SetDebugLogging", mask::SET_DEBUG_LOGGING, |i| {
-        need!(categories, nCategories, "categories");
-        let cats: Vec<Option<&str>> = slice(categories, nCategories).iter().map(|&p| cstr(p)).collect();
-        i.set_debug_logging(loggingOn != 0, &cats)
-    })
+    Instance::guarded(
+        instance!(instance),
+        "fmi3SetDebugLogging",
+        mask::SET_DEBUG_LOGGING,
+        |i| {
+            need!(categories, nCategories, "categories");
+            // SAFETY: `categories` holds `nCategories` strings (the importer's contract), and it is
+            // not NULL when nCategories > 0 (checked above).
+            let cats: Vec<Option<&str>> = unsafe { slice(categories, nCategories) }
+                .iter()
+                .map(|&p| {
+                    // SAFETY: each category is NULL or NUL-terminated (the importer's contract).
+                    unsafe { cstr(p) }
+                })
+                .collect();
+            i.set_debug_logging(loggingOn != 0, &cats)
+        },
+    )
 }
 
 /// Logs `message` through `logger` for an instance that is not created.
-unsafe fn refuse_instantiation(
+fn refuse_instantiation(
     logger: Option<fmi3LogMessageCallback>,
     env: fmi3InstanceEnvironment,
     message: &str,
@@ -263,7 +289,8 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         intermediateUpdate,
     );
     let r = catch_unwind(AssertUnwindSafe(|| {
-        let name = lossy(instanceName).unwrap_or_default();
+        // SAFETY: `instanceName` is NULL or NUL-terminated (the importer's contract).
+        let name = unsafe { lossy(instanceName) }.unwrap_or_default();
         let sink = CLogger {
             logger: logMessage,
             env: instanceEnvironment,
@@ -281,10 +308,12 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
                 "eventModeUsed = fmi3True, but this FMU has no event mode (hasEventMode = false)".into(),
             );
         }
-        if let Err(msg) = check_guid(instantiationToken, "instantiationToken", "token") {
+        // SAFETY: `instantiationToken` is NULL or NUL-terminated (the importer's contract).
+        if let Err(msg) = unsafe { check_guid(instantiationToken, "instantiationToken", "token") } {
             return fail(msg);
         }
-        inst.log_instantiated("fmi3InstantiateCoSimulation", resourcePath);
+        // SAFETY: `resourcePath` is NULL or NUL-terminated (the importer's contract).
+        unsafe { inst.log_instantiated("fmi3InstantiateCoSimulation", resourcePath) };
         inst.into_handle()
     }));
     r.unwrap_or(ptr::null_mut())
@@ -292,7 +321,9 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-    Instance::free(instance, "fmi3FreeInstance")
+    // SAFETY: `instance` is NULL or a live instance, which the importer gives up with this
+    // call (the importer's contract).
+    unsafe { Instance::free(instance, "fmi3FreeInstance") }
 }
 
 #[no_mangle]
@@ -307,7 +338,7 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     // The discretization is exact: a tolerance has nothing to control.
     let _ = (toleranceDefined, tolerance);
     Instance::guarded(
-        instance,
+        instance!(instance),
         "fmi3EnterInitializationMode",
         mask::ENTER_INITIALIZATION_MODE,
         |i| i.enter_initialization_mode(startTime, (stopTimeDefined != 0).then_some(stopTime)),
@@ -317,7 +348,7 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
 #[no_mangle]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
     Instance::guarded(
-        instance,
+        instance!(instance),
         "fmi3ExitInitializationMode",
         mask::EXIT_INITIALIZATION_MODE,
         |i| i.exit_initialization_mode(),
@@ -326,12 +357,14 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> f
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
-    Instance::guarded(instance, "fmi3Terminate", mask::TERMINATE, |i| i.terminate())
+    Instance::guarded(instance!(instance), "fmi3Terminate", mask::TERMINATE, |i| {
+        i.terminate()
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
-    Instance::guarded(instance, "fmi3Reset", mask::RESET, |i| i.reset())
+    Instance::guarded(instance!(instance), "fmi3Reset", mask::RESET, |i| i.reset())
 }
 
 #[no_mangle]
@@ -342,10 +375,11 @@ pub unsafe extern "C" fn fmi3GetFloat64(
     values: *mut fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    Instance::guarded(instance, "fmi3GetFloat64", mask::GET, |i| {
-        get_arrays(valueReferences, nValueReferences, values, nValues, |vrs, out| {
-            i.get_float64(vrs, out)
-        })
+    Instance::guarded(instance!(instance), "fmi3GetFloat64", mask::GET, |i| {
+        // SAFETY: `valueReferences` holds `nValueReferences` value references and `values`
+        // `nValues` writable values (the importer's contract).
+        let (vrs, out) = unsafe { get_arrays(valueReferences, nValueReferences, values, nValues) }?;
+        i.get_float64(vrs, out)
     })
 }
 
@@ -357,10 +391,11 @@ pub unsafe extern "C" fn fmi3GetInt32(
     values: *mut fmi3Int32,
     nValues: usize,
 ) -> fmi3Status {
-    Instance::guarded(instance, "fmi3GetInt32", mask::GET, |i| {
-        get_arrays(valueReferences, nValueReferences, values, nValues, |vrs, out| {
-            i.get_integer(vrs, out)
-        })
+    Instance::guarded(instance!(instance), "fmi3GetInt32", mask::GET, |i| {
+        // SAFETY: `valueReferences` holds `nValueReferences` value references and `values`
+        // `nValues` writable values (the importer's contract).
+        let (vrs, out) = unsafe { get_arrays(valueReferences, nValueReferences, values, nValues) }?;
+        i.get_integer(vrs, out)
     })
 }
 
@@ -372,14 +407,11 @@ pub unsafe extern "C" fn fmi3SetFloat64(
     values: *const fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
-    Instance::guarded(instance, "fmi3SetFloat64", mask::SET, |i| {
-        set_arrays(
-            valueReferences,
-            nValueReferences,
-            values,
-            nValues,
-            |vrs, values| i.set_float64(vrs, values),
-        )
+    Instance::guarded(instance!(instance), "fmi3SetFloat64", mask::SET, |i| {
+        // SAFETY: `valueReferences` holds `nValueReferences` value references and `values`
+        // `nValues` values (the importer's contract).
+        let (vrs, values) = unsafe { set_arrays(valueReferences, nValueReferences, values, nValues) }?;
+        i.set_float64(vrs, values)
     })
 }
 
@@ -391,14 +423,11 @@ pub unsafe extern "C" fn fmi3SetInt32(
     values: *const fmi3Int32,
     nValues: usize,
 ) -> fmi3Status {
-    Instance::guarded(instance, "fmi3SetInt32", mask::SET, |i| {
-        set_arrays(
-            valueReferences,
-            nValueReferences,
-            values,
-            nValues,
-            |vrs, values| i.set_integer(vrs, values),
-        )
+    Instance::guarded(instance!(instance), "fmi3SetInt32", mask::SET, |i| {
+        // SAFETY: `valueReferences` holds `nValueReferences` value references and `values`
+        // `nValues` values (the importer's contract).
+        let (vrs, values) = unsafe { set_arrays(valueReferences, nValueReferences, values, nValues) }?;
+        i.set_integer(vrs, values)
     })
 }
 
@@ -424,10 +453,12 @@ macro_rules! no_variables {
             nValues: usize,
         ) -> fmi3Status {
             let _ = values;
-            Instance::guarded(instance, stringify!($get), mask::GET, |_| {
+            Instance::guarded(instance!(instance), stringify!($get), mask::GET, |_| {
                 need!(valueReferences, nValueReferences, "valueReferences[]");
                 scalars(nValueReferences, nValues)?;
-                no_variables_of_type($name, slice(valueReferences, nValueReferences))
+                // SAFETY: `valueReferences` holds `nValueReferences` value references (the
+                // importer's contract), not NULL when nValueReferences > 0 (checked above).
+                no_variables_of_type($name, unsafe { slice(valueReferences, nValueReferences) })
             })
         }
 
@@ -440,10 +471,12 @@ macro_rules! no_variables {
             nValues: usize,
         ) -> fmi3Status {
             let _ = values;
-            Instance::guarded(instance, stringify!($set), mask::SET, |_| {
+            Instance::guarded(instance!(instance), stringify!($set), mask::SET, |_| {
                 need!(valueReferences, nValueReferences, "valueReferences[]");
                 scalars(nValueReferences, nValues)?;
-                no_variables_of_type($name, slice(valueReferences, nValueReferences))
+                // SAFETY: `valueReferences` holds `nValueReferences` value references (the
+                // importer's contract), not NULL when nValueReferences > 0 (checked above).
+                no_variables_of_type($name, unsafe { slice(valueReferences, nValueReferences) })
             })
         }
     };
@@ -466,13 +499,14 @@ pub unsafe extern "C" fn fmi3GetBoolean(
     values: *mut fmi3Boolean,
     nValues: usize,
 ) -> fmi3Status {
-    Instance::guarded(instance, "fmi3GetBoolean", mask::GET, |i| {
-        get_arrays(valueReferences, nValueReferences, values, nValues, |vrs, out| {
-            for (r, out) in vrs.iter().zip(out) {
-                *out = i.get_boolean(*r)? as fmi3Boolean;
-            }
-            Ok(())
-        })
+    Instance::guarded(instance!(instance), "fmi3GetBoolean", mask::GET, |i| {
+        // SAFETY: `valueReferences` holds `nValueReferences` value references and `values`
+        // `nValues` writable values (the importer's contract).
+        let (vrs, out) = unsafe { get_arrays(valueReferences, nValueReferences, values, nValues) }?;
+        for (r, out) in vrs.iter().zip(out) {
+            *out = i.get_boolean(*r)? as fmi3Boolean;
+        }
+        Ok(())
     })
 }
 
@@ -484,20 +518,15 @@ pub unsafe extern "C" fn fmi3SetBoolean(
     values: *const fmi3Boolean,
     nValues: usize,
 ) -> fmi3Status {
-    Instance::guarded(instance, "fmi3SetBoolean", mask::SET, |i| {
-        set_arrays(
-            valueReferences,
-            nValueReferences,
-            values,
-            nValues,
-            |vrs, values| {
-                // fmi3False is 0 (C's false); any other value is true.
-                for (r, x) in vrs.iter().zip(values) {
-                    i.set_boolean(*r, *x != 0)?;
-                }
-                Ok(())
-            },
-        )
+    Instance::guarded(instance!(instance), "fmi3SetBoolean", mask::SET, |i| {
+        // SAFETY: `valueReferences` holds `nValueReferences` value references and `values`
+        // `nValues` values (the importer's contract).
+        let (vrs, values) = unsafe { set_arrays(valueReferences, nValueReferences, values, nValues) }?;
+        // fmi3False is 0 (C's false); any other value is true.
+        for (r, x) in vrs.iter().zip(values) {
+            i.set_boolean(*r, *x != 0)?;
+        }
+        Ok(())
     })
 }
 no_variables!(fmi3GetString, fmi3SetString, fmi3String, "String");
@@ -512,10 +541,12 @@ pub unsafe extern "C" fn fmi3GetBinary(
     nValues: usize,
 ) -> fmi3Status {
     let _ = (valueSizes, values);
-    Instance::guarded(instance, "fmi3GetBinary", mask::GET, |_| {
+    Instance::guarded(instance!(instance), "fmi3GetBinary", mask::GET, |_| {
         need!(valueReferences, nValueReferences, "valueReferences[]");
         scalars(nValueReferences, nValues)?;
-        no_variables_of_type("Binary", slice(valueReferences, nValueReferences))
+        // SAFETY: `valueReferences` holds `nValueReferences` value references (the importer's
+        // contract), not NULL when nValueReferences > 0 (checked above).
+        no_variables_of_type("Binary", unsafe { slice(valueReferences, nValueReferences) })
     })
 }
 
@@ -529,31 +560,37 @@ pub unsafe extern "C" fn fmi3SetBinary(
     nValues: usize,
 ) -> fmi3Status {
     let _ = (valueSizes, values);
-    Instance::guarded(instance, "fmi3SetBinary", mask::SET, |_| {
+    Instance::guarded(instance!(instance), "fmi3SetBinary", mask::SET, |_| {
         need!(valueReferences, nValueReferences, "valueReferences[]");
         scalars(nValueReferences, nValues)?;
-        no_variables_of_type("Binary", slice(valueReferences, nValueReferences))
+        // SAFETY: `valueReferences` holds `nValueReferences` value references (the importer's
+        // contract), not NULL when nValueReferences > 0 (checked above).
+        no_variables_of_type("Binary", unsafe { slice(valueReferences, nValueReferences) })
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
-    Instance::guarded(instance, "fmi3GetFMUState", mask::FMU_STATE, |i| {
-        fmu_states::get(i, FMUState)
+    Instance::guarded(instance!(instance), "fmi3GetFMUState", mask::FMU_STATE, |i| {
+        // SAFETY: `FMUState` is NULL or points to the importer's fmi3FMUState (the importer's
+        // contract).
+        unsafe { fmu_states::get(i, FMUState) }
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
-    Instance::guarded(instance, "fmi3SetFMUState", mask::FMU_STATE, |i| {
+    Instance::guarded(instance!(instance), "fmi3SetFMUState", mask::FMU_STATE, |i| {
         fmu_states::set(i, FMUState)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
-    Instance::guarded(instance, "fmi3FreeFMUState", mask::FMU_STATE, |i| {
-        fmu_states::free(i, FMUState)
+    Instance::guarded(instance!(instance), "fmi3FreeFMUState", mask::FMU_STATE, |i| {
+        // SAFETY: `FMUState` is NULL or points to the importer's fmi3FMUState (the importer's
+        // contract).
+        unsafe { fmu_states::free(i, FMUState) }
     })
 }
 
@@ -563,9 +600,15 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     FMUState: fmi3FMUState,
     size: *mut usize,
 ) -> fmi3Status {
-    Instance::guarded(instance, "fmi3SerializedFMUStateSize", mask::FMU_STATE, |i| {
-        fmu_states::serialized_size(i, FMUState, size)
-    })
+    Instance::guarded(
+        instance!(instance),
+        "fmi3SerializedFMUStateSize",
+        mask::FMU_STATE,
+        |i| {
+            // SAFETY: `size` is NULL or writable (the importer's contract).
+            unsafe { fmu_states::serialized_size(i, FMUState, size) }
+        },
+    )
 }
 
 #[no_mangle]
@@ -575,9 +618,16 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     serializedState: *mut fmi3Byte,
     size: usize,
 ) -> fmi3Status {
-    Instance::guarded(instance, "fmi3SerializeFMUState", mask::FMU_STATE, |i| {
-        fmu_states::serialize(i, FMUState, serializedState, size)
-    })
+    Instance::guarded(
+        instance!(instance),
+        "fmi3SerializeFMUState",
+        mask::FMU_STATE,
+        |i| {
+            // SAFETY: `serializedState` is NULL or points to `size` writable bytes (the importer's
+            // contract).
+            unsafe { fmu_states::serialize(i, FMUState, serializedState, size) }
+        },
+    )
 }
 
 #[no_mangle]
@@ -587,9 +637,16 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     size: usize,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    Instance::guarded(instance, "fmi3DeserializeFMUState", mask::FMU_STATE, |i| {
-        fmu_states::deserialize(i, serializedState, size, FMUState)
-    })
+    Instance::guarded(
+        instance!(instance),
+        "fmi3DeserializeFMUState",
+        mask::FMU_STATE,
+        |i| {
+            // SAFETY: `serializedState` is NULL or points to `size` bytes, `FMUState` is NULL or
+            // points to the importer's fmi3FMUState (the importer's contract).
+            unsafe { fmu_states::deserialize(i, serializedState, size, FMUState) }
+        },
+    )
 }
 
 #[no_mangle]
@@ -603,7 +660,7 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives(
 ) -> fmi3Status {
     let _ = (valueReferences, orders, values, nValues);
     Instance::guarded(
-        instance,
+        instance!(instance),
         "fmi3GetOutputDerivatives",
         mask::GET_OUTPUT_DERIVATIVES,
         |_| {
@@ -627,17 +684,21 @@ pub unsafe extern "C" fn fmi3DoStep(
     lastSuccessfulTime: *mut fmi3Float64,
 ) -> fmi3Status {
     let _ = noSetFMUStatePriorToCurrentPoint;
-    Instance::guarded_status(instance, "fmi3DoStep", mask::DO_STEP, |i| {
+    Instance::guarded_status(instance!(instance), "fmi3DoStep", mask::DO_STEP, |i| {
         need!(eventHandlingNeeded, 1, "eventHandlingNeeded");
         need!(terminateSimulation, 1, "terminateSimulation");
         need!(earlyReturn, 1, "earlyReturn");
         need!(lastSuccessfulTime, 1, "lastSuccessfulTime");
         let r = i.do_step(currentCommunicationPoint, communicationStepSize);
         // Defined also on error: no event, no early return, the time reached.
-        *eventHandlingNeeded = 0;
-        *terminateSimulation = 0;
-        *earlyReturn = 0;
-        *lastSuccessfulTime = i.time();
+        // SAFETY: none of the four is NULL (checked above), so each is writable (the
+        // importer's contract).
+        unsafe {
+            *eventHandlingNeeded = 0;
+            *terminateSimulation = 0;
+            *earlyReturn = 0;
+            *lastSuccessfulTime = i.time();
+        }
         r.map(|s| s as fmi3Status)
     })
 }
@@ -652,7 +713,7 @@ macro_rules! refused {
             #[no_mangle]
             pub unsafe extern "C" fn $name(instance: fmi3Instance, $($arg: $ty),*) -> fmi3Status {
                 let _ = ($($arg,)*);
-                Instance::guarded(instance, stringify!($name), $allowed, |_| Err(Error::new($why)))
+                Instance::guarded(instance!(instance), stringify!($name), $allowed, |_| Err(Error::new($why)))
             }
         )+
     };
