@@ -150,20 +150,7 @@ fn linear(
     }
     let rest_q = rest_deflection(model)?;
     let out_rows = output_rows(model, basis.as_ref());
-    let delay = match source {
-        RoadSource::FrontAxleDelayed => Some(DelayLine::new(
-            model.params.delays(),
-            model.params.axle_offsets(),
-            t_start,
-        )?),
-        _ => None,
-    };
-    let profile = match source {
-        RoadSource::Generated => Some(profile.ok_or_else(|| {
-            SimError::BadArgument("road_source 3 (generated road) needs a road profile".into())
-        })?),
-        _ => None,
-    };
+    let (delay, profile) = road_parts(model, source, profile, t_start)?;
     let mut sim = Simulator {
         model: model.clone(),
         source,
@@ -200,6 +187,35 @@ fn linear(
     start_profile(&mut sim)?;
     sim.rest_on_current_road(); // not started yet
     Ok(sim)
+}
+
+/// What the road source needs: the delay line of road source 2 (allocated here), the profile
+/// of road source 3 (required); nothing for road source 1.
+type RoadParts = (Option<DelayLine>, Option<Box<dyn RoadProfile>>);
+
+fn road_parts(
+    model: &Model,
+    source: RoadSource,
+    profile: Option<Box<dyn RoadProfile>>,
+    t_start: f64,
+) -> Result<RoadParts, SimError> {
+    Ok(match source {
+        RoadSource::SixInputs => (None, None),
+        RoadSource::FrontAxleDelayed => (
+            Some(DelayLine::new(
+                model.params.delays(),
+                model.params.axle_offsets(),
+                t_start,
+            )?),
+            None,
+        ),
+        RoadSource::Generated => (
+            None,
+            Some(profile.ok_or_else(|| {
+                SimError::BadArgument("road_source 3 (generated road) needs a road profile".into())
+            })?),
+        ),
+    })
 }
 
 /// K⁻¹·Kζ: the static deflection per unit road height.
