@@ -1,4 +1,4 @@
-//! Robustness of the FMI 2.0 edge, driven through the exported C functions (issue 5):
+//! Robustness of the FMI 2.0 edge, driven through the exported C functions:
 //! the state machine, bad input, FMU state, threads, panics and a state-machine fuzzer.
 //! What each part shows, and the long runs under AddressSanitizer and valgrind, are described
 //! in docs/robustness.md.

@@ -1,4 +1,4 @@
-//! The FMI 3.0 Co-Simulation edge, driven through its exported C functions (issue 13): the
+//! The FMI 3.0 Co-Simulation edge, driven through its exported C functions: the
 //! state machine of the standard, equality with FMI 2 in every road source and mode, the error
 //! of FMI 3's held inputs, bad input, FMU state, panics and threads.
 

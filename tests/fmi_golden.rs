@@ -1,4 +1,4 @@
-//! FMI 2 outputs do not change across the slave-layer redesign (issue 13 §5): a recorded set of
+//! FMI 2 outputs do not change across the slave-layer redesign: a recorded set of
 //! scenarios, driven through the exported C functions, replayed and compared bit for bit.
 //!
 //! Every road source, both modes, both generated roads, a periodic road with stopTime (df

@@ -1,4 +1,4 @@
-//! Memory per FMU instance with the internal road (issue 14): bounded (≤ 8 MB for the streaming
+//! Memory per FMU instance with the internal road: bounded (≤ 8 MB for the streaming
 //! road) and independent of the run length. A global allocator in this test binary keeps the
 //! live heap bytes of this thread; the test runs on one thread.
 use kingpin::fmi::fmi2::exports::*;

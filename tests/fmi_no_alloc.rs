@@ -177,7 +177,7 @@ fn do_step_and_the_rig_loop_do_not_allocate() {
     }
 }
 
-/// The nonlinear path (issue 12): lift-off and bump stops that are hit, road D at 25 m/s on
+/// The nonlinear path: lift-off and bump stops that are hit, road D at 25 m/s on
 /// the internal road and a rig loop with six inputs, h varying, reading F, N_1..N_6, B_1..B_6
 /// and contact_1..contact_6 every step: no allocation (contact switches and event substeps
 /// included).

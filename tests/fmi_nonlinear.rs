@@ -1,4 +1,4 @@
-//! The nonlinear model of issue 12 through the FMU's C ABI (FMI 2.0 and 3.0): the parameters
+//! The nonlinear model through the FMU's C ABI (FMI 2.0 and 3.0): the parameters
 //! (tire_liftoff, gaps, k_bs, c_reb, F_fr, v_fr), the outputs N_i, B_i, contact_i, lifted_any, mode 1
 //! against the core's `Simulator::new_nonlinear`, mode 2's refusal, bad values, divergence and
 //! the FMU state (docs/fmu.md, docs/nonlinear.md).
@@ -89,7 +89,7 @@ fn core_road_d(nl: &Nonlinear) -> Simulator {
         .unwrap()
 }
 
-/// Issue 12 §2: road D at 25 m/s with lift-off on. F of the FMU is the core's nonlinear
+/// Road D at 25 m/s with lift-off on. F of the FMU is the core's nonlinear
 /// simulator's; every tire force is >= 0; tires lift off (contact_i false) and contact_i is
 /// N_i > 0.
 #[test]

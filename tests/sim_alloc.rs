@@ -127,7 +127,7 @@ fn per_step_calls_never_allocate() {
     }
 }
 
-/// The nonlinear step (issue 12): every option on, a road that hits the bump stops and lifts
+/// The nonlinear step: every option on, a road that hits the bump stops and lifts
 /// the wheels (event substeps), step-size changes (misses in both step-matrix caches), the
 /// outputs and contact forces, state get/set: still no allocation, in every source and kernel.
 #[test]

@@ -23,7 +23,7 @@ use toml::Spanned;
 
 /// The name of the table of the road and band keys.
 pub const ROAD_TABLE: &str = "road";
-/// The table of the nonlinear options of issue 12 (docs/nonlinear.md): tire_liftoff (a
+/// The table of the nonlinear options (docs/nonlinear.md): tire_liftoff (a
 /// Boolean), v_fr, gap_c_i, gap_r_i, k_bs_i, c_reb_i, F_fr_i.
 pub const NONLINEAR_TABLE: &str = "nonlinear";
 

@@ -1,4 +1,4 @@
-//! From load to damage (issue 10): rainflow counting in the time domain ([`rainflow`]) and
+//! From load to damage: rainflow counting in the time domain ([`rainflow`]) and
 //! spectral fatigue from S_F in the frequency domain ([`spectral`]), with one convention:
 //!
 //! - **ranges, not amplitudes** (a cycle from −a to +a has the range ΔF = 2a);

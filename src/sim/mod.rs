@@ -212,7 +212,7 @@ pub struct Simulator {
     fingerprint: [f64; 2],
     /// ‖A‖₁, for the step-size bound.
     a_norm: f64,
-    /// The nonlinear part (issue 12); None: the linear model, stepped exactly as before.
+    /// The nonlinear part (the options of docs/nonlinear.md); None: the linear model, stepped exactly as before.
     nl: Option<Box<NlCore>>,
     /// Monitored rows and static tire loads of a linear simulator (for its tire forces).
     contact_lin: Option<Box<Contact>>,
@@ -306,7 +306,7 @@ impl Simulator {
         self
     }
 
-    /// True when the nonlinear step is used (some option of issue 12 is on).
+    /// True when the nonlinear step is used (some nonlinear option is on).
     pub fn is_nonlinear(&self) -> bool {
         self.nl.is_some()
     }

@@ -1,4 +1,4 @@
-//! The nonlinear step (issue 12, docs/nonlinear.md): an exponential integrator that keeps the
+//! The nonlinear step (docs/nonlinear.md): an exponential integrator that keeps the
 //! linear part exact and treats the residual forces of the characteristics as a further input.
 //!
 //! With the residual forces w = (r_1..r_6, τ_1..τ_6) of [`Characteristics`] (what bump stops,

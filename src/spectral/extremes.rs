@@ -78,7 +78,7 @@ impl SpectralMoments {
     }
 }
 
-/// The linear-validity check of one tire (issue 12): how often the linear dynamic tire force
+/// The linear-validity check of one tire: how often the linear dynamic tire force
 /// T_i would pull more than the static load N0_i, i.e. the total force N0_i + T_i < 0, which
 /// the linear model cannot represent (the wheel would lift off).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -261,7 +261,7 @@ fn a_failed_write_keeps_an_earlier_file_and_names_the_path() {
 }
 
 /// RPC III output: chosen by the extension or --format, read back by the library's reader with
-/// the channels, units and DELTA_T of issue 11, and its F equal to the CSV's within half a
+/// the channels, units and DELTA_T of docs/rpc3.md, and its F equal to the CSV's within half a
 /// quantization step (the CSV prints 10 significant digits).
 #[test]
 fn rpc3_output_by_extension_or_format_flag() {

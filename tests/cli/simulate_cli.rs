@@ -1,4 +1,4 @@
-//! `kingpin simulate` (issue 12): the header, the side-by-side summary, the agreement of a
+//! `kingpin simulate`: the header, the side-by-side summary, the agreement of a
 //! linear set with `kingpin realize` (exact on realize's periodic road; statistical on the road
 //! that never repeats), the `[nonlinear]` table of vehicle files, `drive --profile` with the
 //! options, and errors that name the flag or key.

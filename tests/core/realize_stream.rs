@@ -1,4 +1,4 @@
-//! The streaming road's statistics over many seeds (issue 14): the variance is the spectral one
+//! The streaming road's statistics over many seeds: the variance is the spectral one
 //! on average and at every position relative to the block seams (no seam in the statistics),
 //! and the hour-to-hour spread of σ is what a Gaussian road of this PSD has.
 use crate::close_support::assert_close_abs;

@@ -1,4 +1,4 @@
-//! The nonlinear integrator (issue 12) against an independent reference: classical RK4 on the
+//! The nonlinear integrator against an independent reference: classical RK4 on the
 //! physical second-order equations M q̈ = −C q̇ − K q + Cζ ζ̇ + Kζ ζ + Σ[−r_i ∇u_i + τ_i e_i],
 //! with the characteristics written here from the issue's text (not the library's), at a step
 //! 64 times smaller (its own convergence is checked against 128 times smaller). Both see the

@@ -9,7 +9,7 @@
 //! matrix exponential:
 //! - H_F(iω) itself (`Spectral::h_F`). With chord slopes (ζ(t_{n+1}) − ζ(t_n))/h, i.e. the
 //!   linear interpolation of the sampled road that fmpy's `set_input_derivatives` produces,
-//!   the sampled F must match it within 0.1 % (issue 3). The residual is the interpolation's
+//!   the sampled F must match it within 0.1 %. The residual is the interpolation's
 //!   own error, ≈ −(ωh)²/12 = −0.07 % at 15 Hz.
 //! - The exact response to the *held* input: the hold turns the sine into e^{iωt}·r(t) with r
 //!   h-periodic, whose Fourier coefficients c_m are closed-form, so the sampled output is

@@ -609,7 +609,7 @@ fn step_size_and_communication_point_are_checked() {
         .all(|x| x.is_finite()));
 }
 
-/// The rig's six-value sets take the batch path (issue 13 §3): a bad value anywhere in the six,
+/// The rig's six-value sets take the batch path: a bad value anywhere in the six,
 /// a bad order or a non-input among them is still refused by name, with the result of setting
 /// one value at a time (the values before the bad one stay set, the bad one and those after it
 /// are not stored); a permuted batch stores each value under its own input.

@@ -1,5 +1,5 @@
 //! The same scenario through FMI 2 (inputs without derivatives, i.e. held like FMI 3's) and
-//! FMI 3 gives the same outputs, in every road source and mode (issue 13: 1e-12 relative);
+//! FMI 3 gives the same outputs, in every road source and mode (to 1e-12 relative);
 //! and the error of FMI 3's hold against FMI 2's first-order hold at h = 1 ms, measured.
 use crate::close_support::assert_close_abs;
 use crate::fmu_harness::{Fmu2, Fmu3, OK, WARNING};

@@ -273,3 +273,24 @@ def test_tracker_words_are_found():
     assert tracker_words("measured on a91b351 and 777c2fe") == ["a91b351", "777c2fe"]
     assert tracker_words("df = 1.951219512e-2 Hz, 1000000 calls, seed 0..2147483647") == []
     assert tracker_words("[x](fmu.md#the-nonlinear-model) deadbeef00, colour #440154") == ["deadbeef00"]
+
+
+def source_files():
+    """Every tracked source, script and document outside the third-party test data."""
+    out = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout
+    keep = (".rs", ".py", ".pyi", ".sh", ".md", ".toml", ".c", ".h", ".txt")
+    return [ROOT / p for p in out.splitlines()
+            if p.endswith(keep) and not p.startswith("tests/data/") and p != "tests/python/test_docs.py"]
+
+
+def test_code_holds_no_tracker_numbers():
+    """The code, tests, scripts and ARCHITECTURE name features by what they are, too."""
+    files = source_files()
+    assert len(files) > 100, len(files)
+    bad = [
+        f"{path.relative_to(ROOT)}:{n}: {m.group(0)!r}"
+        for path in files
+        for n, line in enumerate(path.read_text(errors="replace").splitlines(), 1)
+        for m in TRACKER.finditer(line)
+    ]
+    assert not bad, "name the feature, not its issue:\n" + "\n".join(bad)

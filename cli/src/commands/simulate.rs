@@ -1,5 +1,5 @@
 //! `kingpin simulate`: the seeded generated road through the time-domain integrator of the FMU
-//! (road_source 3), linear and nonlinear side by side (issue 12, docs/nonlinear.md).
+//! (road_source 3), linear and nonlinear side by side (docs/nonlinear.md).
 //!
 //! Both runs see the same road: two road generators from the same seed. The CSV holds the
 //! nonlinear run (the linear one when the set has no nonlinear option); stderr the summary of
