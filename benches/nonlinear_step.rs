@@ -1,4 +1,4 @@
-//! ns per step of the nonlinear integrator (issue 12) against the linear one at h = 1 ms, both
+//! ns per step of the nonlinear integrator against the linear one at h = 1 ms, both
 //! on the generated road that never repeats (road_source 3, the FMU's mode 1 road), in the same
 //! run with the repeats interleaved: `Simulator::do_step` + `output(F)`, what fmi2DoStep and
 //! fmi2GetReal(F) call (the FMU does not expose the options yet: the FMI edge is being
@@ -54,7 +54,11 @@ fn simulator(class: &str, v: f64, nl: &Nonlinear) -> Simulator {
         },
     )
     .unwrap();
-    Simulator::new_nonlinear(&model, RoadSource::Generated, Some(Box::new(road)), 0.0, nl).unwrap()
+    Simulator::builder(&model, RoadSource::Generated)
+        .profile(Box::new(road))
+        .nonlinear(nl)
+        .build()
+        .unwrap()
 }
 
 /// Untimed steps before the timed ones (fixed, so that instruction counts of n and 0 steps

@@ -1,4 +1,4 @@
-//! FMI 2 outputs do not change across the slave-layer redesign (issue 13 §5): a recorded set of
+//! FMI 2 outputs do not change across the slave-layer redesign: a recorded set of
 //! scenarios, driven through the exported C functions, replayed and compared bit for bit.
 //!
 //! Every road source, both modes, both generated roads, a periodic road with stopTime (df
@@ -10,21 +10,16 @@
 //!
 //! Re-record (only when a change of the numbers is intended and explained in the commit):
 //! `KINGPIN_GOLDEN_WRITE=1 cargo test --profile ci-test --test fmi_golden`.
-use kingpin::fmi::exports::*;
+#[path = "fmu_harness/mod.rs"]
+mod fmu_harness;
+
+use fmu_harness::vr;
+use kingpin::fmi::fmi2::exports::*;
 use kingpin::fmi::model_description;
-use kingpin::fmi::variables;
 use std::ffi::CString;
 use std::fmt::Write as _;
 
 const FILE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/fmi2_golden.txt");
-
-fn vr(name: &str) -> u32 {
-    variables::table()
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
-}
 
 const RECORDED: [&str; 7] = ["F", "F_total", "z_T", "der(z_T)", "road_1", "road_6", "u_11"];
 

@@ -5,8 +5,8 @@
 //! `kingpin <command>: <what>: <why>` with exit status 2, the file and its line where a file is
 //! at fault, no internal field name, and no file written. Then one regression test per case of
 //! the conventions; each fails on the code before they were made one (4f08e9a).
+use crate::cli_reference::{commands, help};
 use crate::cli_support::kingpin;
-use crate::readme_cli::{commands, help};
 use crate::road_support::{synthesize, tmp, write_profile};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -1017,11 +1017,12 @@ fn readme() -> String {
 }
 
 /// The README said "The FMU does not take the options yet" (it does) and showed
-/// `kingpin road --help` twice.
+/// `kingpin road --help` twice; the reference (docs/cli.md) shows each help once.
 #[test]
 fn the_readme_shows_each_help_once_and_no_stale_claim() {
-    let text = readme();
-    assert!(!text.contains("does not take the options yet"));
+    assert!(!readme().contains("does not take the options yet"));
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(root.join("docs/cli.md")).expect("docs/cli.md");
     for cmd in commands(&help(&["--help"])) {
         let shown = text.matches(&format!("$ kingpin {cmd} --help\n")).count();
         assert_eq!(shown, 1, "`kingpin {cmd} --help` shown {shown} times");
@@ -1033,7 +1034,7 @@ fn the_readme_shows_each_help_once_and_no_stale_claim() {
 fn the_conventions_are_documented_where_the_help_says() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let doc = std::fs::read_to_string(root.join("docs/cli.md")).expect("docs/cli.md");
-    assert!(doc.contains("\n### Conventions\n"));
+    assert!(doc.contains("\n## Conventions\n"));
     assert!(help(&["--help"]).contains("the conventions are in docs/cli.md"));
     assert!(readme().contains("(docs/cli.md#conventions)"));
     // Every docs/ page a --help names exists.

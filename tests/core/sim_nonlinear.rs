@@ -1,4 +1,4 @@
-//! The nonlinear integrator (issue 12) against an independent reference: classical RK4 on the
+//! The nonlinear integrator against an independent reference: classical RK4 on the
 //! physical second-order equations M q̈ = −C q̇ − K q + Cζ ζ̇ + Kζ ζ + Σ[−r_i ∇u_i + τ_i e_i],
 //! with the characteristics written here from the issue's text (not the library's), at a step
 //! 64 times smaller (its own convergence is checked against 128 times smaller). Both see the
@@ -11,6 +11,7 @@
 //! never active, 1e-12.
 #![allow(non_snake_case)]
 
+use crate::close_support::assert_close;
 use kingpin::model::nonlinear::Nonlinear;
 use kingpin::model::{kinematics::Row, Model, Params, F_INDEX, NQ, NZETA};
 use kingpin::realize::stream::StreamingRoad;
@@ -94,7 +95,10 @@ fn run_sim_bumps(
     nl: &Nonlinear,
     road: &Sampled,
 ) -> (Vec<f64>, Vec<[f64; NZETA]>, usize, Simulator) {
-    let mut sim = Simulator::new_nonlinear(model, RoadSource::SixInputs, None, 0.0, nl).unwrap();
+    let mut sim = Simulator::builder(model, RoadSource::SixInputs)
+        .nonlinear(nl)
+        .build()
+        .unwrap();
     let (mut f, mut n, mut bumps) = (Vec::new(), Vec::new(), 0);
     for j in 0..road.steps() {
         sim.set_inputs(&road.z[j]).unwrap();
@@ -136,9 +140,12 @@ impl Reference {
         let k_t = p.k_tire();
         let N0: [f64; NZETA] = std::array::from_fn(|i| -k_t[i] * q_s[3 + i]);
         let weight = p.g * (p.m_S + p.m_T + p.m_axle().iter().sum::<f64>());
-        assert!(
-            (N0.iter().sum::<f64>() - weight).abs() < 1e-9 * weight,
-            "the static tire loads carry the weight"
+        assert_close(
+            "the static tire loads carry the weight",
+            N0.iter().sum::<f64>(),
+            weight,
+            1e-9,
+            0.0,
         );
         Reference {
             m_inv: m.M.try_inverse().unwrap(),
@@ -391,7 +398,7 @@ fn linear_limit() {
     let model = Model::new(&Params::default()).unwrap();
     let road = Sampled::generated("C", 20.0, 5.0);
     let (f_lin, n_lin, _) = run_sim(&model, &Nonlinear::default(), &road);
-    let mut plain = Simulator::new(&model, RoadSource::SixInputs, None, 0.0).unwrap();
+    let mut plain = Simulator::builder(&model, RoadSource::SixInputs).build().unwrap();
     for (j, f) in f_lin.iter().enumerate() {
         plain.set_inputs(&road.z[j]).unwrap();
         plain.set_input_derivatives(&road.slope(j)).unwrap();
@@ -403,11 +410,11 @@ fn linear_limit() {
         c_reb: std::array::from_fn(|i| Some(model.params.c_susp()[i])),
         ..Nonlinear::default()
     };
-    assert!(
-        !Simulator::new_nonlinear(&model, RoadSource::SixInputs, None, 0.0, &sym)
-            .unwrap()
-            .is_nonlinear()
-    );
+    assert!(!Simulator::builder(&model, RoadSource::SixInputs)
+        .nonlinear(&sym)
+        .build()
+        .unwrap()
+        .is_nonlinear());
     // Lift-off and far bump stops on road C at 20 m/s: the nonlinear path, never active.
     let mut idle = Nonlinear {
         tire_liftoff: true,
@@ -456,7 +463,11 @@ fn generated_source_runs_nonlinear_and_linear_limit_holds() {
             },
         )
         .unwrap();
-        Simulator::new_nonlinear(&model, RoadSource::Generated, Some(Box::new(road)), 0.0, nl).unwrap()
+        Simulator::builder(&model, RoadSource::Generated)
+            .profile(Box::new(road))
+            .nonlinear(nl)
+            .build()
+            .unwrap()
     };
     let mut lin = make(&Nonlinear::default());
     let mut off = make(&Nonlinear {
@@ -501,7 +512,10 @@ fn divergence_is_an_error() {
         k_bs: [1e300; NZETA],
         ..Nonlinear::default()
     };
-    let mut sim = Simulator::new_nonlinear(&model, RoadSource::SixInputs, None, 0.0, &nl).unwrap();
+    let mut sim = Simulator::builder(&model, RoadSource::SixInputs)
+        .nonlinear(&nl)
+        .build()
+        .unwrap();
     let mut err = None;
     for j in 0..1000 {
         let t = j as f64 * H;
@@ -527,7 +541,9 @@ fn invalid_options_are_refused_by_name() {
     let model = Model::new(&Params::default()).unwrap();
     let mut nl = Nonlinear::default();
     nl.k_bs[3] = 0.0;
-    let e = Simulator::new_nonlinear(&model, RoadSource::SixInputs, None, 0.0, &nl)
+    let e = Simulator::builder(&model, RoadSource::SixInputs)
+        .nonlinear(&nl)
+        .build()
         .err()
         .unwrap();
     assert!(e.to_string().contains("k_bs_4"), "{e}");
@@ -535,7 +551,9 @@ fn invalid_options_are_refused_by_name() {
         v_fr: -1.0,
         ..Nonlinear::default()
     };
-    let e = Simulator::new_nonlinear(&model, RoadSource::SixInputs, None, 0.0, &nl)
+    let e = Simulator::builder(&model, RoadSource::SixInputs)
+        .nonlinear(&nl)
+        .build()
         .err()
         .unwrap();
     assert!(e.to_string().contains("v_fr"), "{e}");

@@ -9,7 +9,7 @@
 //! matrix exponential:
 //! - H_F(iω) itself (`Spectral::h_F`). With chord slopes (ζ(t_{n+1}) − ζ(t_n))/h, i.e. the
 //!   linear interpolation of the sampled road that fmpy's `set_input_derivatives` produces,
-//!   the sampled F must match it within 0.1 % (issue 3). The residual is the interpolation's
+//!   the sampled F must match it within 0.1 %. The residual is the interpolation's
 //!   own error, ≈ −(ωh)²/12 = −0.07 % at 15 Hz.
 //! - The exact response to the *held* input: the hold turns the sine into e^{iωt}·r(t) with r
 //!   h-periodic, whose Fourier coefficients c_m are closed-form, so the sampled output is
@@ -125,7 +125,7 @@ impl Reference {
 /// Complex amplitude Y of F, F_n = Im(Y·e^{iωt_n}), read after the inputs at t_n are set.
 fn simulate(model: &Model, source: RoadSource, hold: Hold, omega: f64, settle: f64) -> C64 {
     let theta = model.params.delays();
-    let mut sim = Simulator::new(model, source, None, 0.0).unwrap();
+    let mut sim = Simulator::builder(model, source).build().unwrap();
     let n_settle = (settle / H).ceil() as usize;
     let mut acc = C64::new(0.0, 0.0);
     for n in 0..n_settle + FIT_STEPS {
