@@ -55,7 +55,7 @@ fn simulator(class: &str, v: f64, nl: &Nonlinear) -> Simulator {
     )
     .unwrap();
     Simulator::builder(&model, RoadSource::Generated)
-        .profile(Box::new(road))
+        .road_signal(Box::new(road))
         .nonlinear(nl)
         .build()
         .unwrap()

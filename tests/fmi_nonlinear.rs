@@ -83,7 +83,7 @@ fn core_road_d(nl: &Nonlinear) -> Simulator {
     };
     let road = StreamingRoad::new(&p, &opts).unwrap();
     Simulator::builder(&model, RoadSource::Generated)
-        .profile(Box::new(road))
+        .road_signal(Box::new(road))
         .nonlinear(nl)
         .build()
         .unwrap()

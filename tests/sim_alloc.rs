@@ -95,7 +95,7 @@ fn per_step_calls_never_allocate() {
         .flat_map(|&s| [(s, StepKernel::Auto), (s, StepKernel::Dense)]);
     for (source, kernel) in cases {
         let mut sim = Simulator::builder(&model, source)
-            .profile(Box::new(Sine))
+            .road_signal(Box::new(Sine))
             .kernel(kernel)
             .build()
             .unwrap();
@@ -170,7 +170,7 @@ fn nonlinear_per_step_calls_never_allocate() {
         .flat_map(|&s| [(s, StepKernel::Auto), (s, StepKernel::Dense)])
     {
         let mut sim = Simulator::builder(&model, source)
-            .profile(Box::new(Rough))
+            .road_signal(Box::new(Rough))
             .nonlinear(&nl)
             .kernel(kernel)
             .build()

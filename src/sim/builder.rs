@@ -76,7 +76,7 @@ impl<'a> SimulatorBuilder<'a> {
 
     /// The road the integrator samples itself: required for [`RoadSource::Generated`],
     /// ignored by the other sources.
-    pub fn profile(mut self, profile: Box<dyn RoadSignal>) -> Self {
+    pub fn road_signal(mut self, profile: Box<dyn RoadSignal>) -> Self {
         self.profile = Some(profile);
         self
     }

@@ -290,7 +290,7 @@ impl Simulator {
             .start_time(t_start)
             .nonlinear(nl);
         match profile {
-            Some(p) => b.profile(p),
+            Some(p) => b.road_signal(p),
             None => b,
         }
         .build()

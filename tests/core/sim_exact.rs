@@ -291,7 +291,7 @@ fn generated_road_equals_six_inputs_with_chord_slopes() {
         theta,
     };
     let mut gen = Simulator::builder(&model, RoadSource::Generated)
-        .profile(Box::new(SineProfile { ..profile }))
+        .road_signal(Box::new(SineProfile { ..profile }))
         .build()
         .unwrap();
     let mut six = Simulator::builder(&model, RoadSource::SixInputs).build().unwrap();
@@ -430,7 +430,7 @@ fn state_restore_continues_bit_for_bit() {
             })
         };
         let mut sim = Simulator::builder(model, source)
-            .profile(profile())
+            .road_signal(profile())
             .build()
             .unwrap();
         drive(&mut sim, 0, n0, &h);
@@ -441,7 +441,7 @@ fn state_restore_continues_bit_for_bit() {
         sim.read_state(&saved).unwrap();
         assert_eq!(drive(&mut sim, n0, 700, &h), first, "{source:?}: same instance");
         let mut other = Simulator::builder(model, source)
-            .profile(profile())
+            .road_signal(profile())
             .build()
             .unwrap();
         other.read_state(&saved).unwrap();
@@ -561,7 +561,7 @@ fn bad_arguments_are_rejected_with_their_names() {
         }
     }
     let mut gen = Simulator::builder(&model, RoadSource::Generated)
-        .profile(Box::new(NanRoad))
+        .road_signal(Box::new(NanRoad))
         .build()
         .unwrap();
     while gen.time() < 0.0095 {

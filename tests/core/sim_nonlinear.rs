@@ -464,7 +464,7 @@ fn generated_source_runs_nonlinear_and_linear_limit_holds() {
         )
         .unwrap();
         Simulator::builder(&model, RoadSource::Generated)
-            .profile(Box::new(road))
+            .road_signal(Box::new(road))
             .nonlinear(nl)
             .build()
             .unwrap()

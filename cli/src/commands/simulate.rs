@@ -168,7 +168,7 @@ fn simulator(
 ) -> Result<Simulator, String> {
     let road = road(params, opts, periodic)?;
     Simulator::builder(model, RoadSource::Generated)
-        .profile(road)
+        .road_signal(road)
         .nonlinear(nl)
         .build()
         .map_err(|e| e.to_string())

@@ -195,7 +195,7 @@ fn check_periodic_memory(what: &str, signals: usize, opts: &RealizeOptions, exp:
 }
 
 /// The internal ISO 8608 road of road_source 3 in mode 1, and its period if it repeats.
-pub fn road_profile(
+pub fn road_signal(
     cfg: &Config,
     prepared: &PreparedModel,
     exp: &Experiment,
@@ -236,8 +236,8 @@ fn time_domain_engine(cfg: &Config, prepared: &PreparedModel, exp: &Experiment) 
     let (sim, period) = match source {
         RoadSource::SixInputs | RoadSource::FrontAxleDelayed => (sim, None),
         RoadSource::Generated => {
-            let (profile, period) = road_profile(cfg, prepared, exp)?;
-            (sim.profile(profile), period)
+            let (profile, period) = road_signal(cfg, prepared, exp)?;
+            (sim.road_signal(profile), period)
         }
     };
     sim.build()

@@ -10,7 +10,7 @@ pub mod config;
 pub mod log;
 
 pub use super::own::CalcValues;
-pub use config::{build_engine, road_profile, Config, Experiment, MAX_PERIODIC_BYTES};
+pub use config::{build_engine, road_signal, Config, Experiment, MAX_PERIODIC_BYTES};
 pub use log::{Error, Log, LogSink, PreparedMessage, Result, Status};
 
 use super::engine::Engine;
