@@ -1,0 +1,1 @@
+"""Sweeps of the kingpin model over parameters, roads and speeds."""
