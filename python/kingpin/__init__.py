@@ -323,13 +323,15 @@ def realize(road: Optional[str] = None, speed: Optional[float] = None, *, psd: O
 def simulate(road: Optional[str] = None, speed: Optional[float] = None, *,
              psd: Optional[Tuple[float, float]] = None, seed: int = 1, duration: float = 60.0, dt: float = 0.001,
              f_max: Optional[float] = None, periodic: bool = False, tire_liftoff: bool = False,
+             k: float = 5.0, n_ref: float = 1e6,
              vehicle: VehicleLike = None, preset: Optional[str] = None, force: bool = False,
              arrays: bool = True) -> TimeSeries:
     """Time-domain integration of a seeded generated road, linear and nonlinear (``kingpin simulate``).
 
     road: ISO 8608 class A..H, or psd=(S_d0 [m^3/rad], w); speed [m/s]; seed; duration [s];
     dt [s] (the communication step); f_max [Hz]; periodic: the periodic road of realize;
-    tire_liftoff: tires may lift off (as [nonlinear] tire_liftoff = true). The vehicle's
+    tire_liftoff: tires may lift off (as [nonlinear] tire_liftoff = true); k, n_ref: the S-N
+    line N dF^k = C and the cycles of the summary's DEL_rainflow. The vehicle's
     [nonlinear] options apply. Arrays over 1 GB need force=True; arrays=False keeps only the
     summary (no arrays: any duration in constant memory).
 
@@ -337,10 +339,11 @@ def simulate(road: Optional[str] = None, speed: Optional[float] = None, *,
     t_j = j dt, j = 0..duration/dt; ``summary`` holds the statistics of both runs that the CLI
     prints on stderr: {"road", "options", "linear": {...}, "nonlinear": {...}}, each with sigma_F,
     F_total_min, F_total_max [N], F_total_negative_share, liftoff_share_1..6 (shares of the
-    rows), bump_stop_contacts and DEL_rainflow [N] (k = 5, N_ref = 1e6).
+    rows), bump_stop_contacts and DEL_rainflow [N] (at k and n_ref).
     """
     argv, given = _argv(vehicle, preset, road=road, psd=_psd(psd), speed=speed, seed=seed, duration=duration,
-                        dt=dt, f_max=f_max, periodic=periodic, tire_liftoff=tire_liftoff, force=force)
+                        dt=dt, f_max=f_max, periodic=periodic, tire_liftoff=tire_liftoff, k=k, n_ref=n_ref,
+                        force=force)
     argv.append(f"--output={_kingpin.NO_FILE}")
     return _series(_kingpin.simulate(argv, given, arrays))
 

@@ -538,3 +538,20 @@ def test_threads_compute_in_parallel_and_agree():
     with ThreadPoolExecutor(4) as ex:
         together = list(ex.map(lambda c: kingpin.simulate(**c, arrays=False).summary, cases))
     assert together == alone
+
+
+def test_simulate_summary_del_at_k_and_n_ref_is_an_independent_rainflow_count(tmp_path):
+    """--k/--n-ref (k, n_ref) set the S-N line of the summary's DEL_rainflow; the pip package
+    rainflow counts F of the same run (its residue as half cycles, as ours)."""
+    import rainflow
+
+    r = kingpin.simulate(road="D", speed=20, seed=5, duration=6, k=3.0, n_ref=2e5)
+    ranges_counts = np.array([(rng, n) for rng, n in rainflow.count_cycles(r["F"])])
+    del_ref = (np.sum(ranges_counts[:, 1] * ranges_counts[:, 0] ** 3.0) / 2e5) ** (1.0 / 3.0)
+    assert_close(r.summary["nonlinear"]["DEL_rainflow"], del_ref, rel=1e-12, what="DEL k=3")
+    default = kingpin.simulate(road="D", speed=20, seed=5, duration=6, arrays=False)
+    assert default.summary["nonlinear"]["DEL_rainflow"] != r.summary["nonlinear"]["DEL_rainflow"]
+    r_cli = cli("simulate", "--road", "D", "--speed", "20", "--seed", "5", "--duration", "6", "--k", "3",
+                "--n-ref", "2e5", "-o", tmp_path / "s.csv")
+    assert "DEL of F [N] (k = 3, N_ref = 2e5)" in r_cli.stderr
+    assert f"{r.summary['nonlinear']['DEL_rainflow']:.1f}" in r_cli.stderr

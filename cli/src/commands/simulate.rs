@@ -6,8 +6,8 @@
 //! both.
 #![allow(non_snake_case)]
 
-use crate::args::{DriveFileArgs, GeneratedRoadArgs, ModelArgs};
-use crate::messages::{prefix, realize_error};
+use crate::args::{DriveFileArgs, GeneratedRoadArgs, ModelArgs, SnArgs};
+use crate::messages::{fatigue_error, prefix, realize_error};
 use crate::numbers::time_text;
 use crate::output::{self, Shape, TimeHistory};
 use crate::vehicle::Vehicle;
@@ -59,6 +59,9 @@ pub struct SimulateArgs {
     /// Tires may lift off (as [nonlinear] tire_liftoff = true in the vehicle file)
     #[arg(long = "tire-liftoff")]
     pub tire_liftoff: bool,
+    /// The S-N line of the rainflow DEL in the summary
+    #[command(flatten)]
+    pub sn: SnArgs,
     #[command(flatten)]
     pub model: ModelArgs,
     #[command(flatten)]
@@ -84,7 +87,8 @@ struct Stats {
 }
 
 impl Stats {
-    fn new() -> Stats {
+    /// `sn` is checked (`SnOptions::validate`) before a run starts.
+    fn new(sn: SnOptions) -> Stats {
         Stats {
             n: 0,
             sum: 0.0,
@@ -95,7 +99,7 @@ impl Stats {
             off: [0; NZETA],
             bump_contacts: 0,
             in_bump: [false; NZETA],
-            rainflow: Rainflow::new(SnOptions::default(), None).expect("the default S-N line is valid"),
+            rainflow: Rainflow::new(sn, None).expect("the S-N line is checked in prepare"),
         }
     }
 
@@ -149,6 +153,7 @@ pub struct Run {
     opts: RealizeOptions,
     periodic: bool,
     nl: Nonlinear,
+    sn: SnOptions,
     steps: u64,
     dt: f64,
     nonlin: Simulator,
@@ -199,7 +204,7 @@ pub struct RunSummary {
     /// Share of the rows with N_i <= 0, per tire.
     pub liftoff_share: [f64; NZETA],
     pub bump_stop_contacts: u64,
-    /// Rainflow DEL of F at the default S-N line (k = 5, N_ref = 1e6) [N].
+    /// Rainflow DEL of F at the S-N line of --k and --n-ref (default k = 5, N_ref = 1e6) [N].
     pub DEL: f64,
 }
 
@@ -291,7 +296,7 @@ impl TimeHistory for Run {
     fn rewind(&mut self) -> Result<(), String> {
         self.nonlin = self.simulator(&self.nl)?;
         self.lin = self.simulator(&Nonlinear::default())?;
-        (self.s_lin, self.s_nl, self.j) = (Stats::new(), Stats::new(), 0);
+        (self.s_lin, self.s_nl, self.j) = (Stats::new(self.sn), Stats::new(self.sn), 0);
         Ok(())
     }
     fn next_row(&mut self, row: &mut [f64]) -> Result<(), String> {
@@ -328,6 +333,8 @@ pub fn prepare(
         ));
     }
     let steps = steps as u64;
+    let sn = o.sn.options();
+    sn.validate().map_err(|e| fatigue_error(e, None))?;
     check_rows(steps + 1)?;
     let mut params = vehicle.params;
     let label = o.road.apply(&mut params, "simulate")?;
@@ -346,10 +353,11 @@ pub fn prepare(
         opts,
         periodic: o.periodic,
         nl,
+        sn,
         steps,
         dt,
-        s_lin: Stats::new(),
-        s_nl: Stats::new(),
+        s_lin: Stats::new(sn),
+        s_nl: Stats::new(sn),
         j: 0,
     })
 }
@@ -381,7 +389,7 @@ fn summary(o: &SimulateArgs, run: &Run, label: &str) -> String {
         s_lin.rainflow.clone().finish(&mut |_| {}).0.del(),
         s_nl.rainflow.clone().finish(&mut |_| {}).0.del(),
     );
-    let sn = SnOptions::default();
+    let sn = run.sn;
     let p = prefix(Some("simulate"));
     let mut e = String::new();
     e.push_str(&format!(
