@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job on a fresh machine: build everything, print the paper's results (eq. 74 and the
-# 3σ table of eq. 70), write a drive file, build and install the Python package, package the
-# two-platform FMU and simulate it with fmpy.
+# 3σ table of eq. 70), write a drive file, build and install the Python package, run a sweep of
+# 64 cases on Dask, package the two-platform FMU and simulate it with fmpy.
 set -euo pipefail
 cd "$(dirname "$0")"
 cargo build --release --locked --bins
@@ -16,6 +16,9 @@ echo "== Python package kingpin: an abi3 wheel for Python >= 3.9 (maturin), inst
 venv=$(bash tests/venv.sh)
 bash python/build_wheel.sh "$venv"
 "$venv/bin/python" -c "import kingpin; print(kingpin.analyze(road='C', speeds=[20]).to_string(index=False))"
+echo "== sweep: 64 cases of payload, damper and tire tolerances on a road mix, on a Dask LocalCluster"
+mkdir -p target/sweep
+"$venv/bin/kingpin-sweep" python/examples/sweep.toml --no-progress
 echo "== FMU"
 ./packaging/setup_cross.sh
 ./packaging/build_fmu.sh

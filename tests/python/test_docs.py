@@ -41,6 +41,7 @@ DOCUMENTS = {
     "docs/cli.md": 3,
     "docs/benchmarks.md": 0,
     "docs/testing.md": 0,
+    "docs/sweep.md": 2,
 }
 MARKER = re.compile(r"^<!--\s*(run|not run:(.*?))\s*-->$")
 ANNOTATION = re.compile(r"\s+#.*$")

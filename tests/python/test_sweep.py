@@ -31,27 +31,16 @@ SPECTRAL_RESULTS = ["sigma_F", "F_max", "F_min", "DEL_nb", "DEL_dirlik", "DEL_tb
 LIFTOFF = [f"P_liftoff_{i}" for i in range(1, 7)]
 TD_RESULTS = SPECTRAL_RESULTS + ["DEL_rainflow", "F_total_min", "F_total_max"] + [f"liftoff_share_{i}" for i in range(1, 7)]
 
-#: The plan of the issue, as written (the README's example).
-README_PLAN = """\
-[sweep]
-design = "factorial"        # factorial | monte-carlo | lhs | sobol
-samples = 200               # monte-carlo, lhs, sobol
-seed = 1
-analysis = "spectral"       # spectral | time-domain
-k = 5
-n_ref = 1e6
-duration = 3600             # s: the DEL's duration; the simulated length for time-domain
-output = "results.parquet"
 
-[vehicle]
-base = "corrected"          # or: file = "truck.toml"
 
-[factors]
-road = ["B", "C", "D"]
-speed = [10.0, 20.0]
-m_S = [25000.0, 30000.0]                   # levels
-c_4 = { uniform = [30000.0, 50000.0] }     # a distribution (not in a factorial design)
-"""
+def readme_plan():
+    """The plan of the README's sweep section, as written there."""
+    text = (ROOT / "README.md").read_text()
+    section = text[text.index("### Sweeps"):]
+    return section[section.index("```toml\n") + 8 : section.index("```\n", section.index("```toml\n") + 8)]
+
+
+README_PLAN = readme_plan()
 
 SMALL_TD = """\
 [sweep]

@@ -51,4 +51,6 @@ def main(argv: Optional[List[str]] = None) -> int:
     except SweepInterrupted as e:
         print(f"kingpin-sweep: {e}", file=sys.stderr)
         return 130
+    summary = df.attrs["summary"]
+    print(summary.to_string(index=False, float_format=lambda x: f"{x:.6g}"))
     return 1 if df["error"].notna().any() else 0

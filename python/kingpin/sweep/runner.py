@@ -73,7 +73,7 @@ def _client(client, scheduler: Optional[str], workers: Optional[int], log):
 
     if scheduler:
         try:
-            return Client(scheduler, timeout="20s"), True
+            return Client(scheduler, timeout="10s"), True
         except (OSError, TimeoutError) as e:
             raise PlanError(f"--scheduler {scheduler}: no Dask scheduler answers there ({e})") from None
     n = workers or os.cpu_count() or 1
@@ -115,7 +115,9 @@ def run(plan: Union[str, "os.PathLike[str]", Dict[str, Any], Plan], client=None,
     number of cases a batch (default adaptive). progress: a progress bar on stderr (default:
     when stderr is a terminal).
 
-    Raises PlanError before anything runs for a bad plan, SweepInterrupted on Ctrl-C.
+    The table's ``attrs["summary"]`` is the summary of OUT.summary.csv (min, P10 .. P99, max of
+    every result column). Raises PlanError before anything runs for a bad plan,
+    SweepInterrupted on Ctrl-C.
     """
     plan = load_plan(plan)
     if engine not in ENGINES:
@@ -148,7 +150,7 @@ def run(plan: Union[str, "os.PathLike[str]", Dict[str, Any], Plan], client=None,
     table = to_arrow(plan, all_rows)
     store.finish(table, keep_parts=bool(lost))
     df = table.to_pandas()
-    _summaries(plan, df, output, log)
+    df.attrs["summary"] = _summaries(plan, df, output, log)
     return df
 
 
@@ -242,14 +244,13 @@ def _compute(plan, todo, store, client, scheduler, workers, engine, batch_size, 
     return rows, lost
 
 
-def _summaries(plan: Plan, df: pd.DataFrame, output: str, log) -> None:
+def _summaries(plan: Plan, df: pd.DataFrame, output: str, log) -> pd.DataFrame:
+    """Writes OUT.summary.csv (and the Sobol files); returns the summary table."""
     failed = int(df["error"].notna().sum())
     log(f"{len(df)} cases, {failed} failed; wrote {output}")
     dist = summary.distribution(plan, df)
     path = summary.side_path(output, ".summary.csv")
     _atomic_csv(dist, path)
-    with pd.option_context("display.width", 200, "display.max_columns", 20):
-        print(dist.to_string(index=False, float_format=lambda x: f"{x:.6g}"))
     log(f"wrote {path}")
     if plan.design == "sobol":
         indices = summary.sobol_indices(plan, df, log)
@@ -259,6 +260,7 @@ def _summaries(plan: Plan, df: pd.DataFrame, output: str, log) -> None:
             _atomic_csv(indices, csv_path)
             summary.sobol_chart(indices, png_path)
             log(f"wrote {csv_path} and {png_path}")
+    return dist
 
 
 def _atomic_csv(df: pd.DataFrame, path: str) -> None:
