@@ -498,3 +498,21 @@ def test_console_script_and_progress_bar(tmp_path):
     h = subprocess.run([str(script), "--help"], capture_output=True, text=True, check=True).stdout
     for flag in ("-o OUT", "--workers N", "--scheduler ADDRESS", "--engine {native,fmu}"):
         assert flag in h, flag
+
+
+def test_batch_size_keeps_the_overhead_under_the_share_and_the_tail_small():
+    """The batching rule of runner.py: after the probe, overhead / (size x case time) <= 5 %,
+    and no batch takes more than half a worker's share of what remains."""
+    from kingpin.sweep.runner import OVERHEAD_SHARE, _Batcher
+
+    b = _Batcher(None, overhead_s=0.020, workers=2)
+    assert b.next_size(10_000) == 1  # no case timed yet: a probe
+    b.observe([{"wall_s": 0.004}] * 10)
+    size = b.next_size(10_000)
+    assert 0.020 / (size * 0.004) <= OVERHEAD_SHARE and 0.020 / ((size - 1) * 0.004) > OVERHEAD_SHARE
+    assert b.next_size(40) == 10  # 40 left on 2 workers: 2 batches a worker
+    assert b.next_size(1) == 1
+    slow = _Batcher(None, overhead_s=0.020, workers=2)
+    slow.observe([{"wall_s": 5.0}])
+    assert slow.next_size(10_000) == 1  # a 5 s case is its own batch
+    assert _Batcher(7, 0.02, 2).next_size(100) == 7 and _Batcher(7, 0.02, 2).next_size(3) == 3
