@@ -9,6 +9,8 @@ are SI: m, s, kg, N; speeds in m/s, frequencies in Hz, every duration and time s
 
 - ``analyze``, ``fatigue``, ``extremes`` (and ``frequencies``, ``spectra``) return a
   ``pandas.DataFrame`` with exactly the columns of the command's ``--csv``.
+- ``mission`` returns a :class:`MissionResult`, the segments' DataFrame of ``mission --csv``
+  and the summary row of ``--summary-csv`` as a dict.
 - ``realize``, ``simulate``, ``drive`` return a :class:`TimeSeries`, a dict of NumPy arrays
   ``t, zeta_1..zeta_6, F, F_total`` (``simulate`` also ``N_1..N_6``).
 - ``rainflow``, ``damage``, ``road_psd``, ``read_profile``, ``read_rpc3``, ``write_rpc3`` work on
@@ -23,7 +25,7 @@ from __future__ import annotations
 
 import os
 import warnings
-from typing import Any, Dict, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Mapping, NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -35,12 +37,14 @@ __version__ = _kingpin.__version__
 __all__ = [
     "Vehicle",
     "TimeSeries",
+    "MissionResult",
     "KingpinWarning",
     "frequencies",
     "spectra",
     "analyze",
     "fatigue",
     "extremes",
+    "mission",
     "realize",
     "simulate",
     "drive",
@@ -56,6 +60,11 @@ __all__ = [
 PathLike = Union[str, "os.PathLike[str]"]
 VehicleLike = Union[Vehicle, PathLike, None]
 Roads = Union[str, Sequence[str], None]
+
+#: The seed of the time-domain realizations of ``mission`` by default (the CLI's).
+_MISSION_SEED = 1
+#: The length of each generated road's realization of ``mission`` by default [s] (the CLI's).
+_MISSION_TD_DURATION = 3600.0
 
 #: The speeds of ``analyze``, ``fatigue`` and ``extremes`` by default [m/s] (the CLI's).
 SPEEDS: Tuple[float, ...] = (5.0, 10.0, 15.0, 20.0, 25.0)
@@ -293,6 +302,59 @@ def extremes(road: Roads = None, speeds: Union[float, Sequence[float]] = SPEEDS,
                         resample=resample, segment=segment, track_offset=track_offset,
                         track_width=track_width, f_max=f_max, points=points)
     return _table(_kingpin.extremes(argv, given))
+
+
+# ---------------------------------------------------------------------------------------------
+# Mission
+# ---------------------------------------------------------------------------------------------
+
+class MissionResult(NamedTuple):
+    """The result of :func:`mission`: ``segments, summary = kingpin.mission(FILE)``.
+
+    segments: a ``pandas.DataFrame`` with exactly the columns of ``kingpin mission --csv``:
+    segment (1-based, int), road (``B``, ``psd(1.6e-5,2)``, ``profile(road.csv)``), v [m/s],
+    vehicle (the segment's vehicle file as written, or ``corrected``), hours [h], DEL_dirlik [N],
+    damage_share; with time_domain also DEL_rainflow [N], damage_share_rainflow and
+    rainflow_seconds [s] (the length of the counted series).
+
+    summary: the row of ``--summary-csv`` by the names of its header, in its order: life_km
+    [km], DEL_life [N], rig_segment (int), rig_hours [h] (both None without a [rig] table);
+    with time_domain also DEL_life_rainflow [N] and rig_hours_rainflow [h] (None without [rig]).
+    """
+
+    segments: Any
+    summary: Dict[str, Optional[float]]
+
+
+def mission(file: PathLike, *, k: float = 5.0, n_ref: float = 1e6, time_domain: bool = False,
+            td_duration: float = _MISSION_TD_DURATION, seed: int = _MISSION_SEED,
+            f_max: Optional[float] = None, points: Optional[int] = None) -> MissionResult:
+    """The life damage of a mission profile, segment by segment, its life DEL and the rig test
+    duration (``kingpin mission FILE.toml``).
+
+    file: the mission profile (TOML): life_km, one [[segment]] per road/speed/load state
+    (road = "B", psd = [S_d0, w] or profile = "FILE"; speed [m/s]; share of life_km, the
+    shares summing to 1; optional vehicle = "FILE.toml", relative to the mission file, default
+    the corrected set), and an optional [rig] table (segment, 1-based; scale s, damage ~ s^k).
+    As the CLI, the vehicles are the segments' own: there is no vehicle or preset keyword.
+    k: slope of the S-N line N dF^k = C; n_ref: cycles of the DEL; f_max [Hz] (default each
+    segment vehicle's road.f_max, 20) and points (default 20001): the grid of the Dirlik
+    integrals. time_domain: also count F by rainflow in the time domain, a seeded realization
+    of each generated road td_duration [s] long (segment n uses seed + n - 1), a measured
+    profile driven through the model at 1 kHz; td_duration and seed need time_domain.
+
+    Returns a :class:`MissionResult` (segments, summary): the table of ``--csv`` as a
+    DataFrame and the row of ``--summary-csv`` as a dict (see :class:`MissionResult`).
+    """
+    # --td-duration and --seed require --time-domain: given only with it, or when set to
+    # other than their defaults (then the CLI's parser refuses them as on the command line).
+    td = time_domain or td_duration != _MISSION_TD_DURATION
+    sd = time_domain or seed != _MISSION_SEED
+    argv, _ = _argv(k=k, n_ref=n_ref, time_domain=time_domain, td_duration=td_duration if td else None,
+                    seed=seed if sd else None, f_max=f_max, points=points)
+    argv += ["--", _text(file)]
+    table, summary = _kingpin.mission(argv)
+    return MissionResult(_table(table), summary)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -540,6 +540,101 @@ fn extremes<'py>(
 }
 
 // ------------------------------------------------------------------------------------------
+// Mission: the segments' table and the one-row summary
+// ------------------------------------------------------------------------------------------
+
+/// A value of the summary of `kingpin mission --summary-csv` (an empty field is `None`).
+enum SummaryValue {
+    Number(Option<f64>),
+    Integer(Option<usize>),
+}
+
+/// `kingpin mission`: the table of `--csv` (segment, road, v, vehicle, hours, DEL_dirlik,
+/// damage_share, and the rainflow columns of `--time-domain`) and the row of `--summary-csv`
+/// by the names of its header.
+fn mission_tables(argv: &[String]) -> Result<(Table, Vec<(String, SummaryValue)>), String> {
+    use kingpin_cli::mission::{HEADER, SUMMARY_HEADER, TIME_DOMAIN_COLUMNS, TIME_DOMAIN_SUMMARY_COLUMNS};
+    let Command::Mission(o) = parse("mission", argv)? else {
+        unreachable!()
+    };
+    let err = command_error("mission");
+    let (m, r) = commands::mission::mission_result(&o).map_err(&err)?;
+    let mut header = HEADER.to_string();
+    if o.time_domain {
+        header = format!("{header},{TIME_DOMAIN_COLUMNS}");
+    }
+    let segs = &r.segments;
+    let number = |f: &dyn Fn(&kingpin_cli::mission::SegmentResult) -> f64| {
+        Column::Number(segs.iter().map(f).collect())
+    };
+    // With --time-domain every segment has its rainflow result (the columns are asked only then).
+    let rainflow = |f: &dyn Fn(&kingpin_cli::mission::RainflowResult) -> f64| {
+        Column::Number(segs.iter().filter_map(|g| g.rainflow.as_ref().map(f)).collect())
+    };
+    let columns = header
+        .split(',')
+        .map(|name| {
+            let c = match name {
+                "segment" => Column::Integer((1..=segs.len() as i64).collect()),
+                "road" => Column::Text(segs.iter().map(|g| g.label.clone()).collect()),
+                "v" => number(&|g| g.v),
+                "vehicle" => Column::Text(segs.iter().map(|g| g.vehicle.clone()).collect()),
+                "hours" => number(&|g| g.hours),
+                "DEL_dirlik" => number(&|g| g.del_dirlik),
+                "damage_share" => number(&|g| g.damage_share),
+                "DEL_rainflow" => rainflow(&|x| x.del),
+                "damage_share_rainflow" => rainflow(&|x| x.damage_share),
+                "rainflow_seconds" => rainflow(&|x| x.seconds),
+                other => unreachable!("mission column {other}"),
+            };
+            (name.to_string(), c)
+        })
+        .collect();
+    let mut names = SUMMARY_HEADER.to_string();
+    if o.time_domain {
+        names = format!("{names},{TIME_DOMAIN_SUMMARY_COLUMNS}");
+    }
+    let summary = names
+        .split(',')
+        .map(|name| {
+            let v = match name {
+                "life_km" => SummaryValue::Number(Some(m.life_km)),
+                "DEL_life" => SummaryValue::Number(Some(r.del_life)),
+                "rig_segment" => SummaryValue::Integer(r.rig.map(|(seg, _)| seg)),
+                "rig_hours" => SummaryValue::Number(r.rig.map(|(_, h)| h)),
+                "DEL_life_rainflow" => SummaryValue::Number(r.rainflow.map(|(del, _)| del)),
+                "rig_hours_rainflow" => SummaryValue::Number(r.rainflow.and_then(|(_, h)| h)),
+                other => unreachable!("mission summary column {other}"),
+            };
+            (name.to_string(), v)
+        })
+        .collect();
+    Ok((
+        Table {
+            columns,
+            warnings: Vec::new(),
+        },
+        summary,
+    ))
+}
+
+/// `kingpin mission` as ((column names, column values, warnings), summary): the table of
+/// `--csv` and the row of `--summary-csv` as {name: value}, None for an empty field.
+#[pyfunction]
+#[pyo3(signature = (argv))]
+fn mission<'py>(py: Python<'py>, argv: Vec<String>) -> PyResult<(Bound<'py, PyTuple>, Bound<'py, PyDict>)> {
+    let (table, summary) = py.detach(|| mission_tables(&argv)).map_err(value_error)?;
+    let d = PyDict::new(py);
+    for (name, v) in summary {
+        match v {
+            SummaryValue::Number(x) => d.set_item(name, x)?,
+            SummaryValue::Integer(n) => d.set_item(name, n)?,
+        }
+    }
+    Ok((table.into_py(py)?, d))
+}
+
+// ------------------------------------------------------------------------------------------
 // Time histories: realize, simulate, drive
 // ------------------------------------------------------------------------------------------
 
@@ -1143,6 +1238,7 @@ fn _kingpin(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analyze, m)?)?;
     m.add_function(wrap_pyfunction!(fatigue, m)?)?;
     m.add_function(wrap_pyfunction!(extremes, m)?)?;
+    m.add_function(wrap_pyfunction!(mission, m)?)?;
     m.add_function(wrap_pyfunction!(realize, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(drive, m)?)?;

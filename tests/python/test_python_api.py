@@ -180,6 +180,97 @@ def test_the_cli_warnings_are_python_warnings():
     assert [str(w.message) for w in record] == [want]
 
 
+# --- mission ---------------------------------------------------------------------------------
+
+MISSION = """\
+life_km = 800000
+[[segment]]
+road = "B"
+speed = 25
+share = 0.55
+[[segment]]
+psd = [2.5e-5, 2.2]
+speed = 15
+share = 0.3
+vehicle = "laden.toml"
+[[segment]]
+road = "D"
+speed = 8.5
+share = 0.15
+"""
+
+
+@pytest.fixture(scope="module")
+def mission_files(tmp_path_factory, nonlinear_vehicle):
+    """A mission of three segments (B, a formula PSD with its own vehicle file, D) with a [rig]
+    table, and the same mission without one."""
+    v, _ = nonlinear_vehicle
+    d = tmp_path_factory.mktemp("mission")
+    (d / "laden.toml").write_text(v.to_toml())
+    (d / "rig.toml").write_text(MISSION + "[rig]\nsegment = 3\nscale = 1.25\n")
+    (d / "norig.toml").write_text(MISSION)
+    return d
+
+
+def cli_mission(tmp_path, file, *args):
+    """The CLI's --csv table (as text) and its --summary-csv row: (header, rows, summary)."""
+    summary_csv = tmp_path / "summary.csv"
+    header, rows = cli_table("mission", file, "--csv", "--summary-csv", summary_csv, *args)
+    names, values = summary_csv.read_text().splitlines()
+    return header, rows, dict(zip(names.split(","), values.split(",")))
+
+
+def assert_mission_is_the_cli(result, header, rows, summary):
+    df, ours = result
+    assert isinstance(result, kingpin.MissionResult) and result.segments is df and result.summary is ours
+    assert list(df.columns) == header and len(df) == len(rows)
+    for j, name in enumerate(header):
+        col = [r[j] for r in rows]
+        if name in ("road", "vehicle"):
+            assert list(df[name]) == col, name
+        elif name == "segment":
+            assert df[name].dtype.kind == "i" and list(df[name]) == [int(x) for x in col]
+        else:
+            assert_close(df[name].to_numpy(dtype=float), [float(x) for x in col], what=name)
+    assert list(ours) == list(summary)
+    for name, text in summary.items():
+        if text == "":
+            assert ours[name] is None, name
+        elif name == "rig_segment":
+            assert type(ours[name]) is int and ours[name] == int(text)
+        else:
+            assert_close(ours[name], float(text), what=name)
+
+
+def test_mission_is_the_cli_table_and_summary(tmp_path, mission_files):
+    file = mission_files / "rig.toml"
+    header, rows, summary = cli_mission(tmp_path, file)
+    assert header == ["segment", "road", "v", "vehicle", "hours", "DEL_dirlik", "damage_share"]
+    assert list(summary) == ["life_km", "DEL_life", "rig_segment", "rig_hours"]
+    assert [r[1] for r in rows] == ["B", "psd(2.5e-5,2.2)", "D"] and [r[3] for r in rows] == \
+        ["corrected", "laden.toml", "corrected"]
+    assert_mission_is_the_cli(kingpin.mission(file), header, rows, summary)
+    args = ["--k", "4", "--n-ref", "2e6", "--f-max", "15", "--points", "4001"]
+    assert_mission_is_the_cli(kingpin.mission(str(file), k=4, n_ref=2e6, f_max=15.0, points=4001),
+                              *cli_mission(tmp_path, file, *args))
+
+
+def test_mission_time_domain_is_the_cli_table_and_summary(tmp_path, mission_files):
+    for name in ("rig.toml", "norig.toml"):
+        file = mission_files / name
+        header, rows, summary = cli_mission(tmp_path, file, "--time-domain", "--td-duration", "20", "--seed", "11")
+        assert header[-3:] == ["DEL_rainflow", "damage_share_rainflow", "rainflow_seconds"]
+        assert list(summary)[-2:] == ["DEL_life_rainflow", "rig_hours_rainflow"]
+        result = kingpin.mission(file, time_domain=True, td_duration=20.0, seed=11)
+        assert_mission_is_the_cli(result, header, rows, summary)
+        assert (result.summary["rig_segment"] is None) == (name == "norig.toml")
+    # The default seed and td_duration are the CLI's.
+    header, rows, summary = cli_mission(tmp_path, mission_files / "norig.toml", "--time-domain",
+                                        "--td-duration", "3")
+    assert_mission_is_the_cli(kingpin.mission(mission_files / "norig.toml", time_domain=True, td_duration=3),
+                              header, rows, summary)
+
+
 # --- time histories --------------------------------------------------------------------------
 
 def test_realize_is_the_cli_drive_file_csv_and_rpc3(tmp_path):
@@ -471,7 +562,8 @@ def test_the_defaults_are_the_cli_defaults():
     import inspect
 
     for fn, command in [(kingpin.analyze, "analyze"), (kingpin.fatigue, "fatigue"), (kingpin.extremes, "extremes"),
-                        (kingpin.realize, "realize"), (kingpin.simulate, "simulate"), (kingpin.drive, "drive")]:
+                        (kingpin.realize, "realize"), (kingpin.simulate, "simulate"), (kingpin.drive, "drive"),
+                        (kingpin.mission, "mission")]:
         defaults = dict(kingpin._kingpin.cli_defaults(command))
         params = inspect.signature(fn).parameters
         for name, text in defaults.items():

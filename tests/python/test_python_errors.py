@@ -41,6 +41,10 @@ def files(tmp_path_factory):
     x = np.arange(4001) * 0.05
     (d / "profile.csv").write_text("x,z\n" + "".join(f"{a!r},{0.004 * math.sin(0.9 * a)!r}\n" for a in x))
     (d / "short.csv").write_text("x,z\n0,0\n1,0\n")
+    mission = 'life_km = 1000\n[[segment]]\nroad = "C"\nspeed = 20\nshare = 0.6\n'
+    (d / "mission.toml").write_text(mission + '[[segment]]\nroad = "D"\nspeed = 10\nshare = 0.4\n')
+    (d / "shares.toml").write_text(mission + '[[segment]]\nroad = "D"\nspeed = 10\nshare = 0.3\n')
+    (d / "typo_mission.toml").write_text(mission + '[[segment]]\nroad = "D"\nspead = 10\nshare = 0.4\n')
     (d / "nan.csv").write_text("x,z\n" + "".join(f"{i},{'nan' if i == 5 else 0.001 * i}\n" for i in range(20)))
     return d
 
@@ -82,6 +86,14 @@ CASES = [
      lambda f: ["drive", "--profile", f / "profile.csv", "--speed", "10", "--vehicle", f / "undamped.toml", "-o", f / "x.csv"]),
     ("drive: track of a CSV", lambda f: kingpin.drive(f / "profile.csv", 10, track_width=1.5),
      lambda f: ["drive", "--profile", f / "profile.csv", "--speed", "10", "--track-width", "1.5", "-o", f / "x.csv"]),
+    ("mission: missing file", lambda f: kingpin.mission(f / "missing.toml"), lambda f: ["mission", f / "missing.toml"]),
+    ("mission: shares", lambda f: kingpin.mission(f / "shares.toml"), lambda f: ["mission", f / "shares.toml"]),
+    ("mission: unknown key", lambda f: kingpin.mission(f / "typo_mission.toml"), lambda f: ["mission", f / "typo_mission.toml"]),
+    ("mission: k", lambda f: kingpin.mission(f / "mission.toml", k=-1), lambda f: ["mission", f / "mission.toml", "--k", "-1"]),
+    ("mission: td_duration", lambda f: kingpin.mission(f / "mission.toml", time_domain=True, td_duration=0.0),
+     lambda f: ["mission", f / "mission.toml", "--time-domain", "--td-duration", "0"]),
+    ("mission: seed without time_domain", lambda f: kingpin.mission(f / "mission.toml", seed=3),
+     lambda f: ["mission", f / "mission.toml", "--seed", "3"]),
     ("rainflow bins", lambda f: kingpin.rainflow([1.0, 2.0, 1.0], bins=0), lambda f: ["rainflow", f / "profile.csv", "--column", "z", "--bins", "0"]),
     ("damage k", lambda f: kingpin.damage([1.0, 2.0, 1.0], k=-2), lambda f: ["rainflow", f / "profile.csv", "--column", "z", "--k", "-2"]),
 ]
@@ -211,6 +223,9 @@ def test_bad_calls_never_crash_the_interpreter(files):
             lambda: kingpin.Vehicle(**{{"L_1S": 0.0, "L_S2": 0.0}}),
             lambda: kingpin.Vehicle.from_toml_str("m_S = [1, 2]"),
             lambda: kingpin.Vehicle.from_toml_str("\\x00\\xff"),
+            lambda: kingpin.mission(files),
+            lambda: kingpin.mission(files + "/mission.toml", points=10**30),
+            lambda: kingpin.mission(files + "/mission.toml", time_domain=True, td_duration=math.nan),
             lambda: kingpin.read_rpc3(files),
             lambda: kingpin.read_profile(files),
             lambda: kingpin.write_rpc3(files, {{"F": [1.0, 2.0]}}, 0.1),
