@@ -516,3 +516,53 @@ def test_batch_size_keeps_the_overhead_under_the_share_and_the_tail_small():
     slow.observe([{"wall_s": 5.0}])
     assert slow.next_size(10_000) == 1  # a 5 s case is its own batch
     assert _Batcher(7, 0.02, 2).next_size(100) == 7 and _Batcher(7, 0.02, 2).next_size(3) == 3
+
+
+MISSION = """\
+life_km = 1.0e6
+[[segment]]
+road = "{a}"
+speed = 25.0
+share = 0.7
+[[segment]]
+road = "{b}"
+speed = 15.0
+share = 0.3
+"""
+
+
+def test_missions_as_a_factor_give_the_life_del_of_kingpin_mission(tmp_path):
+    """Each case's DEL_dirlik is `kingpin mission FILE --vehicle V --summary-csv`'s DEL_life,
+    with V the case's vehicle written as a file (the CLI's own route to the set)."""
+    (tmp_path / "highway.toml").write_text(MISSION.format(a="B", b="C"))
+    (tmp_path / "regional.toml").write_text(MISSION.format(a="C", b="D"))
+    write(tmp_path, """\
+        [sweep]
+        k = 4
+        n_ref = 2e6
+        output = "m.parquet"
+        [factors]
+        mission = ["highway.toml", "regional.toml"]
+        m_S = [25000.0, 30000.0]
+        """)
+    sweep_cli("plan.toml", "--workers", "1", cwd=tmp_path, check=0)
+    df = pd.read_parquet(tmp_path / "m.parquet")
+    assert list(df.columns) == ["case", "seed", "mission", "m_S", *SPECTRAL_RESULTS, *LIFTOFF, "error", "wall_s"]
+    assert list(df["mission"]) == ["highway.toml"] * 2 + ["regional.toml"] * 2
+    kingpin_cli = ROOT / "target" / "release" / "kingpin"
+    for _, row in df.iterrows():
+        v = tmp_path / f"v{row['case']}.toml"
+        v.write_text(kingpin.Vehicle(m_S=row["m_S"]).to_toml())
+        out = tmp_path / f"s{row['case']}.csv"
+        subprocess.run([str(kingpin_cli), "mission", str(tmp_path / row["mission"]), "--k", "4", "--n-ref", "2e6",
+                        "--vehicle", str(v), "--summary-csv", str(out)], check=True, capture_output=True)
+        summary = pd.read_csv(out)
+        assert row["DEL_dirlik"] == summary["DEL_life"][0]
+        assert np.isnan(row["sigma_F"]) and np.isnan(row["DEL_nb"])
+    assert df["DEL_dirlik"].nunique() == 4
+    write(tmp_path, "[factors]\nmission = [\"highway.toml\"]\nspeed = [20.0]\n", name="both.toml")
+    assert "[factors] speed: a mission's segments give the roads and speeds" in sweep_cli(
+        "both.toml", cwd=tmp_path, check=2).stderr
+    write(tmp_path, "[factors]\nmission = [\"nowhere.toml\"]\n", name="missing.toml")
+    assert "missing.toml:2: [factors] mission: 'nowhere.toml': No such file" in sweep_cli(
+        "missing.toml", cwd=tmp_path, check=2).stderr

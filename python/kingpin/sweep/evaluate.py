@@ -10,6 +10,11 @@ sigma_F and DEL_nb, DEL_dirlik, DEL_tb at the plan's k, n_ref and duration. Then
   the plan's tire_liftoff) over the plan's duration: DEL_rainflow at k and n_ref, the least and
   largest F_total, and liftoff_share_i, the share of the time tire i is off the ground.
 
+A mission case (a ``mission`` factor: ``kingpin mission``, its segments' roads and speeds, the
+case's vehicle for the segments that name none) has one number: DEL_dirlik is the mission's
+life DEL at k and n_ref (Dirlik, the damage added over the segments); the per-road columns
+are null.
+
 A case that fails (a parameter out of range, an unstable set) is a row with ``error`` set and
 the result columns null; the sweep goes on.
 """
@@ -47,7 +52,7 @@ def _road_kwargs(road: Road) -> Dict[str, Any]:
 
 
 def _vehicle(plan: Plan, case: Dict[str, Any]) -> kingpin.Vehicle:
-    factors = {k: v for k, v in case.items() if k not in ("case", "seed", "road", "speed")}
+    factors = {k: v for k, v in case.items() if k not in ("case", "seed", "road", "speed", "mission")}
     return make_vehicle(plan.preset, plan.vehicle_toml, plan.vehicle_fixed, factors)
 
 
@@ -90,8 +95,16 @@ def _time_domain(plan: Plan, vehicle: kingpin.Vehicle, road: Road, speed: float,
     return {k: float(v) for k, v in out.items()}
 
 
+def _mission(plan: Plan, vehicle: kingpin.Vehicle, mission) -> Dict[str, float]:
+    _, summary = kingpin.mission(mission.path, k=plan.k, n_ref=plan.n_ref, vehicle=vehicle, **_grid(plan))
+    return {"DEL_dirlik": float(summary["DEL_life"])}
+
+
 def _results(plan: Plan, case: Dict[str, Any], engine: str, row: Dict[str, Any]) -> None:
     vehicle = _vehicle(plan, case)
+    if "mission" in case:
+        row.update(_mission(plan, vehicle, case["mission"]))
+        return
     road, speed = case["road"], case["speed"]
     row.update(spectral_columns(plan, vehicle, road, speed))
     if plan.analysis == "spectral":
@@ -116,7 +129,9 @@ def evaluate(plan: Plan, case: Dict[str, Any], engine: str = "native") -> Dict[s
     except Exception as e:  # noqa: BLE001 - every failure of a case is its row's error
         row.update({name: None for name in result_columns(plan)})
         row["error"] = str(e) if isinstance(e, ValueError) else f"{type(e).__name__}: {e}"
-    row["road"] = case["road"].label
+    for name in ("road", "mission"):
+        if name in case:
+            row[name] = case[name].label
     row["wall_s"] = time.perf_counter() - start
     return row
 

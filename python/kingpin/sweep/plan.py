@@ -48,7 +48,7 @@ SWEEP_KEYS: Dict[str, Any] = {
 }
 VEHICLE_TABLE_KEYS = ("base", "file")
 #: Factors that are not vehicle keys.
-OTHER_FACTORS = ("road", "speed", "seed")
+OTHER_FACTORS = ("road", "speed", "seed", "mission")
 ROAD_CLASSES = "ABCDEFGH"
 SEED_MAX = 2147483647
 PROFILE_SUFFIXES = (".csv", ".crg")
@@ -344,14 +344,15 @@ def _factors(table: Dict[str, Any], text: _Text, base_dir: str, sweep: Dict[str,
     out = []
     for name, spec in table.items():
         if name not in known:
-            raise text.error("factors", name, f"no factor: a vehicle key, road, speed or seed{_closest(name, known)}")
+            raise text.error("factors", name, f"no factor: a vehicle key, road, speed, seed or mission"
+                             f"{_closest(name, known)}")
         if isinstance(spec, list):
             if not spec:
                 raise text.error("factors", name, "an empty list of levels: the design would be empty")
             levels = tuple(_level(text, name, v, base_dir, sweep) for v in spec)
             out.append(Factor(name, levels=levels))
         elif isinstance(spec, dict):
-            if name in ("road", "seed", "tire_liftoff"):
+            if name in ("road", "seed", "tire_liftoff", "mission"):
                 raise text.error("factors", name, "takes a list of levels, not a distribution")
             out.append(Factor(name, distribution=_distribution(text, name, spec)))
         else:
@@ -361,6 +362,8 @@ def _factors(table: Dict[str, Any], text: _Text, base_dir: str, sweep: Dict[str,
 
 
 def _level(text: _Text, name: str, value: Any, base_dir: str, sweep: Dict[str, Any]) -> Any:
+    if name == "mission":
+        return _mission(text, value, base_dir, sweep)
     if name == "road":
         return _road(text, value, base_dir, sweep)
     if name == "seed":
@@ -400,6 +403,30 @@ def _road(text: _Text, value: Any, base_dir: str, sweep: Dict[str, Any]) -> Road
     if not os.path.isfile(path):
         raise text.error("factors", "road", f"{value!r}: no such profile file ({path})")
     return Road(label=value, profile=path)
+
+
+@dataclasses.dataclass(frozen=True)
+class MissionFile:
+    """A mission profile (``kingpin mission``): its name as the plan gives it, its path, and
+    its text (for the parts' fingerprint)."""
+
+    label: str
+    path: str
+    text: str
+
+
+def _mission(text: _Text, value: Any, base_dir: str, sweep: Dict[str, Any]) -> MissionFile:
+    if not isinstance(value, str) or not value:
+        raise text.error("factors", "mission", f"{value!r} is not a mission file (TOML)")
+    if sweep["analysis"] != "spectral":
+        raise text.error("factors", "mission", "a mission runs in analysis = \"spectral\" (its life DEL)")
+    path = os.path.join(base_dir, value)
+    try:
+        with open(path, encoding="utf-8") as f:
+            body = f.read()
+    except OSError as e:
+        raise text.error("factors", "mission", f"{value!r}: {e.strerror or e} ({path})") from None
+    return MissionFile(label=value, path=path, text=body)
 
 
 def _distribution(text: _Text, name: str, spec: Dict[str, Any]) -> Distribution:
@@ -444,9 +471,15 @@ def _check_design(plan: Plan, text: _Text) -> None:
     names = plan.factor_names
     if "v" in names:
         raise text.error("factors", "v", "the speed of a case is the factor speed")
-    for needed in ("road", "speed"):
-        if needed not in names:
-            raise text.error("factors", None, f"{needed}: missing: every case needs a {needed} "
-                             "(a list of one level for one value)")
+    if "mission" in names:
+        for other in ("road", "speed"):
+            if other in names:
+                raise text.error("factors", other, "a mission's segments give the roads and speeds: "
+                                 "a plan with missions has no road or speed factor")
+    else:
+        for needed in ("road", "speed"):
+            if needed not in names:
+                raise text.error("factors", None, f"{needed}: missing: every case needs a {needed} "
+                                 "(a list of one level for one value), or a mission")
     if plan.fmu is not None and plan.analysis != "time-domain":
         raise text.error("sweep", "fmu", "the FMU runs time-domain cases: set analysis = \"time-domain\"")

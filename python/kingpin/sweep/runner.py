@@ -175,7 +175,9 @@ def _lost_row(plan: Plan, case: Dict[str, Any], why: str) -> Dict[str, Any]:
     from .evaluate import result_columns
 
     row = dict(case)
-    row["road"] = case["road"].label
+    for name in ("road", "mission"):
+        if name in case:
+            row[name] = case[name].label
     row.update({n: None for n in result_columns(plan)})
     row.update({"error": why, "wall_s": None})
     return row

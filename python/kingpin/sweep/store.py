@@ -29,7 +29,8 @@ def fingerprint(plan: Plan, cases: Sequence[Dict[str, Any]], engine: str) -> str
         "tire_liftoff": plan.tire_liftoff, "f_max": plan.f_max, "points": plan.points, "engine": engine,
         "preset": plan.preset, "vehicle_toml": plan.vehicle_toml, "vehicle_fixed": [list(x) for x in plan.vehicle_fixed],
         "cases": [[repr(getattr(v, "label", v)) for v in c.values()] for c in cases],
-        "profiles": sorted({c["road"].profile for c in cases if c["road"].profile}),
+        "profiles": sorted({c["road"].profile for c in cases if "road" in c and c["road"].profile}),
+        "missions": sorted({(c["mission"].label, c["mission"].text) for c in cases if "mission" in c}),
     }
     return hashlib.sha256(json.dumps(what, sort_keys=True).encode()).hexdigest()
 

@@ -21,7 +21,7 @@ def schema(plan: Plan) -> pa.Schema:
     for name in plan.factor_names:
         if name == "seed":
             continue
-        kind = pa.string() if name == "road" else pa.bool_() if name == "tire_liftoff" else pa.float64()
+        kind = pa.string() if name in ("road", "mission") else pa.bool_() if name == "tire_liftoff" else pa.float64()
         fields.append(pa.field(name, kind))
     fields += [pa.field(n, pa.float64()) for n in result_columns(plan)]
     fields += [pa.field("error", pa.string()), pa.field("wall_s", pa.float64())]
