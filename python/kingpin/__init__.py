@@ -16,6 +16,9 @@ are SI: m, s, kg, N; speeds in m/s, frequencies in Hz, every duration and time s
 - ``rainflow``, ``damage``, ``road_psd``, ``read_profile``, ``read_rpc3``, ``write_rpc3`` work on
   arrays and files.
 
+Many cases at once: :mod:`kingpin.sweep` (the console script ``kingpin-sweep PLAN.toml``) runs
+a population of cases from a TOML plan on Dask (docs/sweep.md).
+
 The computation is the Rust core's (the extension ``kingpin._kingpin``); each call releases the
 GIL while it computes, so threads run in parallel. Every error is a ``ValueError`` whose
 message is the CLI's error line, ``kingpin <command>: <what>: <why>``.
