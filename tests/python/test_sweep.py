@@ -566,3 +566,25 @@ def test_missions_as_a_factor_give_the_life_del_of_kingpin_mission(tmp_path):
     write(tmp_path, "[factors]\nmission = [\"nowhere.toml\"]\n", name="missing.toml")
     assert "missing.toml:2: [factors] mission: 'nowhere.toml': No such file" in sweep_cli(
         "missing.toml", cwd=tmp_path, check=2).stderr
+
+
+def test_a_measured_profile_of_asam_as_a_road_level(tmp_path):
+    """ASAM's own OpenCRG sample (tests/data/opencrg) as a level of the road factor: its row is
+    kingpin.analyze / fatigue with profile=, the fitted PSD of the measured road."""
+    crg = ROOT / "tests" / "data" / "opencrg" / "c-api" / "demo" / "bin" / "belgian_block.crg"
+    write(tmp_path, f"""\
+        [sweep]
+        output = "p.parquet"
+        [factors]
+        road = ["C", "{crg}"]
+        speed = [10.0]
+        """)
+    sweep_cli("plan.toml", "--workers", "1", cwd=tmp_path, check=0)
+    df = pd.read_parquet(tmp_path / "p.parquet")
+    assert list(df["road"]) == ["C", str(crg)] and df["error"].isna().all()
+    with pytest.warns(kingpin.KingpinWarning):  # F_min < 0 on the Belgian block at 10 m/s
+        a = kingpin.analyze(profile=crg, speeds=[10.0]).iloc[0]
+    f = kingpin.fatigue(profile=crg, speeds=[10.0]).iloc[0]
+    row = df.iloc[1]
+    assert (row["sigma_F"], row["F_min"]) == (a["sigma_F"], a["F_min"]) and row["DEL_dirlik"] == f["DEL_dirlik"]
+    assert row["sigma_F"] > 2 * df.iloc[0]["sigma_F"]  # cobblestones: rougher than class C
