@@ -1,5 +1,5 @@
 //! How a [`Simulator`] is set up: one builder over the model, the road source and the options,
-//! each option with its default (no profile, start at t = 0, [`StepKernel::Auto`], the linear
+//! each option with its default (no road signal, start at t = 0, [`StepKernel::Auto`], the linear
 //! model).
 //!
 //! ```
@@ -21,8 +21,8 @@ use super::delay::DelayLine;
 use super::discretize::{StepCache, NW};
 use super::nonlinear::Contact;
 use super::{
-    not_finite, sample_profile, Hold, OutRow, RoadSignal, RoadSource, SimError, Simulator, StepKernel,
-    SUBSTEPS_PER_CYCLE,
+    no_road_signal, not_finite, sample_road, Hold, OutRow, RoadSignal, RoadSource, SimError, Simulator,
+    StepKernel, SUBSTEPS_PER_CYCLE,
 };
 use crate::model::nonlinear::Nonlinear;
 use crate::model::{Model, NQ, NX, NZETA};
@@ -43,7 +43,7 @@ enum Origin<'a> {
 pub struct SimulatorBuilder<'a> {
     origin: Origin<'a>,
     source: RoadSource,
-    profile: Option<Box<dyn RoadSignal>>,
+    road: Option<Box<dyn RoadSignal>>,
     t_start: f64,
     kernel: StepKernel,
     nonlinear: Option<&'a Nonlinear>,
@@ -67,7 +67,7 @@ impl<'a> SimulatorBuilder<'a> {
         SimulatorBuilder {
             origin,
             source,
-            profile: None,
+            road: None,
             t_start: 0.0,
             kernel: StepKernel::Auto,
             nonlinear: None,
@@ -76,8 +76,8 @@ impl<'a> SimulatorBuilder<'a> {
 
     /// The road the integrator samples itself: required for [`RoadSource::Generated`],
     /// ignored by the other sources.
-    pub fn road_signal(mut self, profile: Box<dyn RoadSignal>) -> Self {
-        self.profile = Some(profile);
+    pub fn road_signal(mut self, road: Box<dyn RoadSignal>) -> Self {
+        self.road = Some(road);
         self
     }
 
@@ -110,7 +110,7 @@ impl<'a> SimulatorBuilder<'a> {
         }
         let model = self.model();
         let basis = self.basis();
-        let sim = linear(model, self.source, self.profile, self.t_start, basis)?;
+        let sim = linear(model, self.source, self.road, self.t_start, basis)?;
         Ok(match self.nonlinear {
             Some(nl) => sim.with_nonlinear(model, nl),
             None => sim,
@@ -141,7 +141,7 @@ impl<'a> SimulatorBuilder<'a> {
 fn linear(
     model: &Model,
     source: RoadSource,
-    profile: Option<Box<dyn RoadSignal>>,
+    road: Option<Box<dyn RoadSignal>>,
     t_start: f64,
     basis: Option<Basis>,
 ) -> Result<Simulator, SimError> {
@@ -150,11 +150,11 @@ fn linear(
     }
     let rest_q = rest_deflection(model)?;
     let out_rows = output_rows(model, basis.as_ref());
-    let (delay, profile) = road_parts(model, source, profile, t_start)?;
+    let (delay, road) = road_parts(model, source, road, t_start)?;
     let mut sim = Simulator {
         model: model.clone(),
         source,
-        profile,
+        road,
         t: t_start,
         t_start,
         started: false,
@@ -184,19 +184,19 @@ fn linear(
         sim.basis.as_ref(),
     )));
     sim.fingerprint = sim.compute_fingerprint();
-    start_profile(&mut sim)?;
+    start_road(&mut sim)?;
     sim.rest_on_current_road(); // not started yet
     Ok(sim)
 }
 
-/// What the road source needs: the delay line of road source 2 (allocated here), the profile
-/// of road source 3 (required); nothing for road source 1.
+/// What the road source needs: the delay line of road source 2 (allocated here), the road
+/// signal of road source 3 (required); nothing for road source 1.
 type RoadParts = (Option<DelayLine>, Option<Box<dyn RoadSignal>>);
 
 fn road_parts(
     model: &Model,
     source: RoadSource,
-    profile: Option<Box<dyn RoadSignal>>,
+    road: Option<Box<dyn RoadSignal>>,
     t_start: f64,
 ) -> Result<RoadParts, SimError> {
     Ok(match source {
@@ -209,12 +209,7 @@ fn road_parts(
             )?),
             None,
         ),
-        RoadSource::Generated => (
-            None,
-            Some(profile.ok_or_else(|| {
-                SimError::BadArgument("road_source 3 (generated road) needs a road profile".into())
-            })?),
-        ),
+        RoadSource::Generated => (None, Some(road.ok_or_else(no_road_signal)?)),
     })
 }
 
@@ -253,11 +248,11 @@ fn output_rows(model: &Model, basis: Option<&Basis>) -> Vec<OutRow> {
         .collect()
 }
 
-/// Road source 3: the substep bound from the profile's highest frequency, and the road at the
-/// start time.
-fn start_profile(sim: &mut Simulator) -> Result<(), SimError> {
+/// Road source 3: the substep bound from the road signal's highest frequency, and the road at
+/// the start time.
+fn start_road(sim: &mut Simulator) -> Result<(), SimError> {
     let t_start = sim.t_start;
-    let Some(p) = &mut sim.profile else {
+    let Some(p) = &mut sim.road else {
         return Ok(());
     };
     if let Some(f) = p.top_frequency() {
@@ -269,7 +264,7 @@ fn start_profile(sim: &mut Simulator) -> Result<(), SimError> {
         sim.substep_max = 1.0 / (SUBSTEPS_PER_CYCLE * f);
     }
     p.seek(t_start);
-    let (z, zd) = sample_profile(p.as_ref(), t_start)?;
+    let (z, zd) = sample_road(p.as_ref(), t_start)?;
     sim.zeta = z;
     sim.zeta_dot = zd;
     Ok(())

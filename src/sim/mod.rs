@@ -23,8 +23,8 @@
 //! - Road source 3: the integrator knows the road at every instant, so it does not let the
 //!   master's step size decide how finely the road is followed: a communication step h is
 //!   split into ⌈h/δ_max⌉ equal substeps, δ_max = 1/([`SUBSTEPS_PER_CYCLE`]·f_top) with f_top
-//!   the profile's highest frequency (1 ms at 20 Hz). The profile is sampled at both ends of
-//!   every substep; the hold uses the chord slope (ζ(t + δ) − ζ(t))/δ, the outputs the profile's
+//!   the road signal's highest frequency (1 ms at 20 Hz). The road is sampled at both ends of
+//!   every substep; the hold uses the chord slope (ζ(t + δ) − ζ(t))/δ, the outputs the road's
 //!   own value and slope at t. Equal substeps keep one step-matrix entry per h in the cache.
 #![allow(non_snake_case)]
 
@@ -71,7 +71,7 @@ impl RoadSource {
 /// The road the integrator samples itself (road_source 3); defined in `road/`.
 pub use crate::road::RoadSignal;
 
-/// Substeps per period of the profile's highest frequency, at least (road source 3). The
+/// Substeps per period of the road signal's highest frequency, at least (road source 3). The
 /// chord of a sine over 1/50 of its period deviates from it by (2π/50)²/8 ≈ 0.2 % of its
 /// amplitude, and F is far less sensitive than that (docs/sim.md).
 pub const SUBSTEPS_PER_CYCLE: f64 = 50.0;
@@ -185,7 +185,7 @@ const HEADER: usize = 7 + NX + 2 * NZETA;
 pub struct Simulator {
     model: Model,
     source: RoadSource,
-    profile: Option<Box<dyn RoadSignal>>,
+    road: Option<Box<dyn RoadSignal>>,
     t: f64,
     t_start: f64,
     /// False until the first step: x then follows the rest position on the current road.
@@ -194,7 +194,7 @@ pub struct Simulator {
     z: [f64; NX],
     basis: Option<Basis>,
     /// Road heights applied under the axles at t, and their slopes (the hold slopes; for
-    /// road source 3 the profile's slope at t). Where the road source applies an input (1:
+    /// road source 3 the road signal's slope at t). Where the road source applies an input (1:
     /// all six, 2: ζ_1) this is that input as set: its one copy.
     zeta: [f64; NZETA],
     zeta_dot: [f64; NZETA],
@@ -248,8 +248,30 @@ fn not_finite(name: &str, value: f64) -> SimError {
     SimError::BadArgument(format!("{name} = {value} is not a finite number"))
 }
 
-/// ζ and ζ̇ of every axle at t from the profile; Err naming the first non-finite one.
-fn sample_profile(p: &dyn RoadSignal, t: f64) -> Result<([f64; NZETA], [f64; NZETA]), SimError> {
+/// Road source 3 without its road signal.
+fn no_road_signal() -> SimError {
+    SimError::BadArgument("road_source 3 (generated road) needs a road profile".into())
+}
+
+/// Substep `i` of `count` substeps of `dt` from `t0` (the last ends at `t_next` exactly): the
+/// road advanced to the substep's end and sampled there, ζ and ζ̇, and the chord slope from
+/// `zeta` at its start.
+#[allow(clippy::type_complexity)]
+fn road_substep(
+    road: &mut dyn RoadSignal,
+    (t0, dt, t_next): (f64, f64, f64),
+    (i, count): (u64, u64),
+    zeta: &[f64; NZETA],
+) -> Result<([f64; NZETA], [f64; NZETA], [f64; NZETA]), SimError> {
+    let t_i = if i == count { t_next } else { t0 + i as f64 * dt };
+    road.advance(t_i);
+    let (z1, zd1) = sample_road(road, t_i)?;
+    let slope = std::array::from_fn(|k| (z1[k] - zeta[k]) / dt);
+    Ok((z1, zd1, slope))
+}
+
+/// ζ and ζ̇ of every axle at t from the road signal; Err naming the first non-finite one.
+fn sample_road(p: &dyn RoadSignal, t: f64) -> Result<([f64; NZETA], [f64; NZETA]), SimError> {
     let (mut z, mut zd) = ([0.0; NZETA], [0.0; NZETA]);
     for k in 0..NZETA {
         (z[k], zd[k]) = p.sample(k, t);
@@ -277,19 +299,19 @@ fn check_finite(values: &[f64], what: &str) -> Result<(), SimError> {
 }
 
 impl Simulator {
-    /// Shorthand for [`Simulator::builder`] with a profile (if any), a start time and the
+    /// Shorthand for [`Simulator::builder`] with a road signal (if any), a start time and the
     /// nonlinear options.
     pub fn new_nonlinear(
         model: &Model,
         source: RoadSource,
-        profile: Option<Box<dyn RoadSignal>>,
+        road: Option<Box<dyn RoadSignal>>,
         t_start: f64,
         nl: &Nonlinear,
     ) -> Result<Simulator, SimError> {
         let b = Simulator::builder(model, source)
             .start_time(t_start)
             .nonlinear(nl);
-        match profile {
+        match road {
             Some(p) => b.road_signal(p),
             None => b,
         }
@@ -572,7 +594,7 @@ impl Simulator {
         Ok(())
     }
 
-    /// Road source 3: ⌈h/δ_max⌉ equal substeps, each a chord of the profile. Works on copies
+    /// Road source 3: ⌈h/δ_max⌉ equal substeps, each a chord of the road signal. Works on copies
     /// and commits at the end, so that on error nothing changes.
     fn step_generated(&mut self, h: f64, t_next: f64) -> Result<(), SimError> {
         // A tolerance so that h = δ_max (up to rounding) stays one substep.
@@ -597,58 +619,30 @@ impl Simulator {
         let Some(g) = self.cache.get(&self.model.ss, self.basis.as_ref(), dt) else {
             return Err(overflow(dt));
         };
-        let Some(profile) = self.profile.as_mut() else {
-            return Err(SimError::BadArgument(
-                "road_source 3 (generated road) needs a road profile".into(),
-            ));
+        let Some(road) = self.road.as_mut() else {
+            return Err(no_road_signal());
         };
         let (mut z, mut zeta, mut zeta_dot) = (self.z, self.zeta, self.zeta_dot);
         let modal = self.basis.is_some();
         for i in 1..=count {
-            let t_i = if i == count {
-                t_next
-            } else {
-                self.t + i as f64 * dt
-            };
-            profile.advance(t_i);
-            let (z1, zd1) = sample_profile(profile.as_ref(), t_i)?;
-            let mut slope = [0.0; NZETA];
-            for k in 0..NZETA {
-                slope[k] = (z1[k] - zeta[k]) / dt;
-            }
+            let (z1, zd1, slope) = road_substep(road.as_mut(), (self.t, dt, t_next), (i, count), &zeta)?;
             let foh = slope.iter().any(|&s| s != 0.0);
             discretize::advance(g, &mut z, &zeta, &slope, foh, modal);
             zeta = z1;
             zeta_dot = zd1;
         }
-        self.z = z;
-        self.zeta = zeta;
-        self.zeta_dot = zeta_dot;
-        self.t = t_next;
-        self.started = true;
+        self.commit_generated(z, (zeta, zeta_dot), t_next);
         Ok(())
     }
 
     /// `step_generated` through the nonlinear step (the same substeps and chords).
     fn step_generated_nl(&mut self, count: u64, dt: f64, t_next: f64) -> Result<(), SimError> {
-        let (Some(profile), Some(core)) = (self.profile.as_mut(), self.nl.as_mut()) else {
-            return Err(SimError::BadArgument(
-                "road_source 3 (generated road) needs a road profile".into(),
-            ));
+        let (Some(road), Some(core)) = (self.road.as_mut(), self.nl.as_mut()) else {
+            return Err(no_road_signal());
         };
         let (mut z, mut zeta, mut zeta_dot) = (self.z, self.zeta, self.zeta_dot);
         for i in 1..=count {
-            let t_i = if i == count {
-                t_next
-            } else {
-                self.t + i as f64 * dt
-            };
-            profile.advance(t_i);
-            let (z1, zd1) = sample_profile(profile.as_ref(), t_i)?;
-            let mut slope = [0.0; NZETA];
-            for k in 0..NZETA {
-                slope[k] = (z1[k] - zeta[k]) / dt;
-            }
+            let (z1, zd1, slope) = road_substep(road.as_mut(), (self.t, dt, t_next), (i, count), &zeta)?;
             let t_sub = self.t + (i - 1) as f64 * dt;
             core.step(
                 &mut self.cache,
@@ -663,12 +657,16 @@ impl Simulator {
             zeta = z1;
             zeta_dot = zd1;
         }
+        self.commit_generated(z, (zeta, zeta_dot), t_next);
+        Ok(())
+    }
+
+    /// The end of a step of road source 3, worked on copies: its state, the road at `t_next`.
+    fn commit_generated(&mut self, z: [f64; NX], road: ([f64; NZETA], [f64; NZETA]), t_next: f64) {
         self.z = z;
-        self.zeta = zeta;
-        self.zeta_dot = zeta_dot;
+        (self.zeta, self.zeta_dot) = road;
         self.t = t_next;
         self.started = true;
-        Ok(())
     }
 
     /// Number of outputs (`model.outputs.len()`).
@@ -723,7 +721,7 @@ impl Simulator {
     pub fn applied_road(&self) -> [f64; NZETA] {
         self.zeta
     }
-    /// Their slopes dζ_k/dt [m/s] (the hold slopes; road source 3: the profile's slopes).
+    /// Their slopes dζ_k/dt [m/s] (the hold slopes; road source 3: the road signal's slopes).
     pub fn applied_road_slopes(&self) -> [f64; NZETA] {
         self.zeta_dot
     }
@@ -790,7 +788,7 @@ impl Simulator {
         if let Some(d) = &mut self.delay {
             d.read(&state[HEADER..], t, t_start)?;
         }
-        if let Some(p) = &mut self.profile {
+        if let Some(p) = &mut self.road {
             p.seek(t);
         }
         self.t = t;

@@ -1,7 +1,7 @@
 //! The `kingpin` command line: output formats, defaults and error reporting.
 use crate::cli_support;
 use crate::close_support::{assert_close, assert_close_abs};
-use cli_support::kingpin;
+use cli_support::{analyze_sigma_f, kingpin, run_ok};
 
 #[test]
 fn frequencies_csv() {
@@ -44,17 +44,10 @@ fn analyze_defaults_to_the_papers_roads_and_speeds() {
 #[test]
 fn analyze_with_preset_changes_the_result() {
     let (_, a, _) = kingpin(&["analyze", "--road", "C", "--speeds", "20", "--csv"]);
-    let (code, b, _) = kingpin(&[
-        "analyze",
-        "--road",
-        "C",
-        "--speeds",
-        "20",
-        "--preset",
-        "paper-as-printed",
-        "--csv",
-    ]);
-    assert_eq!(code, 0);
+    let (b, _) = run_ok(
+        "analyze --road C --speeds 20 --preset paper-as-printed --csv",
+        &[],
+    );
     assert_ne!(a.lines().nth(1), b.lines().nth(1));
 }
 
@@ -97,17 +90,7 @@ fn bad_arguments_fail_with_a_message_naming_them() {
 
 #[test]
 fn extremes_csv_and_duration_errors() {
-    let (code, out, err) = kingpin(&[
-        "extremes",
-        "--road",
-        "C",
-        "--speeds",
-        "20,25",
-        "--duration",
-        "3600",
-        "--csv",
-    ]);
-    assert_eq!(code, 0, "{err}");
+    let (out, _) = run_ok("extremes --road C --speeds 20,25 --duration 3600 --csv", &[]);
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(
         lines[0],
@@ -116,16 +99,8 @@ fn extremes_csv_and_duration_errors() {
     assert_eq!(lines.len(), 3);
     let row: Vec<f64> = lines[1].split(',').skip(1).map(|x| x.parse().unwrap()).collect();
     // sigma_F is the analyze value; the largest value of an hour lies well above 3 sigma_F.
-    let (_, a, _) = kingpin(&["analyze", "--road", "C", "--speeds", "20", "--csv"]);
-    let sigma: f64 = a
-        .lines()
-        .nth(1)
-        .unwrap()
-        .split(',')
-        .nth(2)
-        .unwrap()
-        .parse()
-        .unwrap();
+    let (a, _) = run_ok("analyze --road C --speeds 20 --csv", &[]);
+    let sigma: f64 = analyze_sigma_f(&a);
     assert_close("sigma_F", row[1], sigma, 1e-6, 0.0);
     assert!(row[7] > 4.0 * sigma && row[8] > row[7], "{row:?}");
     for (d, needle) in [

@@ -6,7 +6,7 @@
 //! at fault, no internal field name, and no file written. Then one regression test per case of
 //! the conventions; each fails on the code before they were made one (4f08e9a).
 use crate::cli_reference::{commands, help};
-use crate::cli_support::kingpin;
+use crate::cli_support::{drive_ok, kingpin, run_ok, run_refused};
 use crate::road_support::{synthesize, tmp, write_profile};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -582,20 +582,11 @@ fn an_error_names_the_flag_not_the_internal_field() {
         (2, "kingpin mission: --f-max: -1 must be a finite number > 0")
     );
     let out = tmp("internal_sim.csv");
-    let (code, _, err) = kingpin(&[
-        "simulate",
-        "--road",
-        "C",
-        "--speed",
-        "20",
-        "--seed",
-        "1",
-        "--f-max",
-        "-3",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 2);
+    let (_, err) = run_refused(
+        "simulate --road C --speed 20 --seed 1 --f-max -3 -o",
+        &[&out],
+        &[],
+    );
     assert!(
         err.starts_with("kingpin simulate: --f-max: -3 Hz must be"),
         "{err}"
@@ -772,29 +763,26 @@ fn plain(t: &str) -> String {
     }
 }
 
+/// `kingpin CMD` to `out` with the words of `extra`: `realize` and `simulate` of road C at
+/// 20 m/s, seed 1, with the words of `generated` (the duration), `drive` of `profile` at 20 m/s.
+/// It must exit 0: (stdout, stderr).
+fn time_history(cmd: &str, generated: &str, profile: &Path, extra: &str, out: &Path) -> (String, String) {
+    if cmd == "drive" {
+        drive_ok(profile, "20", extra, out)
+    } else {
+        let line = format!("{cmd} --road C --speed 20 --seed 1 {generated} {extra} -o");
+        run_ok(&line, &[&out])
+    }
+}
+
 /// Times printed as j·dt in floating point ("99.98400000000001"): every t of the CSV files and
 /// of the "wrote" line is the multiple of dt that it is.
 #[test]
 fn times_are_the_multiples_of_dt_that_they_are() {
     let f = files("times");
-    let profile = f.profile.to_str().unwrap().to_string();
-    for (cmd, args) in [
-        (
-            "simulate",
-            vec!["--road", "C", "--speed", "20", "--seed", "1", "--duration", "100"],
-        ),
-        (
-            "realize",
-            vec!["--road", "C", "--speed", "20", "--seed", "1", "--duration", "100"],
-        ),
-        ("drive", vec!["--profile", profile.as_str(), "--speed", "20"]),
-    ] {
+    for cmd in ["simulate", "realize", "drive"] {
         let out = tmp(&format!("times_{cmd}.csv"));
-        let mut all = vec![cmd];
-        all.extend(args);
-        all.extend(["-o", out.to_str().unwrap()]);
-        let (code, stdout, err) = kingpin(&all);
-        assert_eq!(code, 0, "{all:?}: {err}");
+        let (stdout, _) = time_history(cmd, "--duration 100", &f.profile, "", &out);
         let text = std::fs::read_to_string(&out).unwrap();
         let mut rows = 0;
         for (j, line) in text.lines().skip(1).enumerate() {
@@ -853,42 +841,18 @@ fn fatigue_csv_prints_damage_in_shortest_round_trip_scientific_notation() {
 #[test]
 fn every_wrote_line_names_the_format_and_the_rpc_data_type() {
     let f = files("wrote");
-    let profile = f.profile.to_str().unwrap().to_string();
-    for (cmd, args) in [
-        (
-            "realize",
-            vec!["--road", "C", "--speed", "20", "--seed", "1", "--duration", "2"],
-        ),
-        (
-            "simulate",
-            vec!["--road", "C", "--speed", "20", "--seed", "1", "--duration", "2"],
-        ),
-        ("drive", vec!["--profile", profile.as_str(), "--speed", "20"]),
-    ] {
+    for cmd in ["realize", "simulate", "drive"] {
         for (name, extra, want) in [
-            ("x.rsp", None, "(RPC III, SHORT_INTEGER, channels "),
-            (
-                "x.drv",
-                Some("--rpc-float"),
-                "(RPC III, FLOATING_POINT, channels ",
-            ),
-            (
-                "x.bin",
-                Some("--format=rpc3"),
-                "(RPC III, SHORT_INTEGER, channels ",
-            ),
-            ("x.csv", None, "(CSV, columns t, "),
+            ("x.rsp", "", "(RPC III, SHORT_INTEGER, channels "),
+            ("x.drv", "--rpc-float", "(RPC III, FLOATING_POINT, channels "),
+            ("x.bin", "--format=rpc3", "(RPC III, SHORT_INTEGER, channels "),
+            ("x.csv", "", "(CSV, columns t, "),
         ] {
             let out = tmp(&format!("wrote_{cmd}_{name}"));
-            let mut all = vec![cmd];
-            all.extend(args.iter().copied());
-            all.extend(extra);
-            all.extend(["-o", out.to_str().unwrap()]);
-            let (code, stdout, err) = kingpin(&all);
-            assert_eq!(code, 0, "{all:?}: {err}");
+            let (stdout, _) = time_history(cmd, "--duration 2", &f.profile, extra, &out);
             assert!(
                 stdout.starts_with(&format!("wrote {} {want}", out.display())),
-                "{all:?}: {stdout}"
+                "{cmd} {extra}: {stdout}"
             );
         }
     }
@@ -976,20 +940,10 @@ fn long_row_labels_keep_the_table_aligned() {
 fn progress_in_a_log_is_one_line_per_ten_percent_in_the_job_s_unit() {
     for (cmd, name, unit) in [("simulate", "p.csv", "rows"), ("realize", "p.rsp", "points")] {
         let out = tmp(&format!("progress_{cmd}_{name}"));
-        let (code, _, err) = kingpin(&[
-            cmd,
-            "--road",
-            "C",
-            "--speed",
-            "20",
-            "--seed",
-            "1",
-            "--duration",
-            "1100",
-            "-o",
-            out.to_str().unwrap(),
-        ]);
-        assert_eq!(code, 0, "{err}");
+        let (_, err) = run_ok(
+            &format!("{cmd} --road C --speed 20 --seed 1 --duration 1100 -o"),
+            &[&out],
+        );
         assert!(!err.contains('\r'), "{cmd}: {err:?}");
         let progress: Vec<&str> = err.lines().filter(|l| l.contains(" % (")).collect();
         assert_eq!(progress.len(), 10, "{cmd}:\n{err}");

@@ -4,7 +4,7 @@
 use crate::cli_support;
 use crate::close_support::assert_close_abs;
 use crate::road_support;
-use cli_support::kingpin;
+use cli_support::{analyze_sigma_f, drive, drive_ok, kingpin, run_ok};
 use kingpin::model::Preset;
 use road_support::{synthesize_band, tmp, write_profile};
 use std::f64::consts::PI;
@@ -53,20 +53,8 @@ fn axles_see_the_footprint_mean_of_a_sine_delayed_by_their_offsets() {
     let v = 15.0;
     for (keep_trend, removed) in [(false, slope), (true, 0.0)] {
         let out = tmp("sine_drive.csv");
-        let mut args = vec![
-            "drive",
-            "--profile",
-            path.to_str().unwrap(),
-            "--speed",
-            "15",
-            "-o",
-            out.to_str().unwrap(),
-        ];
-        if keep_trend {
-            args.push("--keep-trend");
-        }
-        let (code, stdout, err) = kingpin(&args);
-        assert_eq!(code, 0, "{err}");
+        let extra = if keep_trend { "--keep-trend" } else { "" };
+        let (stdout, _) = drive_ok(&path, "15", extra, &out);
         assert!(stdout.starts_with("wrote "), "{stdout}");
         let rows = read_csv(&out);
         // The run ends when axle 1 reaches x_last − l_op.
@@ -113,18 +101,7 @@ fn axles_see_the_footprint_mean_of_a_sine_delayed_by_their_offsets() {
 fn f_against_the_fine_run(profile: &std::path::Path, dts: &[f64]) -> Vec<(f64, f64, f64)> {
     let run = |dt: f64| {
         let out = tmp(&format!("dt_{dt}.csv"));
-        let (code, _, err) = kingpin(&[
-            "drive",
-            "--profile",
-            profile.to_str().unwrap(),
-            "--speed",
-            "20",
-            "--dt",
-            &dt.to_string(),
-            "-o",
-            out.to_str().unwrap(),
-        ]);
-        assert_eq!(code, 0, "--dt {dt}: {err}");
+        drive_ok(profile, "20", &format!("--dt {dt}"), &out);
         let rows = read_csv(&out);
         std::fs::remove_file(&out).unwrap();
         rows
@@ -215,21 +192,10 @@ fn a_grade_does_not_change_the_drive() {
         .enumerate()
         .map(|(i, zi)| zi + grade * i as f64 * dx)
         .collect();
-    let run = |name: &str, z: &[f64], extra: &[&str]| {
+    let run = |name: &str, z: &[f64], extra: &str| {
         let path = write_profile(&format!("{name}.csv"), z, dx);
         let out = tmp(&format!("{name}_drive.csv"));
-        let mut args = vec![
-            "drive",
-            "--profile",
-            path.to_str().unwrap(),
-            "--speed",
-            "20",
-            "-o",
-            out.to_str().unwrap(),
-        ];
-        args.extend_from_slice(extra);
-        let (code, _, err) = kingpin(&args);
-        assert_eq!(code, 0, "{err}");
+        drive_ok(&path, "20", extra, &out);
         read_csv(&out)
     };
     let std = |rows: &[[f64; 9]]| {
@@ -237,8 +203,8 @@ fn a_grade_does_not_change_the_drive() {
         (rows.iter().map(|r| (r[7] - m).powi(2)).sum::<f64>() / rows.len() as f64).sqrt()
     };
     let peak = |rows: &[[f64; 9]], c: usize| rows.iter().map(|r| r[c].abs()).fold(0.0, f64::max);
-    let flat = run("flat", &z, &[]);
-    let sloped = run("sloped", &graded, &[]);
+    let flat = run("flat", &z, "");
+    let sloped = run("sloped", &graded, "");
     assert_eq!(flat.len(), sloped.len());
     let (s0, s1) = (std(&flat), std(&sloped));
     eprintln!("std(F): flat {s0}, 3 % grade {s1}");
@@ -258,7 +224,7 @@ fn a_grade_does_not_change_the_drive() {
         );
     }
     // As measured: the axles climb the grade, 3 % of the distance from x_s (± the roughness).
-    let kept = run("kept", &graded, &["--keep-trend"]);
+    let kept = run("kept", &graded, "--keep-trend");
     let last = kept.last().unwrap();
     let climbed = grade * 20.0 * last[0];
     assert_close_abs(
@@ -278,15 +244,7 @@ fn a_profile_too_coarse_for_the_band_is_refused_as_road_refuses_it() {
     let z: Vec<f64> = (0..200).map(|i| 1e-3 * (i as f64 * 0.7).sin()).collect();
     let path = write_profile("coarse.csv", &z, dx);
     let out = tmp("coarse_drive.csv");
-    let (code, stdout, err) = kingpin(&[
-        "drive",
-        "--profile",
-        path.to_str().unwrap(),
-        "--speed",
-        "20",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
+    let (code, stdout, err) = drive(&path, "20", "", &out);
     assert_eq!(code, 2, "{stdout}{err}");
     assert!(
         !out.exists() && !tmp("coarse_drive.csv.partial").exists(),
@@ -322,17 +280,7 @@ fn std_f_on_20_km_of_class_c_equals_the_spectral_sigma_f() {
     let z = synthesize_band(16e-6, 2.0, n, dx, 2024, band);
     let path = write_profile("c20km_drive.csv", &z, dx);
     let out = tmp("c20km_drive.rsp");
-    let (code, _, err) = kingpin(&[
-        "drive",
-        "--profile",
-        path.to_str().unwrap(),
-        "--speed",
-        "25",
-        "--rpc-float",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
+    drive_ok(&path, "25", "--rpc-float", &out);
     let file = kingpin::io::rpc3::read_file(&out).unwrap();
     let f = &file.channel("F").unwrap().values;
     // Past the ramp of the last axle (a_6 + 10 m at 25 m/s < 1.2 s) and its transient: t > 10 s.
@@ -342,29 +290,11 @@ fn std_f_on_20_km_of_class_c_equals_the_spectral_sigma_f() {
     let std = (tail.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / tail.len() as f64).sqrt();
     // The spectral σ_F of the same PSD over every frequency the road holds at 25 m/s
     // (Ω ≤ 62.8 rad/m → 250 Hz).
-    let (code, csv, err) = kingpin(&[
-        "analyze",
-        "--psd",
-        "16e-6,2",
-        "--speeds",
-        "25",
-        "--f-max",
-        "260",
-        "--points",
-        "260001",
-        "--csv",
-        "--full-precision",
-    ]);
-    assert_eq!(code, 0, "{err}");
-    let sigma: f64 = csv
-        .lines()
-        .nth(1)
-        .unwrap()
-        .rsplit(',')
-        .nth(4)
-        .unwrap()
-        .parse()
-        .unwrap();
+    let (csv, _) = run_ok(
+        "analyze --psd 16e-6,2 --speeds 25 --f-max 260 --points 260001 --csv --full-precision",
+        &[],
+    );
+    let sigma: f64 = analyze_sigma_f(&csv);
     eprintln!("std(F) = {std}, spectral sigma_F = {sigma}");
     assert_close_abs(
         format_args!("std(F) = {std}, spectral sigma_F = {sigma}"),
@@ -385,47 +315,21 @@ fn bad_drives_exit_2_and_write_nothing() {
     let nan = tmp("nan.csv");
     std::fs::write(&nan, "x,z\n0,0\n0.05,0\n0.1,nan\n").unwrap();
     let out = tmp("bad_out.csv");
-    let o = out.to_str().unwrap();
-    for (args, want) in [
-        (
-            vec!["--profile", short.to_str().unwrap(), "--speed", "20"],
-            "a drive needs more than",
-        ),
-        (
-            vec!["--profile", nan.to_str().unwrap(), "--speed", "20"],
-            "nan.csv:4:",
-        ),
-        (
-            vec!["--profile", good.to_str().unwrap(), "--speed", "0"],
-            "--speed",
-        ),
-        (
-            vec!["--profile", good.to_str().unwrap(), "--speed", "20", "--dt", "-1"],
-            "--dt",
-        ),
-        (
-            vec![
-                "--profile",
-                good.to_str().unwrap(),
-                "--speed",
-                "20",
-                "--rpc-float",
-            ],
-            "--rpc-float",
-        ),
-        (
-            vec!["--profile", "/nonexistent/p.csv", "--speed", "20"],
-            "/nonexistent/p.csv",
-        ),
+    let missing = std::path::Path::new("/nonexistent/p.csv");
+    for (profile, speed, extra, want) in [
+        (short.as_path(), "20", "", "a drive needs more than"),
+        (&nan, "20", "", "nan.csv:4:"),
+        (&good, "0", "", "--speed"),
+        (&good, "20", "--dt -1", "--dt"),
+        (&good, "20", "--rpc-float", "--rpc-float"),
+        (missing, "20", "", "/nonexistent/p.csv"),
     ] {
-        let mut a = vec!["drive"];
-        a.extend(args.iter().copied());
-        a.extend(["-o", o]);
-        let (code, stdout, err) = kingpin(&a);
-        assert_eq!(code, 2, "{a:?}: {stdout}{err}");
-        assert!(err.contains(want), "{a:?}: {err:?} lacks {want:?}");
+        let what = format!("drive --profile {} --speed {speed} {extra}", profile.display());
+        let (code, stdout, err) = drive(profile, speed, extra, &out);
+        assert_eq!(code, 2, "{what}: {stdout}{err}");
+        assert!(err.contains(want), "{what}: {err:?} lacks {want:?}");
         assert!(!err.contains("panicked"), "{err}");
-        assert!(!out.exists(), "{a:?} wrote {o}");
+        assert!(!out.exists(), "{what} wrote {}", out.display());
         assert!(!tmp("bad_out.csv.partial").exists());
     }
 }
@@ -435,21 +339,9 @@ fn rpc3_drive_holds_the_csv_channels() {
     let dx = 0.05;
     let z = synthesize_band(16e-6, 2.0, 8000, dx, 5, (0.06, 62.9));
     let path = write_profile("rpc.csv", &z, dx);
-    let p = path.to_str().unwrap();
     let (csv, rsp, tim) = (tmp("rpc_drive.csv"), tmp("rpc_drive.rsp"), tmp("rpc_drive.tim"));
-    for (out, extra) in [(&csv, None), (&rsp, Some("--rpc-float")), (&tim, None)] {
-        let mut a = vec![
-            "drive",
-            "--profile",
-            p,
-            "--speed",
-            "20",
-            "-o",
-            out.to_str().unwrap(),
-        ];
-        a.extend(extra);
-        let (code, _, err) = kingpin(&a);
-        assert_eq!(code, 0, "{err}");
+    for (out, extra) in [(&csv, ""), (&rsp, "--rpc-float"), (&tim, "")] {
+        drive_ok(&path, "20", extra, out);
     }
     let rows = read_csv(&csv);
     let float = kingpin::io::rpc3::read_file(&rsp).unwrap();

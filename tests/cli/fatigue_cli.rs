@@ -3,7 +3,7 @@
 use crate::cli_support;
 use crate::close_support::assert_close_abs;
 use crate::road_support;
-use cli_support::kingpin;
+use cli_support::{kingpin, on_profile_ok, run_ok};
 use kingpin::fatigue::spectral::{fatigue_table, FatigueOptions};
 use kingpin::fatigue::{rainflow, SnOptions};
 use kingpin::io::rpc3::{self, ChannelInfo, WriteOptions};
@@ -191,31 +191,23 @@ fn csv_fields(line: &str) -> Vec<String> {
 /// (ν_0 T Rayleigh ranges of mean square 8σ², Γ(2) = 1), follows from their σ_F and ν_0.
 #[test]
 fn fatigue_takes_psd_and_profile_roads() {
-    let run = |args: &[&str]| {
-        let (code, out, err) = kingpin(args);
-        assert_eq!(code, 0, "{args:?}: {err}");
-        out.lines().skip(1).map(csv_fields).collect::<Vec<_>>()
-    };
-    let c = run(&["fatigue", "--road", "C", "--speeds", "10,20", "--csv"]);
-    let psd = run(&["fatigue", "--psd", "16e-6,2", "--speeds", "10,20", "--csv"]);
+    // The rows of a CSV table on stdout, split into fields.
+    let rows = |out: String| out.lines().skip(1).map(csv_fields).collect::<Vec<_>>();
+    let c = rows(run_ok("fatigue --road C --speeds 10,20 --csv", &[]).0);
+    let psd = rows(run_ok("fatigue --psd 16e-6,2 --speeds 10,20 --csv", &[]).0);
     for (a, b) in c.iter().zip(&psd) {
         assert_eq!(b[0], "psd(1.6e-5,2)");
         assert_eq!(a[1..], b[1..]);
     }
     let z = road_support::synthesize(64e-6, 2.0, 1 << 15, 0.05, 3);
     let profile = road_support::write_profile("profile_D.csv", &z, 0.05);
-    let p = profile.to_str().unwrap();
-    let f = run(&["fatigue", "--profile", p, "--speeds", "20", "--k", "2", "--csv"]);
-    let a = run(&[
+    let f = rows(on_profile_ok("fatigue", &profile, "--speeds 20 --k 2 --csv"));
+    let a = rows(on_profile_ok(
         "analyze",
-        "--profile",
-        p,
-        "--speeds",
-        "20",
-        "--csv",
-        "--full-precision",
-    ]);
-    let e = run(&["extremes", "--profile", p, "--speeds", "20", "--csv"]);
+        &profile,
+        "--speeds 20 --csv --full-precision",
+    ));
+    let e = rows(on_profile_ok("extremes", &profile, "--speeds 20 --csv"));
     let sigma: f64 = a[0][2].parse().unwrap();
     let (nu_p_f, nu_p_e): (f64, f64) = (f[0][5].parse().unwrap(), e[0][4].parse().unwrap());
     assert_close_abs(

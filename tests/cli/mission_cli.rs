@@ -4,7 +4,7 @@
 use crate::cli_support;
 use crate::close_support::assert_close_abs;
 use crate::road_support;
-use cli_support::kingpin;
+use cli_support::{drive_ok, kingpin, run_ok, run_refused};
 use std::path::PathBuf;
 
 fn temp(name: &str, text: &str) -> PathBuf {
@@ -60,14 +60,7 @@ fn damage_adds_over_segments_and_the_rig_hours_follow() {
     temp("laden.toml", "m_T = 30000.0\n");
     let path = temp("mission.toml", MISSION);
     let summary = path.with_file_name("summary.csv");
-    let (code, out, err) = kingpin(&[
-        "mission",
-        path.to_str().unwrap(),
-        "--csv",
-        "--summary-csv",
-        summary.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
+    let (out, err) = run_ok("mission", &[&path, &"--csv", &"--summary-csv", &summary]);
     let rows = csv_rows(&out, "segment,road,v,vehicle,hours,DEL_dirlik,damage_share");
     assert_eq!(rows.len(), 3);
     let (k, n_ref) = (5.0f64, 1e6f64);
@@ -145,22 +138,10 @@ fn one_segment_reproduces_fatigue() {
         "one.toml",
         "life_km = 72000\n[[segment]]\nroad = \"C\"\nspeed = 20\nshare = 1\n",
     );
-    let (code, out, err) = kingpin(&["mission", path.to_str().unwrap(), "--csv", "--k", "8"]);
-    assert_eq!(code, 0, "{err}");
+    let (out, _) = run_ok("mission", &[&path, &"--csv", &"--k", &"8"]);
     let row = &csv_rows(&out, "segment,road,v,vehicle,hours,DEL_dirlik,damage_share")[0];
     assert_eq!(row[4], "1000"); // 72 000 km at 72 km/h
-    let (_, f, _) = kingpin(&[
-        "fatigue",
-        "--road",
-        "C",
-        "--speeds",
-        "20",
-        "--duration",
-        "3600000",
-        "--k",
-        "8",
-        "--csv",
-    ]);
+    let (f, _) = run_ok("fatigue --road C --speeds 20 --duration 3600000 --k 8 --csv", &[]);
     let f = &csv_rows(&f, "road,v,k,n_ref,duration,nu_p,DEL_nb,DEL_dirlik,DEL_tb")[0];
     assert_eq!(row[5], f[7]);
     assert_eq!(row[6], "1");
@@ -204,9 +185,7 @@ fn bad_missions_exit_2_naming_the_problem() {
         assert!(err.contains(needle), "expected {needle:?} in: {err}");
     }
     let p = temp("good.toml", base);
-    let (code, _, err) = kingpin(&["mission", p.to_str().unwrap(), "--k", "0"]);
-    assert_eq!(code, 2);
-    assert!(err.contains("--k"), "{err}");
+    run_refused("mission", &[&p, &"--k", &"0"], &["--k"]);
 }
 
 /// A measured-profile segment is the profile's Welch estimate, as `kingpin fatigue --profile`.
@@ -221,22 +200,14 @@ fn a_profile_segment_is_fatigue_of_the_profile() {
             profile.to_str().unwrap()
         ),
     );
-    let (code, out, err) = kingpin(&["mission", path.to_str().unwrap(), "--csv"]);
-    assert_eq!(code, 0, "{err}");
+    let (out, _) = run_ok("mission", &[&path, &"--csv"]);
     let row = &csv_rows(&out, "segment,road,v,vehicle,hours,DEL_dirlik,damage_share")[0];
     assert_eq!(row[1], "profile(mission_profile.csv)");
     assert_eq!(row[4], "500");
-    let (code, f, err) = kingpin(&[
-        "fatigue",
-        "--profile",
-        profile.to_str().unwrap(),
-        "--speeds",
-        "20",
-        "--duration",
-        "1800000",
-        "--csv",
-    ]);
-    assert_eq!(code, 0, "{err}");
+    let (f, _) = run_ok(
+        "fatigue --profile",
+        &[&profile, &"--speeds", &"20", &"--duration", &"1800000", &"--csv"],
+    );
     let f = &csv_rows(&f, "road,v,k,n_ref,duration,nu_p,DEL_nb,DEL_dirlik,DEL_tb")[0];
     assert_eq!(row[5], f[7]);
 }
@@ -244,15 +215,7 @@ fn a_profile_segment_is_fatigue_of_the_profile() {
 /// The rainflow DEL of a segment over its hours from a series of `seconds`, computed here
 /// from `kingpin rainflow`'s stderr summary (Σ n·ΔF^k = N_ref·DEL^k of the series).
 fn rainflow_del_over(file: &std::path::Path, seconds: f64, hours: f64, k: f64) -> f64 {
-    let (code, _, err) = kingpin(&[
-        "rainflow",
-        file.to_str().unwrap(),
-        "--column",
-        "F",
-        "--k",
-        &k.to_string(),
-    ]);
-    assert_eq!(code, 0, "{err}");
+    let (_, err) = run_ok("rainflow", &[&file, &"--column", &"F", &"--k", &k.to_string()]);
     // The full-precision line "kingpin rainflow: totals: sum_n_sk=... del=<x> ...".
     let del: f64 = err
         .split(" del=")
@@ -280,19 +243,20 @@ fn time_domain_column_is_realize_then_rainflow_and_adds_over_segments() {
          [[segment]]\nroad = \"D\"\nspeed = 10\nshare = 0.25\n[rig]\nsegment = 2\nscale = 1.1\n",
     );
     let summary = std::env::temp_dir().join(format!("kingpin-td-summary-{}.csv", std::process::id()));
-    let (code, out, err) = kingpin(&[
+    let (out, _) = run_ok(
         "mission",
-        path.to_str().unwrap(),
-        "--csv",
-        "--time-domain",
-        "--td-duration",
-        "900",
-        "--seed",
-        "40",
-        "--summary-csv",
-        summary.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
+        &[
+            &path,
+            &"--csv",
+            &"--time-domain",
+            &"--td-duration",
+            &"900",
+            &"--seed",
+            &"40",
+            &"--summary-csv",
+            &summary,
+        ],
+    );
     let rows = csv_rows(&out, TD_COLUMNS);
     let num = |r: &Vec<String>, i: usize| r[i].parse::<f64>().unwrap();
     let seconds = 900.0;
@@ -435,19 +399,7 @@ fn time_domain_of_a_profile_segment_is_its_drive_in_the_dirlik_band() {
         );
         let limited = road_support::write_profile("td_band.csv", &detrended_band(&z, dx, band), dx);
         let drive = std::env::temp_dir().join(format!("kingpin-td-drive-{}.csv", std::process::id()));
-        let (code, _, err) = kingpin(&[
-            "drive",
-            "--profile",
-            limited.to_str().unwrap(),
-            "--speed",
-            "20",
-            "--dt",
-            "0.001",
-            "--keep-trend",
-            "-o",
-            drive.to_str().unwrap(),
-        ]);
-        assert_eq!(code, 0, "{err}");
+        drive_ok(&limited, "20", "--dt 0.001 --keep-trend", &drive);
         let rows = std::fs::read_to_string(&drive).unwrap().lines().count() - 1;
         let seconds: f64 = row[9].parse().unwrap();
         assert_close_abs(
@@ -543,11 +495,8 @@ fn time_domain_options_are_checked_by_name() {
         "life_km = 1000\n[[segment]]\nroad = \"C\"\nspeed = 20\nshare = 1\n",
     );
     for flag in ["--td-duration", "--td-hours"] {
-        let (code, _, err) = kingpin(&["mission", p.to_str().unwrap(), "--time-domain", flag, "0"]);
-        assert_eq!(code, 2);
+        let (_, err) = run_refused("mission", &[&p, &"--time-domain", &flag, &"0"], &[]);
         assert!(err.starts_with(&format!("kingpin mission: {flag}: 0 ")), "{err}");
     }
-    let (code, _, err) = kingpin(&["mission", p.to_str().unwrap(), "--td-hours", "1"]);
-    assert_eq!(code, 2);
-    assert!(err.contains("--time-domain"), "{err}");
+    run_refused("mission", &[&p, &"--td-hours", &"1"], &["--time-domain"]);
 }

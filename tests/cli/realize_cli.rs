@@ -4,7 +4,7 @@
 
 use crate::cli_support;
 use crate::close_support::assert_close_abs;
-use cli_support::kingpin;
+use cli_support::{run, run_ok, run_refused};
 use kingpin::model::Params;
 use kingpin::realize::{GeneratedRoad, RealizeOptions};
 use kingpin::road::IsoClass;
@@ -30,13 +30,10 @@ fn read_csv(path: &PathBuf) -> Vec<[f64; 4]> {
         .collect()
 }
 
-fn realize(args: &[&str], name: &str) -> Vec<[f64; 4]> {
+/// `kingpin realize` with the flags of `line` to the file `name`: its rows.
+fn realize(line: &str, name: &str) -> Vec<[f64; 4]> {
     let path = temp(name);
-    let mut all = vec!["realize"];
-    all.extend_from_slice(args);
-    all.extend_from_slice(&["-o", path.to_str().unwrap()]);
-    let (code, out, err) = kingpin(&all);
-    assert_eq!(code, 0, "{err}");
+    let (out, _) = run_ok(&format!("realize {line} -o"), &[&path]);
     assert!(out.contains("rows"), "{out}");
     read_csv(&path)
 }
@@ -52,15 +49,14 @@ fn rms(x: impl Iterator<Item = f64>) -> f64 {
 
 #[test]
 fn drive_file_is_the_libraries_realization_with_the_spectral_sigma() {
-    let rows = realize(&["--road", "C", "--speed", "20", "--seed", "7"], "default.csv");
+    let rows = realize("--road C --speed 20 --seed 7", "default.csv");
     // Default: one period of 51.25 s at 1 ms, rows t_j = j·dt < 51.25 s.
     assert_eq!(rows.len(), 51250);
     for (j, r) in rows.iter().enumerate() {
         assert_close_abs(format_args!("row {j}: t = {}", r[0]), r[0], j as f64 * 1e-3, 1e-9);
     }
     // F_total − F is the static load that `kingpin analyze` prints; σ of F is its σ_F.
-    let (code, table, _) = kingpin(&["analyze", "--road", "C", "--speeds", "20", "--csv"]);
-    assert_eq!(code, 0);
+    let (table, _) = run_ok("analyze --road C --speeds 20 --csv", &[]);
     let cols: Vec<f64> = table
         .lines()
         .nth(1)
@@ -108,10 +104,10 @@ fn drive_file_is_the_libraries_realization_with_the_spectral_sigma() {
 
 #[test]
 fn a_duration_beyond_the_period_refines_df_so_the_load_does_not_repeat() {
-    let args = ["--road", "D", "--speed", "15", "--seed", "3", "--dt", "0.004"];
-    let short = realize(&[&args[..], &["--duration", "20"]].concat(), "short.csv");
-    let one = realize(&args, "one.csv");
-    let two = realize(&[&args[..], &["--duration", "102.5"]].concat(), "two.csv");
+    let args = "--road D --speed 15 --seed 3 --dt 0.004";
+    let short = realize(&format!("{args} --duration 20"), "short.csv");
+    let one = realize(args, "one.csv");
+    let two = realize(&format!("{args} --duration 102.5"), "two.csv");
     assert_eq!((short.len(), one.len(), two.len()), (5000, 12813, 25625));
     // A shorter file is the beginning of the same period (same lines, same df).
     for (a, b) in short.iter().zip(&one) {
@@ -140,20 +136,10 @@ fn a_duration_beyond_the_period_refines_df_so_the_load_does_not_repeat() {
 #[test]
 fn long_runs_report_progress_on_stderr() {
     let path = temp("long.csv");
-    let (code, _, err) = kingpin(&[
-        "realize",
-        "--road",
-        "B",
-        "--speed",
-        "10",
-        "--seed",
-        "1",
-        "--duration",
-        "1100",
-        "-o",
-        path.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
+    let (_, err) = run_ok(
+        "realize --road B --speed 10 --seed 1 --duration 1100 -o",
+        &[&path],
+    );
     // Not a terminal: one line per 10 %, counted in the file's rows, no carriage return.
     assert!(!err.contains('\r'), "{err:?}");
     let progress: Vec<&str> = err.lines().filter(|l| l.contains(" % (")).collect();
@@ -169,78 +155,46 @@ fn long_runs_report_progress_on_stderr() {
 #[test]
 fn bad_values_are_named_and_leave_no_file() {
     let path = temp("bad.csv");
-    let out = path.to_str().unwrap();
-    let base = ["realize", "--road", "C", "--speed", "20", "--seed", "7"];
-    let cases: &[(&[&str], &str)] = &[
-        (&["--dt", "0"], "--dt"),
-        (&["--dt", "-1"], "--dt"),
-        (&["--dt", "nan"], "--dt"),
-        (&["--dt", "0.1"], "--dt"),
-        (&["--dt", "abc"], "--dt"),
-        (&["--duration", "0"], "--duration"),
-        (&["--duration", "inf"], "--duration"),
-        (&["--df", "0"], "--df"),
-        (&["--df", "50"], "--df"),
-        (&["--df", "1e-9"], "--df"),
-        (&["--f-max", "-2"], "--f-max"),
-        (&["--amplitudes", "uniform"], "--amplitudes"),
-        (&["--preset", "nope"], "--preset"),
-        (&["--seed", "-3"], "--seed"),
-        (&["--bogus", "1"], "--bogus"),
-        (&["--speed", "1e9"], "--speed"),
+    let cases = [
+        ("--dt 0", "--dt"),
+        ("--dt -1", "--dt"),
+        ("--dt nan", "--dt"),
+        ("--dt 0.1", "--dt"),
+        ("--dt abc", "--dt"),
+        ("--duration 0", "--duration"),
+        ("--duration inf", "--duration"),
+        ("--df 0", "--df"),
+        ("--df 50", "--df"),
+        ("--df 1e-9", "--df"),
+        ("--f-max -2", "--f-max"),
+        ("--amplitudes uniform", "--amplitudes"),
+        ("--preset nope", "--preset"),
+        ("--seed -3", "--seed"),
+        ("--bogus 1", "--bogus"),
+        ("--speed 1e9", "--speed"),
     ];
     for (extra, flag) in cases {
-        let mut args = base.to_vec();
-        args.extend_from_slice(extra);
-        args.extend_from_slice(&["-o", out]);
-        let (code, stdout, err) = kingpin(&args);
-        assert_eq!(code, 2, "{extra:?}: {stdout}");
-        assert!(err.contains(flag), "{extra:?}: {err}");
+        run_refused(
+            &format!("realize --road C --speed 20 --seed 7 {extra} -o"),
+            &[&path],
+            &[flag],
+        );
         assert!(!path.exists(), "{extra:?} left a file");
     }
-    for (args, what) in [
-        (
-            vec!["realize", "--speed", "20", "--seed", "1", "-o", out],
-            "--road",
-        ),
-        (
-            vec![
-                "realize", "--road", "X", "--speed", "20", "--seed", "1", "-o", out,
-            ],
-            "--road",
-        ),
-        (
-            vec!["realize", "--road", "C", "--seed", "1", "-o", out],
-            "--speed",
-        ),
-        (
-            vec!["realize", "--road", "C", "--speed", "0", "--seed", "1", "-o", out],
-            "--speed",
-        ),
-        (
-            vec!["realize", "--road", "C", "--speed", "20", "--seed", "1"],
-            "-o",
-        ),
+    for (line, what) in [
+        ("realize --speed 20 --seed 1 -o", "--road"),
+        ("realize --road X --speed 20 --seed 1 -o", "--road"),
+        ("realize --road C --seed 1 -o", "--speed"),
+        ("realize --road C --speed 0 --seed 1 -o", "--speed"),
     ] {
-        let (code, _, err) = kingpin(&args);
-        assert_eq!(code, 2, "{args:?}");
-        assert!(err.contains(what), "{args:?}: {err}");
+        run_refused(line, &[&path], &[what]);
     }
+    run_refused("realize --road C --speed 20 --seed 1", &[], &["-o"]);
 }
 
 /// `kingpin realize` of road C at 20 m/s, seed 1, to `path`.
 fn realize_c20_to(path: &std::path::Path) -> (i32, String, String) {
-    kingpin(&[
-        "realize",
-        "--road",
-        "C",
-        "--speed",
-        "20",
-        "--seed",
-        "1",
-        "-o",
-        path.to_str().unwrap(),
-    ])
+    run("realize --road C --speed 20 --seed 1 -o", &[&path])
 }
 
 #[test]
@@ -266,20 +220,15 @@ fn a_failed_write_keeps_an_earlier_file_and_names_the_path() {
 #[test]
 fn rpc3_output_by_extension_or_format_flag() {
     use kingpin::io::rpc3;
-    let road = ["--road", "C", "--speed", "20", "--seed", "7", "--duration", "4"];
-    let csv = realize(&road, "rpc.csv");
+    let road = "--road C --speed 20 --seed 7 --duration 4";
+    let csv = realize(road, "rpc.csv");
     for (name, extra, time_type, data_type) in [
-        ("rpc.rsp", vec![], "RESPONSE", "SHORT_INTEGER"),
-        ("rpc.drv", vec!["--rpc-float"], "DRIVE", "FLOATING_POINT"),
-        ("rpc.bin", vec!["--format", "rpc3"], "RESPONSE", "SHORT_INTEGER"),
+        ("rpc.rsp", "", "RESPONSE", "SHORT_INTEGER"),
+        ("rpc.drv", "--rpc-float", "DRIVE", "FLOATING_POINT"),
+        ("rpc.bin", "--format rpc3", "RESPONSE", "SHORT_INTEGER"),
     ] {
         let path = temp(name);
-        let mut args = vec!["realize"];
-        args.extend_from_slice(&road);
-        args.extend_from_slice(&extra);
-        args.extend_from_slice(&["-o", path.to_str().unwrap()]);
-        let (code, out, err) = kingpin(&args);
-        assert_eq!(code, 0, "{name}: {err}");
+        let (out, _) = run_ok(&format!("realize {road} {extra} -o"), &[&path]);
         assert!(out.contains("RPC III"), "{out}");
         let f = rpc3::read_file(&path).unwrap();
         assert_eq!(f.get("TIME_TYPE"), Some(time_type), "{name}");
@@ -313,32 +262,23 @@ fn rpc3_output_by_extension_or_format_flag() {
     }
     // --format csv wins over the extension.
     let path = temp("forced.rsp");
-    let mut args = vec!["realize"];
-    args.extend_from_slice(&road);
-    args.extend_from_slice(&["--format", "csv", "-o", path.to_str().unwrap()]);
-    assert_eq!(kingpin(&args).0, 0);
+    run_ok(&format!("realize {road} --format csv -o"), &[&path]);
     assert_eq!(read_csv(&path).len(), csv.len());
 }
 
 #[test]
 fn rpc3_bad_combinations_and_unwritable_places_are_refused_and_write_nothing() {
-    let road = ["--road", "C", "--speed", "20", "--seed", "7", "--duration", "1"];
+    let road = "--road C --speed 20 --seed 7 --duration 1";
     let dir = temp("unwritable-does-not-exist");
-    let cases: Vec<(Vec<String>, &str, PathBuf)> = vec![
-        (vec!["--rpc-float".into()], "--rpc-float", temp("float.csv")),
-        (vec!["--format".into(), "xyz".into()], "--format", temp("xyz.rsp")),
-        (vec![], "cannot write", dir.join("drive.rsp")),
-        (vec![], "cannot write", dir.join("drive.csv")),
+    let cases = [
+        ("--rpc-float", "--rpc-float", temp("float.csv")),
+        ("--format xyz", "--format", temp("xyz.rsp")),
+        ("", "cannot write", dir.join("drive.rsp")),
+        ("", "cannot write", dir.join("drive.csv")),
     ];
     for (extra, needle, path) in cases {
-        let mut args: Vec<&str> = vec!["realize"];
-        args.extend_from_slice(&road);
-        args.extend(extra.iter().map(|s| s.as_str()));
-        let p = path.to_str().unwrap().to_string();
-        args.extend_from_slice(&["-o", &p]);
-        let (code, out, err) = kingpin(&args);
-        assert_eq!(code, 2, "{args:?}: {out}");
-        assert!(err.contains(needle), "{args:?}: {err}");
+        run_refused(&format!("realize {road} {extra} -o"), &[&path], &[needle]);
+        let p = path.display();
         assert!(!path.exists(), "{p} was written");
         assert!(
             !PathBuf::from(format!("{p}.partial")).exists(),

@@ -5,18 +5,14 @@
 use crate::cli_support;
 use crate::close_support::assert_close_abs;
 use crate::road_support;
-use cli_support::kingpin;
+use cli_support::{analyze_sigma_f, on_profile, on_profile_ok, run_ok};
 use road_support::{synthesize, tmp, write_profile};
 use std::f64::consts::PI;
 use std::path::Path;
 
-/// `kingpin road --profile FILE --csv [extra]`: (S_d0, w, class, length, dx).
-fn road_csv(path: &Path, extra: &[&str]) -> (f64, f64, String, f64, f64) {
-    let p = path.to_str().unwrap();
-    let mut args = vec!["road", "--profile", p, "--csv"];
-    args.extend_from_slice(extra);
-    let (code, out, err) = kingpin(&args);
-    assert_eq!(code, 0, "{err}");
+/// `kingpin road --profile FILE --csv EXTRA...`: (S_d0, w, class, length, dx).
+fn road_csv(path: &Path, extra: &str) -> (f64, f64, String, f64, f64) {
+    let out = on_profile_ok("road", path, &format!("--csv {extra}"));
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(lines.len(), 2, "{out}");
     assert_eq!(lines[0], "S_d0,w,iso_class,length_m,dx_m");
@@ -38,7 +34,7 @@ fn classes_b_c_d_recovered_on_2_km_for_10_seeds() {
         for seed in 0..10u64 {
             let z = synthesize(s_d0, 2.0, n, dx, 1000 * seed + s_d0.to_bits() % 997);
             let path = write_profile(&format!("{class}{seed}.csv"), &z, dx);
-            let (fit_s, fit_w, fit_class, length, fit_dx) = road_csv(&path, &[]);
+            let (fit_s, fit_w, fit_class, length, fit_dx) = road_csv(&path, "");
             assert_close_abs(
                 format_args!("class {class} seed {seed}: S_d0 = {fit_s:e}, true {s_d0:e}"),
                 fit_s / s_d0,
@@ -66,7 +62,7 @@ fn another_exponent_and_the_class_between_means() {
     for (w, seed) in [(2.5, 7u64), (1.6, 8)] {
         let z = synthesize(16e-6, w, n, dx, seed);
         let path = write_profile(&format!("w{w}.csv"), &z, dx);
-        let (s, fw, class, _, _) = road_csv(&path, &[]);
+        let (s, fw, class, _, _) = road_csv(&path, "");
         assert_close_abs(format_args!("w {w}: S_d0 = {s:e}"), s / 16e-6, 1.0, 0.15);
         assert_close_abs(format_args!("w {w}: fitted {fw}"), fw, w, 0.15);
         assert_eq!(class, "C");
@@ -76,7 +72,7 @@ fn another_exponent_and_the_class_between_means() {
     for (s_d0, want) in [(28e-6, "C"), (37e-6, "D")] {
         let z = synthesize(s_d0, 2.0, 200_000, dx, 3);
         let path = write_profile("between.csv", &z, dx);
-        let (s, _, class, _, _) = road_csv(&path, &[]);
+        let (s, _, class, _, _) = road_csv(&path, "");
         assert_eq!(class, want, "S_d0 {s_d0:e}: fitted {s:e}");
     }
 }
@@ -86,14 +82,12 @@ fn psd_csv_prints_the_estimate_and_the_fit_per_bin() {
     let dx = 0.05;
     let z = synthesize(16e-6, 2.0, 40_000, dx, 11);
     let path = write_profile("psd.csv", &z, dx);
-    let p = path.to_str().unwrap();
-    let (code, out, err) = kingpin(&["road", "--profile", p, "--psd", "--csv", "--segment", "51.2"]);
-    assert_eq!(code, 0, "{err}");
+    let out = on_profile_ok("road", &path, "--psd --csv --segment 51.2");
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(lines[0], "Omega,S_d,S_d_fit");
     // 51.2 m = 1024 samples: bins 1 … 512 of ΔΩ = 2π/51.2 rad/m.
     assert_eq!(lines.len(), 1 + 512);
-    let (s_d0, w, ..) = road_csv(&path, &["--segment", "51.2"]);
+    let (s_d0, w, ..) = road_csv(&path, "--segment 51.2");
     // Parseval on the estimate: Σ S_d ΔΩ over every bin ≈ the sample variance, which is
     // ∫ S_d dΩ of the synthesis (the long waves beyond a segment are partly removed with the
     // segment mean, so only the resolved bins are compared with the formula below).
@@ -121,19 +115,17 @@ fn the_text_report_names_class_band_and_segments() {
     let dx = 0.05;
     let z = synthesize(64e-6, 2.0, 40_000, dx, 5);
     let path = write_profile("text.csv", &z, dx);
-    let (code, out, err) = kingpin(&["road", "--profile", path.to_str().unwrap()]);
-    assert_eq!(code, 0, "{err}");
+    let out = on_profile_ok("road", &path, "");
     assert!(out.contains("ISO 8608 D"), "{out}");
     assert!(out.contains("18 segments of 4096 samples (204.8 m)"), "{out}");
 }
 
-fn expect_error(name: &str, text: &str, extra: &[&str], want: &[&str]) {
+/// `kingpin road --profile FILE --csv` of a file holding `text` exits 2 with every one of
+/// `want` in stderr, and so does the file as the road of `analyze`.
+fn expect_error(name: &str, text: &str, want: &[&str]) {
     let path = tmp(name);
     std::fs::write(&path, text).unwrap();
-    let p = path.to_str().unwrap();
-    let mut args = vec!["road", "--profile", p, "--csv"];
-    args.extend_from_slice(extra);
-    let (code, out, err) = kingpin(&args);
+    let (code, out, err) = on_profile("road", &path, "--csv");
     assert_eq!(code, 2, "{name}: {out}{err}");
     assert!(out.is_empty(), "{name}: {out}");
     assert!(!err.contains("panicked"), "{err}");
@@ -141,7 +133,7 @@ fn expect_error(name: &str, text: &str, extra: &[&str], want: &[&str]) {
         assert!(err.contains(w), "{name}: {err:?} lacks {w:?}");
     }
     // The same profile as the road of analyze: the same error, exit 2.
-    let (code, _, err2) = kingpin(&["analyze", "--profile", p, "--speeds", "20", "--csv"]);
+    let (code, _, err2) = on_profile("analyze", &path, "--speeds 20 --csv");
     assert_eq!(code, 2, "{err2}");
     assert!(err2.contains(want[0]), "{err2}");
 }
@@ -197,14 +189,13 @@ fn bad_profiles_exit_2_naming_file_and_line() {
         ("header.csv", "x,y\n0,0\n", vec!["header.csv:1:", "x,z"]),
         ("few.csv", "x,z\n0,0\n1,0\n", vec!["few.csv: only 2 data rows"]),
     ] {
-        expect_error(name, t, &[], &want);
+        expect_error(name, t, &want);
     }
     // 40 m at 2 m spacing: one segment of 16 samples resolves Ω in [0.785, 1.257] rad/m only,
     // 3 Welch bins: too few for the band.
     expect_error(
         "short.csv",
         &rows(21, 2.0),
-        &[],
         &["short.csv:", "too short or too coarse for the band"],
     );
 }
@@ -224,22 +215,21 @@ fn resample_interpolates_an_irregular_profile() {
     }
     let path = tmp("irregular.csv");
     std::fs::write(&path, &s).unwrap();
-    let p = path.to_str().unwrap();
-    let (code, _, err) = kingpin(&["road", "--profile", p, "--csv"]);
+    let (code, _, err) = on_profile("road", &path, "--csv");
     assert_eq!(code, 2);
     assert!(err.contains("irregular.csv:20003:"), "{err}");
-    let (s_d0, w, class, _, rdx) = road_csv(&path, &["--resample", "0.05"]);
+    let (s_d0, w, class, _, rdx) = road_csv(&path, "--resample 0.05");
     assert_eq!(rdx, 0.05);
     assert_eq!(class, "C");
     // The coarse half loses its shortest waves to linear interpolation: w rises a little.
     assert_close_abs(format_args!("S_d0 {s_d0:e} / 16e-6"), s_d0 / 16e-6, 1.0, 0.15);
     assert_close_abs("w", w, 2.0, 0.15);
     for bad in ["0", "-1", "nan"] {
-        let (code, _, err) = kingpin(&["road", "--profile", p, "--resample", bad]);
+        let (code, _, err) = on_profile("road", &path, &format!("--resample {bad}"));
         assert_eq!(code, 2);
         assert!(err.contains("--resample"), "{err}");
     }
-    let (code, _, err) = kingpin(&["road", "--profile", p, "--resample", "0.05", "--segment", "0.1"]);
+    let (code, _, err) = on_profile("road", &path, "--resample 0.05 --segment 0.1");
     assert_eq!(code, 2);
     assert!(err.contains("--segment"), "{err}");
 }
@@ -252,24 +242,11 @@ fn analyze_with_the_profile_gives_sigma_f_of_its_psd() {
     let dx = 0.05;
     let z = synthesize(16e-6, 2.0, 400_000, dx, 99);
     let path = write_profile("c20km.csv", &z, dx);
-    let p = path.to_str().unwrap();
-    let sigma = |args: &[&str]| -> f64 {
-        let mut a = vec!["analyze", "--speeds", "20", "--csv", "--full-precision"];
-        a.extend_from_slice(args);
-        let (code, out, err) = kingpin(&a);
-        assert_eq!(code, 0, "{err}");
-        out.lines()
-            .nth(1)
-            .unwrap()
-            .rsplit(',')
-            .nth(4)
-            .unwrap()
-            .parse()
-            .unwrap()
-    };
-    let class_c = sigma(&["--road", "C"]);
-    let est = sigma(&["--profile", p, "--segment", "1000"]);
-    let fit = sigma(&["--profile", p, "--segment", "1000", "--use-fit"]);
+    let sigma = |out: String| analyze_sigma_f(&out);
+    let analyze = |rest: &str| on_profile_ok("analyze", &path, &format!("--speeds 20 --csv {rest}"));
+    let class_c = sigma(run_ok("analyze --speeds 20 --csv --full-precision --road C", &[]).0);
+    let est = sigma(analyze("--full-precision --segment 1000"));
+    let fit = sigma(analyze("--full-precision --segment 1000 --use-fit"));
     assert_close_abs(
         format_args!("estimate {est} vs class C {class_c}"),
         est / class_c,
@@ -283,23 +260,14 @@ fn analyze_with_the_profile_gives_sigma_f_of_its_psd() {
         0.03,
     );
     // The label says which road it was.
-    let (_, out, _) = kingpin(&[
-        "analyze",
-        "--profile",
-        p,
-        "--segment",
-        "1000",
-        "--speeds",
-        "20",
-        "--csv",
-    ]);
+    let out = analyze("--segment 1000");
     assert!(
         out.lines().nth(1).unwrap().starts_with("profile(c20km.csv),20,"),
         "{out}"
     );
     // With the default 204.8 m segments the wavelengths above 51.2 m are not resolved (the
     // estimate is 0 there), which at 20 m/s lies below the body modes: σ_F stays close.
-    let short = sigma(&["--profile", p]);
+    let short = sigma(analyze("--full-precision"));
     assert_close_abs(
         format_args!("default segment {short} vs class C {class_c}"),
         short / class_c,
@@ -323,9 +291,9 @@ fn a_constant_grade_changes_neither_the_class_nor_s_d0_nor_sigma_f() {
             .map(|(i, zi)| zi + g * i as f64 * dx)
             .collect()
     };
-    let cell = |args: &[&str], column: &str| -> f64 {
-        let (code, out, err) = kingpin(args);
-        assert_eq!(code, 0, "{args:?}: {err}");
+    // The `column` of the one row of the table that `cmd --profile p rest` prints.
+    let cell = |cmd: &str, p: &Path, rest: &str, column: &str| -> f64 {
+        let out = on_profile_ok(cmd, p, rest);
         let mut lines = out.lines();
         let header: Vec<&str> = lines.next().unwrap().split(',').collect();
         let row: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -335,34 +303,15 @@ fn a_constant_grade_changes_neither_the_class_nor_s_d0_nor_sigma_f() {
             .unwrap_or_else(|| panic!("{header:?}"));
         row[k].parse().unwrap()
     };
-    let sigma = |p: &str| {
-        cell(
-            &[
-                "analyze",
-                "--profile",
-                p,
-                "--speeds",
-                "20",
-                "--csv",
-                "--full-precision",
-            ],
-            "sigma_F",
-        )
-    };
-    let del = |p: &str| {
-        cell(
-            &["fatigue", "--profile", p, "--speeds", "20", "--csv"],
-            "DEL_dirlik",
-        )
-    };
+    let sigma = |p: &Path| cell("analyze", p, "--speeds 20 --csv --full-precision", "sigma_F");
+    let del = |p: &Path| cell("fatigue", p, "--speeds 20 --csv", "DEL_dirlik");
     let flat = write_profile("grade0.csv", &graded(0.0), dx);
-    let (s0, w0, class0, _, _) = road_csv(&flat, &[]);
+    let (s0, w0, class0, _, _) = road_csv(&flat, "");
     assert_eq!(class0, "B", "S_d0 = {s0:e}");
-    let (sigma0, del0) = (sigma(flat.to_str().unwrap()), del(flat.to_str().unwrap()));
+    let (sigma0, del0) = (sigma(&flat), del(&flat));
     for g in [0.01, 0.03] {
         let path = write_profile(&format!("grade{g}.csv"), &graded(g), dx);
-        let p = path.to_str().unwrap();
-        let (s, w, class, _, _) = road_csv(&path, &[]);
+        let (s, w, class, _, _) = road_csv(&path, "");
         eprintln!("grade {g}: S_d0 = {s:e} (flat {s0:e}), w = {w} (flat {w0})");
         assert_eq!(class, "B", "grade {g}: S_d0 = {s:e}");
         assert_close_abs(
@@ -371,14 +320,14 @@ fn a_constant_grade_changes_neither_the_class_nor_s_d0_nor_sigma_f() {
             1.0,
             0.05,
         );
-        let sg = sigma(p);
+        let sg = sigma(&path);
         assert_close_abs(
             format_args!("grade {g}: sigma_F = {sg}, flat {sigma0}"),
             sg / sigma0,
             1.0,
             0.01,
         );
-        let d = del(p);
+        let d = del(&path);
         assert_close_abs(
             format_args!("grade {g}: DEL = {d}, flat {del0}"),
             d / del0,

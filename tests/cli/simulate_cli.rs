@@ -6,7 +6,7 @@
 use crate::cli_support;
 use crate::close_support::assert_close_abs;
 use crate::road_support;
-use cli_support::kingpin;
+use cli_support::{analyze_sigma_f, run_ok, run_refused};
 use road_support::tmp;
 
 const HEADER: &str = "t,zeta_1,F,F_total,N_1,N_2,N_3,N_4,N_5,N_6";
@@ -43,34 +43,12 @@ fn summary_value(stderr: &str, name: &str) -> (f64, f64) {
 #[test]
 fn linear_simulate_on_the_periodic_road_equals_realize() {
     let (sim, real) = (tmp("periodic.csv"), tmp("realize.csv"));
-    let (code, _, err) = kingpin(&[
-        "simulate",
-        "--road",
-        "C",
-        "--speed",
-        "20",
-        "--seed",
-        "5",
-        "--duration",
-        "51",
-        "--periodic",
-        "-o",
-        sim.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
+    let (_, err) = run_ok(
+        "simulate --road C --speed 20 --seed 5 --duration 51 --periodic -o",
+        &[&sim],
+    );
     assert!(err.contains("none (both columns are the linear model)"), "{err}");
-    let (code, _, err) = kingpin(&[
-        "realize",
-        "--road",
-        "C",
-        "--speed",
-        "20",
-        "--seed",
-        "5",
-        "-o",
-        real.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
+    run_ok("realize --road C --speed 20 --seed 5 -o", &[&real]);
     let a = read(&sim, HEADER);
     let b = read(&real, "t,zeta_1,F,F_total");
     // From 20 s on (the body modes decay as e^{-1.5 t} or faster).
@@ -95,33 +73,11 @@ fn linear_simulate_on_the_periodic_road_equals_realize() {
 #[test]
 fn linear_simulate_on_the_streaming_road_has_the_spectral_sigma() {
     let out = tmp("stream.csv");
-    let (code, _, err) = kingpin(&[
-        "simulate",
-        "--road",
-        "C",
-        "--speed",
-        "20",
-        "--seed",
-        "9",
-        "--duration",
-        "600",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
+    let (_, err) = run_ok("simulate --road C --speed 20 --seed 9 --duration 600 -o", &[&out]);
     let (lin, nl) = summary_value(&err, "sigma_F [N]");
     assert_eq!(lin, nl, "a linear set: both columns are the same");
-    let (code, csv, e2) = kingpin(&["analyze", "--road", "C", "--speeds", "20", "--csv"]);
-    assert_eq!(code, 0, "{e2}");
-    let sigma: f64 = csv
-        .lines()
-        .nth(1)
-        .unwrap()
-        .split(',')
-        .nth(2)
-        .unwrap()
-        .parse()
-        .unwrap();
+    let (csv, _) = run_ok("analyze --road C --speeds 20 --csv", &[]);
+    let sigma: f64 = analyze_sigma_f(&csv);
     println!(
         "streaming road C 20 m/s, 600 s: sigma_F {lin} N, spectral {sigma} N ({:+.2} %)",
         100.0 * (lin / sigma - 1.0)
@@ -135,21 +91,10 @@ fn linear_simulate_on_the_streaming_road_has_the_spectral_sigma() {
 #[test]
 fn liftoff_on_road_d_side_by_side() {
     let out = tmp("d25.csv");
-    let (code, stdout, err) = kingpin(&[
-        "simulate",
-        "--road",
-        "D",
-        "--speed",
-        "25",
-        "--seed",
-        "1",
-        "--duration",
-        "30",
-        "--tire-liftoff",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
+    let (stdout, err) = run_ok(
+        "simulate --road D --speed 25 --seed 1 --duration 30 --tire-liftoff -o",
+        &[&out],
+    );
     assert!(stdout.starts_with("wrote "), "{stdout}");
     assert!(err.contains("nonlinear options: tire_liftoff"), "{err}");
     let rows = read(&out, HEADER);
@@ -185,29 +130,16 @@ fn vehicle_file_nonlinear_table() {
     )
     .unwrap();
     let out = tmp("nl.csv");
-    let (code, _, err) = kingpin(&[
-        "simulate",
-        "--road",
-        "D",
-        "--speed",
-        "25",
-        "--seed",
-        "2",
-        "--duration",
-        "5",
-        "--vehicle",
-        file.to_str().unwrap(),
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
+    let (_, err) = run_ok(
+        "simulate --road D --speed 25 --seed 2 --duration 5 --vehicle",
+        &[&file, &"-o", &out],
+    );
     assert!(
         err.contains("nonlinear options: tire_liftoff, F_fr_1, gap_c_4"),
         "{err}"
     );
     // params prints the table back; it loads again to the same options.
-    let (code, toml, err) = kingpin(&["params", "--vehicle", file.to_str().unwrap()]);
-    assert_eq!(code, 0, "{err}");
+    let (toml, _) = run_ok("params --vehicle", &[&file]);
     assert!(
         toml.contains("[nonlinear]")
             && toml.contains("gap_c_4 = 0.02")
@@ -216,8 +148,7 @@ fn vehicle_file_nonlinear_table() {
     );
     let again = tmp("again.toml");
     std::fs::write(&again, &toml).unwrap();
-    let (code, toml2, err) = kingpin(&["params", "--vehicle", again.to_str().unwrap()]);
-    assert_eq!(code, 0, "{err}");
+    let (toml2, _) = run_ok("params --vehicle", &[&again]);
     assert_eq!(toml, toml2);
     // Bad values are refused by name with their place.
     for (text, want) in [
@@ -244,46 +175,23 @@ fn vehicle_file_nonlinear_table() {
     ] {
         let bad = tmp("nl_bad.toml");
         std::fs::write(&bad, text).unwrap();
-        let (code, _, err) = kingpin(&[
-            "simulate",
-            "--road",
-            "D",
-            "--speed",
-            "25",
-            "--seed",
-            "2",
-            "--vehicle",
-            bad.to_str().unwrap(),
-            "-o",
-            out.to_str().unwrap(),
-        ]);
-        assert_eq!(code, 2, "{text}: {err}");
-        assert!(err.contains(want), "{text}: want {want:?} in {err}");
+        run_refused(
+            "simulate --road D --speed 25 --seed 2 --vehicle",
+            &[&bad, &"-o", &out],
+            &[want],
+        );
     }
 }
 
 #[test]
 fn bad_flags_are_named() {
     let out = tmp("bad.csv");
-    for (args, want) in [
-        (vec!["--duration", "0"], "--duration"),
-        (vec!["--dt", "-1"], "--dt"),
-    ] {
-        let mut a = vec![
-            "simulate",
-            "--road",
-            "C",
-            "--speed",
-            "20",
-            "--seed",
-            "1",
-            "-o",
-            out.to_str().unwrap(),
-        ];
-        a.extend(args);
-        let (code, _, err) = kingpin(&a);
-        assert_eq!(code, 2, "{err}");
-        assert!(err.contains(want), "{err}");
+    for (flag, value) in [("--duration", "0"), ("--dt", "-1")] {
+        run_refused(
+            "simulate --road C --speed 20 --seed 1 -o",
+            &[&out, &flag, &value],
+            &[flag],
+        );
     }
     assert!(!out.exists(), "nothing written on error");
 }
@@ -304,27 +212,19 @@ fn drive_profile_honours_the_nonlinear_options() {
         })
         .collect();
     let profile = road_support::write_profile("bump.csv", &z, dx);
-    let run = |vehicle: &str, name: &str| {
+    let drive_with = |vehicle: &str, name: &str| {
         let file = tmp(&format!("{name}.toml"));
         std::fs::write(&file, vehicle).unwrap();
         let out = tmp(&format!("{name}.csv"));
-        let (code, _, err) = kingpin(&[
-            "drive",
-            "--profile",
-            profile.to_str().unwrap(),
-            "--speed",
-            "20",
-            "--vehicle",
-            file.to_str().unwrap(),
-            "-o",
-            out.to_str().unwrap(),
-        ]);
-        assert_eq!(code, 0, "{err}");
+        run_ok(
+            "drive --profile",
+            &[&profile, &"--speed", &"20", &"--vehicle", &file, &"-o", &out],
+        );
         std::fs::read_to_string(out).unwrap()
     };
-    let linear = run("base = \"corrected\"\n", "lin");
-    let idle = run("[nonlinear]\ngap_c_1 = inf\n", "idle");
-    let lifted = run("[nonlinear]\ntire_liftoff = true\n", "lift");
+    let linear = drive_with("base = \"corrected\"\n", "lin");
+    let idle = drive_with("[nonlinear]\ngap_c_1 = inf\n", "idle");
+    let lifted = drive_with("[nonlinear]\ntire_liftoff = true\n", "lift");
     assert_eq!(linear, idle, "options at their defaults are the linear model");
     assert_ne!(linear, lifted, "lift-off must change the drive on a 15 cm bump");
 }
@@ -335,16 +235,7 @@ fn drive_profile_honours_the_nonlinear_options() {
 /// axles with P > 0.5 % must agree within 30 %. The CLI warns on that road.
 #[test]
 fn extremes_lift_off_predicts_the_linear_share_off_the_ground() {
-    let (code, csv, err) = kingpin(&[
-        "extremes",
-        "--road",
-        "D",
-        "--speeds",
-        "25",
-        "--tire-liftoff",
-        "--csv",
-    ]);
-    assert_eq!(code, 0, "{err}");
+    let (csv, err) = run_ok("extremes --road D --speeds 25 --tire-liftoff --csv", &[]);
     assert!(
         err.contains("kingpin extremes: warning: road D at 25 m/s") && err.contains("lift off"),
         "{err}"
@@ -359,20 +250,7 @@ fn extremes_lift_off_predicts_the_linear_share_off_the_ground() {
         .collect();
     assert_eq!(p.len(), 6);
     let out = tmp("lift600.csv");
-    let (code, _, err) = kingpin(&[
-        "simulate",
-        "--road",
-        "D",
-        "--speed",
-        "25",
-        "--seed",
-        "4",
-        "--duration",
-        "600",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
+    let (_, err) = run_ok("simulate --road D --speed 25 --seed 4 --duration 600 -o", &[&out]);
     for (i, &pi) in p.iter().enumerate() {
         let (lin, _) = summary_value(&err, &format!("tire {} off the ground", i + 1));
         let share = lin / 100.0;
@@ -390,7 +268,6 @@ fn extremes_lift_off_predicts_the_linear_share_off_the_ground() {
         }
     }
     // Road B at 10 m/s: no lift-off, no warning.
-    let (code, _, err) = kingpin(&["extremes", "--road", "B", "--speeds", "10", "--lift-off"]);
-    assert_eq!(code, 0);
+    let (_, err) = run_ok("extremes --road B --speeds 10 --lift-off", &[]);
     assert!(!err.contains("warning"), "{err}");
 }

@@ -3,7 +3,8 @@
 //! rule's message (the modes, the parameters changed from the base preset) and nothing written.
 //! `frequencies` (eqs. 71-73: M and K only), `params` (the set itself) and `road` (the road
 //! only) run, the first two with a note. A lightly damped set runs.
-use crate::cli_support::kingpin;
+use crate::cli_support::{kingpin, run_ok, run_refused};
+use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
 
 /// The rule's message for the undamped corrected set: the paper's eq. (74) frequencies.
@@ -65,76 +66,31 @@ fn every_command_that_computes_a_response_refuses_an_undamped_vehicle_and_writes
     .unwrap();
     let before = files_in(&d);
     let out = |name: &str| d.join(name).to_str().unwrap().to_string();
-    let mission = out("mission.toml");
-    let cases: Vec<Vec<String>> = [
-        vec!["analyze"],
-        vec!["spectra", "--road", "C", "--speed", "20", "--csv"],
-        vec!["extremes"],
-        vec!["fatigue"],
-        vec![
-            "realize",
-            "--road",
-            "C",
-            "--speed",
-            "20",
-            "--seed",
-            "1",
-            "-o",
-            &out("r.csv"),
-        ],
-        vec![
-            "realize",
-            "--road",
-            "C",
-            "--speed",
-            "20",
-            "--seed",
-            "1",
-            "-o",
-            &out("r.rsp"),
-        ],
-        vec![
-            "simulate",
-            "--road",
-            "C",
-            "--speed",
-            "20",
-            "--seed",
-            "1",
-            "--duration",
-            "1",
-            "-o",
-            &out("s.csv"),
-        ],
-        vec!["drive", "--profile", &p, "--speed", "20", "-o", &out("d.csv")],
-        vec!["drive", "--profile", &p, "--speed", "20", "-o", &out("d.rsp")],
-        vec!["plot", "--out", &out("figures")],
-    ]
-    .iter()
-    .map(|a| {
-        a.iter()
-            .map(|s| s.to_string())
-            .chain(["--vehicle".into(), v.clone()])
-            .collect()
-    })
-    .chain([vec![
-        "mission".to_string(),
-        mission.clone(),
-        "--summary-csv".into(),
-        out("summary.csv"),
-    ]])
-    .collect();
-    for args in cases {
-        let a: Vec<&str> = args.iter().map(String::as_str).collect();
-        let (code, stdout, stderr) = kingpin(&a);
-        assert_eq!(code, 2, "{a:?}: {stderr}");
-        assert!(stdout.is_empty(), "{a:?}: {stdout}");
-        assert_eq!(stderr.lines().count(), 1, "{a:?}: {stderr}");
-        assert!(
-            stderr.contains(UNDAMPED) && stderr.contains("undamped.toml: "),
-            "{a:?}: {stderr}"
-        );
-        assert_eq!(files_in(&d), before, "{a:?} wrote a file");
+    let run_c = "--road C --speed 20 --seed 1";
+    let drive = |file: &str| vec![p.clone(), "--speed".into(), "20".into(), "-o".into(), out(file)];
+    let cases: Vec<(String, Vec<String>)> = vec![
+        ("analyze".into(), vec![]),
+        ("spectra --road C --speed 20 --csv".into(), vec![]),
+        ("extremes".into(), vec![]),
+        ("fatigue".into(), vec![]),
+        (format!("realize {run_c} -o"), vec![out("r.csv")]),
+        (format!("realize {run_c} -o"), vec![out("r.rsp")]),
+        (format!("simulate {run_c} --duration 1 -o"), vec![out("s.csv")]),
+        ("drive --profile".into(), drive("d.csv")),
+        ("drive --profile".into(), drive("d.rsp")),
+        ("plot --out".into(), vec![out("figures")]),
+    ];
+    let mission = vec![out("mission.toml"), "--summary-csv".into(), out("summary.csv")];
+    let with_vehicle = cases.into_iter().map(|(line, mut tail)| {
+        tail.extend(["--vehicle".into(), v.clone()]);
+        (line, tail)
+    });
+    for (line, tail) in with_vehicle.chain([("mission".into(), mission)]) {
+        let tail: Vec<&dyn AsRef<OsStr>> = tail.iter().map(|a| a as &dyn AsRef<OsStr>).collect();
+        let (stdout, stderr) = run_refused(&line, &tail, &[UNDAMPED, "undamped.toml: "]);
+        assert!(stdout.is_empty(), "{line}: {stdout}");
+        assert_eq!(stderr.lines().count(), 1, "{line}: {stderr}");
+        assert_eq!(files_in(&d), before, "{line} wrote a file");
     }
 }
 
@@ -166,26 +122,14 @@ fn a_lightly_damped_vehicle_runs() {
     // Only the tire dampers off: every mode keeps its suspension damping (ratio 0.31).
     let v = vehicle(&d, "tires.toml", &DAMPERS[6..]);
     let out = d.join("r.csv");
-    for args in [
-        vec!["analyze", "--vehicle", &v],
-        vec![
-            "realize",
-            "--road",
-            "C",
-            "--speed",
-            "20",
-            "--seed",
-            "1",
-            "--duration",
-            "2",
-            "-o",
-            out.to_str().unwrap(),
-            "--vehicle",
-            &v,
-        ],
+    for (line, tail) in [
+        ("analyze --vehicle", vec![&v as &dyn AsRef<OsStr>]),
+        (
+            "realize --road C --speed 20 --seed 1 --duration 2 -o",
+            vec![&out, &"--vehicle", &v],
+        ),
     ] {
-        let (code, _, err) = kingpin(&args);
-        assert_eq!(code, 0, "{args:?}: {err}");
+        let (_, err) = run_ok(line, &tail);
         assert!(!err.contains("unstable"), "{err}");
     }
     assert!(out.exists());

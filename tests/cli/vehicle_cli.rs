@@ -5,7 +5,7 @@
 #![allow(non_snake_case)]
 
 use crate::cli_support;
-use cli_support::kingpin;
+use cli_support::{kingpin, run_ok, run_refused};
 use kingpin::model::Params;
 use std::path::PathBuf;
 
@@ -164,15 +164,14 @@ fn a_file_sets_some_keys_on_top_of_its_base() {
         (&corrected_on_paper, &[][..]),
         (&empty, &[][..]),
     ] {
-        for cmd in [
-            &["frequencies", "--csv"][..],
-            &["analyze", "--road", "C", "--speeds", "20", "--csv"],
-            &["extremes", "--road", "D", "--speeds", "15", "--csv"],
-            &[
-                "spectra", "--road", "B", "--speed", "10", "--points", "201", "--csv",
-            ],
+        for line in [
+            "frequencies --csv",
+            "analyze --road C --speeds 20 --csv",
+            "extremes --road D --speeds 15 --csv",
+            "spectra --road B --speed 10 --points 201 --csv",
         ] {
-            let mut a = cmd.to_vec();
+            let cmd: Vec<&str> = line.split_whitespace().collect();
+            let mut a = cmd.clone();
             a.extend_from_slice(&["--vehicle", file.to_str().unwrap()]);
             let mut b = cmd.to_vec();
             b.extend_from_slice(same_as);
@@ -182,17 +181,16 @@ fn a_file_sets_some_keys_on_top_of_its_base() {
     // One key changes the results of every computing command, and nothing else.
     let heavy = write("heavy.toml", "base = \"corrected\"\nm_T = 30000.0\n");
     let h = heavy.to_str().unwrap();
-    for cmd in [
-        &["frequencies", "--csv"][..],
-        &["analyze", "--road", "C", "--speeds", "20", "--csv"],
-        &["extremes", "--road", "C", "--speeds", "20", "--csv"],
-        &[
-            "spectra", "--road", "C", "--speed", "20", "--points", "201", "--csv",
-        ],
+    for line in [
+        "frequencies --csv",
+        "analyze --road C --speeds 20 --csv",
+        "extremes --road C --speeds 20 --csv",
+        "spectra --road C --speed 20 --points 201 --csv",
     ] {
-        let mut a = cmd.to_vec();
+        let cmd: Vec<&str> = line.split_whitespace().collect();
+        let mut a = cmd.clone();
         a.extend_from_slice(&["--vehicle", h]);
-        let (x, y) = (ok(&a), ok(cmd));
+        let (x, y) = (ok(&a), ok(&cmd));
         assert_eq!(x.lines().next(), y.lines().next(), "header of {cmd:?}");
         assert_ne!(x, y, "{cmd:?} ignores --vehicle");
     }
@@ -207,32 +205,11 @@ fn a_file_sets_some_keys_on_top_of_its_base() {
     assert!(diff[0].0.starts_with("m_T = 30000.0 "), "{diff:?}");
     // realize: F_stat of the drive file is the heavier truck's (analyze's F_stat).
     let out = temp("heavy.csv");
-    let (code, msg, err) = kingpin(&[
-        "realize",
-        "--road",
-        "C",
-        "--speed",
-        "20",
-        "--seed",
-        "1",
-        "--duration",
-        "1",
-        "--vehicle",
-        h,
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
-    let row = ok(&[
-        "analyze",
-        "--road",
-        "C",
-        "--speeds",
-        "20",
-        "--csv",
-        "--vehicle",
-        h,
-    ]);
+    let (msg, _) = run_ok(
+        "realize --road C --speed 20 --seed 1 --duration 1 --vehicle",
+        &[&h, &"-o", &out],
+    );
+    let (row, _) = run_ok("analyze --road C --speeds 20 --csv --vehicle", &[&h]);
     let F_stat: f64 = row
         .lines()
         .nth(1)
@@ -253,52 +230,23 @@ fn a_file_sets_some_keys_on_top_of_its_base() {
 fn road_f_max_of_the_file_is_the_default_of_f_max() {
     let f = write("band.toml", "[road]\nf_max = 12.0\n");
     let f = f.to_str().unwrap();
-    let with_file = ok(&[
-        "analyze",
-        "--road",
-        "D",
-        "--speeds",
-        "15",
-        "--csv",
-        "--vehicle",
-        f,
-    ]);
+    let analyze_d15 =
+        |tail: &[&dyn AsRef<std::ffi::OsStr>]| run_ok("analyze --road D --speeds 15 --csv", tail).0;
     assert_eq!(
-        with_file,
-        ok(&["analyze", "--road", "D", "--speeds", "15", "--csv", "--f-max", "12"])
+        analyze_d15(&[&"--vehicle", &f]),
+        analyze_d15(&[&"--f-max", &"12"])
     );
     // The flag wins over the file.
     assert_eq!(
-        ok(&[
-            "analyze",
-            "--road",
-            "D",
-            "--speeds",
-            "15",
-            "--csv",
-            "--vehicle",
-            f,
-            "--f-max",
-            "20"
-        ]),
-        ok(&["analyze", "--road", "D", "--speeds", "15", "--csv"])
+        analyze_d15(&[&"--vehicle", &f, &"--f-max", &"20"]),
+        analyze_d15(&[])
     );
 }
 
 #[test]
 fn v_and_S_d0_of_a_file_are_named_when_a_flag_replaces_them() {
     let f = write("op.toml", "v = 25.0\n[road]\nS_d0 = 6.4e-5\n");
-    let (code, out, err) = kingpin(&[
-        "analyze",
-        "--road",
-        "C",
-        "--speeds",
-        "20",
-        "--csv",
-        "--vehicle",
-        f.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0);
+    let (out, err) = run_ok("analyze --road C --speeds 20 --csv --vehicle", &[&f]);
     assert_eq!(out, ok(&["analyze", "--road", "C", "--speeds", "20", "--csv"]));
     assert!(err.contains("v = 25.0") && err.contains("--speed"), "{err}");
     assert!(
@@ -424,17 +372,15 @@ fn toml_syntax_errors_give_line_and_column() {
     ] {
         rejected(text, &["frequencies"], needles);
     }
-    let (code, _, err) = kingpin(&["frequencies", "--vehicle", temp("missing.toml").to_str().unwrap()]);
-    assert_eq!(code, 2);
-    assert!(
-        err.contains("missing.toml") && err.contains("cannot read"),
-        "{err}"
+    let missing = temp("missing.toml");
+    run_refused(
+        "frequencies --vehicle",
+        &[&missing],
+        &["missing.toml", "cannot read"],
     );
     let bin = temp("binary.toml");
     std::fs::write(&bin, b"m_S = 1.0\n\xff\xfe").unwrap();
-    let (code, _, err) = kingpin(&["frequencies", "--vehicle", bin.to_str().unwrap()]);
-    assert_eq!(code, 2);
-    assert!(err.contains("binary.toml:2:1") && err.contains("UTF-8"), "{err}");
+    run_refused("frequencies --vehicle", &[&bin], &["binary.toml:2:1", "UTF-8"]);
 }
 
 #[test]
@@ -442,22 +388,16 @@ fn every_computing_command_rejects_a_bad_file_and_writes_nothing() {
     let csv = temp("never.csv");
     let ssv = temp("never.ssv");
     let figures = temp("never-figures");
+    let realize: Vec<&str> = "realize --road C --speed 20 --seed 1 -o"
+        .split_whitespace()
+        .chain([csv.to_str().unwrap()])
+        .collect();
     for args in [
         &["frequencies"][..],
         &["analyze"],
         &["spectra", "--road", "C", "--speed", "20", "--csv"],
         &["extremes"],
-        &[
-            "realize",
-            "--road",
-            "C",
-            "--speed",
-            "20",
-            "--seed",
-            "1",
-            "-o",
-            csv.to_str().unwrap(),
-        ],
+        &realize,
         &["params"],
         &["params", "--ssv", ssv.to_str().unwrap()],
         &["plot", "--out", figures.to_str().unwrap()],
@@ -468,22 +408,18 @@ fn every_computing_command_rejects_a_bad_file_and_writes_nothing() {
         assert!(!figures.exists(), "{args:?} created the figure directory");
         assert!(!temp("never.csv.partial").exists() && !temp("never.ssv.partial").exists());
     }
-    let (code, _, err) = kingpin(&["analyze", "--preset", "corrected", "--vehicle", "x.toml"]);
-    assert_eq!(code, 2);
-    assert!(err.contains("--vehicle") && err.contains("--preset"), "{err}");
+    run_refused(
+        "analyze --preset corrected --vehicle x.toml",
+        &[],
+        &["--vehicle", "--preset"],
+    );
 }
 
 #[test]
 fn ssv_is_written_atomically_and_names_every_parameter() {
     let f = write("truck.toml", "m_T = 30000.0\n[road]\nf_max = 15.0\n");
     let out = temp("truck.ssv");
-    let msg = ok(&[
-        "params",
-        "--vehicle",
-        f.to_str().unwrap(),
-        "--ssv",
-        out.to_str().unwrap(),
-    ]);
+    let (msg, _) = run_ok("params --vehicle", &[&f, &"--ssv", &out]);
     assert!(
         msg.contains("truck.ssv") && msg.contains("51 parameters"),
         "{msg}"
@@ -504,8 +440,6 @@ fn ssv_is_written_atomically_and_names_every_parameter() {
     let blocked = temp("blocked.ssv");
     std::fs::write(&blocked, "earlier\n").unwrap();
     std::fs::create_dir_all(temp("blocked.ssv.partial")).unwrap();
-    let (code, _, err) = kingpin(&["params", "--ssv", blocked.to_str().unwrap()]);
-    assert_eq!(code, 2);
-    assert!(err.contains("--ssv") && err.contains("blocked.ssv"), "{err}");
+    run_refused("params --ssv", &[&blocked], &["--ssv", "blocked.ssv"]);
     assert_eq!(std::fs::read_to_string(&blocked).unwrap(), "earlier\n");
 }
