@@ -1,8 +1,8 @@
 //! One prepared model per parameter set: the model's matrices, one real Schur decomposition of
 //! A (its eigenvalues) and the modal form built from it, shared by the spectral analysis
 //! (`Spectral::from_prepared`), the realizations of the generated road
-//! (`Realization::from_prepared`) and the integrator (`Simulator::new_prepared`, whose modal
-//! basis starts from the same eigenvalues). Building each from the parameters instead runs
+//! (`Realization::from_prepared`) and the integrator (`Simulator::builder_prepared`, whose
+//! modal basis starts from the same eigenvalues). Building each from the parameters instead runs
 //! `Model::new` and the Schur decomposition once per consumer; the results are the same bit for
 //! bit (the same deterministic computation on the same matrix), only computed once.
 
