@@ -378,7 +378,7 @@ speed = [20.0]
 
 
 @pytest.mark.parametrize("change, expected", [
-    (("[factors]", "[factors]\nc_44 = [1.0]"), "plan.toml:6: [factors] c_44: no factor: a vehicle key, road, speed or seed (did you mean c_4?)"),
+    (("[factors]", "[factors]\nc_44 = [1.0]"), "plan.toml:6: [factors] c_44: no factor: a vehicle key, road, speed, seed or mission (did you mean c_4?)"),
     (("samples = 4", "samples = 4\ndesing = \"lhs\""), "plan.toml:4: [sweep] desing: no key of [sweep] (did you mean design?)"),
     (("[factors]", "[factors]\nc_4 = { uniform = [5.0, 1.0] }"), "plan.toml:6: [factors] c_4: uniform = [5.0, 1.0]: low must be < high"),
     (("[factors]", "[factors]\nc_4 = { normal = [4e4, -1.0] }"), "[factors] c_4: normal = [40000.0, -1.0]: the standard deviation must be > 0"),
