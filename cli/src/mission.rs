@@ -8,7 +8,7 @@
 //! road = "B"                 # an ISO class, or psd = [S_d0, w], or profile = "file.csv"
 //! speed = 25                 # m/s
 //! share = 0.7                # share of life_km; the shares sum to 1
-//! vehicle = "laden.toml"     # optional vehicle file (default: the corrected set)
+//! vehicle = "laden.toml"     # optional vehicle file (default: --vehicle/--preset, else corrected)
 //! [rig]                      # optional
 //! segment = 2                # 1-based: the segment whose drive file the rig replays
 //! scale = 1.0                # optional load scale factor s (damage ∝ s^k)
@@ -112,6 +112,30 @@ pub struct Mission {
     pub life_km: f64,
     pub segments: Vec<Segment>,
     pub rig: Option<Rig>,
+}
+
+/// The parameter set of the segments that name no vehicle file of their own (`--vehicle` or
+/// `--preset`, else the corrected set), and its name in the vehicle column.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DefaultVehicle {
+    /// The vehicle file as given, or the preset's name.
+    pub name: String,
+    pub vehicle: Vehicle,
+}
+
+impl DefaultVehicle {
+    /// The corrected set, named `corrected`.
+    pub fn corrected() -> DefaultVehicle {
+        DefaultVehicle::preset(kingpin::model::Preset::Corrected)
+    }
+
+    /// A preset, named by its name.
+    pub fn preset(p: kingpin::model::Preset) -> DefaultVehicle {
+        DefaultVehicle {
+            name: vehicle::preset_name(p).to_string(),
+            vehicle: Vehicle::from_preset(p),
+        }
+    }
 }
 
 /// One row of the result.
@@ -434,9 +458,11 @@ fn rig_hours(rig: &Rig, sn: SnOptions, life_sum: f64, sum: f64, hours: f64) -> R
 }
 
 /// The damage of every segment, the life DEL and the rig hours; with `td`, also from the
-/// rainflow count of the time-domain series.
+/// rainflow count of the time-domain series. The segments that name no vehicle file have
+/// `default` (checked for stability by the caller, who names where it came from).
 pub fn evaluate(
     m: &Mission,
+    default: &DefaultVehicle,
     sn: SnOptions,
     grid: &crate::args::GridArgs,
     td: Option<&TimeDomain>,
@@ -468,7 +494,7 @@ pub fn evaluate(
                     .map_err(|e| format!("segment {n}: vehicle: {}: {e}", path.display()))?;
                 v
             }
-            None => Vehicle::from_preset(kingpin::model::Preset::Corrected),
+            None => default.vehicle.clone(),
         };
         let mut params = veh.params;
         params.v = s.speed;
@@ -539,7 +565,7 @@ pub fn evaluate(
             vehicle: s
                 .vehicle
                 .as_ref()
-                .map_or("corrected".into(), |(name, _)| name.clone()),
+                .map_or_else(|| default.name.clone(), |(name, _)| name.clone()),
             hours,
             del_dirlik: row.del.del_dirlik(),
             sum: row.del.sum_dirlik,

@@ -80,7 +80,8 @@ enum Target {
     FMax,
 }
 
-fn preset_name(p: Preset) -> &'static str {
+/// The name of a preset, as `--preset` and a vehicle file's `base` take it.
+pub fn preset_name(p: Preset) -> &'static str {
     Preset::NAMES.iter().find(|(_, q)| *q == p).unwrap().0
 }
 

@@ -328,15 +328,19 @@ class MissionResult(NamedTuple):
 
 def mission(file: PathLike, *, k: float = 5.0, n_ref: float = 1e6, time_domain: bool = False,
             td_duration: float = _MISSION_TD_DURATION, seed: int = _MISSION_SEED,
-            f_max: Optional[float] = None, points: Optional[int] = None) -> MissionResult:
+            f_max: Optional[float] = None, points: Optional[int] = None,
+            vehicle: VehicleLike = None, preset: Optional[str] = None) -> MissionResult:
     """The life damage of a mission profile, segment by segment, its life DEL and the rig test
     duration (``kingpin mission FILE.toml``).
 
     file: the mission profile (TOML): life_km, one [[segment]] per road/speed/load state
     (road = "B", psd = [S_d0, w] or profile = "FILE"; speed [m/s]; share of life_km, the
-    shares summing to 1; optional vehicle = "FILE.toml", relative to the mission file, default
-    the corrected set), and an optional [rig] table (segment, 1-based; scale s, damage ~ s^k).
-    As the CLI, the vehicles are the segments' own: there is no vehicle or preset keyword.
+    shares summing to 1; optional vehicle = "FILE.toml", relative to the mission file), and an
+    optional [rig] table (segment, 1-based; scale s, damage ~ s^k).
+    vehicle: a Vehicle or a vehicle file (relative to the working directory); preset:
+    ``corrected`` (default) or ``paper-as-printed``: the set of the segments that name no
+    vehicle file of their own (a segment's own file wins). Their ``vehicle`` column is the file
+    as given, the preset name, or ``<Vehicle>`` for a Vehicle object.
     k: slope of the S-N line N dF^k = C; n_ref: cycles of the DEL; f_max [Hz] (default each
     segment vehicle's road.f_max, 20) and points (default 20001): the grid of the Dirlik
     integrals. time_domain: also count F by rainflow in the time domain, a seeded realization
@@ -350,10 +354,11 @@ def mission(file: PathLike, *, k: float = 5.0, n_ref: float = 1e6, time_domain: 
     # other than their defaults (then the CLI's parser refuses them as on the command line).
     td = time_domain or td_duration != _MISSION_TD_DURATION
     sd = time_domain or seed != _MISSION_SEED
-    argv, _ = _argv(k=k, n_ref=n_ref, time_domain=time_domain, td_duration=td_duration if td else None,
-                    seed=seed if sd else None, f_max=f_max, points=points)
+    argv, given = _argv(vehicle, preset, k=k, n_ref=n_ref, time_domain=time_domain,
+                        td_duration=td_duration if td else None, seed=seed if sd else None, f_max=f_max,
+                        points=points)
     argv += ["--", _text(file)]
-    table, summary = _kingpin.mission(argv)
+    table, summary = _kingpin.mission(argv, given)
     return MissionResult(_table(table), summary)
 
 

@@ -66,8 +66,9 @@ def fatigue(argv: Sequence[str], vehicle: Optional[Vehicle] = None) -> _Table:
     """``kingpin fatigue``: road, v [m/s], k, n_ref, duration [s], nu_p [Hz], DEL_nb, DEL_dirlik, DEL_tb [N] (+ D_*)."""
 def extremes(argv: Sequence[str], vehicle: Optional[Vehicle] = None) -> _Table:
     """``kingpin extremes``: the --csv columns (forces in N, rates in Hz and 1/h, duration in s)."""
-def mission(argv: Sequence[str]) -> Tuple[_Table, Dict[str, Optional[float]]]:
-    """``kingpin mission``: (the --csv table of segment, road, v [m/s], vehicle, hours [h], DEL_dirlik [N],
+def mission(argv: Sequence[str], vehicle: Optional[Vehicle] = None) -> Tuple[_Table, Dict[str, Optional[float]]]:
+    """``kingpin mission`` (``vehicle``: the set of the segments without their own vehicle file, named
+    ``<Vehicle>`` in the vehicle column): (the --csv table of segment, road, v [m/s], vehicle, hours [h], DEL_dirlik [N],
     damage_share (+ DEL_rainflow [N], damage_share_rainflow, rainflow_seconds [s] with --time-domain), the
     --summary-csv row {life_km [km], DEL_life [N], rig_segment, rig_hours [h] (+ DEL_life_rainflow [N],
     rig_hours_rainflow [h])}, None for an empty field)."""

@@ -551,14 +551,22 @@ enum SummaryValue {
 
 /// `kingpin mission`: the table of `--csv` (segment, road, v, vehicle, hours, DEL_dirlik,
 /// damage_share, and the rainflow columns of `--time-domain`) and the row of `--summary-csv`
-/// by the names of its header.
-fn mission_tables(argv: &[String]) -> Result<(Table, Vec<(String, SummaryValue)>), String> {
+/// by the names of its header. `given` is the set of the segments without a vehicle file of
+/// their own in place of --vehicle/--preset, named VEHICLE_OBJECT in the vehicle column.
+fn mission_tables(
+    argv: &[String],
+    given: Option<CliVehicle>,
+) -> Result<(Table, Vec<(String, SummaryValue)>), String> {
     use kingpin_cli::mission::{HEADER, SUMMARY_HEADER, TIME_DOMAIN_COLUMNS, TIME_DOMAIN_SUMMARY_COLUMNS};
     let Command::Mission(o) = parse("mission", argv)? else {
         unreachable!()
     };
     let err = command_error("mission");
-    let (m, r) = commands::mission::mission_result(&o).map_err(&err)?;
+    let given = given.map(|vehicle| kingpin_cli::mission::DefaultVehicle {
+        name: VEHICLE_OBJECT.to_string(),
+        vehicle,
+    });
+    let (m, r) = commands::mission::mission_result(&o, given).map_err(&err)?;
     let mut header = HEADER.to_string();
     if o.time_domain {
         header = format!("{header},{TIME_DOMAIN_COLUMNS}");
@@ -621,9 +629,14 @@ fn mission_tables(argv: &[String]) -> Result<(Table, Vec<(String, SummaryValue)>
 /// `kingpin mission` as ((column names, column values, warnings), summary): the table of
 /// `--csv` and the row of `--summary-csv` as {name: value}, None for an empty field.
 #[pyfunction]
-#[pyo3(signature = (argv))]
-fn mission<'py>(py: Python<'py>, argv: Vec<String>) -> PyResult<(Bound<'py, PyTuple>, Bound<'py, PyDict>)> {
-    let (table, summary) = py.detach(|| mission_tables(&argv)).map_err(value_error)?;
+#[pyo3(signature = (argv, vehicle = None))]
+fn mission<'py>(
+    py: Python<'py>,
+    argv: Vec<String>,
+    vehicle: Option<&Bound<'py, PyVehicle>>,
+) -> PyResult<(Bound<'py, PyTuple>, Bound<'py, PyDict>)> {
+    let given = given_vehicle(vehicle);
+    let (table, summary) = py.detach(|| mission_tables(&argv, given)).map_err(value_error)?;
     let d = PyDict::new(py);
     for (name, v) in summary {
         match v {

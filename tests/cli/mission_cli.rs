@@ -551,3 +551,167 @@ fn time_domain_options_are_checked_by_name() {
     assert_eq!(code, 2);
     assert!(err.contains("--time-domain"), "{err}");
 }
+
+/// `kingpin mission` in `dir` (relative paths as typed there): (exit code, stdout, stderr).
+fn mission_in(dir: &std::path::Path, args: &[&str]) -> (i32, String, String) {
+    let out = std::process::Command::new(cli_support::kingpin_exe())
+        .arg("mission")
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+/// Three segments; the third names `flag_own.toml`, the first two `vehicle` (none when empty).
+fn flag_mission(vehicle: &str) -> String {
+    let v = if vehicle.is_empty() {
+        String::new()
+    } else {
+        format!("vehicle = \"{vehicle}\"\n")
+    };
+    format!(
+        "life_km = 500000\n[[segment]]\nroad = \"B\"\nspeed = 25\nshare = 0.6\n{v}\
+         [[segment]]\nroad = \"C\"\nspeed = 20\nshare = 0.3\n{v}\
+         [[segment]]\npsd = [6.4e-5, 2]\nspeed = 10\nshare = 0.1\nvehicle = \"flag_own.toml\"\n\
+         [rig]\nsegment = 2\n"
+    )
+}
+
+const SEGMENT_HEADER: &str = "segment,road,v,vehicle,hours,DEL_dirlik,damage_share";
+
+/// --vehicle is the set of the segments that name none: the same table as the mission with
+/// `vehicle = "FILE"` written into those segments (the segment-vehicle route); a segment's own
+/// file wins.
+#[test]
+fn vehicle_flag_is_the_set_of_the_segments_without_their_own() {
+    let laden = temp("flag_laden.toml", "m_T = 30000.0\nm_S = 25000.0\n");
+    temp("flag_own.toml", "m_T = 12000.0\n");
+    let free = temp("flag_free.toml", &flag_mission(""));
+    temp("flag_named.toml", &flag_mission("flag_laden.toml"));
+    let dir = free.parent().unwrap();
+    let (code, by_flag, err_flag) =
+        mission_in(dir, &["flag_free.toml", "--csv", "--vehicle", "flag_laden.toml"]);
+    assert_eq!(code, 0, "{err_flag}");
+    let (code, by_file, err_file) = mission_in(dir, &["flag_named.toml", "--csv"]);
+    assert_eq!(code, 0, "{err_file}");
+    // The vehicle column names the file as typed: relative here, as the segments name it.
+    assert_eq!(by_flag, by_file);
+    assert_eq!(err_flag, err_file, "the life DEL and the rig hours");
+    let rows = csv_rows(&by_flag, SEGMENT_HEADER);
+    let vehicles: Vec<&str> = rows.iter().map(|r| r[3].as_str()).collect();
+    assert_eq!(vehicles, ["flag_laden.toml", "flag_laden.toml", "flag_own.toml"]);
+    // The flag changes the segments without a vehicle, not the one with its own.
+    let (code, plain, err) = mission_in(dir, &["flag_free.toml", "--csv"]);
+    assert_eq!(code, 0, "{err}");
+    let plain = csv_rows(&plain, SEGMENT_HEADER);
+    assert_eq!(plain[0][3], "corrected");
+    for i in 0..2 {
+        let (a, b): (f64, f64) = (rows[i][5].parse().unwrap(), plain[i][5].parse().unwrap());
+        assert!((a / b - 1.0).abs() > 1e-3, "segment {}: {a} vs {b}", i + 1);
+    }
+    assert_eq!(rows[2][5], plain[2][5], "segment 3 keeps its own vehicle");
+    // An absolute path is shown as typed too, with the same numbers.
+    let typed = laden.to_str().unwrap();
+    let (code, out, err) = kingpin(&["mission", free.to_str().unwrap(), "--csv", "--vehicle", typed]);
+    assert_eq!(code, 0, "{err}");
+    let abs = csv_rows(&out, SEGMENT_HEADER);
+    for (a, r) in abs.iter().zip(&rows) {
+        assert_eq!(a[4..], r[4..]);
+    }
+    assert_eq!(abs[0][3], typed);
+    assert_eq!(abs[2][3], "flag_own.toml");
+    // --vehicle and --preset exclude each other, as in the other commands.
+    let (code, _, err) = kingpin(&[
+        "mission",
+        free.to_str().unwrap(),
+        "--vehicle",
+        typed,
+        "--preset",
+        "corrected",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--preset") && err.contains("--vehicle"), "{err}");
+}
+
+/// --preset paper-as-printed is a vehicle file that sets only that preset, written into every
+/// segment without a vehicle; the column names the preset. --preset corrected is the default.
+#[test]
+fn preset_flag_is_a_vehicle_file_of_that_preset() {
+    temp("flag_own.toml", "m_T = 12000.0\n");
+    temp("flag_paper.toml", "base = \"paper-as-printed\"\n");
+    let free = temp("preset_free.toml", &flag_mission(""));
+    let named = temp("preset_named.toml", &flag_mission("flag_paper.toml"));
+    let free = free.to_str().unwrap();
+    let (code, by_flag, err) = kingpin(&["mission", free, "--csv", "--preset", "paper-as-printed"]);
+    assert_eq!(code, 0, "{err}");
+    let (code, by_file, err) = kingpin(&["mission", named.to_str().unwrap(), "--csv"]);
+    assert_eq!(code, 0, "{err}");
+    let (flag_rows, file_rows) = (
+        csv_rows(&by_flag, SEGMENT_HEADER),
+        csv_rows(&by_file, SEGMENT_HEADER),
+    );
+    for (a, b) in flag_rows.iter().zip(&file_rows) {
+        assert_eq!(a[..3], b[..3]);
+        assert_eq!(a[4..], b[4..], "hours, DEL_dirlik, damage_share");
+    }
+    let vehicles: Vec<&str> = flag_rows.iter().map(|r| r[3].as_str()).collect();
+    assert_eq!(
+        vehicles,
+        ["paper-as-printed", "paper-as-printed", "flag_own.toml"]
+    );
+    // The printed k_14..k_16 change the damage of the segments without a vehicle.
+    let (code, plain, err) = kingpin(&["mission", free, "--csv"]);
+    assert_eq!(code, 0, "{err}");
+    assert_ne!(csv_rows(&plain, SEGMENT_HEADER)[0][5], flag_rows[0][5]);
+    let (code, corrected, err) = kingpin(&["mission", free, "--csv", "--preset", "corrected"]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(corrected, plain, "--preset corrected is the default");
+}
+
+/// A bad --vehicle file is named with the flag and its file:line; an undamped set is refused
+/// by the stability rule naming --vehicle, before the mission runs.
+#[test]
+fn a_bad_or_unstable_vehicle_flag_is_refused_naming_it() {
+    let mission = temp("bad_flag_mission.toml", &flag_mission(""));
+    temp("flag_own.toml", "m_T = 12000.0\n");
+    let bad = temp("flag_bad.toml", "# a vehicle\nm_S = \"heavy\"\n");
+    let (code, out, err) = kingpin(&[
+        "mission",
+        mission.to_str().unwrap(),
+        "--vehicle",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(out.is_empty(), "{out}");
+    let want = format!("kingpin mission: --vehicle: {}:2:", bad.display());
+    assert!(err.starts_with(&want) && err.lines().count() == 1, "{err}");
+    let dampers: String = [
+        "c_1", "c_2", "c_3", "c_4", "c_5", "c_6", "c_11", "c_12", "c_13", "c_14", "c_15", "c_16",
+    ]
+    .iter()
+    .map(|c| format!("{c} = 0.0\n"))
+    .collect();
+    let undamped = temp("flag_undamped.toml", &dampers);
+    let summary = mission.with_file_name("flag_undamped_summary.csv");
+    let (code, out, err) = kingpin(&[
+        "mission",
+        mission.to_str().unwrap(),
+        "--vehicle",
+        undamped.to_str().unwrap(),
+        "--summary-csv",
+        summary.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(out.is_empty(), "{out}");
+    let want = format!(
+        "kingpin mission: --vehicle: {}: the model is unstable (poles with Re >= 0",
+        undamped.display()
+    );
+    assert!(err.starts_with(&want) && err.lines().count() == 1, "{err}");
+    assert!(!summary.exists(), "wrote {}", summary.display());
+}

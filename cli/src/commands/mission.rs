@@ -1,10 +1,10 @@
 //! `kingpin mission`: the life damage of a mission profile, segment by segment, its life DEL
 //! and the rig test duration (the profile file and its evaluation are [`crate::mission`]).
-use crate::args::{parse_seed, GridArgs, SnArgs, DEFAULT_SEED};
+use crate::args::{parse_seed, GridArgs, ModelArgs, SnArgs, DEFAULT_SEED};
 use crate::messages::fatigue_error;
 use crate::mission::{
-    evaluate, Mission, MissionResult, TimeDomain, HEADER, SUMMARY_HEADER, TIME_DOMAIN_COLUMNS,
-    TIME_DOMAIN_SUMMARY_COLUMNS,
+    evaluate, DefaultVehicle, Mission, MissionResult, TimeDomain, HEADER, SUMMARY_HEADER,
+    TIME_DOMAIN_COLUMNS, TIME_DOMAIN_SUMMARY_COLUMNS,
 };
 use crate::numbers::label_width;
 use crate::output::write_atomically;
@@ -20,8 +20,11 @@ use std::path::PathBuf;
     long_about = None,
     after_help = "FILE.toml: life_km, then one [[segment]] per road/speed/load state (road = \"B\", \
                   psd = [S_d0, w] or profile = \"FILE\", a measured profile; speed in m/s; share of life_km, the shares summing to 1; \
-                  optional vehicle = \"FILE.toml\"), and an optional [rig] table (segment, 1-based; \
-                  scale s, damage ~ s^k). Dirlik damage adds over the segments (Miner). CSV header: \
+                  optional vehicle = \"FILE.toml\", relative to the mission file), and an optional [rig] table \
+                  (segment, 1-based; scale s, damage ~ s^k). The segments without a vehicle of their own have \
+                  the set of --vehicle (a path as typed, relative to the working directory) or --preset \
+                  (default corrected); their vehicle column is that path as typed, or the preset name. \
+                  Dirlik damage adds over the segments (Miner). CSV header: \
                   segment,road,v,vehicle,hours,DEL_dirlik,damage_share, and with --time-domain \
                   DEL_rainflow,damage_share_rainflow,rainflow_seconds. The life DEL and the rig hours \
                   go to stderr; --summary-csv FILE writes life_km,DEL_life,rig_segment,rig_hours \
@@ -31,6 +34,8 @@ pub struct MissionArgs {
     /// The mission profile (TOML)
     #[arg(value_name = "FILE.toml")]
     pub file: PathBuf,
+    #[command(flatten)]
+    pub model: ModelArgs,
     #[command(flatten)]
     pub sn: SnArgs,
     #[command(flatten)]
@@ -91,18 +96,44 @@ fn options(o: &MissionArgs) -> Result<(SnOptions, Option<TimeDomain>), String> {
     Ok((sn, td))
 }
 
+/// The parameter set of the segments without a vehicle file of their own: --vehicle (named by
+/// its path as given) or --preset (named by the preset), else the corrected set; checked by the
+/// stability rule as a segment's vehicle file is, the message naming --vehicle.
+pub fn default_vehicle(model: &ModelArgs) -> Result<DefaultVehicle, String> {
+    let vehicle = model.vehicle()?;
+    vehicle.check_stable().map_err(|e| model.vehicle_error(&e))?;
+    let name = match (&model.vehicle, model.preset) {
+        (Some(path), _) => path.display().to_string(),
+        (None, p) => crate::vehicle::preset_name(p.unwrap_or(kingpin::model::Preset::Corrected)).to_string(),
+    };
+    Ok(DefaultVehicle { name, vehicle })
+}
+
 /// The mission profile of `kingpin mission` and its evaluation (the rows of its table, the
-/// life DEL and the rig hours), after the command's checks.
-pub fn mission_result(o: &MissionArgs) -> Result<(Mission, MissionResult), String> {
+/// life DEL and the rig hours), after the command's checks. `given` replaces the set of
+/// --vehicle/--preset (the Python module's `Vehicle` object); it is checked by the stability
+/// rule here.
+pub fn mission_result(
+    o: &MissionArgs,
+    given: Option<DefaultVehicle>,
+) -> Result<(Mission, MissionResult), String> {
     let (sn, td) = options(o)?;
+    let default = match given {
+        Some(d) => {
+            d.vehicle.check_stable()?;
+            d
+        }
+        None => default_vehicle(&o.model)?,
+    };
     let m = Mission::load(&o.file)?;
-    let r = evaluate(&m, sn, &o.grid, td.as_ref()).map_err(|e| format!("{}: {e}", o.file.display()))?;
+    let r =
+        evaluate(&m, &default, sn, &o.grid, td.as_ref()).map_err(|e| format!("{}: {e}", o.file.display()))?;
     Ok((m, r))
 }
 
 /// `kingpin mission`: per segment hours, DEL and damage share; the life DEL and the rig hours.
 pub fn mission(o: &MissionArgs) -> Result<String, String> {
-    let (m, r) = mission_result(o)?;
+    let (m, r) = mission_result(o, None)?;
     if let Some(path) = &o.summary_csv {
         let row = summary_csv(&m, &r, o.time_domain);
         write_atomically(path, row.as_bytes()).map_err(|e| format!("--summary-csv: {e}"))?;

@@ -2,7 +2,7 @@
 //! written into --out all or nothing (the figures and their drawing are [`crate::plot`]).
 use crate::args::{parse_one_road, parse_seed, parse_speeds, GridArgs, ModelArgs, Speeds, DEFAULT_SEED};
 use crate::messages::fatigue_error;
-use crate::mission::{evaluate, Mission};
+use crate::mission::{evaluate, DefaultVehicle, Mission};
 use crate::plot::{self, MissionPlot, PlotInput};
 use clap::Args;
 use kingpin::fatigue::SnOptions;
@@ -113,7 +113,8 @@ fn mission_plot(o: &PlotArgs, path: &Path) -> Result<MissionPlot, String> {
         points: None,
     };
     let m = Mission::load(path).map_err(|e| format!("--mission: {e}"))?;
-    let r = evaluate(&m, sn, &grid, None).map_err(|e| format!("--mission: {}: {e}", path.display()))?;
+    let r = evaluate(&m, &DefaultVehicle::corrected(), sn, &grid, None)
+        .map_err(|e| format!("--mission: {}: {e}", path.display()))?;
     Ok(MissionPlot::new(path, sn, &r))
 }
 
