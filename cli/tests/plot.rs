@@ -583,7 +583,7 @@ fn the_mission_bars_are_as_tall_as_the_damage_shares() {
 /// Runs `kingpin plot --mission FILE [--k K]`, checks Fig. 16's bars against
 /// `mission::evaluate` and returns the shares.
 fn bar_heights_against_evaluate(dir: &Path, file: &Path, k: Option<f64>) -> Vec<f64> {
-    use kingpin_cli::mission::{evaluate, Mission};
+    use kingpin_cli::mission::{evaluate, DefaultVehicle, Mission};
     let out = dir.join(format!("figures-{k:?}"));
     let k_text = k.map(|k| k.to_string());
     let mut args = vec![
@@ -619,7 +619,7 @@ fn bar_heights_against_evaluate(dir: &Path, file: &Path, k: Option<f64>) -> Vec<
     if let Some(k) = k {
         sn.k = k;
     }
-    let r = evaluate(&m, sn, &grid, None).unwrap();
+    let r = evaluate(&m, &DefaultVehicle::corrected(), sn, &grid, None).unwrap();
     let shares: Vec<f64> = r.segments.iter().map(|s| s.damage_share).collect();
     let n = shares.len();
     // docs/plots.md: bar i (1-based) is centred at column 100 + (i - 0.5)/n·700, in the first

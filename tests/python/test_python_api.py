@@ -271,6 +271,28 @@ def test_mission_time_domain_is_the_cli_table_and_summary(tmp_path, mission_file
                               header, rows, summary)
 
 
+def test_mission_vehicle_object_is_the_cli_vehicle_file(tmp_path, mission_files):
+    """The segments without a vehicle file take vehicle= as the CLI's --vehicle; the segment
+    with laden.toml keeps it. The column names the object <Vehicle>, the CLI the file."""
+    v = kingpin.Vehicle(m_S=25000.0)
+    vfile = tmp_path / "heavy.toml"
+    vfile.write_text(v.to_toml())
+    file = mission_files / "rig.toml"
+    header, rows, summary = cli_mission(tmp_path, file, "--vehicle", vfile)
+    assert [r[3] for r in rows] == [str(vfile), "laden.toml", str(vfile)]
+    # The CLI's file path as given is the object's placeholder in the package's table.
+    as_object = [[kingpin._kingpin.VEHICLE_OBJECT if x == str(vfile) else x for x in r] for r in rows]
+    assert_mission_is_the_cli(kingpin.mission(file, vehicle=v), header, as_object, summary)
+    # A vehicle file and a preset by name are the CLI's, column and all.
+    assert_mission_is_the_cli(kingpin.mission(file, vehicle=vfile), header, rows, summary)
+    assert_mission_is_the_cli(kingpin.mission(file, vehicle=str(vfile)), header, rows, summary)
+    assert_mission_is_the_cli(kingpin.mission(file, preset="paper-as-printed"),
+                              *cli_mission(tmp_path, file, "--preset", "paper-as-printed"))
+    # The set changes the damage of the segments without their own file, not of laden.toml's.
+    _, plain, _ = cli_mission(tmp_path, file)
+    dels = lambda rs: [float(r[5]) for r in rs]
+    assert [abs(a / b - 1) > 1e-3 for a, b in zip(dels(rows), dels(plain))] == [True, False, True]
+
 # --- time histories --------------------------------------------------------------------------
 
 def test_realize_is_the_cli_drive_file_csv_and_rpc3(tmp_path):

@@ -94,6 +94,10 @@ CASES = [
      lambda f: ["mission", f / "mission.toml", "--time-domain", "--td-duration", "0"]),
     ("mission: seed without time_domain", lambda f: kingpin.mission(f / "mission.toml", seed=3),
      lambda f: ["mission", f / "mission.toml", "--seed", "3"]),
+    ("mission: unstable vehicle", lambda f: kingpin.mission(f / "mission.toml", vehicle=f / "undamped.toml"),
+     lambda f: ["mission", f / "mission.toml", "--vehicle", f / "undamped.toml"]),
+    ("mission: preset and vehicle", lambda f: kingpin.mission(f / "mission.toml", preset="corrected", vehicle=kingpin.Vehicle()),
+     lambda f: ["mission", f / "mission.toml", "--vehicle", "<Vehicle>", "--preset", "corrected"]),
     ("rainflow bins", lambda f: kingpin.rainflow([1.0, 2.0, 1.0], bins=0), lambda f: ["rainflow", f / "profile.csv", "--column", "z", "--bins", "0"]),
     ("damage k", lambda f: kingpin.damage([1.0, 2.0, 1.0], k=-2), lambda f: ["rainflow", f / "profile.csv", "--column", "z", "--k", "-2"]),
 ]
@@ -110,7 +114,8 @@ def test_an_unstable_vehicle_object_is_refused_with_the_rule(files):
     rule = want.split(f"{files / 'undamped.toml'}: ", 1)[1]
     for fn in [lambda: kingpin.analyze(vehicle=v), lambda: kingpin.fatigue(vehicle=v), lambda: kingpin.extremes(vehicle=v),
                lambda: kingpin.realize(road="C", speed=10, vehicle=v), lambda: kingpin.simulate(road="C", speed=10, vehicle=v),
-               lambda: kingpin.drive(files / "profile.csv", 10, vehicle=v)]:
+               lambda: kingpin.drive(files / "profile.csv", 10, vehicle=v),
+               lambda: kingpin.mission(files / "mission.toml", vehicle=v)]:
         msg = python_error(fn)
         assert msg.endswith(": " + rule), msg
     with pytest.raises(ValueError, match="unstable"):
