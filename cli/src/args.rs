@@ -176,7 +176,8 @@ pub struct PsdProfileArgs {
 /// A measured profile as the road.
 #[derive(Debug, Args, Clone)]
 pub struct ProfileArgs {
-    /// Measured road profile, CSV with the header x,z [m] or OpenCRG (.crg): its Welch PSD
+    /// Measured road profile, CSV with the header x,z [m], ASCII columns x z (.txt, .dat, .asc)
+    /// or OpenCRG (.crg): its Welch PSD
     /// estimate (as `kingpin road`, each segment's linear trend removed) is the road, interpolated log-log between bins and 0 outside the band it resolves
     /// within [L_min, L_max]; rows are labelled profile(NAME)
     #[arg(long, value_name = "FILE", conflicts_with_all = ["road", "psd"])]
@@ -216,7 +217,8 @@ pub struct ProfileArgs {
 /// The measured profile that `road` and `drive` read.
 #[derive(Debug, Args, Clone)]
 pub struct MeasuredProfileArgs {
-    /// Measured road profile: CSV with the header x,z [m], x uniformly spaced, or OpenCRG (.crg)
+    /// Measured road profile: CSV with the header x,z [m] or ASCII columns x z (.txt, .dat,
+    /// .asc), x uniformly spaced, or OpenCRG (.crg)
     #[arg(long, value_name = "FILE")]
     pub profile: PathBuf,
     /// Interpolate the profile linearly onto a uniform grid of DX m (else x must be uniform)

@@ -69,8 +69,37 @@ pub struct ProfileAnalysis {
 
 /// Reads the profile, estimates its PSD and fits eq. (63) over the band it resolves ∩
 /// [L_min, L_max] of `road` (the vehicle's band). `segment` in m (None: the default).
+/// The file formats of a measured profile, by the file's extension (any case).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ProfileFormat {
+    /// OpenCRG, `.crg`.
+    Crg,
+    /// Plain text `x z` in columns separated by spaces or tabs: `.txt`, `.dat`, `.asc`.
+    Ascii,
+    /// CSV `x,z`: any other extension (`.csv`).
+    Csv,
+}
+
+impl ProfileFormat {
+    /// The extensions of the ASCII profile.
+    pub const ASCII_EXTENSIONS: [&'static str; 3] = ["txt", "dat", "asc"];
+
+    /// The format of the file at `path`, by its extension.
+    pub fn of(path: &Path) -> ProfileFormat {
+        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+        if ext.eq_ignore_ascii_case("crg") {
+            ProfileFormat::Crg
+        } else if Self::ASCII_EXTENSIONS.iter().any(|a| ext.eq_ignore_ascii_case(a)) {
+            ProfileFormat::Ascii
+        } else {
+            ProfileFormat::Csv
+        }
+    }
+}
+
 /// Reads a profile: OpenCRG for a `.crg` file (at the track of `track_offset`/`track_width`),
-/// else CSV (`resample` applies to CSV only).
+/// ASCII columns for `.txt`, `.dat` and `.asc`, else CSV (`resample` applies to CSV and ASCII
+/// only).
 pub fn load_profile(
     path: &Path,
     resample: Option<f64>,
@@ -78,11 +107,11 @@ pub fn load_profile(
     track_width: Option<f64>,
 ) -> Result<LongitudinalProfile, String> {
     let file = path.display().to_string();
-    let is_crg = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("crg"));
-    if is_crg {
+    let format = ProfileFormat::of(path);
+    if format == ProfileFormat::Crg {
         if resample.is_some() {
             return Err(format!(
-                "--resample: only for CSV profiles; {file} is OpenCRG (equidistant in u)"
+                "--resample: only for CSV and ASCII profiles; {file} is OpenCRG (equidistant in u)"
             ));
         }
         let track = match (track_offset, track_width) {
@@ -110,11 +139,21 @@ pub fn load_profile(
     }
     if track_offset.is_some() || track_width.is_some() {
         return Err(format!(
-            "--track-{}: only for OpenCRG (.crg) profiles, not the CSV file {file}",
-            if track_width.is_some() { "width" } else { "offset" }
+            "--track-{}: only for OpenCRG (.crg) profiles, not the {} file {file}",
+            if track_width.is_some() { "width" } else { "offset" },
+            if format == ProfileFormat::Ascii {
+                "ASCII"
+            } else {
+                "CSV"
+            }
         ));
     }
-    kingpin::io::profile_csv::read_csv(path, resample).map_err(|e| {
+    let read = if format == ProfileFormat::Ascii {
+        kingpin::io::profile_ascii::read_ascii(path, resample)
+    } else {
+        kingpin::io::profile_csv::read_csv(path, resample)
+    };
+    read.map_err(|e| {
         if e.message.starts_with("--resample") {
             e.message.clone()
         } else {

@@ -414,8 +414,9 @@ def road_psd(x: Any, z: Any, *, resample: Optional[float] = None, segment: Optio
 
 def read_profile(path: PathLike, *, resample: Optional[float] = None, track_offset: Optional[float] = None,
                  track_width: Optional[float] = None) -> Dict[str, np.ndarray]:
-    """A measured profile as the commands read it: CSV x,z [m], or OpenCRG (.crg) at track_offset
-    [m] from the reference line (positive left) or the mean of two tracks track_width [m] apart.
+    """A measured profile as the commands read it: CSV x,z [m], ASCII columns x z [m] (.txt, .dat,
+    .asc), or OpenCRG (.crg) at track_offset [m] from the reference line (positive left) or the
+    mean of two tracks track_width [m] apart.
 
     Returns {"x": x [m], "z": z [m]} on the uniform grid (``kingpin road --print-profile``).
     """

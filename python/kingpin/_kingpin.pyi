@@ -80,7 +80,7 @@ def road_psd(x: _F64, z: _F64, argv: Sequence[str], vehicle: Optional[Vehicle] =
     """``kingpin road --csv`` and ``--psd`` of the profile x, z [m]: S_d0 [m^3/rad], w, iso_class, length_m, dx_m, Omega [rad/m], S_d, S_d_fit."""
 def read_profile(path: str, resample: Optional[float] = None, track_offset: Optional[float] = None,
                  track_width: Optional[float] = None) -> Tuple[_F64, _F64]:
-    """A measured profile (CSV or OpenCRG): (x [m], z [m])."""
+    """A measured profile (CSV, ASCII columns or OpenCRG): (x [m], z [m])."""
 def read_rpc3(path: str) -> Dict[str, Any]:
     """An RPC III file: {"data": {name: values}, "units", "dt" [s], "data_type", "header"}."""
 def write_rpc3(path: str, names: Sequence[str], units: Sequence[str], columns: Sequence[_F64], dt: float,

@@ -999,8 +999,8 @@ fn road_psd<'py>(
     Ok(d)
 }
 
-/// A measured profile (CSV `x,z` or OpenCRG `.crg`), as `kingpin road --print-profile` reads
-/// it: (x, z).
+/// A measured profile (CSV `x,z`, ASCII columns `x z` in `.txt`, `.dat`, `.asc`, or OpenCRG
+/// `.crg`), as `kingpin road --print-profile` reads it: (x, z).
 #[pyfunction]
 #[pyo3(signature = (path, resample = None, track_offset = None, track_width = None))]
 fn read_profile<'py>(

@@ -1,8 +1,8 @@
 //! The CSV road profile: a header `x,z`, then one `x,z` pair per line in metres, on a uniform
 //! grid or resampled onto one (docs/roads.md). Errors name `file:line`.
 
-use super::ProfileError;
-use crate::road::profile::{check_coordinate, LongitudinalProfile, ProfileBuilder};
+use super::{parse_coordinate, read_profile_text, ProfileError};
+use crate::road::profile::{LongitudinalProfile, ProfileBuilder};
 
 /// Reads a CSV profile: a header `x,z`, then one `x,z` pair per line (metres), x strictly
 /// increasing. Without `resample`, x must be uniformly spaced (every step within 1e-6
@@ -10,11 +10,7 @@ use crate::road::profile::{check_coordinate, LongitudinalProfile, ProfileBuilder
 /// linearly onto x0, x0 + dx, … ≤ x_last instead. Blank lines and lines starting with `#`
 /// are skipped. `file` names the source in errors.
 pub fn from_csv(text: &str, file: &str, resample: Option<f64>) -> Result<LongitudinalProfile, ProfileError> {
-    let err = |line: Option<usize>, message: String| ProfileError {
-        file: file.to_string(),
-        line,
-        message,
-    };
+    let err = |line: Option<usize>, message: String| ProfileError::new(file, line, message);
     let mut points = ProfileBuilder::new(resample).map_err(|m| err(None, m))?;
     let mut lines = text
         .lines()
@@ -42,14 +38,10 @@ pub fn from_csv(text: &str, file: &str, resample: Option<f64>) -> Result<Longitu
             Some(k) if !bytes[k + 1..].contains(&b',') => (&line[..k], &line[k + 1..]),
             _ => return Err(err(Some(ln), format!("expected two fields x,z, found {line:?}"))),
         };
-        let num = |s: &str, name: &str| -> Result<f64, ProfileError> {
-            let v: f64 = s
-                .trim_ascii()
-                .parse()
-                .map_err(|_| err(Some(ln), format!("{name} = {:?} is not a number", s.trim())))?;
-            check_coordinate(name, v).map_err(|m| err(Some(ln), m))
-        };
-        let (x, z) = (num(a, "x")?, num(b, "z")?);
+        let (x, z) = (
+            parse_coordinate(a, "x", file, ln)?,
+            parse_coordinate(b, "z", file, ln)?,
+        );
         points.push(x, z).map_err(|m| err(Some(ln), m))?;
     }
     points.finish().map_err(|m| err(None, m))
@@ -57,22 +49,6 @@ pub fn from_csv(text: &str, file: &str, resample: Option<f64>) -> Result<Longitu
 
 /// Reads a CSV profile file (see [`from_csv`]).
 pub fn read_csv(path: &std::path::Path, resample: Option<f64>) -> Result<LongitudinalProfile, ProfileError> {
-    let file = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| ProfileError {
-        file: file.clone(),
-        line: None,
-        message: format!("cannot read: {e}"),
-    })?;
-    let text = String::from_utf8(bytes).map_err(|e| {
-        let line = 1 + e.as_bytes()[..e.utf8_error().valid_up_to()]
-            .iter()
-            .filter(|&&b| b == b'\n')
-            .count();
-        ProfileError {
-            file: file.clone(),
-            line: Some(line),
-            message: "not UTF-8 text".into(),
-        }
-    })?;
+    let (file, text) = read_profile_text(path)?;
     from_csv(&text, &file, resample)
 }

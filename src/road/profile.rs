@@ -1,4 +1,5 @@
-//! Measured longitudinal road profiles (read by `io::profile_csv` and `io::crg`): a profile
+//! Measured longitudinal road profiles (read by `io::profile_csv`, `io::profile_ascii` and
+//! `io::crg`): a profile
 //! from its points ([`ProfileBuilder`]: checked, on a uniform grid or resampled onto one), the
 //! one-sided PSD estimate of a profile by Welch's method, and the least-squares fit of eq. (63)
 //! to it (docs/roads.md).
@@ -50,9 +51,10 @@ pub fn check_coordinate(name: &str, v: f64) -> Result<f64, String> {
     }
 }
 
-/// A profile from its points in order, with the checks of the CSV reader `io::profile_csv::from_csv` (x strictly
-/// increasing; uniformly spaced, or resampled onto `resample`). Each error is the message
-/// alone: the caller names the place (a file's line, an array's index).
+/// A profile from its points in order, with the checks of the text readers (`io::profile_csv`,
+/// `io::profile_ascii`): x strictly increasing; uniformly spaced, or resampled onto
+/// `resample`. Each error is the message alone: the caller names the place (a file's line, an
+/// array's index).
 #[derive(Debug, Clone)]
 pub struct ProfileBuilder {
     resample: Option<f64>,

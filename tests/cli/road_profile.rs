@@ -336,3 +336,108 @@ fn a_constant_grade_changes_neither_the_class_nor_s_d0_nor_sigma_f() {
         );
     }
 }
+
+/// An ASCII profile typed by hand (`.txt`: the columns reader): `%` and `#` comments, blank
+/// lines, a header, tabs and runs of spaces, CRLF and LF mixed, exponents; `--print-profile`
+/// gives its nine points as typed.
+#[test]
+fn an_ascii_profile_with_comments_blank_lines_a_header_and_crlf() {
+    let text = "% exported by a profilometer\r\n\
+                # track: left\r\n\
+                \r\n\
+                x\tz\r\n\
+                0\t0.001\r\n\
+                \x20 0.5   -0.002\r\n\
+                1.0 3e-3\n\
+                % a comment between rows\r\n\
+                1.5\t\t0\r\n\
+                \r\n\
+                2.0 -1.5E-3\r\n\
+                2.5 0.0005\r\n\
+                3.0\t2e-4\n\
+                3.5 -0.004\r\n\
+                4.0 0.0025\r\n";
+    let path = tmp("typed.txt");
+    std::fs::write(&path, text).unwrap();
+    let out = on_profile_ok("road", &path, "--print-profile");
+    assert_eq!(
+        out,
+        "x,z\n0.0,0.001\n0.5,-0.002\n1.0,0.003\n1.5,0.0\n2.0,-0.0015\n2.5,0.0005\n3.0,0.0002\n\
+         3.5,-0.004\n4.0,0.0025\n"
+    );
+    // .dat and .asc (any case) are the same reader; without the header too.
+    for name in ["typed.dat", "typed.ASC"] {
+        let path = tmp(name);
+        std::fs::write(&path, text.replace("x\tz\r\n", "")).unwrap();
+        assert_eq!(on_profile_ok("road", &path, "--print-profile"), out, "{name}");
+    }
+}
+
+#[test]
+fn bad_ascii_profiles_exit_2_naming_file_and_line() {
+    // Line i + 2 holds point i (a header on line 1).
+    let good: Vec<String> = std::iter::once("x z".to_string())
+        .chain((0..40_000).map(|i| format!("{}\t{}", i as f64 * 0.05, (i as f64 * 0.37).sin() * 1e-3)))
+        .collect();
+    let with = |line: usize, text: &str| {
+        let mut l = good.clone();
+        l[line - 1] = text.to_string();
+        l.join("\r\n")
+    };
+    for (name, t, want) in [
+        (
+            "word.txt",
+            with(9, "0.35 abc"),
+            vec!["word.txt:9:", "z = \"abc\" is not a number"],
+        ),
+        (
+            "words.txt",
+            with(10, "end of data"),
+            vec!["words.txt:10:", "found 3 in"],
+        ),
+        (
+            "three.dat",
+            with(11, "0.45 0.0 0.1"),
+            vec!["three.dat:11:", "two columns x z", "found 3"],
+        ),
+        (
+            "back.asc",
+            with(1000, "1.0 0.0"),
+            vec!["back.asc:1000:", "does not increase"],
+        ),
+        (
+            "gap.txt",
+            with(500, "24.93 0.0"),
+            vec!["gap.txt:500:", "1e-6 relative", "--resample"],
+        ),
+        (
+            "nan.txt",
+            with(101, "4.95 NaN"),
+            vec!["nan.txt:101:", "z = NaN is not finite"],
+        ),
+        (
+            "comma.txt",
+            with(2, "0,0.001"),
+            vec!["comma.txt:2:", "found 1", "extension .csv"],
+        ),
+        // A header is the first line only: a second one is a line without numbers.
+        (
+            "header2.txt",
+            with(2, "x z"),
+            vec!["header2.txt:2:", "x = \"x\" is not a number"],
+        ),
+        (
+            "empty.txt",
+            "% nothing\n\n".to_string(),
+            vec!["empty.txt: only 0 data rows"],
+        ),
+    ] {
+        expect_error(name, &t, &want);
+    }
+    // --track-* is for OpenCRG only, and names the format it was given.
+    let path = tmp("track.txt");
+    std::fs::write(&path, good.join("\n")).unwrap();
+    let (code, _, err) = on_profile("road", &path, "--csv --track-offset 0.5");
+    assert_eq!(code, 2);
+    assert!(err.contains("not the ASCII file"), "{err}");
+}

@@ -49,3 +49,37 @@ def test_welch_estimate_equals_scipy(tmp_path, n, dx, segment):
     np.testing.assert_allclose(ours[:, 1], S, rtol=1e-9, atol=1e-12 * S.max())
     # Parseval: the estimate integrates to about the variance of the detrended segments.
     assert np.all(ours[:, 1] >= 0)
+
+
+@pytest.mark.parametrize("ext,options", [
+    (".txt", dict()),  # numpy's defaults: spaces, LF, the header as a '#' comment
+    (".dat", dict(delimiter="\t", newline="\r\n", comments="% ")),  # as MATLAB: tabs, CRLF, '%'
+    (".asc", dict(fmt="%.17g", comments="")),  # a header line that is not a comment
+])
+def test_ascii_profile_of_numpy_savetxt_is_the_csv_of_the_same_numbers(tmp_path, ext, options):
+    n, dx = 12_000, 0.05
+    rng = np.random.default_rng(8)
+    x = dx * np.arange(n)
+    z = np.cumsum(rng.normal(0, 1e-3, n)) + 0.02 * x
+    ascii_path, csv_path = tmp_path / f"p{ext}", tmp_path / "p.csv"
+    np.savetxt(ascii_path, np.column_stack([x, z]), header="x z", **options)
+    with open(csv_path, "w") as f:
+        f.write("x,z\n")
+        for xi, zi in zip(x, z):
+            f.write(f"{float(xi)!r},{float(zi)!r}\n")
+    # The points as read are numpy's own reading of the file (an independent reader).
+    r = kingpin("road", "--profile", ascii_path, "--print-profile")
+    assert r.returncode == 0, r.stderr
+    read = np.loadtxt(ascii_path, comments=["#", "%"], skiprows=1 if options.get("comments") == "" else 0)
+    ours = np.array([[float(v) for v in l.split(",")] for l in r.stdout.splitlines()[1:]])
+    np.testing.assert_allclose(ours[:, 1], read[:, 1], rtol=0, atol=0)
+    np.testing.assert_allclose(ours[:, 0], read[:, 0], rtol=1e-12, atol=1e-12)
+    # Every command that reads a profile gives the CSV file's output, byte for byte (the row
+    # label names the file).
+    for args in (["road", "--csv"], ["road", "--psd", "--csv"], ["road"],
+                 ["analyze", "--speeds", "10,20", "--csv"]):
+        a = kingpin(*args, "--profile", ascii_path)
+        c = kingpin(*args, "--profile", csv_path)
+        assert a.returncode == c.returncode == 0, a.stderr + c.stderr
+        assert a.stdout.replace(ascii_path.name, "p.csv") == c.stdout, args
+        assert a.stdout != "" and a.stderr == c.stderr
