@@ -406,26 +406,30 @@ impl NlCore {
         t: f64,
     ) -> Result<(), SimError> {
         self.stats.steps += 1;
-        self.step_rec(cache, ss, basis, h, z, zeta0, s, t, 0, false)
+        let span = Span {
+            ss,
+            basis,
+            h,
+            zeta0: *zeta0,
+            s,
+            t,
+        };
+        self.step_rec(cache, z, &span, 0, false)
     }
 
-    #[allow(clippy::too_many_arguments)]
+    /// The step of `span`, redone as substeps (each again through here) when a characteristic
+    /// switched branch (not inside an event's substeps) or Newton did not converge.
     fn step_rec(
         &mut self,
         cache: &mut StepCache,
-        ss: &StateSpace,
-        basis: Option<&Basis>,
-        h: f64,
         z: &mut [f64; NX],
-        zeta0: &[f64; NZETA],
-        s: &[f64; NZETA],
-        t: f64,
+        span: &Span,
         halvings: u32,
         in_event: bool,
     ) -> Result<(), SimError> {
         let saved = (*z, self.y_end, self.zeta_end, self.s_end, self.y_valid);
         let last_try = halvings >= MAX_HALVINGS;
-        let outcome = self.try_step(cache, ss, basis, h, z, zeta0, s, last_try, t)?;
+        let outcome = self.try_step(cache, z, span, last_try)?;
         let parts = match outcome {
             Outcome::Smooth => return Ok(()),
             Outcome::Switched if in_event || EVENT_SUBSTEPS <= 1 => return Ok(()),
@@ -439,61 +443,98 @@ impl NlCore {
             }
         };
         (*z, self.y_end, self.zeta_end, self.s_end, self.y_valid) = saved;
-        let dt = h / parts as f64;
+        let dt = span.h / parts as f64;
         let next_halvings = match outcome {
             Outcome::NotConverged => halvings + 1,
             _ => halvings,
         };
         for p in 0..parts {
-            let zeta_p: [f64; NZETA] = std::array::from_fn(|l| zeta0[l] + s[l] * (p as f64 * dt));
-            let t_p = t + p as f64 * dt;
-            self.step_rec(cache, ss, basis, dt, z, &zeta_p, s, t_p, next_halvings, true)?;
+            let part = Span {
+                h: dt,
+                zeta0: std::array::from_fn(|l| span.zeta0[l] + span.s[l] * (p as f64 * dt)),
+                t: span.t + p as f64 * dt,
+                ..*span
+            };
+            self.step_rec(cache, z, &part, next_halvings, true)?;
         }
         Ok(())
     }
 
-    /// One exponential-trapezoid step without substeps.
-    #[allow(clippy::too_many_arguments)]
+    /// One exponential-trapezoid step without substeps: w_n at the start, the predictor (the
+    /// linear step with w held at w_n), Newton on w_{n+1}, the corrector G1·(w_{n+1} − w_n)/h.
     fn try_step(
         &mut self,
         cache: &mut StepCache,
-        ss: &StateSpace,
-        basis: Option<&Basis>,
-        h: f64,
         z: &mut [f64; NX],
-        zeta0: &[f64; NZETA],
-        s: &[f64; NZETA],
+        span: &Span,
         accept_unconverged: bool,
-        t: f64,
     ) -> Result<Outcome, SimError> {
-        let n = self.n;
+        let (w0, region0) = self.start_residuals(z, span);
+        let (si, zeta1, yb) = self.predict(cache, z, span, &w0)?;
+        let newton = self.newton(&self.slots[si], &yb, &w0);
+        self.stats.newton_iterations += newton.iterations;
+        let (w, y, res) = if newton.converged {
+            (newton.w, newton.y, newton.res)
+        } else if !accept_unconverged || !newton.best_norm.is_finite() {
+            if accept_unconverged {
+                return Err(diverged(span.t));
+            }
+            return Ok(Outcome::NotConverged);
+        } else {
+            self.stats.unconverged += 1;
+            self.at_best(&self.slots[si], &yb, &w0, &newton.best_w)
+        };
+        self.correct(si, z, &w, &w0, span.t)?;
+        self.y_end = y;
+        self.zeta_end = zeta1;
+        self.s_end = *span.s;
+        self.y_valid = true;
+        let switched = (0..self.n).any(|k| res[k].region != region0[k]);
+        Ok(if switched {
+            Outcome::Switched
+        } else {
+            Outcome::Smooth
+        })
+    }
+
+    /// w_n at the start of the step, with the new hold slope, and the branch of each channel.
+    fn start_residuals(&self, z: &[f64; NX], span: &Span) -> ([f64; CHANNELS], [u8; CHANNELS]) {
         let ch = &self.contact.ch;
-        // w_n at the start, with the new hold slope.
         let mut y0 = [0.0; MONITORED];
-        self.start_monitor(z, zeta0, s, &mut y0);
+        self.start_monitor(z, &span.zeta0, span.s, &mut y0);
         let mut w0 = [0.0; CHANNELS];
         let mut region0 = [0u8; CHANNELS];
-        let mut any_w0 = false;
-        for k in 0..n {
+        for k in 0..self.n {
             let r = ch.channel(self.chans[k], y0[2 * k], y0[2 * k + 1]);
             w0[k] = r.value;
             region0[k] = r.region;
-            any_w0 |= r.value != 0.0;
         }
-        // The linear step, then w held at w_n: z_base.
-        let modal = basis.is_some();
-        let Some(g) = cache.get(ss, basis, h) else {
+        (w0, region0)
+    }
+
+    /// The predictor: z advanced by the linear step, then by G0·w_n (w held at w_n): z_base.
+    /// Gives the slot of the step matrices of h, ζ_{n+1} and the monitored values y_base.
+    fn predict(
+        &mut self,
+        cache: &mut StepCache,
+        z: &mut [f64; NX],
+        span: &Span,
+        w0: &[f64; CHANNELS],
+    ) -> Result<(usize, [f64; NZETA], [f64; MONITORED]), SimError> {
+        let (h, s) = (span.h, span.s);
+        let modal = span.basis.is_some();
+        let Some(g) = cache.get(span.ss, span.basis, h) else {
             return Err(super::overflow(h));
         };
         let g: &StepMatrix = g;
         let foh = s.iter().any(|&v| v != 0.0);
-        discretize::advance(g, z, zeta0, s, foh, modal);
-        let Some(si) = self.slot(h, basis) else {
+        discretize::advance(g, z, &span.zeta0, s, foh, modal);
+        let Some(si) = self.slot(h, span.basis) else {
             return Err(super::overflow(h));
         };
         let slot = &self.slots[si];
-        if any_w0 {
-            for k in 0..n {
+        if w0.iter().any(|&v| v != 0.0) {
+            for k in 0..self.n {
                 if w0[k] != 0.0 {
                     for i in 0..NX {
                         z[i] += slot.g0[k][i] * w0[k];
@@ -501,51 +542,61 @@ impl NlCore {
                 }
             }
         }
-        let zeta1: [f64; NZETA] = std::array::from_fn(|l| zeta0[l] + s[l] * h);
+        let zeta1: [f64; NZETA] = std::array::from_fn(|l| span.zeta0[l] + s[l] * h);
         let mut yb = [0.0; MONITORED];
         self.monitor(z, &zeta1, s, &mut yb);
-        // Newton on g(w) = w − φ(y_base + Q·(w − w_n)).
-        let ch = &self.contact.ch;
-        let mut w = w0;
-        let mut y = yb;
-        let mut res = [Residual {
-            value: 0.0,
-            d_a: 0.0,
-            d_b: 0.0,
-            region: 0,
-        }; CHANNELS];
+        Ok((si, zeta1, yb))
+    }
+
+    /// Newton on g(w) = w − φ(y_base + Q·(w − w_n)), with backtracking along the last
+    /// direction when the residual grows.
+    fn newton(&self, slot: &Slot, yb: &[f64; MONITORED], w0: &[f64; CHANNELS]) -> Newton {
+        let (n, ch) = (self.n, &self.contact.ch);
+        let mut it = Newton {
+            w: *w0,
+            y: *yb,
+            res: [Residual {
+                value: 0.0,
+                d_a: 0.0,
+                d_b: 0.0,
+                region: 0,
+            }; CHANNELS],
+            converged: false,
+            best_w: *w0,
+            best_norm: f64::INFINITY,
+            iterations: 0,
+        };
+        let w = &mut it.w;
         let mut gval = [0.0; CHANNELS];
         let (mut w_prev, mut delta) = ([0.0; CHANNELS], [0.0; CHANNELS]);
         let (mut prev_norm, mut lambda) = (f64::INFINITY, 1.0);
-        let (mut best_w, mut best_norm) = (w0, f64::INFINITY);
-        let mut converged = false;
         for _ in 0..MAX_NEWTON {
-            self.stats.newton_iterations += 1;
-            y = yb;
+            it.iterations += 1;
+            it.y = *yb;
             for k in 0..n {
                 let dw = w[k] - w0[k];
                 if dw != 0.0 {
                     for r in 0..2 * n {
-                        y[r] += slot.q[k][r] * dw;
+                        it.y[r] += slot.q[k][r] * dw;
                     }
                 }
             }
             let mut norm = 0.0f64;
             let mut wmax = 0.0f64;
             for k in 0..n {
-                res[k] = ch.channel(self.chans[k], y[2 * k], y[2 * k + 1]);
-                gval[k] = w[k] - res[k].value;
+                it.res[k] = ch.channel(self.chans[k], it.y[2 * k], it.y[2 * k + 1]);
+                gval[k] = w[k] - it.res[k].value;
                 norm = norm.max(gval[k].abs());
                 wmax = wmax.max(w[k].abs());
             }
             if !norm.is_finite() {
                 break;
             }
-            if norm < best_norm {
-                (best_w, best_norm) = (w, norm);
+            if norm < it.best_norm {
+                (it.best_w, it.best_norm) = (*w, norm);
             }
             if norm <= self.tol + 1e-12 * wmax {
-                converged = true;
+                it.converged = true;
                 break;
             }
             if norm > prev_norm && lambda > 1.0 / 32.0 {
@@ -560,7 +611,7 @@ impl NlCore {
             let mut jac = [[0.0; CHANNELS]; CHANNELS];
             for j in 0..n {
                 for k in 0..n {
-                    jac[j][k] = -(res[j].d_a * slot.q[k][2 * j] + res[j].d_b * slot.q[k][2 * j + 1]);
+                    jac[j][k] = -(it.res[j].d_a * slot.q[k][2 * j] + it.res[j].d_b * slot.q[k][2 * j + 1]);
                 }
                 jac[j][j] += 1.0;
                 delta[j] = -gval[j];
@@ -568,32 +619,55 @@ impl NlCore {
             if !solve(&mut jac, &mut delta, n) {
                 break;
             }
-            w_prev = w;
+            w_prev = *w;
             prev_norm = norm;
             lambda = 1.0;
             for k in 0..n {
                 w[k] += delta[k];
             }
         }
-        if !converged {
-            if !accept_unconverged || !best_norm.is_finite() {
-                if accept_unconverged {
-                    return Err(diverged(t));
-                }
-                return Ok(Outcome::NotConverged);
-            }
-            self.stats.unconverged += 1;
-            w = best_w;
-            y = yb;
-            for k in 0..n {
-                let dw = w[k] - w0[k];
-                for r in 0..2 * n {
-                    y[r] += slot.q[k][r] * dw;
-                }
-                res[k] = ch.channel(self.chans[k], y[2 * k], y[2 * k + 1]);
-            }
-        }
+        it
+    }
+
+    /// The best iterate of an unconverged Newton iteration, with its monitored values and
+    /// residuals (channel k's residual from the y of channels 0..=k, as it was accumulated).
+    fn at_best(
+        &self,
+        slot: &Slot,
+        yb: &[f64; MONITORED],
+        w0: &[f64; CHANNELS],
+        best_w: &[f64; CHANNELS],
+    ) -> ([f64; CHANNELS], [f64; MONITORED], [Residual; CHANNELS]) {
+        let (n, ch) = (self.n, &self.contact.ch);
+        let w = *best_w;
+        let mut y = *yb;
+        let mut res = [Residual {
+            value: 0.0,
+            d_a: 0.0,
+            d_b: 0.0,
+            region: 0,
+        }; CHANNELS];
         for k in 0..n {
+            let dw = w[k] - w0[k];
+            for r in 0..2 * n {
+                y[r] += slot.q[k][r] * dw;
+            }
+            res[k] = ch.channel(self.chans[k], y[2 * k], y[2 * k + 1]);
+        }
+        (w, y, res)
+    }
+
+    /// The corrector: z += G1·(w_{n+1} − w_n)/h; a state that is not finite is an error.
+    fn correct(
+        &self,
+        si: usize,
+        z: &mut [f64; NX],
+        w: &[f64; CHANNELS],
+        w0: &[f64; CHANNELS],
+        t: f64,
+    ) -> Result<(), SimError> {
+        let slot = &self.slots[si];
+        for k in 0..self.n {
             let dw = w[k] - w0[k];
             if dw != 0.0 {
                 for i in 0..NX {
@@ -604,17 +678,32 @@ impl NlCore {
         if !z.iter().all(|v| v.is_finite()) {
             return Err(diverged(t));
         }
-        self.y_end = y;
-        self.zeta_end = zeta1;
-        self.s_end = *s;
-        self.y_valid = true;
-        let switched = (0..n).any(|k| res[k].region != region0[k]);
-        Ok(if switched {
-            Outcome::Switched
-        } else {
-            Outcome::Smooth
-        })
+        Ok(())
     }
+}
+
+/// What a step works over: the linear system and its basis, the length h, the road held as
+/// ζ0 + s·τ, and the time at its start (for errors).
+#[derive(Clone, Copy)]
+struct Span<'a> {
+    ss: &'a StateSpace,
+    basis: Option<&'a Basis>,
+    h: f64,
+    zeta0: [f64; NZETA],
+    s: &'a [f64; NZETA],
+    t: f64,
+}
+
+/// The end of a Newton iteration: the last iterate w with its monitored values y and
+/// residuals, whether it converged, the iterate of the smallest residual, the iterations.
+struct Newton {
+    w: [f64; CHANNELS],
+    y: [f64; MONITORED],
+    res: [Residual; CHANNELS],
+    converged: bool,
+    best_w: [f64; CHANNELS],
+    best_norm: f64,
+    iterations: u64,
 }
 
 fn diverged(t: f64) -> SimError {
