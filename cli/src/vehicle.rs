@@ -159,12 +159,144 @@ pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
     (line, before[line_start..].chars().count() + 1)
 }
 
+/// A vehicle file being read: the vehicle so far and the offsets of the values the file set
+/// (the nonlinear options' apart, blamed after the others), for the validation errors.
+struct Parsed {
+    vehicle: Vehicle,
+    places: Vec<(String, usize)>,
+    nl_places: Vec<(String, usize)>,
+}
+
+impl Parsed {
+    /// Sets the number `value` of the key `qualified` (a parameter or f_max).
+    fn apply(
+        &mut self,
+        r: &Reader,
+        target: Target,
+        qualified: String,
+        value: &Spanned<DeValue<'_>>,
+    ) -> Result<(), VehicleError> {
+        let x = r.number(&qualified, value)?;
+        match target {
+            Target::Param(f) => (f.set)(&mut self.vehicle.params, x),
+            Target::FMax => self.vehicle.f_max = x,
+        }
+        self.places.push((qualified.clone(), value.span().start));
+        self.vehicle.set.push(qualified);
+        Ok(())
+    }
+
+    /// The `[road]` table: the road and band keys.
+    fn road_table(&mut self, r: &Reader, value: &Spanned<DeValue<'_>>) -> Result<(), VehicleError> {
+        let DeValue::Table(road) = value.get_ref() else {
+            return Err(r.err(
+                Some(value.span().start),
+                format!(
+                    "{ROAD_TABLE} must be a table ([{ROAD_TABLE}]), not {}",
+                    describe(value.get_ref())
+                ),
+            ));
+        };
+        for (rk, rv) in road.iter() {
+            let target = road_target(rk.get_ref()).ok_or_else(|| r.unknown(rk, Some(ROAD_TABLE)))?;
+            self.apply(r, target, format!("{ROAD_TABLE}.{}", rk.get_ref()), rv)?;
+        }
+        Ok(())
+    }
+
+    /// The `[nonlinear]` table: the options of the table in `model/nonlinear.rs` (a switch is
+    /// a boolean, the others numbers), each checked as it is set.
+    fn nonlinear_table(&mut self, r: &Reader, value: &Spanned<DeValue<'_>>) -> Result<(), VehicleError> {
+        let DeValue::Table(table) = value.get_ref() else {
+            return Err(r.err(
+                Some(value.span().start),
+                format!(
+                    "{NONLINEAR_TABLE} must be a table ([{NONLINEAR_TABLE}]), not {}",
+                    describe(value.get_ref())
+                ),
+            ));
+        };
+        for (nk, nv) in table.iter() {
+            let key: &str = nk.get_ref();
+            let qualified = format!("{NONLINEAR_TABLE}.{key}");
+            let Some(field) = Nonlinear::field(key) else {
+                return Err(r.unknown(nk, Some(NONLINEAR_TABLE)));
+            };
+            let at = Some(nv.span().start);
+            let x = if field.kind == NlKind::Switch {
+                match nv.get_ref() {
+                    DeValue::Boolean(b) => *b as u8 as f64,
+                    other => {
+                        return Err(r.err(
+                            at,
+                            format!(
+                                "{qualified} must be a boolean (true or false), not {}",
+                                describe(other)
+                            ),
+                        ))
+                    }
+                }
+            } else {
+                r.number(&qualified, nv)?
+            };
+            self.vehicle
+                .nonlinear
+                .set(key, x)
+                .map_err(|e| r.err(at, format!("{qualified}: {e}")))?;
+            self.nl_places.push((qualified.clone(), nv.span().start));
+            self.vehicle.set.push(qualified);
+        }
+        Ok(())
+    }
+
+    /// The vehicle, if it keeps the model's own rules (else the error at the place of the
+    /// offending key).
+    fn finish(mut self, r: &Reader) -> Result<Vehicle, VehicleError> {
+        self.places.extend(self.nl_places);
+        let place = |names: &[&str]| {
+            self.places
+                .iter()
+                .find(|(q, _)| names.iter().any(|n| q.rsplit('.').next() == Some(*n)))
+                .map(|(_, at)| *at)
+        };
+        if let Some((names, message)) = self.vehicle.rule_error() {
+            return Err(r.err(place(&names), message));
+        }
+        Ok(self.vehicle)
+    }
+}
+
 struct Reader<'a> {
     file: &'a str,
     text: &'a str,
 }
 
 impl Reader<'_> {
+    /// The preset of the file's `base` key (default: corrected).
+    fn base(&self, doc: &DeTable<'_>) -> Result<Preset, VehicleError> {
+        let Some((_, v)) = doc.iter().find(|(k, _)| k.get_ref() == "base") else {
+            return Ok(Preset::Corrected);
+        };
+        let at = Some(v.span().start);
+        let names: Vec<&str> = Preset::NAMES.iter().map(|(n, _)| *n).collect();
+        let name = v.get_ref().as_str().ok_or_else(|| {
+            self.err(
+                at,
+                format!(
+                    "base must be a string ({}), not {}",
+                    names.join(" or "),
+                    describe(v.get_ref())
+                ),
+            )
+        })?;
+        Preset::from_name(name).ok_or_else(|| {
+            self.err(
+                at,
+                format!("base = {name:?} is not a preset ({})", names.join(", ")),
+            )
+        })
+    }
+
     fn err(&self, offset: Option<usize>, message: String) -> VehicleError {
         VehicleError {
             file: self.file.to_string(),
@@ -266,127 +398,23 @@ impl Vehicle {
             )
         })?;
         let doc = doc.get_ref();
-
-        let mut base = Preset::Corrected;
-        if let Some((_, v)) = doc.iter().find(|(k, _)| k.get_ref() == "base") {
-            let at = Some(v.span().start);
-            let names: Vec<&str> = Preset::NAMES.iter().map(|(n, _)| *n).collect();
-            let name = v.get_ref().as_str().ok_or_else(|| {
-                r.err(
-                    at,
-                    format!(
-                        "base must be a string ({}), not {}",
-                        names.join(" or "),
-                        describe(v.get_ref())
-                    ),
-                )
-            })?;
-            base = Preset::from_name(name).ok_or_else(|| {
-                r.err(
-                    at,
-                    format!("base = {name:?} is not a preset ({})", names.join(", ")),
-                )
-            })?;
-        }
-        let mut vehicle = Vehicle::from_preset(base);
-        // Offsets of the values the file set, for the validation errors.
-        let mut places: Vec<(String, usize)> = Vec::new();
-        let mut nl_places: Vec<(String, usize)> = Vec::new();
-
-        let mut apply = |vehicle: &mut Vehicle,
-                         target: Target,
-                         qualified: String,
-                         value: &Spanned<DeValue<'_>>|
-         -> Result<(), VehicleError> {
-            let x = r.number(&qualified, value)?;
-            match target {
-                Target::Param(f) => (f.set)(&mut vehicle.params, x),
-                Target::FMax => vehicle.f_max = x,
-            }
-            places.push((qualified.clone(), value.span().start));
-            vehicle.set.push(qualified);
-            Ok(())
+        let mut p = Parsed {
+            vehicle: Vehicle::from_preset(r.base(doc)?),
+            places: Vec::new(),
+            nl_places: Vec::new(),
         };
-
         for (key, value) in doc.iter() {
-            let name: &str = key.get_ref();
-            if name == "base" {
-                continue;
-            }
-            if name == ROAD_TABLE {
-                let DeValue::Table(road) = value.get_ref() else {
-                    return Err(r.err(
-                        Some(value.span().start),
-                        format!(
-                            "{ROAD_TABLE} must be a table ([{ROAD_TABLE}]), not {}",
-                            describe(value.get_ref())
-                        ),
-                    ));
-                };
-                for (rk, rv) in road.iter() {
-                    let target = road_target(rk.get_ref()).ok_or_else(|| r.unknown(rk, Some(ROAD_TABLE)))?;
-                    apply(&mut vehicle, target, format!("{ROAD_TABLE}.{}", rk.get_ref()), rv)?;
+            match key.get_ref().as_ref() {
+                "base" => {}
+                ROAD_TABLE => p.road_table(&r, value)?,
+                NONLINEAR_TABLE => p.nonlinear_table(&r, value)?,
+                name => {
+                    let target = top_target(name).ok_or_else(|| r.unknown(key, None))?;
+                    p.apply(&r, target, name.to_string(), value)?;
                 }
-                continue;
             }
-            if name == NONLINEAR_TABLE {
-                let DeValue::Table(table) = value.get_ref() else {
-                    return Err(r.err(
-                        Some(value.span().start),
-                        format!(
-                            "{NONLINEAR_TABLE} must be a table ([{NONLINEAR_TABLE}]), not {}",
-                            describe(value.get_ref())
-                        ),
-                    ));
-                };
-                for (nk, nv) in table.iter() {
-                    let key: &str = nk.get_ref();
-                    let qualified = format!("{NONLINEAR_TABLE}.{key}");
-                    let Some(field) = Nonlinear::field(key) else {
-                        return Err(r.unknown(nk, Some(NONLINEAR_TABLE)));
-                    };
-                    let at = Some(nv.span().start);
-                    let x = if field.kind == NlKind::Switch {
-                        match nv.get_ref() {
-                            DeValue::Boolean(b) => *b as u8 as f64,
-                            other => {
-                                return Err(r.err(
-                                    at,
-                                    format!(
-                                        "{qualified} must be a boolean (true or false), not {}",
-                                        describe(other)
-                                    ),
-                                ))
-                            }
-                        }
-                    } else {
-                        r.number(&qualified, nv)?
-                    };
-                    vehicle
-                        .nonlinear
-                        .set(key, x)
-                        .map_err(|e| r.err(at, format!("{qualified}: {e}")))?;
-                    nl_places.push((qualified.clone(), nv.span().start));
-                    vehicle.set.push(qualified);
-                }
-                continue;
-            }
-            let target = top_target(name).ok_or_else(|| r.unknown(key, None))?;
-            apply(&mut vehicle, target, name.to_string(), value)?;
         }
-
-        places.extend(nl_places);
-        // The model's own rules, at the place of the offending key.
-        let place = |names: &[&str]| {
-            places
-                .iter()
-                .find(|(q, _)| names.iter().any(|n| q.rsplit('.').next() == Some(*n)))
-                .map(|(_, at)| *at)
-        };
-        if let Some((names, message)) = vehicle.rule_error() {
-            return Err(r.err(place(&names), message));
-        }
-        Ok(vehicle)
+        p.finish(&r)
     }
 
     /// The first rule of the model that the set breaks (the parameters' ranges and geometry,
