@@ -19,16 +19,23 @@ pub fn read_file(path: &Path) -> Result<Rpc3File, Rpc3Error> {
 /// needs to pick a channel, read without reading the data.
 pub fn read_header(path: &Path) -> Result<Rpc3File, Rpc3Error> {
     let (_, layout) = open_layout(path)?;
-    Ok(Rpc3File {
-        delta_t: layout.delta_t,
-        data_type: layout.data_type,
-        big_endian: layout.big_endian,
-        pts_per_frame: layout.pts_per_frame,
-        pts_per_group: layout.pts_per_group,
-        frames: layout.frames,
-        header: layout.header,
-        channels: layout.channels,
-    })
+    Ok(layout.into_file())
+}
+
+impl Layout {
+    /// The file of this header, with the channels as they are (their values read or not).
+    fn into_file(self) -> Rpc3File {
+        Rpc3File {
+            delta_t: self.delta_t,
+            data_type: self.data_type,
+            big_endian: self.big_endian,
+            pts_per_frame: self.pts_per_frame,
+            pts_per_group: self.pts_per_group,
+            frames: self.frames,
+            header: self.header,
+            channels: self.channels,
+        }
+    }
 }
 
 fn open_layout(path: &Path) -> Result<(std::fs::File, Layout), Rpc3Error> {
@@ -199,20 +206,18 @@ fn not_finite(file: &str, channel: usize, name: &str, point: usize, x: f64, offs
 
 /// Reads a file from its bytes; `file` names it in errors.
 pub fn read_bytes(bytes: &[u8], file: &str) -> Result<Rpc3File, Rpc3Error> {
-    let Layout {
-        delta_t,
+    let mut layout = parse_header(bytes, bytes.len() as u64, file)?;
+    let &Layout {
         data_type,
         big_endian,
-        pts_per_frame,
         pts_per_group,
-        frames,
         groups,
         samples,
         data_start,
-        header,
-        channels: mut chans,
-    } = parse_header(bytes, bytes.len() as u64, file)?;
-    for ch in &mut chans {
+        ..
+    } = &layout;
+    let chans = &mut layout.channels;
+    for ch in chans.iter_mut() {
         ch.values.reserve_exact(samples);
     }
     let size = data_type.size();
@@ -246,14 +251,5 @@ pub fn read_bytes(bytes: &[u8], file: &str) -> Result<Rpc3File, Rpc3Error> {
             break 'groups;
         }
     }
-    Ok(Rpc3File {
-        delta_t,
-        data_type,
-        big_endian,
-        pts_per_frame,
-        pts_per_group,
-        frames,
-        header,
-        channels: chans,
-    })
+    Ok(layout.into_file())
 }
