@@ -188,15 +188,7 @@ impl Parsed {
 
     /// The `[road]` table: the road and band keys.
     fn road_table(&mut self, r: &Reader, value: &Spanned<DeValue<'_>>) -> Result<(), VehicleError> {
-        let DeValue::Table(road) = value.get_ref() else {
-            return Err(r.err(
-                Some(value.span().start),
-                format!(
-                    "{ROAD_TABLE} must be a table ([{ROAD_TABLE}]), not {}",
-                    describe(value.get_ref())
-                ),
-            ));
-        };
+        let road = r.table(ROAD_TABLE, value)?;
         for (rk, rv) in road.iter() {
             let target = road_target(rk.get_ref()).ok_or_else(|| r.unknown(rk, Some(ROAD_TABLE)))?;
             self.apply(r, target, format!("{ROAD_TABLE}.{}", rk.get_ref()), rv)?;
@@ -207,15 +199,7 @@ impl Parsed {
     /// The `[nonlinear]` table: the options of the table in `model/nonlinear.rs` (a switch is
     /// a boolean, the others numbers), each checked as it is set.
     fn nonlinear_table(&mut self, r: &Reader, value: &Spanned<DeValue<'_>>) -> Result<(), VehicleError> {
-        let DeValue::Table(table) = value.get_ref() else {
-            return Err(r.err(
-                Some(value.span().start),
-                format!(
-                    "{NONLINEAR_TABLE} must be a table ([{NONLINEAR_TABLE}]), not {}",
-                    describe(value.get_ref())
-                ),
-            ));
-        };
+        let table = r.table(NONLINEAR_TABLE, value)?;
         for (nk, nv) in table.iter() {
             let key: &str = nk.get_ref();
             let qualified = format!("{NONLINEAR_TABLE}.{key}");
@@ -272,6 +256,21 @@ struct Reader<'a> {
 }
 
 impl Reader<'_> {
+    /// The value of the table `name` of the file, a table.
+    fn table<'v, 'de>(
+        &self,
+        name: &str,
+        value: &'v Spanned<DeValue<'de>>,
+    ) -> Result<&'v DeTable<'de>, VehicleError> {
+        match value.get_ref() {
+            DeValue::Table(t) => Ok(t),
+            other => Err(self.err(
+                Some(value.span().start),
+                format!("{name} must be a table ([{name}]), not {}", describe(other)),
+            )),
+        }
+    }
+
     /// The preset of the file's `base` key (default: corrected).
     fn base(&self, doc: &DeTable<'_>) -> Result<Preset, VehicleError> {
         let Some((_, v)) = doc.iter().find(|(k, _)| k.get_ref() == "base") else {

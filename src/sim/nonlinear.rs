@@ -47,6 +47,13 @@ pub const EVENT_SUBSTEPS: usize = 4;
 pub const MAX_HALVINGS: u32 = 6;
 const MAX_NEWTON: usize = 30;
 const NL_SLOTS: usize = 4;
+/// The residual of a channel not yet evaluated.
+const NO_RESIDUAL: Residual = Residual {
+    value: 0.0,
+    d_a: 0.0,
+    d_b: 0.0,
+    region: 0,
+};
 
 /// The monitored rows y = c·z + d·ζ + d_v·ζ̇ in the integrator's coordinates, the static tire
 /// loads and F's direct term in w. Built for every simulator (also a linear one, which uses
@@ -555,12 +562,7 @@ impl NlCore {
         let mut it = Newton {
             w: *w0,
             y: *yb,
-            res: [Residual {
-                value: 0.0,
-                d_a: 0.0,
-                d_b: 0.0,
-                region: 0,
-            }; CHANNELS],
+            res: [NO_RESIDUAL; CHANNELS],
             converged: false,
             best_w: *w0,
             best_norm: f64::INFINITY,
@@ -641,12 +643,7 @@ impl NlCore {
         let (n, ch) = (self.n, &self.contact.ch);
         let w = *best_w;
         let mut y = *yb;
-        let mut res = [Residual {
-            value: 0.0,
-            d_a: 0.0,
-            d_b: 0.0,
-            region: 0,
-        }; CHANNELS];
+        let mut res = [NO_RESIDUAL; CHANNELS];
         for k in 0..n {
             let dw = w[k] - w0[k];
             for r in 0..2 * n {
