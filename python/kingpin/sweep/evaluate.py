@@ -136,6 +136,37 @@ def evaluate(plan: Plan, case: Dict[str, Any], engine: str = "native") -> Dict[s
     return row
 
 
+_MALLOC_TUNED = False
+
+
+def tune_malloc() -> None:
+    """Keeps glibc from returning the heap to the system after every case.
+
+    Dask's nanny starts workers with MALLOC_TRIM_THRESHOLD_=65536, which also freezes glibc's
+    mmap threshold at its 128 KiB start: every frequency grid of a case (20,001 points of
+    complex matrices) is then a fresh mmap, zeroed page by page. Measured: a spectral case
+    takes 12-18 % longer so. Large thresholds restore reuse (mallopt; glibc only, once a process).
+    """
+    global _MALLOC_TUNED
+    if _MALLOC_TUNED:
+        return
+    _MALLOC_TUNED = True
+    import platform
+
+    if platform.system() != "Linux" or platform.libc_ver()[0] != "glibc":
+        return
+    import ctypes
+
+    try:
+        libc = ctypes.CDLL("libc.so.6")
+    except OSError:
+        return
+    M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3
+    libc.mallopt(M_MMAP_THRESHOLD, 64 << 20)
+    libc.mallopt(M_TRIM_THRESHOLD, 128 << 20)
+
+
 def run_batch(plan: Plan, cases: List[Dict[str, Any]], engine: str = "native") -> List[Dict[str, Any]]:
     """The rows of a batch of cases, in its order (the unit of work a Dask worker gets)."""
+    tune_malloc()
     return [evaluate(plan, case, engine) for case in cases]

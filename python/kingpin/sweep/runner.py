@@ -1,8 +1,9 @@
 """Running a plan's cases on Dask: an embedded LocalCluster by default, or any running cluster.
 
 Cases go out in batches. The first batches hold one case each; from then on a batch holds as
-many cases as make the Dask overhead of a batch (a no-op task's round trip, measured at the
-start) at most 5 % of its compute time (the measured mean time of a case), but never so many
+many cases as make the overhead of a batch (a no-op task's round trip, measured at the start,
+plus the client's measured time to put a batch on disk) at most 5 % of its compute time (the
+measured mean time of a case), but never so many
 that fewer than two batches a worker remain: the last batches stay small so that no worker
 idles while another finishes a long one. Each finished batch reaches disk (store.py) before
 the next result is read.
@@ -28,6 +29,8 @@ from .table import to_arrow
 #: Dask overhead a batch may cost, as a share of the batch's compute time.
 OVERHEAD_SHARE = 0.05
 MAX_BATCH = 2000
+#: The embedded LocalCluster's worker settings (the same as DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False).
+WORKER_CONFIG = {"distributed.worker.profile.enabled": False}
 
 
 class SweepInterrupted(RuntimeError):
@@ -47,12 +50,18 @@ class _Batcher:
 
     def __init__(self, fixed: Optional[int], overhead_s: float, workers: int) -> None:
         self.fixed = fixed
+        self.round_trip_s = overhead_s
         self.overhead_s = overhead_s
         self.workers = max(1, workers)
         self.case_s: List[float] = []
+        self.client_s: List[float] = []
 
-    def observe(self, rows: List[Dict[str, Any]]) -> None:
+    def observe(self, rows: List[Dict[str, Any]], client_s: float = 0.0) -> None:
+        """A finished batch: its cases' times, and the client's time for it (its part on disk)."""
         self.case_s.extend(r["wall_s"] for r in rows)
+        self.client_s.append(client_s)
+        # The overhead of a batch: the scheduler's round trip and the client's own work.
+        self.overhead_s = self.round_trip_s + statistics.median(self.client_s[-50:])
 
     def next_size(self, remaining: int) -> int:
         if self.fixed is not None:
@@ -76,9 +85,15 @@ def _client(client, scheduler: Optional[str], workers: Optional[int], log):
             return Client(scheduler, timeout="10s"), True
         except (OSError, TimeoutError) as e:
             raise PlanError(f"--scheduler {scheduler}: no Dask scheduler answers there ({e})") from None
+    import dask
+
     n = workers or os.cpu_count() or 1
-    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
-                           silence_logs=40)
+    # The workers' statistical profiler takes the GIL every 10 ms to walk the stacks: a case
+    # costs measurably more with it (docs/benchmarks.md#sweeps). A cluster of one's own keeps
+    # Dask's defaults.
+    with dask.config.set(WORKER_CONFIG):
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+                               silence_logs=40)
     log(f"LocalCluster with {n} worker process{'es' if n != 1 else ''}")
     return Client(cluster), True
 
@@ -214,10 +229,11 @@ def _compute(plan, todo, store, client, scheduler, workers, engine, batch_size, 
         for f in queue:
             batch = futures.pop(f)
             if f.status == "finished":
+                t_client = time.perf_counter()
                 result = f.result()
                 store.write_part(to_arrow(plan, result))
                 rows.extend(result)
-                batcher.observe(result)
+                batcher.observe(result, time.perf_counter() - t_client)
                 failed += sum(r["error"] is not None for r in result)
             else:
                 why = f"worker lost: {type(f.exception()).__name__}: {f.exception()}"
@@ -230,7 +246,8 @@ def _compute(plan, todo, store, client, scheduler, workers, engine, batch_size, 
         bar.close()
         mean = statistics.fmean(batcher.case_s) if batcher.case_s else float("nan")
         log(f"{len(todo)} cases in {len(sizes)} batches of {min(sizes)}..{max(sizes)} on {n_workers} workers; "
-            f"Dask round trip {1e3 * overhead:.1f} ms a batch, a case {1e3 * mean:.1f} ms")
+            f"overhead {1e3 * batcher.overhead_s:.1f} ms a batch (Dask round trip {1e3 * overhead:.1f} ms), "
+            f"a case {1e3 * mean:.1f} ms")
     except KeyboardInterrupt:
         bar.close()
         for f in list(futures):
