@@ -315,7 +315,7 @@ def test_parts_of_another_plan_are_not_mixed_in(tmp_path):
 def test_a_killed_worker_loses_no_case(tmp_path):
     from distributed import Client, LocalCluster
 
-    write(tmp_path, SMALL_TD.format(duration=40).replace("samples = 8", "samples = 10"))
+    write(tmp_path, SMALL_TD.format(duration=300).replace("samples = 8", "samples = 10"))
     ref = run(tmp_path / "plan.toml", workers=2, output=str(tmp_path / "ref.parquet"), progress=False,
               log=lambda m: None)
     with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None) as cluster, Client(cluster) as client:
@@ -323,16 +323,19 @@ def test_a_killed_worker_loses_no_case(tmp_path):
         killed = []
 
         def kill_one():
-            _wait_for_parts(tmp_path / "out.parquet.parts", 2, None)
+            parts = tmp_path / "out.parquet.parts"
+            _wait_for_parts(parts, 2, None)
             os.kill(pids[0], signal.SIGKILL)
-            killed.append(pids[0])
+            killed.append(len(list(parts.glob("part-*.parquet"))))
 
         t = threading.Thread(target=kill_one)
         t.start()
         df = run(tmp_path / "plan.toml", client, output=str(tmp_path / "out.parquet"), batch_size=1,
                  progress=False, log=lambda m: None)
         t.join()
-        assert killed and pids[0] not in client.run(os.getpid).values()  # the nanny started a new one
+        # Killed mid-sweep: batches of one case, most of them not yet done.
+        assert killed and killed[0] <= 6
+        assert pids[0] not in client.run(os.getpid).values()  # the nanny started a new one
     assert df["error"].isna().all()
     assert_same_table(ref, df)
 
