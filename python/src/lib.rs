@@ -341,21 +341,7 @@ fn fatigue_table(argv: &[String], given: Option<CliVehicle>) -> Result<Table, St
         &header,
         &rows,
         |r| r.road.clone(),
-        |r| {
-            let d = &r.del;
-            let mut v = vec![
-                r.v,
-                d.sn.k,
-                d.sn.n_ref,
-                d.duration,
-                d.nu_p,
-                d.del_nb(),
-                d.del_dirlik(),
-                d.del_tb(),
-            ];
-            v.extend(r.damage.into_iter().flatten());
-            v
-        },
+        kingpin::fatigue::spectral::FatigueRow::values,
     );
     Ok(Table {
         columns,

@@ -265,10 +265,10 @@ impl FatigueRow {
         }
     }
 
-    /// One CSV row (shortest round-trip numbers, [`csv_number`]).
-    pub fn csv_row(&self) -> String {
+    /// The numbers of the row after the road, in the order of [`HEADER`] (and
+    /// [`HEADER_DAMAGE`] when the damage is computed).
+    pub fn values(&self) -> Vec<f64> {
         let d = &self.del;
-        let mut s = self.road.clone();
         let mut numbers = vec![
             self.v,
             d.sn.k,
@@ -280,7 +280,13 @@ impl FatigueRow {
             d.del_tb(),
         ];
         numbers.extend(self.damage.into_iter().flatten());
-        for x in numbers {
+        numbers
+    }
+
+    /// One CSV row (shortest round-trip numbers, [`csv_number`]).
+    pub fn csv_row(&self) -> String {
+        let mut s = self.road.clone();
+        for x in self.values() {
             s.push(',');
             s.push_str(&csv_number(x));
         }
