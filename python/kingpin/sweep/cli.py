@@ -8,11 +8,13 @@ command resumes).
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
+import threading
 from typing import List, Optional
 
 from .plan import PlanError
-from .runner import SweepInterrupted, run
+from .runner import STOP, SweepInterrupted, run
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -40,8 +42,18 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+def _on_sigint(signum, frame) -> None:
+    # The first Ctrl-C stops the sweep after the batch that finishes next (it reaches disk);
+    # a second one interrupts at once.
+    STOP.set()
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     args = _parser().parse_args(argv)
+    STOP.clear()
+    in_main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, _on_sigint) if in_main else None
     try:
         df = run(args.plan, output=args.output, workers=args.workers, scheduler=args.scheduler,
                  engine=args.engine, fmu=args.fmu, batch_size=args.batch_size, progress=args.progress)
@@ -51,6 +63,9 @@ def main(argv: Optional[List[str]] = None) -> int:
     except SweepInterrupted as e:
         print(f"kingpin-sweep: {e}", file=sys.stderr)
         return 130
+    finally:
+        if in_main:
+            signal.signal(signal.SIGINT, previous)
     summary = df.attrs["summary"]
     print(summary.to_string(index=False, float_format=lambda x: f"{x:.6g}"))
     return 1 if df["error"].notna().any() else 0

@@ -15,6 +15,7 @@ import math
 import os
 import statistics
 import sys
+import threading
 import time
 from typing import Any, Callable, Dict, List, Optional, Union
 
@@ -35,6 +36,12 @@ WORKER_CONFIG = {"distributed.worker.profile.enabled": False}
 
 class SweepInterrupted(RuntimeError):
     """Ctrl-C: the finished batches are on disk; the same command resumes."""
+
+
+#: Set by the command line's SIGINT handler: the sweep stops after the batch that finishes
+#: next, with that batch on disk. (A KeyboardInterrupt raised at an arbitrary point can be
+#: swallowed inside Dask's client; a flag read between batches cannot.)
+STOP = threading.Event()
 
 
 def _noop() -> None:
@@ -241,6 +248,8 @@ def _compute(plan, todo, store, client, scheduler, workers, engine, batch_size, 
                 failed += len(batch)
             bar.update(len(batch))
             bar.set_postfix(failed=failed, refresh=False)
+            if STOP.is_set():
+                raise KeyboardInterrupt
             while pending and len(futures) < 2 * n_workers:
                 submit()
         bar.close()
