@@ -24,7 +24,7 @@ import pandas as pd
 from . import design, summary
 from .evaluate import ENGINES, run_batch
 from .plan import Plan, PlanError, load_plan
-from .store import Store, fingerprint
+from .store import Store, fingerprint, write_atomically
 from .table import to_arrow
 
 #: Dask overhead a batch may cost, as a share of the batch's compute time.
@@ -292,10 +292,4 @@ def _summaries(plan: Plan, df: pd.DataFrame, output: str, log) -> pd.DataFrame:
 
 
 def _atomic_csv(df: pd.DataFrame, path: str) -> None:
-    tmp = f"{path}.tmp-{os.getpid()}"
-    try:
-        df.to_csv(tmp, index=False, float_format="%.17g")
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
+    write_atomically(path, lambda tmp: df.to_csv(tmp, index=False, float_format="%.17g"))

@@ -14,7 +14,7 @@ import hashlib
 import json
 import os
 import shutil
-from typing import Any, Dict, List, Sequence
+from typing import Any, Callable, Dict, List, Sequence
 
 import pyarrow as pa
 import pyarrow.parquet as pq
@@ -35,14 +35,26 @@ def fingerprint(plan: Plan, cases: Sequence[Dict[str, Any]], engine: str) -> str
     return hashlib.sha256(json.dumps(what, sort_keys=True).encode()).hexdigest()
 
 
-def _atomic_parquet(table: pa.Table, path: str) -> None:
-    tmp = f"{path}.tmp-{os.getpid()}"
+def write_atomically(path: str, write: Callable[[str], None], suffix: str = "") -> None:
+    """``write(tmp)`` to a temporary name beside ``path``, then renamed over it: a reader sees
+    the old file or the whole new one, never half of it (nothing is left on an error).
+    ``suffix`` keeps the extension that some writers go by (``.png``)."""
+    tmp = f"{path}.tmp-{os.getpid()}{suffix}"
     try:
-        pq.write_table(table, tmp)
+        write(tmp)
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):
             os.remove(tmp)
+
+
+def _atomic_parquet(table: pa.Table, path: str) -> None:
+    write_atomically(path, lambda tmp: pq.write_table(table, tmp))
+
+
+def _write_json(value: Any, path: str) -> None:
+    with open(path, "w", encoding="utf-8") as f:
+        json.dump(value, f)
 
 
 class Store:
@@ -72,10 +84,8 @@ class Store:
                     rows.extend(pq.read_table(os.path.join(self.parts, name)).to_pylist())
             return rows
         os.makedirs(self.parts, exist_ok=True)
-        tmp = self.manifest + ".tmp"
-        with open(tmp, "w", encoding="utf-8") as f:
-            json.dump({"fingerprint": self.fingerprint, "cases": self.n_cases}, f)
-        os.replace(tmp, self.manifest)
+        manifest = {"fingerprint": self.fingerprint, "cases": self.n_cases}
+        write_atomically(self.manifest, lambda tmp: _write_json(manifest, tmp))
         return []
 
     def write_part(self, table: pa.Table) -> None:

@@ -3,7 +3,6 @@ the first-order and total sensitivity indices of each factor (SALib)."""
 
 from __future__ import annotations
 
-import os
 import warnings
 from typing import List, Optional
 
@@ -13,6 +12,7 @@ import pandas as pd
 from .design import salib_problem
 from .evaluate import result_columns
 from .plan import Plan
+from .store import write_atomically
 
 STATISTICS = ["min", "P10", "P50", "P90", "P99", "max"]
 
@@ -88,7 +88,7 @@ def sobol_chart(indices: pd.DataFrame, path: str, outputs: Optional[List[str]] =
     axes.flat[0].legend(fontsize=8)
     fig.suptitle("Sobol indices: which factor drives each result")
     fig.tight_layout()
-    tmp = f"{path}.tmp-{os.getpid()}.png"
-    fig.savefig(tmp, dpi=110)
-    plt.close(fig)
-    os.replace(tmp, path)
+    try:
+        write_atomically(path, lambda tmp: fig.savefig(tmp, dpi=110), suffix=".png")
+    finally:
+        plt.close(fig)
