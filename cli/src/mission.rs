@@ -468,116 +468,13 @@ pub fn evaluate(
     td: Option<&TimeDomain>,
 ) -> Result<MissionResult, String> {
     if let Some(td) = td {
-        if !(td.seconds.is_finite() && td.seconds > 0.0) {
-            return Err(format!(
-                "--td-duration: {} is not a duration > 0 in s",
-                td.seconds
-            ));
-        }
-        let last = td.seed + m.segments.len() as u64 - 1;
-        if last > kingpin::realize::MAX_SEED {
-            return Err(format!(
-                "--seed = {}: segment {} would use seed {last}, beyond the seed range 0..{}",
-                td.seed,
-                m.segments.len(),
-                kingpin::realize::MAX_SEED
-            ));
-        }
+        check_time_domain(m, td)?;
     }
     let mut segments = Vec::new();
     for (i, s) in m.segments.iter().enumerate() {
-        let n = i + 1;
-        let veh = match &s.vehicle {
-            Some((_, path)) => {
-                let v = vehicle::load(path).map_err(|e| format!("segment {n}: vehicle: {e}"))?;
-                v.check_stable()
-                    .map_err(|e| format!("segment {n}: vehicle: {}: {e}", path.display()))?;
-                v
-            }
-            None => default.vehicle.clone(),
-        };
-        let mut params = veh.params;
-        params.v = s.speed;
-        let mut measured = None;
-        let (label, road) = match &s.road {
-            SegmentRoad::Iso(c) => (
-                c.letter().to_string(),
-                RoadPsd::Formula(Road {
-                    S_d0: c.S_d0(),
-                    ..params.road
-                }),
-            ),
-            &SegmentRoad::Psd(S_d0, w) => (
-                crate::roads::PsdSpec { S_d0, w }.label(),
-                RoadPsd::Formula(Road {
-                    S_d0,
-                    w,
-                    Omega_0: 1.0,
-                    ..params.road
-                }),
-            ),
-            SegmentRoad::Profile(_, path) => {
-                let a = crate::roads::load_profile(path, None, None, None)
-                    .and_then(|p| crate::roads::analyze_profile(path, p, None, &params.road))
-                    .map_err(|e| format!("segment {n}: {e}"))?;
-                let road = (
-                    a.label(false),
-                    a.road_psd(&params.road, false)
-                        .map_err(|e| format!("segment {n}: {e}"))?,
-                );
-                measured = Some(a);
-                road
-            }
-        };
-        let opts: SpectralOptions = grid.spectral_options(&veh);
-        let spectral = Spectral::new(&params, opts).map_err(|e| format!("segment {n}: {e}"))?;
-        let hours = s.share * m.life_km / (3.6 * s.speed);
-        let fopts = FatigueOptions {
-            sn,
-            duration: hours * 3600.0,
-            c: None,
-        };
-        // The time-domain road is the segment's own (a profile is driven as measured).
-        let road_params = match &road {
-            RoadPsd::Formula(r) => Params { road: *r, ..params },
-            RoadPsd::Tabulated(_) => params,
-        };
-        let row = fatigue_table_psd(&spectral, &[(label.clone(), road)], &[s.speed], &fopts)
-            .map_err(|e| format!("segment {n}: {e}"))?
-            .remove(0);
-        let rainflow = match td {
-            Some(td) => {
-                let (sum, seconds) = rainflow_series(measured.as_ref(), &road_params, opts.f_max, td, n, sn)
-                    .map_err(|e| format!("segment {n}: --time-domain: {e}"))?;
-                let sum = sum / seconds * hours * 3600.0;
-                Some(RainflowResult {
-                    sum,
-                    del: sn.del(sum),
-                    seconds,
-                    damage_share: 0.0,
-                })
-            }
-            None => None,
-        };
-        segments.push(SegmentResult {
-            label,
-            v: s.speed,
-            vehicle: s
-                .vehicle
-                .as_ref()
-                .map_or_else(|| default.name.clone(), |(name, _)| name.clone()),
-            hours,
-            del_dirlik: row.del.del_dirlik(),
-            sum: row.del.sum_dirlik,
-            damage_share: 0.0,
-            rainflow,
-        });
+        segments.push(evaluate_segment(s, i + 1, m.life_km, default, sn, grid, td)?);
     }
-    let share = |sum: f64, total: f64| if total > 0.0 { sum / total } else { 0.0 };
-    let life_sum: f64 = segments.iter().map(|s| s.sum).sum();
-    for s in &mut segments {
-        s.damage_share = share(s.sum, life_sum);
-    }
+    let life_sum = set_damage_shares(&mut segments, |s| Some(s.sum), |s, d| s.damage_share = d);
     let rig = match &m.rig {
         Some(r) => {
             let seg = &segments[r.segment - 1];
@@ -588,13 +485,15 @@ pub fn evaluate(
     let rainflow = match td {
         Some(_) => {
             let sum_of = |s: &SegmentResult| s.rainflow.as_ref().map_or(0.0, |r| r.sum);
-            let life_rf: f64 = segments.iter().map(sum_of).sum();
-            for s in &mut segments {
-                let own = sum_of(s);
-                if let Some(r) = &mut s.rainflow {
-                    r.damage_share = share(own, life_rf);
-                }
-            }
+            let life_rf = set_damage_shares(
+                &mut segments,
+                |s| s.rainflow.as_ref().map(|r| r.sum),
+                |s, d| {
+                    if let Some(r) = &mut s.rainflow {
+                        r.damage_share = d;
+                    }
+                },
+            );
             let rig_rf = match &m.rig {
                 Some(r) => {
                     let seg = &segments[r.segment - 1];
@@ -613,4 +512,151 @@ pub fn evaluate(
         rig,
         rainflow,
     })
+}
+
+/// `--td-duration` is a duration, and the seeds of every segment (one a segment, from
+/// `--seed` on) are in the generator's range.
+fn check_time_domain(m: &Mission, td: &TimeDomain) -> Result<(), String> {
+    if !(td.seconds.is_finite() && td.seconds > 0.0) {
+        return Err(format!(
+            "--td-duration: {} is not a duration > 0 in s",
+            td.seconds
+        ));
+    }
+    let last = td.seed + m.segments.len() as u64 - 1;
+    if last > kingpin::realize::MAX_SEED {
+        return Err(format!(
+            "--seed = {}: segment {} would use seed {last}, beyond the seed range 0..{}",
+            td.seed,
+            m.segments.len(),
+            kingpin::realize::MAX_SEED
+        ));
+    }
+    Ok(())
+}
+
+/// The vehicle of segment `n`: its own file (checked for stability), else the default.
+fn segment_vehicle(s: &Segment, n: usize, default: &DefaultVehicle) -> Result<Vehicle, String> {
+    match &s.vehicle {
+        Some((_, path)) => {
+            let v = vehicle::load(path).map_err(|e| format!("segment {n}: vehicle: {e}"))?;
+            v.check_stable()
+                .map_err(|e| format!("segment {n}: vehicle: {}: {e}", path.display()))?;
+            Ok(v)
+        }
+        None => Ok(default.vehicle.clone()),
+    }
+}
+
+/// The road of segment `n` as a PSD, its label, and, for a measured profile, its analysis
+/// (which the time-domain run drives as measured).
+fn segment_road(
+    s: &Segment,
+    n: usize,
+    params: &Params,
+) -> Result<(String, RoadPsd, Option<ProfileAnalysis>), String> {
+    Ok(match &s.road {
+        SegmentRoad::Iso(c) => (
+            c.letter().to_string(),
+            RoadPsd::Formula(Road {
+                S_d0: c.S_d0(),
+                ..params.road
+            }),
+            None,
+        ),
+        &SegmentRoad::Psd(S_d0, w) => (
+            crate::roads::PsdSpec { S_d0, w }.label(),
+            RoadPsd::Formula(Road {
+                S_d0,
+                w,
+                Omega_0: 1.0,
+                ..params.road
+            }),
+            None,
+        ),
+        SegmentRoad::Profile(_, path) => {
+            let a = crate::roads::load_profile(path, None, None, None)
+                .and_then(|p| crate::roads::analyze_profile(path, p, None, &params.road))
+                .map_err(|e| format!("segment {n}: {e}"))?;
+            let psd = a
+                .road_psd(&params.road, false)
+                .map_err(|e| format!("segment {n}: {e}"))?;
+            (a.label(false), psd, Some(a))
+        }
+    })
+}
+
+/// Segment `n`: its hours of the life, its Dirlik damage over them and, with `td`, the
+/// rainflow damage of a simulated run scaled to those hours (damage shares are set later).
+fn evaluate_segment(
+    s: &Segment,
+    n: usize,
+    life_km: f64,
+    default: &DefaultVehicle,
+    sn: SnOptions,
+    grid: &crate::args::GridArgs,
+    td: Option<&TimeDomain>,
+) -> Result<SegmentResult, String> {
+    let veh = segment_vehicle(s, n, default)?;
+    let mut params = veh.params;
+    params.v = s.speed;
+    let (label, road, measured) = segment_road(s, n, &params)?;
+    let opts: SpectralOptions = grid.spectral_options(&veh);
+    let spectral = Spectral::new(&params, opts).map_err(|e| format!("segment {n}: {e}"))?;
+    let hours = s.share * life_km / (3.6 * s.speed);
+    let fopts = FatigueOptions {
+        sn,
+        duration: hours * 3600.0,
+        c: None,
+    };
+    // The time-domain road is the segment's own (a profile is driven as measured).
+    let road_params = match &road {
+        RoadPsd::Formula(r) => Params { road: *r, ..params },
+        RoadPsd::Tabulated(_) => params,
+    };
+    let row = fatigue_table_psd(&spectral, &[(label.clone(), road)], &[s.speed], &fopts)
+        .map_err(|e| format!("segment {n}: {e}"))?
+        .remove(0);
+    let rainflow = match td {
+        Some(td) => {
+            let (sum, seconds) = rainflow_series(measured.as_ref(), &road_params, opts.f_max, td, n, sn)
+                .map_err(|e| format!("segment {n}: --time-domain: {e}"))?;
+            let sum = sum / seconds * hours * 3600.0;
+            Some(RainflowResult {
+                sum,
+                del: sn.del(sum),
+                seconds,
+                damage_share: 0.0,
+            })
+        }
+        None => None,
+    };
+    Ok(SegmentResult {
+        label,
+        v: s.speed,
+        vehicle: s
+            .vehicle
+            .as_ref()
+            .map_or_else(|| default.name.clone(), |(name, _)| name.clone()),
+        hours,
+        del_dirlik: row.del.del_dirlik(),
+        sum: row.del.sum_dirlik,
+        damage_share: 0.0,
+        rainflow,
+    })
+}
+
+/// Sets each segment's share of the life's damage sum (`sum` of a segment, None counting as
+/// 0; a life without damage gives every share 0) and returns that life sum.
+fn set_damage_shares(
+    segments: &mut [SegmentResult],
+    sum: impl Fn(&SegmentResult) -> Option<f64>,
+    mut set: impl FnMut(&mut SegmentResult, f64),
+) -> f64 {
+    let life: f64 = segments.iter().map(|s| sum(s).unwrap_or(0.0)).sum();
+    for s in segments.iter_mut() {
+        let own = sum(s).unwrap_or(0.0);
+        set(s, if life > 0.0 { own / life } else { 0.0 });
+    }
+    life
 }

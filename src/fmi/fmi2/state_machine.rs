@@ -34,37 +34,22 @@ pub mod mask {
         Error,
     ]);
     pub const SET_DEBUG_LOGGING: u32 = ANY_INSTANCE;
-    pub const FREE_INSTANCE: u32 = State::mask(&[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-    ]);
+    /// Every instance state but StepInProgress (fmi2DoStep never returns pending).
+    pub const FREE_INSTANCE: u32 = ANY_INSTANCE & !(StepInProgress as u32);
     pub const SETUP_EXPERIMENT: u32 = State::mask(&[Instantiated]);
     pub const ENTER_INITIALIZATION_MODE: u32 = State::mask(&[Instantiated]);
     pub const EXIT_INITIALIZATION_MODE: u32 = State::mask(&[InitializationMode]);
     pub const TERMINATE: u32 = State::mask(&[StepComplete, StepFailed]);
     pub const RESET: u32 = FREE_INSTANCE;
-    pub const GET: u32 = State::mask(&[
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-    ]);
+    /// The getters: every state of FreeInstance's set once initialization has begun.
+    pub const GET: u32 = FREE_INSTANCE & !(Instantiated as u32);
     pub const SET_REAL: u32 = State::mask(&[Instantiated, InitializationMode, StepComplete]);
-    pub const SET_INTEGER: u32 = State::mask(&[Instantiated, InitializationMode, StepComplete]);
+    pub const SET_INTEGER: u32 = SET_REAL;
     pub const SET_OTHER: u32 = SET_INTEGER;
     pub const FMU_STATE: u32 = FREE_INSTANCE;
     pub const GET_DIRECTIONAL_DERIVATIVE: u32 = GET;
-    pub const SET_REAL_INPUT_DERIVATIVES: u32 =
-        State::mask(&[Instantiated, InitializationMode, StepComplete]);
-    pub const GET_REAL_OUTPUT_DERIVATIVES: u32 =
-        State::mask(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+    pub const SET_REAL_INPUT_DERIVATIVES: u32 = SET_REAL;
+    pub const GET_REAL_OUTPUT_DERIVATIVES: u32 = GET & !(InitializationMode as u32);
     pub const DO_STEP: u32 = State::mask(&[StepComplete]);
     pub const CANCEL_STEP: u32 = State::mask(&[StepInProgress]);
     pub const GET_STATUS: u32 = State::mask(&[StepComplete, StepInProgress, StepFailed, Terminated]);
