@@ -4,14 +4,14 @@
 #   (with Figs. 10 and 11 of `kingpin plot` inline as SVG)
 # and target/fmu/TractorSemitrailer_fmi3.fmu (FMI 3.0): modelDescription/fmi3/modelDescription.xml,
 #   the same binaries (one library exports both editions) under the FMI 3 platform names
-#   x86_64-linux / x86_64-windows, the same documentation.
-# Platforms: KINGPIN_PLATFORMS (space-separated, default "linux64 win64"); add one by writing a
-# build_<platform> function that puts the binary into "$stage/binaries/<platform>/".
+#   x86_64-linux / x86_64-windows / aarch64-linux, the same documentation.
+# Platforms: KINGPIN_PLATFORMS (space-separated, default "linux64 win64 aarch64"); add one by
+# writing a build_<platform> function that puts the binary into "$stage/binaries/<folder>/".
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 model_identifier=TractorSemitrailer
-platforms=${KINGPIN_PLATFORMS:-linux64 win64}
+platforms=${KINGPIN_PLATFORMS:-linux64 win64 aarch64}
 out_dir="$root/target/fmu"
 stage="$out_dir/stage"
 
@@ -26,6 +26,13 @@ build_linux64() {
 # Cross-built with mingw-w64 (docs/platforms.md); installs its toolchain when missing.
 build_win64() {
   "$root/packaging/build_win64.sh" "$stage" "$model_identifier"
+}
+
+# Linux on 64-bit ARM, cross-built with gcc-aarch64-linux-gnu (docs/platforms.md). FMI 2.0.4 §2.3
+# names only x86 platforms (linux64 is x86-64) and prescribes FMI 3.0's platform tuple for any
+# other: binaries/aarch64-linux in both archives.
+build_aarch64() {
+  "$root/packaging/build_aarch64.sh" "$stage" "$model_identifier"
 }
 
 rm -rf "$stage"
@@ -75,7 +82,7 @@ rm -rf "$stage3"
 mkdir -p "$stage3"
 cp modelDescription/fmi3/modelDescription.xml "$stage3/modelDescription.xml"
 cp -r "$stage/documentation" "$stage3/documentation"
-for pair in linux64:x86_64-linux win64:x86_64-windows; do
+for pair in linux64:x86_64-linux win64:x86_64-windows aarch64-linux:aarch64-linux; do
   if [ -d "$stage/binaries/${pair%%:*}" ]; then
     mkdir -p "$stage3/binaries"
     cp -r "$stage/binaries/${pair%%:*}" "$stage3/binaries/${pair##*:}"

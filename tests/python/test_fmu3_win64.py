@@ -21,7 +21,7 @@ HARNESS3_C = ROOT / "tests" / "c" / "harness3.c"
 FMI_HEADERS = Path(fmpy.__file__).parent / "c-code"
 
 pytestmark = pytest.mark.skipif(
-    "win64" not in os.environ.get("KINGPIN_PLATFORMS", "linux64 win64").split(),
+    "win64" not in os.environ.get("KINGPIN_PLATFORMS", "linux64 win64 aarch64").split(),
     reason="KINGPIN_PLATFORMS excludes win64",
 )
 

@@ -34,7 +34,7 @@ MINGW_GCC = "x86_64-w64-mingw32-gcc"
 REL_TOL = 1e-9
 
 pytestmark = pytest.mark.skipif(
-    "win64" not in os.environ.get("KINGPIN_PLATFORMS", "linux64 win64").split(),
+    "win64" not in os.environ.get("KINGPIN_PLATFORMS", "linux64 win64 aarch64").split(),
     reason="KINGPIN_PLATFORMS excludes win64",
 )
 
