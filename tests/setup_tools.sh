@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs (once) the test tools beyond cargo, skipping what is present: rustfmt and clippy
-# (rustup components) for the lint step, valgrind (Debian) for tests/python/test_robust_valgrind.py.
+# (rustup components) for the lint step, valgrind (Debian) for tests/python/test_robust_valgrind.py,
+# cmake and g++ (Debian) for tests/python/test_rig_example.py (builds the C++ example examples/rig).
 # apt-get needs root (CI runs as root). What cannot be installed is reported; under CI=true that
 # fails the run (the step that needs the tool must not be skipped silently), elsewhere the
 # tests that need it say they are skipped.
@@ -20,14 +21,16 @@ for comp in rustfmt clippy; do
   fi
 done
 
-if ! command -v valgrind > /dev/null 2>&1; then
-  if [ "$(id -u)" -eq 0 ] && command -v apt-get > /dev/null 2>&1; then
-    echo "setup_tools: apt-get install valgrind" >&2
-    export DEBIAN_FRONTEND=noninteractive
-    { apt-get update -qq && apt-get install -y -qq --no-install-recommends valgrind; } >&2 \
-      || need valgrind "apt-get install valgrind failed"
-  else
-    need valgrind "needs root: sudo apt-get install -y valgrind"
+for tool in valgrind cmake g++; do
+  if ! command -v "$tool" > /dev/null 2>&1; then
+    if [ "$(id -u)" -eq 0 ] && command -v apt-get > /dev/null 2>&1; then
+      echo "setup_tools: apt-get install $tool" >&2
+      export DEBIAN_FRONTEND=noninteractive
+      { apt-get update -qq && apt-get install -y -qq --no-install-recommends "$tool"; } >&2 \
+        || need "$tool" "apt-get install $tool failed"
+    else
+      need "$tool" "needs root: sudo apt-get install -y $tool"
+    fi
   fi
-fi
+done
 exit $fail

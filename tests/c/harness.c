@@ -27,6 +27,7 @@
 #define HARNESS_FMI_HEADER "fmi2FunctionTypes.h"
 #define HARNESS_PLATFORM_WINDOWS "win64"
 #define HARNESS_PLATFORM_LINUX "linux64"
+#define HARNESS_PLATFORM_LINUX_AARCH64 "aarch64-linux" /* FMI 3.0 platform tuple; FMI 2.0.4 §2.3 defers to it */
 #define HARNESS_VR fmi2ValueReference
 #define HARNESS_REAL fmi2Real
 #define HARNESS_INT fmi2Integer

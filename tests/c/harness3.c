@@ -23,6 +23,7 @@
 #define HARNESS_FMI_HEADER "fmi3FunctionTypes.h"
 #define HARNESS_PLATFORM_WINDOWS "x86_64-windows"
 #define HARNESS_PLATFORM_LINUX "x86_64-linux"
+#define HARNESS_PLATFORM_LINUX_AARCH64 "aarch64-linux"
 #define HARNESS_VR fmi3ValueReference
 #define HARNESS_REAL fmi3Float64
 #define HARNESS_INT fmi3Int32

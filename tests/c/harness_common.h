@@ -2,7 +2,8 @@
  * an unpacked .fmu, errors, and the command line of both (same options, same output). Each
  * harness includes it first, after defining
  *   HARNESS_FMI_HEADER      its FMI header ("fmi2FunctionTypes.h" / "fmi3FunctionTypes.h")
- *   HARNESS_PLATFORM_WINDOWS, HARNESS_PLATFORM_LINUX   its binaries/ folder names
+ *   HARNESS_PLATFORM_WINDOWS, HARNESS_PLATFORM_LINUX, HARNESS_PLATFORM_LINUX_AARCH64
+ *                           its binaries/ folder names (x86-64 Windows, x86-64 Linux, ARM64 Linux)
  *   HARNESS_VR, HARNESS_REAL, HARNESS_INT, HARNESS_BOOL   its value reference, Real, Integer and
  *                           Boolean types
  *   HARNESS_USAGE           the usage line
@@ -33,7 +34,13 @@ typedef HMODULE lib_handle;
 #else
 #include <dlfcn.h>
 #include <limits.h>
+#if defined(__aarch64__)
+#define PLATFORM_DIR HARNESS_PLATFORM_LINUX_AARCH64
+#elif defined(__x86_64__)
 #define PLATFORM_DIR HARNESS_PLATFORM_LINUX
+#else
+#error "the FMU ships Linux binaries for x86-64 and aarch64 only"
+#endif
 #define LIB_SUFFIX ".so"
 typedef void *lib_handle;
 #endif
