@@ -139,7 +139,9 @@ File read(const std::string &path) {
     std::uint64_t have = r.bytes.size() - data_start;
     if (need_d > (double)have)
         r.fail("truncated: FRAMES = " + std::to_string(frames) + " of " + std::to_string(per_frame) + " points x CHANNELS = " +
-               std::to_string(channels) + " need " + std::to_string(need_d) + " data bytes, the file has " +
+               std::to_string(channels) + " need " +
+               (need_d < 1.8e19 ? std::to_string((std::uint64_t)need_d) : std::string("over 2^64")) +
+               " data bytes, the file has " +
                std::to_string(have));
     std::uint64_t need = groups * channels * per_group * size;  // <= have: no overflow
     if (need > have) r.fail("truncated data");
