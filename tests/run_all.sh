@@ -7,8 +7,8 @@ cd "$root"
 venv=$(bash tests/venv.sh)
 export KINGPIN_PYTHON="$venv/bin/python"
 
-# Cross toolchain for the win64 binary and its wine tests (skips what is installed; nothing when
-# KINGPIN_PLATFORMS excludes win64).
+# Cross toolchains for the win64 binary and its wine tests and for the aarch64 binary and its
+# qemu tests (skips what is installed; nothing when KINGPIN_PLATFORMS has neither).
 echo "== cross toolchain"
 ./packaging/setup_cross.sh
 
