@@ -91,7 +91,7 @@ def drives(tmp_path_factory):
 def read_drive(path):
     channels, _ = rpc3.read(str(path))
     data = {c.name: np.asarray(c.data, dtype=np.float64) for c in channels}
-    return np.stack([data[f"zeta_{k}"] for k in range(1, 7)], axis=1), data["F"]
+    return np.stack([data[f"zeta_{k}"] for k in range(1, 7)], axis=1), data.get("F")
 
 
 def fmpy_F(unpacked, zeta, steps):
@@ -219,3 +219,31 @@ def test_bad_drive_files_are_refused_by_name(rig, drives, tmp_path):
     # Longer than the drive.
     r = run([rig, drives["short"], "--fast", "--duration", "60"])
     assert r.returncode == 2 and "--duration" in r.stderr, r.stderr
+
+
+@pytest.mark.parametrize("datatype, n, omit_samples", [(float, 3072, True), (int, 3000, False)],
+                         ids=["float_no_samples", "int_padded_last_group"])
+def test_reads_drive_files_of_another_writer(rig, unpacked, tmp_path, datatype, n, omit_samples):
+    """rpc3-file writes the drive (channels in another order, an extra channel first, groups of
+    256 points, with or without SAMPLES); the rig must find zeta_1..zeta_6 by name and compute
+    what fmpy computes from rpc3-file's own reading of the file."""
+    t = np.arange(n) * H
+    chans = [rpc3.Channel("load", "kN", dt=H, data=np.cos(t))]
+    for k in (3, 1, 2, 6, 4, 5):
+        chans.append(rpc3.Channel(f"zeta_{k}", "m", dt=H,
+                                  data=0.004 * np.sin(2 * np.pi * (0.9 + 1.7 * k) * t + 0.3 * k)))
+    path = tmp_path / "foreign.rsp"
+    rpc3.write(str(path), chans, datatype=datatype, pts_per_group=256, omit_samples_param=omit_samples)
+    zeta, _ = read_drive(path)
+    steps = len(zeta) - 1
+    out = tmp_path / "F.csv"
+    r = run([rig, path, "-o", out, "--fast"])
+    assert r.returncode == 0, f"rig failed ({r.returncode}):\n{r.stdout}\n{r.stderr}"
+    assert f"{len(zeta)} points" in r.stdout, r.stdout
+    _, F = read_csv(out)
+    ref = fmpy_F(unpacked, zeta, steps)
+    err = np.max(np.abs(F - ref)) / np.max(np.abs(ref))
+    # float: both readers give the file's float32 values exactly; int: rpc3-file rounds
+    # count x SCALE to float32, the rig keeps it in double.
+    assert err <= (1e-12 if datatype is float else 1e-6), f"rig vs fmpy: {err:.3g}"
+
