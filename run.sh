@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job on a fresh machine: build everything, print the paper's results (eq. 74 and the
 # 3σ table of eq. 70), write a drive file, build and install the Python package, run a sweep of
-# 64 cases on Dask, package the two-platform FMU and simulate it with fmpy.
+# 64 cases on Dask, package the three-platform FMU and simulate it with fmpy.
 set -euo pipefail
 cd "$(dirname "$0")"
 cargo build --release --locked --bins
