@@ -5,9 +5,10 @@
 #            C harness, objdump for the import table); wine64, with a headless WINEPREFIX
 #            initialised once.
 #   aarch64: the Rust target aarch64-unknown-linux-gnu; gcc-aarch64-linux-gnu (linker, C
-#            compiler for the harness, objdump/readelf), libc6-dev-arm64-cross (the arm64 glibc
-#            under /usr/aarch64-linux-gnu, also the sysroot qemu loads from); qemu-user
-#            (qemu-aarch64, runs the harness on this x86-64 machine).
+#            compiler for the harness, objdump/readelf), g++-aarch64-linux-gnu (the C++ rig
+#            example for ARM), libc6-dev-arm64-cross (the arm64 glibc under
+#            /usr/aarch64-linux-gnu, also the sysroot qemu loads from); qemu-user (qemu-aarch64,
+#            runs the harness and the rig on this x86-64 machine).
 # Idempotent and non-interactive; apt-get needs root (CI runs as root). Prints nothing when all
 # is already there except one summary line on stderr.
 # Set KINGPIN_PLATFORMS=linux64 to skip everything (no cross build wanted).
@@ -40,6 +41,7 @@ fi
 if want aarch64; then
   add_target aarch64-unknown-linux-gnu
   probe[gcc-aarch64-linux-gnu]=/usr/bin/aarch64-linux-gnu-gcc
+  probe[g++-aarch64-linux-gnu]=/usr/bin/aarch64-linux-gnu-g++
   probe[libc6-dev-arm64-cross]=/usr/aarch64-linux-gnu/lib/libc.so
   probe[qemu-user]=/usr/bin/qemu-aarch64
 fi

@@ -240,3 +240,47 @@ def test_an_x86_64_binary_does_not_load_on_aarch64(unpacked, harnesses, md):
     arm = qemu([str(harnesses["harness", "aarch64"]), str(wrong), *args])
     assert arm.returncode == 3, (arm.returncode, arm.stderr[-2000:])
     assert "dlopen" in arm.stderr, arm.stderr[-2000:]
+
+
+# ---- the C++ rig example, built for ARM ----------------------------------------------------
+
+CROSS_GXX = "aarch64-linux-gnu-g++"
+KINGPIN = ROOT / "target" / "release" / "kingpin"
+
+
+def test_rig_example_cross_built_for_aarch64_computes_the_x86_64_F(unpacked, tmp_path):
+    """examples/rig built by CMake with the cross g++ against binaries/aarch64-linux (what a
+    rig on an ARM board builds) and run under qemu gives the F of the same example built for
+    x86-64 against binaries/linux64, from the same drive file."""
+    require_tool(CROSS_GXX)
+    if shutil.which("cmake") is None:
+        pytest.fail("cmake not found: run tests/setup_tools.sh (tests/run_all.sh does)")
+    assert KINGPIN.exists(), f"{KINGPIN} is missing: cargo build --release --locked --bins"
+    drive = tmp_path / "drive.rsp"
+    r = run([str(KINGPIN), "realize", "--road", "C", "--speed", "20", "--seed", "3", "--duration", "5",
+             "--rpc-float", "-o", str(drive)])
+    assert r.returncode == 0, r.stderr
+    cross = ["-DCMAKE_SYSTEM_NAME=Linux", "-DCMAKE_SYSTEM_PROCESSOR=aarch64", f"-DCMAKE_CXX_COMPILER={CROSS_GXX}"]
+    F = {}
+    for arch, folder, extra in (("x86_64", "linux64", []), ("aarch64", PLATFORM_DIR, cross)):
+        build = tmp_path / f"build_{arch}"
+        r = run(["cmake", "-S", str(ROOT / "examples" / "rig"), "-B", str(build), *extra,
+                 f"-DFMI2_INCLUDE_DIR={FMI_HEADERS}", f"-DKINGPIN_LIBRARY={binary(unpacked, folder)}",
+                 "-DKINGPIN_RIG_WERROR=ON"])
+        assert r.returncode == 0, f"cmake ({arch}) failed:\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}"
+        r = run(["cmake", "--build", str(build), "-j1"])
+        assert r.returncode == 0, f"build ({arch}) failed:\n{r.stdout[-3000:]}\n{r.stderr[-2000:]}"
+        exe = build / "kingpin_rig"
+        assert elf_header(exe)["Machine"].startswith("AArch64" if arch == "aarch64" else "Advanced Micro Devices X86-64")
+        out = tmp_path / f"F_{arch}.csv"
+        cmd = [str(exe), str(drive), "-o", str(out), "--fast"]
+        r = qemu(cmd) if arch == "aarch64" else run(cmd)
+        assert r.returncode == 0, f"rig ({arch}) failed:\n{r.stdout}\n{r.stderr[-2000:]}"
+        lines = out.read_text().splitlines()
+        assert lines[0] == "t,F" and len(lines) == 5001, (lines[0], len(lines))
+        F[arch] = [float(line.split(",")[1]) for line in lines[1:]]
+    scale = max(abs(x) for x in F["x86_64"])
+    assert scale > 1000.0
+    diff = max(abs(a - b) for a, b in zip(F["x86_64"], F["aarch64"]))
+    print(f"rig example: aarch64 (qemu) vs x86-64, 5000 points: max |dF| / max |F| = {diff / scale:.3g}")
+    assert diff <= REL_TOL * scale, f"aarch64 rig differs by {diff / scale:.3g} of max |F|"
