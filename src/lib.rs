@@ -15,6 +15,7 @@ pub mod fatigue;
 pub mod fmi;
 pub mod io;
 pub mod model;
+pub mod poster_rig;
 pub mod prepared;
 pub mod realize;
 pub mod road;

@@ -28,6 +28,7 @@ use commands::params::ParamsArgs;
 use commands::plot::PlotArgs;
 use commands::rainflow::RainflowArgs;
 use commands::realize::RealizeArgs;
+use commands::rig::RigArgs;
 use commands::road::RoadCmdArgs;
 use commands::simulate::SimulateArgs;
 use commands::spectra::SpectraArgs;
@@ -68,6 +69,7 @@ pub enum Command {
     Road(RoadCmdArgs),
     Drive(DriveArgs),
     Simulate(SimulateArgs),
+    Rig(RigArgs),
     Params(ParamsArgs),
     Rainflow(RainflowArgs),
     Fatigue(FatigueArgs),
@@ -123,6 +125,7 @@ impl Command {
             Command::Road(_) => "road",
             Command::Drive(_) => "drive",
             Command::Simulate(_) => "simulate",
+            Command::Rig(_) => "rig",
             Command::Params(_) => "params",
             Command::Rainflow(_) => "rainflow",
             Command::Fatigue(_) => "fatigue",

@@ -8,6 +8,7 @@
 //!   profilometers and MATLAB write it);
 //! - [`column`]: one column of a CSV (or one channel of an RPC III file) counted by rainflow;
 //! - [`drive_file`], [`drive_rpc3`]: the rig drive file of a realization, as CSV and RPC III;
+//! - [`rig_drive`]: the drive of the virtual rig, every channel of a CSV or RPC III time history;
 //! - [`atomic`]: every file is written as `NAME.partial`, synced and renamed when complete.
 
 pub mod atomic;
@@ -17,6 +18,7 @@ pub mod drive_file;
 pub mod drive_rpc3;
 pub mod profile_ascii;
 pub mod profile_csv;
+pub mod rig_drive;
 pub mod rpc3;
 
 use std::fmt;

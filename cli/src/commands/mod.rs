@@ -15,6 +15,7 @@ pub mod params;
 pub mod plot;
 pub mod rainflow;
 pub mod realize;
+pub mod rig;
 pub mod road;
 pub mod simulate;
 pub mod spectra;
@@ -32,6 +33,7 @@ pub fn run(cmd: &Command) -> Result<String, String> {
         Command::Road(a) => road::road(a),
         Command::Drive(a) => drive::drive(a),
         Command::Simulate(a) => simulate::simulate(a),
+        Command::Rig(a) => rig::rig(a),
         Command::Params(a) => params::params(a),
         Command::Rainflow(a) => rainflow::rainflow(a),
         Command::Fatigue(a) => fatigue::fatigue(a),
