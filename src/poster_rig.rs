@@ -635,7 +635,7 @@ mod tests {
         let theta = Params { v: 10.0, ..p }.delays();
         let shift = theta.map(|t| (t / dt).round() as usize);
         // The copies: channel k is channel 1 delayed by shift_k samples (flat before).
-        let n = 3000;
+        let n: usize = 3000;
         let u = |t: f64| 0.01 * (2.0 * PI * 1.3 * t).sin() + 0.004 * (2.0 * PI * 7.0 * t).sin() + 0.002;
         let front: Vec<f64> = (0..n).map(|j| u(j as f64 * dt)).collect();
         // The delays of the commands: the whole samples (θ_k enters only through `Command`).

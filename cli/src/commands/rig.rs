@@ -37,7 +37,7 @@ pub struct RigArgs {
     pub drive: PathBuf,
     /// The posters' natural frequency in Hz and damping ratio, or `ideal` (the posters follow
     /// the command exactly)
-    #[arg(long, value_name = "f0,zeta", default_value = "15,0.7", value_parser = parse_actuator)]
+    #[arg(long, value_name = "f0,zeta", default_value = "15,0.7", value_parser = parse_actuator, allow_hyphen_values = true)]
     pub actuator: PosterDynamics,
     /// Speed in m/s: a one-channel drive (zeta_1) is delayed by a_k/v to the other posters
     #[arg(long, alias = "speeds", value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
