@@ -85,6 +85,7 @@ const UNIT_OF: &[(&str, &str)] = &[
     ("C", "N^k"),
     ("S_d0,w", "m^3/rad"),
     ("WxH", "pixels"),
+    ("f0,zeta", "Hz"),
 ];
 
 /// Value names of what has no unit: counts, exponents, names and files.
@@ -262,6 +263,8 @@ struct Files {
     bad_profile: PathBuf,
     bad_load: PathBuf,
     bad_mission: PathBuf,
+    drive: PathBuf,
+    bad_drive: PathBuf,
     missing: PathBuf,
     out_dir: PathBuf,
 }
@@ -287,7 +290,8 @@ fn files(tag: &str) -> Files {
         profile,
         load,
         mission,
-        // Each bad file's fault is on one line: 3 (vehicle), 4 (profile), 3 (load), 4 (mission).
+        // Each bad file's fault is on one line: 3 (vehicle), 4 (profile), 3 (load), 4 (mission),
+        // 3 (drive).
         bad_vehicle: write(
             "bad_vehicle.toml",
             "# a vehicle\nbase = \"corrected\"\nm_S = \"heavy\"\n",
@@ -298,6 +302,11 @@ fn files(tag: &str) -> Files {
             "bad_mission.toml",
             "life_km = 1000\n[[segment]]\nroad = \"C\"\nspeed = \"fast\"\nshare = 1\n",
         ),
+        drive: write(
+            "drive.csv",
+            "t,zeta_1,zeta_2,zeta_3,zeta_4,zeta_5,zeta_6\n0,0,0,0,0,0,0\n0.001,1e-3,0,0,0,0,0\n",
+        ),
+        bad_drive: write("bad_drive.csv", "t,zeta_1\n0,0\n0.001,abc\n"),
         missing: tmp(&format!("{tag}_no_such_file.csv")),
         out_dir: tmp(&format!("{tag}_out")),
     }
@@ -325,9 +334,10 @@ impl Files {
             "rainflow" => vec![p(&self.load)],
             "mission" => vec![p(&self.mission)],
             "plot" => vec!["--out".into(), out("figures")],
+            "rig" => vec!["--drive".into(), p(&self.drive)],
             other => panic!("{other}: a new command; give it arguments with which it runs here"),
         };
-        if matches!(cmd, "realize" | "simulate" | "drive") {
+        if matches!(cmd, "realize" | "simulate" | "drive" | "rig") {
             args.extend(["-o".to_string(), out(&format!("{cmd}.csv"))]);
         }
         args
@@ -496,6 +506,7 @@ fn every_command_s_error_paths_give_one_line_in_the_one_form() {
                     "vehicle" => (&f.bad_vehicle, 3),
                     "profile" => (&f.bad_profile, 4),
                     "mission" => (&f.bad_mission, 4),
+                    "drive" => (&f.bad_drive, 3),
                     other => panic!("{cmd} --{other}: an input file this test has no bad file for"),
                 };
                 let at = format!("{}:{line}:", bad.display());

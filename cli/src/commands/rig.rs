@@ -33,7 +33,7 @@ use std::path::PathBuf;
 )]
 pub struct RigArgs {
     /// The drive file: CSV (t,zeta_1,...) or RPC III (.rsp, .tim, .drv)
-    #[arg(long, value_name = "D")]
+    #[arg(long, value_name = "FILE")]
     pub drive: PathBuf,
     /// The posters' natural frequency in Hz and damping ratio, or `ideal` (the posters follow
     /// the command exactly)
