@@ -37,6 +37,10 @@ use std::sync::Arc;
 /// The lowest f_top of the substeps [Hz], as `drive::MIN_TOP_FREQUENCY`.
 pub const MIN_TOP_FREQUENCY: f64 = crate::drive::MIN_TOP_FREQUENCY;
 
+/// The most substeps of a run (some 20 minutes of computing): a stiffer poster or a longer
+/// drive is refused before it starts.
+pub const MAX_SUBSTEPS: f64 = 1e9;
+
 /// A servo-hydraulic poster: second order with unit DC gain, natural frequency f0 [Hz] and
 /// damping ratio zeta.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -431,6 +435,14 @@ impl Rig {
             }
             PosterDynamics::Ideal => f_max.max(MIN_TOP_FREQUENCY),
         };
+        let span = (drive.len() - 1) as f64 * drive.dt;
+        let substeps = span * SUBSTEPS_PER_CYCLE * f_top;
+        if substeps > MAX_SUBSTEPS {
+            return Err(format!(
+                "f_top = {f_top} Hz: {substeps:.3e} substeps of 1/(50 f_top) over the drive's {span} s, more than \
+                 {MAX_SUBSTEPS:e} (a poster that stiff is the ideal poster)"
+            ));
+        }
         let model = Model::new(&params).map_err(|e| e.to_string())?;
         let drive = Arc::new(drive);
         let sim = simulator(&model, nl, &drive, command, dynamics, f_top)?;

@@ -174,10 +174,13 @@ def test_one_channel_with_delays_equals_six_delayed_copies(tmp_path):
         one = rig(tmp_path, front_file, "--speed", v, "--actuator", actuator, name="one.csv")
         many = rig(tmp_path, six_file, "--actuator", actuator, name="six_r.csv")
         scale = np.max(np.abs(many["F"]))
-        # Exact but for the copies' own sampling: the delayed chords against the chords of
-        # the delayed samples, O(dt^2) of the road's curvature.
+        # Ideal posters at dt = 1 ms: the vehicle follows the road in 1 ms chords between the
+        # drive's samples, which are the copies: the same F to rounding. The 15 Hz posters
+        # follow the delayed interpolant between the samples, the copies' own chords differ
+        # from it by O(dt^2) of the road's curvature (measured: 1.2e-5).
+        tol = 1e-9 if actuator == "ideal" else 1e-4
         err = np.max(np.abs(one["F"] - many["F"])) / scale
-        assert err < 2e-3, f"{actuator}: max |F_one - F_six| / max |F| = {err:.2e}"
+        assert err < tol, f"{actuator}: max |F_one - F_six| / max |F| = {err:.2e}"
         for k in range(6):
             # The posters' command is exactly the delayed chord at the samples.
             if actuator == "ideal":

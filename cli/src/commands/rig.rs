@@ -84,8 +84,13 @@ pub fn prepare(o: &RigArgs) -> Result<Rig, String> {
     let read = rig_drive::read(&o.drive).map_err(|e| format!("--drive: {e}"))?;
     let (posters, channels) = drive_channels(&read, o.speed, &file)?;
     let drive = RigDrive::new(read.dt, channels).map_err(|e| format!("--drive: {file}: {e}"))?;
-    Rig::new(&vehicle.params, &nl, drive, posters, o.actuator, vehicle.f_max)
-        .map_err(|e| format!("--drive: {file}: {e}"))
+    Rig::new(&vehicle.params, &nl, drive, posters, o.actuator, vehicle.f_max).map_err(|e| {
+        if e.starts_with("f_top") {
+            format!("--actuator: {e}")
+        } else {
+            format!("--drive: {file}: {e}")
+        }
+    })
 }
 
 /// The drive's channels in poster order, and how they command the posters (the rules of the
