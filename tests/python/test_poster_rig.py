@@ -252,6 +252,11 @@ def test_tire_liftoff_makes_a_large_drive_nonlinear(tmp_path):
     assert min(np.min(results[4.0]["lin"][f"N_{k}"]) for k in range(1, 7)) < 0.0
     dev = np.sqrt(np.mean((nl4["F"] - 2 * nl2["F"]) ** 2)) / np.sqrt(np.mean(nl4["F"] ** 2))
     assert dev > 0.05, f"F(4 x) vs 2 F(2 x): relative RMS {dev:.4f}"
+    # The vehicle file's [nonlinear] table is the same switch.
+    veh = tmp_path / "liftoff.toml"
+    veh.write_text('base = "corrected"\n[nonlinear]\ntire_liftoff = true\n')
+    by_file = rig(tmp_path, tmp_path / "g4.0.csv", "--vehicle", veh, name="nl_file.csv")
+    assert np.array_equal(by_file["F"], nl4["F"])
     dev_lin = np.sqrt(np.mean((nl4["F"] - results[4.0]["lin"]["F"]) ** 2)) / np.sqrt(np.mean(nl4["F"] ** 2))
     assert dev_lin > 0.05, f"nonlinear vs linear: relative RMS {dev_lin:.4f}"
 
