@@ -249,6 +249,13 @@ impl PosterRoad {
         self.command[k].delay + j as f64 * self.drive.dt
     }
 
+    /// t has reached poster k's next knot: within 1e-9·dt of it counts (the integrator's time
+    /// is a sum of steps, a rounding below a sample time), so that a row at a sample time sees
+    /// the segment that starts there (its slope: the ideal poster's velocity).
+    fn reached(&self, k: usize, t: f64) -> bool {
+        t >= self.knot_time(k, self.knot[k] + 1) - 1e-9 * self.drive.dt
+    }
+
     /// The command's segment from knot j: (u_j, slope); after the last knot the last value held.
     fn segment(&self, k: usize, j: usize) -> (f64, f64) {
         let c = &self.drive.channels[self.command[k].channel];
@@ -261,7 +268,7 @@ impl PosterRoad {
 
     fn advance_poster(&mut self, k: usize, t: f64, act: &Actuator) {
         let n = self.drive.len();
-        while self.knot[k] + 1 < n && t >= self.knot_time(k, self.knot[k] + 1) {
+        while self.knot[k] + 1 < n && self.reached(k, t) {
             let (u0, m) = self.segment(k, self.knot[k]);
             self.state[k] = act.propagate(self.state[k], u0, m, self.drive.dt);
             self.knot[k] += 1;
@@ -298,7 +305,7 @@ impl RoadSignal for PosterRoad {
             PosterDynamics::Ideal => {
                 let n = self.drive.len();
                 for k in 0..NZETA {
-                    while self.knot[k] + 1 < n && t >= self.knot_time(k, self.knot[k] + 1) {
+                    while self.knot[k] + 1 < n && self.reached(k, t) {
                         self.knot[k] += 1;
                     }
                 }
