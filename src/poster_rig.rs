@@ -557,6 +557,7 @@ mod tests {
     /// e^{Aτ} against a Taylor series of the matrix exponential (many terms, small ‖Aτ‖),
     /// in the three regimes and at ζ = 1.
     #[test]
+    #[allow(clippy::needless_range_loop)] // 2×2 matrices by their indices
     fn transition_is_the_matrix_exponential() {
         for (f0, z, tau) in [
             (15.0, 0.7, 1e-3),
