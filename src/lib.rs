@@ -17,6 +17,7 @@ pub mod io;
 pub mod model;
 pub mod prepared;
 pub mod realize;
+pub mod rig;
 pub mod road;
 pub mod sim;
 pub mod spectral;

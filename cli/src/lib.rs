@@ -13,6 +13,7 @@ pub mod numbers;
 pub mod output;
 pub mod plot;
 pub mod progress;
+pub mod rig;
 pub mod roads;
 pub mod ssv;
 pub mod vehicle;
@@ -23,7 +24,10 @@ use commands::drive::DriveArgs;
 use commands::extremes::ExtremesArgs;
 use commands::fatigue::FatigueArgs;
 use commands::frequencies::FrequenciesArgs;
+use commands::frf::FrfArgs;
+use commands::iterate::IterateArgs;
 use commands::mission::MissionArgs;
+use commands::noise::NoiseArgs;
 use commands::params::ParamsArgs;
 use commands::plot::PlotArgs;
 use commands::rainflow::RainflowArgs;
@@ -73,6 +77,9 @@ pub enum Command {
     Fatigue(FatigueArgs),
     Mission(MissionArgs),
     Plot(PlotArgs),
+    Noise(NoiseArgs),
+    Frf(FrfArgs),
+    Iterate(IterateArgs),
 }
 
 /// Parses `args` (program name first), runs the command, prints its output; the exit status.
@@ -128,6 +135,9 @@ impl Command {
             Command::Fatigue(_) => "fatigue",
             Command::Mission(_) => "mission",
             Command::Plot(_) => "plot",
+            Command::Noise(_) => "noise",
+            Command::Frf(_) => "frf",
+            Command::Iterate(_) => "iterate",
         }
     }
 }

@@ -355,6 +355,59 @@ impl Panel {
     }
 }
 
+/// One panel of curves for the figures of other commands (`kingpin iterate --plot`): axis labels
+/// with units, ranges (None: fitted to the curves, whole decades on a logarithmic axis), scales,
+/// and (label, points) per curve in the colours of [`PALETTE`].
+#[derive(Debug, Clone)]
+pub struct CurvePanel {
+    pub x_label: String,
+    pub x_range: (f64, f64),
+    pub x_log: bool,
+    pub y_label: String,
+    pub y_range: Option<(f64, f64)>,
+    pub y_log: bool,
+    pub curves: Vec<(String, Vec<(f64, f64)>)>,
+    pub note: Option<String>,
+}
+
+/// A figure of [`CurvePanel`]s stacked vertically.
+pub fn curves_figure(name: &'static str, title: String, panels: Vec<CurvePanel>) -> Figure {
+    let panels = panels
+        .into_iter()
+        .map(|p| {
+            let series: Vec<Series> = p
+                .curves
+                .into_iter()
+                .enumerate()
+                .map(|(i, (label, points))| Series::line(label, color(i), points))
+                .collect();
+            let y = p.y_range.unwrap_or_else(|| {
+                if p.y_log {
+                    decades(all_ys(&series), 8.0)
+                } else {
+                    let (lo, hi) = all_ys(&series)
+                        .filter(|v| v.is_finite())
+                        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+                    if lo.is_finite() && hi > lo {
+                        let pad = 0.05 * (hi - lo);
+                        (lo - pad, hi + pad)
+                    } else if lo.is_finite() {
+                        (lo - 1.0, lo + 1.0)
+                    } else {
+                        (0.0, 1.0)
+                    }
+                }
+            });
+            let axis = |label: String, range, log| Axis { label, range, log };
+            Panel {
+                note: p.note,
+                ..Panel::curves(axis(p.x_label, p.x_range, p.x_log), axis(p.y_label, y, p.y_log), series)
+            }
+        })
+        .collect();
+    Figure { name, title, panels }
+}
+
 /// The y values of every point of `series`.
 fn all_ys(series: &[Series]) -> impl Iterator<Item = f64> + '_ {
     series.iter().flat_map(|s| s.points.iter().map(|q| q.1))

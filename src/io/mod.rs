@@ -8,6 +8,8 @@
 //!   profilometers and MATLAB write it);
 //! - [`column`]: one column of a CSV (or one channel of an RPC III file) counted by rainflow;
 //! - [`drive_file`], [`drive_rpc3`]: the rig drive file of a realization, as CSV and RPC III;
+//! - [`signals`]: a multi-channel time history (RPC III or CSV) read whole, for the rig commands;
+//! - [`frf`]: the `.frf` file of a rig's frequency response matrix (docs/rig.md);
 //! - [`atomic`]: every file is written as `NAME.partial`, synced and renamed when complete.
 
 pub mod atomic;
@@ -15,9 +17,11 @@ pub mod column;
 pub mod crg;
 pub mod drive_file;
 pub mod drive_rpc3;
+pub mod frf;
 pub mod profile_ascii;
 pub mod profile_csv;
 pub mod rpc3;
+pub mod signals;
 
 use std::fmt;
 

@@ -9,8 +9,11 @@ pub mod analyze;
 pub mod drive;
 pub mod extremes;
 pub mod fatigue;
+pub mod frf;
 pub mod frequencies;
+pub mod iterate;
 pub mod mission;
+pub mod noise;
 pub mod params;
 pub mod plot;
 pub mod rainflow;
@@ -37,5 +40,8 @@ pub fn run(cmd: &Command) -> Result<String, String> {
         Command::Fatigue(a) => fatigue::fatigue(a),
         Command::Mission(a) => mission::mission(a),
         Command::Plot(a) => plot::plot(a),
+        Command::Noise(a) => noise::noise(a),
+        Command::Frf(a) => frf::frf(a),
+        Command::Iterate(a) => iterate::iterate(a),
     }
 }
