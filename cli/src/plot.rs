@@ -387,7 +387,9 @@ pub fn curves_figure(name: &'static str, title: String, panels: Vec<CurvePanel>)
                 } else {
                     let (lo, hi) = all_ys(&series)
                         .filter(|v| v.is_finite())
-                        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+                        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                            (a.min(v), b.max(v))
+                        });
                     if lo.is_finite() && hi > lo {
                         let pad = 0.05 * (hi - lo);
                         (lo - pad, hi + pad)
@@ -401,7 +403,11 @@ pub fn curves_figure(name: &'static str, title: String, panels: Vec<CurvePanel>)
             let axis = |label: String, range, log| Axis { label, range, log };
             Panel {
                 note: p.note,
-                ..Panel::curves(axis(p.x_label, p.x_range, p.x_log), axis(p.y_label, y, p.y_log), series)
+                ..Panel::curves(
+                    axis(p.x_label, p.x_range, p.x_log),
+                    axis(p.y_label, y, p.y_log),
+                    series,
+                )
             }
         })
         .collect();

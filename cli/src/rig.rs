@@ -90,8 +90,12 @@ pub fn same_grid(flag_a: &str, a: &Signals, flag_b: &str, b: &Signals) -> Result
     Ok(())
 }
 
+/// Comma-separated channel names, parsed whole (an alias, so clap does not take them as
+/// repeated flags).
+pub type Names = Vec<String>;
+
 /// A comma-separated list of channel names.
-pub fn parse_names(s: &str) -> Result<Vec<String>, String> {
+pub fn parse_names(s: &str) -> Result<Names, String> {
     let names: Vec<String> = s.split(',').map(|n| n.trim().to_string()).collect();
     if names.iter().any(String::is_empty) {
         return Err(format!("{s:?}: an empty channel name"));

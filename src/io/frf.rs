@@ -18,13 +18,25 @@ pub fn write_frf(path: &Path, frf: &Frf) -> Result<(), String> {
     let file = path.display().to_string();
     for c in frf.drives.iter().chain(&frf.responses) {
         if c.name.trim().is_empty() || c.name.contains(['\n', '\r']) || c.name != c.name.trim() {
-            return Err(format!("{file}: channel name {:?} cannot be written (empty, a line break or outer spaces)", c.name));
+            return Err(format!(
+                "{file}: channel name {:?} cannot be written (empty, a line break or outer spaces)",
+                c.name
+            ));
         }
         if c.units.chars().any(char::is_whitespace) {
-            return Err(format!("{file}: channel {}: the unit {:?} holds a space", c.name, c.units));
+            return Err(format!(
+                "{file}: channel {}: the unit {:?} holds a space",
+                c.name, c.units
+            ));
         }
     }
-    let unit = |u: &str| if u.is_empty() { "-".to_string() } else { u.to_string() };
+    let unit = |u: &str| {
+        if u.is_empty() {
+            "-".to_string()
+        } else {
+            u.to_string()
+        }
+    };
     atomic_write(path, |w| -> std::io::Result<()> {
         writeln!(w, "{MAGIC}")?;
         writeln!(w, "DELTA_T {:?}", frf.dt)?;
@@ -70,7 +82,11 @@ pub fn read_frf(path: &Path) -> Result<Frf, String> {
     let at = |n: usize, m: String| format!("{file}:{n}: {m}");
     match lines.next() {
         Some((_, l)) if l.trim() == MAGIC => {}
-        _ => return Err(format!("{file}:1: not a .frf file (the first line must be {MAGIC:?})")),
+        _ => {
+            return Err(format!(
+                "{file}:1: not a .frf file (the first line must be {MAGIC:?})"
+            ))
+        }
     }
     let mut dt = None;
     let mut segment = None;
@@ -86,10 +102,14 @@ pub fn read_frf(path: &Path) -> Result<Frf, String> {
         let line = line.trim_end();
         let (key, rest) = line.split_once(' ').unwrap_or((line, ""));
         let num = |s: &str| -> Result<f64, String> {
-            s.trim().parse::<f64>().map_err(|_| at(n, format!("{key}: {s:?} is not a number")))
+            s.trim()
+                .parse::<f64>()
+                .map_err(|_| at(n, format!("{key}: {s:?} is not a number")))
         };
         let int = |s: &str| -> Result<usize, String> {
-            s.trim().parse::<usize>().map_err(|_| at(n, format!("{key}: {s:?} is not a count")))
+            s.trim()
+                .parse::<usize>()
+                .map_err(|_| at(n, format!("{key}: {s:?} is not a count")))
         };
         match key {
             "DELTA_T" => dt = Some(num(rest)?),
@@ -112,13 +132,21 @@ pub fn read_frf(path: &Path) -> Result<Frf, String> {
                     (Some(a), Some(b), Some(c)) if !c.trim().is_empty() => (a, b, c.trim()),
                     _ => return Err(at(n, format!("{key}: INDEX UNITS NAME expected"))),
                 };
-                let list = if key == "DRIVE" { &mut drives } else { &mut responses };
+                let list = if key == "DRIVE" {
+                    &mut drives
+                } else {
+                    &mut responses
+                };
                 if int(idx)? != list.len() + 1 {
                     return Err(at(n, format!("{key}: index {idx} out of order")));
                 }
                 list.push(FrfChannel {
                     name: name.to_string(),
-                    units: if units == "-" { String::new() } else { units.to_string() },
+                    units: if units == "-" {
+                        String::new()
+                    } else {
+                        units.to_string()
+                    },
                 });
             }
             "DATA" => {
@@ -137,7 +165,9 @@ pub fn read_frf(path: &Path) -> Result<Frf, String> {
     let band = band.ok_or_else(|| format!("{file}: no BAND line"))?;
     let (m, p) = (drives.len(), responses.len());
     if n_drives != Some(m) || n_responses != Some(p) {
-        return Err(format!("{file}: DRIVES/RESPONSES do not match the DRIVE/RESPONSE lines"));
+        return Err(format!(
+            "{file}: DRIVES/RESPONSES do not match the DRIVE/RESPONSE lines"
+        ));
     }
     let bins = n_freqs.ok_or_else(|| format!("{file}: no FREQUENCIES line"))?;
     let mut freqs = Vec::with_capacity(bins);
@@ -150,11 +180,17 @@ pub fn read_frf(path: &Path) -> Result<Frf, String> {
         }
         let v: Result<Vec<f64>, String> = line
             .split_whitespace()
-            .map(|s| s.parse::<f64>().map_err(|_| at(n, format!("{s:?} is not a number"))))
+            .map(|s| {
+                s.parse::<f64>()
+                    .map_err(|_| at(n, format!("{s:?} is not a number")))
+            })
             .collect();
         let v = v?;
         if v.len() != width {
-            return Err(at(n, format!("{} numbers, {width} expected (f, H, coherence)", v.len())));
+            return Err(at(
+                n,
+                format!("{} numbers, {width} expected (f, H, coherence)", v.len()),
+            ));
         }
         if let Some(c) = v.iter().position(|x| !x.is_finite()) {
             let what = if c == 0 {
@@ -167,11 +203,16 @@ pub fn read_frf(path: &Path) -> Result<Frf, String> {
             return Err(at(n, format!("{what} is not a number")));
         }
         freqs.push(v[0]);
-        h.push(DMatrix::from_fn(p, m, |i, j| C64::new(v[1 + 2 * (i * m + j)], v[2 + 2 * (i * m + j)])));
+        h.push(DMatrix::from_fn(p, m, |i, j| {
+            C64::new(v[1 + 2 * (i * m + j)], v[2 + 2 * (i * m + j)])
+        }));
         coherence.push(v[1 + 2 * p * m..].to_vec());
     }
     if freqs.len() != bins {
-        return Err(format!("{file}: {} frequency lines, FREQUENCIES says {bins}", freqs.len()));
+        return Err(format!(
+            "{file}: {} frequency lines, FREQUENCIES says {bins}",
+            freqs.len()
+        ));
     }
     let frf = Frf {
         dt,

@@ -95,7 +95,10 @@ pub fn read_signals(path: &Path) -> Result<Signals, SignalsError> {
         return Err(SignalsError::new(&file, "no channel or no point"));
     }
     if !(s.dt.is_finite() && s.dt > 0.0) {
-        return Err(SignalsError::new(&file, format!("DELTA_T {} is not a sample interval > 0", s.dt)));
+        return Err(SignalsError::new(
+            &file,
+            format!("DELTA_T {} is not a sample interval > 0", s.dt),
+        ));
     }
     for (name, v) in s.names.iter().zip(&s.values) {
         if let Some(j) = v.iter().position(|x| !x.is_finite()) {
@@ -109,12 +112,19 @@ pub fn read_signals(path: &Path) -> Result<Signals, SignalsError> {
 }
 
 fn read_csv(path: &Path, file: &str) -> Result<Signals, SignalsError> {
-    let text = std::fs::read_to_string(path).map_err(|e| SignalsError::new(file, format!("cannot read: {e}")))?;
+    let text =
+        std::fs::read_to_string(path).map_err(|e| SignalsError::new(file, format!("cannot read: {e}")))?;
     let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
     let Some((_, header)) = lines.next() else {
-        return Err(SignalsError::new(file, "the file is empty (a header line t,NAME,... is expected)"));
+        return Err(SignalsError::new(
+            file,
+            "the file is empty (a header line t,NAME,... is expected)",
+        ));
     };
-    let cols: Vec<String> = header.split(',').map(|h| h.trim().trim_matches('"').to_string()).collect();
+    let cols: Vec<String> = header
+        .split(',')
+        .map(|h| h.trim().trim_matches('"').to_string())
+        .collect();
     if cols.len() < 2 || cols[0] != "t" {
         return Err(SignalsError::at(
             file,
@@ -169,7 +179,10 @@ fn read_csv(path: &Path, file: &str) -> Result<Signals, SignalsError> {
         if (tj - want).abs() > 1e-6 * dt + 1e-12 * tj.abs() {
             return Err(SignalsError::new(
                 file,
-                format!("t = {tj} of data row {} is not on the uniform grid of dt = {dt} s", j + 1),
+                format!(
+                    "t = {tj} of data row {} is not on the uniform grid of dt = {dt} s",
+                    j + 1
+                ),
             ));
         }
     }

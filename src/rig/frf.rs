@@ -12,7 +12,8 @@
 //!
 //! A bin where S_xx is singular (a drive without energy there, or two drives that are one)
 //! gets H = 0 and γ² = 0. The identified band is the range of bins where the drives' power
-//! trace S_xx reaches [`BAND_FRACTION`] of its largest value.
+//! trace S_xx reaches [`BAND_FRACTION`] of its largest value, DC excluded (each segment's mean
+//! is removed, so H at 0 Hz is not identified).
 
 use super::{fail, RigError};
 use crate::C64;
@@ -172,7 +173,9 @@ pub fn h1(
         ));
     }
     if segment < 4 || segment % 2 != 0 {
-        return fail(format!("--segment: {segment} is not an even number of points >= 4"));
+        return fail(format!(
+            "--segment: {segment} is not an even number of points >= 4"
+        ));
     }
     let n = drives[0].len();
     if let Some(x) = drives.iter().chain(responses).find(|x| x.len() != n) {
@@ -225,7 +228,8 @@ pub fn h1(
     }
     let top = trace.iter().cloned().fold(0.0, f64::max);
     let df = 1.0 / (segment as f64 * dt);
-    let inside: Vec<usize> = (0..bins).filter(|&k| trace[k] >= BAND_FRACTION * top).collect();
+    // DC is never identified: each segment's mean is removed.
+    let inside: Vec<usize> = (1..bins).filter(|&k| trace[k] >= BAND_FRACTION * top).collect();
     let band = match (inside.first(), inside.last()) {
         (Some(&a), Some(&b)) => (a as f64 * df, b as f64 * df),
         _ => return fail("the drives hold no energy"),

@@ -155,10 +155,16 @@ impl InverseFilter {
     }
 
     /// The drives (m channels) of the responses `e` (p channels of equal length): each drive is
-    /// Σ_i h⁺_ji ∗ e_i, delay-compensated, as long as the inputs.
+    /// Σ_i h⁺_ji ∗ (e_i − mean e_i), delay-compensated, as long as the inputs. The mean is not
+    /// in the band (H⁺(0) = 0) and is removed first, so that it does not enter as a step at the
+    /// ends of the signal.
     pub fn apply(&self, e: &[&[f64]]) -> Vec<Vec<f64>> {
         assert_eq!(e.len(), self.p, "one input per response of the filter");
         let n = e[0].len();
+        let means: Vec<f64> = e
+            .iter()
+            .map(|x| x.iter().sum::<f64>() / n.max(1) as f64)
+            .collect();
         let block = self.nfft - self.taps;
         let half = self.taps / 2;
         let mut y = vec![vec![0.0; n + self.nfft]; self.m];
@@ -167,10 +173,10 @@ impl InverseFilter {
         let mut start = 0;
         while start < n {
             let len = block.min(n - start);
-            for (buf, x) in inputs.iter_mut().zip(e) {
+            for ((buf, x), mean) in inputs.iter_mut().zip(e).zip(&means) {
                 buf.iter_mut().for_each(|v| *v = C64::new(0.0, 0.0));
                 for (b, v) in buf.iter_mut().zip(&x[start..start + len]) {
-                    *b = C64::new(*v, 0.0);
+                    *b = C64::new(*v - mean, 0.0);
                 }
                 self.forward.process(buf);
             }
@@ -214,13 +220,19 @@ mod tests {
         let bins: Vec<DMatrix<C64>> = (0..=seg / 2)
             .map(|k| {
                 let w = 2.0 * PI * k as f64 / seg as f64;
-                DMatrix::from_element(1, 1, C64::new(1.0, 0.0) / (C64::new(1.0, 0.0) - C64::from_polar(0.5, -w)))
+                DMatrix::from_element(
+                    1,
+                    1,
+                    C64::new(1.0, 0.0) / (C64::new(1.0, 0.0) - C64::from_polar(0.5, -w)),
+                )
             })
             .collect();
         let f = InverseFilter::new(&bins, seg);
         let k = 5;
         let n = 1000;
-        let x: Vec<f64> = (0..n).map(|j| (2.0 * PI * k as f64 * j as f64 / seg as f64).cos()).collect();
+        let x: Vec<f64> = (0..n)
+            .map(|j| (2.0 * PI * k as f64 * j as f64 / seg as f64).cos())
+            .collect();
         let d = &f.apply(&[&x])[0];
         let z = bins[k][(0, 0)];
         for j in 200..800 {

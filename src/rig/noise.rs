@@ -83,7 +83,10 @@ impl NoiseOptions {
         }
         let n = self.points();
         if n < 4 {
-            return fail(format!("--duration: {} s is fewer than 4 samples of dt", self.duration));
+            return fail(format!(
+                "--duration: {} s is fewer than 4 samples of dt",
+                self.duration
+            ));
         }
         if lines(self, n).is_empty() {
             return fail(format!(
@@ -193,11 +196,23 @@ mod tests {
 
     #[test]
     fn bad_options_name_the_flag() {
-        let e = band_noise(&NoiseOptions { f_hi: 500.0, ..opts() }).unwrap_err();
+        let e = band_noise(&NoiseOptions {
+            f_hi: 500.0,
+            ..opts()
+        })
+        .unwrap_err();
         assert!(e.0.starts_with("--band: F2 = 500 Hz is above"), "{e}");
-        let e = band_noise(&NoiseOptions { rms: f64::NAN, ..opts() }).unwrap_err();
+        let e = band_noise(&NoiseOptions {
+            rms: f64::NAN,
+            ..opts()
+        })
+        .unwrap_err();
         assert!(e.0.starts_with("--rms:"), "{e}");
-        let e = band_noise(&NoiseOptions { taper: 10.0, ..opts() }).unwrap_err();
+        let e = band_noise(&NoiseOptions {
+            taper: 10.0,
+            ..opts()
+        })
+        .unwrap_err();
         assert!(e.0.starts_with("--taper:"), "{e}");
     }
 }

@@ -1,6 +1,6 @@
 //! `kingpin frf`: the H1 estimate of a rig's frequency response matrix from a drive and the
 //! response it gave, with the multiple coherence of every response.
-use crate::rig::{parse_names, read, same_grid, select};
+use crate::rig::{parse_names, read, same_grid, select, Names};
 use clap::Args;
 use kingpin::io::atomic::stage;
 use kingpin::io::frf::write_frf;
@@ -27,10 +27,10 @@ pub struct FrfArgs {
     pub response: PathBuf,
     /// The drive channels, comma-separated [default: every channel of --drive]
     #[arg(long = "drive-channels", value_name = "NAMES", value_parser = parse_names)]
-    pub drive_channels: Option<Vec<String>>,
+    pub drive_channels: Option<Names>,
     /// The response channels, comma-separated [default: every channel of --response]
     #[arg(long = "response-channels", value_name = "NAMES", value_parser = parse_names)]
-    pub response_channels: Option<Vec<String>>,
+    pub response_channels: Option<Names>,
     /// Welch segment length in points (even; the resolution is 1/(N dt) Hz)
     #[arg(long = "segment-points", value_name = "N", default_value_t = DEFAULT_SEGMENT as i64, allow_negative_numbers = true)]
     pub segment_points: i64,
@@ -101,15 +101,27 @@ pub fn frf(o: &FrfArgs) -> Result<String, String> {
     };
     let x: Vec<&[f64]> = di.iter().map(|&i| drive.values[i].as_slice()).collect();
     let y: Vec<&[f64]> = ri.iter().map(|&i| response.values[i].as_slice()).collect();
-    let frf = h1(&x, chans(&drive, &di), &y, chans(&response, &ri), drive.dt, segment)
-        .map_err(|e| format!("--drive: {}: {e}", drive.file))?;
+    let frf = h1(
+        &x,
+        chans(&drive, &di),
+        &y,
+        chans(&response, &ri),
+        drive.dt,
+        segment,
+    )
+    .map_err(|e| format!("--drive: {}: {e}", drive.file))?;
     // Both files complete before either is renamed.
     let csv = o
         .csv_out
         .as_ref()
         .map(|p| {
-            stage(p, |w| std::io::Write::write_all(w, frf_csv(&frf).as_bytes()))
-                .map_err(|e| format!("--csv-out: {}: cannot write: {}", p.display(), e.into_error(|e| e)))
+            stage(p, |w| std::io::Write::write_all(w, frf_csv(&frf).as_bytes())).map_err(|e| {
+                format!(
+                    "--csv-out: {}: cannot write: {}",
+                    p.display(),
+                    e.into_error(|e| e)
+                )
+            })
         })
         .transpose()?;
     write_frf(&o.output, &frf)?;
@@ -135,7 +147,11 @@ pub fn frf(o: &FrfArgs) -> Result<String, String> {
         frf.band.0,
         frf.band.1
     );
-    let _ = writeln!(out, "{:<16} {:>14} {:>14}", "response", "mean_coh_band", "min_coh_band");
+    let _ = writeln!(
+        out,
+        "{:<16} {:>14} {:>14}",
+        "response", "mean_coh_band", "min_coh_band"
+    );
     for (i, r) in frf.responses.iter().enumerate() {
         let band: Vec<f64> = (0..frf.freqs.len())
             .filter(|&k| frf.in_band(k))

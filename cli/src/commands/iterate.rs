@@ -2,7 +2,7 @@
 //! from the inverse FRF and the target, or the next one from the last drive and its response.
 use crate::output::{self, TimeHistoryArgs};
 use crate::plot::{self, CurvePanel};
-use crate::rig::{parse_names, read, same_dt, same_grid, Columns};
+use crate::rig::{parse_names, read, same_dt, same_grid, Columns, Names};
 use clap::Args;
 use kingpin::io::atomic::{stage, Staged};
 use kingpin::io::frf::read_frf;
@@ -44,7 +44,7 @@ pub struct IterateArgs {
     pub response: Option<PathBuf>,
     /// The response channels iterated on, comma-separated [default: every response of the FRF]
     #[arg(long = "response-channels", value_name = "NAMES", value_parser = parse_names)]
-    pub response_channels: Option<Vec<String>>,
+    pub response_channels: Option<Names>,
     /// Gain G of the correction (0 < G <= 1)
     #[arg(long, value_name = "G", default_value_t = DEFAULT_GAIN, allow_negative_numbers = true)]
     pub gain: f64,
@@ -129,7 +129,11 @@ pub fn iterate(o: &IterateArgs) -> Result<String, String> {
             return Err(format!(
                 "--limit: {} is no drive channel of {frf_file} (it has {})",
                 l.channel,
-                frf.drives.iter().map(|d| d.name.as_str()).collect::<Vec<_>>().join(", ")
+                frf.drives
+                    .iter()
+                    .map(|d| d.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
             ));
         }
     }
@@ -177,8 +181,10 @@ pub fn iterate(o: &IterateArgs) -> Result<String, String> {
             let d: Vec<Vec<f64>> = di.iter().map(|&i| drive.values[i].clone()).collect();
             let mut m = Vec::with_capacity(names.len());
             for (k, name) in names.iter().enumerate() {
-                let err = rms_error_ratio(t[k], r[k]).map_err(|e| format!("--target: {}: channel {name}: {e}", target.file))?;
-                let dmg = damage_ratio(t[k], r[k], o.k).map_err(|e| format!("--target: {}: channel {name}: {e}", target.file))?;
+                let err = rms_error_ratio(t[k], r[k])
+                    .map_err(|e| format!("--target: {}: channel {name}: {e}", target.file))?;
+                let dmg = damage_ratio(t[k], r[k], o.k)
+                    .map_err(|e| format!("--target: {}: channel {name}: {e}", target.file))?;
                 m.push((err, dmg));
             }
             let rv: Vec<Vec<f64>> = r.iter().map(|x| x.to_vec()).collect();
@@ -188,7 +194,9 @@ pub fn iterate(o: &IterateArgs) -> Result<String, String> {
     };
     for (name, x) in drive_names.iter().zip(&next) {
         if x.iter().any(|v| !v.is_finite()) {
-            return Err(format!("--frf: {frf_file}: the drive channel {name} came out not a number"));
+            return Err(format!(
+                "--frf: {frf_file}: the drive channel {name} came out not a number"
+            ));
         }
     }
     let peaks: Vec<f64> = next.iter().map(|x| peak(x)).collect();
@@ -221,8 +229,13 @@ pub fn iterate(o: &IterateArgs) -> Result<String, String> {
     if let Some(p) = &o.history {
         let text = append_row(history_text, &names, &drive_names, &step, &o.output);
         staged.push(
-            stage(p, |w| std::io::Write::write_all(w, text.as_bytes()))
-                .map_err(|e| format!("--history: {}: cannot write: {}", p.display(), e.into_error(|e| e)))?,
+            stage(p, |w| std::io::Write::write_all(w, text.as_bytes())).map_err(|e| {
+                format!(
+                    "--history: {}: cannot write: {}",
+                    p.display(),
+                    e.into_error(|e| e)
+                )
+            })?,
         );
     }
     let mut plot_files = Vec::new();
@@ -248,7 +261,11 @@ pub fn iterate(o: &IterateArgs) -> Result<String, String> {
                     if created {
                         let _ = std::fs::remove_dir(dir);
                     }
-                    return Err(format!("--plot: cannot write {}: {}", path.display(), e.into_error(|e| e)));
+                    return Err(format!(
+                        "--plot: cannot write {}: {}",
+                        path.display(),
+                        e.into_error(|e| e)
+                    ));
                 }
             }
         }
@@ -278,7 +295,9 @@ fn channels_of(flag: &str, s: &Signals, names: &[String]) -> Result<Vec<usize>, 
 
 /// A number in 6 significant digits.
 fn sig(x: f64) -> String {
-    format!("{x:.6e}").parse::<f64>().map_or_else(|_| x.to_string(), |v| v.to_string())
+    format!("{x:.6e}")
+        .parse::<f64>()
+        .map_or_else(|_| x.to_string(), |v| v.to_string())
 }
 
 fn report(o: &IterateArgs, s: &Step, names: &[String], drives: &[String], wrote: &str) -> String {
@@ -289,12 +308,22 @@ fn report(o: &IterateArgs, s: &Step, names: &[String], drives: &[String], wrote:
                 out,
                 "iteration {}: response {} to drive {}, target {}, gain {}",
                 s.iteration,
-                o.response.as_deref().map_or(String::new(), |p| p.display().to_string()),
-                o.drive.as_deref().map_or(String::new(), |p| p.display().to_string()),
+                o.response
+                    .as_deref()
+                    .map_or(String::new(), |p| p.display().to_string()),
+                o.drive
+                    .as_deref()
+                    .map_or(String::new(), |p| p.display().to_string()),
                 o.target.display(),
                 o.gain
             );
-            let _ = writeln!(out, "{:<16} {:>18} {:>18}", "channel", "rms_error/target", format!("damage_ratio(k={})", o.k));
+            let _ = writeln!(
+                out,
+                "{:<16} {:>18} {:>18}",
+                "channel",
+                "rms_error/target",
+                format!("damage_ratio(k={})", o.k)
+            );
             for (name, (e, d)) in names.iter().zip(m) {
                 let _ = writeln!(out, "{:<16} {:>18.6} {:>18.6}", name, e, d);
             }
@@ -367,13 +396,22 @@ fn history_rows(
     for (i, line) in lines {
         let f: Vec<&str> = line.split(',').collect();
         if f.len() != 3 + 2 * names.len() + drives.len() {
-            return Err(format!("--history: {file}:{}: not the header's number of fields", i + 1));
+            return Err(format!(
+                "--history: {file}:{}: not the header's number of fields",
+                i + 1
+            ));
         }
-        let it: usize = f[0]
-            .trim()
-            .parse()
-            .map_err(|_| format!("--history: {file}:{}: {:?} is not an iteration number", i + 1, f[0]))?;
-        let errs: Option<Vec<f64>> = f[3..3 + names.len()].iter().map(|v| v.trim().parse().ok()).collect();
+        let it: usize = f[0].trim().parse().map_err(|_| {
+            format!(
+                "--history: {file}:{}: {:?} is not an iteration number",
+                i + 1,
+                f[0]
+            )
+        })?;
+        let errs: Option<Vec<f64>> = f[3..3 + names.len()]
+            .iter()
+            .map(|v| v.trim().parse().ok())
+            .collect();
         if let Some(e) = errs {
             past.push((it, e));
         }
@@ -387,7 +425,12 @@ fn append_row(text: Option<String>, names: &[String], drives: &[String], s: &Ste
     if !t.ends_with('\n') {
         t.push('\n');
     }
-    let _ = write!(t, "{},{}", s.iteration, out.display().to_string().replace(',', "_"));
+    let _ = write!(
+        t,
+        "{},{}",
+        s.iteration,
+        out.display().to_string().replace(',', "_")
+    );
     match &s.measures {
         Some(m) => {
             let max = m.iter().map(|x| x.0).fold(0.0, f64::max);
@@ -456,7 +499,11 @@ fn figures(
             .enumerate()
             .take(MAX_PANELS)
             .map(|(c, name)| {
-                let pts = |x: &[f64]| (a..a + w).map(|j| (j as f64 * target.dt, x[j])).collect::<Vec<_>>();
+                let pts = |x: &[f64]| {
+                    (a..a + w)
+                        .map(|j| (j as f64 * target.dt, x[j]))
+                        .collect::<Vec<_>>()
+                };
                 CurvePanel {
                     x_label: "t [s]".into(),
                     x_range: (a as f64 * target.dt, (a + w) as f64 * target.dt),
@@ -497,7 +544,9 @@ fn figures(
                 .map(|(j, d)| {
                     (
                         format!("{}/{}", frf.responses[i].name, d.name),
-                        ks.iter().map(|&k| (frf.freqs[k], frf.h[k][(i, j)].norm())).collect(),
+                        ks.iter()
+                            .map(|&k| (frf.freqs[k], frf.h[k][(i, j)].norm()))
+                            .collect(),
                     )
                 })
                 .collect(),

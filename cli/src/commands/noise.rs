@@ -1,7 +1,7 @@
 //! `kingpin noise`: the band-limited random drive with which a rig's FRF is identified.
 use crate::args::{parse_seed, DEFAULT_SEED};
 use crate::output::{self, TimeHistoryArgs};
-use crate::rig::{parse_band, parse_names, Band, Columns};
+use crate::rig::{parse_band, parse_names, Band, Columns, Names};
 use clap::Args;
 use kingpin::io::rpc3::ChannelInfo;
 use kingpin::rig::noise::{band_noise, NoiseOptions};
@@ -31,14 +31,19 @@ pub struct NoiseArgs {
     #[arg(long, value_name = "N", default_value_t = 1, allow_negative_numbers = true)]
     pub channels: i64,
     /// Sample interval in s
-    #[arg(long, value_name = "S", default_value_t = 0.001, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 0.001,
+        allow_negative_numbers = true
+    )]
     pub dt: f64,
     /// Length of each taper (start and end) in s [default: 1 s, at most a tenth of --duration]
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub taper: Option<f64>,
     /// The channel names, comma-separated, one per channel [default: zeta_1..zeta_N]
     #[arg(long, value_name = "NAMES", value_parser = parse_names)]
-    pub names: Option<Vec<String>>,
+    pub names: Option<Names>,
     /// The channels' unit
     #[arg(long, value_name = "UNIT", default_value = "m")]
     pub units: String,
@@ -51,15 +56,15 @@ pub struct NoiseArgs {
 
 pub fn noise(o: &NoiseArgs) -> Result<String, String> {
     if o.channels < 1 {
-        return Err(format!("--channels: {} is not a number of channels >= 1", o.channels));
+        return Err(format!(
+            "--channels: {} is not a number of channels >= 1",
+            o.channels
+        ));
     }
     let channels = o.channels as usize;
     let names: Vec<String> = match &o.names {
         Some(n) if n.len() != channels => {
-            return Err(format!(
-                "--names: {} names for --channels {channels}",
-                n.len()
-            ))
+            return Err(format!("--names: {} names for --channels {channels}", n.len()))
         }
         Some(n) => n.clone(),
         None => (1..=channels).map(|k| format!("zeta_{k}")).collect(),
