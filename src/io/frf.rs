@@ -228,3 +228,40 @@ pub fn read_frf(path: &Path) -> Result<Frf, String> {
     frf.validate().map_err(|e| format!("{file}: {e}"))?;
     Ok(frf)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_file_read_back_is_the_frf_written_bit_for_bit_and_bad_lines_are_named() {
+        let chan = |n: &str, u: &str| FrfChannel {
+            name: n.into(),
+            units: u.into(),
+        };
+        let frf = Frf {
+            dt: 0.001,
+            segment: 4,
+            averages: 7,
+            band: (250.0, 500.0),
+            drives: vec![chan("zeta_1", "m")],
+            responses: vec![chan("Load cell front", "kN"), chan("F", "")],
+            freqs: vec![0.0, 250.0, 500.0],
+            h: (0..3)
+                .map(|k| DMatrix::from_fn(2, 1, |i, _| C64::new(0.1 * k as f64 + i as f64, -1.0 / 3.0)))
+                .collect(),
+            coherence: vec![vec![0.0, 0.0], vec![0.999, 1.0 / 7.0], vec![0.5, 1.0]],
+        };
+        let dir = std::env::temp_dir().join(format!("kingpin_frf_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("rig.frf");
+        write_frf(&path, &frf).unwrap();
+        assert_eq!(read_frf(&path).unwrap(), frf);
+        let text = std::fs::read_to_string(&path).unwrap();
+        let bad = text.replace("RESPONSE 2 - F", "RESPONSE 3 - F");
+        std::fs::write(&path, bad).unwrap();
+        let e = read_frf(&path).unwrap_err();
+        assert!(e.contains("rig.frf:13: RESPONSE: index 3 out of order"), "{e}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

@@ -171,7 +171,7 @@ fn read_csv(path: &Path, file: &str) -> Result<Signals, SignalsError> {
     }
     let n = t.len();
     let dt = (t[n - 1] - t[0]) / (n - 1) as f64;
-    if !(dt > 0.0) {
+    if dt.is_nan() || dt <= 0.0 {
         return Err(SignalsError::new(file, "t does not increase"));
     }
     for (j, tj) in t.iter().enumerate() {

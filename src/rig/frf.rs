@@ -259,7 +259,7 @@ fn solve_bin(sxx: &DMatrix<C64>, syx: &DMatrix<C64>, syy: &[f64]) -> (DMatrix<C6
     let (lo, hi) = piv
         .iter()
         .fold((f64::INFINITY, 0.0f64), |(lo, hi), v| (lo.min(*v), hi.max(*v)));
-    if !(lo > SINGULAR_PIVOT * hi) {
+    if lo.is_nan() || lo <= SINGULAR_PIVOT * hi {
         return zero();
     }
     // S_xx Z = S_yxᴴ, H = Zᴴ (S_xx is Hermitian).

@@ -35,7 +35,7 @@ pub const DEFAULT_BETA: f64 = 1.0;
 pub fn tikhonov(h: &DMatrix<C64>, gamma2: f64, beta: f64) -> DMatrix<C64> {
     let (p, m) = h.shape();
     let s = h.iter().map(|z| z.norm_sqr()).sum::<f64>() / m as f64;
-    if !(gamma2 > MIN_COHERENCE) || !(s > 0.0) {
+    if gamma2.is_nan() || gamma2 <= MIN_COHERENCE || s.is_nan() || s <= 0.0 {
         return DMatrix::zeros(m, p);
     }
     let lambda = s * (beta * (1.0 - gamma2.min(1.0)) / gamma2 + FLOOR);
@@ -68,7 +68,7 @@ pub fn inverse_bins(frf: &Frf, rows: &[usize], beta: f64) -> Result<Vec<DMatrix<
             .filter(|&k| frf.in_band(k))
             .map(|k| frf.coherence[k][i])
             .fold(0.0, f64::max);
-        if !(best > MIN_COHERENCE) {
+        if best.is_nan() || best <= MIN_COHERENCE {
             return fail(format!(
                 "response channel {}: its coherence is 0 over the band {} .. {} Hz: the FRF is singular there",
                 frf.responses[i].name, frf.band.0, frf.band.1
@@ -214,31 +214,75 @@ mod tests {
         assert_eq!(tikhonov(&h, 0.0, 1.0)[(0, 0)], C64::new(0.0, 0.0));
     }
 
-    #[test]
-    fn a_bin_sinusoid_is_scaled_by_the_filter_and_overlap_add_equals_direct_convolution() {
-        let seg = 64;
-        let bins: Vec<DMatrix<C64>> = (0..=seg / 2)
+    fn first_order_inverse(seg: usize) -> Vec<DMatrix<C64>> {
+        (0..=seg / 2)
             .map(|k| {
                 let w = 2.0 * PI * k as f64 / seg as f64;
-                DMatrix::from_element(
-                    1,
-                    1,
-                    C64::new(1.0, 0.0) / (C64::new(1.0, 0.0) - C64::from_polar(0.5, -w)),
-                )
+                let h = C64::new(1.0, 0.0) - C64::from_polar(0.5, -w);
+                DMatrix::from_element(1, 1, C64::new(1.0, 0.0) / h)
             })
-            .collect();
+            .collect()
+    }
+
+    #[test]
+    fn a_bin_sinusoid_is_scaled_by_the_filter() {
+        let seg = 64;
+        let bins = first_order_inverse(seg);
         let f = InverseFilter::new(&bins, seg);
         let k = 5;
-        let n = 1000;
-        let x: Vec<f64> = (0..n)
+        let x: Vec<f64> = (0..1000)
             .map(|j| (2.0 * PI * k as f64 * j as f64 / seg as f64).cos())
             .collect();
         let d = &f.apply(&[&x])[0];
         let z = bins[k][(0, 0)];
-        for j in 200..800 {
+        for (j, v) in d.iter().enumerate().take(800).skip(200) {
             let w = 2.0 * PI * k as f64 * j as f64 / seg as f64;
             let want = z.norm() * (w + z.arg()).cos();
-            assert!((d[j] - want).abs() < 1e-12, "{j}: {} {want}", d[j]);
+            assert!((v - want).abs() < 1e-12, "{j}: {v} {want}");
+        }
+    }
+
+    #[test]
+    fn overlap_add_equals_the_direct_convolution_with_the_centred_impulse_response() {
+        let seg = 32;
+        let bins = first_order_inverse(seg);
+        let f = InverseFilter::new(&bins, seg);
+        // The impulse response by a naive inverse DFT of the Hermitian spectrum, centred.
+        let g: Vec<f64> = (0..seg)
+            .map(|q| {
+                let m = q as f64 - (seg / 2) as f64;
+                (0..seg)
+                    .map(|k| {
+                        let z = if k <= seg / 2 {
+                            bins[k][(0, 0)]
+                        } else {
+                            bins[seg - k][(0, 0)].conj()
+                        };
+                        let z = if k == 0 || 2 * k == seg {
+                            C64::new(z.re, 0.0)
+                        } else {
+                            z
+                        };
+                        (z * C64::from_polar(1.0, 2.0 * PI * k as f64 * m / seg as f64)).re
+                    })
+                    .sum::<f64>()
+                    / seg as f64
+            })
+            .collect();
+        // A zero-mean input over several blocks.
+        let n = 500;
+        let mut x: Vec<f64> = (0..n).map(|j| ((j * 7919) % 101) as f64 / 50.0 - 1.0).collect();
+        let mean = x.iter().sum::<f64>() / n as f64;
+        x.iter_mut().for_each(|v| *v -= mean);
+        let d = &f.apply(&[&x])[0];
+        for (j, v) in d.iter().enumerate() {
+            let want: f64 = (0..seg)
+                .filter_map(|q| {
+                    let i = (j + seg / 2).checked_sub(q)?;
+                    x.get(i).map(|xi| g[q] * xi)
+                })
+                .sum();
+            assert!((v - want).abs() < 1e-12, "{j}: {v} {want}");
         }
     }
 }

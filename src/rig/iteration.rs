@@ -16,7 +16,7 @@ pub fn rms_error_ratio(target: &[f64], response: &[f64]) -> Result<f64, RigError
     let n = target.len() as f64;
     let mean = target.iter().sum::<f64>() / n;
     let t = (target.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt();
-    if !(t > 0.0) {
+    if t.is_nan() || t <= 0.0 {
         return fail("the target is constant: no error ratio");
     }
     let e = (target
@@ -42,7 +42,7 @@ pub fn damage_ratio(target: &[f64], response: &[f64], k: f64) -> Result<f64, Rig
             .map_err(|e| RigError(format!("rainflow: {e}")))
     };
     let t = sum(target)?;
-    if !(t > 0.0) {
+    if t.is_nan() || t <= 0.0 {
         return fail("the target has no rainflow cycle: no damage ratio");
     }
     Ok(sum(response)? / t)

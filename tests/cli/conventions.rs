@@ -85,11 +85,30 @@ const UNIT_OF: &[(&str, &str)] = &[
     ("C", "N^k"),
     ("S_d0,w", "m^3/rad"),
     ("WxH", "pixels"),
+    ("F1,F2", "Hz"),
 ];
 
 /// Value names of what has no unit: counts, exponents, names and files.
 const NO_UNIT: &[&str] = &[
-    "N", "K", "B", "NAME", "FILE", "CLASS", "CLASSES", "KIND", "FORMAT", "DIR", "OUT.ssv",
+    "N",
+    "K",
+    "B",
+    "NAME",
+    "FILE",
+    "CLASS",
+    "CLASSES",
+    "KIND",
+    "FORMAT",
+    "DIR",
+    "OUT.ssv",
+    // the rig commands: an RMS in the channels' unit, channel names, a unit, the gain, the
+    // regularization factor, a drive limit in its channel's unit
+    "X",
+    "NAMES",
+    "UNIT",
+    "G",
+    "BETA",
+    "CHANNEL=VALUE",
 ];
 
 /// Numeric value names without a unit (a count, the S-N slope).
@@ -262,6 +281,13 @@ struct Files {
     bad_profile: PathBuf,
     bad_load: PathBuf,
     bad_mission: PathBuf,
+    /// The rig commands' inputs: a drive, its response (the same signal, named F), the FRF.
+    rig_drive: PathBuf,
+    rig_response: PathBuf,
+    rig_frf: PathBuf,
+    /// A time history whose line 3 is bad, and a .frf whose line 4 is.
+    bad_signals: PathBuf,
+    bad_frf: PathBuf,
     missing: PathBuf,
     out_dir: PathBuf,
 }
@@ -283,7 +309,44 @@ fn files(tag: &str) -> Files {
         "mission.toml",
         "life_km = 1000\n[[segment]]\nroad = \"C\"\nspeed = 20\nshare = 1\n",
     );
+    let rig_drive = tmp(&format!("{tag}_rig_drive.csv"));
+    let rig_response = tmp(&format!("{tag}_rig_response.csv"));
+    let rig_frf = tmp(&format!("{tag}_rig.frf"));
+    for (file, names) in [(&rig_drive, "zeta_1"), (&rig_response, "F")] {
+        let (code, _, err) = kingpin(&[
+            "noise",
+            "--band",
+            "1,40",
+            "--rms",
+            "0.01",
+            "--duration",
+            "4",
+            "--names",
+            names,
+            "-o",
+            file.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 0, "{err}");
+    }
+    let (code, _, err) = kingpin(&[
+        "frf",
+        "--drive",
+        rig_drive.to_str().unwrap(),
+        "--response",
+        rig_response.to_str().unwrap(),
+        "-o",
+        rig_frf.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
     Files {
+        rig_drive,
+        rig_response,
+        rig_frf,
+        bad_signals: write("bad_signals.csv", "t,zeta_1\n0,1\n0.001,abc\n0.002,3\n"),
+        bad_frf: write(
+            "bad.frf",
+            "KINGPIN_FRF 1\nDELTA_T 0.001\nSEGMENT 4\nAVERAGES many\n",
+        ),
         profile,
         load,
         mission,
@@ -325,10 +388,30 @@ impl Files {
             "rainflow" => vec![p(&self.load)],
             "mission" => vec![p(&self.mission)],
             "plot" => vec!["--out".into(), out("figures")],
+            "noise" => v(&["--band", "1,40", "--rms", "0.01", "--duration", "2"]),
+            "frf" => vec![
+                "--drive".into(),
+                p(&self.rig_drive),
+                "--response".into(),
+                p(&self.rig_response),
+            ],
+            "iterate" => vec![
+                "--frf".into(),
+                p(&self.rig_frf),
+                "--target".into(),
+                p(&self.rig_response),
+                "--drive".into(),
+                p(&self.rig_drive),
+                "--response".into(),
+                p(&self.rig_response),
+            ],
             other => panic!("{other}: a new command; give it arguments with which it runs here"),
         };
-        if matches!(cmd, "realize" | "simulate" | "drive") {
+        if matches!(cmd, "realize" | "simulate" | "drive" | "noise" | "iterate") {
             args.extend(["-o".to_string(), out(&format!("{cmd}.csv"))]);
+        }
+        if cmd == "frf" {
+            args.extend(["-o".to_string(), out("rig.frf")]);
         }
         args
     }
@@ -449,7 +532,7 @@ fn every_command_s_error_paths_give_one_line_in_the_one_form() {
     let all = all_flags();
     let internal = internal_names(&all);
     let p = |p: &Path| p.to_str().unwrap().to_string();
-    let outputs = ["output", "ssv", "summary-csv", "out"];
+    let outputs = ["output", "ssv", "summary-csv", "out", "csv-out", "history"];
     let mut cases = 0;
     for (cmd, flags) in &all {
         // The base arguments run (they are checked by the modules of each command; here only
@@ -496,6 +579,8 @@ fn every_command_s_error_paths_give_one_line_in_the_one_form() {
                     "vehicle" => (&f.bad_vehicle, 3),
                     "profile" => (&f.bad_profile, 4),
                     "mission" => (&f.bad_mission, 4),
+                    "drive" | "response" | "target" => (&f.bad_signals, 3),
+                    "frf" => (&f.bad_frf, 4),
                     other => panic!("{cmd} --{other}: an input file this test has no bad file for"),
                 };
                 let at = format!("{}:{line}:", bad.display());

@@ -377,7 +377,7 @@ def test_iteration_converges_on_a_simulated_mimo_rig(ident, tmp_path, case):
     dmg = [float(v) for v in last[6:9]]
     print("damage ratio response/target at the last iteration:", dmg)
     assert all(abs(x - 1) < 0.1 for x in dmg)
-    for name in ["iterate_error", "iterate_response", "iterate_frf"]:
+    for name in ["iterate_error", "iterate_response", "iterate_frf", "iterate_coherence"]:
         for ext in ["png", "svg"]:
             p = tmp_path / "plots" / f"{name}.{ext}"
             assert p.exists() and p.stat().st_size > 1000

@@ -508,14 +508,21 @@ fn figures(
                     x_label: "t [s]".into(),
                     x_range: (a as f64 * target.dt, (a + w) as f64 * target.dt),
                     x_log: false,
-                    y_label: format!("{name} [{}]", frf.responses[rows[c]].units),
+                    y_label: format!("{name} [{}]", {
+                        let u = &target.units[ti[c]];
+                        if u.is_empty() {
+                            frf.responses[rows[c]].units.clone()
+                        } else {
+                            u.clone()
+                        }
+                    }),
                     y_range: None,
                     y_log: false,
                     curves: vec![
                         ("target".into(), pts(&target.values[ti[c]])),
                         ("response".into(), pts(&r[c])),
                     ],
-                    note: Some(name.clone()),
+                    note: None,
                 }
             })
             .collect();
@@ -527,14 +534,27 @@ fn figures(
     }
     let f_hi = (frf.band.1 * 1.25).min(*frf.freqs.last().unwrap_or(&1.0));
     let ks: Vec<usize> = (1..frf.freqs.len()).filter(|&k| frf.freqs[k] <= f_hi).collect();
-    let mut panels: Vec<CurvePanel> = rows
+    let unit = |u: &str| {
+        if u.is_empty() {
+            "-".to_string()
+        } else {
+            u.to_string()
+        }
+    };
+    // One panel per response; the curves (one per drive) are named in the first panel's legend.
+    let panels: Vec<CurvePanel> = rows
         .iter()
-        .take(MAX_PANELS - 1)
+        .take(MAX_PANELS)
         .map(|&i| CurvePanel {
             x_label: "f [Hz]".into(),
             x_range: (0.0, f_hi),
             x_log: false,
-            y_label: format!("|H| [{}/unit]", frf.responses[i].units),
+            y_label: format!(
+                "|H| of {} [{}/{}]",
+                frf.responses[i].name,
+                unit(&frf.responses[i].units),
+                unit(&frf.drives[0].units)
+            ),
             y_range: None,
             y_log: true,
             curves: frf
@@ -543,38 +563,45 @@ fn figures(
                 .enumerate()
                 .map(|(j, d)| {
                     (
-                        format!("{}/{}", frf.responses[i].name, d.name),
+                        format!("from {}", d.name),
                         ks.iter()
                             .map(|&k| (frf.freqs[k], frf.h[k][(i, j)].norm()))
                             .collect(),
                     )
                 })
                 .collect(),
-            note: Some(frf.responses[i].name.clone()),
+            note: None,
         })
         .collect();
-    panels.push(CurvePanel {
-        x_label: "f [Hz]".into(),
-        x_range: (0.0, f_hi),
-        x_log: false,
-        y_label: "coherence [-]".into(),
-        y_range: Some((0.0, 1.05)),
-        y_log: false,
-        curves: rows
-            .iter()
-            .map(|&i| {
-                (
-                    format!("coh {}", frf.responses[i].name),
-                    ks.iter().map(|&k| (frf.freqs[k], frf.coherence[k][i])).collect(),
-                )
-            })
-            .collect(),
-        note: None,
-    });
     figs.push(plot::curves_figure(
         "iterate_frf",
-        format!("Rig FRF (H1, {} averages) and multiple coherence", frf.averages),
+        format!(
+            "Rig FRF |H| (H1, {} averages), band {:.2} .. {:.2} Hz",
+            frf.averages, frf.band.0, frf.band.1
+        ),
         panels,
+    ));
+    figs.push(plot::curves_figure(
+        "iterate_coherence",
+        "Rig FRF: multiple coherence of each response".into(),
+        vec![CurvePanel {
+            x_label: "f [Hz]".into(),
+            x_range: (0.0, f_hi),
+            x_log: false,
+            y_label: "coherence [-]".into(),
+            y_range: Some((0.0, 1.05)),
+            y_log: false,
+            curves: rows
+                .iter()
+                .map(|&i| {
+                    (
+                        frf.responses[i].name.clone(),
+                        ks.iter().map(|&k| (frf.freqs[k], frf.coherence[k][i])).collect(),
+                    )
+                })
+                .collect(),
+            note: None,
+        }],
     ));
     figs
 }

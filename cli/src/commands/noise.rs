@@ -19,7 +19,7 @@ use kingpin::rig::noise::{band_noise, NoiseOptions};
 )]
 pub struct NoiseArgs {
     /// The band F1,F2 in Hz (0 <= F1 < F2 <= 1/(2 dt))
-    #[arg(long, value_name = "F1,F2", value_parser = parse_band)]
+    #[arg(long, value_name = "F1,F2", value_parser = parse_band, allow_hyphen_values = true)]
     pub band: Band,
     /// RMS of each channel over its full-level part, in the channels' unit
     #[arg(long, value_name = "X", allow_negative_numbers = true)]
