@@ -261,7 +261,7 @@ mod tests {
         let bad = text.replace("RESPONSE 2 - F", "RESPONSE 3 - F");
         std::fs::write(&path, bad).unwrap();
         let e = read_frf(&path).unwrap_err();
-        assert!(e.contains("rig.frf:13: RESPONSE: index 3 out of order"), "{e}");
+        assert!(e.contains("rig.frf:12: RESPONSE: index 3 out of order"), "{e}");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

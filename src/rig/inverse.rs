@@ -230,7 +230,8 @@ mod tests {
         let bins = first_order_inverse(seg);
         let f = InverseFilter::new(&bins, seg);
         let k = 5;
-        let x: Vec<f64> = (0..1000)
+        // 16 whole periods of 64 points: zero mean, so the mean removal changes nothing.
+        let x: Vec<f64> = (0..1024)
             .map(|j| (2.0 * PI * k as f64 * j as f64 / seg as f64).cos())
             .collect();
         let d = &f.apply(&[&x])[0];
