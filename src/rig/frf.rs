@@ -126,31 +126,59 @@ pub fn hann(n: usize) -> Vec<f64> {
         .collect()
 }
 
-/// The one-sided spectra of every Welch segment of every channel: [segment][channel][bin].
-fn segment_spectra(xs: &[&[f64]], segment: usize) -> Vec<Vec<Vec<C64>>> {
+/// The cross-spectral sums of one bin over the segments: S_xx (m × m), S_yx (p × m), diag S_yy.
+struct BinSums {
+    sxx: DMatrix<C64>,
+    syx: DMatrix<C64>,
+    syy: Vec<f64>,
+}
+
+/// The Welch sums of every bin, segment by segment (the memory is one segment's spectra), and
+/// the number of segments. `xs` holds the m drives, then the responses.
+fn welch_sums(xs: &[&[f64]], m: usize, segment: usize) -> (Vec<BinSums>, usize) {
     let n = xs[0].len();
+    let p = xs.len() - m;
     let step = segment / 2;
     let bins = segment / 2 + 1;
     let w = hann(segment);
     let fft = FftPlanner::<f64>::new().plan_fft_forward(segment);
-    let mut out = Vec::new();
+    let mut sums: Vec<BinSums> = (0..bins)
+        .map(|_| BinSums {
+            sxx: DMatrix::zeros(m, m),
+            syx: DMatrix::zeros(p, m),
+            syy: vec![0.0; p],
+        })
+        .collect();
+    let mut spec = vec![vec![C64::new(0.0, 0.0); segment]; xs.len()];
     let mut start = 0;
-    let mut buf = vec![C64::new(0.0, 0.0); segment];
+    let mut averages = 0;
     while start + segment <= n {
-        let mut chans = Vec::with_capacity(xs.len());
-        for x in xs {
+        for (x, buf) in xs.iter().zip(spec.iter_mut()) {
             let s = &x[start..start + segment];
             let mean = s.iter().sum::<f64>() / segment as f64;
             for (j, b) in buf.iter_mut().enumerate() {
                 *b = C64::new((s[j] - mean) * w[j], 0.0);
             }
-            fft.process(&mut buf);
-            chans.push(buf[..bins].to_vec());
+            fft.process(buf);
         }
-        out.push(chans);
+        for (k, sum) in sums.iter_mut().enumerate() {
+            for a in 0..m {
+                let xa = spec[a][k];
+                for b in 0..m {
+                    sum.sxx[(a, b)] += xa * spec[b][k].conj();
+                }
+                for i in 0..p {
+                    sum.syx[(i, a)] += spec[m + i][k] * xa.conj();
+                }
+            }
+            for (i, v) in sum.syy.iter_mut().enumerate() {
+                *v += spec[m + i][k].norm_sqr();
+            }
+        }
+        averages += 1;
         start += step;
     }
-    out
+    (sums, averages)
 }
 
 /// H1 and the multiple coherence of `responses` to `drives` (each a channel of equal length,
@@ -173,9 +201,7 @@ pub fn h1(
         ));
     }
     if segment < 4 || segment % 2 != 0 {
-        return fail(format!(
-            "--segment: {segment} is not an even number of points >= 4"
-        ));
+        return fail(format!("segment: {segment} is not an even number of points >= 4"));
     }
     let n = drives[0].len();
     if let Some(x) = drives.iter().chain(responses).find(|x| x.len() != n) {
@@ -183,7 +209,7 @@ pub fn h1(
     }
     if n < segment {
         return fail(format!(
-            "--segment: {segment} points is longer than the {n} points of the signals"
+            "segment: {segment} points is longer than the {n} points of the signals"
         ));
     }
     for (x, c) in drives.iter().zip(&drive_channels) {
@@ -198,31 +224,13 @@ pub fn h1(
     let bins = segment / 2 + 1;
     let mut all: Vec<&[f64]> = drives.to_vec();
     all.extend_from_slice(responses);
-    let spectra = segment_spectra(&all, segment);
-    let averages = spectra.len();
+    let (sums, averages) = welch_sums(&all, m, segment);
     let mut h = Vec::with_capacity(bins);
     let mut coherence = Vec::with_capacity(bins);
     let mut trace = Vec::with_capacity(bins);
-    for k in 0..bins {
-        let mut sxx = DMatrix::<C64>::zeros(m, m);
-        let mut syx = DMatrix::<C64>::zeros(p, m);
-        let mut syy = vec![0.0; p];
-        for seg in &spectra {
-            for a in 0..m {
-                let xa = seg[a][k];
-                for b in 0..m {
-                    sxx[(a, b)] += xa * seg[b][k].conj();
-                }
-                for i in 0..p {
-                    syx[(i, a)] += seg[m + i][k] * xa.conj();
-                }
-            }
-            for (i, s) in syy.iter_mut().enumerate() {
-                *s += seg[m + i][k].norm_sqr();
-            }
-        }
+    for BinSums { sxx, syx, syy } in &sums {
         trace.push((0..m).map(|a| sxx[(a, a)].re).sum::<f64>());
-        let (hk, gk) = solve_bin(&sxx, &syx, &syy);
+        let (hk, gk) = solve_bin(sxx, syx, syy);
         h.push(hk);
         coherence.push(gk);
     }

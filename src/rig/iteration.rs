@@ -4,7 +4,7 @@
 //! the FRF ([`super::inverse`]), corrects the last drive by the gain G (0 < G ≤ 1, default 0.5).
 
 use super::{fail, RigError};
-use crate::fatigue::rainflow::count;
+use crate::fatigue::rainflow::Rainflow;
 use crate::fatigue::SnOptions;
 
 /// The default gain G.
@@ -36,10 +36,12 @@ pub fn damage_ratio(target: &[f64], response: &[f64], k: f64) -> Result<f64, Rig
         k,
         ..SnOptions::default()
     };
+    // Streamed: the totals only, no list of cycles.
     let sum = |x: &[f64]| -> Result<f64, RigError> {
-        count(x, sn)
-            .map(|(_, s)| s.sum_n_sk)
-            .map_err(|e| RigError(format!("rainflow: {e}")))
+        let e = |e| RigError(format!("rainflow: {e}"));
+        let mut rf = Rainflow::new(sn, None).map_err(e)?;
+        rf.push_slice(x, &mut |_| {}).map_err(e)?;
+        Ok(rf.finish(&mut |_| {}).0.sum_n_sk)
     };
     let t = sum(target)?;
     if t.is_nan() || t <= 0.0 {
