@@ -164,8 +164,8 @@ fn welch_sums(xs: &[&[f64]], m: usize, segment: usize) -> (Vec<BinSums>, usize) 
         for (k, sum) in sums.iter_mut().enumerate() {
             for a in 0..m {
                 let xa = spec[a][k];
-                for b in 0..m {
-                    sum.sxx[(a, b)] += xa * spec[b][k].conj();
+                for (b, xb) in spec[..m].iter().enumerate() {
+                    sum.sxx[(a, b)] += xa * xb[k].conj();
                 }
                 for i in 0..p {
                     sum.syx[(i, a)] += spec[m + i][k] * xa.conj();
