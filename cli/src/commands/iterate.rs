@@ -300,14 +300,23 @@ fn sig(x: f64) -> String {
         .map_or_else(|_| x.to_string(), |v| v.to_string())
 }
 
+/// `iteration K: ` when --history numbers the iterations, else nothing.
+fn iteration_label(o: &IterateArgs, s: &Step) -> String {
+    if o.history.is_some() {
+        format!("iteration {}: ", s.iteration)
+    } else {
+        String::new()
+    }
+}
+
 fn report(o: &IterateArgs, s: &Step, names: &[String], drives: &[String], wrote: &str) -> String {
     let mut out = String::new();
     match &s.measures {
         Some(m) => {
             let _ = writeln!(
                 out,
-                "iteration {}: response {} to drive {}, target {}, gain {}",
-                s.iteration,
+                "{}response {} to drive {}, target {}, gain {}",
+                iteration_label(o, s),
                 o.response
                     .as_deref()
                     .map_or(String::new(), |p| p.display().to_string()),
@@ -331,8 +340,8 @@ fn report(o: &IterateArgs, s: &Step, names: &[String], drives: &[String], wrote:
         None => {
             let _ = writeln!(
                 out,
-                "iteration {}: first drive H+ target from {}, target {}",
-                s.iteration,
+                "{}first drive H+ target from {}, target {}",
+                iteration_label(o, s),
                 o.frf.display(),
                 o.target.display()
             );
