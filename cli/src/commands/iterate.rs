@@ -239,6 +239,7 @@ pub fn iterate(o: &IterateArgs) -> Result<String, String> {
         );
     }
     let mut plot_files = Vec::new();
+    let mut created_dir = None;
     if let Some(dir) = &o.plot {
         let mut errors = past;
         if let Some(m) = &step.measures {
@@ -252,6 +253,9 @@ pub fn iterate(o: &IterateArgs) -> Result<String, String> {
         }
         // The directory is created only now, after every check.
         let created = plot::prepare_out_dir(dir).map_err(|e| e.replacen("--out", "--plot", 1))?;
+        if created {
+            created_dir = Some(dir.clone());
+        }
         for (name, bytes) in &plot_files {
             let path = dir.join(name);
             match stage(&path, |w| std::io::Write::write_all(w, bytes)) {
@@ -276,7 +280,17 @@ pub fn iterate(o: &IterateArgs) -> Result<String, String> {
         .map(|d| ChannelInfo::new(&d.name, &d.units))
         .collect();
     let mut cols = Columns::new(info, target.dt, next);
-    let written = output::write("iterate", &out_args, &mut cols, "--target")?;
+    let written = match output::write("iterate", &out_args, &mut cols, "--target") {
+        Ok(w) => w,
+        Err(e) => {
+            // The staged files go first, then the directory this run created.
+            drop(staged);
+            if let Some(dir) = created_dir {
+                let _ = std::fs::remove_dir(dir);
+            }
+            return Err(e);
+        }
+    };
     for s in staged {
         let p = s.path().display().to_string();
         s.commit().map_err(|e| format!("{p}: cannot write: {e}"))?;
