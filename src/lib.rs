@@ -18,6 +18,7 @@ pub mod model;
 pub mod poster_rig;
 pub mod prepared;
 pub mod realize;
+pub mod rig;
 pub mod road;
 pub mod sim;
 pub mod spectral;
