@@ -416,7 +416,10 @@ impl Files {
             "rig" => vec!["--drive".into(), p(&self.drive)],
             other => panic!("{other}: a new command; give it arguments with which it runs here"),
         };
-        if matches!(cmd, "realize" | "simulate" | "drive" | "noise" | "iterate" | "rig") {
+        if matches!(
+            cmd,
+            "realize" | "simulate" | "drive" | "noise" | "iterate" | "rig"
+        ) {
             args.extend(["-o".to_string(), out(&format!("{cmd}.csv"))]);
         }
         if cmd == "frf" {

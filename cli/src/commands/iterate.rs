@@ -54,6 +54,11 @@ pub struct IterateArgs {
     /// The largest |value| a drive channel may take, in its unit; repeatable
     #[arg(long, value_name = "CHANNEL=VALUE", value_parser = parse_limit)]
     pub limit: Vec<Limit>,
+    /// Measure the error and the damage ratio from this time on, in s: a rig starts at rest,
+    /// and a target recorded in motion cannot be met while the vehicle settles (the correction
+    /// still uses the whole signal)
+    #[arg(long, value_name = "S", default_value_t = 0.0, allow_negative_numbers = true)]
+    pub settle: f64,
     /// Slope k of the S-N line N dF^k = C of the damage ratio
     #[arg(long, value_name = "K", default_value_t = kingpin::fatigue::DEFAULT_K, allow_negative_numbers = true)]
     pub k: f64,
@@ -157,6 +162,20 @@ pub fn iterate(o: &IterateArgs) -> Result<String, String> {
         ));
     }
     let n = target.len();
+    // The first sample of the comparison window (docs/rig.md, "--settle").
+    let from = if o.settle.is_finite() && o.settle >= 0.0 {
+        (o.settle / target.dt - 1e-9).ceil() as usize
+    } else {
+        return Err(format!("--settle: {} is not a time >= 0 in s", o.settle));
+    };
+    if from + 2 > n {
+        return Err(format!(
+            "--settle: {} s leaves fewer than 2 samples of the target {} ({} s long)",
+            o.settle,
+            target.file,
+            n as f64 * target.dt
+        ));
+    }
     let bins = inverse_bins(&frf, &rows, o.reg).map_err(|e| format!("--frf: {frf_file}: {e}"))?;
     let filter = InverseFilter::new(&bins, frf.segment);
     let drive_names: Vec<String> = frf.drives.iter().map(|d| d.name.clone()).collect();
@@ -181,9 +200,9 @@ pub fn iterate(o: &IterateArgs) -> Result<String, String> {
             let d: Vec<Vec<f64>> = di.iter().map(|&i| drive.values[i].clone()).collect();
             let mut m = Vec::with_capacity(names.len());
             for (k, name) in names.iter().enumerate() {
-                let err = rms_error_ratio(t[k], r[k])
+                let err = rms_error_ratio(&t[k][from..], &r[k][from..])
                     .map_err(|e| format!("--target: {}: channel {name}: {e}", target.file))?;
-                let dmg = damage_ratio(t[k], r[k], o.k)
+                let dmg = damage_ratio(&t[k][from..], &r[k][from..], o.k)
                     .map_err(|e| format!("--target: {}: channel {name}: {e}", target.file))?;
                 m.push((err, dmg));
             }
@@ -329,7 +348,7 @@ fn report(o: &IterateArgs, s: &Step, names: &[String], drives: &[String], wrote:
         Some(m) => {
             let _ = writeln!(
                 out,
-                "{}response {} to drive {}, target {}, gain {}",
+                "{}response {} to drive {}, target {}, gain {}{}",
                 iteration_label(o, s),
                 o.response
                     .as_deref()
@@ -338,7 +357,12 @@ fn report(o: &IterateArgs, s: &Step, names: &[String], drives: &[String], wrote:
                     .as_deref()
                     .map_or(String::new(), |p| p.display().to_string()),
                 o.target.display(),
-                o.gain
+                o.gain,
+                if o.settle > 0.0 {
+                    format!(", compared from t = {} s", o.settle)
+                } else {
+                    String::new()
+                }
             );
             let _ = writeln!(
                 out,
