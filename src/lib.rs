@@ -10,6 +10,7 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 #![deny(clippy::undocumented_unsafe_blocks)]
 
+pub mod compress;
 pub mod drive;
 pub mod fatigue;
 pub mod fmi;
