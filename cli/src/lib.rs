@@ -19,6 +19,7 @@ pub mod vehicle;
 
 use clap::{Parser, Subcommand};
 use commands::analyze::AnalyzeArgs;
+use commands::compress::CompressArgs;
 use commands::drive::DriveArgs;
 use commands::extremes::ExtremesArgs;
 use commands::fatigue::FatigueArgs;
@@ -73,6 +74,7 @@ pub enum Command {
     Fatigue(FatigueArgs),
     Mission(MissionArgs),
     Plot(PlotArgs),
+    Compress(CompressArgs),
 }
 
 /// Parses `args` (program name first), runs the command, prints its output; the exit status.
@@ -128,6 +130,7 @@ impl Command {
             Command::Fatigue(_) => "fatigue",
             Command::Mission(_) => "mission",
             Command::Plot(_) => "plot",
+            Command::Compress(_) => "compress",
         }
     }
 }

@@ -6,6 +6,7 @@
 //! The flag groups that several commands share are in [`crate::args`].
 
 pub mod analyze;
+pub mod compress;
 pub mod drive;
 pub mod extremes;
 pub mod fatigue;
@@ -37,5 +38,6 @@ pub fn run(cmd: &Command) -> Result<String, String> {
         Command::Fatigue(a) => fatigue::fatigue(a),
         Command::Mission(a) => mission::mission(a),
         Command::Plot(a) => plot::plot(a),
+        Command::Compress(a) => compress::compress(a),
     }
 }

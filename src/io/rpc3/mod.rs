@@ -23,7 +23,7 @@ mod write;
 
 pub use header::format_real;
 pub use read::{read_bytes, read_file, read_header, ChannelStream};
-pub use write::{file_size, write, write_file};
+pub use write::{file_size, write, write_file, write_file_with_entries, write_with_entries};
 
 use std::fmt;
 use std::path::Path;

@@ -13,16 +13,49 @@ use std::path::Path;
 /// (total = 2·n_points) every 2^16 points and at the end. `file` names the target in errors.
 #[allow(clippy::too_many_arguments)]
 pub fn write<W: Write>(
+    w: W,
+    file: &str,
+    delta_t: f64,
+    channels: &[ChannelInfo],
+    n_points: u64,
+    opts: &WriteOptions,
+    source: impl FnMut(u64, &mut [f64]),
+    progress: impl FnMut(u64, u64),
+) -> Result<(), Rpc3Error> {
+    write_with_entries(w, file, delta_t, channels, n_points, opts, &[], source, progress)
+}
+
+/// [`write`] with `extra` header entries (keyword, value) after the fixed ones, e.g. a
+/// `COMMENT` that records how the file was made. Keywords of the layout are refused.
+#[allow(clippy::too_many_arguments)]
+pub fn write_with_entries<W: Write>(
     mut w: W,
     file: &str,
     delta_t: f64,
     channels: &[ChannelInfo],
     n_points: u64,
     opts: &WriteOptions,
+    extra: &[(String, String)],
     mut source: impl FnMut(u64, &mut [f64]),
     mut progress: impl FnMut(u64, u64),
 ) -> Result<(), Rpc3Error> {
-    let plan = Plan::new(file, delta_t, channels, n_points, opts)?;
+    let mut plan = Plan::new(file, delta_t, channels, n_points, opts)?;
+    for (k, v) in extra {
+        if k.is_empty() || k.len() > super::KEY || !k.bytes().all(|b| b.is_ascii_graphic()) {
+            return err(
+                file,
+                format!("{k:?}: a keyword is 1..{} printable ASCII bytes", super::KEY),
+            );
+        }
+        if plan.fixed_keyword(k) {
+            return err(
+                file,
+                format!("{k}: a keyword of the layout cannot be an extra entry"),
+            );
+        }
+        check_text(file, k, v)?;
+    }
+    plan.extra = extra;
     let limits = plan.limits(&mut source, &mut progress)?;
     let scales = plan.scales(&limits)?;
     let io = |e: std::io::Error| Rpc3Error {
@@ -47,6 +80,7 @@ struct Plan<'a> {
     opts: &'a WriteOptions,
     pts_per_group: usize,
     frames: u64,
+    extra: &'a [(String, String)],
 }
 
 /// Each channel's smallest and largest value (pass 1).
@@ -92,7 +126,19 @@ impl<'a> Plan<'a> {
             opts,
             pts_per_group,
             frames: n_points.div_ceil(opts.pts_per_frame as u64),
+            extra: &[],
         })
+    }
+
+    /// Whether `k` is one of the entries the writer writes itself.
+    fn fixed_keyword(&self, k: &str) -> bool {
+        let limits = Limits {
+            lo: vec![0.0; self.channels.len()],
+            hi: vec![0.0; self.channels.len()],
+        };
+        let scales = vec![1.0; self.channels.len()];
+        ["FORMAT", "NUM_HEADER_BLOCKS", "NUM_PARAMS"].contains(&k)
+            || self.entries(&limits, &scales).iter().any(|(f, _)| f == k)
     }
 
     /// The error of channel i (0-based) at point j.
@@ -193,6 +239,7 @@ impl<'a> Plan<'a> {
             entries.push((format!("MAP.CHAN_{n}"), n.to_string()));
         }
         debug_assert_eq!(entries.len(), FIXED_ENTRIES + ENTRIES_PER_CHANNEL * c);
+        entries.extend(self.extra.iter().cloned());
         entries
     }
 
@@ -291,10 +338,27 @@ pub fn write_file(
     source: impl FnMut(u64, &mut [f64]),
     progress: impl FnMut(u64, u64),
 ) -> Result<(), Rpc3Error> {
+    write_file_with_entries(path, delta_t, channels, n_points, opts, &[], source, progress)
+}
+
+/// [`write_file`] with `extra` header entries (see [`write_with_entries`]).
+#[allow(clippy::too_many_arguments)]
+pub fn write_file_with_entries(
+    path: &Path,
+    delta_t: f64,
+    channels: &[ChannelInfo],
+    n_points: u64,
+    opts: &WriteOptions,
+    extra: &[(String, String)],
+    source: impl FnMut(u64, &mut [f64]),
+    progress: impl FnMut(u64, u64),
+) -> Result<(), Rpc3Error> {
     let name = path.display().to_string();
     let partial = partial_path(path).display().to_string();
     atomic_write(path, |w| {
-        write(w, &name, delta_t, channels, n_points, opts, source, progress)
+        write_with_entries(
+            w, &name, delta_t, channels, n_points, opts, extra, source, progress,
+        )
     })
     .map_err(|e| match e {
         AtomicError::Content(e) => e,
