@@ -32,6 +32,8 @@
 
 use crate::fatigue::pow_k;
 use crate::fatigue::rainflow::{Cycle, RainflowCounter};
+use std::cell::RefCell;
+use std::collections::HashMap;
 use std::fmt;
 
 /// The options of a compression, in samples.
@@ -263,6 +265,8 @@ pub struct Analysis<'a> {
     edges: Vec<usize>,
     /// Turning points of each criterion channel.
     tps: Vec<Vec<u32>>,
+    /// Their values.
+    tpv: Vec<Vec<f64>>,
     /// Σ n·ΔF^k of the input, [criterion][k].
     own: Vec<Vec<f64>>,
     /// Per window: damage of the cycles whose peak it holds, [window][criterion][k].
@@ -271,6 +275,9 @@ pub struct Analysis<'a> {
     order: Vec<usize>,
     max_step: Vec<f64>,
     max_step2: Vec<f64>,
+    /// The splices found so far, by (end of the stretch before, start of the one after, the
+    /// room either side): the search meets the same joints again and again.
+    cache: RefCell<HashMap<(usize, usize, usize, usize), Splice>>,
 }
 
 impl<'a> Analysis<'a> {
@@ -368,12 +375,18 @@ impl<'a> Analysis<'a> {
             opts: opts.clone(),
             n,
             edges,
+            tpv: criteria
+                .iter()
+                .zip(&tps)
+                .map(|(&c, t)| t.iter().map(|&i| channels[c][i as usize]).collect())
+                .collect(),
             tps,
             own,
             peak_share,
             order,
             max_step,
             max_step2,
+            cache: RefCell::new(HashMap::new()),
         })
     }
 
@@ -432,9 +445,6 @@ impl<'a> Analysis<'a> {
         let trial = |m: usize| -> bool {
             let kept = removed_first(m);
             let (sums, _) = self.evaluate(&kept);
-            if std::env::var_os("KINGPIN_COMPRESS_DEBUG").is_some() {
-                eprintln!("compress: trial {m}: {:?}", fractions(&sums, &reference));
-            }
             passes(&sums)
         };
         // The estimate from the shares: the most windows whose removal leaves ≥ keep.
@@ -469,29 +479,23 @@ impl<'a> Analysis<'a> {
             }
         }
         let mut kept = removed_first(lo);
-        if std::env::var_os("KINGPIN_COMPRESS_DEBUG").is_some() {
-            eprintln!("compress: windows {nw}, estimate {est}, removed {lo}");
-        }
-        // Unsafe splices: restore the removed window after the stretch before it.
-        loop {
-            let (_, splices) = self.evaluate(&kept);
-            let unsafe_splice = splices.iter().find(|s| !s.safe);
-            match unsafe_splice {
-                None => break,
-                Some(s) => {
-                    if std::env::var_os("KINGPIN_COMPRESS_DEBUG").is_some() {
-                        eprintln!("compress: unsafe splice {s:?}");
-                    }
-                    // The first removed window after the stretch that ends near s.from.
-                    let w0 = self.edges.partition_point(|&e| e <= s.from).saturating_sub(1);
-                    let w = (w0.saturating_sub(1)..nw)
-                        .find(|&w| !kept[w])
-                        .expect("a splice has a removed window");
+        // Unsafe splices: restore the removed window after the stretch before each of them,
+        // all at once, until every splice is safe.
+        let sums = loop {
+            let (sums, splices) = self.evaluate(&kept);
+            let mut restored = false;
+            for s in splices.iter().filter(|s| !s.safe) {
+                let w0 = self.edges.partition_point(|&e| e <= s.from).saturating_sub(1);
+                if let Some(w) = (w0.saturating_sub(1)..nw).find(|&w| !kept[w]) {
                     kept[w] = true;
+                    restored = true;
                 }
             }
-        }
-        Ok(self.build(&kept, reference))
+            if !restored {
+                break sums;
+            }
+        };
+        Ok(self.build(&kept, reference, sums))
     }
 
     /// The stretches of consecutive kept windows, as input sample ranges.
@@ -511,7 +515,7 @@ impl<'a> Analysis<'a> {
     }
 
     /// The splices between the runs: each with the first (half length h, shift δ) that makes
-    /// it safe, h = crossfade/2, then 2h, 4h, and δ = 0, ±1, ..., ±2h for each (both cut
+    /// it safe, h = crossfade/2, then 2h, 4h, and δ = 0, ±1, ±2, ±4, ... ±h for each (both cut
     /// instants move by δ, so the length stays), as the stretches allow; unsafe if none does.
     fn splices(&self, runs: &[(usize, usize)]) -> Vec<Splice> {
         let h0 = self.opts.crossfade / 2;
@@ -529,11 +533,15 @@ impl<'a> Analysis<'a> {
                     && t + h as isize <= after_end as isize
                     && h <= to - from
             };
+            let key = (from, to, core_start, after_end);
+            if let Some(s) = self.cache.borrow().get(&key) {
+                out.push(*s);
+                continue;
+            }
             let mut chosen: Option<Splice> = None;
             'search: for mult in [1usize, 2, 4] {
                 let h = h0 * mult;
-                for step in 0..=(4 * h0) as isize {
-                    let d = if step % 2 == 1 { step / 2 + 1 } else { -(step / 2) };
+                for d in shifts(h0) {
                     if !fits(d, h) {
                         continue;
                     }
@@ -551,12 +559,14 @@ impl<'a> Analysis<'a> {
                     chosen.get_or_insert(s);
                 }
             }
-            out.push(chosen.unwrap_or(Splice {
+            let s = chosen.unwrap_or(Splice {
                 from,
                 to,
                 half: 1,
                 safe: false,
-            }));
+            });
+            self.cache.borrow_mut().insert(key, s);
+            out.push(s);
         }
         out
     }
@@ -580,12 +590,41 @@ impl<'a> Analysis<'a> {
         }
     }
 
+    /// Whether the splice keeps |Δy| and |Δ²y| (two input samples of context either side)
+    /// within the input's on every channel; stops at the first violation.
     fn splice_safe(&self, from: usize, to: usize, h: usize) -> bool {
-        let mut buf = Vec::with_capacity(2 * h + 4);
+        let w: Vec<f64> = (0..2 * h).map(|i| weight(h, i)).collect();
+        let n = self.n;
+        if from < h + 2 || to + h + 2 > n {
+            return false;
+        }
         self.channels.iter().enumerate().all(|(c, x)| {
-            Self::splice_samples(x, from, to, h, &mut buf);
-            let (s1, s2) = steps(&buf);
-            s1 <= self.max_step[c] && s2 <= self.max_step2[c]
+            let (m1, m2) = (self.max_step[c], self.max_step2[c]);
+            let at = |j: usize| -> f64 {
+                // j = 0, 1: context before; 2..2h+2: the crossfade; then context after.
+                if j < 2 {
+                    x[from - h - 2 + j]
+                } else if j < 2 * h + 2 {
+                    let i = j - 2;
+                    let (a, b) = (x[from - h + i], x[to - h + i]);
+                    a + w[i] * (b - a)
+                } else {
+                    x[to + h + (j - 2 * h - 2)]
+                }
+            };
+            let (mut p2, mut p1) = (at(0), at(1));
+            if (p1 - p2).abs() > m1 {
+                return false;
+            }
+            for j in 2..2 * h + 4 {
+                let v = at(j);
+                if (v - p1).abs() > m1 || ((v - p1) - (p1 - p2)).abs() > m2 {
+                    return false;
+                }
+                p2 = p1;
+                p1 = v;
+            }
+            true
         })
     }
 
@@ -601,6 +640,7 @@ impl<'a> Analysis<'a> {
             .map(|(ci, &c)| {
                 let x = &self.channels[c];
                 let tps = &self.tps[ci];
+                let tpv = &self.tpv[ci];
                 let mut counter = RainflowCounter::new();
                 let mut sums = Sums::new(&self.opts.ks);
                 let mut sink = |cy: Cycle| sums.add(&cy);
@@ -616,7 +656,7 @@ impl<'a> Analysis<'a> {
                         b
                     };
                     if end > start {
-                        push_range(&mut counter, x, tps, start, end, &mut sink);
+                        push_range(&mut counter, x, tps, tpv, start, end, &mut sink);
                     }
                     if r + 1 < runs.len() {
                         let s = splices[r];
@@ -634,10 +674,9 @@ impl<'a> Analysis<'a> {
         (sums, splices)
     }
 
-    fn build(&self, kept: &[bool], reference: Vec<Vec<f64>>) -> Compressed {
+    fn build(&self, kept: &[bool], reference: Vec<Vec<f64>>, sums: Vec<Vec<f64>>) -> Compressed {
         let runs = self.runs(kept);
         let splices = self.splices(&runs);
-        let (sums, _) = self.evaluate(kept);
         let total: usize = runs.iter().map(|r| r.1 - r.0).sum();
         let nc = self.channels.len();
         let mut channels = Vec::with_capacity(nc);
@@ -704,21 +743,41 @@ impl<'a> Analysis<'a> {
 /// Sample i (0..2h) of the crossfade joining x up to `from` with x from `to`.
 #[inline]
 fn blend(x: &[f64], from: usize, to: usize, h: usize, i: usize) -> f64 {
-    let w = 0.5 - 0.5 * (std::f64::consts::PI * (i as f64 + 0.5) / (2 * h) as f64).cos();
+    let w = weight(h, i);
     let a = x[from - h + i];
     let b = x[to - h + i];
     a + w * (b - a)
+}
+
+/// The shifts δ a splice tries, nearest first: 0, ±1, ±2, ±4, ... up to ±h.
+fn shifts(h: usize) -> Vec<isize> {
+    let mut v = vec![0isize];
+    let mut d = 1usize;
+    while d <= h.max(1) {
+        v.push(d as isize);
+        v.push(-(d as isize));
+        d *= 2;
+    }
+    v
+}
+
+/// The raised-cosine weight of sample i (0..2h) of a crossfade of 2h samples.
+#[inline]
+fn weight(h: usize, i: usize) -> f64 {
+    0.5 - 0.5 * (std::f64::consts::PI * (i as f64 + 0.5) / (2 * h) as f64).cos()
 }
 
 /// The largest |Δx| and |Δ²x| of a series.
 pub fn steps(x: &[f64]) -> (f64, f64) {
     let mut s1: f64 = 0.0;
     let mut s2: f64 = 0.0;
-    for w in x.windows(2) {
-        s1 = s1.max((w[1] - w[0]).abs());
+    if let [a, b, ..] = x {
+        s1 = (b - a).abs();
     }
     for w in x.windows(3) {
-        s2 = s2.max((w[2] - 2.0 * w[1] + w[0]).abs());
+        let d = w[2] - w[1];
+        s1 = s1.max(d.abs());
+        s2 = s2.max((d - (w[1] - w[0])).abs());
     }
     (s1, s2)
 }
@@ -729,6 +788,7 @@ fn push_range(
     counter: &mut RainflowCounter,
     x: &[f64],
     tps: &[u32],
+    tpv: &[f64],
     start: usize,
     end: usize,
     sink: &mut impl FnMut(Cycle),
@@ -736,13 +796,8 @@ fn push_range(
     let ok = "finite samples stay finite";
     counter.push(x[start], sink).expect(ok);
     let i0 = tps.partition_point(|&t| (t as usize) <= start);
-    for &t in &tps[i0..] {
-        let t = t as usize;
-        if t >= end - 1 {
-            break;
-        }
-        counter.push(x[t], sink).expect(ok);
-    }
+    let i1 = tps.partition_point(|&t| (t as usize) < end - 1).max(i0);
+    counter.push_slice(&tpv[i0..i1], sink).expect(ok);
     if end - 1 > start {
         counter.push(x[end - 1], sink).expect(ok);
     }
@@ -877,7 +932,8 @@ mod tests {
         let mut rc = RainflowCounter::new();
         let mut s = 0.0;
         let mut sink = |c: Cycle| s += c.count * c.range.powi(5);
-        push_range(&mut rc, &x, &tps, a, b, &mut sink);
+        let tpv: Vec<f64> = tps.iter().map(|&t| x[t as usize]).collect();
+        push_range(&mut rc, &x, &tps, &tpv, a, b, &mut sink);
         rc.finish(&mut sink);
         let r = sum_k(&x[a..b], 5.0);
         assert!((s / r - 1.0).abs() < 1e-12, "{s} {r}");
