@@ -464,10 +464,23 @@ impl<'a> Analysis<'a> {
                 }
             }
         }
-        let (mut lo, mut hi) = if est > 0 && trial(est) {
+        // A bracket around the estimate: it passes (then up to all windows), or steps back
+        // from it in doubling steps until a number passes (0 always does: nothing removed).
+        let (mut lo, mut hi) = if est == 0 {
+            (0, 1)
+        } else if trial(est) {
             (est, nw)
         } else {
-            (0, est.max(1))
+            let mut step = (est / 32).max(1);
+            let mut hi = est;
+            loop {
+                let m = est.saturating_sub(step);
+                if m == 0 || trial(m) {
+                    break (m, hi);
+                }
+                hi = m;
+                step *= 2;
+            }
         };
         // Bisection: `lo` passes (0 does: nothing removed), `hi` fails or removes everything.
         while hi - lo > 1 {
