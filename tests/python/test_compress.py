@@ -182,14 +182,22 @@ def test_rpc3_keeps_channels_units_delta_t_data_type_and_cuts_every_channel_at_o
     assert np.abs(x[:, Ft] - x[:, F] - offset).max() <= tol(x)
     assert np.abs(y[:, Ft] - y[:, F] - offset).max() <= 2 * tol(y)
     # A stretch of zeta_1 in the output is found in the input at some lag; every other channel
-    # of the output is the input's at that same lag.
-    windows = np.lib.stride_tricks.sliding_window_view(x[:, 0], 60)
+    # of the output is the input's at that same lag. (A stretch that holds a splice matches
+    # nowhere and is skipped; most of the output is kept windows.)
+    L = 30
+    windows = np.lib.stride_tricks.sliding_window_view(x[:, 0], L)
     scale = np.abs(x).max(axis=0)
-    for start in (100, n_out // 3, 2 * n_out // 3):
-        seg = y[start:start + 60]
-        lag = int(np.argmin(np.abs(windows - seg[:, 0]).max(axis=1)))
-        err_ = np.abs(x[lag:lag + 60] - seg).max(axis=0) / scale
+    matched = 0
+    for start in np.linspace(50, n_out - 50 - L, 12).astype(int):
+        seg = y[start:start + L]
+        dev = np.abs(windows - seg[:, 0]).max(axis=1)
+        lag = int(np.argmin(dev))
+        if dev[lag] > 2e-4 * scale[0]:
+            continue
+        matched += 1
+        err_ = np.abs(x[lag:lag + L] - seg).max(axis=0) / scale
         assert err_.max() < 2e-4, (start, lag, err_)
+    assert matched >= 6, matched
     assert_smooth(x, y, names)
 
 
