@@ -89,11 +89,11 @@ const UNIT_OF: &[(&str, &str)] = &[
 
 /// Value names of what has no unit: counts, exponents, names and files.
 const NO_UNIT: &[&str] = &[
-    "N", "K", "B", "NAME", "FILE", "CLASS", "CLASSES", "KIND", "FORMAT", "DIR", "OUT.ssv",
+    "N", "K", "B", "NAME", "FILE", "CLASS", "CLASSES", "KIND", "FORMAT", "DIR", "OUT.ssv", "FRACTION",
 ];
 
-/// Numeric value names without a unit (a count, the S-N slope).
-const NUMBERS: &[&str] = &["N", "K", "B"];
+/// Numeric value names without a unit (a count, the S-N slope, a fraction).
+const NUMBERS: &[&str] = &["N", "K", "B", "FRACTION"];
 
 fn unit_of(value: &str) -> Option<&'static str> {
     UNIT_OF.iter().find(|(v, _)| *v == value).map(|(_, u)| *u)
@@ -323,6 +323,7 @@ impl Files {
                 "20".into(),
             ],
             "rainflow" => vec![p(&self.load)],
+            "compress" => vec![p(&self.load), "-o".into(), out("compress.csv")],
             "mission" => vec![p(&self.mission)],
             "plot" => vec!["--out".into(), out("figures")],
             other => panic!("{other}: a new command; give it arguments with which it runs here"),

@@ -2,7 +2,7 @@
 //! history, CSV or RPC III, with the core's `compress` module.
 use clap::Args;
 use kingpin::compress::{Analysis, CompressError, CompressOptions, Compressed};
-use kingpin::io::atomic::{atomic_write, partial_path, AtomicError};
+use kingpin::io::atomic::{atomic_write, AtomicError};
 use kingpin::io::rpc3::{self, ChannelInfo, DataType, TimeType, WriteOptions};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -35,12 +35,12 @@ pub struct CompressArgs {
     #[arg(value_name = "IN")]
     pub input: PathBuf,
     /// The compressed time history (written via OUT.partial, renamed when complete)
-    #[arg(short = 'o', long = "output", value_name = "OUT")]
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
     pub output: PathBuf,
-    /// Criterion channels whose damage is kept [default: every channel but t]
-    #[arg(long, value_name = "NAME,...", value_delimiter = ',')]
+    /// Criterion channels whose damage is kept, comma-separated [default: every channel but t]
+    #[arg(long, value_name = "NAME", value_delimiter = ',')]
     pub channel: Vec<String>,
-    /// Slopes k of the S-N line whose sum n dF^k is kept
+    /// Slopes k of the S-N line whose sum n dF^k is kept, comma-separated
     #[arg(
         long,
         value_name = "K,...",
@@ -50,7 +50,12 @@ pub struct CompressArgs {
     )]
     pub k: Vec<f64>,
     /// Fraction of the damage to keep, in (0, 1]
-    #[arg(long, value_name = "F", default_value_t = 0.95, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "FRACTION",
+        default_value_t = 0.95,
+        allow_negative_numbers = true
+    )]
     pub keep: f64,
     /// Nominal window length in s
     #[arg(long, value_name = "S", default_value_t = 1.0, allow_negative_numbers = true)]
@@ -197,7 +202,7 @@ fn read_csv(path: &Path) -> Result<History, String> {
     }
     let (t0, tn) = (t[0].0, t[t.len() - 1].0);
     let dt = (tn - t0) / (t.len() - 1) as f64;
-    if !(dt > 0.0) {
+    if dt.is_nan() || dt <= 0.0 {
         return Err(format!("{file}: t does not increase (t = {t0} .. {tn})"));
     }
     // Uniform to 1 % of a step (a rig's own software may print few decimals).
@@ -341,6 +346,18 @@ pub fn compress(o: &CompressArgs) -> Result<String, String> {
             o.input.display()
         ));
     }
+    // Where OUT goes must exist before anything is computed.
+    let dir = match o.output.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    if !dir.is_dir() {
+        return Err(format!(
+            "{}: cannot write: no directory {}",
+            o.output.display(),
+            dir.display()
+        ));
+    }
     let h = read_history(&o.input)?;
     let opts = options(o, h.dt)?;
     let criteria: Vec<usize> = if o.channel.is_empty() {
@@ -456,45 +473,42 @@ fn write_history(
             t_column,
             t0,
             t_decimals,
-        } => {
-            let partial = partial_path(path);
-            atomic_write(path, |w| -> std::io::Result<()> {
-                writeln!(w, "{header}")?;
-                let mut row = String::new();
-                for i in 0..n {
-                    row.clear();
-                    let mut ch = 0;
-                    for j in 0..=h.channels.len() {
-                        if j > 0 {
-                            row.push(',');
-                        }
-                        if j == *t_column {
-                            let t = t0 + i as f64 * h.dt;
-                            match t_decimals {
-                                Some(d) => row.push_str(&format!("{t:.d$}", d = *d)),
-                                None => row.push_str(&format!("{t:e}")),
-                            }
-                        } else {
-                            row.push_str(&format!("{}", c.channels[ch][i]));
-                            ch += 1;
-                        }
+        } => atomic_write(path, |w| -> std::io::Result<()> {
+            writeln!(w, "{header}")?;
+            let mut row = String::new();
+            for i in 0..n {
+                row.clear();
+                let mut ch = 0;
+                for j in 0..=h.channels.len() {
+                    if j > 0 {
+                        row.push(',');
                     }
-                    row.push('\n');
-                    w.write_all(row.as_bytes())?;
+                    if j == *t_column {
+                        let t = t0 + i as f64 * h.dt;
+                        match t_decimals {
+                            Some(d) => row.push_str(&format!("{t:.d$}", d = *d)),
+                            None => row.push_str(&format!("{t:e}")),
+                        }
+                    } else {
+                        row.push_str(&format!("{}", c.channels[ch][i]));
+                        ch += 1;
+                    }
                 }
-                Ok(())
-            })
-            .map_err(|e| match e {
-                AtomicError::Content(e) | AtomicError::Write(e) => {
-                    format!("-o: cannot write {}: {e}", partial.display())
-                }
-                AtomicError::Rename(e) => format!(
-                    "-o: cannot rename {} to {}: {e}",
-                    partial.display(),
-                    path.display()
-                ),
-            })
-        }
+                row.push('\n');
+                w.write_all(row.as_bytes())?;
+            }
+            Ok(())
+        })
+        .map_err(|e| match e {
+            AtomicError::Content(e) | AtomicError::Write(e) => {
+                format!("-o: cannot write {}: {e}", partial.display())
+            }
+            AtomicError::Rename(e) => format!(
+                "-o: cannot rename {} to {}: {e}",
+                partial.display(),
+                path.display()
+            ),
+        }),
         Kind::Rpc3 {
             data_type,
             time_type,
