@@ -501,13 +501,11 @@ fn write_history(
         })
         .map_err(|e| match e {
             AtomicError::Content(e) | AtomicError::Write(e) => {
-                format!("-o: cannot write {}: {e}", partial.display())
+                format!("{}: cannot write: {e}", path.display())
             }
-            AtomicError::Rename(e) => format!(
-                "-o: cannot rename {} to {}: {e}",
-                partial.display(),
-                path.display()
-            ),
+            AtomicError::Rename(e) => {
+                format!("{}: cannot rename the complete file to it: {e}", path.display())
+            }
         }),
         Kind::Rpc3 {
             data_type,
