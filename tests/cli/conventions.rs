@@ -90,10 +90,11 @@ const UNIT_OF: &[(&str, &str)] = &[
 /// Value names of what has no unit: counts, exponents, names and files.
 const NO_UNIT: &[&str] = &[
     "N", "K", "B", "NAME", "FILE", "CLASS", "CLASSES", "KIND", "FORMAT", "DIR", "OUT.ssv", "FRACTION",
+    "K,...", "NAME,...",
 ];
 
 /// Numeric value names without a unit (a count, the S-N slope, a fraction).
-const NUMBERS: &[&str] = &["N", "K", "B", "FRACTION"];
+const NUMBERS: &[&str] = &["N", "K", "K,...", "B", "FRACTION"];
 
 fn unit_of(value: &str) -> Option<&'static str> {
     UNIT_OF.iter().find(|(v, _)| *v == value).map(|(_, u)| *u)
@@ -224,7 +225,8 @@ fn no_option_is_spelled_two_ways_across_commands() {
             );
         }
     }
-    // A name means one thing: the same value name (one class or a list of them for --road)
+    // A name means one thing: the same value name (one class or a list of them for --road, one
+    // slope k or a list of them for compress's --k)
     // and, for --seed, the same default everywhere.
     for (name, uses) in &by_name {
         let kinds: BTreeSet<Option<&str>> = uses
@@ -232,6 +234,7 @@ fn no_option_is_spelled_two_ways_across_commands() {
             .filter(|(cmd, _, _)| !(*name == "psd" && *cmd == "road"))
             .map(|(_, v, _)| match v {
                 Some("CLASSES") => Some("CLASS"),
+                Some("K,...") => Some("K"),
                 v => *v,
             })
             .collect();
