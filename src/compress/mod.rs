@@ -909,12 +909,21 @@ mod tests {
             (s >> 11) as f64 / (1u64 << 53) as f64
         };
         let comps: Vec<(f64, f64, f64)> = (0..12)
-            .map(|i| (1.0 + 4.0 * rnd(), 1.0 / (1.0 + 0.3 * i as f64), 6.283 * rnd()))
+            .map(|i| {
+                (
+                    1.0 + 4.0 * rnd(),
+                    1.0 / (1.0 + 0.3 * i as f64),
+                    std::f64::consts::TAU * rnd(),
+                )
+            })
             .collect();
         (0..n)
             .map(|j| {
                 let t = j as f64 * 0.01;
-                comps.iter().map(|(f, a, p)| a * (6.283 * f * t + p).sin()).sum()
+                comps
+                    .iter()
+                    .map(|(f, a, p)| a * (std::f64::consts::TAU * f * t + p).sin())
+                    .sum()
             })
             .collect()
     }
@@ -974,9 +983,9 @@ mod tests {
             let d = sum_k(&c.channels[0], k) / sum_k(&chans[0], k);
             assert!(d >= 0.95 && (d - c.kept_fraction()[0][j]).abs() < 1e-9, "{d}");
         }
-        for ch in 0..2 {
-            let (s1, s2) = steps(&c.channels[ch]);
-            let (i1, i2) = steps(&chans[ch]);
+        for (ch, (out, inp)) in c.channels.iter().zip(&chans).enumerate() {
+            let (s1, s2) = steps(out);
+            let (i1, i2) = steps(inp);
             assert!(s1 <= i1 && s2 <= i2, "{ch}: {s1} {i1} {s2} {i2}");
         }
     }
