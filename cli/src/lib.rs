@@ -20,6 +20,7 @@ pub mod vehicle;
 
 use clap::{Parser, Subcommand};
 use commands::analyze::AnalyzeArgs;
+use commands::compress::CompressArgs;
 use commands::drive::DriveArgs;
 use commands::extremes::ExtremesArgs;
 use commands::fatigue::FatigueArgs;
@@ -82,6 +83,7 @@ pub enum Command {
     Noise(NoiseArgs),
     Frf(FrfArgs),
     Iterate(IterateArgs),
+    Compress(CompressArgs),
 }
 
 /// Parses `args` (program name first), runs the command, prints its output; the exit status.
@@ -141,6 +143,7 @@ impl Command {
             Command::Noise(_) => "noise",
             Command::Frf(_) => "frf",
             Command::Iterate(_) => "iterate",
+            Command::Compress(_) => "compress",
         }
     }
 }

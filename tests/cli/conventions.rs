@@ -110,10 +110,14 @@ const NO_UNIT: &[&str] = &[
     "G",
     "BETA",
     "CHANNEL=VALUE",
+    // compress: the share of damage kept, lists of slopes and of channel names
+    "FRACTION",
+    "K,...",
+    "NAME,...",
 ];
 
-/// Numeric value names without a unit (a count, the S-N slope).
-const NUMBERS: &[&str] = &["N", "K", "B"];
+/// Numeric value names without a unit (a count, the S-N slope, a fraction).
+const NUMBERS: &[&str] = &["N", "K", "K,...", "B", "FRACTION"];
 
 fn unit_of(value: &str) -> Option<&'static str> {
     UNIT_OF.iter().find(|(v, _)| *v == value).map(|(_, u)| *u)
@@ -244,7 +248,8 @@ fn no_option_is_spelled_two_ways_across_commands() {
             );
         }
     }
-    // A name means one thing: the same value name (one class or a list of them for --road)
+    // A name means one thing: the same value name (one class or a list of them for --road, one
+    // slope k or a list of them for compress's --k)
     // and, for --seed, the same default everywhere.
     for (name, uses) in &by_name {
         let kinds: BTreeSet<Option<&str>> = uses
@@ -252,6 +257,7 @@ fn no_option_is_spelled_two_ways_across_commands() {
             .filter(|(cmd, _, _)| !(*name == "psd" && *cmd == "road"))
             .map(|(_, v, _)| match v {
                 Some("CLASSES") => Some("CLASS"),
+                Some("K,...") => Some("K"),
                 v => *v,
             })
             .collect();
@@ -394,6 +400,7 @@ impl Files {
                 "20".into(),
             ],
             "rainflow" => vec![p(&self.load)],
+            "compress" => vec![p(&self.load), "-o".into(), out("compress.csv")],
             "mission" => vec![p(&self.mission)],
             "plot" => vec!["--out".into(), out("figures")],
             "noise" => v(&["--band", "1,40", "--rms", "0.01", "--duration", "2"]),

@@ -6,6 +6,7 @@
 //! The flag groups that several commands share are in [`crate::args`].
 
 pub mod analyze;
+pub mod compress;
 pub mod drive;
 pub mod extremes;
 pub mod fatigue;
@@ -45,5 +46,6 @@ pub fn run(cmd: &Command) -> Result<String, String> {
         Command::Noise(a) => noise::noise(a),
         Command::Frf(a) => frf::frf(a),
         Command::Iterate(a) => iterate::iterate(a),
+        Command::Compress(a) => compress::compress(a),
     }
 }
