@@ -221,8 +221,16 @@ fn no_option_is_spelled_two_ways_across_commands() {
     for name in by_name.keys() {
         spellings.entry(normalized(name)).or_default().insert(name);
     }
+    // The one other pair: compress's --channel NAME,... (the criterion channels, by name) and
+    // noise's --channels N (how many to make), two meanings that their value names tell apart.
     for (norm, names) in &spellings {
-        if names.len() > 1 {
+        if names.len() > 1 && norm == "channel" {
+            let values: BTreeSet<_> = names
+                .iter()
+                .flat_map(|n| by_name[n].iter().map(|u| u.1))
+                .collect();
+            assert_eq!(values, BTreeSet::from([Some("NAME"), Some("N")]), "{names:?}");
+        } else if names.len() > 1 {
             assert_eq!(norm, "speed", "one option spelled {names:?}");
         }
     }
