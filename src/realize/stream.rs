@@ -23,11 +23,21 @@
 //! half block ahead; between grid points it is the cubic Hermite interpolant, as for the
 //! periodic generator. The ring's content at any held index is a pure function of (seed, j):
 //! after [`StreamingRoad::seek`] (an FMU-state restore) the same blocks are synthesized again in
-//! the same order, bit for bit. All buffers and the FFT plan are made in `new`; `advance`,
+//! the same order, bit for bit. All buffers and the FFT plans are made in `new`; `advance`,
 //! `seek` and `sample` never allocate.
+//!
+//! # Bounded work per step
+//! A block's synthesis (its K_b line draws and one n-point inverse FFT) is split into units of
+//! about equal cost: 16 line draws, then the four-step FFT n = N1·N2 (256 × 256) as N2 column
+//! sub-FFTs with their twiddles and N1 row sub-FFTs, each row windowed straight into the ring.
+//! The units of block m are spread evenly over the hop before block m is needed, as a pure
+//! function of the grid index the front axle needs (`units_due`): at h = 1 ms a step does at most
+//! one unit. A step that needs the block before its units were due (a step longer than the hop's
+//! share of one unit, see docs/realize.md) does the rest at once. `seek` rebuilds the ring and
+//! the next block's refill as far as the streaming road has it, so a restore continues bit for
+//! bit.
 #![allow(non_snake_case)]
 
-use super::irfft::Synthesizer;
 use super::lines::{Amplitudes, RealizeOptions};
 use super::periodic::hermite;
 use super::prng::{SplitMix64, Xoshiro256StarStar};
@@ -36,10 +46,19 @@ use crate::model::{Params, NZETA};
 use crate::road::Excitation;
 use crate::road::RoadSignal;
 use crate::C64;
+use rustfft::{Fft, FftPlanner};
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 /// Samples per block (a power of two: the block FFT's size).
 pub const BLOCK_SAMPLES: usize = 1 << 16;
+
+/// The block FFT as N1 × N2 sub-FFTs (four-step): N1·N2 = [`BLOCK_SAMPLES`].
+const N1: usize = 256;
+const N2: usize = BLOCK_SAMPLES / N1;
+
+/// Lines drawn per unit of refill work (about as long as one 256-point sub-FFT).
+const LINES_PER_UNIT: usize = 16;
 
 /// Extra grid samples held on each side of what the axles need (the Hermite neighbour, the
 /// substep that may end a little beyond a communication point).
@@ -91,11 +110,20 @@ pub struct StreamingRoad {
     f_top: f64,
     theta: [f64; NZETA],
     theta_max: f64,
-    synth: Synthesizer,
+    /// Inverse FFTs of sizes N1 and N2 and their scratch.
+    fft1: Arc<dyn Fft<f64>>,
+    fft2: Arc<dyn Fft<f64>>,
+    scratch: Vec<C64>,
+    /// e^{2πi·e/n}, e < n: the four-step twiddles w^{k2·n1}.
+    twiddles: Vec<C64>,
     /// Line coefficients of the block being made (K_b + 1).
     coeffs: Vec<C64>,
-    /// The block's values and δ·slopes over its period (n).
-    block: Vec<C64>,
+    /// The four-step's intermediate: after the column unit k2, row n1 holds
+    /// w^{k2·n1}·Σ_{k1} Z_{k1·N2+k2}·e^{2πi·k1·n1/N1} at [n1·N2 + k2]; a row unit transforms its
+    /// row in place into the block's samples l = n1 + N1·n2.
+    work: Vec<C64>,
+    /// The block being made (last + 1), its units done and its phase generator.
+    refill: Refill,
     /// Per l = 0..=n/2: (w(l·δ), δ·w′(l·δ)); the second half by symmetry.
     window: Vec<(f64, f64)>,
     /// Values and δ·slopes of ζ_1 at global index j, at ring[j mod len]; len is a multiple of
@@ -105,6 +133,15 @@ pub struct StreamingRoad {
     last: i64,
     /// The lowest global index still held.
     valid_lo: i64,
+}
+
+/// Where the refill of one block stands: the units done of [`StreamingRoad::units`] (line
+/// draws, then N2 column sub-FFTs, then N1 row sub-FFTs that write the ring).
+#[derive(Clone)]
+struct Refill {
+    m: i64,
+    done: usize,
+    rng: Xoshiro256StarStar,
 }
 
 impl std::fmt::Debug for StreamingRoad {
@@ -176,8 +213,13 @@ impl StreamingRoad {
         let half = (n / 2) as i64;
         let span = (theta_max / dt).ceil() as i64 + 2 * MARGIN + 2;
         let ring_len = ((floor_div(span + half - 1, half) + 3) * half) as usize;
-        let mut synth = Synthesizer::new(n);
-        synth.prepare_values_and_slopes();
+        let mut planner = FftPlanner::new();
+        let fft1 = planner.plan_fft_inverse(N1);
+        let fft2 = planner.plan_fft_inverse(N2);
+        let scratch_len = fft1.get_inplace_scratch_len().max(fft2.get_inplace_scratch_len());
+        let twiddles = (0..n)
+            .map(|e| C64::from_polar(1.0, 2.0 * PI * e as f64 / n as f64))
+            .collect();
         let window = (0..=n / 2)
             .map(|l| {
                 let x = PI * l as f64 / n as f64;
@@ -193,9 +235,17 @@ impl StreamingRoad {
             f_top,
             theta,
             theta_max,
-            synth,
+            fft1,
+            fft2,
+            scratch: vec![C64::new(0.0, 0.0); scratch_len],
+            twiddles,
             coeffs: vec![C64::new(0.0, 0.0); k_b + 1],
-            block: vec![C64::new(0.0, 0.0); n],
+            work: vec![C64::new(0.0, 0.0); n],
+            refill: Refill {
+                m: 1,
+                done: 0,
+                rng: Xoshiro256StarStar::seed_from_u64(0),
+            },
             window,
             ring: vec![C64::new(0.0, 0.0); ring_len],
             last: 0,
@@ -235,35 +285,97 @@ impl StreamingRoad {
         (self.amplitudes.iter().map(|a| a * a).sum::<f64>() / 2.0).sqrt()
     }
 
-    /// Block m's phase of line k and Rayleigh factor, k = 1..=K_b in order (two draws per
-    /// line, as the periodic generator).
-    fn fill_coeffs(&mut self, m: i64) {
-        let mut rng = Xoshiro256StarStar::seed_from_u64(block_seed(self.seed, m));
-        for (k, c) in self.coeffs.iter_mut().enumerate().skip(1) {
+    /// Units of refill work per block: ⌈K_b/16⌉ line draws, N2 column and N1 row sub-FFTs.
+    fn units(&self) -> usize {
+        self.coeff_units() + N2 + N1
+    }
+
+    fn coeff_units(&self) -> usize {
+        self.line_count().div_ceil(LINES_PER_UNIT)
+    }
+
+    /// Starts the refill of block m (no work yet).
+    fn start_refill(&mut self, m: i64) {
+        self.refill = Refill {
+            m,
+            done: 0,
+            rng: Xoshiro256StarStar::seed_from_u64(block_seed(self.seed, m)),
+        };
+    }
+
+    /// Line u·16 + 1 ..= (u + 1)·16 of block m: phase and Rayleigh factor, k = 1..=K_b in order
+    /// (two draws per line, as the periodic generator).
+    fn draw_lines(&mut self, u: usize) {
+        let k_b = self.line_count();
+        let (k0, k1) = (
+            1 + u * LINES_PER_UNIT,
+            (1 + (u + 1) * LINES_PER_UNIT).min(k_b + 1),
+        );
+        let rng = &mut self.refill.rng;
+        for k in k0..k1 {
             let u_phase = rng.next_f64();
             let u_amp = rng.next_f64();
             let mut a = self.amplitudes[k];
             if self.rayleigh {
                 a *= (-(1.0 - u_amp).ln()).sqrt();
             }
-            *c = C64::from_polar(a, 2.0 * PI * u_phase);
+            self.coeffs[k] = C64::from_polar(a, 2.0 * PI * u_phase);
         }
     }
 
-    /// Synthesizes block m and adds it: its first half onto the pending half of block m − 1,
-    /// its second half as the new pending half.
-    fn add_block(&mut self, m: i64) {
-        self.fill_coeffs(m);
-        self.synth.values_and_slopes_into(&self.coeffs, &mut self.block);
+    /// Z_k of the packed value-and-slope spectrum (z = y + i·δ·y′): with σ_k = 2πk/n,
+    /// Z_k = c_k·(1 − σ_k)/2 and Z_{n−k} = c̄_k·(1 + σ_k)/2 for 1 ≤ k ≤ K_b, Z_0 = Re c_0, zero
+    /// elsewhere (as `irfft::Synthesizer::values_and_slopes`).
+    #[inline]
+    fn spectrum(&self, k: usize) -> C64 {
+        let (n, k_b) = (self.n, self.line_count());
+        if k == 0 {
+            C64::new(self.coeffs[0].re, 0.0)
+        } else if k <= k_b {
+            let sigma = 2.0 * PI * k as f64 / n as f64;
+            self.coeffs[k] * (0.5 * (1.0 - sigma))
+        } else if k >= n - k_b {
+            let k = n - k;
+            let sigma = 2.0 * PI * k as f64 / n as f64;
+            self.coeffs[k].conj() * (0.5 * (1.0 + sigma))
+        } else {
+            C64::new(0.0, 0.0)
+        }
+    }
+
+    /// Column k2 of the four-step inverse FFT, z_{n1+N1·n2} = Σ_{k2} e^{2πi·k2·n2/N2}·w^{k2·n1}·
+    /// Σ_{k1} Z_{k1·N2+k2}·e^{2πi·k1·n1/N1} (w = e^{2πi/n}): the inner sum over k1 times the
+    /// twiddle, into row n1 of `work` at column k2.
+    fn column(&mut self, k2: usize) {
+        let mut col = [C64::new(0.0, 0.0); N1];
+        for (k1, c) in col.iter_mut().enumerate() {
+            *c = self.spectrum(k1 * N2 + k2);
+        }
+        self.fft1.process_with_scratch(&mut col, &mut self.scratch);
+        for (n1, c) in col.iter().enumerate() {
+            self.work[n1 * N2 + k2] = c * self.twiddles[(k2 * n1) % self.n];
+        }
+    }
+
+    /// Row n1: the outer sum over k2, giving the block's samples l = n1 + N1·n2, windowed into
+    /// the ring: the first half (l < n/2) onto the pending half of block m − 1, the second half
+    /// as the new pending half.
+    fn row(&mut self, n1: usize) {
+        let m = self.refill.m;
         let half = self.n / 2;
         let len = self.ring.len() as i64;
-        // Block m starts at global index (m − 1)·half; both halves are contiguous in the ring.
+        if n1 == 0 {
+            // The second half overwrites samples j − len: no longer held.
+            self.valid_lo = self.valid_lo.max((m + 1) * half as i64 - len);
+        }
+        let row = &mut self.work[n1 * N2..(n1 + 1) * N2];
+        self.fft2.process_with_scratch(row, &mut self.scratch);
+        // Block m starts at global index (m − 1)·half.
         let start = (m - 1) * half as i64;
-        let first = start.rem_euclid(len) as usize;
-        let second = (start + half as i64).rem_euclid(len) as usize;
         let (n, window) = (self.n, &self.window);
-        // τ-window (w, δ·w′) at block index l; w(T_b − τ) = w(τ), w′(T_b − τ) = −w′(τ).
-        let weighted = |l: usize, y: C64| {
+        for (n2, y) in row.iter().enumerate() {
+            let l = n1 + N1 * n2;
+            // τ-window (w, δ·w′) at block index l; w(T_b − τ) = w(τ), w′(T_b − τ) = −w′(τ).
             let (w, dw) = if l <= half {
                 window[l]
             } else {
@@ -271,16 +383,50 @@ impl StreamingRoad {
                 (w, -dw)
             };
             // (w·y)′·δ = δ·w′·y + w·δ·y′
-            C64::new(w * y.re, dw * y.re + w * y.im)
-        };
-        for (l, r) in self.ring[first..first + half].iter_mut().enumerate() {
-            *r += weighted(l, self.block[l]);
+            let value = C64::new(w * y.re, dw * y.re + w * y.im);
+            let r = &mut self.ring[(start + l as i64).rem_euclid(len) as usize];
+            if l < half {
+                *r += value;
+            } else {
+                *r = value;
+            }
         }
-        for (l, r) in self.ring[second..second + half].iter_mut().enumerate() {
-            *r = weighted(half + l, self.block[half + l]);
+    }
+
+    /// Does the refill's units up to `target` (at most [`Self::units`]).
+    fn work_until(&mut self, target: usize) {
+        let c = self.coeff_units();
+        while self.refill.done < target {
+            let u = self.refill.done;
+            if u < c {
+                self.draw_lines(u);
+            } else if u < c + N2 {
+                self.column(u - c);
+            } else {
+                self.row(u - c - N2);
+            }
+            self.refill.done += 1;
         }
-        self.last = m;
-        self.valid_lo = self.valid_lo.max((m + 1) * half as i64 - len);
+    }
+
+    /// Completes the refill (all units left at once) and adds its block; starts the next one.
+    fn finish_refill(&mut self) {
+        self.work_until(self.units());
+        self.last = self.refill.m;
+        self.start_refill(self.last + 1);
+    }
+
+    /// The units of block last + 1 due when the front axle needs grid index `need`: its work
+    /// is spread evenly over the hop before it is needed, need ∈ [(last − 1)·n/2, last·n/2),
+    /// the last unit due at the hop's last grid index (a pure function of `need`).
+    fn units_due(&self, need: i64) -> usize {
+        let half = (self.n / 2) as i64;
+        let d = need - (self.last - 1) * half;
+        if d < 0 {
+            return 0;
+        }
+        let units = self.units() as i64;
+        ((d + 1) * units / half).min(units) as usize
     }
 
     /// Complete samples are j < last·n/2.
@@ -292,7 +438,9 @@ impl StreamingRoad {
         (t / self.dt).floor() as i64
     }
 
-    /// Rebuilds the ring for the axles at time t (any t: start, FMU-state restore).
+    /// Rebuilds the ring for the axles at time t (any t: start, FMU-state restore), with the
+    /// refill of the next block as far as a road that streamed to t has it, so that the road
+    /// continues bit for bit.
     pub fn seek(&mut self, t: f64) {
         let half = (self.n / 2) as i64;
         let j_lo = self.index(t - self.theta_max) - MARGIN;
@@ -301,28 +449,32 @@ impl StreamingRoad {
         let m_b = floor_div(j_hi, half) + 1;
         // The first block's first half has no predecessor: it is incomplete and never read.
         self.valid_lo = i64::MIN;
-        for m in m_a..=m_b {
-            self.add_block(m);
+        self.start_refill(m_a);
+        for _ in m_a..=m_b {
+            self.finish_refill();
         }
         self.valid_lo = self.valid_lo.max(m_a * half);
+        self.work_until(self.units_due(j_hi));
     }
 
-    /// Makes the road available up to time t for the front axle (and t − θ_i for the others):
-    /// adds the blocks that start before it. Amortized: one block FFT per hop T_b/2.
+    /// Makes the road available up to time t for the front axle (and t − θ_i for the others).
+    /// Deterministic work per call: the next block's refill units that are due (at h = 1 ms
+    /// and f_top = 20 Hz at most one sub-FFT), and a block's remaining units at once when it
+    /// is needed before they were due (a step longer than the spread allows).
     pub fn advance(&mut self, t: f64) {
         let need = self.index(t) + 1 + MARGIN;
-        if need < self.complete_end() {
-            return;
+        if need >= self.complete_end() {
+            let half = (self.n / 2) as i64;
+            let blocks = floor_div(need - self.complete_end(), half) + 1;
+            if blocks as usize > self.ring.len() / self.n {
+                self.seek(t);
+                return;
+            }
+            for _ in 0..blocks {
+                self.finish_refill();
+            }
         }
-        let half = (self.n / 2) as i64;
-        let blocks = floor_div(need - self.complete_end(), half) + 1;
-        if blocks as usize > self.ring.len() / self.n {
-            self.seek(t);
-            return;
-        }
-        for _ in 0..blocks {
-            self.add_block(self.last + 1);
-        }
+        self.work_until(self.units_due(need));
     }
 
     /// (ζ_1(s), dζ_1/dt(s)) for a held s; NaN outside the held range.
@@ -461,6 +613,118 @@ mod tests {
             }
         }
         assert_ne!(road(4).sample(0, 1.0), a.sample(0, 1.0));
+    }
+
+    /// Today's road before the work was split: block m by one n-point inverse FFT of the
+    /// packed spectrum (`irfft::values_and_slopes`, another code path), windowed and overlapped.
+    fn one_fft_block(r: &StreamingRoad, m: i64) -> Vec<C64> {
+        let mut rng = Xoshiro256StarStar::seed_from_u64(block_seed(r.seed, m));
+        let mut coeffs = vec![C64::new(0.0, 0.0); r.amplitudes.len()];
+        for (c, &a) in coeffs.iter_mut().zip(&r.amplitudes).skip(1) {
+            let (u_phase, _) = (rng.next_f64(), rng.next_f64());
+            *c = C64::from_polar(a, 2.0 * PI * u_phase);
+        }
+        let y = super::super::irfft::values_and_slopes(&coeffs, r.n);
+        (0..r.n)
+            .map(|l| {
+                let x = PI * l as f64 / r.n as f64;
+                let (w, dw) = (x.sin(), PI / r.n as f64 * x.cos());
+                C64::new(w * y[l].re, dw * y[l].re + w * y[l].im)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn split_refill_is_the_one_fft_road_to_rounding_values_and_slopes() {
+        let mut r = road(11);
+        let sigma = r.sigma();
+        let half = (r.n / 2) as i64;
+        let blocks: Vec<Vec<C64>> = (1..=4).map(|m| one_fft_block(&r, m)).collect();
+        // Every grid index of three halves (two seams), values and δ·slopes; the slope scale is
+        // the line sum's largest σ_k = 2π·K_b/n times σ.
+        let (mut worst, mut worst_slope) = (0.0f64, 0.0f64);
+        for j in half..4 * half {
+            r.advance((j - MARGIN) as f64 * r.dt);
+            let m = j / half + 1;
+            let (a, b) = (&blocks[(m - 2) as usize], &blocks[(m - 1) as usize]);
+            let want = a[(j - (m - 2) * half) as usize] + b[(j - (m - 1) * half) as usize];
+            let got = r.ring[j.rem_euclid(r.ring.len() as i64) as usize];
+            worst = worst.max((got.re - want.re).abs());
+            worst_slope = worst_slope.max((got.im - want.im).abs());
+        }
+        let slope_scale = 2.0 * PI * r.line_count() as f64 / r.n as f64 * sigma;
+        assert!(worst < 1e-12 * sigma, "value {worst:e} vs sigma {sigma:e}");
+        assert!(worst_slope < 1e-12 * slope_scale, "slope {worst_slope:e}");
+        assert!(
+            worst > 0.0,
+            "a different FFT order should round differently somewhere"
+        );
+    }
+
+    #[test]
+    fn at_one_millisecond_a_step_does_at_most_one_unit_and_finishes_before_the_block_is_needed() {
+        let mut r = road(5);
+        let units = r.units();
+        let mut t = 0.0;
+        let (mut before, mut last) = (r.refill.done, r.last);
+        let mut busy_steps = 0;
+        while t < 2.5 * r.hop() {
+            t += 1e-3;
+            r.advance(t);
+            if r.last != last {
+                // The block was complete when it was needed: nothing was left for this step.
+                assert_eq!(before, units, "t = {t}: {before} of {units} units done");
+                assert_eq!(r.last, last + 1);
+                (before, last) = (0, r.last);
+            }
+            assert!(
+                r.refill.done - before <= 1,
+                "t = {t}: {} units",
+                r.refill.done - before
+            );
+            busy_steps += (r.refill.done - before) as usize;
+            before = r.refill.done;
+        }
+        assert!(busy_steps > 2 * units, "{busy_steps}");
+    }
+
+    #[test]
+    fn a_seek_where_the_refill_is_half_done_continues_bit_for_bit() {
+        // Half done (in the column sub-FFTs) and three quarters done (in the rows that write
+        // the ring), in the hop after the first block was needed.
+        for (num, den) in [(1, 2), (3, 4)] {
+            let mut a = road(3);
+            let hop = a.hop();
+            let half = (a.n / 2) as i64;
+            let units = a.units() as i64;
+            let d = (num * units / den * half).div_euclid(units);
+            let t_mid = (d + half - 1 - MARGIN) as f64 * a.dt + 0.3e-3;
+            let mut t = 0.0;
+            while t < t_mid {
+                a.advance(t);
+                t += 1e-3;
+            }
+            a.advance(t);
+            let (done, m) = (a.refill.done, a.refill.m);
+            assert!(
+                (done as i64 - num * units / den).abs() <= 1 && m == 3,
+                "block {m}: {done} of {units} units done"
+            );
+            let mut b = road(3);
+            b.seek(t);
+            assert_eq!((b.refill.done, b.refill.m, b.last), (done, m, a.last));
+            while t < 2.2 * hop {
+                t += 1e-3;
+                a.advance(t);
+                b.advance(t);
+                for axle in [0, 5] {
+                    let (x, y) = (a.sample(axle, t), b.sample(axle, t));
+                    assert_eq!(x.0.to_bits(), y.0.to_bits(), "t = {t}");
+                    assert_eq!(x.1.to_bits(), y.1.to_bits(), "t = {t}");
+                }
+            }
+            assert!(a.last >= m, "the half-done block was completed and read");
+        }
     }
 
     #[test]
