@@ -473,3 +473,44 @@ fn foreign_state_pointers_are_refused() {
     assert_eq!(set_state(&a, stale), ERROR);
     assert_eq!(junk, [0u64; 8], "the FMU wrote through a foreign pointer");
 }
+
+/// F of the internal streaming road (road_source 3, road_generator 1, v = 20 m/s: a block every
+/// 136.53 s, its refill spread over the hop before) for steps n0..n0 + n of h.
+fn streaming_f(fmu: &Fmu2, n0: usize, n: usize) -> Vec<u64> {
+    (n0..n0 + n)
+        .map(|i| {
+            assert_eq!(fmu.do_step(i as f64 * H, H), OK, "{:?}", fmu.log.errors());
+            fmu.get_reals(&["F"]).unwrap()[0].to_bits()
+        })
+        .collect()
+}
+
+#[test]
+fn streaming_road_restored_where_its_block_refill_is_half_done_continues_bit_for_bit() {
+    let new = || {
+        Fmu2::initialized(
+            "stream",
+            &[("road_source", 3), ("road_generator", 1), ("seed", 5)],
+            &[("v", 20.0)],
+            None,
+        )
+    };
+    // The next block's refill runs through need ∈ [0, 32768) grid steps of 1/240 s (f_top =
+    // 20 Hz), so at 68.3 s it is half done; the block is needed from 136.5 s on.
+    let saved_at = 68_300;
+    let a = new();
+    streaming_f(&a, 0, saved_at);
+    let st = a.get_state();
+    let blob = serialize(&a, st);
+    let uninterrupted = streaming_f(&a, saved_at, 70_000);
+    // In the same instance after running on, and in a fresh instance from the serialized state.
+    assert_eq!(set_state(&a, st), OK, "{:?}", a.log.errors());
+    assert!(streaming_f(&a, saved_at, 70_000) == uninterrupted, "same instance");
+    free_state(&a, st);
+    let b = new();
+    streaming_f(&b, 0, 10);
+    let st = deserialize(&b, &blob).unwrap();
+    assert_eq!(set_state(&b, st), OK, "{:?}", b.log.errors());
+    assert!(streaming_f(&b, saved_at, 70_000) == uninterrupted, "deserialized");
+    free_state(&b, st);
+}
