@@ -60,6 +60,12 @@ const N2: usize = BLOCK_SAMPLES / N1;
 /// Lines drawn per unit of refill work (about as long as one 256-point sub-FFT).
 const LINES_PER_UNIT: usize = 16;
 
+/// Strided stores per unit: a sub-FFT's 256 outputs go to 256 cache lines (a stride of 4 kB in
+/// `work` and in the ring), cold between steps, so they are written 32 per unit.
+const STORES_PER_UNIT: usize = 32;
+/// Units per sub-FFT: the transform, then its stores.
+const PER_SUB_FFT: usize = 1 + N1 / STORES_PER_UNIT;
+
 /// Extra grid samples held on each side of what the axles need (the Hermite neighbour, the
 /// substep that may end a little beyond a communication point).
 const MARGIN: i64 = 8;
@@ -114,6 +120,8 @@ pub struct StreamingRoad {
     fft1: Arc<dyn Fft<f64>>,
     fft2: Arc<dyn Fft<f64>>,
     scratch: Vec<C64>,
+    /// The column sub-FFT being stored (N1).
+    sub: Vec<C64>,
     /// e^{2πi·e/n}, e < n: the four-step twiddles w^{k2·n1}.
     twiddles: Vec<C64>,
     /// Line coefficients of the block being made (K_b + 1).
@@ -238,6 +246,7 @@ impl StreamingRoad {
             fft1,
             fft2,
             scratch: vec![C64::new(0.0, 0.0); scratch_len],
+            sub: vec![C64::new(0.0, 0.0); N1],
             twiddles,
             coeffs: vec![C64::new(0.0, 0.0); k_b + 1],
             work: vec![C64::new(0.0, 0.0); n],
@@ -285,9 +294,10 @@ impl StreamingRoad {
         (self.amplitudes.iter().map(|a| a * a).sum::<f64>() / 2.0).sqrt()
     }
 
-    /// Units of refill work per block: ⌈K_b/16⌉ line draws, N2 column and N1 row sub-FFTs.
+    /// Units of refill work per block: ⌈K_b/16⌉ line draws, then per column and per row sub-FFT
+    /// the transform and its stores in 8 parts.
     fn units(&self) -> usize {
-        self.coeff_units() + N2 + N1
+        self.coeff_units() + (N2 + N1) * PER_SUB_FFT
     }
 
     fn coeff_units(&self) -> usize {
@@ -344,36 +354,47 @@ impl StreamingRoad {
     }
 
     /// Column k2 of the four-step inverse FFT, z_{n1+N1·n2} = Σ_{k2} e^{2πi·k2·n2/N2}·w^{k2·n1}·
-    /// Σ_{k1} Z_{k1·N2+k2}·e^{2πi·k1·n1/N1} (w = e^{2πi/n}): the inner sum over k1 times the
-    /// twiddle, into row n1 of `work` at column k2.
-    fn column(&mut self, k2: usize) {
-        let mut col = [C64::new(0.0, 0.0); N1];
-        for (k1, c) in col.iter_mut().enumerate() {
-            *c = self.spectrum(k1 * N2 + k2);
+    /// Σ_{k1} Z_{k1·N2+k2}·e^{2πi·k1·n1/N1} (w = e^{2πi/n}): the inner sum over k1 into `sub`;
+    /// [`Self::column_store`] puts it times the twiddle into row n1 of `work` at column k2.
+    fn column_fft(&mut self, k2: usize) {
+        for k1 in 0..N1 {
+            self.sub[k1] = self.spectrum(k1 * N2 + k2);
         }
-        self.fft1.process_with_scratch(&mut col, &mut self.scratch);
-        for (n1, c) in col.iter().enumerate() {
-            self.work[n1 * N2 + k2] = c * self.twiddles[(k2 * n1) % self.n];
+        self.fft1.process_with_scratch(&mut self.sub, &mut self.scratch);
+    }
+
+    /// Stores `part` (32 values) of column k2's sub-FFT with their twiddles.
+    fn column_store(&mut self, k2: usize, part: usize) {
+        for n1 in part * STORES_PER_UNIT..(part + 1) * STORES_PER_UNIT {
+            self.work[n1 * N2 + k2] = self.sub[n1] * self.twiddles[(k2 * n1) % self.n];
         }
     }
 
-    /// Row n1: the outer sum over k2, giving the block's samples l = n1 + N1·n2, windowed into
-    /// the ring: the first half (l < n/2) onto the pending half of block m − 1, the second half
-    /// as the new pending half.
-    fn row(&mut self, n1: usize) {
-        let m = self.refill.m;
-        let half = self.n / 2;
-        let len = self.ring.len() as i64;
+    /// Row n1: the outer sum over k2 in place, giving the block's samples l = n1 + N1·n2, which
+    /// [`Self::row_store`] windows into the ring: the first half (l < n/2) onto the pending half
+    /// of block m − 1, the second half as the new pending half.
+    fn row_fft(&mut self, n1: usize) {
         if n1 == 0 {
             // The second half overwrites samples j − len: no longer held.
-            self.valid_lo = self.valid_lo.max((m + 1) * half as i64 - len);
+            let half = (self.n / 2) as i64;
+            self.valid_lo = self
+                .valid_lo
+                .max((self.refill.m + 1) * half - self.ring.len() as i64);
         }
         let row = &mut self.work[n1 * N2..(n1 + 1) * N2];
         self.fft2.process_with_scratch(row, &mut self.scratch);
+    }
+
+    /// Stores `part` (32 samples) of row n1 into the ring.
+    fn row_store(&mut self, n1: usize, part: usize) {
+        let m = self.refill.m;
+        let half = self.n / 2;
+        let len = self.ring.len() as i64;
         // Block m starts at global index (m − 1)·half.
         let start = (m - 1) * half as i64;
         let (n, window) = (self.n, &self.window);
-        for (n2, y) in row.iter().enumerate() {
+        for n2 in part * STORES_PER_UNIT..(part + 1) * STORES_PER_UNIT {
+            let y = self.work[n1 * N2 + n2];
             let l = n1 + N1 * n2;
             // τ-window (w, δ·w′) at block index l; w(T_b − τ) = w(τ), w′(T_b − τ) = −w′(τ).
             let (w, dw) = if l <= half {
@@ -400,10 +421,19 @@ impl StreamingRoad {
             let u = self.refill.done;
             if u < c {
                 self.draw_lines(u);
-            } else if u < c + N2 {
-                self.column(u - c);
+            } else if u < c + N2 * PER_SUB_FFT {
+                let (k2, part) = ((u - c) / PER_SUB_FFT, (u - c) % PER_SUB_FFT);
+                match part {
+                    0 => self.column_fft(k2),
+                    p => self.column_store(k2, p - 1),
+                }
             } else {
-                self.row(u - c - N2);
+                let v = u - c - N2 * PER_SUB_FFT;
+                let (n1, part) = (v / PER_SUB_FFT, v % PER_SUB_FFT);
+                match part {
+                    0 => self.row_fft(n1),
+                    p => self.row_store(n1, p - 1),
+                }
             }
             self.refill.done += 1;
         }
