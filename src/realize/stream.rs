@@ -29,7 +29,8 @@
 //! # Bounded work per step
 //! A block's synthesis (its K_b line draws and one n-point inverse FFT) is split into units of
 //! about equal cost: 16 line draws, then the four-step FFT n = N1·N2 (256 × 256) as N2 column
-//! sub-FFTs with their twiddles and N1 row sub-FFTs, each row windowed straight into the ring.
+//! sub-FFTs with their twiddles and N1 row sub-FFTs, each row windowed straight into the ring;
+//! a sub-FFT's strided stores (each to a cold cache line) go 8 per unit.
 //! The units of block m are spread evenly over the hop before block m is needed, as a pure
 //! function of the grid index the front axle needs (`units_due`): at h = 1 ms a step does at most
 //! one unit. A step that needs the block before its units were due (a step longer than the hop's
@@ -61,8 +62,8 @@ const N2: usize = BLOCK_SAMPLES / N1;
 const LINES_PER_UNIT: usize = 16;
 
 /// Strided stores per unit: a sub-FFT's 256 outputs go to 256 cache lines (a stride of 4 kB in
-/// `work` and in the ring), cold between steps, so they are written 32 per unit.
-const STORES_PER_UNIT: usize = 32;
+/// `work` and in the ring), cold between steps, so they are written 8 per unit.
+const STORES_PER_UNIT: usize = 8;
 /// Units per sub-FFT: the transform, then its stores.
 const PER_SUB_FFT: usize = 1 + N1 / STORES_PER_UNIT;
 
@@ -295,7 +296,7 @@ impl StreamingRoad {
     }
 
     /// Units of refill work per block: ⌈K_b/16⌉ line draws, then per column and per row sub-FFT
-    /// the transform and its stores in 8 parts.
+    /// the transform and its stores in 32 parts.
     fn units(&self) -> usize {
         self.coeff_units() + (N2 + N1) * PER_SUB_FFT
     }
@@ -363,7 +364,7 @@ impl StreamingRoad {
         self.fft1.process_with_scratch(&mut self.sub, &mut self.scratch);
     }
 
-    /// Stores `part` (32 values) of column k2's sub-FFT with their twiddles.
+    /// Stores `part` (8 values) of column k2's sub-FFT with their twiddles.
     fn column_store(&mut self, k2: usize, part: usize) {
         for n1 in part * STORES_PER_UNIT..(part + 1) * STORES_PER_UNIT {
             self.work[n1 * N2 + k2] = self.sub[n1] * self.twiddles[(k2 * n1) % self.n];
@@ -385,7 +386,7 @@ impl StreamingRoad {
         self.fft2.process_with_scratch(row, &mut self.scratch);
     }
 
-    /// Stores `part` (32 samples) of row n1 into the ring.
+    /// Stores `part` (8 samples) of row n1 into the ring.
     fn row_store(&mut self, n1: usize, part: usize) {
         let m = self.refill.m;
         let half = self.n / 2;
@@ -789,5 +790,59 @@ mod tests {
         assert!(r.sample(6, t).0.is_nan());
         // Not yet synthesized: NaN, never a stale value.
         assert!(r.front(t + r.block_length()).0.is_nan());
+    }
+}
+/// Diagnostic, not a check (`cargo test --profile ci-test --lib unit_costs -- --ignored
+/// --nocapture`): the time of each kind of refill unit with the caches flushed before it (16 MB
+/// touched), a pessimistic stand-in for the steps in between.
+#[cfg(test)]
+mod unit_costs {
+    use super::*;
+
+    #[test]
+    #[ignore]
+    fn unit_costs_with_cold_caches() {
+        let p = Params {
+            v: 20.0,
+            ..Params::default()
+        };
+        let mut r = StreamingRoad::new(&p, &RealizeOptions::default()).unwrap();
+        let mut junk = vec![0u8; 16 << 20];
+        let c = r.coeff_units();
+        let names = [
+            "16 line draws",
+            "column sub-FFT",
+            "column stores",
+            "row sub-FFT",
+            "row stores",
+        ];
+        let mut kinds: Vec<Vec<u128>> = vec![Vec::new(); names.len()];
+        r.start_refill(r.last + 1);
+        for u in 0..r.units() {
+            for (i, b) in junk.iter_mut().enumerate().step_by(64) {
+                *b = b.wrapping_add(i as u8);
+            }
+            let t0 = std::time::Instant::now();
+            r.work_until(u + 1);
+            let dt = t0.elapsed().as_nanos();
+            let kind = match u.checked_sub(c) {
+                None => 0,
+                Some(v) if v < N2 * PER_SUB_FFT => 1 + usize::from(v % PER_SUB_FFT != 0),
+                Some(v) => 3 + usize::from((v - N2 * PER_SUB_FFT) % PER_SUB_FFT != 0),
+            };
+            kinds[kind].push(dt);
+        }
+        for (name, mut v) in names.iter().zip(kinds) {
+            v.sort_unstable();
+            let q = |f: f64| v[((v.len() - 1) as f64 * f) as usize];
+            println!(
+                "{name}: {} units, ns median {} P90 {} max {}",
+                v.len(),
+                q(0.5),
+                q(0.9),
+                q(1.0)
+            );
+        }
+        std::hint::black_box(&junk);
     }
 }
