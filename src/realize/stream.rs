@@ -713,7 +713,7 @@ mod tests {
                 "t = {t}: {} units",
                 r.refill.done - before
             );
-            busy_steps += (r.refill.done - before) as usize;
+            busy_steps += r.refill.done - before;
             before = r.refill.done;
         }
         assert!(busy_steps > 2 * units, "{busy_steps}");
