@@ -505,7 +505,10 @@ fn streaming_road_restored_where_its_block_refill_is_half_done_continues_bit_for
     let uninterrupted = streaming_f(&a, saved_at, 70_000);
     // In the same instance after running on, and in a fresh instance from the serialized state.
     assert_eq!(set_state(&a, st), OK, "{:?}", a.log.errors());
-    assert!(streaming_f(&a, saved_at, 70_000) == uninterrupted, "same instance");
+    assert!(
+        streaming_f(&a, saved_at, 70_000) == uninterrupted,
+        "same instance"
+    );
     free_state(&a, st);
     let b = new();
     streaming_f(&b, 0, 10);
