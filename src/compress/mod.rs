@@ -205,6 +205,22 @@ pub struct Splice {
     pub safe: bool,
 }
 
+/// The input samples [start, end) of kept run `r` = `(a, b)` that the output copies as they
+/// are: the run less the halves of the crossfades that join it to its neighbours.
+fn stretch(runs: &[(usize, usize)], splices: &[Splice], r: usize, (a, b): (usize, usize)) -> (usize, usize) {
+    let start = if r > 0 {
+        splices[r - 1].to + splices[r - 1].half
+    } else {
+        a
+    };
+    let end = if r + 1 < runs.len() {
+        splices[r].from - splices[r].half
+    } else {
+        b
+    };
+    (start, end)
+}
+
 /// What a compression gives.
 #[derive(Debug, Clone)]
 pub struct Compressed {
@@ -658,16 +674,7 @@ impl<'a> Analysis<'a> {
                 let mut sums = Sums::new(&self.opts.ks);
                 let mut sink = |cy: Cycle| sums.add(&cy);
                 for (r, &(a, b)) in runs.iter().enumerate() {
-                    let start = if r > 0 {
-                        splices[r - 1].to + splices[r - 1].half
-                    } else {
-                        a
-                    };
-                    let end = if r + 1 < runs.len() {
-                        splices[r].from - splices[r].half
-                    } else {
-                        b
-                    };
+                    let (start, end) = stretch(&runs, &splices, r, (a, b));
                     if end > start {
                         push_range(&mut counter, x, tps, tpv, start, end, &mut sink);
                     }
@@ -699,16 +706,7 @@ impl<'a> Analysis<'a> {
         for (c, x) in self.channels.iter().enumerate() {
             let mut y = Vec::with_capacity(total);
             for (r, &(a, b)) in runs.iter().enumerate() {
-                let start = if r > 0 {
-                    splices[r - 1].to + splices[r - 1].half
-                } else {
-                    a
-                };
-                let end = if r + 1 < runs.len() {
-                    splices[r].from - splices[r].half
-                } else {
-                    b
-                };
+                let (start, end) = stretch(&runs, &splices, r, (a, b));
                 if end > start {
                     y.extend_from_slice(&x[start..end]);
                 }
