@@ -8,9 +8,10 @@ runs against a real rig (`kingpin noise`, `kingpin frf`, `kingpin iterate`).
   damage ratio (k = 5) within 0.95-1.05.
 - Nonlinear: road D at 25 m/s with tire lift-off on the rig, within 10 iterations. The target is
   the F(t) of the vehicle that lifts its tires on that road (`kingpin simulate --tire-liftoff`),
-  as a road test of that truck would measure it: the linear realization there has F_total < 0
-  for 2-3 % of the time, a pull that a lifted tire cannot give, so no rig with lift-off can
-  reproduce it (measured: the error stalls near 11 %; docs/rig.md).
+  as a road test of that truck would measure it: the linear realization there has tire forces
+  below zero a few per cent of the time (a tire pulling its axle down), and while a tire is off
+  its poster no drive acts on that axle, so no rig with lift-off can reproduce it (measured: the
+  error stalls near 11 %; docs/rig.md).
 
 The error and the damage ratio are compared from t = 2 s (`--settle 2`): the rig starts at rest
 and the vehicle settles in its first second. The figures iterate prints are checked against
