@@ -33,14 +33,14 @@ TD_RESULTS = SPECTRAL_RESULTS + ["DEL_rainflow", "F_total_min", "F_total_max"] +
 
 
 
-def readme_plan():
-    """The plan of the README's sweep section, as written there."""
-    text = (ROOT / "README.md").read_text()
-    section = text[text.index("### Sweeps"):]
+def guide_plan():
+    """The plan of docs/sweep.md's section "The plan", as written there."""
+    text = (ROOT / "docs" / "sweep.md").read_text()
+    section = text[text.index("## The plan"):]
     return section[section.index("```toml\n") + 8 : section.index("```\n", section.index("```toml\n") + 8)]
 
 
-README_PLAN = readme_plan()
+GUIDE_PLAN = guide_plan()
 
 SMALL_TD = """\
 [sweep]
@@ -88,7 +88,7 @@ def assert_same_table(a, b):
 # ------------------------------------------------------------------------------------------------
 
 def test_readme_plan_as_written_is_the_factorial_product_crossed_with_the_draws(tmp_path):
-    plan = load_plan(write(tmp_path, README_PLAN))
+    plan = load_plan(write(tmp_path, GUIDE_PLAN))
     cases = design_cases(plan)
     assert len(cases) == 3 * 2 * 2 * 200
     cells = list(itertools.product(["B", "C", "D"], [10.0, 20.0], [25000.0, 30000.0]))
@@ -102,9 +102,9 @@ def test_readme_plan_as_written_is_the_factorial_product_crossed_with_the_draws(
 
 
 def test_readme_plan_runs_and_every_row_is_the_package_on_its_case(tmp_path):
-    """The README plan with samples = 2 (24 cases) through the CLI; each row against
+    """The plan of docs/sweep.md with samples = 2 (24 cases) through the CLI; each row against
     kingpin.analyze / fatigue / extremes called on the row's own vehicle and road."""
-    write(tmp_path, README_PLAN.replace("samples = 200", "samples = 2"))
+    write(tmp_path, GUIDE_PLAN.replace("samples = 200", "samples = 2"))
     r = sweep_cli("plan.toml", "--workers", "2", cwd=tmp_path, check=0)
     df = pd.read_parquet(tmp_path / "results.parquet")
     assert list(df.columns) == ["case", "seed", "road", "speed", "m_S", "c_4", *SPECTRAL_RESULTS, *LIFTOFF,
