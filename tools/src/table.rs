@@ -25,61 +25,35 @@ pub struct Group {
     pub end: u32,
 }
 
+impl Group {
+    const fn new(name: &'static str, first: u32, end: u32) -> Group {
+        Group { name, first, end }
+    }
+}
+
 /// The groups (documented in docs/fmu.md and the FMU's index.html).
 pub mod group {
     use super::Group;
     /// zeta_1..zeta_6 = 1..6.
-    pub const INPUT: Group = Group {
-        name: "inputs",
-        first: 1,
-        end: 100,
-    };
+    pub const INPUT: Group = Group::new("inputs", 1, 100);
     /// `Model::outputs`: F = 100, z_1 = 101, ...
-    pub const OUTPUT: Group = Group {
-        name: "outputs of the core",
-        first: 100,
-        end: 200,
-    };
+    pub const OUTPUT: Group = Group::new("outputs of the core", 100, 200);
     /// Outputs the FMU adds, the rows of `fmi::own::OUTPUTS`: F_total = 200, N_1 = 201, ...
     /// (modelDescription/value_references.txt holds each).
-    pub const FMU_OUTPUT: Group = Group {
-        name: "outputs of the FMU",
-        first: 200,
-        end: 300,
-    };
+    pub const FMU_OUTPUT: Group = Group::new("outputs of the FMU", 200, 300);
     /// Calculated parameters: f_1..f_9 = 301..309, F_stat, sigma_F, F_max, F_min = 310..313,
     /// DEL_dirlik = 314.
-    pub const CALCULATED: Group = Group {
-        name: "calculated parameters",
-        first: 301,
-        end: 1000,
-    };
+    pub const CALCULATED: Group = Group::new("calculated parameters", 301, 1000);
     /// `Params::FIELDS`: m_S = 1000, ...
-    pub const PARAM: Group = Group {
-        name: "model parameters",
-        first: 1000,
-        end: 1100,
-    };
+    pub const PARAM: Group = Group::new("model parameters", 1000, 1100);
     /// Real parameters the FMU adds: f_max = 1100, df = 1101, k_SN, N_ref, T_DEL = 1102..1104;
     /// the nonlinear options gap_c_1..6, gap_r_1..6, k_bs_1..6, c_reb_1..6, F_fr_1..6 =
     /// 1105..1134, v_fr = 1135.
-    pub const FMU_PARAM: Group = Group {
-        name: "FMU Real parameters",
-        first: 1100,
-        end: 2000,
-    };
+    pub const FMU_PARAM: Group = Group::new("FMU Real parameters", 1100, 2000);
     /// Integer parameters: road_source = 2000, road_class, seed, mode, road_generator.
-    pub const INTEGER: Group = Group {
-        name: "Integer parameters",
-        first: 2000,
-        end: 3000,
-    };
+    pub const INTEGER: Group = Group::new("Integer parameters", 2000, 3000);
     /// Boolean parameters: tire_liftoff = 3000.
-    pub const BOOLEAN: Group = Group {
-        name: "Boolean parameters",
-        first: 3000,
-        end: 4000,
-    };
+    pub const BOOLEAN: Group = Group::new("Boolean parameters", 3000, 4000);
     /// Every group, in VR order.
     pub const ALL: [Group; 8] = [
         INPUT, OUTPUT, FMU_OUTPUT, CALCULATED, PARAM, FMU_PARAM, INTEGER, BOOLEAN,
@@ -102,24 +76,18 @@ fn param(
     description: Cow<'static, str>,
     binding: Binding,
 ) -> Draft {
-    Draft {
+    let (causality, variability) = (Causality::Parameter, Variability::Fixed);
+    let mut d = real(
+        name,
         group,
-        var: Variable {
-            name,
-            vr: UNASSIGNED,
-            ty: VarType::Real,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            unit: Some(unit),
-            display_unit: None,
-            start: Some(start),
-            min,
-            max: None,
-            description,
-            binding,
-        },
-    }
+        (causality, variability, Initial::Exact),
+        unit,
+        description,
+        binding,
+    );
+    d.var.start = Some(start);
+    d.var.min = min;
+    d
 }
 
 fn computed(
@@ -134,6 +102,19 @@ fn computed(
         Causality::Output => Variability::Continuous,
         _ => Variability::Fixed,
     };
+    let kind = (causality, variability, Initial::Calculated);
+    real(name, group, kind, unit, description, binding)
+}
+
+/// A Real variable with neither start nor bounds.
+fn real(
+    name: Cow<'static, str>,
+    group: Group,
+    (causality, variability, initial): (Causality, Variability, Initial),
+    unit: &'static str,
+    description: Cow<'static, str>,
+    binding: Binding,
+) -> Draft {
     Draft {
         group,
         var: Variable {
@@ -142,7 +123,7 @@ fn computed(
             ty: VarType::Real,
             causality,
             variability,
-            initial: Some(Initial::Calculated),
+            initial: Some(initial),
             unit: Some(unit),
             display_unit: None,
             start: None,
