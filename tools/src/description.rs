@@ -148,6 +148,46 @@ pub fn guid_of(draft: &str) -> String {
     )
 }
 
+/// `<UnitDefinitions>`, `<LogCategories>` and `<DefaultExperiment>`: the same elements, in the
+/// same order, in both editions' modelDescription.xml.
+pub fn write_units_logs_experiment<W: std::io::Write>(
+    w: &mut quick_xml::Writer<W>,
+    table: &[Variable],
+) -> std::io::Result<()> {
+    w.create_element("UnitDefinitions").write_inner_content(|w| {
+        for (name, base, display) in units_used(table) {
+            w.create_element("Unit")
+                .with_attribute(("name", *name))
+                .write_inner_content(|w| {
+                    let exps: Vec<(String, String)> =
+                        base.iter().map(|(u, e)| (u.to_string(), e.to_string())).collect();
+                    w.create_element("BaseUnit")
+                        .with_attributes(exps.iter().map(|(a, b)| (a.as_str(), b.as_str())))
+                        .write_empty()?;
+                    if let Some((d, factor)) = display {
+                        w.create_element("DisplayUnit")
+                            .with_attributes([("name", *d), ("factor", fmt_num(*factor).as_str())])
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
+        }
+        Ok(())
+    })?;
+    w.create_element("LogCategories").write_inner_content(|w| {
+        for (name, desc) in kingpin::fmi::model_description::LOG_CATEGORIES {
+            w.create_element("Category")
+                .with_attributes([("name", name), ("description", desc)])
+                .write_empty()?;
+        }
+        Ok(())
+    })?;
+    w.create_element("DefaultExperiment")
+        .with_attributes([("startTime", "0"), ("stopTime", "10"), ("stepSize", "0.001")])
+        .write_empty()?;
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

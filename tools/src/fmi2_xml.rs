@@ -5,10 +5,10 @@
 //! exactly when the description changes and regeneration is reproducible.
 
 use crate::description::{
-    calculated_depends_on, fmt_num, guid_of, input_dependencies, join, start_text, units_used,
-    GUID_PLACEHOLDER,
+    calculated_depends_on, fmt_num, guid_of, input_dependencies, join, start_text,
+    write_units_logs_experiment, GUID_PLACEHOLDER,
 };
-use kingpin::fmi::model_description::{LOG_CATEGORIES, MODEL_IDENTIFIER, VERSION};
+use kingpin::fmi::model_description::{MODEL_IDENTIFIER, VERSION};
 use kingpin::fmi::variables::{Binding, Causality, VarType, Variable};
 use kingpin::model::{Model, NZETA};
 use quick_xml::Writer;
@@ -64,30 +64,7 @@ pub fn write(table: &[Variable], model: &Model, guid: &str) -> io::Result<String
                     ("providesDirectionalDerivative", "false"),
                 ])
                 .write_empty()?;
-            w.create_element("UnitDefinitions").write_inner_content(|w| {
-                for (name, base, display) in units_used(table) {
-                    w.create_element("Unit").with_attribute(("name", *name)).write_inner_content(|w| {
-                        let exps: Vec<(String, String)> = base.iter().map(|(u, e)| (u.to_string(), e.to_string())).collect();
-                        w.create_element("BaseUnit").with_attributes(exps.iter().map(|(a, b)| (a.as_str(), b.as_str()))).write_empty()?;
-                        if let Some((d, factor)) = display {
-                            w.create_element("DisplayUnit")
-                                .with_attributes([("name", *d), ("factor", fmt_num(*factor).as_str())])
-                                .write_empty()?;
-                        }
-                        Ok(())
-                    })?;
-                }
-                Ok(())
-            })?;
-            w.create_element("LogCategories").write_inner_content(|w| {
-                for (name, desc) in LOG_CATEGORIES {
-                    w.create_element("Category").with_attributes([("name", name), ("description", desc)]).write_empty()?;
-                }
-                Ok(())
-            })?;
-            w.create_element("DefaultExperiment")
-                .with_attributes([("startTime", "0"), ("stopTime", "10"), ("stepSize", "0.001")])
-                .write_empty()?;
+            write_units_logs_experiment(w, table)?;
             w.create_element("ModelVariables").write_inner_content(|w| {
                 for (i, v) in table.iter().enumerate() {
                     w.write_event(quick_xml::events::Event::Comment(quick_xml::events::BytesText::new(&format!(

@@ -7,9 +7,9 @@
 //! descriptions come from one table and one binary.
 #![allow(non_snake_case)]
 
-use crate::description::{calculated_depends_on, fmt_num, input_dependencies, units_used};
+use crate::description::{calculated_depends_on, fmt_num, input_dependencies, write_units_logs_experiment};
 use kingpin::fmi::fmi3::{type_name, TIME_VR};
-use kingpin::fmi::model_description::{LOG_CATEGORIES, MODEL_IDENTIFIER, VERSION};
+use kingpin::fmi::model_description::{MODEL_IDENTIFIER, VERSION};
 use kingpin::fmi::variables::{Binding, Causality, Variable};
 use kingpin::model::{Model, NZETA};
 use quick_xml::events::{BytesDecl, Event};
@@ -74,35 +74,7 @@ fn write(table: &[Variable], model: &Model, token: &str) -> io::Result<String> {
                     ("providesEvaluateDiscreteStates", "false"),
                 ])
                 .write_empty()?;
-            w.create_element("UnitDefinitions").write_inner_content(|w| {
-                for (name, base, display) in units_used(table) {
-                    w.create_element("Unit").with_attribute(("name", *name)).write_inner_content(|w| {
-                        let exps: Vec<(String, String)> =
-                            base.iter().map(|(u, e)| (u.to_string(), e.to_string())).collect();
-                        w.create_element("BaseUnit")
-                            .with_attributes(exps.iter().map(|(a, b)| (a.as_str(), b.as_str())))
-                            .write_empty()?;
-                        if let Some((d, factor)) = display {
-                            w.create_element("DisplayUnit")
-                                .with_attributes([("name", *d), ("factor", fmt_num(*factor).as_str())])
-                                .write_empty()?;
-                        }
-                        Ok(())
-                    })?;
-                }
-                Ok(())
-            })?;
-            w.create_element("LogCategories").write_inner_content(|w| {
-                for (name, desc) in LOG_CATEGORIES {
-                    w.create_element("Category")
-                        .with_attributes([("name", name), ("description", desc)])
-                        .write_empty()?;
-                }
-                Ok(())
-            })?;
-            w.create_element("DefaultExperiment")
-                .with_attributes([("startTime", "0"), ("stopTime", "10"), ("stepSize", "0.001")])
-                .write_empty()?;
+            write_units_logs_experiment(w, table)?;
             w.create_element("ModelVariables").write_inner_content(|w| {
                 w.create_element("Float64")
                     .with_attributes([
