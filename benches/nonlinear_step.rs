@@ -82,13 +82,7 @@ fn run(class: &str, v: f64, nl: &Nonlinear, n: usize) -> (f64, NlStats) {
     let ns = t0.elapsed().as_secs_f64() / n.max(1) as f64 * 1e9;
     black_box(sink);
     let after = sim.nonlinear_stats();
-    let stats = NlStats {
-        steps: after.steps - before.steps,
-        newton_iterations: after.newton_iterations - before.newton_iterations,
-        event_steps: after.event_steps - before.event_steps,
-        halvings: after.halvings - before.halvings,
-        unconverged: after.unconverged - before.unconverged,
-    };
+    let stats = after.since(&before);
     (ns, stats)
 }
 

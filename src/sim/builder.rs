@@ -47,6 +47,7 @@ pub struct SimulatorBuilder<'a> {
     t_start: f64,
     kernel: StepKernel,
     nonlinear: Option<&'a Nonlinear>,
+    budget: u64,
 }
 
 impl Simulator {
@@ -71,6 +72,7 @@ impl<'a> SimulatorBuilder<'a> {
             t_start: 0.0,
             kernel: StepKernel::Auto,
             nonlinear: None,
+            budget: 0,
         }
     }
 
@@ -101,6 +103,13 @@ impl<'a> SimulatorBuilder<'a> {
         self
     }
 
+    /// The work budget of a communication step of the nonlinear step (default 0: none;
+    /// [`Simulator::set_nonlinear_step_budget`]).
+    pub fn nonlinear_step_budget(mut self, budget: u64) -> Self {
+        self.budget = budget;
+        self
+    }
+
     /// Prepares everything for the road source: every allocation of the simulator happens
     /// here (for `FrontAxleDelayed` the delay line). Invalid nonlinear options are refused
     /// first, with an error naming the field.
@@ -111,10 +120,12 @@ impl<'a> SimulatorBuilder<'a> {
         let model = self.model();
         let basis = self.basis();
         let sim = linear(model, self.source, self.road, self.t_start, basis)?;
-        Ok(match self.nonlinear {
+        let mut sim = match self.nonlinear {
             Some(nl) => sim.with_nonlinear(model, nl),
             None => sim,
-        })
+        };
+        sim.set_nonlinear_step_budget(self.budget);
+        Ok(sim)
     }
 
     fn model(&self) -> &'a Model {

@@ -316,6 +316,12 @@ impl StepCache {
         Some(&slot.g)
     }
 
+    /// Whether the step matrix of h is cached (a `get` of h computes nothing).
+    pub fn contains(&self, h: f64) -> bool {
+        let bits = h.to_bits();
+        self.slots.iter().any(|s| s.h_bits == bits)
+    }
+
     /// How many exponentials have been computed (cache misses) so far.
     pub fn misses(&self) -> u64 {
         self.misses

@@ -333,6 +333,27 @@ impl Simulator {
         self.nl.is_some()
     }
 
+    /// Work units a communication step of the nonlinear step may take at most; 0 (the
+    /// default): no budget. A step that would take more ends in an error naming
+    /// `nonlinear_step_budget`, with the state as before it (docs/nonlinear.md, "Work budget").
+    /// No effect on a linear simulator.
+    pub fn set_nonlinear_step_budget(&mut self, budget: u64) {
+        if let Some(c) = &mut self.nl {
+            c.set_budget(budget);
+        }
+    }
+
+    /// The budget of [`Simulator::set_nonlinear_step_budget`] (0: none, and for a linear simulator).
+    pub fn nonlinear_step_budget(&self) -> u64 {
+        self.nl.as_ref().map_or(0, |c| c.budget())
+    }
+
+    /// Work units of the last communication step of the nonlinear step (0 for a linear
+    /// simulator), also of a step that ended at the budget (the work before it).
+    pub fn last_step_work(&self) -> u64 {
+        self.nl.as_ref().map_or(0, |c| c.step_work())
+    }
+
     /// Counters of the nonlinear step (all zero for a linear simulator).
     pub fn nonlinear_stats(&self) -> NlStats {
         self.nl.as_ref().map_or(NlStats::default(), |c| c.stats)
@@ -558,6 +579,7 @@ impl Simulator {
         // The hold over [t, t + h]: value and slope per axle (the inputs' own hold).
         let slope = self.zeta_dot;
         if let Some(core) = &mut self.nl {
+            core.begin_step(self.t);
             let mut z = self.z;
             let r = core.step(
                 &mut self.cache,
@@ -613,6 +635,11 @@ impl Simulator {
                 if let Some(c) = &mut self.nl {
                     c.invalidate();
                 }
+                // The road signal advanced through the substeps taken: back to t, so that
+                // the state is the one before the step (a step may be retried).
+                if let Some(p) = &mut self.road {
+                    p.seek(self.t);
+                }
             }
             return r;
         }
@@ -641,6 +668,7 @@ impl Simulator {
             return Err(no_road_signal());
         };
         let (mut z, mut zeta, mut zeta_dot) = (self.z, self.zeta, self.zeta_dot);
+        core.begin_step(self.t);
         for i in 1..=count {
             let (z1, zd1, slope) = road_substep(road.as_mut(), (self.t, dt, t_next), (i, count), &zeta)?;
             let t_sub = self.t + (i - 1) as f64 * dt;

@@ -24,6 +24,12 @@
 //! equal substeps. A step whose Newton iteration does not converge is halved, down to
 //! 2^-[`MAX_HALVINGS`] of the step; a non-finite state ends in an error, never in NaN.
 //!
+//! The work of a communication step is counted in work units ([`NlStats::work`]): one per
+//! evaluation of the characteristics, one per Jacobian factorization and [`EXPONENTIAL_WORK`]
+//! per step-matrix exponential of a step size already stepped with (a substep size, or h
+//! again after its slot was reused). With a budget ([`NlCore::set_budget`]) a step that would
+//! exceed it stops before that unit and ends in an error naming `nonlinear_step_budget`.
+//!
 //! All step matrices live in preallocated LRU slots, so a step never allocates.
 #![allow(non_snake_case)]
 // The kernels index several fixed-size arrays by one channel/row index: a plain range reads
@@ -45,7 +51,20 @@ pub const MONITORED: usize = 2 * CHANNELS;
 pub const EVENT_SUBSTEPS: usize = 4;
 /// A step whose Newton iteration fails is halved at most this many times.
 pub const MAX_HALVINGS: u32 = 6;
-const MAX_NEWTON: usize = 30;
+/// Newton iterations of one trial step at most.
+pub const MAX_NEWTON: usize = 30;
+/// Work units of one step-matrix exponential (Padé-13 expm of the 18-state system with 6 or 12
+/// input columns, [`discretize::step_matrix`]), so that every unit stays within the measured
+/// instructions of the costliest other unit (docs/nonlinear.md, "Work budget").
+pub const EXPONENTIAL_WORK: u64 = 256;
+/// Trial steps of one nonlinear step at most: one try, then (a branch switch) 4 event substeps,
+/// each a binary tree of halvings of depth [`MAX_HALVINGS`] (2^7 − 1 trials).
+pub const MAX_TRIALS: u64 = 1 + EVENT_SUBSTEPS as u64 * ((1 << (MAX_HALVINGS + 1)) - 1);
+/// Work units of one nonlinear step (one road substep) at most, without exponentials: per
+/// trial one evaluation at its start and per Newton iteration one evaluation and one
+/// factorization, and one evaluation of the best iterate per trial at the smallest substep.
+pub const MAX_STEP_WORK: u64 =
+    MAX_TRIALS * (1 + 2 * MAX_NEWTON as u64) + EVENT_SUBSTEPS as u64 * (1 << MAX_HALVINGS);
 const NL_SLOTS: usize = 4;
 /// The residual of a channel not yet evaluated.
 const NO_RESIDUAL: Residual = Residual {
@@ -192,6 +211,16 @@ pub struct NlCore {
     d_terms: Vec<(usize, usize, f64)>,
     dv_terms: Vec<(usize, usize, f64)>,
     pub stats: NlStats,
+    /// Work units of a communication step at most (0: no budget).
+    budget: u64,
+    /// Work units of the current communication step so far.
+    step_work: u64,
+    /// Time at the start of the current communication step (for the budget's message).
+    step_t: f64,
+    /// The step size of the last nonlinear step (bits), and the size whose exponentials are
+    /// free in the current one (a new step size: its first exponentials, as the linear step's).
+    last_h: u64,
+    free_h: u64,
 }
 
 /// Counters of the nonlinear step (diagnostics; not part of the FMU state).
@@ -206,6 +235,35 @@ pub struct NlStats {
     /// Steps accepted at the smallest substep without a converged Newton iteration (a jump of
     /// w, e.g. the tire damper at touchdown, may leave no exact fixed point).
     pub unconverged: u64,
+    /// Trial steps (one try of a step or substep without further substeps).
+    pub trials: u64,
+    /// Evaluations of the characteristics (one at the start of each trial, one per Newton
+    /// iteration, one for the best iterate of an unconverged trial).
+    pub evaluations: u64,
+    /// Jacobian factorizations (Newton steps that solved J·δ = −g).
+    pub factorizations: u64,
+    /// Step-matrix exponentials counted as work (not those of a new step size).
+    pub exponentials: u64,
+    /// Work units: evaluations + factorizations + EXPONENTIAL_WORK·exponentials.
+    pub work: u64,
+}
+
+impl NlStats {
+    /// The counts since `before` (an earlier reading of the same simulator).
+    pub fn since(&self, before: &NlStats) -> NlStats {
+        NlStats {
+            steps: self.steps - before.steps,
+            newton_iterations: self.newton_iterations - before.newton_iterations,
+            event_steps: self.event_steps - before.event_steps,
+            halvings: self.halvings - before.halvings,
+            unconverged: self.unconverged - before.unconverged,
+            trials: self.trials - before.trials,
+            evaluations: self.evaluations - before.evaluations,
+            factorizations: self.factorizations - before.factorizations,
+            exponentials: self.exponentials - before.exponentials,
+            work: self.work - before.work,
+        }
+    }
 }
 
 enum Outcome {
@@ -292,7 +350,73 @@ impl NlCore {
             s_end: [0.0; NZETA],
             y_valid: false,
             stats: NlStats::default(),
+            budget: 0,
+            step_work: 0,
+            step_t: 0.0,
+            last_h: 0,
+            free_h: 0,
         }
+    }
+
+    /// Work units a communication step may take at most; 0: no budget.
+    pub fn set_budget(&mut self, budget: u64) {
+        self.budget = budget;
+    }
+
+    pub fn budget(&self) -> u64 {
+        self.budget
+    }
+
+    /// A communication step from t begins: its work is counted from 0.
+    pub fn begin_step(&mut self, t: f64) {
+        self.step_work = 0;
+        self.step_t = t;
+    }
+
+    /// Work units of the current (or last) communication step.
+    pub fn step_work(&self) -> u64 {
+        self.step_work
+    }
+
+    /// Work units left in the current communication step (u64::MAX without a budget).
+    fn allowance(&self) -> u64 {
+        if self.budget == 0 {
+            u64::MAX
+        } else {
+            self.budget.saturating_sub(self.step_work)
+        }
+    }
+
+    /// Counts `units` of work, or the budget's error if they would exceed it (nothing counted).
+    fn charge(&mut self, units: u64) -> Result<(), SimError> {
+        if units > self.allowance() {
+            return Err(over_budget(self.budget, self.step_t));
+        }
+        self.step_work += units;
+        self.stats.work += units;
+        Ok(())
+    }
+
+    /// Charges the exponentials that a step of h is about to compute: the linear step's on a
+    /// miss of `cache`, the residual input's (one per six used channels) on a miss of the
+    /// slots. Free for the step size of a new step (`free_h`).
+    fn charge_exponentials(&mut self, cache: &StepCache, h: f64) -> Result<(), SimError> {
+        let bits = h.to_bits();
+        if bits == self.free_h {
+            return Ok(());
+        }
+        let mut count = 0;
+        if !cache.contains(h) {
+            count += 1;
+        }
+        if !self.slots.iter().any(|s| s.h_bits == bits) {
+            count += self.n.div_ceil(NZETA) as u64;
+        }
+        if count > 0 {
+            self.charge(count * EXPONENTIAL_WORK)?;
+            self.stats.exponentials += count;
+        }
+        Ok(())
     }
 
     pub fn contact(&self) -> &Contact {
@@ -413,6 +537,9 @@ impl NlCore {
         t: f64,
     ) -> Result<(), SimError> {
         self.stats.steps += 1;
+        let bits = h.to_bits();
+        self.free_h = if bits != self.last_h { bits } else { 0 };
+        self.last_h = bits;
         let span = Span {
             ss,
             basis,
@@ -476,10 +603,22 @@ impl NlCore {
         span: &Span,
         accept_unconverged: bool,
     ) -> Result<Outcome, SimError> {
+        self.stats.trials += 1;
+        self.charge(1)?;
+        self.stats.evaluations += 1;
         let (w0, region0) = self.start_residuals(z, span);
+        self.charge_exponentials(cache, span.h)?;
         let (si, zeta1, yb) = self.predict(cache, z, span, &w0)?;
-        let newton = self.newton(&self.slots[si], &yb, &w0);
+        let newton = self.newton(&self.slots[si], &yb, &w0, self.allowance());
         self.stats.newton_iterations += newton.iterations;
+        self.stats.evaluations += newton.iterations;
+        self.stats.factorizations += newton.factorizations;
+        let used = newton.iterations + newton.factorizations;
+        self.step_work += used;
+        self.stats.work += used;
+        if newton.exhausted {
+            return Err(over_budget(self.budget, self.step_t));
+        }
         let (w, y, res) = if newton.converged {
             (newton.w, newton.y, newton.res)
         } else if !accept_unconverged || !newton.best_norm.is_finite() {
@@ -488,6 +627,8 @@ impl NlCore {
             }
             return Ok(Outcome::NotConverged);
         } else {
+            self.charge(1)?;
+            self.stats.evaluations += 1;
             self.stats.unconverged += 1;
             self.at_best(&self.slots[si], &yb, &w0, &newton.best_w)
         };
@@ -556,8 +697,9 @@ impl NlCore {
     }
 
     /// Newton on g(w) = w − φ(y_base + Q·(w − w_n)), with backtracking along the last
-    /// direction when the residual grows.
-    fn newton(&self, slot: &Slot, yb: &[f64; MONITORED], w0: &[f64; CHANNELS]) -> Newton {
+    /// direction when the residual grows. Stops (`exhausted`) before an evaluation or a
+    /// factorization beyond `allowance` work units.
+    fn newton(&self, slot: &Slot, yb: &[f64; MONITORED], w0: &[f64; CHANNELS], allowance: u64) -> Newton {
         let (n, ch) = (self.n, &self.contact.ch);
         let mut it = Newton {
             w: *w0,
@@ -567,12 +709,18 @@ impl NlCore {
             best_w: *w0,
             best_norm: f64::INFINITY,
             iterations: 0,
+            factorizations: 0,
+            exhausted: false,
         };
         let w = &mut it.w;
         let mut gval = [0.0; CHANNELS];
         let (mut w_prev, mut delta) = ([0.0; CHANNELS], [0.0; CHANNELS]);
         let (mut prev_norm, mut lambda) = (f64::INFINITY, 1.0);
         for _ in 0..MAX_NEWTON {
+            if it.iterations + it.factorizations >= allowance {
+                it.exhausted = true;
+                break;
+            }
             it.iterations += 1;
             it.y = *yb;
             for k in 0..n {
@@ -609,6 +757,11 @@ impl NlCore {
                 }
                 continue;
             }
+            if it.iterations + it.factorizations >= allowance {
+                it.exhausted = true;
+                break;
+            }
+            it.factorizations += 1;
             // J = I − (∂φ/∂y)·Q on the used channels; solve J·δ = −g.
             let mut jac = [[0.0; CHANNELS]; CHANNELS];
             for j in 0..n {
@@ -701,11 +854,22 @@ struct Newton {
     best_w: [f64; CHANNELS],
     best_norm: f64,
     iterations: u64,
+    factorizations: u64,
+    /// Stopped at the budget.
+    exhausted: bool,
 }
 
 fn diverged(t: f64) -> SimError {
     SimError::Unsupported(format!(
         "the nonlinear step diverged at t = {t} s (state not finite): check the nonlinear parameters (k_bs, F_fr/v_fr) and the road"
+    ))
+}
+
+/// The step would take more than the budget's work units: it stops before the unit beyond it.
+#[cold]
+fn over_budget(budget: u64, t: f64) -> SimError {
+    SimError::Unsupported(format!(
+        "the nonlinear step from t = {t} s needs more than nonlinear_step_budget = {budget} work units (evaluations of the characteristics, Jacobian factorizations, {EXPONENTIAL_WORK} per exponential; docs/nonlinear.md): the step was not taken (raise the budget, or 0 for none)"
     ))
 }
 
