@@ -135,7 +135,16 @@ fn scan(seconds: f64, dir: &str, warm: usize) {
     let mut wanted: Vec<(usize, String)> = top
         .iter()
         .enumerate()
-        .map(|(r, &i)| (i, if r == 0 { "max".into() } else { format!("max{}", r + 1) }))
+        .map(|(r, &i)| {
+            (
+                i,
+                if r == 0 {
+                    "max".into()
+                } else {
+                    format!("max{}", r + 1)
+                },
+            )
+        })
         .collect();
     wanted.push((mid, "median".into()));
     wanted.push((max_plain, "plain".into()));
@@ -192,7 +201,10 @@ fn replay(case: &str, file: &str, warm: usize, measure: usize) {
         sink += step(&mut sim);
         if case == "nl" {
             let got = sim.last_step_work();
-            assert_eq!(got, want, "step {index}: the replay's work {got} is not the scan's {want}");
+            assert_eq!(
+                got, want,
+                "step {index}: the replay's work {got} is not the scan's {want}"
+            );
         }
     }
     black_box(sink);
@@ -226,6 +238,8 @@ fn main() {
             }
             black_box(sink);
         }
-        _ => panic!("usage: step_worst scan SECONDS DIR [WARM] | replay CASE FILE WARM MEASURE | steps CASE N"),
+        _ => {
+            panic!("usage: step_worst scan SECONDS DIR [WARM] | replay CASE FILE WARM MEASURE | steps CASE N")
+        }
     }
 }

@@ -7,7 +7,7 @@
 
 /* The modelIdentifier (binary name) and the GUID that fmi2Instantiate expects. */
 #define KINGPIN_MODEL_IDENTIFIER "TractorSemitrailer"
-#define KINGPIN_GUID "{25fc135b-b76a-e2ad-ad05-79e74bb894c8}"
+#define KINGPIN_GUID "{4a3de767-1e96-f08e-5ad3-d9bed699fc5d}"
 
 /* zeta_1 (input, Real) [m]: Road height under axle 1, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only) */
 #define KINGPIN_VR_zeta_1 1
@@ -536,6 +536,9 @@
 
 /* road_generator (parameter, Integer): Generated road of mode 1 (road_source 3): 1 = streaming overlap-add of independent seeded blocks, never repeats; 2 = the periodic line spectrum of mode 2 (period 1/df) */
 #define KINGPIN_VR_road_generator 2004
+
+/* nonlinear_step_budget (parameter, Integer): Work units one communication step (DoStep) of the nonlinear model (mode 1, some nonlinear option on) may take: evaluations of the characteristics + Jacobian factorizations + 256 per step-matrix exponential; a step that would take more returns an error naming this parameter instead of overrunning (docs/nonlinear.md, Work budget); 0 = no budget */
+#define KINGPIN_VR_nonlinear_step_budget 2005
 
 /* tire_liftoff (parameter, Boolean): Tires may lift off: N_i = max(0, N0_i + k_1i u_1i + c_1i du_1i/dt) while in contact (docs/nonlinear.md); false = linear tires */
 #define KINGPIN_VR_tire_liftoff 3000

@@ -223,6 +223,8 @@ fmu_params! {
             "1 = time-domain integration; 2 = spectral IDFT playback";
         road_generator: RoadGenerator = RoadGenerator::Streaming, 1..=2, Run,
             "Generated road of mode 1 (road_source 3): 1 = streaming overlap-add of independent seeded blocks, never repeats; 2 = the periodic line spectrum of mode 2 (period 1/df)";
+        nonlinear_step_budget: i32 = 0, 0..=i32::MAX, Run,
+            "Work units one communication step (DoStep) of the nonlinear model (mode 1, some nonlinear option on) may take: evaluations of the characteristics + Jacobian factorizations + 256 per step-matrix exponential; a step that would take more returns an error naming this parameter instead of overrunning (docs/nonlinear.md, Work budget); 0 = no budget";
     }
 }
 

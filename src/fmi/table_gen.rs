@@ -7,9 +7,9 @@
 use super::variable::{Binding, Causality, Initial, VarType, Variability, Variable};
 use std::borrow::Cow;
 
-pub const GUID: &str = "{25fc135b-b76a-e2ad-ad05-79e74bb894c8}";
+pub const GUID: &str = "{4a3de767-1e96-f08e-5ad3-d9bed699fc5d}";
 
-pub static TABLE: [Variable; 177] = [
+pub static TABLE: [Variable; 178] = [
     Variable { name: Cow::Borrowed("zeta_1"), vr: 1, ty: VarType::Real, causality: Causality::Input, variability: Variability::Continuous, initial: None, unit: Some("m"), display_unit: None, start: Some(0.0), min: None, max: None, description: Cow::Borrowed("Road height under axle 1, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only)"), binding: Binding::Input(0) },
     Variable { name: Cow::Borrowed("zeta_2"), vr: 2, ty: VarType::Real, causality: Causality::Input, variability: Variability::Continuous, initial: None, unit: Some("m"), display_unit: None, start: Some(0.0), min: None, max: None, description: Cow::Borrowed("Road height under axle 2, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only)"), binding: Binding::Input(1) },
     Variable { name: Cow::Borrowed("zeta_3"), vr: 3, ty: VarType::Real, causality: Causality::Input, variability: Variability::Continuous, initial: None, unit: Some("m"), display_unit: None, start: Some(0.0), min: None, max: None, description: Cow::Borrowed("Road height under axle 3, from the static level, positive up (road_source 1; road_source 2 uses zeta_1 only)"), binding: Binding::Input(2) },
@@ -186,6 +186,7 @@ pub static TABLE: [Variable; 177] = [
     Variable { name: Cow::Borrowed("seed"), vr: 2002, ty: VarType::Integer, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: None, display_unit: None, start: Some(1.0), min: Some(0.0), max: Some(2147483647.0), description: Cow::Borrowed("Seed of the road generator (road_source 3, mode 2): 0..2147483647, as the CLI's --seed"), binding: Binding::FmuParam(7) },
     Variable { name: Cow::Borrowed("mode"), vr: 2003, ty: VarType::Integer, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: None, display_unit: None, start: Some(1.0), min: Some(1.0), max: Some(2.0), description: Cow::Borrowed("1 = time-domain integration; 2 = spectral IDFT playback"), binding: Binding::FmuParam(8) },
     Variable { name: Cow::Borrowed("road_generator"), vr: 2004, ty: VarType::Integer, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: None, display_unit: None, start: Some(1.0), min: Some(1.0), max: Some(2.0), description: Cow::Borrowed("Generated road of mode 1 (road_source 3): 1 = streaming overlap-add of independent seeded blocks, never repeats; 2 = the periodic line spectrum of mode 2 (period 1/df)"), binding: Binding::FmuParam(9) },
+    Variable { name: Cow::Borrowed("nonlinear_step_budget"), vr: 2005, ty: VarType::Integer, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: None, display_unit: None, start: Some(0.0), min: Some(0.0), max: Some(2147483647.0), description: Cow::Borrowed("Work units one communication step (DoStep) of the nonlinear model (mode 1, some nonlinear option on) may take: evaluations of the characteristics + Jacobian factorizations + 256 per step-matrix exponential; a step that would take more returns an error naming this parameter instead of overrunning (docs/nonlinear.md, Work budget); 0 = no budget"), binding: Binding::FmuParam(10) },
     Variable { name: Cow::Borrowed("tire_liftoff"), vr: 3000, ty: VarType::Boolean, causality: Causality::Parameter, variability: Variability::Fixed, initial: Some(Initial::Exact), unit: None, display_unit: None, start: Some(0.0), min: None, max: None, description: Cow::Borrowed("Tires may lift off: N_i = max(0, N0_i + k_1i u_1i + c_1i du_1i/dt) while in contact (docs/nonlinear.md); false = linear tires"), binding: Binding::Nonlinear(0) },
 ];
 
@@ -315,7 +316,7 @@ pub static INDEX: [u16; 3001] = [
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
-    171, 172, 173, 174, 175, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
+    171, 172, 173, 174, 175, 176, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
@@ -377,5 +378,5 @@ pub static INDEX: [u16; 3001] = [
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
-    65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 176,
+    65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 177,
 ];

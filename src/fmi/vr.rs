@@ -534,5 +534,8 @@ pub const KINGPIN_VR_mode: u32 = 2003;
 /// road_generator (parameter, Integer): Generated road of mode 1 (road_source 3): 1 = streaming overlap-add of independent seeded blocks, never repeats; 2 = the periodic line spectrum of mode 2 (period 1/df)
 pub const KINGPIN_VR_road_generator: u32 = 2004;
 
+/// nonlinear_step_budget (parameter, Integer): Work units one communication step (DoStep) of the nonlinear model (mode 1, some nonlinear option on) may take: evaluations of the characteristics + Jacobian factorizations + 256 per step-matrix exponential; a step that would take more returns an error naming this parameter instead of overrunning (docs/nonlinear.md, Work budget); 0 = no budget
+pub const KINGPIN_VR_nonlinear_step_budget: u32 = 2005;
+
 /// tire_liftoff (parameter, Boolean): Tires may lift off: N_i = max(0, N0_i + k_1i u_1i + c_1i du_1i/dt) while in contact (docs/nonlinear.md); false = linear tires
 pub const KINGPIN_VR_tire_liftoff: u32 = 3000;

@@ -558,3 +558,230 @@ fn invalid_options_are_refused_by_name() {
         .unwrap();
     assert!(e.to_string().contains("v_fr"), "{e}");
 }
+
+/// Road D at 25 m/s with lift-off and bump stops 2.5 cm / 3 cm (the stops are hit in a third
+/// of the steps): per step its work units and the state before it.
+struct Worked {
+    f: Vec<f64>,
+    work: Vec<u64>,
+    stats: Vec<kingpin::sim::NlStats>,
+}
+
+fn budget_case() -> (Model, Nonlinear, Sampled) {
+    let model = Model::new(&Params {
+        v: 25.0,
+        ..Params::default()
+    })
+    .unwrap();
+    let road = Sampled::generated("D", 25.0, 10.0);
+    let nl = Nonlinear {
+        tire_liftoff: true,
+        gap_c: [0.025; NZETA],
+        gap_r: [0.03; NZETA],
+        ..Nonlinear::default()
+    };
+    (model, nl, road)
+}
+
+fn budget_sim(model: &Model, nl: &Nonlinear, budget: u64) -> Simulator {
+    Simulator::builder(model, RoadSource::SixInputs)
+        .nonlinear(nl)
+        .nonlinear_step_budget(budget)
+        .build()
+        .unwrap()
+}
+
+fn worked(model: &Model, nl: &Nonlinear, road: &Sampled) -> Worked {
+    let mut sim = budget_sim(model, nl, 0);
+    let mut w = Worked {
+        f: Vec::new(),
+        work: Vec::new(),
+        stats: vec![sim.nonlinear_stats()],
+    };
+    for j in 0..road.steps() {
+        sim.set_inputs(&road.z[j]).unwrap();
+        sim.set_input_derivatives(&road.slope(j)).unwrap();
+        sim.do_step(H).unwrap();
+        w.f.push(sim.output(F_INDEX));
+        w.work.push(sim.last_step_work());
+        w.stats.push(sim.nonlinear_stats());
+    }
+    w
+}
+
+/// The structural worst case of one nonlinear step, counted by hand from `step_rec`: one try,
+/// 4 event substeps, each a binary tree of 6 halvings (1 + 2 + ... + 64 = 127 trials); per
+/// trial 1 evaluation + 30 Newton iterations of an evaluation and a factorization; the best
+/// iterate re-evaluated in each of the 4·64 trials at the smallest substep.
+#[test]
+fn the_structural_worst_case_of_a_step() {
+    use kingpin::sim::nonlinear::{MAX_STEP_WORK, MAX_TRIALS};
+    assert_eq!(MAX_TRIALS, 509);
+    assert_eq!(MAX_STEP_WORK, 509 * 61 + 256);
+}
+
+/// The work units count what the counters count: per step evaluations (one per trial, one
+/// per Newton iteration, one per accepted unconverged trial) + factorizations + 256 per
+/// exponential; the trials follow from the event steps and halvings (4 and 2 more each); a
+/// step without contact is 2 units (one evaluation at the start, one converged Newton
+/// iteration, docs/benchmarks.md "1.00 Newton iterations").
+#[test]
+fn work_units_are_the_counted_work() {
+    let (model, nl, road) = budget_case();
+    let w = worked(&model, &nl, &road);
+    let (mut smooth, mut events) = (0, 0);
+    for j in 0..w.work.len() {
+        let d = w.stats[j + 1].since(&w.stats[j]);
+        assert_eq!(d.steps, 1);
+        assert_eq!(
+            d.trials,
+            1 + 4 * d.event_steps + 2 * d.halvings,
+            "step {j}: {d:?}"
+        );
+        assert_eq!(
+            d.evaluations,
+            d.trials + d.newton_iterations + d.unconverged,
+            "step {j}"
+        );
+        assert!(d.factorizations < d.newton_iterations.max(1), "step {j}: {d:?}");
+        assert_eq!(
+            w.work[j],
+            d.evaluations + d.factorizations + 256 * d.exponentials,
+            "step {j}: {d:?}"
+        );
+        assert_eq!(w.work[j], d.work);
+        if d.trials == 1 && d.newton_iterations == 1 {
+            assert_eq!(w.work[j], 2);
+            smooth += 1;
+        }
+        events += d.event_steps;
+        assert!(w.work[j] <= MAX_STEP_WORK + 3 * 256 * d.trials, "step {j}");
+    }
+    use kingpin::sim::nonlinear::MAX_STEP_WORK;
+    assert!(
+        events > 100 && smooth > 1000,
+        "{events} event steps, {smooth} smooth steps"
+    );
+}
+
+/// A budget below a step's work stops that step with an error naming the budget and the time;
+/// the simulator is as before the step (same state, finite outputs), and the step retried
+/// without the budget continues the unbudgeted run bit for bit. A budget of the largest work
+/// changes nothing.
+#[test]
+fn a_step_beyond_the_budget_is_an_error_and_changes_nothing() {
+    let (model, nl, road) = budget_case();
+    let w = worked(&model, &nl, &road);
+    let max = *w.work.iter().max().unwrap();
+    assert!(max > 10, "{max}");
+    // Budget = the largest work: the same run, bit for bit.
+    let mut sim = budget_sim(&model, &nl, max);
+    for j in 0..road.steps() {
+        sim.set_inputs(&road.z[j]).unwrap();
+        sim.set_input_derivatives(&road.slope(j)).unwrap();
+        sim.do_step(H).unwrap();
+        assert_eq!(sim.output(F_INDEX).to_bits(), w.f[j].to_bits(), "step {j}");
+    }
+    // A budget of 10: the first step of more work fails, exactly there.
+    let budget = 10;
+    let first = w.work.iter().position(|&u| u > budget).unwrap();
+    let mut sim = budget_sim(&model, &nl, budget);
+    assert_eq!(sim.nonlinear_step_budget(), budget);
+    let mut state = vec![0.0; sim.state_len()];
+    let mut after = vec![0.0; sim.state_len()];
+    for j in 0..road.steps() {
+        sim.set_inputs(&road.z[j]).unwrap();
+        sim.set_input_derivatives(&road.slope(j)).unwrap();
+        sim.write_state(&mut state).unwrap();
+        let outputs: Vec<u64> = (0..sim.output_count()).map(|k| sim.output(k).to_bits()).collect();
+        let t = sim.time();
+        match sim.do_step(H) {
+            Ok(()) => {
+                assert!(j < first, "step {j} of work {} > {budget} succeeded", w.work[j]);
+                assert_eq!(sim.output(F_INDEX).to_bits(), w.f[j].to_bits(), "step {j}");
+            }
+            Err(e) => {
+                assert_eq!(j, first, "{e}: work {:?}", &w.work[..=j.max(first)]);
+                let e = e.to_string();
+                assert!(
+                    e.contains("nonlinear_step_budget = 10") && e.contains(&format!("t = {t} s")),
+                    "{e}"
+                );
+                assert!(sim.last_step_work() <= budget, "the work up to the budget");
+                sim.write_state(&mut after).unwrap();
+                assert_eq!(
+                    state.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                    after.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+                );
+                let again: Vec<u64> = (0..sim.output_count()).map(|k| sim.output(k).to_bits()).collect();
+                assert_eq!(outputs, again, "the outputs are those before the step");
+                assert!(sim.output(F_INDEX).is_finite());
+                // Retried without the budget, the step is the unbudgeted run's.
+                sim.set_nonlinear_step_budget(0);
+                sim.do_step(H).unwrap();
+                assert_eq!(sim.last_step_work(), w.work[j]);
+                assert_close("F after the retried step", sim.output(F_INDEX), w.f[j], 1e-9, 1.0);
+                return;
+            }
+        }
+    }
+    panic!("no step failed");
+}
+
+/// Road source 3 (the streaming road of the FMU and of benches/step_worst.rs): the budget
+/// error leaves the time and the road as before the step, and the retried step goes on.
+#[test]
+fn budget_on_the_generated_road() {
+    let params = Params {
+        v: 25.0,
+        road: IsoClass::from_letter("D").unwrap().road(),
+        ..Params::default()
+    };
+    let model = Model::new(&params).unwrap();
+    let build = |budget| {
+        let road = StreamingRoad::new(
+            &params,
+            &RealizeOptions {
+                seed: 7,
+                ..RealizeOptions::default()
+            },
+        )
+        .unwrap();
+        Simulator::builder(&model, RoadSource::Generated)
+            .road_signal(Box::new(road))
+            .nonlinear(&Nonlinear {
+                tire_liftoff: true,
+                gap_c: [0.04; NZETA],
+                gap_r: [0.05; NZETA],
+                ..Nonlinear::default()
+            })
+            .nonlinear_step_budget(budget)
+            .build()
+            .unwrap()
+    };
+    let (mut free, mut tight) = (build(0), build(6));
+    for j in 0..20_000 {
+        let (t, road) = (free.time(), free.applied_road());
+        free.do_step(H).unwrap();
+        match tight.do_step(H) {
+            Ok(()) => assert_eq!(tight.output(F_INDEX).to_bits(), free.output(F_INDEX).to_bits()),
+            Err(e) => {
+                assert!(free.last_step_work() > 6, "step {j}: {e}");
+                assert!(e.to_string().contains("nonlinear_step_budget = 6"), "{e}");
+                assert_eq!(tight.time(), t);
+                assert_eq!(tight.applied_road(), road);
+                tight.set_nonlinear_step_budget(0);
+                tight.do_step(H).unwrap();
+                assert_close(
+                    "F after the retry",
+                    tight.output(F_INDEX),
+                    free.output(F_INDEX),
+                    1e-9,
+                    1.0,
+                );
+                return;
+            }
+        }
+    }
+    panic!("no step of road D at 25 m/s took more than 6 work units");
+}

@@ -232,7 +232,8 @@ fn time_domain_engine(cfg: &Config, prepared: &PreparedModel, exp: &Experiment) 
     let source = cfg.fmu.road_source;
     let sim = Simulator::builder_prepared(prepared, source)
         .start_time(exp.t_start)
-        .nonlinear(&cfg.nl);
+        .nonlinear(&cfg.nl)
+        .nonlinear_step_budget(cfg.fmu.nonlinear_step_budget as u64);
     let (sim, period) = match source {
         RoadSource::SixInputs | RoadSource::FrontAxleDelayed => (sim, None),
         RoadSource::Generated => {
