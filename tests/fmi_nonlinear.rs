@@ -576,3 +576,75 @@ fn fmi3_booleans_and_the_same_nonlinear_run() {
         fmi3FreeInstance(c);
     }
 }
+
+/// nonlinear_step_budget in one edition: road D at 25 m/s (road_source 3) with lift-off and
+/// bump stops 4 cm / 5 cm and a budget of 6 work units. The first step that the core, without
+/// a budget, counts more than 6 units for (`Simulator::last_step_work`) is the one DoStep
+/// refuses with an error naming the parameter and the time; every step before it is the
+/// core's, and no output read after it is NaN.
+fn budget_is_an_error<E: fmu_harness::Edition>() {
+    let fmu = fmu_harness::Fmu::<E>::new("budget");
+    fmu.setup_and_enter();
+    assert_eq!(fmu.set_ints(&["road_source", "road_class"], &[3, 4]), OK);
+    assert_eq!(fmu.set_reals(&["v"], &[25.0]), OK);
+    assert_eq!(fmu.set_bool("tire_liftoff", true), OK);
+    let mut nl = Nonlinear {
+        tire_liftoff: true,
+        ..Nonlinear::default()
+    };
+    for i in 0..NZETA {
+        let (c, r) = (format!("gap_c_{}", i + 1), format!("gap_r_{}", i + 1));
+        assert_eq!(fmu.set_reals(&[&c, &r], &[0.04, 0.05]), OK);
+        (nl.gap_c[i], nl.gap_r[i]) = (0.04, 0.05);
+    }
+    // Out of range (an Integer: whole by its type): refused by name (in its own instance:
+    // FMI 3 ends an instance at any error).
+    for bad in [-1, i32::MIN] {
+        let other = fmu_harness::Fmu::<E>::new("bad budget");
+        other.setup_and_enter();
+        assert_eq!(other.set_ints(&["nonlinear_step_budget"], &[bad]), ERROR, "{bad}");
+        let e = other.log.last_error();
+        assert!(
+            e.contains(&format!(
+                "nonlinear_step_budget = {bad} must be an integer in 0..=2147483647"
+            )),
+            "{e}"
+        );
+    }
+    assert_eq!(fmu.set_ints(&["nonlinear_step_budget"], &[6]), OK);
+    assert_eq!(fmu.exit_init(), OK, "{:?}", fmu.log.errors());
+    let mut sim = core_road_d(&nl);
+    for j in 0..20_000 {
+        let t = fmu.time();
+        let s = fmu.do_step(t, H);
+        sim.do_step(H).unwrap();
+        if sim.last_step_work() > 6 {
+            assert_eq!(s, ERROR, "step {j}: {} work units", sim.last_step_work());
+            let e = fmu.log.last_error();
+            println!("{e}");
+            assert!(
+                e.contains("DoStep")
+                    && e.contains("nonlinear_step_budget = 6")
+                    && e.contains(&format!("t = {t} s")),
+                "{e}"
+            );
+            if let Ok(f) = fmu.get_reals(&["F", "N_1"]) {
+                assert!(f.iter().all(|v| v.is_finite()), "{f:?}");
+            }
+            return;
+        }
+        assert_eq!(s, OK, "step {j}: {:?}", fmu.log.errors());
+        assert_eq!(fmu.get("F").to_bits(), sim.output(F_INDEX).to_bits(), "step {j}");
+    }
+    panic!("no step took more than 6 work units");
+}
+
+#[test]
+fn fmi2_nonlinear_step_budget_is_an_error() {
+    budget_is_an_error::<fmu_harness::Fmi2>();
+}
+
+#[test]
+fn fmi3_nonlinear_step_budget_is_an_error() {
+    budget_is_an_error::<fmu_harness::Fmi3>();
+}
