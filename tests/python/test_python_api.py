@@ -562,7 +562,7 @@ def test_vehicle_to_dict_has_the_fmu_parameter_names():
             assert value == float(start), (name, value, start)
     # The FMU's other parameters are the run's, not the vehicle's.
     assert set(fmu) - set(d) == {"df", "k_SN", "N_ref", "T_DEL", "road_source", "road_class", "seed", "mode",
-                                 "road_generator"}
+                                 "road_generator", "nonlinear_step_budget"}
     v = kingpin.Vehicle(k_14=3e6, S_d0=4e-6, f_max=15.0, gap_c_2=0.05, tire_liftoff=True)
     d = v.to_dict()
     assert (d["k_14"], d["S_d0"], d["f_max"], d["gap_c_2"], d["tire_liftoff"]) == (3e6, 4e-6, 15.0, 0.05, True)
