@@ -175,6 +175,10 @@ pub struct PsdProfileArgs {
 
 /// A measured profile as the road.
 #[derive(Debug, Args, Clone)]
+#[command(
+    mut_arg("track_offset", |a| a.requires("profile")),
+    mut_arg("track_width", |a| a.requires("profile"))
+)]
 pub struct ProfileArgs {
     /// Measured road profile, CSV with the header x,z [m], ASCII columns x z (.txt, .dat, .asc)
     /// or OpenCRG (.crg): its Welch PSD
@@ -193,25 +197,9 @@ pub struct ProfileArgs {
     /// (204.8 m at dx = 0.05 m), or the profile's largest power of two of samples times dx]
     #[arg(long, value_name = "M", requires = "profile", allow_negative_numbers = true)]
     pub segment: Option<f64>,
-    /// OpenCRG (.crg) only: the lateral offset of the track from the reference line in m
-    /// (positive to the left) [default: 0]
-    #[arg(
-        long = "track-offset",
-        value_name = "M",
-        requires = "profile",
-        allow_negative_numbers = true
-    )]
-    pub track_offset: Option<f64>,
-    /// OpenCRG (.crg) only: the mean of the two wheel tracks W m apart, at +-W/2 (what a
-    /// pitch-plane model sees), instead of one track
-    #[arg(
-        long = "track-width",
-        value_name = "W",
-        requires = "profile",
-        conflicts_with = "track_offset",
-        allow_negative_numbers = true
-    )]
-    pub track_width: Option<f64>,
+    /// The track of an OpenCRG profile, given only with --profile.
+    #[command(flatten)]
+    pub track: CrgTrackArgs,
 }
 
 /// The measured profile that `road` and `drive` read.
@@ -242,6 +230,32 @@ pub struct CrgTrackArgs {
         allow_negative_numbers = true
     )]
     pub track_width: Option<f64>,
+}
+
+/// The sample interval `--dt` of the commands that write a time history (`noise`, `realize`,
+/// `drive`, `simulate`): one flag, one default. A command whose step means more than this help
+/// says sets its own text with `#[command(mut_arg("dt", |a| a.help(...)))]`.
+#[derive(Debug, Args, Clone, Copy)]
+pub struct TimeStepArgs {
+    /// Time step in s
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 0.001,
+        allow_negative_numbers = true
+    )]
+    pub dt: f64,
+}
+
+impl TimeStepArgs {
+    /// `--dt` when it is a time step > 0 (finite), else the error naming the flag.
+    pub fn checked(&self) -> Result<f64, String> {
+        if self.dt.is_finite() && self.dt > 0.0 {
+            Ok(self.dt)
+        } else {
+            Err(format!("--dt: {} is not a time step > 0 in s", self.dt))
+        }
+    }
 }
 
 /// The time-history file of `realize`, `drive` and `simulate` (output.rs: one set of rules).

@@ -307,7 +307,7 @@ pub fn resolve(
     }
     let pa = &pp.profile;
     if let Some(path) = &pa.profile {
-        let p = load_profile(path, pa.resample, pa.track_offset, pa.track_width)?;
+        let p = load_profile(path, pa.resample, pa.track.track_offset, pa.track.track_width)?;
         let a = analyze_profile(path, p, pa.segment, base)?;
         return Ok(vec![NamedRoad {
             label: a.label(pa.use_fit),

@@ -693,22 +693,22 @@ fn realize_series(argv: &[String], given: Option<CliVehicle>) -> Result<Series, 
     let err = command_error("realize");
     let vehicle = vehicle_for("realize", &o.model, given).map_err(&err)?;
     let (params, opts) = commands::realize::realize_inputs(&o, &vehicle).map_err(&err)?;
-    let (_, duration) = kingpin::io::drive_file::DriveFile::checked(&opts, o.duration, o.dt)
+    let (_, duration) = kingpin::io::drive_file::DriveFile::checked(&opts, o.duration, o.step.dt)
         .map_err(|e| err(realize_error(e)))?;
-    let rows = kingpin::io::drive_file::DriveFile::row_count(duration, o.dt);
+    let rows = kingpin::io::drive_file::DriveFile::row_count(duration, o.step.dt);
     let names = time_history_names(false);
     let set_by = match o.duration {
-        Some(_) => format!("--duration {duration} s and --dt {} s", o.dt),
-        None => format!("--dt {} s over one period 1/df = {duration} s", o.dt),
+        Some(_) => format!("--duration {duration} s and --dt {} s", o.step.dt),
+        None => format!("--dt {} s over one period 1/df = {duration} s", o.step.dt),
     };
     check_arrays(o.file.force, rows, names.len(), &set_by).map_err(&err)?;
-    let file = kingpin::io::drive_rpc3::DriveRpc3::new(&params, &opts, o.duration, o.dt)
+    let file = kingpin::io::drive_rpc3::DriveRpc3::new(&params, &opts, o.duration, o.step.dt)
         .map_err(|e| err(realize_error(e)))?;
-    let mut s = Series::new(&names, rows, o.dt, "realize").map_err(&err)?;
+    let mut s = Series::new(&names, rows, o.step.dt, "realize").map_err(&err)?;
     for j in 0..rows {
         let row = file.row(j);
         let i = j as usize;
-        s.columns[0][i] = j as f64 * o.dt;
+        s.columns[0][i] = j as f64 * o.step.dt;
         for (c, x) in row.iter().enumerate() {
             s.columns[c + 1][i] = *x;
         }
@@ -731,7 +731,7 @@ fn simulate_series(
     let err = command_error("simulate");
     let vehicle = vehicle_for("simulate", &o.model, given).map_err(&err)?;
     let names = time_history_names(true);
-    let set_by = format!("--duration {} s and --dt {} s", o.duration, o.dt);
+    let set_by = format!("--duration {} s and --dt {} s", o.duration, o.step.dt);
     let force = o.file.force;
     let mut run = kingpin_cli::commands::simulate::prepare(&o, &vehicle, &mut |rows| {
         if arrays {
@@ -751,7 +751,7 @@ fn simulate_series(
         let r = run.step().map_err(&err)?;
         if let Some(s) = &mut s {
             let i = j as usize;
-            s.columns[0][i] = j as f64 * o.dt;
+            s.columns[0][i] = j as f64 * o.step.dt;
             for k in 0..NZETA {
                 s.columns[1 + k][i] = r.zeta[k];
                 s.columns[9 + k][i] = r.N[k];
@@ -788,7 +788,10 @@ fn drive_series(argv: &[String], given: Option<CliVehicle>) -> Result<Series, St
     let vehicle = vehicle_for("drive", &o.model, given).map_err(&err)?;
     let names = time_history_names(false);
     let run = commands::drive::drive_run(&o, &vehicle, &mut |profile| {
-        let rows = (profile.length() / o.speed / o.dt).ceil().min(u64::MAX as f64) as u64 + 1;
+        let rows = (profile.length() / o.speed / o.step.dt)
+            .ceil()
+            .min(u64::MAX as f64) as u64
+            + 1;
         check_arrays(
             o.file.force,
             rows,
@@ -797,7 +800,7 @@ fn drive_series(argv: &[String], given: Option<CliVehicle>) -> Result<Series, St
                 "the {} m of --profile at --speed {} m/s and --dt {} s",
                 profile.length(),
                 o.speed,
-                o.dt
+                o.step.dt
             ),
         )
     })

@@ -1,6 +1,8 @@
 //! `kingpin drive`: a measured profile through the time-domain model, a drive file of the
 //! axles' road and F (CSV or RPC III).
-use crate::args::{parse_one_speed, CrgTrackArgs, DriveFileArgs, MeasuredProfileArgs, ModelArgs};
+use crate::args::{
+    parse_one_speed, CrgTrackArgs, DriveFileArgs, MeasuredProfileArgs, ModelArgs, TimeStepArgs,
+};
 use crate::output::{self, Shape, TimeHistory};
 use crate::vehicle::Vehicle;
 use clap::Args;
@@ -13,6 +15,7 @@ use kingpin::road::profile::LongitudinalProfile;
 #[derive(Debug, Args)]
 #[command(
     long_about = None,
+    mut_arg("dt", |a| a.help("Time step of the rows in s (the road is followed in substeps of at most 1/(50 f_top))")),
     after_help = "Axle k sees the profile at x_s + v t - a_k (a_k its distance behind axle 1, eqs. \
                   26-30), averaged over the footprint 2 l_op (eqs. 64-65 in the space domain). The \
                   run starts at rest in static equilibrium with axle 1 at x_s = first x + l_op; \
@@ -34,14 +37,8 @@ pub struct DriveArgs {
     /// Speed in m/s
     #[arg(long, alias = "speeds", value_name = "V", value_parser = parse_one_speed, allow_negative_numbers = true)]
     pub speed: f64,
-    /// Time step of the rows in s (the road is followed in substeps of at most 1/(50 f_top))
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 0.001,
-        allow_negative_numbers = true
-    )]
-    pub dt: f64,
+    #[command(flatten)]
+    pub step: TimeStepArgs,
     /// Drive the profile with its least-squares line (grade) kept, as measured
     #[arg(long = "keep-trend")]
     pub keep_trend: bool,
@@ -79,13 +76,11 @@ pub fn drive_run(
     vehicle: &Vehicle,
     before_run: &mut dyn FnMut(&LongitudinalProfile) -> Result<(), String>,
 ) -> Result<ProfileDrive, String> {
-    if !(o.dt.is_finite() && o.dt > 0.0) {
-        return Err(format!("drive: --dt: {} is not a time step > 0 in s", o.dt));
-    }
+    o.step.checked().map_err(|e| format!("drive: {e}"))?;
     let profile = o.measured.load(&o.track).map_err(|e| format!("drive: {e}"))?;
     let opts = DriveOptions {
         keep_trend: o.keep_trend,
-        ..DriveOptions::new(o.dt, vehicle.f_max)
+        ..DriveOptions::new(o.step.dt, vehicle.f_max)
     };
     kingpin::drive::check_band(&profile, &vehicle.params)
         .map_err(|e| format!("drive: --profile {}: {e}", o.measured.profile.display()))?;
@@ -100,20 +95,23 @@ fn drive_set_by(o: &DriveArgs, profile: &LongitudinalProfile) -> String {
         "the {} m of --profile at --speed {} m/s and --dt {} s",
         crate::numbers::time_text(profile.z.len().saturating_sub(1) as u64, profile.dx),
         o.speed,
-        o.dt
+        o.step.dt
     )
 }
 
 /// Refuses a drive file over 1 GB before the profile is driven: the run has at most one row
 /// per dt over the profile's length at the speed.
 fn check_drive_size(o: &DriveArgs, profile: &LongitudinalProfile) -> Result<(), String> {
-    let rows = (profile.length() / o.speed / o.dt).ceil().min(u64::MAX as f64) as u64 + 1;
+    let rows = (profile.length() / o.speed / o.step.dt)
+        .ceil()
+        .min(u64::MAX as f64) as u64
+        + 1;
     let channels = DriveRpc3::channel_info();
     o.file.check_size(&Shape {
         channels: &channels,
         rows,
-        dt: o.dt,
-        csv_row_bytes: Shape::default_csv_row_bytes(channels.len(), rows, o.dt),
+        dt: o.step.dt,
+        csv_row_bytes: Shape::default_csv_row_bytes(channels.len(), rows, o.step.dt),
         set_by: drive_set_by(o, profile),
     })
 }

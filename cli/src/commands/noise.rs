@@ -1,5 +1,5 @@
 //! `kingpin noise`: the band-limited random drive with which a rig's FRF is identified.
-use crate::args::{parse_seed, DEFAULT_SEED};
+use crate::args::{parse_seed, TimeStepArgs, DEFAULT_SEED};
 use crate::output::{self, TimeHistoryArgs};
 use crate::rig::{parse_band, parse_names, Band, Columns, Names};
 use clap::Args;
@@ -10,6 +10,7 @@ use kingpin::rig::noise::{band_noise, NoiseOptions};
 #[derive(Debug, Args)]
 #[command(
     long_about = None,
+    mut_arg("dt", |a| a.help("Sample interval in s")),
     after_help = "Each channel is a random-phase multisine: every line k/duration Hz of the band \
                   at one amplitude, phases from the seeded generator, channel after channel, so \
                   the spectrum is flat in the band and zero outside and the channels are \
@@ -30,14 +31,8 @@ pub struct NoiseArgs {
     /// Number of drive channels
     #[arg(long, value_name = "N", default_value_t = 1, allow_negative_numbers = true)]
     pub channels: i64,
-    /// Sample interval in s
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 0.001,
-        allow_negative_numbers = true
-    )]
-    pub dt: f64,
+    #[command(flatten)]
+    pub step: TimeStepArgs,
     /// Length of each taper (start and end) in s [default: 1 s, at most a tenth of --duration]
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub taper: Option<f64>,
@@ -74,7 +69,7 @@ pub fn noise(o: &NoiseArgs) -> Result<String, String> {
         f_hi: o.band.hi,
         rms: o.rms,
         duration: o.duration,
-        dt: o.dt,
+        dt: o.step.dt,
         channels,
         seed: o.seed,
         taper: o.taper.unwrap_or_else(|| (o.duration / 10.0).min(1.0)),
@@ -83,7 +78,7 @@ pub fn noise(o: &NoiseArgs) -> Result<String, String> {
     o.out.format()?;
     let values = band_noise(&opts).map_err(|e| e.0)?;
     let info: Vec<ChannelInfo> = names.iter().map(|n| ChannelInfo::new(n, &o.units)).collect();
-    let mut cols = Columns::new(info, o.dt, values);
+    let mut cols = Columns::new(info, o.step.dt, values);
     let w = output::write("noise", &o.out, &mut cols, "--duration and --dt")?;
     Ok(format!("{}\n", w.summary()))
 }

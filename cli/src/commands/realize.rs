@@ -2,7 +2,7 @@
 //! seeded road (road and kingpin force over time), as CSV or RPC III.
 #![allow(non_snake_case)]
 
-use crate::args::{DriveFileArgs, GeneratedRoadArgs, ModelArgs};
+use crate::args::{DriveFileArgs, GeneratedRoadArgs, ModelArgs, TimeStepArgs};
 use crate::messages::realize_error;
 use crate::output::{self, Format as DriveFormat, Shape, TimeHistory, Written};
 use crate::vehicle::Vehicle;
@@ -29,14 +29,8 @@ pub struct RealizeArgs {
     /// Length of the file in s [default: 1/df]
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub duration: Option<f64>,
-    /// Time step in s
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 0.001,
-        allow_negative_numbers = true
-    )]
-    pub dt: f64,
+    #[command(flatten)]
+    pub step: TimeStepArgs,
     /// Spectral line spacing in Hz [default: 20/1025]
     #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
     pub df: Option<f64>,
@@ -160,20 +154,20 @@ pub fn realize(o: &RealizeArgs) -> Result<String, String> {
 /// Refuses a file over 1 GB before the lines are made (its size is known from the flags): the
 /// line spacing df for the duration, and what sets the file's length, for the messages.
 fn check_size(o: &RealizeArgs, opts: &RealizeOptions, format: DriveFormat) -> Result<(f64, String), String> {
-    let (checked, duration) = DriveFile::checked(opts, o.duration, o.dt).map_err(realize_error)?;
-    let rows = DriveFile::row_count(duration, o.dt);
+    let (checked, duration) = DriveFile::checked(opts, o.duration, o.step.dt).map_err(realize_error)?;
+    let rows = DriveFile::row_count(duration, o.step.dt);
     let (channels, csv_row_bytes) = match format {
         DriveFormat::Csv => (realize_csv_channels(), DriveFile::csv_row_bytes(duration)),
         DriveFormat::Rpc3 => (DriveRpc3::channel_info(), 0),
     };
     let set_by = match o.duration {
-        Some(_) => format!("--duration {duration} s and --dt {} s", o.dt),
-        None => format!("--dt {} s over one period 1/df = {duration} s", o.dt),
+        Some(_) => format!("--duration {duration} s and --dt {} s", o.step.dt),
+        None => format!("--dt {} s over one period 1/df = {duration} s", o.step.dt),
     };
     o.file.check_size(&Shape {
         channels: &channels,
         rows,
-        dt: o.dt,
+        dt: o.step.dt,
         csv_row_bytes,
         set_by: set_by.clone(),
     })?;
@@ -190,13 +184,13 @@ fn write_file(
 ) -> Result<(Written, f64), String> {
     match format {
         DriveFormat::Csv => {
-            let file = DriveFile::new(params, opts, o.duration, o.dt).map_err(realize_error)?;
+            let file = DriveFile::new(params, opts, o.duration, o.step.dt).map_err(realize_error)?;
             let F_stat = file.F_stat;
             let mut h = RealizeCsv { file, j: 0 };
             Ok((output::write("realize", &o.file, &mut h, set_by)?, F_stat))
         }
         DriveFormat::Rpc3 => {
-            let file = DriveRpc3::new(params, opts, o.duration, o.dt).map_err(realize_error)?;
+            let file = DriveRpc3::new(params, opts, o.duration, o.step.dt).map_err(realize_error)?;
             let F_stat = file.F_stat;
             let mut h = RealizeRpc3 { file, j: 0 };
             Ok((output::write("realize", &o.file, &mut h, set_by)?, F_stat))

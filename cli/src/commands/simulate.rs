@@ -6,7 +6,7 @@
 //! both.
 #![allow(non_snake_case)]
 
-use crate::args::{DriveFileArgs, GeneratedRoadArgs, ModelArgs, SnArgs};
+use crate::args::{DriveFileArgs, GeneratedRoadArgs, ModelArgs, SnArgs, TimeStepArgs};
 use crate::messages::{fatigue_error, prefix, realize_error};
 use crate::numbers::time_text;
 use crate::output::{self, Shape, TimeHistory};
@@ -24,6 +24,7 @@ use kingpin::sim::{RoadSignal, RoadSource, Simulator};
 #[derive(Debug, Args)]
 #[command(
     long_about = None,
+    mut_arg("dt", |a| a.help("Time step in s (the communication step; the road is followed in substeps of at most 1/(50 f_top))")),
     after_help = "The road is the FMU's non-repeating generated road (road_source 3) for the seed, \
                   integrated through the FMU's integrator (docs/sim.md), with the nonlinear options \
                   of the vehicle file's [nonlinear] table (docs/nonlinear.md) and --tire-liftoff. \
@@ -40,15 +41,8 @@ pub struct SimulateArgs {
     /// Length of the run in s
     #[arg(long, value_name = "S", default_value_t = 60.0, allow_negative_numbers = true)]
     pub duration: f64,
-    /// Time step in s (the communication step; the road is followed in substeps of at most
-    /// 1/(50 f_top))
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 0.001,
-        allow_negative_numbers = true
-    )]
-    pub dt: f64,
+    #[command(flatten)]
+    pub step: TimeStepArgs,
     /// Highest road frequency in Hz [default: 20, or the vehicle file's road.f_max]
     #[arg(long = "f-max", value_name = "HZ", allow_negative_numbers = true)]
     pub f_max: Option<f64>,
@@ -319,13 +313,11 @@ pub fn prepare(
     if o.tire_liftoff {
         nl.tire_liftoff = true;
     }
-    let (duration, dt) = (o.duration, o.dt);
+    let duration = o.duration;
     if !(duration.is_finite() && duration > 0.0) {
         return Err(format!("--duration: {duration} is not a duration > 0 in s"));
     }
-    if !(dt.is_finite() && dt > 0.0) {
-        return Err(format!("--dt: {dt} is not a time step > 0 in s"));
-    }
+    let dt = o.step.checked()?;
     let steps = (duration / dt * (1.0 + 1e-12)).floor();
     if steps < 1.0 || steps > (1u64 << 31) as f64 {
         return Err(format!(
@@ -364,14 +356,14 @@ pub fn prepare(
 
 pub fn simulate(o: &SimulateArgs) -> Result<String, String> {
     let vehicle = o.model.params_for("simulate")?;
-    let set_by = format!("--duration {} s and --dt {} s", o.duration, o.dt);
+    let set_by = format!("--duration {} s and --dt {} s", o.duration, o.step.dt);
     let columns = channels();
     let mut run = prepare(o, &vehicle, &mut |rows| {
         o.file.check_size(&Shape {
             channels: &columns,
             rows,
-            dt: o.dt,
-            csv_row_bytes: Shape::default_csv_row_bytes(columns.len(), rows, o.dt),
+            dt: o.step.dt,
+            csv_row_bytes: Shape::default_csv_row_bytes(columns.len(), rows, o.step.dt),
             set_by: set_by.clone(),
         })
     })?;
