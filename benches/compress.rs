@@ -5,10 +5,9 @@
 //! keep 0.95, 1 s windows, 0.05 s crossfades (the command's defaults).
 //! Usage: compress REPEATS: prints a JSON line with the median and the result.
 use kingpin::compress::{Analysis, CompressOptions};
-use kingpin::model::Params;
-use kingpin::realize::{Realization, RealizeOptions};
-use kingpin::road::IsoClass;
 use std::time::Instant;
+#[path = "../tests/road_cases/mod.rs"]
+mod road_cases;
 
 const N: usize = 3_600_000;
 const CHANNELS: usize = 8;
@@ -22,17 +21,7 @@ fn main() {
     // `cargo bench` appends `--bench`: only the positional arguments count.
     let args: Vec<String> = std::env::args().filter(|a| !a.starts_with("--")).collect();
     let repeats: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(5).max(1);
-    let p = Params {
-        road: IsoClass::from_letter("C").unwrap().road(),
-        v: 20.0,
-        ..Params::default()
-    };
-    let opts = RealizeOptions {
-        df: 1.0 / 3600.0,
-        seed: 7,
-        ..Default::default()
-    };
-    let r = Realization::new(&p, &opts).expect("valid realization");
+    let r = road_cases::road_c_hour(7);
     let channels: Vec<Vec<f64>> = (0..CHANNELS)
         .map(|i| r.output_values(i, N).expect("an output"))
         .collect();

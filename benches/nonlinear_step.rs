@@ -12,12 +12,12 @@
 //! Arguments starting with `--` (cargo bench appends --bench) are ignored.
 use kingpin::model::nonlinear::Nonlinear;
 use kingpin::model::{Model, Params, F_INDEX, NZETA};
-use kingpin::realize::stream::StreamingRoad;
-use kingpin::realize::RealizeOptions;
 use kingpin::road::IsoClass;
-use kingpin::sim::{NlStats, RoadSource, Simulator};
+use kingpin::sim::{NlStats, Simulator};
 use std::hint::black_box;
 use std::time::Instant;
+#[path = "../tests/road_cases/mod.rs"]
+mod road_cases;
 
 const H: f64 = 1e-3;
 /// Steps per repeat: 20 s of road, short enough that most repeats stay inside one scheduler
@@ -46,19 +46,7 @@ fn simulator(class: &str, v: f64, nl: &Nonlinear) -> Simulator {
         ..Params::default()
     };
     let model = Model::new(&params).unwrap();
-    let road = StreamingRoad::new(
-        &params,
-        &RealizeOptions {
-            seed: 7,
-            ..RealizeOptions::default()
-        },
-    )
-    .unwrap();
-    Simulator::builder(&model, RoadSource::Generated)
-        .road_signal(Box::new(road))
-        .nonlinear(nl)
-        .build()
-        .unwrap()
+    road_cases::generated_road_simulator(&params, &model, 7, nl)
 }
 
 /// Untimed steps before the timed ones (fixed, so that instruction counts of n and 0 steps

@@ -11,11 +11,12 @@ use kingpin::fatigue::rainflow::Rainflow;
 use kingpin::fatigue::spectral::{fatigue_table, FatigueOptions};
 use kingpin::fatigue::SnOptions;
 use kingpin::model::{Params, F_INDEX};
-use kingpin::realize::{Realization, RealizeOptions};
 use kingpin::road::IsoClass;
 use kingpin::spectral::{Spectral, SpectralOptions};
 use std::io::Write;
 use std::time::Instant;
+#[path = "../tests/road_cases/mod.rs"]
+mod road_cases;
 
 const N: usize = 3_600_000;
 
@@ -28,18 +29,8 @@ fn main() {
     // `cargo bench` appends `--bench`: only the positional arguments count.
     let args: Vec<String> = std::env::args().filter(|a| !a.starts_with("--")).collect();
     let repeats: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(9).max(1);
-    let p = Params {
-        road: IsoClass::from_letter("C").unwrap().road(),
-        v: 20.0,
-        ..Params::default()
-    };
-    let opts = RealizeOptions {
-        df: 1.0 / 3600.0,
-        seed: 7,
-        ..Default::default()
-    };
-    let f = Realization::new(&p, &opts)
-        .and_then(|r| r.output_values(F_INDEX, N))
+    let f = road_cases::road_c_hour(7)
+        .output_values(F_INDEX, N)
         .expect("valid realization");
     if let Some(path) = args.get(2) {
         let mut w = std::io::BufWriter::new(std::fs::File::create(path).expect("writable FILE"));

@@ -8,12 +8,12 @@ use kingpin::fatigue::rainflow::Rainflow;
 use kingpin::fatigue::{RainflowOptions, SnOptions};
 use kingpin::io::column::{rainflow_file, rainflow_reader};
 use kingpin::io::rpc3::{write_file, ChannelInfo, DataType, WriteOptions};
-use kingpin::model::{Params, F_INDEX};
-use kingpin::realize::{Realization, RealizeOptions};
-use kingpin::road::IsoClass;
+use kingpin::model::F_INDEX;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::io::Read;
 use std::sync::atomic::{AtomicUsize, Ordering};
+#[path = "road_cases/mod.rs"]
+mod road_cases;
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
@@ -73,18 +73,7 @@ impl Read for Generated {
 
 #[test]
 fn streaming_allocates_only_the_residue() {
-    let p = Params {
-        road: IsoClass::from_letter("C").unwrap().road(),
-        v: 20.0,
-        ..Params::default()
-    };
-    let opts = RealizeOptions {
-        df: 1.0 / 3600.0,
-        seed: 3,
-        ..Default::default()
-    };
-    let f = Realization::new(&p, &opts)
-        .unwrap()
+    let f = road_cases::road_c_hour(3)
         .output_values(F_INDEX, 3_600_000)
         .unwrap();
     let mut rf = Rainflow::new(SnOptions::default(), None).unwrap();

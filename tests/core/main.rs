@@ -10,6 +10,8 @@
 mod close_support;
 #[path = "../fuzz_support/mod.rs"]
 mod fuzz_support;
+#[path = "../road_cases/mod.rs"]
+mod road_cases;
 
 mod crg_fuzz;
 mod crg_reader;

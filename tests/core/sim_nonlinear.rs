@@ -12,6 +12,7 @@
 #![allow(non_snake_case)]
 
 use crate::close_support::assert_close;
+use crate::road_cases;
 use kingpin::model::nonlinear::Nonlinear;
 use kingpin::model::{kinematics::Row, Model, Params, F_INDEX, NQ, NZETA};
 use kingpin::realize::stream::StreamingRoad;
@@ -454,21 +455,7 @@ fn generated_source_runs_nonlinear_and_linear_limit_holds() {
         ..Params::default()
     };
     let model = Model::new(&params).unwrap();
-    let make = |nl: &Nonlinear| {
-        let road = StreamingRoad::new(
-            &params,
-            &RealizeOptions {
-                seed: 3,
-                ..RealizeOptions::default()
-            },
-        )
-        .unwrap();
-        Simulator::builder(&model, RoadSource::Generated)
-            .road_signal(Box::new(road))
-            .nonlinear(nl)
-            .build()
-            .unwrap()
-    };
+    let make = |nl: &Nonlinear| road_cases::generated_road_simulator(&params, &model, 3, nl);
     let mut lin = make(&Nonlinear::default());
     let mut off = make(&Nonlinear {
         tire_liftoff: true,
