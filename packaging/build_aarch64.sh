@@ -10,21 +10,6 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 staging=${1:?usage: build_aarch64.sh STAGING_DIR [MODEL_IDENTIFIER]}
 model_identifier=${2:-TractorSemitrailer}
-target=aarch64-unknown-linux-gnu
-
-KINGPIN_PLATFORMS="aarch64" "$root/packaging/setup_cross.sh"
-
-cd "$root"
-# As build_win64.sh: flags from the environment would replace the target's settings of
-# .cargo/config.toml (and host-only flags such as -C target-cpu=native would be wrong here).
-env -u RUSTFLAGS -u CARGO_ENCODED_RUSTFLAGS \
-  cargo build --release --locked -p kingpin --lib --target "$target" >&2
-target_dir=${CARGO_TARGET_DIR:-$root/target}
-so="$target_dir/$target/release/libkingpin.so"
-if ! aarch64-linux-gnu-readelf -h "$so" | grep -q 'Machine: *AArch64'; then
-  echo "build_aarch64: $so is not an AArch64 ELF shared object" >&2
-  exit 1
-fi
-mkdir -p "$staging/binaries/aarch64-linux"
-cp "$so" "$staging/binaries/aarch64-linux/$model_identifier.so"
-echo "build_aarch64: $staging/binaries/aarch64-linux/$model_identifier.so" >&2
+. "$root/packaging/cross_build.sh"
+cross_build build_aarch64 aarch64 aarch64-unknown-linux-gnu libkingpin.so aarch64-linux \
+  "an AArch64 ELF shared object" 'Machine: *AArch64' aarch64-linux-gnu-readelf -h

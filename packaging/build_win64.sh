@@ -8,21 +8,6 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 staging=${1:?usage: build_win64.sh STAGING_DIR [MODEL_IDENTIFIER]}
 model_identifier=${2:-TractorSemitrailer}
-target=x86_64-pc-windows-gnu
-
-KINGPIN_PLATFORMS="win64" "$root/packaging/setup_cross.sh"
-
-cd "$root"
-# RUSTFLAGS/CARGO_ENCODED_RUSTFLAGS from the environment would replace the target's rustflags of
-# .cargo/config.toml (cargo takes only one source) and silently drop the static-runtime flags.
-env -u RUSTFLAGS -u CARGO_ENCODED_RUSTFLAGS \
-  cargo build --release --locked -p kingpin --lib --target "$target" >&2
-target_dir=${CARGO_TARGET_DIR:-$root/target}
-dll="$target_dir/$target/release/kingpin.dll"
-if ! x86_64-w64-mingw32-objdump -f "$dll" | grep -q 'file format pei-x86-64'; then
-  echo "build_win64: $dll is not a PE32+ x86-64 DLL" >&2
-  exit 1
-fi
-mkdir -p "$staging/binaries/win64"
-cp "$dll" "$staging/binaries/win64/$model_identifier.dll"
-echo "build_win64: $staging/binaries/win64/$model_identifier.dll" >&2
+. "$root/packaging/cross_build.sh"
+cross_build build_win64 win64 x86_64-pc-windows-gnu kingpin.dll win64 \
+  "a PE32+ x86-64 DLL" 'file format pei-x86-64' x86_64-w64-mingw32-objdump -f
