@@ -11,8 +11,7 @@
 //! nl-D runs only that one, for instruction counts: benches/nonlinear_step_instructions.sh).
 //! Arguments starting with `--` (cargo bench appends --bench) are ignored.
 use kingpin::model::nonlinear::Nonlinear;
-use kingpin::model::{Model, Params, F_INDEX, NZETA};
-use kingpin::road::IsoClass;
+use kingpin::model::{Model, F_INDEX, NZETA};
 use kingpin::sim::{NlStats, Simulator};
 use std::hint::black_box;
 use std::time::Instant;
@@ -40,11 +39,7 @@ pub fn nonlinear_set() -> Nonlinear {
 }
 
 fn simulator(class: &str, v: f64, nl: &Nonlinear) -> Simulator {
-    let params = Params {
-        v,
-        road: IsoClass::from_letter(class).unwrap().road(),
-        ..Params::default()
-    };
+    let params = road_cases::on_road(class, v);
     let model = Model::new(&params).unwrap();
     road_cases::generated_road_simulator(&params, &model, 7, nl)
 }

@@ -4,11 +4,12 @@
 //! "cold" plans the FFT in every repeat (as a one-off generation does); "warm" reuses one
 //! [`Synthesizer`], as numpy reuses its cached plan after the first call.
 //! Prints a JSON line with the medians; `benches/realize.sh` times numpy.fft.irfft beside it.
-use kingpin::model::{Params, F_INDEX};
+use kingpin::model::F_INDEX;
 use kingpin::realize::irfft::Synthesizer;
 use kingpin::realize::{Realization, RealizeOptions};
-use kingpin::road::IsoClass;
 use std::time::Instant;
+#[path = "../tests/road_cases/mod.rs"]
+mod road_cases;
 
 const N: usize = 1 << 22;
 const DT: f64 = 1e-3;
@@ -24,11 +25,7 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(9)
         .max(1);
-    let p = Params {
-        road: IsoClass::from_letter("C").unwrap().road(),
-        v: 20.0,
-        ..Params::default()
-    };
+    let p = road_cases::on_road("C", 20.0);
     let opts = RealizeOptions {
         df: 1.0 / (N as f64 * DT),
         seed: 7,

@@ -10,6 +10,8 @@
 mod cli_support;
 #[path = "../close_support/mod.rs"]
 mod close_support;
+#[path = "../road_cases/mod.rs"]
+mod road_cases;
 #[path = "../road_support/mod.rs"]
 mod road_support;
 

@@ -5,9 +5,7 @@
 use crate::cli_support;
 use crate::close_support::assert_close_abs;
 use cli_support::{run, run_ok, run_refused};
-use kingpin::model::Params;
 use kingpin::realize::{GeneratedRoad, RealizeOptions};
-use kingpin::road::IsoClass;
 use kingpin::sim::RoadSignal;
 use std::path::PathBuf;
 
@@ -78,11 +76,7 @@ fn drive_file_is_the_libraries_realization_with_the_spectral_sigma() {
         0.01,
     );
     // ζ_1 is the library's generated road of the same seed (to the 10 digits of the file).
-    let p = Params {
-        road: IsoClass::from_letter("C").unwrap().road(),
-        v: 20.0,
-        ..Params::default()
-    };
+    let p = crate::road_cases::on_road("C", 20.0);
     let road = GeneratedRoad::new(
         &p,
         &RealizeOptions {

@@ -4,18 +4,11 @@
 #![allow(non_snake_case)]
 
 use crate::close_support::{assert_close, assert_close_abs};
+use crate::road_cases::on_road;
 use kingpin::model::{Model, Params, F_INDEX};
 use kingpin::realize::{Realization, RealizeOptions};
-use kingpin::road::{Excitation, IsoClass};
+use kingpin::road::Excitation;
 use kingpin::spectral::{reference, Spectral, SpectralMoments, SpectralOptions};
-
-fn params(road: &str, v: f64) -> Params {
-    Params {
-        road: IsoClass::from_letter(road).unwrap().road(),
-        v,
-        ..Params::default()
-    }
-}
 
 /// m_0, m_2, m_4 by a dense solve per point and a fine uniform midpoint rule over the band.
 fn moments_slow(p: &Params, f_max: f64, n: usize) -> [f64; 3] {
@@ -45,7 +38,7 @@ fn moments_slow(p: &Params, f_max: f64, n: usize) -> [f64; 3] {
 fn moments_equal_a_brute_force_reference() {
     let spectral = Spectral::new(&Params::default(), SpectralOptions::default()).unwrap();
     for (road, v) in [("C", 5.0), ("C", 20.0), ("D", 25.0)] {
-        let p = params(road, v);
+        let p = on_road(road, v);
         let fast = spectral.moments(&p.road, v).unwrap();
         let slow = moments_slow(&p, 20.0, 40_000);
         for (name, a, b) in [
@@ -100,7 +93,7 @@ fn moments(p: &Params) -> SpectralMoments {
 #[test]
 fn crossing_and_peak_rates_match_counts_in_long_realizations() {
     for (road, v) in [("C", 20.0), ("B", 5.0)] {
-        let p = params(road, v);
+        let p = on_road(road, v);
         let m = moments(&p);
         let sigma = m.sigma();
         let (mut count, mut time) = ([0usize; 4], 0.0);
@@ -148,7 +141,7 @@ fn crossing_and_peak_rates_match_counts_in_long_realizations() {
 
 #[test]
 fn expected_largest_value_matches_the_mean_of_segment_maxima() {
-    let p = params("C", 20.0);
+    let p = on_road("C", 20.0);
     let m = moments(&p);
     let segments = 32;
     let (mut sum, mut count, mut seg_len) = (0.0, 0, 0.0);

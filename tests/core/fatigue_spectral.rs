@@ -7,6 +7,7 @@
 #![allow(clippy::excessive_precision)]
 
 use crate::close_support::{assert_close, assert_close_abs};
+use crate::road_cases::on_road;
 use kingpin::fatigue::gamma::{gamma, ln_gamma};
 use kingpin::fatigue::rainflow::count;
 use kingpin::fatigue::spectral::{
@@ -87,19 +88,11 @@ fn moments_slow(p: &Params, n: usize) -> [f64; 4] {
     out
 }
 
-fn params(road: &str, v: f64) -> Params {
-    Params {
-        road: IsoClass::from_letter(road).unwrap().road(),
-        v,
-        ..Params::default()
-    }
-}
-
 #[test]
 fn moments_equal_a_brute_force_reference_and_the_sigma_quadrature() {
     let spectral = Spectral::new(&Params::default(), SpectralOptions::default()).unwrap();
     for (road, v) in [("C", 5.0), ("C", 20.0), ("D", 25.0)] {
-        let p = params(road, v);
+        let p = on_road(road, v);
         let fast = spectral.fatigue_moments(&p.road, v).unwrap();
         let slow = moments_slow(&p, 40_000);
         for (name, a, b) in [
@@ -134,7 +127,7 @@ fn simpson(f: impl Fn(f64) -> f64, z_max: f64, n: usize) -> f64 {
 #[test]
 fn closed_forms_equal_quadrature_of_their_densities() {
     let spectral = Spectral::new(&Params::default(), SpectralOptions::default()).unwrap();
-    let m = spectral.fatigue_moments(&params("C", 20.0).road, 20.0).unwrap();
+    let m = spectral.fatigue_moments(&on_road("C", 20.0).road, 20.0).unwrap();
     let d = Dirlik::new(&m);
     assert_close_abs("Dirlik weights D1 + D2 + D3", d.d1 + d.d2 + d.d3, 1.0, 1e-15);
     // The Dirlik density is a density, with its closed-form moments.
@@ -235,7 +228,7 @@ fn narrow_spectrum_dirlik_and_tb_tend_to_narrow_band() {
 fn tb_lies_between_range_counting_and_narrow_band_for_the_paper_spectra() {
     let spectral = Spectral::new(&Params::default(), SpectralOptions::default()).unwrap();
     for v in [5.0, 10.0, 15.0, 20.0, 25.0] {
-        let m = spectral.fatigue_moments(&params("C", v).road, v).unwrap();
+        let m = spectral.fatigue_moments(&on_road("C", v).road, v).unwrap();
         let b = tb_weight(&m);
         assert!((0.0..=1.0).contains(&b), "b {b}");
         for k in [3.0, 5.0, 8.0] {
@@ -386,7 +379,7 @@ fn spectral_against_rainflow(cases: &[(&str, f64)], seeds: &[u64]) {
     );
     let mut failures = Vec::new();
     for &(road, v) in cases {
-        let p = params(road, v);
+        let p = on_road(road, v);
         let m = spectral.fatigue_moments(&p.road, v).unwrap();
         let offset = 100 * road.as_bytes()[0] as u64;
         let road_seeds: Vec<u64> = seeds.iter().map(|s| s + offset).collect();

@@ -4,21 +4,14 @@
 #![allow(non_snake_case)]
 
 use crate::close_support::assert_close_abs;
+use crate::road_cases::on_road;
 use kingpin::model::{Params, F_INDEX};
 use kingpin::realize::prng::Xoshiro256StarStar;
 use kingpin::realize::{irfft, GeneratedRoad, Playback, Realization, RealizeOptions};
-use kingpin::road::{Excitation, IsoClass};
+use kingpin::road::Excitation;
 use kingpin::sim::RoadSignal;
 use kingpin::spectral::{Spectral, SpectralOptions, C64};
 use std::f64::consts::PI;
-
-fn params(road: char, v: f64) -> Params {
-    Params {
-        road: IsoClass::from_letter(&road.to_string()).unwrap().road(),
-        v,
-        ..Params::default()
-    }
-}
 
 /// The force lines H_F(iω_k)·Z_k of the reference road lines, with H_F from the core at any ω.
 fn reference_force_lines(p: &Params, road: &[(f64, C64)]) -> Vec<(f64, C64)> {
@@ -127,7 +120,7 @@ fn inverse_ffts_equal_direct_sums() {
 
 #[test]
 fn road_and_force_on_the_grid_equal_the_direct_cosine_sum() {
-    let p = params('C', 20.0);
+    let p = on_road("C", 20.0);
     let opts = RealizeOptions {
         seed: 7,
         ..Default::default()
@@ -165,8 +158,8 @@ fn road_and_force_on_the_grid_equal_the_direct_cosine_sum() {
 
 #[test]
 fn interpolation_off_the_grid_is_within_half_a_percent_of_sigma() {
-    for (road_class, v) in [('C', 20.0), ('B', 5.0), ('D', 25.0)] {
-        let p = params(road_class, v);
+    for (road_class, v) in [("C", 20.0), ("B", 5.0), ("D", 25.0)] {
+        let p = on_road(road_class, v);
         let opts = RealizeOptions {
             seed: 3,
             ..Default::default()
@@ -196,7 +189,7 @@ fn interpolation_off_the_grid_is_within_half_a_percent_of_sigma() {
 
 #[test]
 fn every_output_plays_back_its_own_transmittance_and_the_road_agrees() {
-    let p = params('C', 15.0);
+    let p = on_road("C", 15.0);
     let opts = RealizeOptions {
         seed: 21,
         ..Default::default()
@@ -250,7 +243,7 @@ fn every_output_plays_back_its_own_transmittance_and_the_road_agrees() {
 
 #[test]
 fn realizations_repeat_with_the_period_one_over_df() {
-    let p = params('D', 10.0);
+    let p = on_road("D", 10.0);
     let opts = RealizeOptions {
         seed: 4,
         df: 0.05,

@@ -3,19 +3,12 @@
 #![allow(non_snake_case)]
 
 use crate::close_support::assert_close_abs;
+use crate::road_cases::on_road;
 use kingpin::model::{Params, F_INDEX};
 use kingpin::realize::{Amplitudes, Realization, RealizeOptions};
-use kingpin::road::{Excitation, IsoClass};
+use kingpin::road::Excitation;
 use kingpin::spectral::{Spectral, SpectralOptions, C64};
 use rustfft::FftPlanner;
-
-fn params(road: char, v: f64) -> Params {
-    Params {
-        road: IsoClass::from_letter(&road.to_string()).unwrap().road(),
-        v,
-        ..Params::default()
-    }
-}
 
 /// σ of a sampled period: the root mean square of the samples (they have no mean).
 fn rms(x: &[f64]) -> f64 {
@@ -27,9 +20,9 @@ fn fig14_sigma_of_the_force_realization_matches_the_spectral_sigma() {
     let spectral = Spectral::new(&Params::default(), SpectralOptions::default()).unwrap();
     println!("road  v [m/s]  3 sigma_F spectral [N]  3 sigma_F realization [N]  difference");
     let mut worst = 0.0f64;
-    for road in ['B', 'C', 'D'] {
+    for road in ["B", "C", "D"] {
         for v in [5.0, 10.0, 15.0, 20.0, 25.0] {
-            let p = params(road, v);
+            let p = on_road(road, v);
             let sigma_spectral = spectral.sigma_F(&p.road, v).unwrap();
             let r = Realization::new(
                 &p,
@@ -62,8 +55,8 @@ fn fig14_sigma_of_the_force_realization_matches_the_spectral_sigma() {
 
 #[test]
 fn road_periodogram_equals_the_target_psd_on_the_lines() {
-    for (road, v) in [('C', 20.0), ('B', 5.0), ('D', 25.0)] {
-        let p = params(road, v);
+    for (road, v) in [("C", 20.0), ("B", 5.0), ("D", 25.0)] {
+        let p = on_road(road, v);
         let opts = RealizeOptions {
             seed: 11,
             ..Default::default()
@@ -120,7 +113,7 @@ fn road_periodogram_equals_the_target_psd_on_the_lines() {
 fn rayleigh_amplitudes_keep_the_mean_square() {
     // E[σ²] over seeds equals the deterministic σ²; with A_k² scaled by Exp(1) factors the
     // standard error of the seed-average of σ² is √(Σ_k (A_k²/2)²)/√seeds.
-    let p = params('C', 20.0);
+    let p = on_road("C", 20.0);
     let det = Realization::new(&p, &RealizeOptions::default()).unwrap();
     let var_det = det.lines().sigma().powi(2);
     let sd_one = (det

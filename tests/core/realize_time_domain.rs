@@ -5,20 +5,16 @@
 //! the FMU (the FMU-level test of mode 1 against mode 2 uses the same objects).
 #![allow(non_snake_case)]
 
+use crate::road_cases::on_road;
 use kingpin::model::state_space::RowX;
-use kingpin::model::{Params, NZETA};
+use kingpin::model::NZETA;
 use kingpin::realize::{GeneratedRoad, Playback, Realization, RealizeOptions};
-use kingpin::road::IsoClass;
 use kingpin::sim::RoadSignal;
 use nalgebra::SVector;
 
 #[test]
 fn integrated_response_equals_the_played_back_realization() {
-    let p = Params {
-        road: IsoClass::from_letter("C").unwrap().road(),
-        v: 20.0,
-        ..Params::default()
-    };
+    let p = on_road("C", 20.0);
     // A short period (df = 0.25 Hz, T = 4 s) keeps the run short; 6 periods let the slowest
     // mode (1.3 Hz) decay from the zero start, the last period is compared.
     let opts = RealizeOptions {

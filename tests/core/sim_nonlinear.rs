@@ -17,7 +17,6 @@ use kingpin::model::nonlinear::Nonlinear;
 use kingpin::model::{kinematics::Row, Model, Params, F_INDEX, NQ, NZETA};
 use kingpin::realize::stream::StreamingRoad;
 use kingpin::realize::RealizeOptions;
-use kingpin::road::IsoClass;
 use kingpin::sim::{RoadSignal, RoadSource, Simulator};
 use nalgebra::{SMatrix, SVector};
 
@@ -33,11 +32,7 @@ struct Sampled {
 impl Sampled {
     /// Road class D (or other) at speed v from the streaming generator, seed 12.
     fn generated(class: &str, v: f64, seconds: f64) -> Sampled {
-        let params = Params {
-            v,
-            road: IsoClass::from_letter(class).unwrap().road(),
-            ..Params::default()
-        };
+        let params = road_cases::on_road(class, v);
         let opts = RealizeOptions {
             seed: 12,
             ..RealizeOptions::default()
@@ -449,11 +444,7 @@ fn linear_limit() {
 /// Generated road (road source 3) through the nonlinear step: the same substeps and chords.
 #[test]
 fn generated_source_runs_nonlinear_and_linear_limit_holds() {
-    let params = Params {
-        v: 25.0,
-        road: IsoClass::from_letter("D").unwrap().road(),
-        ..Params::default()
-    };
+    let params = road_cases::on_road("D", 25.0);
     let model = Model::new(&params).unwrap();
     let make = |nl: &Nonlinear| road_cases::generated_road_simulator(&params, &model, 3, nl);
     let mut lin = make(&Nonlinear::default());

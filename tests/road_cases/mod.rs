@@ -9,11 +9,11 @@ use kingpin::realize::{Realization, RealizeOptions};
 use kingpin::road::IsoClass;
 use kingpin::sim::{RoadSource, Simulator};
 
-/// Road C at 20 m/s.
-pub fn road_c_20() -> Params {
+/// The default parameter set on the road of ISO class `class` ("A".."H") at `v` m/s.
+pub fn on_road(class: &str, v: f64) -> Params {
     Params {
-        road: IsoClass::from_letter("C").unwrap().road(),
-        v: 20.0,
+        road: IsoClass::from_letter(class).expect("an ISO road class").road(),
+        v,
         ..Params::default()
     }
 }
@@ -26,7 +26,7 @@ pub fn road_c_hour(seed: u64) -> Realization {
         seed,
         ..Default::default()
     };
-    Realization::new(&road_c_20(), &opts).expect("valid realization")
+    Realization::new(&on_road("C", 20.0), &opts).expect("valid realization")
 }
 
 /// `model` (built from `params`) on the generated road of `params` that never repeats, streamed
