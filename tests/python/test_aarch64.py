@@ -15,7 +15,6 @@ import math
 import os
 import re
 import shutil
-import zipfile
 from pathlib import Path
 
 import fmpy
@@ -23,7 +22,7 @@ import pytest
 from fmpy import read_model_description
 
 import test_fmu3_win64 as fmi3_cases
-from test_win64 import SCENARIOS, harness_args, parse, run, so_exports, supports, variable
+from test_win64 import SCENARIOS, harness_args, parse, require_tool, run, skip_unsupported, so_exports, unpack
 
 ROOT = Path(__file__).resolve().parents[2]
 FMU = Path(os.environ.get("KINGPIN_FMU", ROOT / "target" / "fmu" / "TractorSemitrailer.fmu"))
@@ -50,24 +49,9 @@ pytestmark = pytest.mark.skipif(
 )
 
 
-def require_tool(name):
-    if shutil.which(name) is None:
-        pytest.fail(f"{name} not found: run packaging/setup_cross.sh (tests/run_all.sh does)")
-
-
 def qemu(cmd):
     require_tool(QEMU)
     return run([QEMU, "-L", SYSROOT, *cmd])
-
-
-def unpack(tmp_path_factory, fmu, name):
-    if not fmu.is_file():
-        pytest.fail(f"{fmu} missing: build it with ./packaging/build_fmu.sh")
-    # A space in the path, as for win64: the resource URI must be percent-decoded by the binary.
-    d = tmp_path_factory.mktemp(name) / "unpacked fmu"
-    with zipfile.ZipFile(fmu) as zf:
-        zf.extractall(d)
-    return d
 
 
 @pytest.fixture(scope="module")
@@ -145,10 +129,7 @@ def test_needs_only_glibc_and_libgcc(unpacked):
 
 def test_exports_the_same_symbols_as_linux64(unpacked):
     require_tool(NM)
-    r = run([NM, "-D", "--defined-only", str(binary(unpacked, PLATFORM_DIR))])
-    assert r.returncode == 0, r.stderr
-    arm = {parts[-1] for parts in (line.split() for line in r.stdout.splitlines())
-           if len(parts) >= 3 and parts[-2] in ("T", "t", "W", "i")}
+    arm = so_exports(binary(unpacked, PLATFORM_DIR), nm=NM)
     x86 = so_exports(binary(unpacked, "linux64"))
     assert len({s for s in arm if s.startswith("fmi2")}) >= 34
     assert len({s for s in arm if s.startswith("fmi3")}) > 60
@@ -182,15 +163,7 @@ def compare(columns, x86_rows, arm_rows, steps, what):
 
 @pytest.mark.parametrize("sc", SCENARIOS, ids=[s.name for s in SCENARIOS])
 def test_fmi2_qemu_matches_linux64(md, unpacked, harnesses, sc):
-    for name, value in sc.integers.items():
-        if name in ("road_source", "mode"):
-            ok, why = supports(md, name, value)
-            if not ok and name == "mode" and value == 1 and variable(md, "mode") is None:
-                continue
-            if not ok:
-                if sc.required:
-                    pytest.fail(why)
-                pytest.skip(why)
+    skip_unsupported(md, sc)
     binary(unpacked, PLATFORM_DIR)
     args, columns = harness_args(md, sc, md.coSimulation.canInterpolateInputs)
     x86 = run([str(harnesses["harness", "x86_64"]), str(unpacked), *args])
@@ -205,21 +178,9 @@ def test_fmi2_qemu_matches_linux64(md, unpacked, harnesses, sc):
 
 @pytest.mark.parametrize("name", list(fmi3_cases.SCENARIOS))
 def test_fmi3_qemu_matches_x86_64_linux(md3, unpacked3, harnesses, name):
-    integers, reals, inputs = fmi3_cases.SCENARIOS[name]
     binary(unpacked3, PLATFORM_DIR)
-    vr = {v.name: v.valueReference for v in md3.modelVariables}
     steps = 500
-    args = [md3.coSimulation.modelIdentifier, md3.instantiationToken, "-h", "2e-3", "-n", str(steps)]
-    for n, x in integers.items():
-        args += ["-i", f"{vr[n]}={x}"]
-    for n, x in reals.items():
-        args += ["-r", f"{vr[n]}={x!r}"]
-    for n, off, amp, f, ph in inputs:
-        args += ["-u", f"{vr[n]}={off!r},{amp!r},{f!r},{ph!r}"]
-    printed = [v for v in md3.modelVariables
-               if v.type == "Float64" and v.causality in ("output", "calculatedParameter")]
-    for v in printed:
-        args += ["-o", str(v.valueReference)]
+    args, printed = fmi3_cases.harness3_args(md3, name, steps)
     x86 = run([str(harnesses["harness3", "x86_64"]), str(unpacked3), *args])
     assert x86.returncode == 0, x86.stderr[-3000:]
     arm = qemu([str(harnesses["harness3", "aarch64"]), str(unpacked3), *args])

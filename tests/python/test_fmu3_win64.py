@@ -6,14 +6,14 @@ Skipped as a whole only when KINGPIN_PLATFORMS excludes win64."""
 import math
 import os
 import re
-import zipfile
 from pathlib import Path
 
 import fmpy
 import pytest
 from fmpy import read_model_description
 
-from test_win64 import MINGW_GCC, OBJDUMP, REL_TOL, dll_exports, non_system_imports, require_tool, run, so_exports, wine_env
+from test_win64 import (MINGW_GCC, OBJDUMP, REL_TOL, dll_exports, non_system_imports, require_tool, run,
+                        so_exports, unpack, wine_env)
 
 ROOT = Path(__file__).resolve().parents[2]
 FMU3 = ROOT / "target" / "fmu" / "TractorSemitrailer_fmi3.fmu"
@@ -35,18 +35,13 @@ def header_functions():
 
 
 @pytest.fixture(scope="module")
-def md():
-    if not FMU3.is_file():
-        pytest.fail(f"{FMU3} missing: build it with ./packaging/build_fmu.sh")
-    return read_model_description(str(FMU3))
+def unpacked(tmp_path_factory):
+    return unpack(tmp_path_factory, FMU3, "win64_fmi3")
 
 
 @pytest.fixture(scope="module")
-def unpacked(tmp_path_factory):
-    d = tmp_path_factory.mktemp("win64_fmi3") / "unpacked fmu"
-    with zipfile.ZipFile(FMU3) as zf:
-        zf.extractall(d)
-    return d
+def md(unpacked):
+    return read_model_description(str(FMU3))
 
 
 @pytest.fixture(scope="module")
@@ -90,12 +85,12 @@ SCENARIOS = {
 }
 
 
-@pytest.mark.parametrize("name", list(SCENARIOS))
-def test_wine_matches_linux(md, unpacked, binaries, harnesses, name):
-    require_tool("wine")
+def harness3_args(md, name, steps=500):
+    """The arguments of tests/c/harness3.c for scenario `name` over `steps` steps of 2 ms, value
+    references from `md`, and the Float64 outputs it prints after t, in order."""
     integers, reals, inputs = SCENARIOS[name]
     vr = {v.name: v.valueReference for v in md.modelVariables}
-    args = ["TractorSemitrailer", md.instantiationToken, "-h", "2e-3", "-n", "500"]
+    args = [md.coSimulation.modelIdentifier, md.instantiationToken, "-h", "2e-3", "-n", str(steps)]
     for n, x in integers.items():
         args += ["-i", f"{vr[n]}={x}"]
     for n, x in reals.items():
@@ -106,6 +101,13 @@ def test_wine_matches_linux(md, unpacked, binaries, harnesses, name):
                if v.type == "Float64" and v.causality in ("output", "calculatedParameter")]
     for v in printed:
         args += ["-o", str(v.valueReference)]
+    return args, printed
+
+
+@pytest.mark.parametrize("name", list(SCENARIOS))
+def test_wine_matches_linux(md, unpacked, binaries, harnesses, name):
+    require_tool("wine")
+    args, printed = harness3_args(md, name)
     linux_exe, win_exe = harnesses
     lin = run([str(linux_exe), str(unpacked), *args])
     assert lin.returncode == 0, lin.stderr[-3000:]

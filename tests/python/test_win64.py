@@ -77,6 +77,17 @@ def require_tool(name):
         pytest.fail(f"{name} not found: run packaging/setup_cross.sh (tests/run_all.sh does)")
 
 
+def unpack(tmp_path_factory, fmu, name):
+    """`fmu` extracted into a fresh folder whose path holds a space: the resource URI the harness
+    passes is then percent-encoded (%20), and each binary must decode it."""
+    if not fmu.is_file():
+        pytest.fail(f"{fmu} missing: build it with ./packaging/build_fmu.sh")
+    d = tmp_path_factory.mktemp(name) / "unpacked fmu"
+    with zipfile.ZipFile(fmu) as zf:
+        zf.extractall(d)
+    return d
+
+
 # ---- fixtures ------------------------------------------------------------------------------
 
 
@@ -94,12 +105,7 @@ def model_id(md):
 
 @pytest.fixture(scope="module")
 def unpacked(tmp_path_factory):
-    # A space in the path: the resource URI the harness passes is then percent-encoded (%20),
-    # and each binary must decode it.
-    d = tmp_path_factory.mktemp("win64") / "unpacked fmu"
-    with zipfile.ZipFile(FMU) as zf:
-        zf.extractall(d)
-    return d
+    return unpack(tmp_path_factory, FMU, "win64")
 
 
 @pytest.fixture(scope="module")
@@ -191,8 +197,8 @@ def dll_exports(path):
     return set(re.findall(r"^\s*\[\s*\d+\]\s+(\S+)$", m.group(1), re.M))
 
 
-def so_exports(path):
-    r = run(["nm", "-D", "--defined-only", str(path)])
+def so_exports(path, nm="nm"):
+    r = run([nm, "-D", "--defined-only", str(path)])
     assert r.returncode == 0, r.stderr
     return {parts[-1] for parts in (line.split() for line in r.stdout.splitlines())
             if len(parts) >= 3 and parts[-2] in ("T", "t", "W", "i")}
@@ -301,14 +307,10 @@ def harness_args(md, sc, canInterpolate):
     return args, ["t"] + [v.name for v in printed]
 
 
-def parse(stdout):
-    lines = stdout.splitlines()
-    assert lines and lines[0].startswith("version="), stdout[:500]
-    return lines[0].strip(), [[float(x) for x in line.split()] for line in lines[1:]]
-
-
-@pytest.mark.parametrize("sc", SCENARIOS, ids=[s.name for s in SCENARIOS])
-def test_wine_matches_linux(md, unpacked, dll, so, harnesses, sc):
+def skip_unsupported(md, sc):
+    """Fails (a required scenario) or skips when modelDescription does not declare the
+    road_source or mode that scenario `sc` sets; an FMU without a mode parameter passes with
+    mode 1 (it only integrates in the time domain)."""
     for name, value in sc.integers.items():
         if name in ("road_source", "mode"):
             ok, why = supports(md, name, value)
@@ -318,6 +320,17 @@ def test_wine_matches_linux(md, unpacked, dll, so, harnesses, sc):
                 if sc.required:
                     pytest.fail(why)
                 pytest.skip(why)
+
+
+def parse(stdout):
+    lines = stdout.splitlines()
+    assert lines and lines[0].startswith("version="), stdout[:500]
+    return lines[0].strip(), [[float(x) for x in line.split()] for line in lines[1:]]
+
+
+@pytest.mark.parametrize("sc", SCENARIOS, ids=[s.name for s in SCENARIOS])
+def test_wine_matches_linux(md, unpacked, dll, so, harnesses, sc):
+    skip_unsupported(md, sc)
     require_tool("wine")
     linux_exe, win_exe = harnesses
     args, columns = harness_args(md, sc, md.coSimulation.canInterpolateInputs)
