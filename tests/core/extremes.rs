@@ -4,35 +4,11 @@
 #![allow(non_snake_case)]
 
 use crate::close_support::{assert_close, assert_close_abs};
+use crate::moments_reference::moments_slow;
 use crate::road_cases::on_road;
-use kingpin::model::{Model, Params, F_INDEX};
+use kingpin::model::{Params, F_INDEX};
 use kingpin::realize::{Realization, RealizeOptions};
-use kingpin::road::Excitation;
-use kingpin::spectral::{reference, Spectral, SpectralMoments, SpectralOptions};
-
-/// m_0, m_2, m_4 by a dense solve per point and a fine uniform midpoint rule over the band.
-fn moments_slow(p: &Params, f_max: f64, n: usize) -> [f64; 3] {
-    let m = Model::new(p).unwrap();
-    let theta = p.delays();
-    let exc = Excitation {
-        road: p.road,
-        l_op: p.l_op,
-        v: p.v,
-    };
-    let (lo, hi) = exc.omega_band();
-    let hi = hi.min(2.0 * std::f64::consts::PI * f_max);
-    let dw = (hi - lo) / n as f64;
-    let mut out = [0.0; 3];
-    for i in 0..n {
-        let w = lo + (i as f64 + 0.5) * dw;
-        let h = reference::six_input(&m.mats, &m.outputs[F_INDEX].row, w, &theta).unwrap();
-        let s = h.norm_sqr() * exc.S_df(w) * dw;
-        out[0] += s;
-        out[1] += w * w * s;
-        out[2] += w.powi(4) * s;
-    }
-    out
-}
+use kingpin::spectral::{Spectral, SpectralMoments, SpectralOptions};
 
 #[test]
 fn moments_equal_a_brute_force_reference() {
@@ -40,7 +16,7 @@ fn moments_equal_a_brute_force_reference() {
     for (road, v) in [("C", 5.0), ("C", 20.0), ("D", 25.0)] {
         let p = on_road(road, v);
         let fast = spectral.moments(&p.road, v).unwrap();
-        let slow = moments_slow(&p, 20.0, 40_000);
+        let slow = moments_slow(&p, 20.0, 40_000, &[0, 2, 4]);
         for (name, a, b) in [
             ("m0", fast.m0, slow[0]),
             ("m2", fast.m2, slow[1]),

@@ -7,6 +7,7 @@
 #![allow(clippy::excessive_precision)]
 
 use crate::close_support::{assert_close, assert_close_abs};
+use crate::moments_reference::moments_slow;
 use crate::road_cases::on_road;
 use kingpin::fatigue::gamma::{gamma, ln_gamma};
 use kingpin::fatigue::rainflow::count;
@@ -14,10 +15,10 @@ use kingpin::fatigue::spectral::{
     fatigue_table, tb_weight, Dirlik, FatigueMoments, FatigueOptions, SpectralDel,
 };
 use kingpin::fatigue::{FatigueError, SnOptions};
-use kingpin::model::{Model, Params, F_INDEX};
+use kingpin::model::{Params, F_INDEX};
 use kingpin::realize::{Realization, RealizeOptions};
-use kingpin::road::{Excitation, IsoClass};
-use kingpin::spectral::{reference, Spectral, SpectralOptions};
+use kingpin::road::IsoClass;
+use kingpin::spectral::{Spectral, SpectralOptions};
 use std::f64::consts::PI;
 
 fn sn(k: f64) -> SnOptions {
@@ -63,38 +64,13 @@ fn ln_gamma_matches_known_values() {
     assert!(ln_gamma(0.0).is_nan() && ln_gamma(-1.0).is_nan());
 }
 
-/// m0, m1, m2, m4 by a dense solve per point and a fine midpoint rule over the band.
-fn moments_slow(p: &Params, n: usize) -> [f64; 4] {
-    let m = Model::new(p).unwrap();
-    let theta = p.delays();
-    let exc = Excitation {
-        road: p.road,
-        l_op: p.l_op,
-        v: p.v,
-    };
-    let (lo, hi) = exc.omega_band();
-    let hi = hi.min(2.0 * PI * 20.0);
-    let dw = (hi - lo) / n as f64;
-    let mut out = [0.0; 4];
-    for i in 0..n {
-        let w = lo + (i as f64 + 0.5) * dw;
-        let h = reference::six_input(&m.mats, &m.outputs[F_INDEX].row, w, &theta).unwrap();
-        let s = h.norm_sqr() * exc.S_df(w) * dw;
-        out[0] += s;
-        out[1] += w * s;
-        out[2] += w * w * s;
-        out[3] += w.powi(4) * s;
-    }
-    out
-}
-
 #[test]
 fn moments_equal_a_brute_force_reference_and_the_sigma_quadrature() {
     let spectral = Spectral::new(&Params::default(), SpectralOptions::default()).unwrap();
     for (road, v) in [("C", 5.0), ("C", 20.0), ("D", 25.0)] {
         let p = on_road(road, v);
         let fast = spectral.fatigue_moments(&p.road, v).unwrap();
-        let slow = moments_slow(&p, 40_000);
+        let slow = moments_slow(&p, 20.0, 40_000, &[0, 1, 2, 4]);
         for (name, a, b) in [
             ("m0", fast.m0, slow[0]),
             ("m1", fast.m1, slow[1]),

@@ -18,6 +18,7 @@ mod crg_reader;
 mod extremes;
 mod fatigue_spectral;
 mod model_paper;
+mod moments_reference;
 mod params_validation;
 mod profile_fuzz;
 mod rainflow;
