@@ -26,3 +26,22 @@ callgrind_total() {
     || { tail -20 "$out/log" >&2; exit 1; }
   callgrind_annotate "$out/cg" 2> /dev/null | awk '/PROGRAM TOTALS/ { gsub(",", "", $1); print $1 }'
 }
+
+# callgrind_setup SCRIPT BENCH: for SCRIPT, checks for valgrind, builds the bench target BENCH
+# and sets `bin` (its executable) and `out` (a scratch directory removed on exit).
+callgrind_setup() {
+  need_valgrind "$1"
+  bin=$(bench_binary "$2")
+  out=$(mktemp -d)
+  trap 'rm -rf "$out"' EXIT
+}
+
+# per_step STEPS ARGS...: instructions per step of `$bin 1 STEPS ARGS...` (after callgrind_setup),
+# one decimal: (run of STEPS steps - run of 0 steps) / STEPS, so construction and warm-up cancel.
+per_step() {
+  local steps=$1 n z
+  shift
+  n=$(callgrind_total "$out" "$bin" 1 "$steps" "$@")
+  z=$(callgrind_total "$out" "$bin" 1 0 "$@")
+  python3 -c "print(f'{($n - $z) / $steps:.1f}')"
+}

@@ -6,21 +6,18 @@
 //! Usage: compress REPEATS: prints a JSON line with the median and the result.
 use kingpin::compress::{Analysis, CompressOptions};
 use std::time::Instant;
+#[path = "bench_support/mod.rs"]
+mod bench_support;
+use bench_support::median;
 #[path = "../tests/road_cases/mod.rs"]
 mod road_cases;
 
 const N: usize = 3_600_000;
 const CHANNELS: usize = 8;
 
-fn median(mut t: Vec<f64>) -> f64 {
-    t.sort_by(f64::total_cmp);
-    t[t.len() / 2]
-}
-
 fn main() {
-    // `cargo bench` appends `--bench`: only the positional arguments count.
-    let args: Vec<String> = std::env::args().filter(|a| !a.starts_with("--")).collect();
-    let repeats: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(5).max(1);
+    let args = bench_support::positional_args();
+    let repeats: usize = args.first().and_then(|s| s.parse().ok()).unwrap_or(5).max(1);
     let r = road_cases::road_c_hour(7);
     let channels: Vec<Vec<f64>> = (0..CHANNELS)
         .map(|i| r.output_values(i, N).expect("an output"))

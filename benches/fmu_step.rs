@@ -12,6 +12,9 @@ mod fmu_harness;
 use fmu_harness::{initialized_handle, Fmi2};
 use std::hint::black_box;
 use std::time::Instant;
+#[path = "bench_support/mod.rs"]
+mod bench_support;
+use bench_support::median;
 
 const H: f64 = 1e-3;
 const N: usize = 100_000;
@@ -25,11 +28,6 @@ type DoStep = unsafe extern "C" fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2
 type SetReal = unsafe extern "C" fn(fmi2Component, *const u32, usize, *const f64) -> fmi2Status;
 type SetDer = unsafe extern "C" fn(fmi2Component, *const u32, usize, *const i32, *const f64) -> fmi2Status;
 type GetReal = unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut f64) -> fmi2Status;
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
 
 fn main() {
     let mut args = std::env::args().skip(1);

@@ -15,6 +15,9 @@ use kingpin::model::{Model, F_INDEX, NZETA};
 use kingpin::sim::{NlStats, Simulator};
 use std::hint::black_box;
 use std::time::Instant;
+#[path = "bench_support/mod.rs"]
+mod bench_support;
+use bench_support::median;
 #[path = "../tests/road_cases/mod.rs"]
 mod road_cases;
 
@@ -22,11 +25,6 @@ const H: f64 = 1e-3;
 /// Steps per repeat: 20 s of road, short enough that most repeats stay inside one scheduler
 /// time slice on a shared machine.
 const N: usize = 20_000;
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
 
 /// The README's nonlinear set: lift-off and bump stops at 4 cm / 5 cm.
 pub fn nonlinear_set() -> Nonlinear {
@@ -76,10 +74,7 @@ fn run(class: &str, v: f64, nl: &Nonlinear, n: usize) -> (f64, NlStats) {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args()
-        .skip(1)
-        .filter(|a| !a.starts_with("--"))
-        .collect();
+    let args = bench_support::positional_args();
     let repeats: usize = args.first().and_then(|s| s.parse().ok()).unwrap_or(101);
     let steps: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(N);
     let (lin, nl) = (Nonlinear::default(), nonlinear_set());

@@ -6,17 +6,11 @@
 set -euo pipefail
 cd "$(cd "$(dirname "$0")/.." && pwd)"
 . benches/callgrind_lib.sh
-need_valgrind nonlinear_step_instructions
+callgrind_setup nonlinear_step_instructions nonlinear_step
 steps=${1:-100000}
-bin=$(bench_binary nonlinear_step)
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-count() {  # case steps -> total instructions
-  callgrind_total "$out" "$bin" 1 "$2" "$1"
-}
 echo "instructions per step over $steps steps (callgrind):"
 for road in C D; do
-  lin=$(python3 -c "print(f'{($(count lin-$road "$steps") - $(count lin-$road 0)) / $steps:.1f}')")
-  nl=$(python3 -c "print(f'{($(count nl-$road "$steps") - $(count nl-$road 0)) / $steps:.1f}')")
+  lin=$(per_step "$steps" "lin-$road")
+  nl=$(per_step "$steps" "nl-$road")
   python3 -c "print(f'  road $road: linear $lin, nonlinear $nl, ratio {$nl / $lin:.2f}x')"
 done

@@ -15,24 +15,21 @@ use kingpin::road::IsoClass;
 use kingpin::spectral::{Spectral, SpectralOptions};
 use std::io::Write;
 use std::time::Instant;
+#[path = "bench_support/mod.rs"]
+mod bench_support;
+use bench_support::median;
 #[path = "../tests/road_cases/mod.rs"]
 mod road_cases;
 
 const N: usize = 3_600_000;
 
-fn median(mut t: Vec<f64>) -> f64 {
-    t.sort_by(f64::total_cmp);
-    t[t.len() / 2]
-}
-
 fn main() {
-    // `cargo bench` appends `--bench`: only the positional arguments count.
-    let args: Vec<String> = std::env::args().filter(|a| !a.starts_with("--")).collect();
-    let repeats: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(9).max(1);
+    let args = bench_support::positional_args();
+    let repeats: usize = args.first().and_then(|s| s.parse().ok()).unwrap_or(9).max(1);
     let f = road_cases::road_c_hour(7)
         .output_values(F_INDEX, N)
         .expect("valid realization");
-    if let Some(path) = args.get(2) {
+    if let Some(path) = args.get(1) {
         let mut w = std::io::BufWriter::new(std::fs::File::create(path).expect("writable FILE"));
         for x in &f {
             w.write_all(&x.to_le_bytes()).unwrap();

@@ -8,16 +8,14 @@ use kingpin::model::F_INDEX;
 use kingpin::realize::irfft::Synthesizer;
 use kingpin::realize::{Realization, RealizeOptions};
 use std::time::Instant;
+#[path = "bench_support/mod.rs"]
+mod bench_support;
+use bench_support::median;
 #[path = "../tests/road_cases/mod.rs"]
 mod road_cases;
 
 const N: usize = 1 << 22;
 const DT: f64 = 1e-3;
-
-fn median(mut t: Vec<f64>) -> f64 {
-    t.sort_by(f64::total_cmp);
-    t[t.len() / 2]
-}
 
 fn main() {
     let repeats: usize = std::env::args()
