@@ -11,7 +11,6 @@ Needs the cross toolchain of packaging/setup_cross.sh (run by tests/run_all.sh).
 whole only when KINGPIN_PLATFORMS excludes aarch64.
 """
 
-import math
 import os
 import re
 import shutil
@@ -22,7 +21,8 @@ import pytest
 from fmpy import read_model_description
 
 import test_fmu3_win64 as fmi3_cases
-from test_win64 import SCENARIOS, harness_args, parse, require_tool, run, skip_unsupported, so_exports, unpack
+from test_win64 import (SCENARIOS, compare_runs, harness_args, parse, require_tool, run, skip_unsupported,
+                        so_exports, unpack)
 
 ROOT = Path(__file__).resolve().parents[2]
 FMU = Path(os.environ.get("KINGPIN_FMU", ROOT / "target" / "fmu" / "TractorSemitrailer.fmu"))
@@ -141,24 +141,7 @@ def test_exports_the_same_symbols_as_linux64(unpacked):
 
 def compare(columns, x86_rows, arm_rows, steps, what):
     assert len(x86_rows) == len(arm_rows) == steps + 1, what
-    worst = (0.0, "all bit-identical")
-    for j, name in enumerate(columns):
-        if j == 0:
-            continue  # t
-        a, b = [r[j] for r in x86_rows], [r[j] for r in arm_rows]
-        assert all(math.isfinite(x) for x in a + b), f"{what} {name}: non-finite values"
-        scale = max(max(abs(x) for x in a), max(abs(x) for x in b))
-        diff = max(abs(x - y) for x, y in zip(a, b))
-        if scale == 0.0:
-            assert diff == 0.0
-            continue
-        rel = diff / scale
-        assert rel <= REL_TOL, f"{what} {name}: aarch64 differs from x86-64 by {rel:.3g} of max |{name}|"
-        worst = max(worst, (rel, name), key=lambda w: w[0])
-    F = [r[columns.index("F")] for r in x86_rows]
-    assert max(F) - min(F) > 0.0, f"F is constant in {what}: no dynamics ran"
-    print(f"{what}: {len(columns) - 1} outputs x {steps + 1} points, max relative difference "
-          f"{worst[0]:.3g} ({worst[1]}), F range {min(F):.6g}..{max(F):.6g} N")
+    compare_runs(what, columns, x86_rows, arm_rows, REL_TOL, "x86-64", "aarch64")
 
 
 @pytest.mark.parametrize("sc", SCENARIOS, ids=[s.name for s in SCENARIOS])

@@ -3,7 +3,6 @@ it exports every function of the official fmi3Functions.h, and tests/c/harness3.
 mingw-w64 and run under wine computes what the same harness computes on Linux.
 
 Skipped as a whole only when KINGPIN_PLATFORMS excludes win64."""
-import math
 import os
 import re
 from pathlib import Path
@@ -12,8 +11,8 @@ import fmpy
 import pytest
 from fmpy import read_model_description
 
-from test_win64 import (MINGW_GCC, OBJDUMP, REL_TOL, dll_exports, non_system_imports, require_tool, run,
-                        so_exports, unpack, wine_env)
+from test_win64 import (OBJDUMP, REL_TOL, build_harnesses, compare_runs, dll_exports, non_system_imports,
+                        require_tool, run, so_exports, unpack, wine_env)
 
 ROOT = Path(__file__).resolve().parents[2]
 FMU3 = ROOT / "target" / "fmu" / "TractorSemitrailer_fmi3.fmu"
@@ -54,14 +53,7 @@ def binaries(unpacked):
 
 @pytest.fixture(scope="module")
 def harnesses(tmp_path_factory):
-    require_tool(MINGW_GCC)
-    out = tmp_path_factory.mktemp("harness3")
-    linux, win = out / "harness3", out / "harness3.exe"
-    flags = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", f"-I{FMI_HEADERS}", str(HARNESS3_C)]
-    for cmd in (["gcc", *flags, "-o", str(linux), "-ldl", "-lm"], [MINGW_GCC, *flags, "-o", str(win)]):
-        r = run(cmd)
-        assert r.returncode == 0, f"{' '.join(cmd)} failed:\n{r.stderr}"
-    return linux, win
+    return build_harnesses(tmp_path_factory, HARNESS3_C)
 
 
 def test_both_binaries_export_every_fmi3_function_and_the_dll_only_system_dlls(binaries):
@@ -117,11 +109,4 @@ def test_wine_matches_linux(md, unpacked, binaries, harnesses, name):
     b = [[float(x) for x in line.split()] for line in win.stdout.splitlines()[1:]]
     assert lin.stdout.splitlines()[0] == win.stdout.splitlines()[0] == "version=3.0"
     assert len(a) == len(b) == 501
-    for j in range(1, len(printed) + 1):
-        col_a, col_b = [r[j] for r in a], [r[j] for r in b]
-        assert all(math.isfinite(x) for x in col_a + col_b)
-        scale = max(abs(x) for x in col_a + col_b)
-        diff = max(abs(x - y) for x, y in zip(col_a, col_b))
-        assert diff <= REL_TOL * scale, f"{printed[j - 1].name}: {diff / scale:.3g}"
-    F = [r[1 + [v.name for v in printed].index("F")] for r in a]
-    assert max(F) - min(F) > 0.0
+    compare_runs(f"FMI 3 {name}", ["t"] + [v.name for v in printed], a, b, REL_TOL, "linux", "windows")

@@ -124,18 +124,23 @@ def so(unpacked, model_id):
     return p
 
 
-@pytest.fixture(scope="module")
-def harnesses(tmp_path_factory):
-    """The same harness source built for both platforms, against the official FMI 2.0 headers."""
+def build_harnesses(tmp_path_factory, source):
+    """The C harness `source` built for both platforms (gcc for Linux, mingw-w64 for Windows),
+    against the official FMI headers fmpy ships: the two executables."""
     require_tool(MINGW_GCC)
-    out = tmp_path_factory.mktemp("harness")
-    linux, win = out / "harness", out / "harness.exe"
-    flags = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", f"-I{FMI_HEADERS}", str(HARNESS_C)]
+    out = tmp_path_factory.mktemp(source.stem)
+    linux, win = out / source.stem, out / f"{source.stem}.exe"
+    flags = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", f"-I{FMI_HEADERS}", str(source)]
     for cmd in (["gcc", *flags, "-o", str(linux), "-ldl", "-lm"],
                 [MINGW_GCC, *flags, "-o", str(win)]):
         r = run(cmd)
         assert r.returncode == 0, f"{' '.join(cmd)} failed:\n{r.stderr}"
     return linux, win
+
+
+@pytest.fixture(scope="module")
+def harnesses(tmp_path_factory):
+    return build_harnesses(tmp_path_factory, HARNESS_C)
 
 
 # ---- import table and exports --------------------------------------------------------------
@@ -322,6 +327,30 @@ def skip_unsupported(md, sc):
                 pytest.skip(why)
 
 
+def compare_runs(what, columns, ref_rows, rows, rel_tol, ref_platform, platform):
+    """Asserts that every column of `rows` (the run on `platform`) is finite and within `rel_tol`
+    of `ref_rows` (the run on `ref_platform`), relative to the column's largest magnitude over the
+    run (a column that is zero throughout must be zero in both), and that F moves: a run in
+    which nothing moves would compare nothing."""
+    worst = (0.0, "all bit-identical")
+    for j, name in enumerate(columns):
+        a, b = [r[j] for r in ref_rows], [r[j] for r in rows]
+        assert all(math.isfinite(x) for x in a + b), f"{what} {name}: non-finite values"
+        scale = max(max(abs(x) for x in a), max(abs(x) for x in b))
+        diff = max(abs(x - y) for x, y in zip(a, b))
+        if scale == 0.0:
+            assert diff == 0.0
+            continue
+        rel = diff / scale
+        assert rel <= rel_tol, (f"{what} {name}: {platform} differs from {ref_platform} by {rel:.3g} "
+                                f"of max |{name}|")
+        worst = max(worst, (rel, name), key=lambda w: w[0])
+    F = [r[columns.index("F")] for r in ref_rows]
+    assert max(F) - min(F) > 0.0, f"F is constant ({F[0]}) in {what}: no dynamics ran"
+    print(f"{what}: {len(columns) - 1} outputs x {len(ref_rows)} points, max relative difference "
+          f"{worst[0]:.3g} ({worst[1]}), F range {min(F):.6g}..{max(F):.6g} N")
+
+
 def parse(stdout):
     lines = stdout.splitlines()
     assert lines and lines[0].startswith("version="), stdout[:500]
@@ -347,26 +376,7 @@ def test_wine_matches_linux(md, unpacked, dll, so, harnesses, sc):
     assert win_head == lin_head
     assert len(lin_rows) == len(win_rows) == sc.steps + 1
     assert all(len(r) == len(columns) for r in lin_rows + win_rows)
-
-    worst = (0.0, "all bit-identical")
-    for j, name in enumerate(columns):
-        a = [r[j] for r in lin_rows]
-        b = [r[j] for r in win_rows]
-        assert all(math.isfinite(x) for x in a + b), f"{name}: non-finite values"
-        scale = max(max(abs(x) for x in a), max(abs(x) for x in b))
-        diff = max(abs(x - y) for x, y in zip(a, b))
-        if scale == 0.0:
-            assert diff == 0.0
-            continue
-        rel = diff / scale  # relative to the signal's magnitude over the run
-        assert rel <= REL_TOL, f"{name}: windows differs from linux by {rel:.3g} of max |{name}|"
-        worst = max(worst, (rel, name), key=lambda w: w[0])
-
-    # A scenario in which nothing moves would compare nothing: F must respond to the road.
-    F = [r[columns.index("F")] for r in lin_rows]
-    assert max(F) - min(F) > 0.0, f"F is constant ({F[0]}) in {sc.name}: no dynamics ran"
-    print(f"{sc.name}: {len(columns) - 1} outputs x {sc.steps + 1} points, "
-          f"max relative difference {worst[0]:.3g} ({worst[1]}), F range {min(F):.6g}..{max(F):.6g} N")
+    compare_runs(sc.name, columns, lin_rows, win_rows, REL_TOL, "linux", "windows")
 
 
 # ---- the FMU as a whole --------------------------------------------------------------------
