@@ -324,7 +324,7 @@ fn analyze_table(argv: &[String], given: Option<CliVehicle>) -> Result<Table, St
         commands::analyze::ANALYZE_HEADER,
         &rows,
         |(label, _)| label.clone(),
-        |(_, r)| vec![r.v, r.sigma_F, r.three_sigma_F(), r.F_stat, r.F_max(), r.F_min()],
+        |(_, r)| commands::analyze::analyze_values(r).to_vec(),
     );
     Ok(Table { columns, warnings })
 }
@@ -368,38 +368,14 @@ fn extremes_table(argv: &[String], given: Option<CliVehicle>) -> Result<Table, S
             commands::extremes::EXTREMES_HEADER,
             &rows,
             |r| r.road.clone(),
-            |r| {
-                vec![
-                    r.v,
-                    r.sigma_F,
-                    r.nu_0,
-                    r.nu_p,
-                    r.alpha_2,
-                    r.upcrossings_3sigma_per_h,
-                    r.duration,
-                    r.expected_max_F,
-                    r.max_F_1pct,
-                    r.F_total_max,
-                    r.F_total_min,
-                ]
-            },
+            |r| r.values().to_vec(),
         ),
         ExtremesTable::Liftoff(rows) => {
             let mut columns = numeric_columns(
                 commands::extremes::LIFTOFF_HEADER,
                 &rows,
                 |r| r.road.clone(),
-                |r| {
-                    vec![
-                        r.v,
-                        r.axle as f64,
-                        r.N0,
-                        r.sigma_T,
-                        r.p_liftoff,
-                        r.liftoffs_per_h,
-                        r.liftoffs_in_duration,
-                    ]
-                },
+                |r| r.values().to_vec(),
             );
             columns[2].1 = Column::Integer(rows.iter().map(|r| r.axle as i64).collect());
             columns

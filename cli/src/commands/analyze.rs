@@ -34,6 +34,11 @@ pub struct AnalyzeArgs {
 /// The --csv header of `kingpin analyze`.
 pub const ANALYZE_HEADER: &str = "road,v,sigma_F,three_sigma_F,F_stat,F_max,F_min";
 
+/// The numbers of a row of `kingpin analyze`, in the order of [`ANALYZE_HEADER`] after the road.
+pub fn analyze_values(r: &AnalysisRow) -> [f64; 6] {
+    [r.v, r.sigma_F, r.three_sigma_F(), r.F_stat, r.F_max(), r.F_min()]
+}
+
 /// The rows of `kingpin analyze` (the table of its --csv): one per road x speed, road-major,
 /// each with its road's label. `vehicle` is the checked parameter set
 /// ([`ModelArgs::params_for`]); `warning` receives each of the command's warnings.
@@ -122,37 +127,25 @@ fn analyze_text(rows: &[(String, AnalysisRow)], output: &CsvArgs) -> String {
     }
     for (label, r) in rows {
         let road = if csv { csv_field(label) } else { label.clone() };
+        let [v, forces @ ..] = analyze_values(r);
         if output.full_precision {
-            s.push_str(&format!(
-                "{road},{:?},{:?},{:?},{:?},{:?},{:?}\n",
-                r.v,
-                r.sigma_F,
-                r.three_sigma_F(),
-                r.F_stat,
-                r.F_max(),
-                r.F_min()
-            ));
+            s.push_str(&format!("{road},{v:?}"));
+            for x in forces {
+                s.push_str(&format!(",{x:?}"));
+            }
         } else if csv {
-            s.push_str(&format!(
-                "{road},{},{:.6},{:.6},{:.6},{:.6},{:.6}\n",
-                r.v,
-                r.sigma_F,
-                r.three_sigma_F(),
-                r.F_stat,
-                r.F_max(),
-                r.F_min()
-            ));
+            s.push_str(&format!("{road},{v}"));
+            for x in forces {
+                s.push_str(&format!(",{x:.6}"));
+            }
         } else {
-            s.push_str(&format!(
-                "{road:<w$}  {:>7}  {:>11.1}  {:>12.1}  {:>10.1}  {:>9.1}  {:>9.1}\n",
-                r.v,
-                r.sigma_F,
-                r.three_sigma_F(),
-                r.F_stat,
-                r.F_max(),
-                r.F_min()
-            ));
+            // The widths of the header's columns sigma_F .. F_min.
+            s.push_str(&format!("{road:<w$}  {v:>7}"));
+            for (x, width) in forces.into_iter().zip([11, 12, 10, 9, 9]) {
+                s.push_str(&format!("  {x:>width$.1}"));
+            }
         }
+        s.push('\n');
     }
     s
 }

@@ -63,6 +63,25 @@ pub struct ExtremesRow {
     pub F_total_min: f64,
 }
 
+impl ExtremesRow {
+    /// The numbers of the row, in the order of [`EXTREMES_HEADER`] after the road.
+    pub fn values(&self) -> [f64; 11] {
+        [
+            self.v,
+            self.sigma_F,
+            self.nu_0,
+            self.nu_p,
+            self.alpha_2,
+            self.upcrossings_3sigma_per_h,
+            self.duration,
+            self.expected_max_F,
+            self.max_F_1pct,
+            self.F_total_max,
+            self.F_total_min,
+        ]
+    }
+}
+
 /// The --csv header of `kingpin extremes`.
 pub const EXTREMES_HEADER: &str = "road,v,sigma_F,nu_0,nu_p,alpha_2,upcrossings_3sigma_per_h,duration,expected_max_F,max_F_1pct,F_total_max,F_total_min";
 
@@ -78,6 +97,22 @@ pub struct LiftoffRow {
     pub p_liftoff: f64,
     pub liftoffs_per_h: f64,
     pub liftoffs_in_duration: f64,
+}
+
+impl LiftoffRow {
+    /// The numbers of the row, in the order of [`LIFTOFF_HEADER`] after the road (the axle as a
+    /// number).
+    pub fn values(&self) -> [f64; 7] {
+        [
+            self.v,
+            self.axle as f64,
+            self.N0,
+            self.sigma_T,
+            self.p_liftoff,
+            self.liftoffs_per_h,
+            self.liftoffs_in_duration,
+        ]
+    }
 }
 
 /// The --csv header of `kingpin extremes --tire-liftoff`.
@@ -224,34 +259,22 @@ fn extremes_text(rows: &[ExtremesRow], output: &CsvArgs) -> String {
         format!("{:<w$}  v [m/s]  sigma_F [N]  nu_0 [Hz]  nu_p [Hz]  alpha_2  3sigma up/h  E[max F] [N]  1% level [N]  F_total max/min [N]\n", "road")
     };
     for r in rows {
-        let (v, per_h, duration, e_max, a_1pct, hi, lo) = (
-            r.v,
-            r.upcrossings_3sigma_per_h,
-            r.duration,
-            r.expected_max_F,
-            r.max_F_1pct,
-            r.F_total_max,
-            r.F_total_min,
-        );
         let letter = if csv { csv_field(&r.road) } else { r.road.clone() };
+        let values = r.values();
+        let [v, sigma, nu_0, nu_p, alpha_2, per_h, duration, e_max, a_1pct, hi, lo] = values;
         if full {
-            let row = [
-                r.sigma_F, r.nu_0, r.nu_p, r.alpha_2, per_h, duration, e_max, a_1pct, hi, lo,
-            ];
-            s.push_str(&format!("{letter},{v:?}"));
-            for x in row {
+            s.push_str(&letter);
+            for x in values {
                 s.push_str(&format!(",{x:?}"));
             }
             s.push('\n');
         } else if csv {
             s.push_str(&format!(
-                "{letter},{v},{:.6},{:.6},{:.6},{:.6},{per_h:.6},{duration},{e_max:.6},{a_1pct:.6},{hi:.6},{lo:.6}\n",
-                r.sigma_F, r.nu_0, r.nu_p, r.alpha_2
+                "{letter},{v},{sigma:.6},{nu_0:.6},{nu_p:.6},{alpha_2:.6},{per_h:.6},{duration},{e_max:.6},{a_1pct:.6},{hi:.6},{lo:.6}\n"
             ));
         } else {
             s.push_str(&format!(
-                "{letter:<w$}  {v:>7}  {:>11.1}  {:>9.3}  {:>9.3}  {:>7.3}  {per_h:>11.1}  {e_max:>12.1}  {a_1pct:>12.1}  {hi:>9.1} / {lo:.1}\n",
-                r.sigma_F, r.nu_0, r.nu_p, r.alpha_2
+                "{letter:<w$}  {v:>7}  {sigma:>11.1}  {nu_0:>9.3}  {nu_p:>9.3}  {alpha_2:>7.3}  {per_h:>11.1}  {e_max:>12.1}  {a_1pct:>12.1}  {hi:>9.1} / {lo:.1}\n"
             ));
         }
     }
