@@ -8,11 +8,13 @@ import os
 import pathlib
 import subprocess
 
+import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU = ROOT / "target" / "fmu" / "TractorSemitrailer.fmu"
+KINGPIN = ROOT / "target" / "release" / "kingpin"
 
 
 def fmu_path():
@@ -93,8 +95,48 @@ def cargo_bin(name, *args):
     return r.stdout
 
 
+def kingpin_cli(*args, ok=True):
+    """`kingpin ARGS` of this workspace's release build, the completed process (text); with `ok`
+    it must succeed."""
+    assert KINGPIN.exists(), f"{KINGPIN} is missing: cargo build --release --locked --bins"
+    r = subprocess.run([str(KINGPIN), *map(str, args)], capture_output=True, text=True, check=False)
+    if ok:
+        assert r.returncode == 0, f"kingpin {args}: {r.stderr}"
+    return r
+
+
+def random_walk_profile(path, n, dx=0.05, seed=7):
+    """A class-C-like profile written to `path` as CSV x,z: n heights every dx m, a random walk
+    of 0.5 mm steps (numpy, seeded: class C has sigma_z of a few mm over 100 m waves)."""
+    z = np.cumsum(np.random.default_rng(seed).normal(0, 5e-4, n))
+    with open(path, "w") as f:
+        f.write("x,z\n")
+        for i, zi in enumerate(z):
+            f.write(f"{i * dx!r},{float(zi)!r}\n")
+    return path
+
+
 def csv_rows(text):
     return list(csv.DictReader(io.StringIO(text)))
+
+
+def assert_fmu_matches_simulate(result, rows, tire_forces):
+    """The FMU's `result` (fmpy) equals the CSV `rows` of `kingpin simulate` at every time both
+    hold: F to 1e-9 of max |F|, each of `tire_forces` (N_1..N_6) to 1e-9 of max(|N_i|, 1e4 N),
+    at more than 1000 common times. Returns max |F| of `rows`."""
+    by_t = {round(float(x["t"]), 9): x for x in rows}
+    scale = max(abs(float(x["F"])) for x in rows)
+    compared = 0
+    for i, t in enumerate(result["time"]):
+        x = by_t.get(round(float(t), 9))
+        if x is None:
+            continue
+        compared += 1
+        assert abs(result["F"][i] - float(x["F"])) <= 1e-9 * scale, t
+        for name in tire_forces:
+            assert abs(result[name][i] - float(x[name])) <= 1e-9 * max(abs(float(x[name])), 1e4), (t, name)
+    assert compared > 1000
+    return scale
 
 
 def delays(v):

@@ -4,23 +4,12 @@ pinned in tests/requirements.txt) writes the .crg files in the four OpenCRG 1.x 
 reads them (`kingpin road --profile FILE.crg --print-profile`) and must give the same profile as
 the C library, and the same profile as its CSV reader of the numbers written."""
 import math
-import pathlib
-import subprocess
 
 import numpy as np
 import pycrg
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-KINGPIN = ROOT / "target" / "release" / "kingpin"
-
-
-def kingpin(*args, ok=True):
-    assert KINGPIN.exists(), f"{KINGPIN} is missing: cargo build --release --locked --bins"
-    r = subprocess.run([str(KINGPIN), *map(str, args)], capture_output=True, text=True, check=False)
-    if ok:
-        assert r.returncode == 0, f"kingpin {args}: {r.stderr}"
-    return r
+from fmu_support import kingpin_cli as kingpin
 
 
 def profile(text):

@@ -7,15 +7,15 @@ and must give the same heights on the reference line (v = 0) and on the tracks a
 at every cross section, to 1e-6 m. A sample the C library cannot load, kingpin must refuse with
 a clear error (exit status 2, the file and line, nothing on stdout)."""
 import pathlib
-import subprocess
 
 import numpy as np
 import pycrg
 import pytest
 from pycrg.errors import OpenCRGLoadError
 
+from fmu_support import kingpin_cli
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-KINGPIN = ROOT / "target" / "release" / "kingpin"
 DATA = ROOT / "tests" / "data" / "opencrg"
 TEXT = sorted((DATA / "crg-txt").glob("*.crg"))
 BINARY = DATA / "c-api" / "demo" / "bin" / "belgian_block.crg"
@@ -26,13 +26,8 @@ TRACKS = (0.0, -0.5, 0.5)
 REFUSED = {"testOptionBorderMode.crg"}
 
 
-def kingpin(*args):
-    assert KINGPIN.exists(), f"{KINGPIN} is missing: cargo build --release --locked --bins"
-    return subprocess.run([str(KINGPIN), *map(str, args)], capture_output=True, text=True, check=False)
-
-
 def profile(path, *track):
-    r = kingpin("road", "--profile", path, "--print-profile", *track)
+    r = kingpin_cli("road", "--profile", path, "--print-profile", *track, ok=False)
     assert r.returncode == 0, f"kingpin on {path.name} {track}: {r.stderr}"
     lines = r.stdout.splitlines()
     assert lines[0] == "x,z"
@@ -52,7 +47,7 @@ def test_sample_equals_the_opencrg_c_library(path):
     if path.name in REFUSED:
         with pytest.raises(OpenCRGLoadError):
             pycrg.DataSet.open(str(path))
-        r = kingpin("road", "--profile", path, "--print-profile")
+        r = kingpin_cli("road", "--profile", path, "--print-profile", ok=False)
         assert r.returncode == 2 and r.stdout == "" and f"{path.name}:" in r.stderr, r
         return
     ds = pycrg.DataSet.open(str(path))
@@ -69,7 +64,7 @@ def test_sample_equals_the_opencrg_c_library(path):
         if not v0 <= v <= v1:
             # Beyond the road the C library extends its border (BORDER_MODE_V); kingpin refuses
             # rather than extend silently (handmade_straight_minimalist.crg spans v = 0 ... 3 m).
-            r = kingpin("road", "--profile", path, "--print-profile", "--track-offset", v)
+            r = kingpin_cli("road", "--profile", path, "--print-profile", "--track-offset", v, ok=False)
             assert r.returncode == 2 and r.stdout == "", r
             assert f"v = {v} m lies outside" in r.stderr and path.name in r.stderr, r.stderr
             continue
@@ -87,7 +82,7 @@ def test_sample_equals_the_opencrg_c_library(path):
 
 def test_a_sample_that_references_a_missing_file_is_refused():
     path = DATA / "crg-txt" / "testOptionBorderMode.crg"
-    r = kingpin("road", "--profile", path, "--print-profile")
+    r = kingpin_cli("road", "--profile", path, "--print-profile", ok=False)
     assert r.returncode == 2 and r.stdout == "", r
     assert "testOptionBorderMode.crg:36:" in r.stderr, r.stderr
     assert "handmade_sloped_opt.crg" in r.stderr and "panicked" not in r.stderr, r.stderr
@@ -102,6 +97,6 @@ def test_the_binary_sample_with_its_line_ends_converted_is_refused(tmp_path):
     assert data[start:].count(b"\r\n") == 6
     bad = tmp_path / "belgian_block.crg"
     bad.write_bytes(data[:start] + data[start:].replace(b"\r\n", b"\n") + b"\n")
-    r = kingpin("road", "--profile", bad, "--print-profile")
+    r = kingpin_cli("road", "--profile", bad, "--print-profile", ok=False)
     assert r.returncode == 2 and r.stdout == "", r
     assert "belgian_block.crg:" in r.stderr and "line ends" in r.stderr, r.stderr

@@ -5,32 +5,17 @@ t, zeta_1..zeta_6, F, F_total; the FMU (fmpy) gets at every t_n the six zeta_k(t
 chord slopes (zeta_k(t_{n+1}) - zeta_k(t_n))/dt as input derivatives (first-order hold), its F
 is read at t_n before the step. The two must agree to 1e-9 relative (to max |F|)."""
 import csv
-import pathlib
-import subprocess
 
 import numpy as np
 
-from fmu_support import initialized, vr
-
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-KINGPIN = ROOT / "target" / "release" / "kingpin"
+from fmu_support import initialized, kingpin_cli, random_walk_profile, vr
 
 
 def test_drive_equals_the_fmu_with_six_inputs(tmp_path):
     dx, n, v, dt = 0.05, 6000, 20.0, 0.001
-    rng = np.random.default_rng(7)
-    # Class C has sigma_z of a few mm over 100 m waves: a random walk of 0.5 mm steps.
-    z = np.cumsum(rng.normal(0, 5e-4, n))
-    prof = tmp_path / "p.csv"
-    with open(prof, "w") as f:
-        f.write("x,z\n")
-        for i, zi in enumerate(z):
-            f.write(f"{i * dx!r},{float(zi)!r}\n")
+    prof = random_walk_profile(tmp_path / "p.csv", n, dx)
     out = tmp_path / "drive.csv"
-    assert KINGPIN.exists(), f"{KINGPIN} is missing: cargo build --release --locked --bins"
-    r = subprocess.run([str(KINGPIN), "drive", "--profile", str(prof), "--speed", repr(v), "-o", str(out)],
-                       capture_output=True, text=True, check=False)
-    assert r.returncode == 0, r.stderr
+    kingpin_cli("drive", "--profile", prof, "--speed", repr(v), "-o", out)
     with open(out) as f:
         rows = list(csv.reader(f))
     assert rows[0] == ["t", "zeta_1", "zeta_2", "zeta_3", "zeta_4", "zeta_5", "zeta_6", "F", "F_total"]

@@ -2,14 +2,12 @@
 parameter), N_1..N_6 and contact_1..contact_6 on road D at 25 m/s, against `kingpin simulate`
 (the CLI's run of the same streaming road through the core), and the encodings of the model
 description (gaps start at INF, c_reb_i at c_i)."""
-import csv
-import io
 import math
 
 import numpy as np
 from fmpy import simulate_fmu
 
-from fmu_support import cargo_bin, fmu_path, model_description
+from fmu_support import assert_fmu_matches_simulate, cargo_bin, csv_rows, fmu_path, model_description
 
 N = [f"N_{k}" for k in range(1, 7)]
 CONTACT = [f"contact_{k}" for k in range(1, 7)]
@@ -60,17 +58,5 @@ def test_the_fmu_is_kingpin_simulate_on_the_same_road(tmp_path):
     path = tmp_path / "sim.csv"
     cargo_bin("kingpin", "simulate", "--road", "D", "--speed", "25", "--seed", "1",
               "--duration", "2", "--tire-liftoff", "-o", str(path))
-    rows = list(csv.DictReader(io.StringIO(path.read_text())))
     r = run({"road_source": 3, "road_class": 4, "v": 25.0, "tire_liftoff": True}, stop=2.0)
-    by_t = {round(float(x["t"]), 9): x for x in rows}
-    compared = 0
-    scale = max(abs(float(x["F"])) for x in rows)
-    for i, t in enumerate(r["time"]):
-        x = by_t.get(round(float(t), 9))
-        if x is None:
-            continue
-        compared += 1
-        assert abs(r["F"][i] - float(x["F"])) <= 1e-9 * scale, t
-        for name in N:
-            assert abs(r[name][i] - float(x[name])) <= 1e-9 * max(abs(float(x[name])), 1e4), (t, name)
-    assert compared > 1000
+    assert_fmu_matches_simulate(r, csv_rows(path.read_text()), N)

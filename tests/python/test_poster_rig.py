@@ -11,25 +11,15 @@
 - Bad inputs: one line on stderr naming the file, channel or flag, exit 2, nothing written.
 """
 import math
-import subprocess
 import tomllib
 
 import numpy as np
 import pytest
 from scipy import signal
 
-from fmu_support import ROOT
+from fmu_support import kingpin_cli as run, random_walk_profile
 
-KINGPIN = ROOT / "target" / "release" / "kingpin"
 DT = 1e-3
-
-
-def run(*args, check=True):
-    assert KINGPIN.exists(), f"{KINGPIN} is missing: cargo build --release --bins"
-    r = subprocess.run([str(KINGPIN), *map(str, args)], capture_output=True, text=True, check=False)
-    if check:
-        assert r.returncode == 0, r.stderr
-    return r
 
 
 def write_csv(path, t, columns):
@@ -70,13 +60,7 @@ def six(x):
 def profile_drive(tmp_path_factory):
     """`kingpin drive` of a synthesized profile (a random walk, class-C-like) at 20 m/s."""
     d = tmp_path_factory.mktemp("rig")
-    rng = np.random.default_rng(7)
-    z = np.cumsum(rng.normal(0, 5e-4, 4000))
-    prof = d / "p.csv"
-    with open(prof, "w") as f:
-        f.write("x,z\n")
-        for i, zi in enumerate(z):
-            f.write(f"{i * 0.05!r},{float(zi)!r}\n")
+    prof = random_walk_profile(d / "p.csv", 4000)
     out = d / "drive.csv"
     run("drive", "--profile", prof, "--speed", "20", "-o", out)
     return d, out, read_csv(out)
@@ -321,7 +305,7 @@ def test_bad_input_is_one_line_exit_2_nothing_written(tmp_path, case, what, flag
     else:
         write_csv(drive, t, cols)
     out = tmp_path / "r.csv"
-    r = run("rig", "--drive", drive, "-o", out, *flags, check=False)
+    r = run("rig", "--drive", drive, "-o", out, *flags, ok=False)
     assert r.returncode == 2, f"{what}: rc {r.returncode}, {r.stderr}"
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("kingpin rig: "), r.stderr

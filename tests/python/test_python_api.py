@@ -8,7 +8,6 @@ import csv
 import io
 import math
 import pathlib
-import subprocess
 import threading
 import time
 import warnings
@@ -19,17 +18,10 @@ import pytest
 
 import kingpin
 
+from fmu_support import kingpin_cli as cli
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-KINGPIN = ROOT / "target" / "release" / "kingpin"
 REL = 1e-12
-
-
-def cli(*args, ok=True):
-    assert KINGPIN.exists(), f"{KINGPIN} is missing: cargo build --release --locked --bins"
-    r = subprocess.run([str(KINGPIN), *map(str, args)], capture_output=True, text=True, check=False)
-    if ok:
-        assert r.returncode == 0, f"kingpin {args}: {r.stderr}"
-    return r
 
 
 def cli_table(*args):

@@ -3,20 +3,12 @@ window, 50 % overlap, each segment's least-squares line removed: detrend='linear
 scaling, one-sided), converted to the README's convention: S_d(Omega) = G(n)/(2 pi) in m^3/rad
 over Omega = 2 pi n [rad/m]."""
 import math
-import pathlib
-import subprocess
 
 import numpy as np
 import pytest
 from scipy.signal import welch
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-KINGPIN = ROOT / "target" / "release" / "kingpin"
-
-
-def kingpin(*args):
-    assert KINGPIN.exists(), f"{KINGPIN} is missing: cargo build --release --locked --bins"
-    return subprocess.run([str(KINGPIN), *map(str, args)], capture_output=True, text=True, check=False)
+from fmu_support import kingpin_cli
 
 
 @pytest.mark.parametrize("n,dx,segment", [(40_000, 0.05, None), (12_345, 0.1, 51.2), (3000, 0.25, 100.0)])
@@ -36,7 +28,7 @@ def test_welch_estimate_equals_scipy(tmp_path, n, dx, segment):
         nperseg = int(round(segment / dx / 2)) * 2
     else:
         nperseg = 4096
-    r = kingpin(*args)
+    r = kingpin_cli(*args, ok=False)
     assert r.returncode == 0, r.stderr
     lines = r.stdout.splitlines()
     assert lines[0] == "Omega,S_d,S_d_fit"
@@ -68,7 +60,7 @@ def test_ascii_profile_of_numpy_savetxt_is_the_csv_of_the_same_numbers(tmp_path,
         for xi, zi in zip(x, z):
             f.write(f"{float(xi)!r},{float(zi)!r}\n")
     # The points as read are numpy's own reading of the file (an independent reader).
-    r = kingpin("road", "--profile", ascii_path, "--print-profile")
+    r = kingpin_cli("road", "--profile", ascii_path, "--print-profile", ok=False)
     assert r.returncode == 0, r.stderr
     read = np.loadtxt(ascii_path, comments=["#", "%"], skiprows=1 if options.get("comments") == "" else 0)
     ours = np.array([[float(v) for v in l.split(",")] for l in r.stdout.splitlines()[1:]])
@@ -78,8 +70,8 @@ def test_ascii_profile_of_numpy_savetxt_is_the_csv_of_the_same_numbers(tmp_path,
     # label names the file).
     for args in (["road", "--csv"], ["road", "--psd", "--csv"], ["road"],
                  ["analyze", "--speeds", "10,20", "--csv"]):
-        a = kingpin(*args, "--profile", ascii_path)
-        c = kingpin(*args, "--profile", csv_path)
+        a = kingpin_cli(*args, "--profile", ascii_path, ok=False)
+        c = kingpin_cli(*args, "--profile", csv_path, ok=False)
         assert a.returncode == c.returncode == 0, a.stderr + c.stderr
         assert a.stdout.replace(ascii_path.name, "p.csv") == c.stdout, args
         assert a.stdout != "" and a.stderr == c.stderr

@@ -4,7 +4,6 @@ f_1..f_9, F_stat and sigma_F must equal the CLI's to 1e-12 relative. The .ssv is
 against the SSP 1.0 XSD that fmpy ships."""
 import math
 import pathlib
-import subprocess
 import tomllib
 
 import fmpy
@@ -12,9 +11,8 @@ import fmpy.ssp.ssd
 import pytest
 from lxml import etree
 
-from fmu_support import ROOT, csv_rows, fmu_path, model_description
+from fmu_support import assert_fmu_matches_simulate, csv_rows, fmu_path, kingpin_cli, model_description
 
-KINGPIN = ROOT / "target" / "release" / "kingpin"
 SSV_XSD = pathlib.Path(fmpy.__file__).parent / "ssp" / "schema" / "SystemStructureParameterValues.xsd"
 NS = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
       "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon"}
@@ -45,20 +43,22 @@ CALCULATED = [f"f_{i}" for i in range(1, 10)] + ["F_stat", "sigma_F"]
 
 
 def kingpin(*args):
-    assert KINGPIN.exists(), f"{KINGPIN} is missing: cargo build --release --locked --bins"
-    r = subprocess.run([str(KINGPIN), *map(str, args)], capture_output=True, text=True, check=False)
-    assert r.returncode == 0, f"kingpin {args}: {r.stderr}"
-    return r.stdout
+    return kingpin_cli(*args).stdout
+
+
+def vehicle_and_ssv(tmp_path_factory, name, text):
+    """The vehicle file `text` written as NAME.toml and the .ssv `kingpin params` makes of it."""
+    d = tmp_path_factory.mktemp(name)
+    vehicle = d / f"{name}.toml"
+    vehicle.write_text(text)
+    ssv = d / f"{name}.ssv"
+    kingpin("params", "--vehicle", vehicle, "--ssv", ssv)
+    return vehicle, ssv
 
 
 @pytest.fixture(scope="module")
 def files(tmp_path_factory):
-    d = tmp_path_factory.mktemp("vehicle")
-    vehicle = d / "truck30.toml"
-    vehicle.write_text(VEHICLE)
-    ssv = d / "truck30.ssv"
-    kingpin("params", "--vehicle", vehicle, "--ssv", ssv)
-    return vehicle, ssv
+    return vehicle_and_ssv(tmp_path_factory, "truck30", VEHICLE)
 
 
 def cli_values(vehicle):
@@ -182,12 +182,7 @@ B = [f"B_{k}" for k in range(1, 7)]
 
 @pytest.fixture(scope="module")
 def nonlinear_files(tmp_path_factory):
-    d = tmp_path_factory.mktemp("nonlinear")
-    vehicle = d / "rough.toml"
-    vehicle.write_text(NONLINEAR)
-    ssv = d / "rough.ssv"
-    kingpin("params", "--vehicle", vehicle, "--ssv", ssv)
-    return vehicle, ssv
+    return vehicle_and_ssv(tmp_path_factory, "rough", NONLINEAR)
 
 
 def ssv_start_values(ssv):
@@ -234,18 +229,7 @@ def test_the_ssv_options_change_the_fmu_as_the_vehicle_file_changes_kingpin_simu
     path = tmp_path / "sim.csv"
     kingpin("simulate", "--vehicle", vehicle, "--road", "D", "--speed", "25", "--seed", "1",
             "--duration", "2", "-o", path)
-    rows = {round(float(r["t"]), 9): r for r in csv_rows(path.read_text())}
-    scale = max(abs(float(r["F"])) for r in rows.values())
-    compared = 0
-    for i, t in enumerate(fmu["time"]):
-        r = rows.get(round(float(t), 9))
-        if r is None:
-            continue
-        compared += 1
-        assert abs(fmu["F"][i] - float(r["F"])) <= 1e-9 * scale, t
-        for n in N:
-            assert abs(fmu[n][i] - float(r[n])) <= 1e-9 * max(abs(float(r[n])), 1e4), (t, n)
-    assert compared > 1000
+    scale = assert_fmu_matches_simulate(fmu, csv_rows(path.read_text()), N)
     # And the options do change the FMU: lift-off (N_i >= 0 where the linear tire pulls), the
     # bump stop of axle 4, and F itself.
     n_nl = [min(fmu[n]) for n in N]
