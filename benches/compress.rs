@@ -9,8 +9,8 @@ use std::time::Instant;
 #[path = "bench_support/mod.rs"]
 mod bench_support;
 use bench_support::median;
-#[path = "../tests/road_cases/mod.rs"]
-mod road_cases;
+#[path = "../tests/case_support/mod.rs"]
+mod case_support;
 
 const N: usize = 3_600_000;
 const CHANNELS: usize = 8;
@@ -18,7 +18,7 @@ const CHANNELS: usize = 8;
 fn main() {
     let args = bench_support::positional_args();
     let repeats: usize = args.first().and_then(|s| s.parse().ok()).unwrap_or(5).max(1);
-    let r = road_cases::road_c_hour(7);
+    let r = case_support::road_c_hour(7);
     let channels: Vec<Vec<f64>> = (0..CHANNELS)
         .map(|i| r.output_values(i, N).expect("an output"))
         .collect();

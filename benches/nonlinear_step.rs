@@ -18,8 +18,8 @@ use std::time::Instant;
 #[path = "bench_support/mod.rs"]
 mod bench_support;
 use bench_support::median;
-#[path = "../tests/road_cases/mod.rs"]
-mod road_cases;
+#[path = "../tests/case_support/mod.rs"]
+mod case_support;
 
 const H: f64 = 1e-3;
 /// Steps per repeat: 20 s of road, short enough that most repeats stay inside one scheduler
@@ -37,9 +37,9 @@ pub fn nonlinear_set() -> Nonlinear {
 }
 
 fn simulator(class: &str, v: f64, nl: &Nonlinear) -> Simulator {
-    let params = road_cases::on_road(class, v);
+    let params = case_support::on_road(class, v);
     let model = Model::new(&params).unwrap();
-    road_cases::generated_road_simulator(&params, &model, 7, nl)
+    case_support::generated_road_simulator(&params, &model, 7, nl)
 }
 
 /// Untimed steps before the timed ones (fixed, so that instruction counts of n and 0 steps

@@ -18,15 +18,15 @@ use std::time::Instant;
 #[path = "bench_support/mod.rs"]
 mod bench_support;
 use bench_support::median;
-#[path = "../tests/road_cases/mod.rs"]
-mod road_cases;
+#[path = "../tests/case_support/mod.rs"]
+mod case_support;
 
 const N: usize = 3_600_000;
 
 fn main() {
     let args = bench_support::positional_args();
     let repeats: usize = args.first().and_then(|s| s.parse().ok()).unwrap_or(9).max(1);
-    let f = road_cases::road_c_hour(7)
+    let f = case_support::road_c_hour(7)
         .output_values(F_INDEX, N)
         .expect("valid realization");
     if let Some(path) = args.get(1) {

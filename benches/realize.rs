@@ -11,8 +11,8 @@ use std::time::Instant;
 #[path = "bench_support/mod.rs"]
 mod bench_support;
 use bench_support::median;
-#[path = "../tests/road_cases/mod.rs"]
-mod road_cases;
+#[path = "../tests/case_support/mod.rs"]
+mod case_support;
 
 const N: usize = 1 << 22;
 const DT: f64 = 1e-3;
@@ -23,7 +23,7 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(9)
         .max(1);
-    let p = road_cases::on_road("C", 20.0);
+    let p = case_support::on_road("C", 20.0);
     let opts = RealizeOptions {
         df: 1.0 / (N as f64 * DT),
         seed: 7,

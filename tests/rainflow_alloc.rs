@@ -12,8 +12,8 @@ use kingpin::model::F_INDEX;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::io::Read;
 use std::sync::atomic::{AtomicUsize, Ordering};
-#[path = "road_cases/mod.rs"]
-mod road_cases;
+#[path = "case_support/mod.rs"]
+mod case_support;
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
@@ -73,7 +73,7 @@ impl Read for Generated {
 
 #[test]
 fn streaming_allocates_only_the_residue() {
-    let f = road_cases::road_c_hour(3)
+    let f = case_support::road_c_hour(3)
         .output_values(F_INDEX, 3_600_000)
         .unwrap();
     let mut rf = Rainflow::new(SnOptions::default(), None).unwrap();

@@ -76,7 +76,7 @@ fn drive_file_is_the_libraries_realization_with_the_spectral_sigma() {
         0.01,
     );
     // ζ_1 is the library's generated road of the same seed (to the 10 digits of the file).
-    let p = crate::road_cases::on_road("C", 20.0);
+    let p = crate::case_support::on_road("C", 20.0);
     let road = GeneratedRoad::new(
         &p,
         &RealizeOptions {

@@ -3,9 +3,9 @@
 //! value against counts in long realizations of F (the time series of `realize`).
 #![allow(non_snake_case)]
 
+use crate::case_support::on_road;
 use crate::close_support::{assert_close, assert_close_abs};
 use crate::moments_reference::moments_slow;
-use crate::road_cases::on_road;
 use kingpin::model::{Params, F_INDEX};
 use kingpin::realize::{Realization, RealizeOptions};
 use kingpin::spectral::{Spectral, SpectralMoments, SpectralOptions};

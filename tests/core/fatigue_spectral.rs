@@ -6,9 +6,9 @@
 // The reference constants are quoted with all their published digits.
 #![allow(clippy::excessive_precision)]
 
+use crate::case_support::on_road;
 use crate::close_support::{assert_close, assert_close_abs};
 use crate::moments_reference::moments_slow;
-use crate::road_cases::on_road;
 use kingpin::fatigue::gamma::{gamma, ln_gamma};
 use kingpin::fatigue::rainflow::count;
 use kingpin::fatigue::spectral::{

@@ -6,12 +6,12 @@
 //! (tests/*_alloc.rs, fmi_memory.rs, fmi_no_alloc.rs): a global allocator counts the whole
 //! process.
 
+#[path = "../case_support/mod.rs"]
+mod case_support;
 #[path = "../close_support/mod.rs"]
 mod close_support;
 #[path = "../fuzz_support/mod.rs"]
 mod fuzz_support;
-#[path = "../road_cases/mod.rs"]
-mod road_cases;
 
 mod crg_fuzz;
 mod crg_reader;

@@ -3,8 +3,8 @@
 //! coefficients rebuilt here from S_df, the generator's draws and the core's h_F(iω).
 #![allow(non_snake_case)]
 
+use crate::case_support::on_road;
 use crate::close_support::assert_close_abs;
-use crate::road_cases::on_road;
 use kingpin::model::{Params, F_INDEX};
 use kingpin::realize::prng::Xoshiro256StarStar;
 use kingpin::realize::{irfft, GeneratedRoad, Playback, Realization, RealizeOptions};

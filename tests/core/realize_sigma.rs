@@ -2,8 +2,8 @@
 //! σ_F from the PSD integral of the core) and the road periodogram against the target PSD.
 #![allow(non_snake_case)]
 
+use crate::case_support::on_road;
 use crate::close_support::assert_close_abs;
-use crate::road_cases::on_road;
 use kingpin::model::{Params, F_INDEX};
 use kingpin::realize::{Amplitudes, Realization, RealizeOptions};
 use kingpin::road::Excitation;

@@ -5,7 +5,7 @@
 //! the FMU (the FMU-level test of mode 1 against mode 2 uses the same objects).
 #![allow(non_snake_case)]
 
-use crate::road_cases::on_road;
+use crate::case_support::on_road;
 use kingpin::model::state_space::RowX;
 use kingpin::model::NZETA;
 use kingpin::realize::{GeneratedRoad, Playback, Realization, RealizeOptions};

@@ -11,8 +11,8 @@
 //! never active, 1e-12.
 #![allow(non_snake_case)]
 
+use crate::case_support;
 use crate::close_support::assert_close;
-use crate::road_cases;
 use kingpin::model::nonlinear::Nonlinear;
 use kingpin::model::{kinematics::Row, Model, Params, F_INDEX, NQ, NZETA};
 use kingpin::realize::stream::StreamingRoad;
@@ -32,7 +32,7 @@ struct Sampled {
 impl Sampled {
     /// Road class D (or other) at speed v from the streaming generator, seed 12.
     fn generated(class: &str, v: f64, seconds: f64) -> Sampled {
-        let params = road_cases::on_road(class, v);
+        let params = case_support::on_road(class, v);
         let opts = RealizeOptions {
             seed: 12,
             ..RealizeOptions::default()
@@ -444,9 +444,9 @@ fn linear_limit() {
 /// Generated road (road source 3) through the nonlinear step: the same substeps and chords.
 #[test]
 fn generated_source_runs_nonlinear_and_linear_limit_holds() {
-    let params = road_cases::on_road("D", 25.0);
+    let params = case_support::on_road("D", 25.0);
     let model = Model::new(&params).unwrap();
-    let make = |nl: &Nonlinear| road_cases::generated_road_simulator(&params, &model, 3, nl);
+    let make = |nl: &Nonlinear| case_support::generated_road_simulator(&params, &model, 3, nl);
     let mut lin = make(&Nonlinear::default());
     let mut off = make(&Nonlinear {
         tire_liftoff: true,
