@@ -11,23 +11,20 @@
 //! nl-D runs only that one, for instruction counts: benches/nonlinear_step_instructions.sh).
 //! Arguments starting with `--` (cargo bench appends --bench) are ignored.
 use kingpin::model::nonlinear::Nonlinear;
-use kingpin::model::{Model, Params, F_INDEX, NZETA};
-use kingpin::realize::stream::StreamingRoad;
-use kingpin::realize::RealizeOptions;
-use kingpin::road::IsoClass;
-use kingpin::sim::{NlStats, RoadSource, Simulator};
+use kingpin::model::{Model, F_INDEX, NZETA};
+use kingpin::sim::{NlStats, Simulator};
 use std::hint::black_box;
 use std::time::Instant;
+#[path = "bench_support/mod.rs"]
+mod bench_support;
+use bench_support::median;
+#[path = "../tests/case_support/mod.rs"]
+mod case_support;
 
 const H: f64 = 1e-3;
 /// Steps per repeat: 20 s of road, short enough that most repeats stay inside one scheduler
 /// time slice on a shared machine.
 const N: usize = 20_000;
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
 
 /// The README's nonlinear set: lift-off and bump stops at 4 cm / 5 cm.
 pub fn nonlinear_set() -> Nonlinear {
@@ -40,25 +37,9 @@ pub fn nonlinear_set() -> Nonlinear {
 }
 
 fn simulator(class: &str, v: f64, nl: &Nonlinear) -> Simulator {
-    let params = Params {
-        v,
-        road: IsoClass::from_letter(class).unwrap().road(),
-        ..Params::default()
-    };
+    let params = case_support::on_road(class, v);
     let model = Model::new(&params).unwrap();
-    let road = StreamingRoad::new(
-        &params,
-        &RealizeOptions {
-            seed: 7,
-            ..RealizeOptions::default()
-        },
-    )
-    .unwrap();
-    Simulator::builder(&model, RoadSource::Generated)
-        .road_signal(Box::new(road))
-        .nonlinear(nl)
-        .build()
-        .unwrap()
+    case_support::generated_road_simulator(&params, &model, 7, nl)
 }
 
 /// Untimed steps before the timed ones (fixed, so that instruction counts of n and 0 steps
@@ -87,10 +68,7 @@ fn run(class: &str, v: f64, nl: &Nonlinear, n: usize) -> (f64, NlStats) {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args()
-        .skip(1)
-        .filter(|a| !a.starts_with("--"))
-        .collect();
+    let args = bench_support::positional_args();
     let repeats: usize = args.first().and_then(|s| s.parse().ok()).unwrap_or(101);
     let steps: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(N);
     let (lin, nl) = (Nonlinear::default(), nonlinear_set());

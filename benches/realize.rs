@@ -4,19 +4,18 @@
 //! "cold" plans the FFT in every repeat (as a one-off generation does); "warm" reuses one
 //! [`Synthesizer`], as numpy reuses its cached plan after the first call.
 //! Prints a JSON line with the medians; `benches/realize.sh` times numpy.fft.irfft beside it.
-use kingpin::model::{Params, F_INDEX};
+use kingpin::model::F_INDEX;
 use kingpin::realize::irfft::Synthesizer;
 use kingpin::realize::{Realization, RealizeOptions};
-use kingpin::road::IsoClass;
 use std::time::Instant;
+#[path = "bench_support/mod.rs"]
+mod bench_support;
+use bench_support::median;
+#[path = "../tests/case_support/mod.rs"]
+mod case_support;
 
 const N: usize = 1 << 22;
 const DT: f64 = 1e-3;
-
-fn median(mut t: Vec<f64>) -> f64 {
-    t.sort_by(f64::total_cmp);
-    t[t.len() / 2]
-}
 
 fn main() {
     let repeats: usize = std::env::args()
@@ -24,11 +23,7 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(9)
         .max(1);
-    let p = Params {
-        road: IsoClass::from_letter("C").unwrap().road(),
-        v: 20.0,
-        ..Params::default()
-    };
+    let p = case_support::on_road("C", 20.0);
     let opts = RealizeOptions {
         df: 1.0 / (N as f64 * DT),
         seed: 7,

@@ -324,7 +324,7 @@ fn analyze_table(argv: &[String], given: Option<CliVehicle>) -> Result<Table, St
         commands::analyze::ANALYZE_HEADER,
         &rows,
         |(label, _)| label.clone(),
-        |(_, r)| vec![r.v, r.sigma_F, r.three_sigma_F(), r.F_stat, r.F_max(), r.F_min()],
+        |(_, r)| commands::analyze::analyze_values(r).to_vec(),
     );
     Ok(Table { columns, warnings })
 }
@@ -368,38 +368,14 @@ fn extremes_table(argv: &[String], given: Option<CliVehicle>) -> Result<Table, S
             commands::extremes::EXTREMES_HEADER,
             &rows,
             |r| r.road.clone(),
-            |r| {
-                vec![
-                    r.v,
-                    r.sigma_F,
-                    r.nu_0,
-                    r.nu_p,
-                    r.alpha_2,
-                    r.upcrossings_3sigma_per_h,
-                    r.duration,
-                    r.expected_max_F,
-                    r.max_F_1pct,
-                    r.F_total_max,
-                    r.F_total_min,
-                ]
-            },
+            |r| r.values().to_vec(),
         ),
         ExtremesTable::Liftoff(rows) => {
             let mut columns = numeric_columns(
                 commands::extremes::LIFTOFF_HEADER,
                 &rows,
                 |r| r.road.clone(),
-                |r| {
-                    vec![
-                        r.v,
-                        r.axle as f64,
-                        r.N0,
-                        r.sigma_T,
-                        r.p_liftoff,
-                        r.liftoffs_per_h,
-                        r.liftoffs_in_duration,
-                    ]
-                },
+                |r| r.values().to_vec(),
             );
             columns[2].1 = Column::Integer(rows.iter().map(|r| r.axle as i64).collect());
             columns
@@ -693,22 +669,22 @@ fn realize_series(argv: &[String], given: Option<CliVehicle>) -> Result<Series, 
     let err = command_error("realize");
     let vehicle = vehicle_for("realize", &o.model, given).map_err(&err)?;
     let (params, opts) = commands::realize::realize_inputs(&o, &vehicle).map_err(&err)?;
-    let (_, duration) = kingpin::io::drive_file::DriveFile::checked(&opts, o.duration, o.dt)
+    let (_, duration) = kingpin::io::drive_file::DriveFile::checked(&opts, o.duration, o.step.dt)
         .map_err(|e| err(realize_error(e)))?;
-    let rows = kingpin::io::drive_file::DriveFile::row_count(duration, o.dt);
+    let rows = kingpin::io::drive_file::DriveFile::row_count(duration, o.step.dt);
     let names = time_history_names(false);
     let set_by = match o.duration {
-        Some(_) => format!("--duration {duration} s and --dt {} s", o.dt),
-        None => format!("--dt {} s over one period 1/df = {duration} s", o.dt),
+        Some(_) => format!("--duration {duration} s and --dt {} s", o.step.dt),
+        None => format!("--dt {} s over one period 1/df = {duration} s", o.step.dt),
     };
     check_arrays(o.file.force, rows, names.len(), &set_by).map_err(&err)?;
-    let file = kingpin::io::drive_rpc3::DriveRpc3::new(&params, &opts, o.duration, o.dt)
+    let file = kingpin::io::drive_rpc3::DriveRpc3::new(&params, &opts, o.duration, o.step.dt)
         .map_err(|e| err(realize_error(e)))?;
-    let mut s = Series::new(&names, rows, o.dt, "realize").map_err(&err)?;
+    let mut s = Series::new(&names, rows, o.step.dt, "realize").map_err(&err)?;
     for j in 0..rows {
         let row = file.row(j);
         let i = j as usize;
-        s.columns[0][i] = j as f64 * o.dt;
+        s.columns[0][i] = j as f64 * o.step.dt;
         for (c, x) in row.iter().enumerate() {
             s.columns[c + 1][i] = *x;
         }
@@ -731,7 +707,7 @@ fn simulate_series(
     let err = command_error("simulate");
     let vehicle = vehicle_for("simulate", &o.model, given).map_err(&err)?;
     let names = time_history_names(true);
-    let set_by = format!("--duration {} s and --dt {} s", o.duration, o.dt);
+    let set_by = format!("--duration {} s and --dt {} s", o.duration, o.step.dt);
     let force = o.file.force;
     let mut run = kingpin_cli::commands::simulate::prepare(&o, &vehicle, &mut |rows| {
         if arrays {
@@ -751,7 +727,7 @@ fn simulate_series(
         let r = run.step().map_err(&err)?;
         if let Some(s) = &mut s {
             let i = j as usize;
-            s.columns[0][i] = j as f64 * o.dt;
+            s.columns[0][i] = j as f64 * o.step.dt;
             for k in 0..NZETA {
                 s.columns[1 + k][i] = r.zeta[k];
                 s.columns[9 + k][i] = r.N[k];
@@ -788,7 +764,10 @@ fn drive_series(argv: &[String], given: Option<CliVehicle>) -> Result<Series, St
     let vehicle = vehicle_for("drive", &o.model, given).map_err(&err)?;
     let names = time_history_names(false);
     let run = commands::drive::drive_run(&o, &vehicle, &mut |profile| {
-        let rows = (profile.length() / o.speed / o.dt).ceil().min(u64::MAX as f64) as u64 + 1;
+        let rows = (profile.length() / o.speed / o.step.dt)
+            .ceil()
+            .min(u64::MAX as f64) as u64
+            + 1;
         check_arrays(
             o.file.force,
             rows,
@@ -797,7 +776,7 @@ fn drive_series(argv: &[String], given: Option<CliVehicle>) -> Result<Series, St
                 "the {} m of --profile at --speed {} m/s and --dt {} s",
                 profile.length(),
                 o.speed,
-                o.dt
+                o.step.dt
             ),
         )
     })

@@ -6,17 +6,19 @@
 // The reference constants are quoted with all their published digits.
 #![allow(clippy::excessive_precision)]
 
+use crate::case_support::on_road;
 use crate::close_support::{assert_close, assert_close_abs};
+use crate::moments_reference::moments_slow;
 use kingpin::fatigue::gamma::{gamma, ln_gamma};
 use kingpin::fatigue::rainflow::count;
 use kingpin::fatigue::spectral::{
     fatigue_table, tb_weight, Dirlik, FatigueMoments, FatigueOptions, SpectralDel,
 };
 use kingpin::fatigue::{FatigueError, SnOptions};
-use kingpin::model::{Model, Params, F_INDEX};
+use kingpin::model::{Params, F_INDEX};
 use kingpin::realize::{Realization, RealizeOptions};
-use kingpin::road::{Excitation, IsoClass};
-use kingpin::spectral::{reference, Spectral, SpectralOptions};
+use kingpin::road::IsoClass;
+use kingpin::spectral::{Spectral, SpectralOptions};
 use std::f64::consts::PI;
 
 fn sn(k: f64) -> SnOptions {
@@ -62,46 +64,13 @@ fn ln_gamma_matches_known_values() {
     assert!(ln_gamma(0.0).is_nan() && ln_gamma(-1.0).is_nan());
 }
 
-/// m0, m1, m2, m4 by a dense solve per point and a fine midpoint rule over the band.
-fn moments_slow(p: &Params, n: usize) -> [f64; 4] {
-    let m = Model::new(p).unwrap();
-    let theta = p.delays();
-    let exc = Excitation {
-        road: p.road,
-        l_op: p.l_op,
-        v: p.v,
-    };
-    let (lo, hi) = exc.omega_band();
-    let hi = hi.min(2.0 * PI * 20.0);
-    let dw = (hi - lo) / n as f64;
-    let mut out = [0.0; 4];
-    for i in 0..n {
-        let w = lo + (i as f64 + 0.5) * dw;
-        let h = reference::six_input(&m.mats, &m.outputs[F_INDEX].row, w, &theta).unwrap();
-        let s = h.norm_sqr() * exc.S_df(w) * dw;
-        out[0] += s;
-        out[1] += w * s;
-        out[2] += w * w * s;
-        out[3] += w.powi(4) * s;
-    }
-    out
-}
-
-fn params(road: &str, v: f64) -> Params {
-    Params {
-        road: IsoClass::from_letter(road).unwrap().road(),
-        v,
-        ..Params::default()
-    }
-}
-
 #[test]
 fn moments_equal_a_brute_force_reference_and_the_sigma_quadrature() {
     let spectral = Spectral::new(&Params::default(), SpectralOptions::default()).unwrap();
     for (road, v) in [("C", 5.0), ("C", 20.0), ("D", 25.0)] {
-        let p = params(road, v);
+        let p = on_road(road, v);
         let fast = spectral.fatigue_moments(&p.road, v).unwrap();
-        let slow = moments_slow(&p, 40_000);
+        let slow = moments_slow(&p, 20.0, 40_000, &[0, 1, 2, 4]);
         for (name, a, b) in [
             ("m0", fast.m0, slow[0]),
             ("m1", fast.m1, slow[1]),
@@ -134,7 +103,7 @@ fn simpson(f: impl Fn(f64) -> f64, z_max: f64, n: usize) -> f64 {
 #[test]
 fn closed_forms_equal_quadrature_of_their_densities() {
     let spectral = Spectral::new(&Params::default(), SpectralOptions::default()).unwrap();
-    let m = spectral.fatigue_moments(&params("C", 20.0).road, 20.0).unwrap();
+    let m = spectral.fatigue_moments(&on_road("C", 20.0).road, 20.0).unwrap();
     let d = Dirlik::new(&m);
     assert_close_abs("Dirlik weights D1 + D2 + D3", d.d1 + d.d2 + d.d3, 1.0, 1e-15);
     // The Dirlik density is a density, with its closed-form moments.
@@ -235,7 +204,7 @@ fn narrow_spectrum_dirlik_and_tb_tend_to_narrow_band() {
 fn tb_lies_between_range_counting_and_narrow_band_for_the_paper_spectra() {
     let spectral = Spectral::new(&Params::default(), SpectralOptions::default()).unwrap();
     for v in [5.0, 10.0, 15.0, 20.0, 25.0] {
-        let m = spectral.fatigue_moments(&params("C", v).road, v).unwrap();
+        let m = spectral.fatigue_moments(&on_road("C", v).road, v).unwrap();
         let b = tb_weight(&m);
         assert!((0.0..=1.0).contains(&b), "b {b}");
         for k in [3.0, 5.0, 8.0] {
@@ -386,7 +355,7 @@ fn spectral_against_rainflow(cases: &[(&str, f64)], seeds: &[u64]) {
     );
     let mut failures = Vec::new();
     for &(road, v) in cases {
-        let p = params(road, v);
+        let p = on_road(road, v);
         let m = spectral.fatigue_moments(&p.road, v).unwrap();
         let offset = 100 * road.as_bytes()[0] as u64;
         let road_seeds: Vec<u64> = seeds.iter().map(|s| s + offset).collect();

@@ -6,6 +6,8 @@
 //! (tests/*_alloc.rs, fmi_memory.rs, fmi_no_alloc.rs): a global allocator counts the whole
 //! process.
 
+#[path = "../case_support/mod.rs"]
+mod case_support;
 #[path = "../close_support/mod.rs"]
 mod close_support;
 #[path = "../fuzz_support/mod.rs"]
@@ -16,6 +18,7 @@ mod crg_reader;
 mod extremes;
 mod fatigue_spectral;
 mod model_paper;
+mod moments_reference;
 mod params_validation;
 mod profile_fuzz;
 mod rainflow;

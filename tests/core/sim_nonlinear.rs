@@ -11,12 +11,12 @@
 //! never active, 1e-12.
 #![allow(non_snake_case)]
 
+use crate::case_support;
 use crate::close_support::assert_close;
 use kingpin::model::nonlinear::Nonlinear;
 use kingpin::model::{kinematics::Row, Model, Params, F_INDEX, NQ, NZETA};
 use kingpin::realize::stream::StreamingRoad;
 use kingpin::realize::RealizeOptions;
-use kingpin::road::IsoClass;
 use kingpin::sim::{RoadSignal, RoadSource, Simulator};
 use nalgebra::{SMatrix, SVector};
 
@@ -32,11 +32,7 @@ struct Sampled {
 impl Sampled {
     /// Road class D (or other) at speed v from the streaming generator, seed 12.
     fn generated(class: &str, v: f64, seconds: f64) -> Sampled {
-        let params = Params {
-            v,
-            road: IsoClass::from_letter(class).unwrap().road(),
-            ..Params::default()
-        };
+        let params = case_support::on_road(class, v);
         let opts = RealizeOptions {
             seed: 12,
             ..RealizeOptions::default()
@@ -448,27 +444,9 @@ fn linear_limit() {
 /// Generated road (road source 3) through the nonlinear step: the same substeps and chords.
 #[test]
 fn generated_source_runs_nonlinear_and_linear_limit_holds() {
-    let params = Params {
-        v: 25.0,
-        road: IsoClass::from_letter("D").unwrap().road(),
-        ..Params::default()
-    };
+    let params = case_support::on_road("D", 25.0);
     let model = Model::new(&params).unwrap();
-    let make = |nl: &Nonlinear| {
-        let road = StreamingRoad::new(
-            &params,
-            &RealizeOptions {
-                seed: 3,
-                ..RealizeOptions::default()
-            },
-        )
-        .unwrap();
-        Simulator::builder(&model, RoadSource::Generated)
-            .road_signal(Box::new(road))
-            .nonlinear(nl)
-            .build()
-            .unwrap()
-    };
+    let make = |nl: &Nonlinear| case_support::generated_road_simulator(&params, &model, 3, nl);
     let mut lin = make(&Nonlinear::default());
     let mut off = make(&Nonlinear {
         tire_liftoff: true,

@@ -77,6 +77,17 @@ def require_tool(name):
         pytest.fail(f"{name} not found: run packaging/setup_cross.sh (tests/run_all.sh does)")
 
 
+def unpack(tmp_path_factory, fmu, name):
+    """`fmu` extracted into a fresh folder whose path holds a space: the resource URI the harness
+    passes is then percent-encoded (%20), and each binary must decode it."""
+    if not fmu.is_file():
+        pytest.fail(f"{fmu} missing: build it with ./packaging/build_fmu.sh")
+    d = tmp_path_factory.mktemp(name) / "unpacked fmu"
+    with zipfile.ZipFile(fmu) as zf:
+        zf.extractall(d)
+    return d
+
+
 # ---- fixtures ------------------------------------------------------------------------------
 
 
@@ -94,12 +105,7 @@ def model_id(md):
 
 @pytest.fixture(scope="module")
 def unpacked(tmp_path_factory):
-    # A space in the path: the resource URI the harness passes is then percent-encoded (%20),
-    # and each binary must decode it.
-    d = tmp_path_factory.mktemp("win64") / "unpacked fmu"
-    with zipfile.ZipFile(FMU) as zf:
-        zf.extractall(d)
-    return d
+    return unpack(tmp_path_factory, FMU, "win64")
 
 
 @pytest.fixture(scope="module")
@@ -118,18 +124,23 @@ def so(unpacked, model_id):
     return p
 
 
-@pytest.fixture(scope="module")
-def harnesses(tmp_path_factory):
-    """The same harness source built for both platforms, against the official FMI 2.0 headers."""
+def build_harnesses(tmp_path_factory, source):
+    """The C harness `source` built for both platforms (gcc for Linux, mingw-w64 for Windows),
+    against the official FMI headers fmpy ships: the two executables."""
     require_tool(MINGW_GCC)
-    out = tmp_path_factory.mktemp("harness")
-    linux, win = out / "harness", out / "harness.exe"
-    flags = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", f"-I{FMI_HEADERS}", str(HARNESS_C)]
+    out = tmp_path_factory.mktemp(source.stem)
+    linux, win = out / source.stem, out / f"{source.stem}.exe"
+    flags = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", f"-I{FMI_HEADERS}", str(source)]
     for cmd in (["gcc", *flags, "-o", str(linux), "-ldl", "-lm"],
                 [MINGW_GCC, *flags, "-o", str(win)]):
         r = run(cmd)
         assert r.returncode == 0, f"{' '.join(cmd)} failed:\n{r.stderr}"
     return linux, win
+
+
+@pytest.fixture(scope="module")
+def harnesses(tmp_path_factory):
+    return build_harnesses(tmp_path_factory, HARNESS_C)
 
 
 # ---- import table and exports --------------------------------------------------------------
@@ -191,8 +202,8 @@ def dll_exports(path):
     return set(re.findall(r"^\s*\[\s*\d+\]\s+(\S+)$", m.group(1), re.M))
 
 
-def so_exports(path):
-    r = run(["nm", "-D", "--defined-only", str(path)])
+def so_exports(path, nm="nm"):
+    r = run([nm, "-D", "--defined-only", str(path)])
     assert r.returncode == 0, r.stderr
     return {parts[-1] for parts in (line.split() for line in r.stdout.splitlines())
             if len(parts) >= 3 and parts[-2] in ("T", "t", "W", "i")}
@@ -301,14 +312,10 @@ def harness_args(md, sc, canInterpolate):
     return args, ["t"] + [v.name for v in printed]
 
 
-def parse(stdout):
-    lines = stdout.splitlines()
-    assert lines and lines[0].startswith("version="), stdout[:500]
-    return lines[0].strip(), [[float(x) for x in line.split()] for line in lines[1:]]
-
-
-@pytest.mark.parametrize("sc", SCENARIOS, ids=[s.name for s in SCENARIOS])
-def test_wine_matches_linux(md, unpacked, dll, so, harnesses, sc):
+def skip_unsupported(md, sc):
+    """Fails (a required scenario) or skips when modelDescription does not declare the
+    road_source or mode that scenario `sc` sets; an FMU without a mode parameter passes with
+    mode 1 (it only integrates in the time domain)."""
     for name, value in sc.integers.items():
         if name in ("road_source", "mode"):
             ok, why = supports(md, name, value)
@@ -318,6 +325,41 @@ def test_wine_matches_linux(md, unpacked, dll, so, harnesses, sc):
                 if sc.required:
                     pytest.fail(why)
                 pytest.skip(why)
+
+
+def compare_runs(what, columns, ref_rows, rows, rel_tol, ref_platform, platform):
+    """Asserts that every column of `rows` (the run on `platform`) is finite and within `rel_tol`
+    of `ref_rows` (the run on `ref_platform`), relative to the column's largest magnitude over the
+    run (a column that is zero throughout must be zero in both), and that F moves: a run in
+    which nothing moves would compare nothing."""
+    worst = (0.0, "all bit-identical")
+    for j, name in enumerate(columns):
+        a, b = [r[j] for r in ref_rows], [r[j] for r in rows]
+        assert all(math.isfinite(x) for x in a + b), f"{what} {name}: non-finite values"
+        scale = max(max(abs(x) for x in a), max(abs(x) for x in b))
+        diff = max(abs(x - y) for x, y in zip(a, b))
+        if scale == 0.0:
+            assert diff == 0.0
+            continue
+        rel = diff / scale
+        assert rel <= rel_tol, (f"{what} {name}: {platform} differs from {ref_platform} by {rel:.3g} "
+                                f"of max |{name}|")
+        worst = max(worst, (rel, name), key=lambda w: w[0])
+    F = [r[columns.index("F")] for r in ref_rows]
+    assert max(F) - min(F) > 0.0, f"F is constant ({F[0]}) in {what}: no dynamics ran"
+    print(f"{what}: {len(columns) - 1} outputs x {len(ref_rows)} points, max relative difference "
+          f"{worst[0]:.3g} ({worst[1]}), F range {min(F):.6g}..{max(F):.6g} N")
+
+
+def parse(stdout):
+    lines = stdout.splitlines()
+    assert lines and lines[0].startswith("version="), stdout[:500]
+    return lines[0].strip(), [[float(x) for x in line.split()] for line in lines[1:]]
+
+
+@pytest.mark.parametrize("sc", SCENARIOS, ids=[s.name for s in SCENARIOS])
+def test_wine_matches_linux(md, unpacked, dll, so, harnesses, sc):
+    skip_unsupported(md, sc)
     require_tool("wine")
     linux_exe, win_exe = harnesses
     args, columns = harness_args(md, sc, md.coSimulation.canInterpolateInputs)
@@ -334,26 +376,7 @@ def test_wine_matches_linux(md, unpacked, dll, so, harnesses, sc):
     assert win_head == lin_head
     assert len(lin_rows) == len(win_rows) == sc.steps + 1
     assert all(len(r) == len(columns) for r in lin_rows + win_rows)
-
-    worst = (0.0, "all bit-identical")
-    for j, name in enumerate(columns):
-        a = [r[j] for r in lin_rows]
-        b = [r[j] for r in win_rows]
-        assert all(math.isfinite(x) for x in a + b), f"{name}: non-finite values"
-        scale = max(max(abs(x) for x in a), max(abs(x) for x in b))
-        diff = max(abs(x - y) for x, y in zip(a, b))
-        if scale == 0.0:
-            assert diff == 0.0
-            continue
-        rel = diff / scale  # relative to the signal's magnitude over the run
-        assert rel <= REL_TOL, f"{name}: windows differs from linux by {rel:.3g} of max |{name}|"
-        worst = max(worst, (rel, name), key=lambda w: w[0])
-
-    # A scenario in which nothing moves would compare nothing: F must respond to the road.
-    F = [r[columns.index("F")] for r in lin_rows]
-    assert max(F) - min(F) > 0.0, f"F is constant ({F[0]}) in {sc.name}: no dynamics ran"
-    print(f"{sc.name}: {len(columns) - 1} outputs x {sc.steps + 1} points, "
-          f"max relative difference {worst[0]:.3g} ({worst[1]}), F range {min(F):.6g}..{max(F):.6g} N")
+    compare_runs(sc.name, columns, lin_rows, win_rows, REL_TOL, "linux", "windows")
 
 
 # ---- the FMU as a whole --------------------------------------------------------------------
