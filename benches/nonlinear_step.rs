@@ -11,7 +11,7 @@
 //! nl-D runs only that one, for instruction counts: benches/nonlinear_step_instructions.sh).
 //! Arguments starting with `--` (cargo bench appends --bench) are ignored.
 use kingpin::model::nonlinear::Nonlinear;
-use kingpin::model::{Model, F_INDEX, NZETA};
+use kingpin::model::{Model, F_INDEX};
 use kingpin::sim::{NlStats, Simulator};
 use std::hint::black_box;
 use std::time::Instant;
@@ -26,15 +26,7 @@ const H: f64 = 1e-3;
 /// time slice on a shared machine.
 const N: usize = 20_000;
 
-/// The README's nonlinear set: lift-off and bump stops at 4 cm / 5 cm.
-pub fn nonlinear_set() -> Nonlinear {
-    Nonlinear {
-        tire_liftoff: true,
-        gap_c: [0.04; NZETA],
-        gap_r: [0.05; NZETA],
-        ..Nonlinear::default()
-    }
-}
+use case_support::liftoff_and_bump_stops as nonlinear_set;
 
 fn simulator(class: &str, v: f64, nl: &Nonlinear) -> Simulator {
     let params = case_support::on_road(class, v);

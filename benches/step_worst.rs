@@ -19,51 +19,24 @@
 //!   step_worst steps CASE N    N steps from the start (for the linear modes' replay).
 //! Arguments starting with `--` (cargo bench appends --bench) are ignored.
 use kingpin::model::nonlinear::Nonlinear;
-use kingpin::model::{Model, Params, F_INDEX, NZETA};
-use kingpin::realize::stream::StreamingRoad;
-use kingpin::realize::RealizeOptions;
-use kingpin::road::IsoClass;
-use kingpin::sim::{RoadSource, Simulator};
+use kingpin::model::{Model, F_INDEX};
+use kingpin::sim::Simulator;
 use std::hint::black_box;
 use std::io::Write;
+#[path = "../tests/case_support/mod.rs"]
+mod case_support;
 
 const H: f64 = 1e-3;
 
-/// The README's nonlinear set: lift-off and bump stops at 4 cm / 5 cm.
-fn nonlinear_set() -> Nonlinear {
-    Nonlinear {
-        tire_liftoff: true,
-        gap_c: [0.04; NZETA],
-        gap_r: [0.05; NZETA],
-        ..Nonlinear::default()
-    }
-}
-
 fn simulator(case: &str) -> Simulator {
-    let params = Params {
-        v: 25.0,
-        road: IsoClass::from_letter("D").unwrap().road(),
-        ..Params::default()
-    };
+    let params = case_support::on_road("D", 25.0);
     let model = Model::new(&params).unwrap();
-    let road = StreamingRoad::new(
-        &params,
-        &RealizeOptions {
-            seed: 7,
-            ..RealizeOptions::default()
-        },
-    )
-    .unwrap();
     let nl = match case {
-        "nl" => nonlinear_set(),
+        "nl" => case_support::liftoff_and_bump_stops(),
         "lin" => Nonlinear::default(),
         _ => panic!("CASE is nl or lin, not {case}"),
     };
-    Simulator::builder(&model, RoadSource::Generated)
-        .road_signal(Box::new(road))
-        .nonlinear(&nl)
-        .build()
-        .unwrap()
+    case_support::generated_road_simulator(&params, &model, 7, &nl)
 }
 
 #[inline(never)]

@@ -18,6 +18,17 @@ pub fn on_road(class: &str, v: f64) -> Params {
     }
 }
 
+/// Lift-off and bump stops at 4 cm (compression) / 5 cm (rebound) on every axle: the nonlinear
+/// set of the README, the nonlinear benches and the work-budget tests.
+pub fn liftoff_and_bump_stops() -> Nonlinear {
+    Nonlinear {
+        tire_liftoff: true,
+        gap_c: [0.04; kingpin::model::NZETA],
+        gap_r: [0.05; kingpin::model::NZETA],
+        ..Nonlinear::default()
+    }
+}
+
 /// The realization of road C at 20 m/s from `seed` with df = 1/3600 Hz: an hour before it
 /// repeats (3.6·10⁶ samples at 1 kHz).
 pub fn road_c_hour(seed: u64) -> Realization {

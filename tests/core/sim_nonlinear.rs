@@ -710,32 +710,13 @@ fn a_step_beyond_the_budget_is_an_error_and_changes_nothing() {
 /// error leaves the time and the road as before the step, and the retried step goes on.
 #[test]
 fn budget_on_the_generated_road() {
-    let params = Params {
-        v: 25.0,
-        road: IsoClass::from_letter("D").unwrap().road(),
-        ..Params::default()
-    };
+    let params = case_support::on_road("D", 25.0);
     let model = Model::new(&params).unwrap();
     let build = |budget| {
-        let road = StreamingRoad::new(
-            &params,
-            &RealizeOptions {
-                seed: 7,
-                ..RealizeOptions::default()
-            },
-        )
-        .unwrap();
-        Simulator::builder(&model, RoadSource::Generated)
-            .road_signal(Box::new(road))
-            .nonlinear(&Nonlinear {
-                tire_liftoff: true,
-                gap_c: [0.04; NZETA],
-                gap_r: [0.05; NZETA],
-                ..Nonlinear::default()
-            })
-            .nonlinear_step_budget(budget)
-            .build()
-            .unwrap()
+        let nl = case_support::liftoff_and_bump_stops();
+        let mut sim = case_support::generated_road_simulator(&params, &model, 7, &nl);
+        sim.set_nonlinear_step_budget(budget);
+        sim
     };
     let (mut free, mut tight) = (build(0), build(6));
     for j in 0..20_000 {
