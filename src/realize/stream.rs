@@ -58,14 +58,24 @@ pub const BLOCK_SAMPLES: usize = 1 << 16;
 const N1: usize = 256;
 const N2: usize = BLOCK_SAMPLES / N1;
 
-/// Lines drawn per unit of refill work (about as long as one 256-point sub-FFT).
+/// Each 256-point sub-FFT is again a four-step FFT, 16 × 16: [`M`]-point FFTs in two passes
+/// with twiddles between them. The block FFT is thus three levels of small FFTs.
+const M: usize = 16;
+const _: () = assert!(N1 == M * M && N2 == M * M);
+
+/// M-point FFTs per unit (of one pass of a sub-FFT).
+const FFTS_PER_UNIT: usize = 4;
+/// Units per pass of a sub-FFT.
+const PASS_UNITS: usize = M / FFTS_PER_UNIT;
+
+/// Lines drawn per unit of refill work.
 const LINES_PER_UNIT: usize = 16;
 
 /// Strided stores per unit: a sub-FFT's 256 outputs go to 256 cache lines (a stride of 4 kB in
 /// `work` and in the ring), cold between steps, so they are written 8 per unit.
 const STORES_PER_UNIT: usize = 8;
-/// Units per sub-FFT: the transform, then its stores.
-const PER_SUB_FFT: usize = 1 + N1 / STORES_PER_UNIT;
+/// Units per sub-FFT: its two passes, then its stores.
+const PER_SUB_FFT: usize = 2 * PASS_UNITS + N1 / STORES_PER_UNIT;
 
 /// Extra grid samples held on each side of what the axles need (the Hermite neighbour, the
 /// substep that may end a little beyond a communication point).
@@ -117,12 +127,16 @@ pub struct StreamingRoad {
     f_top: f64,
     theta: [f64; NZETA],
     theta_max: f64,
-    /// Inverse FFTs of sizes N1 and N2 and their scratch.
-    fft1: Arc<dyn Fft<f64>>,
-    fft2: Arc<dyn Fft<f64>>,
+    /// The inverse M-point FFT and its scratch.
+    fft: Arc<dyn Fft<f64>>,
     scratch: Vec<C64>,
-    /// The column sub-FFT being stored (N1).
+    /// The first pass's inputs, [`FFTS_PER_UNIT`] gathered sequences of M (then their FFTs).
+    gather: Vec<C64>,
+    /// The sub-FFT being made (N1 = M²): after the first pass, b·c-twiddled FFT c of input
+    /// sequence b at [c·M + b]; after the second pass in place, output c + M·d at [c·M + d].
     sub: Vec<C64>,
+    /// e^{2πi·e/N1}, e < N1: the twiddles between a sub-FFT's passes.
+    sub_twiddles: Vec<C64>,
     /// e^{2πi·e/n}, e < n: the four-step twiddles w^{k2·n1}.
     twiddles: Vec<C64>,
     /// Line coefficients of the block being made (K_b + 1).
@@ -222,12 +236,13 @@ impl StreamingRoad {
         let half = (n / 2) as i64;
         let span = (theta_max / dt).ceil() as i64 + 2 * MARGIN + 2;
         let ring_len = ((floor_div(span + half - 1, half) + 3) * half) as usize;
-        let mut planner = FftPlanner::new();
-        let fft1 = planner.plan_fft_inverse(N1);
-        let fft2 = planner.plan_fft_inverse(N2);
-        let scratch_len = fft1.get_inplace_scratch_len().max(fft2.get_inplace_scratch_len());
+        let fft = FftPlanner::new().plan_fft_inverse(M);
+        let scratch_len = fft.get_inplace_scratch_len();
         let twiddles = (0..n)
             .map(|e| C64::from_polar(1.0, 2.0 * PI * e as f64 / n as f64))
+            .collect();
+        let sub_twiddles = (0..N1)
+            .map(|e| C64::from_polar(1.0, 2.0 * PI * e as f64 / N1 as f64))
             .collect();
         let window = (0..=n / 2)
             .map(|l| {
@@ -244,10 +259,11 @@ impl StreamingRoad {
             f_top,
             theta,
             theta_max,
-            fft1,
-            fft2,
+            fft,
             scratch: vec![C64::new(0.0, 0.0); scratch_len],
+            gather: vec![C64::new(0.0, 0.0); FFTS_PER_UNIT * M],
             sub: vec![C64::new(0.0, 0.0); N1],
+            sub_twiddles,
             twiddles,
             coeffs: vec![C64::new(0.0, 0.0); k_b + 1],
             work: vec![C64::new(0.0, 0.0); n],
@@ -296,7 +312,7 @@ impl StreamingRoad {
     }
 
     /// Units of refill work per block: ⌈K_b/16⌉ line draws, then per column and per row sub-FFT
-    /// the transform and its stores in 32 parts.
+    /// its two passes of 16 M-point FFTs, 4 per unit, and its stores in 32 parts.
     fn units(&self) -> usize {
         self.coeff_units() + (N2 + N1) * PER_SUB_FFT
     }
@@ -354,36 +370,77 @@ impl StreamingRoad {
         }
     }
 
-    /// Column k2 of the four-step inverse FFT, z_{n1+N1·n2} = Σ_{k2} e^{2πi·k2·n2/N2}·w^{k2·n1}·
-    /// Σ_{k1} Z_{k1·N2+k2}·e^{2πi·k1·n1/N1} (w = e^{2πi/n}): the inner sum over k1 into `sub`;
-    /// [`Self::column_store`] puts it times the twiddle into row n1 of `work` at column k2.
-    fn column_fft(&mut self, k2: usize) {
-        for k1 in 0..N1 {
-            self.sub[k1] = self.spectrum(k1 * N2 + k2);
+    /// Unit g of a sub-FFT's first pass: the M-point FFTs of the input sequences
+    /// b = 4g .. 4g + 3 gathered into `gather` (x_b[a] = x[M·a + b], a < M), times the twiddles
+    /// e^{2πi·b·c/N1}, into `sub` at [c·M + b].
+    ///
+    /// With input index M·a + b and output index c + M·d (a, b, c, d < M), the N1-point inverse
+    /// FFT is X[c + M·d] = Σ_b e^{2πi·b·d/M}·e^{2πi·b·c/N1}·Σ_a x[M·a + b]·e^{2πi·a·c/M}.
+    fn first_pass(&mut self, g: usize) {
+        self.fft
+            .process_with_scratch(&mut self.gather, &mut self.scratch);
+        for (i, y) in self.gather.chunks_exact(M).enumerate() {
+            let b = g * FFTS_PER_UNIT + i;
+            for (c, y) in y.iter().enumerate() {
+                self.sub[c * M + b] = y * self.sub_twiddles[b * c];
+            }
         }
-        self.fft1.process_with_scratch(&mut self.sub, &mut self.scratch);
     }
 
-    /// Stores `part` (8 values) of column k2's sub-FFT with their twiddles.
+    /// Unit g of a sub-FFT's second pass: the M-point FFTs over b of the rows c = 4g .. 4g + 3
+    /// of `sub`, in place, giving the outputs X[c + M·d] at [c·M + d].
+    fn second_pass(&mut self, g: usize) {
+        let rows = &mut self.sub[g * FFTS_PER_UNIT * M..(g + 1) * FFTS_PER_UNIT * M];
+        self.fft.process_with_scratch(rows, &mut self.scratch);
+    }
+
+    /// Output i < N1 of the sub-FFT after its second pass.
+    #[inline]
+    fn sub_output(&self, i: usize) -> C64 {
+        self.sub[(i % M) * M + i / M]
+    }
+
+    /// Column k2 of the four-step inverse FFT, z_{n1+N1·n2} = Σ_{k2} e^{2πi·k2·n2/N2}·w^{k2·n1}·
+    /// Σ_{k1} Z_{k1·N2+k2}·e^{2πi·k1·n1/N1} (w = e^{2πi/n}), the inner sum over k1: unit g of
+    /// its first pass gathers Z_{(M·a + b)·N2 + k2} for its sequences b.
+    fn column_first_pass(&mut self, k2: usize, g: usize) {
+        for i in 0..FFTS_PER_UNIT {
+            let b = g * FFTS_PER_UNIT + i;
+            for a in 0..M {
+                self.gather[i * M + a] = self.spectrum((M * a + b) * N2 + k2);
+            }
+        }
+        self.first_pass(g);
+    }
+
+    /// Stores `part` (8 values) of column k2's sub-FFT with their twiddles into row n1 of
+    /// `work` at column k2.
     fn column_store(&mut self, k2: usize, part: usize) {
         for n1 in part * STORES_PER_UNIT..(part + 1) * STORES_PER_UNIT {
-            self.work[n1 * N2 + k2] = self.sub[n1] * self.twiddles[(k2 * n1) % self.n];
+            self.work[n1 * N2 + k2] = self.sub_output(n1) * self.twiddles[(k2 * n1) % self.n];
         }
     }
 
-    /// Row n1: the outer sum over k2 in place, giving the block's samples l = n1 + N1·n2, which
+    /// Row n1: the outer sum over k2, giving the block's samples l = n1 + N1·n2, which
     /// [`Self::row_store`] windows into the ring: the first half (l < n/2) onto the pending half
-    /// of block m − 1, the second half as the new pending half.
-    fn row_fft(&mut self, n1: usize) {
-        if n1 == 0 {
+    /// of block m − 1, the second half as the new pending half. Unit g of its first pass
+    /// gathers row entries M·a + b for its sequences b.
+    fn row_first_pass(&mut self, n1: usize, g: usize) {
+        if n1 == 0 && g == 0 {
             // The second half overwrites samples j − len: no longer held.
             let half = (self.n / 2) as i64;
             self.valid_lo = self
                 .valid_lo
                 .max((self.refill.m + 1) * half - self.ring.len() as i64);
         }
-        let row = &mut self.work[n1 * N2..(n1 + 1) * N2];
-        self.fft2.process_with_scratch(row, &mut self.scratch);
+        let row = &self.work[n1 * N2..(n1 + 1) * N2];
+        for i in 0..FFTS_PER_UNIT {
+            let b = g * FFTS_PER_UNIT + i;
+            for a in 0..M {
+                self.gather[i * M + a] = row[M * a + b];
+            }
+        }
+        self.first_pass(g);
     }
 
     /// Stores `part` (8 samples) of row n1 into the ring.
@@ -393,15 +450,15 @@ impl StreamingRoad {
         let len = self.ring.len() as i64;
         // Block m starts at global index (m − 1)·half.
         let start = (m - 1) * half as i64;
-        let (n, window) = (self.n, &self.window);
+        let n = self.n;
         for n2 in part * STORES_PER_UNIT..(part + 1) * STORES_PER_UNIT {
-            let y = self.work[n1 * N2 + n2];
+            let y = self.sub_output(n2);
             let l = n1 + N1 * n2;
             // τ-window (w, δ·w′) at block index l; w(T_b − τ) = w(τ), w′(T_b − τ) = −w′(τ).
             let (w, dw) = if l <= half {
-                window[l]
+                self.window[l]
             } else {
-                let (w, dw) = window[n - l];
+                let (w, dw) = self.window[n - l];
                 (w, -dw)
             };
             // (w·y)′·δ = δ·w′·y + w·δ·y′
@@ -425,15 +482,17 @@ impl StreamingRoad {
             } else if u < c + N2 * PER_SUB_FFT {
                 let (k2, part) = ((u - c) / PER_SUB_FFT, (u - c) % PER_SUB_FFT);
                 match part {
-                    0 => self.column_fft(k2),
-                    p => self.column_store(k2, p - 1),
+                    p if p < PASS_UNITS => self.column_first_pass(k2, p),
+                    p if p < 2 * PASS_UNITS => self.second_pass(p - PASS_UNITS),
+                    p => self.column_store(k2, p - 2 * PASS_UNITS),
                 }
             } else {
                 let v = u - c - N2 * PER_SUB_FFT;
                 let (n1, part) = (v / PER_SUB_FFT, v % PER_SUB_FFT);
                 match part {
-                    0 => self.row_fft(n1),
-                    p => self.row_store(n1, p - 1),
+                    p if p < PASS_UNITS => self.row_first_pass(n1, p),
+                    p if p < 2 * PASS_UNITS => self.second_pass(p - PASS_UNITS),
+                    p => self.row_store(n1, p - 2 * PASS_UNITS),
                 }
             }
             self.refill.done += 1;
@@ -720,33 +779,60 @@ mod tests {
     }
 
     #[test]
-    fn a_seek_where_the_refill_is_half_done_continues_bit_for_bit() {
-        // Half done (in the column sub-FFTs) and three quarters done (in the rows that write
-        // the ring), in the hop after the first block was needed.
-        for (num, den) in [(1, 2), (3, 4)] {
-            let mut a = road(3);
-            let hop = a.hop();
-            let half = (a.n / 2) as i64;
-            let units = a.units() as i64;
-            let d = (num * units / den * half).div_euclid(units);
-            let t_mid = (d + half - 1 - MARGIN) as f64 * a.dt + 0.3e-3;
-            let mut t = 0.0;
-            while t < t_mid {
-                a.advance(t);
-                t += 1e-3;
+    fn a_seek_in_every_kind_of_refill_unit_continues_bit_for_bit() {
+        let mut a = road(3);
+        let hop = a.hop();
+        let half = (a.n / 2) as i64;
+        let units = a.units();
+        let c = a.coeff_units();
+        let rows = c + N2 * PER_SUB_FFT;
+        // Units done of block 3's refill (in the hop after the first block was needed) where a
+        // second road seeks: in the line draws; in a column's first pass, second pass and
+        // stores; the same in a row; half done (in the columns) and three quarters (in the rows).
+        let mut targets = vec![
+            c / 2,
+            c + 5 * PER_SUB_FFT + 1,
+            c + 7 * PER_SUB_FFT + PASS_UNITS + 2,
+            c + 9 * PER_SUB_FFT + 2 * PASS_UNITS + 3,
+            units / 2,
+            rows + 1,
+            rows + 3 * PER_SUB_FFT + PASS_UNITS + 2,
+            rows + 100 * PER_SUB_FFT + 2 * PASS_UNITS + 7,
+            3 * units / 4,
+        ];
+        targets.sort_unstable();
+        // The earliest time with u units due: d + 1 = ⌈u·half/units⌉ grid indices into the hop.
+        let mut seeks: Vec<(f64, usize)> = targets
+            .iter()
+            .map(|&u| {
+                let d = ((u * half as usize).div_ceil(units)) as i64 - 1;
+                ((d + half - 1 - MARGIN) as f64 * a.dt + 0.3e-3, u)
+            })
+            .collect();
+        seeks.reverse();
+        let mut restored: Vec<StreamingRoad> = Vec::new();
+        let mut step = 0;
+        loop {
+            let mut t = step as f64 * 1e-3;
+            if let Some(&(t_seek, u)) = seeks.last() {
+                if t >= t_seek {
+                    t = t_seek;
+                    seeks.pop();
+                    a.advance(t);
+                    let (done, m) = (a.refill.done, a.refill.m);
+                    assert_eq!((done, m), (u, 3), "{done} of {units} units done");
+                    let mut b = road(3);
+                    b.seek(t);
+                    assert_eq!((b.refill.done, b.refill.m, b.last), (done, m, a.last));
+                    restored.push(b);
+                    continue;
+                }
+            }
+            if t >= 2.2 * hop {
+                break;
             }
             a.advance(t);
-            let (done, m) = (a.refill.done, a.refill.m);
-            assert!(
-                (done as i64 - num * units / den).abs() <= 1 && m == 3,
-                "block {m}: {done} of {units} units done"
-            );
-            let mut b = road(3);
-            b.seek(t);
-            assert_eq!((b.refill.done, b.refill.m, b.last), (done, m, a.last));
-            while t < 2.2 * hop {
-                t += 1e-3;
-                a.advance(t);
+            for b in &mut restored {
                 b.advance(t);
                 for axle in [0, 5] {
                     let (x, y) = (a.sample(axle, t), b.sample(axle, t));
@@ -754,8 +840,10 @@ mod tests {
                     assert_eq!(x.1.to_bits(), y.1.to_bits(), "t = {t}");
                 }
             }
-            assert!(a.last >= m, "the half-done block was completed and read");
+            step += 1;
         }
+        assert_eq!(restored.len(), targets.len());
+        assert!(a.last >= 3, "the block was completed and read");
     }
 
     #[test]
@@ -811,9 +899,11 @@ mod unit_costs {
         let c = r.coeff_units();
         let names = [
             "16 line draws",
-            "column sub-FFT",
+            "column first pass (gather, 4 16-point FFTs, twiddles)",
+            "column second pass (4 16-point FFTs)",
             "column stores",
-            "row sub-FFT",
+            "row first pass (gather, 4 16-point FFTs, twiddles)",
+            "row second pass (4 16-point FFTs)",
             "row stores",
         ];
         let mut kinds: Vec<Vec<u128>> = vec![Vec::new(); names.len()];
@@ -825,10 +915,13 @@ mod unit_costs {
             let t0 = std::time::Instant::now();
             r.work_until(u + 1);
             let dt = t0.elapsed().as_nanos();
+            // 0 for the line draws, then per sub-FFT 0, 1, 2 for its first pass, second pass
+            // and stores, offset 1 for the columns and 4 for the rows.
+            let pass = |part: usize| (part / PASS_UNITS).min(2);
             let kind = match u.checked_sub(c) {
                 None => 0,
-                Some(v) if v < N2 * PER_SUB_FFT => 1 + usize::from(v % PER_SUB_FFT != 0),
-                Some(v) => 3 + usize::from((v - N2 * PER_SUB_FFT) % PER_SUB_FFT != 0),
+                Some(v) if v < N2 * PER_SUB_FFT => 1 + pass(v % PER_SUB_FFT),
+                Some(v) => 4 + pass((v - N2 * PER_SUB_FFT) % PER_SUB_FFT),
             };
             kinds[kind].push(dt);
         }
