@@ -103,6 +103,45 @@ fn gauss(a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
     r * GAUSS8.iter().map(|&(x, w)| w * f(c + r * x)).sum::<f64>()
 }
 
+/// 1/k!, k = 0..=18.
+const INV_FACTORIAL: [f64; 19] = {
+    let mut f = [1.0; 19];
+    let mut k = 1;
+    while k < 19 {
+        f[k] = f[k - 1] / k as f64;
+        k += 1;
+    }
+    f
+};
+
+/// (cos 2πu, sin 2πu) for 0 ≤ u < 1 without libm, inline and without tables: a refill's first
+/// line draws run with cold caches (the last ones were a hop earlier), and libm's sin and cos
+/// with their tables made that unit the slowest of the refill. The quarter turn q nearest u
+/// takes out u − q/4 exactly; on |x| ≤ π/4 the Taylor series to x^17 (sine) and x^18 (cosine)
+/// leave less than x^19/19! < 1e-19; within a few ulp of libm.
+#[inline]
+fn cos_sin_turns(u: f64) -> (f64, f64) {
+    // u ≥ 0: the cast truncates, i.e. floors (no libm call on the x86-64 baseline).
+    let q = (4.0 * u + 0.5) as i64;
+    let x = 2.0 * PI * (u - 0.25 * q as f64);
+    let x2 = x * x;
+    // Horner in x²: sin x = x·Σ_j (−x²)^j/(2j + 1)!, cos x = Σ_j (−x²)^j/(2j)!.
+    let (mut s, mut c) = (INV_FACTORIAL[17], INV_FACTORIAL[18]);
+    for j in (0..8).rev() {
+        s = INV_FACTORIAL[2 * j + 1] - x2 * s;
+    }
+    for j in (0..9).rev() {
+        c = INV_FACTORIAL[2 * j] - x2 * c;
+    }
+    let s = x * s;
+    match q & 3 {
+        0 => (c, s),
+        1 => (-s, c),
+        2 => (-c, -s),
+        _ => (s, -c),
+    }
+}
+
 /// The seed of block m's phases: SplitMix64 of the mixed seed xor m, so that every (seed, m)
 /// starts its own xoshiro256** stream.
 fn block_seed(seed: u64, m: i64) -> u64 {
@@ -346,7 +385,8 @@ impl StreamingRoad {
             if self.rayleigh {
                 a *= (-(1.0 - u_amp).ln()).sqrt();
             }
-            self.coeffs[k] = C64::from_polar(a, 2.0 * PI * u_phase);
+            let (cos, sin) = cos_sin_turns(u_phase);
+            self.coeffs[k] = C64::new(a * cos, a * sin);
         }
     }
 
@@ -377,8 +417,7 @@ impl StreamingRoad {
     /// With input index M·a + b and output index c + M·d (a, b, c, d < M), the N1-point inverse
     /// FFT is X[c + M·d] = Σ_b e^{2πi·b·d/M}·e^{2πi·b·c/N1}·Σ_a x[M·a + b]·e^{2πi·a·c/M}.
     fn first_pass(&mut self, g: usize) {
-        self.fft
-            .process_with_scratch(&mut self.gather, &mut self.scratch);
+        self.fft.process_with_scratch(&mut self.gather, &mut self.scratch);
         for (i, y) in self.gather.chunks_exact(M).enumerate() {
             let b = g * FFTS_PER_UNIT + i;
             for (c, y) in y.iter().enumerate() {
@@ -844,6 +883,32 @@ mod tests {
         }
         assert_eq!(restored.len(), targets.len());
         assert!(a.last >= 3, "the block was completed and read");
+    }
+
+    #[test]
+    fn cos_sin_turns_is_libm_to_a_few_ulp() {
+        let mut rng = Xoshiro256StarStar::seed_from_u64(1);
+        // Random turns, and the quadrant edges and the ends of [0, 1).
+        let edges = [
+            0.0,
+            0.125,
+            0.25,
+            0.375,
+            0.5,
+            0.625,
+            0.75,
+            0.875,
+            1.0 - f64::EPSILON / 2.0,
+        ];
+        let us = (0..100_000).map(|_| rng.next_f64()).chain(edges);
+        let mut worst = 0.0f64;
+        for u in us {
+            let (c, s) = cos_sin_turns(u);
+            let x = 2.0 * PI * u;
+            worst = worst.max((c - x.cos()).abs()).max((s - x.sin()).abs());
+        }
+        // 2πu rounds to half an ulp of 2π (4.4e-16), libm's reduction is exact.
+        assert!(worst < 1.5e-15, "{worst:e}");
     }
 
     #[test]
