@@ -1,8 +1,11 @@
 //! ns per step of the internal road (road_source 3, mode 1) at h = 1 ms through the C ABI:
-//! fmi2DoStep + fmi2GetReal(F), the streaming road (road_generator 1, block refills amortized
-//! over 10^6 steps = 1000 s, seven refills) against the periodic generator (road_generator 2)
-//! in the same run, repeats interleaved. Also the slowest single step of each (a refill's
-//! latency).
+//! fmi2DoStep + fmi2GetReal(F) over 10^6 steps (1000 s of simulated time), the streaming road
+//! (road_generator 1) against the periodic generator (road_generator 2) in the same run, repeats
+//! interleaved. The streaming road's mean includes its block refills: one block every 136.5 s,
+//! each spread in small units over the steps of the hop before it (about seven blocks' work in
+//! the run). Also the slowest single step of each over all repeats, as one run's wall clock:
+//! with the refill spread that is a preemption or a cold cache, not a refill; the worst case
+//! per step, with the noise taken out, is benches/step_latency.rs.
 //!
 //! usage: road_step REPEATS [STEPS [GENERATOR]]   (prints JSON; GENERATOR 1 or 2 runs only that
 //! one, for instruction counts: benches/road_step_instructions.sh)

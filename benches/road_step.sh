@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Benchmark of the streaming road: ns per step (fmi2DoStep + fmi2GetReal(F), h = 1 ms) of the internal
-# road in mode 1: the streaming road that never repeats (block refills amortized over 1000 s)
-# against the periodic generator in the same run. Usage: bash benches/road_step.sh [REPEATS]
+# road in mode 1: the streaming road that never repeats (its block refills, about seven in the
+# 1000 s, spread over the steps) against the periodic generator in the same run, and the slowest
+# single step of each (one run's wall clock: preemption included). Usage: bash benches/road_step.sh [REPEATS]
 set -euo pipefail
 cd "$(cd "$(dirname "$0")/.." && pwd)"
 r=$(cargo bench --bench road_step --quiet -- "${1:-7}" | tail -1)

@@ -28,9 +28,15 @@
 //!
 //! # Bounded work per step
 //! A block's synthesis (its K_b line draws and one n-point inverse FFT) is split into units of
-//! about equal cost: 16 line draws, then the four-step FFT n = N1·N2 (256 × 256) as N2 column
-//! sub-FFTs with their twiddles and N1 row sub-FFTs, each row windowed straight into the ring;
-//! a sub-FFT's strided stores (each to a cold cache line) go 8 per unit.
+//! small, fixed work, none of them a whole FFT:
+//! - 16 line draws (the phases' cos and sin by an inline polynomial, [`cos_sin_turns`]);
+//! - the FFT in three levels: the four-step n = N1·N2 (256 × 256), N2 column sub-FFTs with the
+//!   twiddles w^{k2·n1} and N1 row sub-FFTs, each row windowed straight into the ring; each
+//!   256-point sub-FFT again four-step, 16 × 16: a first pass of 16 rustfft 16-point FFTs (with
+//!   the gather of its strided inputs and the twiddles e^{2πi·b·c/256}), then a second pass of
+//!   16, 4 FFTs per unit;
+//! - a sub-FFT's 256 strided stores (each to a cold cache line), 8 per unit.
+//!
 //! The units of block m are spread evenly over the hop before block m is needed, as a pure
 //! function of the grid index the front axle needs (`units_due`): at h = 1 ms a step does at most
 //! one unit. A step that needs the block before its units were due (a step longer than the hop's
