@@ -184,7 +184,7 @@ pub struct StreamingRoad {
     sub_twiddles: Vec<C64>,
     /// e^{2πi·e/n}, e < n: the four-step twiddles w^{k2·n1}.
     twiddles: Vec<C64>,
-    /// Line coefficients of the block being made (K_b + 1).
+    /// Line coefficients c_k of the block being made, k = 0..=K_b, at [`Self::coeff_index`].
     coeffs: Vec<C64>,
     /// The four-step's intermediate: after the column unit k2, row n1 holds
     /// w^{k2·n1}·Σ_{k1} Z_{k1·N2+k2}·e^{2πi·k1·n1/N1} at [n1·N2 + k2]; a row unit transforms its
@@ -310,7 +310,7 @@ impl StreamingRoad {
             sub: vec![C64::new(0.0, 0.0); N1],
             sub_twiddles,
             twiddles,
-            coeffs: vec![C64::new(0.0, 0.0); k_b + 1],
+            coeffs: vec![C64::new(0.0, 0.0); N2 * (k_b / N2 + 1)],
             work: vec![C64::new(0.0, 0.0); n],
             refill: Refill {
                 m: 1,
@@ -392,8 +392,16 @@ impl StreamingRoad {
                 a *= (-(1.0 - u_amp).ln()).sqrt();
             }
             let (cos, sin) = cos_sin_turns(u_phase);
-            self.coeffs[k] = C64::new(a * cos, a * sin);
+            self.coeffs[Self::coeff_index(k_b, k)] = C64::new(a * cos, a * sin);
         }
+    }
+
+    /// Where line k's coefficient is in `coeffs`: by k mod N2, then k div N2, so that the lines
+    /// one column sub-FFT reads, k ≡ ±k2 (mod N2), lie together (two runs of ⌈(K_b + 1)/N2⌉)
+    /// instead of one cache line and page each.
+    #[inline]
+    fn coeff_index(k_b: usize, k: usize) -> usize {
+        (k % N2) * (k_b / N2 + 1) + k / N2
     }
 
     /// Z_k of the packed value-and-slope spectrum (z = y + i·δ·y′): with σ_k = 2πk/n,
@@ -403,14 +411,14 @@ impl StreamingRoad {
     fn spectrum(&self, k: usize) -> C64 {
         let (n, k_b) = (self.n, self.line_count());
         if k == 0 {
-            C64::new(self.coeffs[0].re, 0.0)
+            C64::new(self.coeffs[Self::coeff_index(k_b, 0)].re, 0.0)
         } else if k <= k_b {
             let sigma = 2.0 * PI * k as f64 / n as f64;
-            self.coeffs[k] * (0.5 * (1.0 - sigma))
+            self.coeffs[Self::coeff_index(k_b, k)] * (0.5 * (1.0 - sigma))
         } else if k >= n - k_b {
             let k = n - k;
             let sigma = 2.0 * PI * k as f64 / n as f64;
-            self.coeffs[k].conj() * (0.5 * (1.0 + sigma))
+            self.coeffs[Self::coeff_index(k_b, k)].conj() * (0.5 * (1.0 + sigma))
         } else {
             C64::new(0.0, 0.0)
         }
