@@ -11,6 +11,11 @@ pub const MODEL_IDENTIFIER: &str = "TractorSemitrailer";
 /// The FMU's version (the crate version), written into the model description.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
+/// The DefaultExperiment's stepSize [s]: the communication step size the FMU announces to
+/// its importer. Mode 1 computes every step matrix of a step of this size at initialization
+/// (`Simulator::prepare_step_size`), so that no DoStep of it computes an exponential.
+pub const DEFAULT_STEP_SIZE: f64 = 1e-3;
+
 /// The log categories the FMU declares and understands in fmi2SetDebugLogging.
 pub const LOG_CATEGORIES: [(&str, &str); 3] = [
     (

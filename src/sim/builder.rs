@@ -48,6 +48,7 @@ pub struct SimulatorBuilder<'a> {
     kernel: StepKernel,
     nonlinear: Option<&'a Nonlinear>,
     budget: u64,
+    step_size: Option<f64>,
 }
 
 impl Simulator {
@@ -73,6 +74,7 @@ impl<'a> SimulatorBuilder<'a> {
             kernel: StepKernel::Auto,
             nonlinear: None,
             budget: 0,
+            step_size: None,
         }
     }
 
@@ -110,6 +112,14 @@ impl<'a> SimulatorBuilder<'a> {
         self
     }
 
+    /// The communication step size the run will use (default: none known): `build` computes
+    /// every step matrix a step of h can use and keeps it for the run
+    /// ([`Simulator::prepare_step_size`]), so that no step of h computes an exponential.
+    pub fn step_size(mut self, h: f64) -> Self {
+        self.step_size = Some(h);
+        self
+    }
+
     /// Prepares everything for the road source: every allocation of the simulator happens
     /// here (for `FrontAxleDelayed` the delay line). Invalid nonlinear options are refused
     /// first, with an error naming the field.
@@ -125,6 +135,9 @@ impl<'a> SimulatorBuilder<'a> {
             None => sim,
         };
         sim.set_nonlinear_step_budget(self.budget);
+        if let Some(h) = self.step_size {
+            sim.prepare_step_size(h)?;
+        }
         Ok(sim)
     }
 

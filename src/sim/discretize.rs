@@ -256,7 +256,7 @@ fn axpy(acc: &mut [f64; NX], col: &[f64; NX], w: f64) {
     }
 }
 
-/// Number of step sizes whose discretization is kept (LRU).
+/// Number of step sizes whose discretization is kept (LRU), besides the pinned ones.
 pub const CACHE_SLOTS: usize = 4;
 
 #[derive(Clone)]
@@ -267,10 +267,19 @@ struct Slot {
     g: StepMatrix,
 }
 
-/// Step matrices for the last few step sizes, held inline: a variable step size costs one
-/// exponential per new h and never allocates.
+const EMPTY: Slot = Slot {
+    h_bits: 0,
+    last_use: 0,
+    g: [[0.0; NX]; NW],
+};
+
+/// Step matrices for the last few step sizes and for the sizes pinned before the run
+/// ([`StepCache::pin`]), on the heap from construction: a variable step size costs one
+/// exponential per new h and never allocates; a pinned size is never evicted.
 pub struct StepCache {
-    slots: [Slot; CACHE_SLOTS],
+    /// The pinned sizes first (`slots[..pinned]`), then the [`CACHE_SLOTS`] LRU slots.
+    slots: Box<[Slot]>,
+    pinned: usize,
     clock: u64,
     misses: u64,
     work: Workspace,
@@ -278,13 +287,9 @@ pub struct StepCache {
 
 impl Default for StepCache {
     fn default() -> Self {
-        let empty = Slot {
-            h_bits: 0,
-            last_use: 0,
-            g: [[0.0; NX]; NW],
-        };
         StepCache {
-            slots: std::array::from_fn(|_| empty.clone()),
+            slots: vec![EMPTY; CACHE_SLOTS].into_boxed_slice(),
+            pinned: 0,
             clock: 0,
             misses: 0,
             work: Workspace::default(),
@@ -294,7 +299,7 @@ impl Default for StepCache {
 
 impl StepCache {
     /// The step matrix for h (> 0, finite: the caller validates), computed on a miss into the
-    /// least recently used slot. None if exp(E·h) is not finite.
+    /// least recently used unpinned slot. None if exp(E·h) is not finite.
     pub fn get(&mut self, ss: &StateSpace, basis: Option<&Basis>, h: f64) -> Option<&StepMatrix> {
         self.clock += 1;
         let bits = h.to_bits();
@@ -303,9 +308,9 @@ impl StepCache {
             None => {
                 let g = step_matrix(ss, basis, h, &mut self.work)?;
                 self.misses += 1;
-                let i = (0..CACHE_SLOTS)
+                let i = (self.pinned..self.slots.len())
                     .min_by_key(|&i| self.slots[i].last_use)
-                    .unwrap_or(0);
+                    .unwrap_or(self.pinned);
                 self.slots[i].h_bits = bits;
                 self.slots[i].g = g;
                 i
@@ -316,13 +321,30 @@ impl StepCache {
         Some(&slot.g)
     }
 
+    /// Computes the step matrices of `sizes` (> 0, finite, distinct) now and keeps them for
+    /// good: `get` of one of them never computes, and no later size evicts them. Replaces the
+    /// sizes pinned before and empties the LRU slots. Allocates (once per call): for the
+    /// preparation of a run, never in a step. None (nothing pinned) if an exponential is not
+    /// finite.
+    pub fn pin(&mut self, ss: &StateSpace, basis: Option<&Basis>, sizes: &[f64]) -> Option<()> {
+        let mut slots = vec![EMPTY; sizes.len() + CACHE_SLOTS].into_boxed_slice();
+        for (slot, &h) in slots.iter_mut().zip(sizes) {
+            slot.g = step_matrix(ss, basis, h, &mut self.work)?;
+            slot.h_bits = h.to_bits();
+            self.misses += 1;
+        }
+        self.slots = slots;
+        self.pinned = sizes.len();
+        Some(())
+    }
+
     /// Whether the step matrix of h is cached (a `get` of h computes nothing).
     pub fn contains(&self, h: f64) -> bool {
         let bits = h.to_bits();
         self.slots.iter().any(|s| s.h_bits == bits)
     }
 
-    /// How many exponentials have been computed (cache misses) so far.
+    /// How many exponentials have been computed (cache misses and pinned sizes) so far.
     pub fn misses(&self) -> u64 {
         self.misses
     }
@@ -444,5 +466,37 @@ mod tests {
         assert_eq!(c.misses(), 5);
         c.get(&model.ss, None, 2e-3).unwrap();
         assert_eq!(c.misses(), 6);
+    }
+
+    /// Pinned sizes are never evicted, whatever the LRU slots see; their matrices are those
+    /// of an unpinned `get`, bit for bit.
+    #[test]
+    fn pinned_sizes_stay() {
+        let model = Model::new(&Params::default()).unwrap();
+        let mut c = StepCache::default();
+        let pinned = [1e-3, 5e-4, 2.5e-4];
+        c.pin(&model.ss, None, &pinned).unwrap();
+        assert_eq!(c.misses(), 3);
+        for i in 0..20 {
+            c.get(&model.ss, None, 1e-2 + i as f64 * 1e-3).unwrap();
+        }
+        assert_eq!(c.misses(), 23);
+        let mut fresh = StepCache::default();
+        for h in pinned {
+            assert!(c.contains(h));
+            let g = *c.get(&model.ss, None, h).unwrap();
+            let want = *fresh.get(&model.ss, None, h).unwrap();
+            assert!(g
+                .iter()
+                .flatten()
+                .zip(want.iter().flatten())
+                .all(|(a, b)| a.to_bits() == b.to_bits()));
+        }
+        assert_eq!(c.misses(), 23, "the pinned sizes were hits");
+        // The LRU slots still work beside them: 4 sizes kept, the fifth evicts the oldest.
+        for h in [2e-3, 3e-3, 4e-3, 6e-3, 2e-3] {
+            c.get(&model.ss, None, h).unwrap();
+        }
+        assert_eq!(c.misses(), 27);
     }
 }

@@ -616,9 +616,9 @@ impl Simulator {
         Ok(())
     }
 
-    /// Road source 3: ⌈h/δ_max⌉ equal substeps, each a chord of the road signal. Works on copies
-    /// and commits at the end, so that on error nothing changes.
-    fn step_generated(&mut self, h: f64, t_next: f64) -> Result<(), SimError> {
+    /// Road source 3: the number of equal road substeps of a communication step h and their
+    /// length (⌈h/δ_max⌉, h/count).
+    fn road_substeps(&self, h: f64) -> Result<(u64, f64), SimError> {
         // A tolerance so that h = δ_max (up to rounding) stays one substep.
         let count = (h / self.substep_max * (1.0 - 1e-9)).ceil().max(1.0);
         if count > u32::MAX as f64 {
@@ -628,7 +628,56 @@ impl Simulator {
             )));
         }
         let count = count as u64;
-        let dt = h / count as f64;
+        Ok((count, h / count as f64))
+    }
+
+    /// Computes now, before the run, every step matrix a communication step of h can use, and
+    /// keeps them for the whole run (never evicted): a step of h then computes no exponential.
+    /// That is the matrices of the step's base size (h; road source 3: its road substep
+    /// h/count), and for the nonlinear step those of all its event substeps and halvings
+    /// ([`nonlinear::step_sizes`]: base·2⁻ᵏ, k = 0..=8). Bit for bit the matrices a step would
+    /// compute on its own. Another h later works as before: its matrices are computed in the
+    /// steps that need them, in the LRU slots. Replaces an earlier preparation. Allocates (the
+    /// pinned slots): call it outside the stepping loop ([`SimulatorBuilder::step_size`]).
+    pub fn prepare_step_size(&mut self, h: f64) -> Result<(), SimError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(SimError::BadArgument(format!(
+                "step size h = {h} to prepare must be a finite number > 0"
+            )));
+        }
+        if h * self.a_norm > MAX_NORM_H {
+            return Err(SimError::BadArgument(format!(
+                "step size h = {h} to prepare is too large for an exact step (at most {:e} s)",
+                MAX_NORM_H / self.a_norm
+            )));
+        }
+        let base = match self.source {
+            RoadSource::Generated => self.road_substeps(h)?.1,
+            _ => h,
+        };
+        let (sizes, n) = match self.nl {
+            Some(_) => nonlinear::step_sizes(base),
+            None => {
+                let mut one = [0.0; nonlinear::STEP_SIZES_MAX];
+                one[0] = base;
+                (one, 1)
+            }
+        };
+        let sizes = &sizes[..n];
+        let basis = self.basis.as_ref();
+        self.cache
+            .pin(&self.model.ss, basis, sizes)
+            .ok_or_else(|| overflow(h))?;
+        if let Some(core) = &mut self.nl {
+            core.pin(sizes, basis).ok_or_else(|| overflow(h))?;
+        }
+        Ok(())
+    }
+
+    /// Road source 3: ⌈h/δ_max⌉ equal substeps, each a chord of the road signal. Works on copies
+    /// and commits at the end, so that on error nothing changes.
+    fn step_generated(&mut self, h: f64, t_next: f64) -> Result<(), SimError> {
+        let (count, dt) = self.road_substeps(h)?;
         if self.nl.is_some() {
             let r = self.step_generated_nl(count, dt, t_next);
             if r.is_err() {
@@ -753,7 +802,8 @@ impl Simulator {
     pub fn applied_road_slopes(&self) -> [f64; NZETA] {
         self.zeta_dot
     }
-    /// Matrix exponentials computed so far (one per step-size cache miss).
+    /// Matrix exponentials of the linear step computed so far (one per step-size cache miss,
+    /// and one per size of [`Simulator::prepare_step_size`]).
     pub fn discretizations_computed(&self) -> u64 {
         self.cache.misses()
     }

@@ -30,7 +30,9 @@
 //! again after its slot was reused). With a budget ([`NlCore::set_budget`]) a step that would
 //! exceed it stops before that unit and ends in an error naming `nonlinear_step_budget`.
 //!
-//! All step matrices live in preallocated LRU slots, so a step never allocates.
+//! All step matrices live in preallocated slots, so a step never allocates: those of the
+//! step sizes a nonlinear step of a known h can use ([`step_sizes`]) pinned before the run
+//! ([`NlCore::pin`]), the others in LRU slots.
 #![allow(non_snake_case)]
 // The kernels index several fixed-size arrays by one channel/row index: a plain range reads
 // closer to the formulas than zipped iterators.
@@ -65,7 +67,11 @@ pub const MAX_TRIALS: u64 = 1 + EVENT_SUBSTEPS as u64 * ((1 << (MAX_HALVINGS + 1
 /// factorization, and one evaluation of the best iterate per trial at the smallest substep.
 pub const MAX_STEP_WORK: u64 =
     MAX_TRIALS * (1 + 2 * MAX_NEWTON as u64) + EVENT_SUBSTEPS as u64 * (1 << MAX_HALVINGS);
+/// LRU slots of the residual input's step matrices, besides the pinned ones.
 const NL_SLOTS: usize = 4;
+/// Step sizes of [`step_sizes`] at most: the halvings of the step and those of its event
+/// substep (the two chains overlap when [`EVENT_SUBSTEPS`] is a power of 2).
+pub const STEP_SIZES_MAX: usize = 2 * (MAX_HALVINGS as usize + 1);
 /// The residual of a channel not yet evaluated.
 const NO_RESIDUAL: Residual = Residual {
     value: 0.0,
@@ -184,6 +190,14 @@ struct Slot {
     q: [[f64; MONITORED]; CHANNELS],
 }
 
+const EMPTY_SLOT: Slot = Slot {
+    h_bits: 0,
+    last_use: 0,
+    g0: [[0.0; NX]; CHANNELS],
+    g1h: [[0.0; NX]; CHANNELS],
+    q: [[0.0; MONITORED]; CHANNELS],
+};
+
 /// The nonlinear part of a simulator: used channels, their step matrices per h, the Newton
 /// workspace and the monitored values at the end of the last step.
 pub struct NlCore {
@@ -194,7 +208,9 @@ pub struct NlCore {
     /// State spaces with B replaced by B_w's channels 0..5 and 6..11 (compacted order).
     ss_w: [StateSpace; 2],
     ws: Workspace,
-    slots: Box<[Slot; NL_SLOTS]>,
+    /// The pinned sizes first (`slots[..pinned]`), then the [`NL_SLOTS`] LRU slots.
+    slots: Box<[Slot]>,
+    pinned: usize,
     clock: u64,
     tol: f64,
     /// Monitored values (compacted: 2k, 2k + 1) at the end of the last step, with the road
@@ -272,6 +288,74 @@ enum Outcome {
     NotConverged,
 }
 
+/// The halvings so far and whether inside an event's substeps, at the top of a nonlinear step.
+const TOP: (u32, bool) = (0, false);
+
+/// How a trial step that did not end the (sub)step is redone: `parts` equal substeps of
+/// [`part_length`], each with these halvings so far and event flag.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Split {
+    parts: usize,
+    halvings: u32,
+    in_event: bool,
+}
+
+/// The rule of `step_rec`: a branch switch (not inside an event's substeps) redoes the step
+/// as [`EVENT_SUBSTEPS`] substeps, a Newton failure as 2 halves; None: the step is done.
+fn split(outcome: &Outcome, halvings: u32, in_event: bool) -> Option<Split> {
+    match outcome {
+        Outcome::Smooth => None,
+        Outcome::Switched if in_event || EVENT_SUBSTEPS <= 1 => None,
+        Outcome::Switched => Some(Split {
+            parts: EVENT_SUBSTEPS,
+            halvings,
+            in_event: true,
+        }),
+        Outcome::NotConverged => Some(Split {
+            parts: 2,
+            halvings: halvings + 1,
+            in_event: true,
+        }),
+    }
+}
+
+/// After `halvings` halvings a trial accepts its best iterate: it cannot end NotConverged.
+fn accepts_unconverged(halvings: u32) -> bool {
+    halvings >= MAX_HALVINGS
+}
+
+/// The length of each of `parts` substeps of h.
+fn part_length(h: f64, parts: usize) -> f64 {
+    h / parts as f64
+}
+
+/// Every step size a nonlinear step of `base` can use, bit for bit as `step_rec` computes
+/// them: `base` and its halvings, and the event substep base/[`EVENT_SUBSTEPS`] and its
+/// halvings (each down to [`MAX_HALVINGS`]); distinct, `base` first. With 4 event substeps:
+/// base·2⁻ᵏ, k = 0..=8 (`the_step_sizes_are_those_of_the_recursion` derives the set from the
+/// recursion's rules).
+pub fn step_sizes(base: f64) -> ([f64; STEP_SIZES_MAX], usize) {
+    let mut out = [0.0; STEP_SIZES_MAX];
+    let mut n = 0;
+    let mut chain = |first: f64| {
+        let mut h = first;
+        for k in 0..=MAX_HALVINGS {
+            if k > 0 {
+                h = part_length(h, 2);
+            }
+            if !out[..n].iter().any(|v: &f64| v.to_bits() == h.to_bits()) {
+                out[n] = h;
+                n += 1;
+            }
+        }
+    };
+    chain(base);
+    if EVENT_SUBSTEPS > 1 {
+        chain(part_length(base, EVENT_SUBSTEPS));
+    }
+    (out, n)
+}
+
 impl NlCore {
     pub fn new(model: &Model, nl: &Nonlinear, basis: Option<&Basis>) -> NlCore {
         let contact = Contact::new(model, nl, basis);
@@ -295,13 +379,6 @@ impl NlCore {
                 }
             }
         }
-        let empty = Slot {
-            h_bits: 0,
-            last_use: 0,
-            g0: [[0.0; NX]; CHANNELS],
-            g1h: [[0.0; NX]; CHANNELS],
-            q: [[0.0; MONITORED]; CHANNELS],
-        };
         let scale = contact.ch.N0.iter().cloned().fold(1.0, f64::max);
         let mut need = [false; MONITORED];
         let (mut d_terms, mut dv_terms) = (Vec::new(), Vec::new());
@@ -342,7 +419,8 @@ impl NlCore {
             n,
             ss_w,
             ws: Workspace::default(),
-            slots: Box::new(std::array::from_fn(|_| empty.clone())),
+            slots: vec![EMPTY_SLOT; NL_SLOTS].into_boxed_slice(),
+            pinned: 0,
             clock: 0,
             tol: 1e-10 * scale,
             y_end: [0.0; MONITORED],
@@ -428,42 +506,71 @@ impl NlCore {
         self.y_valid = false;
     }
 
-    /// The step matrices of the residual input for h; None if they are not finite.
+    /// The step matrices of the residual input for h, computed on a miss into the least
+    /// recently used unpinned slot; None if they are not finite.
     fn slot(&mut self, h: f64, basis: Option<&Basis>) -> Option<usize> {
         self.clock += 1;
         let bits = h.to_bits();
         let idx = match self.slots.iter().position(|s| s.h_bits == bits) {
             Some(i) => i,
             None => {
-                let i = (0..NL_SLOTS).min_by_key(|&i| self.slots[i].last_use).unwrap_or(0);
-                for half in 0..2 {
-                    if half * NZETA >= self.n {
-                        break;
-                    }
-                    let g = discretize::step_matrix(&self.ss_w[half], basis, h, &mut self.ws)?;
-                    let s = &mut self.slots[i];
-                    for c in 0..NZETA.min(self.n - half * NZETA) {
-                        let k = half * NZETA + c;
-                        s.g0[k] = g[NX + c];
-                        s.g1h[k] = g[NX + NZETA + c].map(|v| v / h);
-                    }
-                }
-                let s = &mut self.slots[i];
-                for k in 0..self.n {
-                    for m in 0..self.n {
-                        let j = self.chans[m];
-                        for r in 0..2 {
-                            let row = &self.contact.rows[2 * j + r];
-                            s.q[k][2 * m + r] = (0..NX).map(|l| row[l] * s.g1h[k][l]).sum();
-                        }
-                    }
-                }
-                s.h_bits = bits;
+                let i = (self.pinned..self.slots.len())
+                    .min_by_key(|&i| self.slots[i].last_use)
+                    .unwrap_or(self.pinned);
+                self.fill(i, h, basis)?;
                 i
             }
         };
         self.slots[idx].last_use = self.clock;
         Some(idx)
+    }
+
+    /// Slot i computed for h (empty, not a stale size, when an exponential is not finite).
+    fn fill(&mut self, i: usize, h: f64, basis: Option<&Basis>) -> Option<()> {
+        self.slots[i].h_bits = 0;
+        for half in 0..2 {
+            if half * NZETA >= self.n {
+                break;
+            }
+            let g = discretize::step_matrix(&self.ss_w[half], basis, h, &mut self.ws)?;
+            let s = &mut self.slots[i];
+            for c in 0..NZETA.min(self.n - half * NZETA) {
+                let k = half * NZETA + c;
+                s.g0[k] = g[NX + c];
+                s.g1h[k] = g[NX + NZETA + c].map(|v| v / h);
+            }
+        }
+        let s = &mut self.slots[i];
+        for k in 0..self.n {
+            for m in 0..self.n {
+                let j = self.chans[m];
+                for r in 0..2 {
+                    let row = &self.contact.rows[2 * j + r];
+                    s.q[k][2 * m + r] = (0..NX).map(|l| row[l] * s.g1h[k][l]).sum();
+                }
+            }
+        }
+        s.h_bits = h.to_bits();
+        Some(())
+    }
+
+    /// Computes the residual input's step matrices of `sizes` (> 0, finite, distinct) now and
+    /// keeps them for good (never evicted; a step of one of them computes nothing). Replaces
+    /// the sizes pinned before and empties the LRU slots. Allocates: for the preparation of a
+    /// run, never in a step. None (nothing pinned) if an exponential is not finite.
+    pub fn pin(&mut self, sizes: &[f64], basis: Option<&Basis>) -> Option<()> {
+        let slots = vec![EMPTY_SLOT; sizes.len() + NL_SLOTS].into_boxed_slice();
+        let old = std::mem::replace(&mut self.slots, slots);
+        let pinned = self.pinned;
+        self.pinned = 0;
+        for (i, &h) in sizes.iter().enumerate() {
+            if self.fill(i, h, basis).is_none() {
+                (self.slots, self.pinned) = (old, pinned);
+                return None;
+            }
+        }
+        self.pinned = sizes.len();
+        Some(())
     }
 
     /// Monitored values of the used channels (compacted).
@@ -548,7 +655,7 @@ impl NlCore {
             s,
             t,
         };
-        self.step_rec(cache, z, &span, 0, false)
+        self.step_rec(cache, z, &span, TOP.0, TOP.1)
     }
 
     /// The step of `span`, redone as substeps (each again through here) when a characteristic
@@ -562,34 +669,24 @@ impl NlCore {
         in_event: bool,
     ) -> Result<(), SimError> {
         let saved = (*z, self.y_end, self.zeta_end, self.s_end, self.y_valid);
-        let last_try = halvings >= MAX_HALVINGS;
-        let outcome = self.try_step(cache, z, span, last_try)?;
-        let parts = match outcome {
-            Outcome::Smooth => return Ok(()),
-            Outcome::Switched if in_event || EVENT_SUBSTEPS <= 1 => return Ok(()),
-            Outcome::Switched => {
-                self.stats.event_steps += 1;
-                EVENT_SUBSTEPS
-            }
-            Outcome::NotConverged => {
-                self.stats.halvings += 1;
-                2
-            }
+        let outcome = self.try_step(cache, z, span, accepts_unconverged(halvings))?;
+        let Some(split) = split(&outcome, halvings, in_event) else {
+            return Ok(());
         };
+        match outcome {
+            Outcome::Switched => self.stats.event_steps += 1,
+            _ => self.stats.halvings += 1,
+        }
         (*z, self.y_end, self.zeta_end, self.s_end, self.y_valid) = saved;
-        let dt = span.h / parts as f64;
-        let next_halvings = match outcome {
-            Outcome::NotConverged => halvings + 1,
-            _ => halvings,
-        };
-        for p in 0..parts {
+        let dt = part_length(span.h, split.parts);
+        for p in 0..split.parts {
             let part = Span {
                 h: dt,
                 zeta0: std::array::from_fn(|l| span.zeta0[l] + span.s[l] * (p as f64 * dt)),
                 t: span.t + p as f64 * dt,
                 ..*span
             };
-            self.step_rec(cache, z, &part, next_halvings, true)?;
+            self.step_rec(cache, z, &part, split.halvings, split.in_event)?;
         }
         Ok(())
     }
@@ -905,4 +1002,47 @@ fn solve(a: &mut [[f64; CHANNELS]; CHANNELS], b: &mut [f64; CHANNELS], n: usize)
         b[k] = acc / a[k][k];
     }
     b[..n].iter().all(|v| v.is_finite())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The step sizes of one nonlinear step, derived by walking `step_rec`'s recursion through
+    /// its own rules (`split`, `accepts_unconverged`, `part_length`) over every outcome a
+    /// trial can have, against [`step_sizes`]; and, for the constants of today, the closed form
+    /// base·2⁻ᵏ, k = 0..=8 (docs/nonlinear.md).
+    #[test]
+    fn the_step_sizes_are_those_of_the_recursion() {
+        fn walk(h: f64, halvings: u32, in_event: bool, seen: &mut Vec<u64>) {
+            if !seen.contains(&h.to_bits()) {
+                seen.push(h.to_bits());
+            }
+            let mut outcomes = vec![Outcome::Smooth, Outcome::Switched];
+            if !accepts_unconverged(halvings) {
+                outcomes.push(Outcome::NotConverged);
+            }
+            for o in &outcomes {
+                if let Some(s) = split(o, halvings, in_event) {
+                    let dt = part_length(h, s.parts);
+                    // The parts are equal: one walk covers their sizes.
+                    walk(dt, s.halvings, s.in_event, seen);
+                }
+            }
+        }
+        for base in [1e-3, 1e-3 / 3.0, 0.02 / 7.0, 5e-4, 1.0, 3.3e-7] {
+            let mut seen = Vec::new();
+            walk(base, TOP.0, TOP.1, &mut seen);
+            let (sizes, n) = step_sizes(base);
+            let mut got: Vec<u64> = sizes[..n].iter().map(|v| v.to_bits()).collect();
+            assert_eq!(got[0], base.to_bits(), "base first");
+            got.sort_unstable();
+            seen.sort_unstable();
+            assert_eq!(got, seen, "base {base}");
+            let closed: Vec<u64> = (0..=8).map(|k| (base * 0.5f64.powi(k)).to_bits()).collect();
+            let mut closed_sorted = closed.clone();
+            closed_sorted.sort_unstable();
+            assert_eq!(got, closed_sorted, "base {base}: base·2^-k, k = 0..=8");
+        }
+    }
 }

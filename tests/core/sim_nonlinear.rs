@@ -785,3 +785,133 @@ fn budget_on_the_generated_road() {
     }
     panic!("no step of road D at 25 m/s took more than 6 work units");
 }
+
+/// `SimulatorBuilder::step_size`: the step matrices of every size a nonlinear step of h can
+/// use (its event substeps and halvings) computed in `build`. On a road with event steps and
+/// halvings (bump stops 2.5 cm / 3 cm; stiff friction) the run computes no exponential, and its
+/// F is bit for bit the unprepared run's (the same matrices, computed earlier). Each step's work
+/// is the unprepared step's less 256 per exponential that one computed.
+#[test]
+fn a_prepared_step_size_leaves_no_exponential_to_the_run() {
+    let (model, bumps, road) = budget_case();
+    let friction = Nonlinear {
+        tire_liftoff: true,
+        F_fr: [2000.0; NZETA],
+        v_fr: 1e-4,
+        ..Nonlinear::default()
+    };
+    let (mut events, mut halvings, mut exps_unprepared) = (0, 0, 0);
+    for nl in [bumps, friction] {
+        let build = |h: Option<f64>| {
+            let b = Simulator::builder(&model, RoadSource::SixInputs).nonlinear(&nl);
+            match h {
+                Some(h) => b.step_size(h),
+                None => b,
+            }
+            .build()
+            .unwrap()
+        };
+        let (mut plain, mut prepared) = (build(None), build(Some(H)));
+        assert_eq!(plain.discretizations_computed(), 0);
+        let pinned = prepared.discretizations_computed();
+        assert_eq!(pinned, 9, "h·2^-k, k = 0..=8");
+        for j in 0..road.steps() {
+            let before = (plain.nonlinear_stats(), prepared.nonlinear_stats());
+            for sim in [&mut plain, &mut prepared] {
+                sim.set_inputs(&road.z[j]).unwrap();
+                sim.set_input_derivatives(&road.slope(j)).unwrap();
+                sim.do_step(H).unwrap();
+            }
+            assert_eq!(
+                prepared.output(F_INDEX).to_bits(),
+                plain.output(F_INDEX).to_bits(),
+                "step {j}"
+            );
+            let (dp, dq) = (
+                plain.nonlinear_stats().since(&before.0),
+                prepared.nonlinear_stats().since(&before.1),
+            );
+            assert_eq!(dq.exponentials, 0, "step {j}: {dq:?}");
+            assert_eq!(
+                prepared.last_step_work(),
+                plain.last_step_work() - 256 * dp.exponentials,
+                "step {j}"
+            );
+        }
+        assert_eq!(
+            prepared.discretizations_computed(),
+            pinned,
+            "no exponential in the run"
+        );
+        let s = prepared.nonlinear_stats();
+        println!("prepared: {s:?}; unprepared: {:?}", plain.nonlinear_stats());
+        events += s.event_steps;
+        halvings += s.halvings;
+        exps_unprepared += plain.nonlinear_stats().exponentials;
+    }
+    assert!(
+        events > 100 && halvings > 0,
+        "{events} event steps, {halvings} halvings"
+    );
+    assert!(
+        exps_unprepared > 0,
+        "the unprepared runs compute substep sizes' exponentials"
+    );
+}
+
+/// A step size other than the prepared one works as before (its matrices computed in the
+/// steps that need them, the first step of a new size free in the budget), and evicts none of
+/// the prepared sizes: back at h, no exponential. Road source 3 prepares the road substep of
+/// h (2 substeps of 1 ms for h = 2 ms), not h. A preparation of a bad h is refused by name.
+#[test]
+fn a_changed_step_size_costs_its_own_exponentials_and_keeps_the_prepared_ones() {
+    let (model, nl, road) = budget_case();
+    let mut sim = Simulator::builder(&model, RoadSource::SixInputs)
+        .nonlinear(&nl)
+        .step_size(H)
+        .build()
+        .unwrap();
+    let pinned = sim.discretizations_computed();
+    let sizes = [H, 2.0 * H, 0.7 * H, 1.3 * H, 0.9 * H, 1.1 * H, H];
+    for j in 0..road.steps() {
+        let h = sizes[(j / 200) % sizes.len()];
+        sim.set_inputs(&road.z[j]).unwrap();
+        sim.set_input_derivatives(&road.slope(j)).unwrap();
+        let (d0, s0) = (sim.discretizations_computed(), sim.nonlinear_stats());
+        sim.do_step(h).unwrap();
+        if h == H {
+            assert_eq!(sim.discretizations_computed(), d0, "step {j} of the prepared h");
+            assert_eq!(sim.nonlinear_stats().since(&s0).exponentials, 0);
+        }
+    }
+    assert!(
+        sim.discretizations_computed() > pinned + 5,
+        "the other sizes computed theirs"
+    );
+
+    let params = Params {
+        v: 25.0,
+        road: IsoClass::from_letter("D").unwrap().road(),
+        ..Params::default()
+    };
+    let model = Model::new(&params).unwrap();
+    let stream = StreamingRoad::new(&params, &RealizeOptions::default()).unwrap();
+    let mut sim = Simulator::builder(&model, RoadSource::Generated)
+        .road_signal(Box::new(stream))
+        .nonlinear(&nl)
+        .step_size(2.0 * H)
+        .build()
+        .unwrap();
+    let pinned = sim.discretizations_computed();
+    for _ in 0..5000 {
+        sim.do_step(2.0 * H).unwrap();
+    }
+    let s = sim.nonlinear_stats();
+    assert!(s.event_steps > 10 && s.steps == 10_000, "{s:?}");
+    assert_eq!(sim.discretizations_computed(), pinned, "{s:?}");
+    assert_eq!(s.exponentials, 0);
+    for bad in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
+        let e = sim.prepare_step_size(bad).unwrap_err().to_string();
+        assert!(e.contains("step size h") && e.contains("> 0"), "{e}");
+    }
+}

@@ -182,8 +182,13 @@ pub fn write_units_logs_experiment<W: std::io::Write>(
         }
         Ok(())
     })?;
+    let step = kingpin::fmi::model_description::DEFAULT_STEP_SIZE.to_string();
     w.create_element("DefaultExperiment")
-        .with_attributes([("startTime", "0"), ("stopTime", "10"), ("stepSize", "0.001")])
+        .with_attributes([
+            ("startTime", "0"),
+            ("stopTime", "10"),
+            ("stepSize", step.as_str()),
+        ])
         .write_empty()?;
     Ok(())
 }

@@ -6,6 +6,7 @@
 use super::log::{err, Error as FmiError, PreparedMessage, Result};
 use crate::fatigue::{SnOptions, SpectralDel};
 use crate::fmi::engine::Engine;
+use crate::fmi::model_description::DEFAULT_STEP_SIZE;
 use crate::fmi::own::{CalcValues, FmuParams, Mode, RoadGenerator};
 use crate::fmi::variables::{Binding, VarType, Variable};
 use crate::model::nonlinear::NlField;
@@ -227,7 +228,9 @@ pub fn build_engine(cfg: &Config, prepared: &PreparedModel, exp: &Experiment) ->
     }
 }
 
-/// Mode 1: the integrator of the model (nonlinear when an option is on) on the road source.
+/// Mode 1: the integrator of the model (nonlinear when an option is on) on the road source,
+/// with the step matrices of the announced step size ([`DEFAULT_STEP_SIZE`]) computed here,
+/// before the first DoStep.
 fn time_domain_engine(cfg: &Config, prepared: &PreparedModel, exp: &Experiment) -> Result<Engine> {
     let source = cfg.fmu.road_source;
     let sim = Simulator::builder_prepared(prepared, source)
@@ -241,9 +244,12 @@ fn time_domain_engine(cfg: &Config, prepared: &PreparedModel, exp: &Experiment) 
             (sim.road_signal(profile), period)
         }
     };
-    sim.build()
-        .map(|sim| Engine::time_domain(sim, period))
-        .map_err(|e| FmiError::new(e.to_string()))
+    let mut sim = sim.build().map_err(|e| FmiError::new(e.to_string()))?;
+    // A model whose exponential over the announced step overflows is not refused here: the
+    // DoStep of such a size fails naming communicationStepSize, and another size may work
+    // (what was pinned before the failure is exact, and the rest is computed on demand).
+    let _ = sim.prepare_step_size(DEFAULT_STEP_SIZE);
+    Ok(Engine::time_domain(sim, period))
 }
 
 /// Mode 2: the playback of the spectral realizations of the generated road.
