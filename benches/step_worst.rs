@@ -3,7 +3,9 @@
 //!
 //! The setup of benches/nonlinear_step.rs: `Simulator::do_step` + `output(F)` at h = 1 ms on
 //! the streaming road (road_source 3, seed 7), road D at 25 m/s, lift-off and bump stops
-//! 4 cm / 5 cm on every axle (`nl`), or the linear model (`lin`).
+//! 4 cm / 5 cm on every axle (`nl`), or the linear model (`lin`), with the step matrices of
+//! h prepared in `build` as the FMU prepares its announced step size
+//! (`SimulatorBuilder::step_size`: every size a nonlinear step of h can use).
 //!
 //! usage:
 //!   step_worst scan SECONDS DIR [WARM]  runs SECONDS of road natively: per step the work
@@ -62,6 +64,7 @@ fn simulator(case: &str) -> Simulator {
     Simulator::builder(&model, RoadSource::Generated)
         .road_signal(Box::new(road))
         .nonlinear(&nl)
+        .step_size(H)
         .build()
         .unwrap()
 }
@@ -99,8 +102,8 @@ fn scan(seconds: f64, dir: &str, warm: usize) {
     let n = (seconds / H).round() as usize;
     let mut sim = simulator("nl");
     let mut work = Vec::with_capacity(n);
-    // Steps with neither a halving nor an exponential: sizes h and h/4 only, which the replay's
-    // warm-up caches as the run did.
+    // Steps with neither a halving nor an exponential: sizes h and h/4 only (with h prepared,
+    // no step computes an exponential).
     let mut plain = Vec::with_capacity(n);
     let mut sink = 0.0;
     let mut before = sim.nonlinear_stats();
@@ -114,8 +117,8 @@ fn scan(seconds: f64, dir: &str, warm: usize) {
     }
     black_box(sink);
     let stats = sim.nonlinear_stats();
-    // The first step computes the exponentials of h (free in the budget, but not in time):
-    // the statistics are of the steps after it.
+    // The statistics are of the steps after the first (before the preparation of h, the
+    // first step computed the exponentials of h: free in the budget, but not in time).
     let body = &work[1..];
     let mut sorted = body.to_vec();
     sorted.sort_unstable();
