@@ -41,8 +41,16 @@ fn main() {
             vec![("road_source", 3), ("road_generator", 2)],
             false,
         ),
-        ("road_source 3, mode 2", vec![("road_source", 3), ("mode", 2)], false),
-        ("road_source 3, streaming, nonlinear", vec![("road_source", 3)], true),
+        (
+            "road_source 3, mode 2",
+            vec![("road_source", 3), ("mode", 2)],
+            false,
+        ),
+        (
+            "road_source 3, streaming, nonlinear",
+            vec![("road_source", 3)],
+            true,
+        ),
     ]
     .into_iter()
     .enumerate()

@@ -9,7 +9,9 @@
 //! sub-steps. The step runs in modal coordinates z = T⁻¹x ([`basis`]), where Φ is block
 //! diagonal (half the work of the dense 18×30 product, which remains as the fallback). The step
 //! matrices of the last 4 step sizes are cached; a new h costs one 30×30 exponential in a
-//! preallocated workspace (~0.1 ms, < 48 KB of stack), never a heap allocation.
+//! preallocated workspace (~0.1 ms, < 48 KB of stack), never a heap allocation. A step size
+//! known before the run is prepared with [`Simulator::prepare_step_size`]: its matrices (and
+//! the nonlinear step's substep sizes') are computed then and never evicted.
 //!
 //! Input conventions:
 //! - Inputs and slopes are variables: they keep their values until set again. After a step the
