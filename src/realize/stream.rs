@@ -356,6 +356,31 @@ impl StreamingRoad {
         (self.amplitudes.iter().map(|a| a * a).sum::<f64>() / 2.0).sqrt()
     }
 
+    /// Diagnostic (read only, no effect on the road): the block being made, its refill units
+    /// done and the units per block. After `advance(t)` or `seek(t)` it is a pure function of t,
+    /// so a second road with the same parameters, advanced to the same times, has the same
+    /// progress (benches/step_worst.rs finds the steps of each kind of unit with it).
+    pub fn refill_progress(&self) -> (i64, usize, usize) {
+        (self.refill.m, self.refill.done, self.units())
+    }
+
+    /// Diagnostic: the kind of refill unit u < [`Self::refill_progress`]'s units per block, as
+    /// `work_until` dispatches it: 0 line draws, then per sub-FFT 1, 2, 3 for a column's first
+    /// pass, second pass and stores, 4, 5, 6 for a row's; `None` beyond the block's units.
+    pub fn refill_unit_kind(&self, u: usize) -> Option<usize> {
+        let c = self.coeff_units();
+        let pass = |part: usize| (part / PASS_UNITS).min(2);
+        if u >= self.units() {
+            None
+        } else if u < c {
+            Some(0)
+        } else if u < c + N2 * PER_SUB_FFT {
+            Some(1 + pass((u - c) % PER_SUB_FFT))
+        } else {
+            Some(4 + pass((u - c - N2 * PER_SUB_FFT) % PER_SUB_FFT))
+        }
+    }
+
     /// Units of refill work per block: ⌈K_b/16⌉ line draws, then per column and per row sub-FFT
     /// its two passes of 16 M-point FFTs, 4 per unit, and its stores in 32 parts.
     fn units(&self) -> usize {
@@ -897,6 +922,28 @@ mod tests {
         }
         assert_eq!(restored.len(), targets.len());
         assert!(a.last >= 3, "the block was completed and read");
+    }
+
+    #[test]
+    fn refill_unit_kinds_count_the_units_of_each_kind() {
+        let r = road(2);
+        let (_, _, units) = r.refill_progress();
+        let mut counts = [0usize; 7];
+        for u in 0..units {
+            counts[r.refill_unit_kind(u).unwrap()] += 1;
+        }
+        // Independent of the dispatch: ⌈K_b/16⌉ line draws; per sub-FFT (256 columns, 256 rows)
+        // 16 FFTs 4 per unit in each pass and 256 stores 8 per unit.
+        let lines = r.line_count().div_ceil(16);
+        assert_eq!(counts, [lines, 1024, 1024, 8192, 1024, 1024, 8192]);
+        assert_eq!(r.refill_unit_kind(units), None);
+        assert_eq!(r.refill_unit_kind(lines - 1), Some(0));
+        assert_eq!(r.refill_unit_kind(lines), Some(1));
+        assert_eq!(r.refill_unit_kind(lines + 4), Some(2));
+        assert_eq!(r.refill_unit_kind(lines + 8), Some(3));
+        assert_eq!(r.refill_unit_kind(lines + 40), Some(1));
+        assert_eq!(r.refill_unit_kind(units - 1), Some(6));
+        assert_eq!(r.refill_unit_kind(units - 40), Some(4));
     }
 
     #[test]
