@@ -325,7 +325,7 @@ fn scan_lin(seconds: f64, dir: &str, warm: usize, generator: u32) {
     for &c in &class[1..] {
         *counts.entry(c).or_insert(0usize) += 1;
     }
-    for (&c, _) in &counts {
+    for &c in counts.keys() {
         let steps: Vec<usize> = (warm + 1..n).filter(|&i| class[i] == c).collect();
         if steps.is_empty() {
             continue;
