@@ -7,7 +7,7 @@
 # road (default 3600, one hour): the first after step_latency's 1000 warm-up steps, five spread
 # evenly, the last, and the 3 slowest steps of a native run timed by the thread's CPU time
 # (`fmu_step_replay scan`: candidates, should a step do more work than the others). Each step K
-# is recorded (`fmu_step_replay record`: the FMU state WARM = 2000 steps before it, serialized)
+# is recorded (`fmu_step_replay record`: the FMU state WARM = 500 steps before it, serialized)
 # and counted as (restore + WARM + 1 steps) - (restore + WARM steps); the replay checks that F
 # after its last step equals the native run's bit for bit. The median is over the counted steps.
 # Usage: bash benches/fmu_step_replay_instructions.sh [SECONDS [CONFIG...]]
@@ -18,7 +18,7 @@ callgrind_setup fmu_step_replay_instructions fmu_step_replay
 seconds=${1:-3600}
 shift || true
 configs=${*:-rs1_linear rs1_nonlinear rs2_linear rs2_nonlinear rs3_mode2_playback}
-warm=2000
+warm=500
 last=$(python3 -c "print(round($seconds / 1e-3) - 1)")
 for config in $configs; do
   scan=$("$bin" scan "$config" "$seconds")
