@@ -20,7 +20,8 @@
 //!     callgrind(MEASURE 0): benches/fmu_step_replay_instructions.sh.
 //!   fmu_step_replay scan CONFIG SECONDS
 //!     times every step natively (the thread's CPU time) and prints the 3 slowest steps after
-//!     the first 1000 as JSON: candidates for a replay where steps do not do uniform work.
+//!     the first 1000 as JSON: candidates for a replay where steps do not do uniform work; also
+//!     the number of steps after which a tire is lifted off (lifted_any).
 use kingpin::fmi::fmi2::exports::*;
 use kingpin::fmi::vr;
 #[path = "../tests/fmu_harness/mod.rs"]
@@ -253,11 +254,15 @@ fn scan(config: &str, seconds: f64) {
     let steps = (seconds / H).round() as usize;
     let (c, n_inputs) = instance(config);
     let mut ns = Vec::with_capacity(steps);
+    let lifted_vr = [vr::KINGPIN_VR_lifted_any];
+    let (mut lifted, mut lifted_steps) = ([0 as fmi2Boolean], 0usize);
     for n in 0..steps {
         set_inputs(c, n_inputs, n);
         let t0 = thread_cpu_ns();
         step(c, n);
         ns.push(thread_cpu_ns() - t0);
+        unsafe { fmi2GetBoolean(c, lifted_vr.as_ptr(), 1, lifted.as_mut_ptr()) };
+        lifted_steps += (lifted[0] != 0) as usize;
     }
     unsafe { fmi2FreeInstance(c) };
     let mut idx: Vec<usize> = (1000.min(steps)..steps).collect();
@@ -267,7 +272,7 @@ fn scan(config: &str, seconds: f64) {
     sorted.sort_unstable();
     let median = sorted.get(sorted.len() / 2).copied().unwrap_or(0);
     println!(
-        "{{\"config\": \"{config}\", \"steps\": {steps}, \"median_ns\": {median}, \"slowest\": [{}]}}",
+        "{{\"config\": \"{config}\", \"steps\": {steps}, \"median_ns\": {median}, \"lifted_steps\": {lifted_steps}, \"slowest\": [{}]}}",
         top.join(", ")
     );
 }

@@ -55,6 +55,7 @@ slow = ", ".join(f"{k}: {i}" for k, kind, i in rows if kind == "slowest")
 print(f"{config}: {scan['steps']} steps; instructions per step (step: count)")
 print(f"  spread over the run:      {spread}")
 print(f"  slowest natively (CPU):   {slow}")
+print(f"  steps after which a tire is lifted off (lifted_any): {scan['lifted_steps']}")
 print(f"  max {top[2]} (step {top[0]}), median {med}, max/median {top[2] / med:.3f}, min {counts[0]}")
 PY
 done
