@@ -110,8 +110,11 @@ fn step(c: fmi2Component, n: usize) -> f64 {
 }
 
 fn parse<T: std::str::FromStr>(args: &[String], i: usize, what: &str) -> T {
-    let a = args.get(i).unwrap_or_else(|| fail(format!("missing argument {what}")));
-    a.parse().unwrap_or_else(|_| fail(format!("{what} = {a:?}: not a number")))
+    let a = args
+        .get(i)
+        .unwrap_or_else(|| fail(format!("missing argument {what}")));
+    a.parse()
+        .unwrap_or_else(|_| fail(format!("{what} = {a:?}: not a number")))
 }
 
 fn record(config: &str, k: usize, warm: usize, file: &str) {
@@ -179,7 +182,11 @@ fn replay(config: &str, file: &str, warm: usize, measure: bool) {
         .unwrap_or_else(|| fail(format!("{file}: no header line")));
     let header = std::str::from_utf8(&data[..nl]).unwrap_or_else(|_| fail(format!("{file}:1: not text")));
     let fields: Vec<&str> = header.split(' ').collect();
-    let bad = || -> ! { fail(format!("{file}:1: header {header:?}: expected K WARM F_BEFORE F_STEP SIZE")) };
+    let bad = || -> ! {
+        fail(format!(
+            "{file}:1: header {header:?}: expected K WARM F_BEFORE F_STEP SIZE"
+        ))
+    };
     if fields.len() != 5 {
         bad()
     }
@@ -192,10 +199,15 @@ fn replay(config: &str, file: &str, warm: usize, measure: bool) {
     let size: usize = fields[4].parse().unwrap_or_else(|_| bad());
     let bytes = &data[nl + 1..];
     if bytes.len() != size {
-        fail(format!("{file}: {} state bytes, the header says {size}", bytes.len()));
+        fail(format!(
+            "{file}: {} state bytes, the header says {size}",
+            bytes.len()
+        ));
     }
     if warm != rec_warm {
-        fail(format!("WARM = {warm}, but {file} was recorded {rec_warm} steps before step {k}"));
+        fail(format!(
+            "WARM = {warm}, but {file} was recorded {rec_warm} steps before step {k}"
+        ));
     }
     let (c, n_inputs) = instance(config);
     unsafe {
@@ -243,7 +255,10 @@ extern "C" {
 
 /// The thread's CPU time [ns] (Linux's CLOCK_THREAD_CPUTIME_ID).
 fn thread_cpu_ns() -> u64 {
-    let mut ts = Timespec { tv_sec: 0, tv_nsec: 0 };
+    let mut ts = Timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
     // SAFETY: a valid pointer to a timespec of the platform's layout (x86-64/aarch64 Linux).
     let r = unsafe { clock_gettime(3, &mut ts) };
     assert_eq!(r, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID)");
