@@ -24,28 +24,14 @@
 //!     the number of steps after which a tire is lifted off (lifted_any).
 use kingpin::fmi::fmi2::exports::*;
 use kingpin::fmi::vr;
+#[path = "fmu_configs/mod.rs"]
+mod fmu_configs;
 #[path = "../tests/fmu_harness/mod.rs"]
 mod fmu_harness;
-use fmu_harness::{initialized_handle, Fmi2};
+use fmu_configs::{instance as configured, road_inputs, thread_cpu_ns, two_tone, CONFIGS, H};
 use std::hint::black_box;
 use std::io::Write;
 use std::process::exit;
-
-const H: f64 = 1e-3;
-const V: f64 = 20.0;
-
-/// (name, road_source, mode, road_generator, tire_liftoff), as in benches/step_latency.rs.
-const CONFIGS: [(&str, i32, i32, i32, bool); 9] = [
-    ("rs1_linear", 1, 1, 1, false),
-    ("rs1_nonlinear", 1, 1, 1, true),
-    ("rs2_linear", 2, 1, 1, false),
-    ("rs2_nonlinear", 2, 1, 1, true),
-    ("rs3_mode1_streaming_linear", 3, 1, 1, false),
-    ("rs3_mode1_streaming_nonlinear", 3, 1, 1, true),
-    ("rs3_mode1_periodic_linear", 3, 1, 2, false),
-    ("rs3_mode1_periodic_nonlinear", 3, 1, 2, true),
-    ("rs3_mode2_playback", 3, 2, 1, false),
-];
 
 fn fail(msg: String) -> ! {
     eprintln!("fmu_step_replay: {msg}");
@@ -58,24 +44,10 @@ fn instance(name: &str) -> (fmi2Component, usize) {
         let names: Vec<&str> = CONFIGS.iter().map(|c| c.0).collect();
         fail(format!("CONFIG {name}: one of {}", names.join(", ")))
     };
-    let c = initialized_handle::<Fmi2>(
-        name,
-        None,
-        &[
-            (vr::KINGPIN_VR_road_source, source),
-            (vr::KINGPIN_VR_mode, mode),
-            (vr::KINGPIN_VR_road_generator, generator),
-            (vr::KINGPIN_VR_seed, 7),
-        ],
-        &[(vr::KINGPIN_VR_v, V)],
-        &[(vr::KINGPIN_VR_tire_liftoff, liftoff)],
-    );
-    let n_inputs = match source {
-        1 => 6,
-        2 => 1,
-        _ => 0,
-    };
-    (c, n_inputs)
+    (
+        configured(name, source, mode, generator, liftoff),
+        road_inputs(source),
+    )
 }
 
 /// Sets the road inputs of step `n` (t = n h): the two-tone road of benches/step_latency.rs.
@@ -85,9 +57,7 @@ fn set_inputs(c: fmi2Component, n_inputs: usize, n: usize) {
     }
     let t = n as f64 * H;
     let mut z = [0.0; 6];
-    for (k, zk) in z.iter_mut().enumerate().take(n_inputs) {
-        *zk = 0.01 * (7.0 * t + k as f64).sin() + 0.004 * (61.0 * t).sin();
-    }
+    two_tone(t, &mut z[..n_inputs]);
     let inputs: [u32; 6] = std::array::from_fn(|k| vr::KINGPIN_VR_zeta_1 + k as u32);
     let s = unsafe { fmi2SetReal(c, inputs.as_ptr(), n_inputs, z.as_ptr()) };
     if s != fmi2OK {
@@ -241,28 +211,6 @@ fn replay(config: &str, file: &str, warm: usize, measure: bool) {
         ));
     }
     unsafe { fmi2FreeInstance(c) };
-}
-
-#[repr(C)]
-struct Timespec {
-    tv_sec: i64,
-    tv_nsec: i64,
-}
-
-extern "C" {
-    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
-}
-
-/// The thread's CPU time [ns] (Linux's CLOCK_THREAD_CPUTIME_ID).
-fn thread_cpu_ns() -> u64 {
-    let mut ts = Timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: a valid pointer to a timespec of the platform's layout (x86-64/aarch64 Linux).
-    let r = unsafe { clock_gettime(3, &mut ts) };
-    assert_eq!(r, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID)");
-    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
 }
 
 fn scan(config: &str, seconds: f64) {

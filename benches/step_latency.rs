@@ -28,39 +28,14 @@ use kingpin::fmi::fmi2::exports::*;
 use kingpin::fmi::vr;
 use kingpin::model::Params;
 use kingpin::realize::{RealizeOptions, StreamingRoad};
+#[path = "fmu_configs/mod.rs"]
+mod fmu_configs;
 #[path = "../tests/fmu_harness/mod.rs"]
 mod fmu_harness;
-use fmu_harness::{initialized_handle, Fmi2};
+use fmu_configs::{instance, road_inputs, thread_cpu_ns, two_tone, CONFIGS, H, V};
 use std::hint::black_box;
 use std::time::Instant;
 
-const H: f64 = 1e-3;
-
-#[repr(C)]
-struct Timespec {
-    tv_sec: i64,
-    tv_nsec: i64,
-}
-
-extern "C" {
-    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
-}
-
-/// Linux's CLOCK_THREAD_CPUTIME_ID.
-const THREAD_CPUTIME: i32 = 3;
-
-/// The thread's CPU time [ns].
-fn thread_cpu_ns() -> u64 {
-    let mut ts = Timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: a valid pointer to a timespec of the platform's layout (x86-64/aarch64 Linux).
-    let r = unsafe { clock_gettime(THREAD_CPUTIME, &mut ts) };
-    assert_eq!(r, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID)");
-    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
-}
-const V: f64 = 20.0;
 /// Steps before the timed ones (1 s): the spin is calibrated on them.
 const WARM_UP: usize = 1000;
 
@@ -77,19 +52,6 @@ fn spin(n: u32) -> u64 {
 type DoStep = unsafe extern "C" fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2Status;
 type GetReal = unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut f64) -> fmi2Status;
 type SetReal = unsafe extern "C" fn(fmi2Component, *const u32, usize, *const f64) -> fmi2Status;
-
-/// (name, road_source, mode, road_generator, tire_liftoff)
-const CONFIGS: [(&str, i32, i32, i32, bool); 9] = [
-    ("rs1_linear", 1, 1, 1, false),
-    ("rs1_nonlinear", 1, 1, 1, true),
-    ("rs2_linear", 2, 1, 1, false),
-    ("rs2_nonlinear", 2, 1, 1, true),
-    ("rs3_mode1_streaming_linear", 3, 1, 1, false),
-    ("rs3_mode1_streaming_nonlinear", 3, 1, 1, true),
-    ("rs3_mode1_periodic_linear", 3, 1, 2, false),
-    ("rs3_mode1_periodic_nonlinear", 3, 1, 2, true),
-    ("rs3_mode2_playback", 3, 2, 1, false),
-];
 
 /// The q-quantile of sorted values (nearest rank).
 fn quantile(sorted: &[u32], q: f64) -> u32 {
@@ -201,24 +163,9 @@ fn main() {
         }
         let mut single = None;
         for r in 0..repeats {
-            let c = initialized_handle::<Fmi2>(
-                name,
-                None,
-                &[
-                    (vr::KINGPIN_VR_road_source, source),
-                    (vr::KINGPIN_VR_mode, mode),
-                    (vr::KINGPIN_VR_road_generator, generator),
-                    (vr::KINGPIN_VR_seed, 7),
-                ],
-                &[(vr::KINGPIN_VR_v, V)],
-                &[(vr::KINGPIN_VR_tire_liftoff, liftoff)],
-            );
+            let c = instance(name, source, mode, generator, liftoff);
             let inputs: Vec<u32> = (0..6).map(|k| vr::KINGPIN_VR_zeta_1 + k).collect();
-            let n_inputs = match source {
-                1 => 6,
-                2 => 1,
-                _ => 0,
-            };
+            let n_inputs = road_inputs(source);
             let f_vr = [vr::KINGPIN_VR_F];
             let mut y = [0.0];
             let mut z = [0.0; 6];
@@ -226,9 +173,7 @@ fn main() {
                 for n in 0..steps {
                     let t = n as f64 * H;
                     if n_inputs > 0 {
-                        for (k, zk) in z.iter_mut().enumerate().take(n_inputs) {
-                            *zk = 0.01 * (7.0 * t + k as f64).sin() + 0.004 * (61.0 * t).sin();
-                        }
+                        two_tone(t, &mut z[..n_inputs]);
                         set_real(c, inputs.as_ptr(), n_inputs, z.as_ptr());
                     }
                     let s0 = now(&base);
